@@ -1,0 +1,2 @@
+//! The `shadelab` command line.
+fn main() {}

@@ -1,0 +1,1 @@
+//! shadelab-raster (work in progress: see its issue).
