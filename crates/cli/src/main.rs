@@ -1,2 +1,170 @@
-//! The `shadelab` command line.
-fn main() {}
+//! The `shadelab` command: render GLIB scenes, and measure the renderer.
+//!
+//! Each subcommand first records what was typed (clap), then resolves and
+//! validates it (sizes, sample counts, `--set` values against the scene),
+//! then runs. Errors name the file, line and column where input is involved.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand, ValueEnum};
+use glam::UVec2;
+use shadelab_raster::{RenderOptions, render_counted};
+use shadelab_scene::Scene;
+use shadelab_scene::overrides::Overrides;
+
+#[derive(Parser)]
+#[command(name = "shadelab", version, about = "A lighting and shading lab: glman's GLIB scenes, rendered and explained")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a GLIB scene to a PNG.
+    Render {
+        /// The GLIB scene file.
+        scene: PathBuf,
+        /// The PNG to write (atomically).
+        #[arg(short, long)]
+        output: PathBuf,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Render a scene repeatedly and report the time per frame.
+    Bench {
+        /// The GLIB scene file.
+        scene: PathBuf,
+        /// Frames to time, after one warm-up frame.
+        #[arg(long, default_value_t = 20)]
+        frames: u32,
+        #[command(flatten)]
+        common: Common,
+    },
+}
+
+#[derive(clap::Args)]
+struct Common {
+    /// Image size as WxH (default: the scene's WindowSize).
+    #[arg(long, value_parser = parse_size)]
+    size: Option<UVec2>,
+    /// Override a uniform, slider or lighting parameter: NAME=VALUE (a number, r,g,b[,a] or true/false).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Which renderer draws.
+    #[arg(long, value_enum, default_value_t = Renderer::Cpu)]
+    renderer: Renderer,
+    /// Samples per pixel on an ordered grid: 1, 4, 9 or 16.
+    #[arg(long, default_value_t = 1)]
+    samples: u32,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Renderer {
+    /// The CPU reference renderer.
+    Cpu,
+}
+
+fn parse_size(text: &str) -> Result<UVec2, String> {
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(|| format!("`{text}` is not WxH, e.g. 800x600"))?;
+    let number = |s: &str| s.trim().parse::<u32>().map_err(|_| format!("`{s}` in `{text}` is not a whole number"));
+    let size = UVec2::new(number(w)?, number(h)?);
+    if size.x == 0 || size.y == 0 || size.x > 8192 || size.y > 8192 {
+        return Err(format!("{text}: each side must be 1 to 8192 pixels"));
+    }
+    Ok(size)
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            match error.downcast_ref::<shadelab_scene::Error>() {
+                Some(scene_error) => eprintln!("{}", scene_error.render()),
+                None => eprintln!("error: {error:#}"),
+            }
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Render { scene, output, common } => {
+            let (scene, options) = prepare(&scene, &common)?;
+            let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
+            target.write_png(&output)?;
+            for message in &scene.messages {
+                eprintln!("note: {message}");
+            }
+            eprintln!("wrote {} ({}×{}, CPU renderer)", output.display(), target.width(), target.height());
+            Ok(())
+        }
+        Command::Bench { scene: path, frames, common } => {
+            let (scene, options) = prepare(&path, &common)?;
+            if frames == 0 {
+                bail!("--frames must be at least 1");
+            }
+            with_threads(common.threads, || bench(&path, &scene, &options, frames))?
+        }
+    }
+}
+
+/// Loads the scene with the `--set` overrides and checks the options.
+fn prepare(path: &std::path::Path, common: &Common) -> Result<(Scene, RenderOptions)> {
+    let overrides = Overrides::parse(&common.set)?;
+    let scene = Scene::load(path, &overrides)?;
+    match common.renderer {
+        Renderer::Cpu => shadelab_raster::render::check(&scene)?,
+    }
+    Ok((scene, RenderOptions { size: common.size, samples: common.samples }))
+}
+
+fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
+    match threads {
+        None => Ok(f()),
+        Some(0) => bail!("--threads must be at least 1"),
+        Some(n) => {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().context("cannot start threads")?;
+            Ok(pool.install(f))
+        }
+    }
+}
+
+fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames: u32) -> Result<()> {
+    let (warm, stats) = render_counted(scene, options)?;
+    let mut times = Vec::with_capacity(frames as usize);
+    for _ in 0..frames {
+        let start = Instant::now();
+        let frame = render_counted(scene, options)?;
+        times.push(start.elapsed().as_secs_f64());
+        std::hint::black_box(frame);
+    }
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
+    println!("scene       {}", path.display());
+    println!("size        {}×{}, {} sample(s)/pixel, {} thread(s)", warm.width(), warm.height(), options.samples, rayon::current_num_threads());
+    println!("frames      {frames} after 1 warm-up");
+    println!("median      {:.2} ms/frame (min {:.2}, max {:.2})", median * 1e3, times[0] * 1e3, times[times.len() - 1] * 1e3);
+    println!("triangles   {} submitted, {} rasterized: {:.1} M/s", stats.triangles, stats.rasterized, stats.triangles as f64 / median / 1e6);
+    println!("fragments   {}: {:.1} M/s", stats.fragments, stats.fragments as f64 / median / 1e6);
+    match peak_memory_kib() {
+        Some(kib) => println!("peak memory {:.1} MiB", kib as f64 / 1024.0),
+        None => println!("peak memory unknown on this system"),
+    }
+    Ok(())
+}
+
+/// The process's peak resident memory (Linux's VmHWM).
+fn peak_memory_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}

@@ -1,1 +1,45 @@
-//! shadelab-raster (work in progress: see its issue).
+//! shadelab's CPU reference renderer: a programmable pipeline, and the
+//! chapter's shading models as programs on it.
+//!
+//! # Brief overview
+//!
+//! [`pipeline`] is a small GPU in software: a [`Program`] (vertex and
+//! fragment stages, with typed [`Varyings`] — [`Smooth`], [`Flat`],
+//! [`NoPerspective`]) is drawn by [`draw`] under a [`DrawState`] into a
+//! [`Target`]. [`programs`] holds the chapter's shading models as programs
+//! (flat, smooth, Phong, anisotropic, exact, fixed-function), all of them
+//! lighting through `shadelab_light`. [`render`] draws a whole
+//! `shadelab_scene::Scene` with them and returns the image.
+//!
+//! This crate knows nothing of GPUs: it runs anywhere, and the GPU renderer's
+//! images are checked against it.
+
+#![forbid(unsafe_code)]
+
+pub mod pipeline;
+pub mod programs;
+//TMP pub mod render;
+mod target;
+
+pub use pipeline::{
+    Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, Program, Provoking, Smooth, Varyings,
+    Weights, draw,
+};
+//TMP pub use render::{RenderError, RenderOptions, render, render_counted};
+pub use target::{Target, write_png_atomic};
+
+pub use pipeline::to_rgba8;
+
+/// What can go wrong when rendering to a file.
+#[derive(Debug, thiserror::Error)]
+pub enum RasterError {
+    /// The image could not be written.
+    #[error("cannot write {}: {source}", path.display())]
+    Write {
+        /// The image's path.
+        path: std::path::PathBuf,
+        /// Why.
+        #[source]
+        source: std::io::Error,
+    },
+}

@@ -1,0 +1,142 @@
+//! The programmable pipeline: vertex stage → clip → rasterize → fragment
+//! stage, with a depth test, in parallel bands.
+//!
+//! # Design
+//!
+//! A [`Program`] is a vertex function and a fragment function; its fields are
+//! its uniforms (euc's convention), and its [`Varyings`] type says how each
+//! value crosses the triangle. Fixed-function state is plain data
+//! ([`DrawState`]).
+//!
+//! [`draw`] runs the vertex stage once per vertex (not per corner), in
+//! parallel. Triangles are then set up in submission order: the provoking
+//! vertex's flat values are copied to its neighbours, the triangle is clipped
+//! in clip space ([`clip`]), divided, mapped to the window as OpenGL maps it
+//! (`x_w = (x_ndc + 1)·w/2`, depth `(z_ndc + 1)/2`), snapped to 1/256 pixel,
+//! culled by its window-space winding (counter-clockwise is front), and binned
+//! to horizontal bands of [`BAND_ROWS`] rows. Each band owns its rows of the
+//! colour and depth buffers and draws its triangles in submission order, so
+//! the image is the same, bit for bit, with any number of threads.
+//!
+//! Coverage follows the rules GPUs and OpenGL implementations use: pixel
+//! centres at half-integers, integer edge functions on the snapped vertices,
+//! and the top-left rule, so two triangles sharing an edge cover each pixel
+//! of it exactly once. The depth test (`GL_LESS`) runs before the fragment
+//! stage, which cannot change depth; a discarded fragment writes nothing.
+//!
+//! Tried and rejected: floating-point edge functions (shared edges leak or
+//! double-draw under rounding); a tile grid instead of bands (no faster on two
+//! cores for these scenes, and bands keep each thread's writes contiguous).
+
+pub mod clip;
+mod raster;
+mod varying;
+
+use glam::Vec4;
+use rayon::prelude::*;
+
+pub use raster::{BAND_ROWS, Fragment, to_rgba8};
+pub use varying::{Flat, Interpolate, NoPerspective, Smooth, Varyings, Weights};
+
+use crate::Target;
+
+/// A shader program: the vertex and fragment stages of one draw.
+pub trait Program: Sync {
+    /// What the vertex stage passes to the fragment stage.
+    type Varyings: Varyings;
+
+    /// The vertex stage for vertex `index` of the draw's vertex range:
+    /// its clip-space position (`gl_Position`) and varyings.
+    fn vertex(&self, index: u32) -> (Vec4, Self::Varyings);
+
+    /// The fragment stage: the colour of one fragment, or `None` to discard it.
+    fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4>;
+}
+
+/// Which faces are culled (`glCullFace`); front faces are counter-clockwise in
+/// window space (`glFrontFace(GL_CCW)`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Cull {
+    /// Draw both sides (OpenGL's default: culling disabled).
+    #[default]
+    None,
+    /// Drop back faces.
+    Back,
+    /// Drop front faces.
+    Front,
+}
+
+/// Which vertex of a triangle gives its flat varyings (`glProvokingVertex`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Provoking {
+    /// The last vertex: OpenGL's default (and so glman's).
+    #[default]
+    Last,
+    /// The first vertex: Vulkan's, Metal's and wgpu's.
+    First,
+}
+
+/// The depth test.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum DepthTest {
+    /// `GL_LESS` with depth writes: the nearest fragment wins.
+    #[default]
+    Less,
+    /// No test and no depth writes: later triangles paint over earlier ones.
+    Off,
+}
+
+/// Fixed-function state of a draw.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DrawState {
+    /// Face culling.
+    pub cull: Cull,
+    /// The provoking-vertex convention.
+    pub provoking: Provoking,
+    /// The depth test.
+    pub depth: DepthTest,
+}
+
+/// What a draw did, for benchmarks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct DrawStats {
+    /// Triangles submitted.
+    pub triangles: u64,
+    /// Triangles that reached the rasterizer (after clipping and culling;
+    /// clipped pieces count separately).
+    pub rasterized: u64,
+    /// Fragments that passed the depth test and ran the fragment stage.
+    pub fragments: u64,
+}
+
+impl std::ops::AddAssign for DrawStats {
+    fn add_assign(&mut self, other: DrawStats) {
+        self.triangles += other.triangles;
+        self.rasterized += other.rasterized;
+        self.fragments += other.fragments;
+    }
+}
+
+/// Draws the triangle list `indices` (three vertex indices each, below
+/// `vertex_count`) with `program` into `target`.
+///
+/// Triangles with an index out of range are skipped; a trailing partial
+/// triangle is ignored.
+pub fn draw<P: Program>(
+    target: &mut Target,
+    state: &DrawState,
+    program: &P,
+    vertex_count: u32,
+    indices: &[u32],
+) -> DrawStats {
+    let vertices: Vec<clip::ClipVertex<P::Varyings>> = (0..vertex_count)
+        .into_par_iter()
+        .map(|i| {
+            let (position, varyings) = program.vertex(i);
+            clip::ClipVertex { position, varyings }
+        })
+        .collect();
+    let triangles = raster::setup(target.width(), target.height(), state, &vertices, indices);
+    let fragments = raster::rasterize(target, state, program, &triangles);
+    DrawStats { triangles: (indices.len() / 3) as u64, rasterized: triangles.len() as u64, fragments }
+}

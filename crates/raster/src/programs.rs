@@ -1,0 +1,345 @@
+//! The chapter's shading models as programs on the [`pipeline`](crate::pipeline).
+//!
+//! Each program is a faithful transcription of the chapter's shaders, with the
+//! lighting itself left to `shadelab_light` (so no program re-derives a
+//! formula). Where the work happens is the whole point (the chapter's table):
+//!
+//! | program | vertex stage | interpolated | fragment stage |
+//! | --- | --- | --- | --- |
+//! | [`PerVertex`] flat (Figure 6.3) | lighting | colour, `flat` (provoking vertex) | applies colour |
+//! | [`PerVertex`] smooth (Figure 6.4) | lighting | colour, `smooth` | applies colour |
+//! | [`PerVertex`] fixed-function | OpenGL's lighting | colour, `smooth` | applies colour |
+//! | [`Phong`] (Figures 6.5, 6.6, 6.2) | setup | normal and eye position | lighting |
+//! | [`Anisotropic`] (Figure 6.7) | setup | normal, tangent, eye position | lighting |
+//! | [`Exact`] | setup | object position and patch parameters | exact normal, lighting |
+//!
+//! Per-vertex colours are clamped before interpolation (OpenGL 2.1 §2.14.8),
+//! which [`shade`](shadelab_light::shade) already does. Two-sided lighting:
+//! per-vertex programs light both sides at each vertex and the fragment picks
+//! by facing, as OpenGL's front and back colours; per-fragment programs flip
+//! the interpolated normal of back faces.
+
+use glam::{Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
+use shadelab_geometry::Mesh;
+use shadelab_light::{Light, LightModel, Materials, Rules, SurfacePoint, shade};
+
+use crate::pipeline::{Flat, Fragment, Program, Smooth};
+
+/// The built-in uniforms every program reads: GLSL's `uModelViewMatrix`,
+/// `uProjectionMatrix`, `uModelViewProjectionMatrix`, `uNormalMatrix`,
+/// `uFrontMaterial`/`uBackMaterial`, `uLightSource[i]` and `uLightModel`,
+/// with the mesh's attributes (`aVertex`, `aNormal`, `aTangent`, …).
+#[derive(Debug, Clone, Copy)]
+pub struct Uniforms<'a> {
+    /// The mesh drawn.
+    pub mesh: &'a Mesh,
+    /// Object → eye (`uModelViewMatrix`).
+    pub model_view: Mat4,
+    /// Eye → clip, OpenGL's clip space (`uProjectionMatrix`).
+    pub projection: Mat4,
+    /// `projection · model_view` (`uModelViewProjectionMatrix`).
+    pub model_view_projection: Mat4,
+    /// Inverse transpose of the model-view's upper 3×3 (`uNormalMatrix`).
+    pub normal_matrix: Mat3,
+    /// Front and back materials.
+    pub materials: &'a Materials,
+    /// The lights, in eye space.
+    pub lights: &'a [Light],
+    /// The light model.
+    pub light_model: &'a LightModel,
+    /// Specular choice and ambient rule.
+    pub rules: Rules,
+}
+
+impl<'a> Uniforms<'a> {
+    /// The uniforms of one object, with the derived matrices computed as
+    /// OpenGL derives them.
+    pub fn new(
+        mesh: &'a Mesh,
+        model_view: Mat4,
+        projection: Mat4,
+        materials: &'a Materials,
+        lights: &'a [Light],
+        light_model: &'a LightModel,
+        rules: Rules,
+    ) -> Uniforms<'a> {
+        Uniforms {
+            mesh,
+            model_view,
+            projection,
+            model_view_projection: projection * model_view,
+            normal_matrix: normal_matrix(model_view),
+            materials,
+            lights,
+            light_model,
+            rules,
+        }
+    }
+
+    /// `gl_Position = uModelViewProjectionMatrix * aVertex`.
+    #[inline]
+    fn clip_position(&self, i: usize) -> Vec4 {
+        self.model_view_projection * self.mesh.positions[i].extend(1.0)
+    }
+
+    /// `(uModelViewMatrix * aVertex).xyz`.
+    #[inline]
+    fn eye_position(&self, i: usize) -> Vec3 {
+        (self.model_view * self.mesh.positions[i].extend(1.0)).xyz()
+    }
+
+    /// `normalize(uNormalMatrix * aNormal)`.
+    #[inline]
+    fn eye_normal(&self, i: usize) -> Vec3 {
+        (self.normal_matrix * self.mesh.normals[i]).normalize_or_zero()
+    }
+
+    /// Lights a point on the given side.
+    #[inline]
+    fn light(&self, position: Vec3, normal: Vec3, tangent: Vec3, front_facing: bool) -> Vec4 {
+        let (normal, material) = self.light_model.orient(normal, front_facing, self.materials);
+        shade(&SurfacePoint { position, normal, tangent }, material, self.lights, self.light_model, self.rules)
+    }
+}
+
+/// The normal matrix: the inverse transpose of the upper 3×3 of the
+/// model-view (OpenGL 2.1 §2.11.3). A singular matrix gives its transpose-free
+/// upper 3×3 (normals still renormalized), never NaN.
+pub fn normal_matrix(model_view: Mat4) -> Mat3 {
+    let m = Mat3::from_mat4(model_view);
+    if m.determinant().abs() > f32::MIN_POSITIVE { m.inverse().transpose() } else { m }
+}
+
+/// How a per-vertex colour crosses the triangle.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VertexColors {
+    /// `flat`: the provoking vertex's colour (Figure 6.3).
+    Flat,
+    /// `smooth`: Gouraud shading (Figure 6.4).
+    Smooth,
+}
+
+/// Per-vertex lighting (the chapter's flat and smooth shading, and
+/// fixed-function OpenGL): the vertex stage lights the vertex, the rasterizer
+/// interpolates the colour. Generic over the colour varying, [`Flat`] or
+/// [`Smooth`]; use [`PerVertex::flat`] or [`PerVertex::smooth`].
+#[derive(Debug, Clone, Copy)]
+pub struct PerVertex<'a, C> {
+    uniforms: Uniforms<'a>,
+    _colour: std::marker::PhantomData<C>,
+}
+
+impl<'a> PerVertex<'a, Flat<Vec4>> {
+    /// Flat shading: the colour lit at the provoking vertex, with its normal.
+    pub fn flat(uniforms: Uniforms<'a>) -> Self {
+        PerVertex { uniforms, _colour: std::marker::PhantomData }
+    }
+}
+
+impl<'a> PerVertex<'a, Smooth<Vec4>> {
+    /// Smooth (Gouraud) shading: the colour lit at each vertex, interpolated.
+    pub fn smooth(uniforms: Uniforms<'a>) -> Self {
+        PerVertex { uniforms, _colour: std::marker::PhantomData }
+    }
+}
+
+/// A colour varying: [`Flat`] or [`Smooth`] around a `Vec4`.
+pub trait ColourVarying: crate::Varyings {
+    /// Wraps a colour.
+    fn wrap(c: Vec4) -> Self;
+    /// Unwraps it.
+    fn colour(&self) -> Vec4;
+}
+
+impl ColourVarying for Flat<Vec4> {
+    fn wrap(c: Vec4) -> Self {
+        Flat(c)
+    }
+    fn colour(&self) -> Vec4 {
+        self.0
+    }
+}
+
+impl ColourVarying for Smooth<Vec4> {
+    fn wrap(c: Vec4) -> Self {
+        Smooth(c)
+    }
+    fn colour(&self) -> Vec4 {
+        self.0
+    }
+}
+
+impl<C: ColourVarying> Program for PerVertex<'_, C> {
+    /// The front and the back colour (equal unless lighting is two-sided).
+    type Varyings = (C, C);
+
+    fn vertex(&self, index: u32) -> (Vec4, (C, C)) {
+        let i = index as usize;
+        let u = &self.uniforms;
+        let position = u.eye_position(i);
+        let normal = u.eye_normal(i);
+        let front = u.light(position, normal, Vec3::ZERO, true);
+        let back = if u.light_model.two_sided { u.light(position, normal, Vec3::ZERO, false) } else { front };
+        (u.clip_position(i), (C::wrap(front), C::wrap(back)))
+    }
+
+    fn fragment(&self, fragment: &Fragment, (front, back): &(C, C)) -> Option<Vec4> {
+        Some(if fragment.front_facing { front.colour() } else { back.colour() })
+    }
+}
+
+/// Phong shading (Figure 6.5): the vertex stage passes the eye-space normal
+/// and position (`vNormal`, `vECpos`), the fragment stage renormalizes the
+/// normal and evaluates the lighting. With a spot light in the state this is
+/// also the chapter's spot-light program (Figure 6.2, exercise 4): the spot
+/// factor, hard or fuzzy, is evaluated per fragment.
+#[derive(Debug, Clone, Copy)]
+pub struct Phong<'a> {
+    /// The uniforms.
+    pub uniforms: Uniforms<'a>,
+}
+
+impl Program for Phong<'_> {
+    /// `vNormal`, `vECpos`.
+    type Varyings = (Smooth<Vec3>, Smooth<Vec3>);
+
+    fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
+        let i = index as usize;
+        let u = &self.uniforms;
+        (u.clip_position(i), (Smooth(u.eye_normal(i)), Smooth(u.eye_position(i))))
+    }
+
+    fn fragment(&self, fragment: &Fragment, (normal, position): &Self::Varyings) -> Option<Vec4> {
+        Some(self.uniforms.light(position.0, normal.0, Vec3::ZERO, fragment.front_facing))
+    }
+}
+
+/// Anisotropic shading (Figure 6.7): Phong's varyings plus the eye-space
+/// tangent (`uModelViewMatrix * aTangent`: tangents transform with the
+/// model-view, normals with its inverse transpose). The specular term is the
+/// rules' anisotropic one; a mesh without tangents gets no highlight.
+#[derive(Debug, Clone, Copy)]
+pub struct Anisotropic<'a> {
+    /// The uniforms.
+    pub uniforms: Uniforms<'a>,
+}
+
+impl Program for Anisotropic<'_> {
+    /// `vNormal`, `vTangent`, `vECpos`.
+    type Varyings = (Smooth<Vec3>, Smooth<Vec3>, Smooth<Vec3>);
+
+    fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
+        let i = index as usize;
+        let u = &self.uniforms;
+        let tangent = u.mesh.tangents.as_ref().and_then(|t| t.get(i)).copied().unwrap_or(Vec3::ZERO);
+        let tangent = (Mat3::from_mat4(u.model_view) * tangent).normalize_or_zero();
+        (u.clip_position(i), (Smooth(u.eye_normal(i)), Smooth(tangent), Smooth(u.eye_position(i))))
+    }
+
+    fn fragment(&self, fragment: &Fragment, (normal, tangent, position): &Self::Varyings) -> Option<Vec4> {
+        Some(self.uniforms.light(position.0, normal.0, tangent.0, fragment.front_facing))
+    }
+}
+
+/// Exact shading (the chapter's "exact normals at each pixel"): the fragment
+/// stage asks the mesh's analytic surface for the normal at the interpolated
+/// object-space point (and, for Bézier patches, parameters), instead of
+/// interpolating vertex normals. A mesh without an analytic surface falls
+/// back to the interpolated normal, which is then Phong shading.
+#[derive(Debug, Clone, Copy)]
+pub struct Exact<'a> {
+    /// The uniforms.
+    pub uniforms: Uniforms<'a>,
+}
+
+impl Program for Exact<'_> {
+    /// Object position, patch (u, v), patch index, interpolated eye normal,
+    /// eye position.
+    type Varyings = (Smooth<Vec3>, Smooth<glam::Vec2>, Flat<u32>, Smooth<Vec3>, Smooth<Vec3>);
+
+    fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
+        let i = index as usize;
+        let u = &self.uniforms;
+        let mesh = u.mesh;
+        let uv = mesh.tex_coords.get(i).copied().unwrap_or_default();
+        let patch = mesh.patches.get(i).copied().unwrap_or(0);
+        let varyings =
+            (Smooth(mesh.positions[i]), Smooth(uv), Flat(patch), Smooth(u.eye_normal(i)), Smooth(u.eye_position(i)));
+        (u.clip_position(i), varyings)
+    }
+
+    fn fragment(&self, fragment: &Fragment, v: &Self::Varyings) -> Option<Vec4> {
+        let u = &self.uniforms;
+        let (object, uv, patch, interpolated, position) = v;
+        let normal = match &u.mesh.surface {
+            Some(surface) => u.normal_matrix * surface.normal_at(object.0, uv.0, patch.0),
+            None => interpolated.0,
+        };
+        Some(u.light(position.0, normal, Vec3::ZERO, fragment.front_facing))
+    }
+}
+
+/// Wireframe drawing (`WireTeapot`): each triangle is drawn whole, and the
+/// fragment stage keeps only fragments within half a line width of an edge.
+/// The vertex stage gives each corner its window-space distance to the
+/// opposite edge (a `noperspective` varying, so the interpolated values are
+/// exact pixel distances to the three edges); the colour is lit per vertex.
+#[derive(Debug, Clone)]
+pub struct Wireframe<'a> {
+    uniforms: Uniforms<'a>,
+    viewport: glam::Vec2,
+    /// `0, 1, 2, …`: the mesh is drawn de-indexed, one vertex per corner.
+    corners: Vec<u32>,
+    /// Line width in pixels.
+    pub width: f32,
+}
+
+impl<'a> Wireframe<'a> {
+    /// Wireframe of the uniforms' mesh for a viewport of `width × height`
+    /// pixels, with lines one pixel wide.
+    pub fn new(uniforms: Uniforms<'a>, width: u32, height: u32) -> Self {
+        let corners = (0..(uniforms.mesh.indices.len() / 3 * 3) as u32).collect();
+        Wireframe { uniforms, viewport: glam::Vec2::new(width as f32, height as f32), corners, width: 1.0 }
+    }
+
+    /// The de-indexed corner list to draw with.
+    pub fn corners(&self) -> &[u32] {
+        &self.corners
+    }
+
+    fn window(&self, clip: Vec4) -> glam::Vec2 {
+        (glam::Vec2::new(clip.x, clip.y) / clip.w + 1.0) * 0.5 * self.viewport
+    }
+}
+
+impl Program for Wireframe<'_> {
+    /// Distances to the three edges, and the lit colour.
+    type Varyings = (crate::NoPerspective<Vec3>, Smooth<Vec4>);
+
+    fn vertex(&self, corner: u32) -> (Vec4, Self::Varyings) {
+        let u = &self.uniforms;
+        let triangle = corner as usize / 3 * 3;
+        let k = corner as usize % 3;
+        let index = |c: usize| u.mesh.indices[triangle + c] as usize;
+        let i = index(k);
+        let clip = u.clip_position(i);
+        // Height of this corner over the opposite edge, in pixels; corners
+        // behind the eye (w ≤ 0) draw no lines rather than wrong ones.
+        let w = [0, 1, 2].map(|c| u.clip_position(index(c)));
+        let mut distance = Vec3::ZERO;
+        if w.iter().all(|p| p.w > 0.0) {
+            let p = w.map(|c| self.window(c));
+            let (a, b) = (p[(k + 1) % 3], p[(k + 2) % 3]);
+            let twice_area = (b - a).perp_dot(p[k] - a).abs();
+            distance[k] = twice_area / (b - a).length().max(f32::MIN_POSITIVE);
+        } else {
+            distance[k] = f32::MAX;
+        }
+        let colour = u.light(u.eye_position(i), u.eye_normal(i), Vec3::ZERO, true);
+        (clip, (crate::NoPerspective(distance), Smooth(colour)))
+    }
+
+    fn fragment(&self, _: &Fragment, (distance, colour): &Self::Varyings) -> Option<Vec4> {
+        (distance.0.min_element() <= 0.5 * self.width).then_some(colour.0)
+    }
+}

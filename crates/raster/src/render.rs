@@ -1,0 +1,141 @@
+//! Rendering a whole GLIB [`Scene`] with the built-in programs.
+
+use glam::UVec2;
+use shadelab_light::Rules;
+use shadelab_scene::{ProgramSource, ProvokingVertex, Scene, Shading};
+
+use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
+use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Uniforms, Wireframe};
+use crate::Target;
+
+/// The largest image, per side, before supersampling.
+pub const MAX_SIZE: u32 = 8192;
+/// The most samples per pixel.
+pub const MAX_SAMPLES: u32 = 16;
+
+/// How to render a scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderOptions {
+    /// Image size; `None` takes the scene's `WindowSize`.
+    pub size: Option<UVec2>,
+    /// Samples per pixel on an ordered grid: 1, 4, 9 or 16.
+    pub samples: u32,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions { size: None, samples: 1 }
+    }
+}
+
+/// Why a scene cannot be rendered on the CPU.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum RenderError {
+    /// The scene uses the user's own GLSL, which only the GPU renderer runs.
+    #[error(
+        "program `{program}` (line {line}) is the user's GLSL ({vertex} + {fragment}); the CPU renderer runs only the built-in programs (flat, smooth, phong, anisotropic, spot, exact, fixedfunction); use the GPU renderer"
+    )]
+    NeedsGpu {
+        /// The program's name.
+        program: String,
+        /// Its line in the GLIB file.
+        line: usize,
+        /// Its vertex shader.
+        vertex: String,
+        /// Its fragment shader.
+        fragment: String,
+    },
+    /// The size is 0 or too large.
+    #[error("image size {0}×{1} is out of range (1 to {MAX_SIZE} per side)")]
+    Size(u32, u32),
+    /// Not a supported sample count.
+    #[error("{0} samples per pixel: use 1, 4, 9 or 16 (an n×n ordered grid)")]
+    Samples(u32),
+}
+
+/// The program objects use when the scene names none: fixed-function OpenGL.
+const FIXED_FUNCTION: Shading = Shading::FixedFunction;
+
+/// Checks that every object of `scene` can be drawn on the CPU.
+pub fn check(scene: &Scene) -> Result<(), RenderError> {
+    for object in &scene.objects {
+        if let Some(ProgramSource::Glsl { vertex, fragment }) = object.program.map(|p| &scene.programs[p].source) {
+            let program = &scene.programs[object.program.unwrap_or_default()];
+            return Err(RenderError::NeedsGpu {
+                program: program.name.clone(),
+                line: program.line,
+                vertex: vertex.display().to_string(),
+                fragment: fragment.display().to_string(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Renders `scene` into a new target (resolved when supersampled).
+pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Target, RenderError> {
+    render_counted(scene, options).map(|(target, _)| target)
+}
+
+/// [`render`], also returning what the draws did.
+pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target, DrawStats), RenderError> {
+    check(scene)?;
+    let size = options.size.unwrap_or(scene.window_size);
+    if size.x == 0 || size.y == 0 || size.x > MAX_SIZE || size.y > MAX_SIZE {
+        return Err(RenderError::Size(size.x, size.y));
+    }
+    let factor = match options.samples {
+        1 => 1,
+        4 => 2,
+        9 => 3,
+        16 => 4,
+        n => return Err(RenderError::Samples(n)),
+    };
+    let mut target = Target::new(size.x * factor, size.y * factor, scene.background);
+    let projection = scene.camera.projection_matrix(size.x as f32 / size.y as f32);
+    let state = DrawState {
+        cull: Cull::None,
+        provoking: match scene.provoking {
+            ProvokingVertex::Last => Provoking::Last,
+            ProvokingVertex::First => Provoking::First,
+        },
+        depth: DepthTest::Less,
+    };
+    let mut stats = DrawStats::default();
+    for object in &scene.objects {
+        let (shading, rules) = match object.program.map(|p| &scene.programs[p].source) {
+            Some(ProgramSource::Builtin(builtin)) => (builtin.shading, builtin.rules),
+            _ => (FIXED_FUNCTION, Rules::OPENGL),
+        };
+        let uniforms = Uniforms::new(
+            &object.mesh,
+            scene.camera.view * object.model,
+            projection,
+            &object.materials,
+            &object.lights,
+            &object.light_model,
+            rules,
+        );
+        let mesh = &object.mesh;
+        let vertices = mesh.positions.len() as u32;
+        let indices = &mesh.indices;
+        if object.wireframe {
+            let wire = Wireframe::new(uniforms, target.width(), target.height());
+            stats += draw(&mut target, &state, &wire, wire.corners().len() as u32, wire.corners());
+            continue;
+        }
+        stats += match shading {
+            Shading::Flat => draw(&mut target, &state, &PerVertex::flat(uniforms), vertices, indices),
+            Shading::Smooth => draw(&mut target, &state, &PerVertex::smooth(uniforms), vertices, indices),
+            Shading::FixedFunction => {
+                let uniforms = Uniforms { rules: Rules::OPENGL, ..uniforms };
+                draw(&mut target, &state, &PerVertex::smooth(uniforms), vertices, indices)
+            }
+            Shading::Phong | Shading::Spot => draw(&mut target, &state, &Phong { uniforms }, vertices, indices),
+            Shading::Anisotropic => draw(&mut target, &state, &Anisotropic { uniforms }, vertices, indices),
+            Shading::Exact => draw(&mut target, &state, &Exact { uniforms }, vertices, indices),
+        };
+    }
+    Ok((target.downsample(factor), stats))
+}
+

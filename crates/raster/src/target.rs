@@ -1,0 +1,127 @@
+//! The render target: an RGBA8 colour buffer and a float depth buffer, and
+//! writing it as PNG.
+
+use std::path::Path;
+
+use glam::Vec4;
+
+/// A colour and depth buffer, top row first (as images are stored; OpenGL's
+/// window row 0 is the last row here).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Target {
+    width: u32,
+    height: u32,
+    color: Vec<[u8; 4]>,
+    depth: Vec<f32>,
+}
+
+impl Target {
+    /// A target cleared to `background` and depth 1 (`glClear`).
+    ///
+    /// # Panics
+    /// If either size is 0.
+    pub fn new(width: u32, height: u32, background: Vec4) -> Target {
+        assert!(width > 0 && height > 0, "empty target");
+        let n = width as usize * height as usize;
+        Target { width, height, color: vec![crate::to_rgba8(background); n], depth: vec![1.0; n] }
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// The colour buffer as RGBA8 bytes, top row first.
+    pub fn rgba8(&self) -> &[u8] {
+        self.color.as_flattened()
+    }
+
+    /// The colour of pixel (x, y), y counted from the top.
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
+        self.color[y as usize * self.width as usize + x as usize]
+    }
+
+    /// The depth at pixel (x, y), y counted from the top.
+    pub fn depth(&self, x: u32, y: u32) -> f32 {
+        self.depth[y as usize * self.width as usize + x as usize]
+    }
+
+    pub(crate) fn buffers_mut(&mut self) -> (&mut [[u8; 4]], &mut [f32]) {
+        (&mut self.color, &mut self.depth)
+    }
+
+    /// Averages each `factor × factor` block into one pixel (the resolve of
+    /// ordered-grid supersampling), rounding to nearest.
+    ///
+    /// # Panics
+    /// If the size is not a multiple of `factor`.
+    pub fn downsample(&self, factor: u32) -> Target {
+        assert!(factor > 0 && self.width % factor == 0 && self.height % factor == 0, "size not a multiple of {factor}");
+        if factor == 1 {
+            return self.clone();
+        }
+        let (w, h) = (self.width / factor, self.height / factor);
+        let n = (factor * factor) as u32;
+        let mut color = Vec::with_capacity(w as usize * h as usize);
+        let mut depth = Vec::with_capacity(w as usize * h as usize);
+        for y in 0..h {
+            for x in 0..w {
+                let mut sum = [0u32; 4];
+                let mut nearest = 1.0f32;
+                for sy in 0..factor {
+                    for sx in 0..factor {
+                        let i = ((y * factor + sy) * self.width + x * factor + sx) as usize;
+                        for c in 0..4 {
+                            sum[c] += u32::from(self.color[i][c]);
+                        }
+                        nearest = nearest.min(self.depth[i]);
+                    }
+                }
+                color.push(sum.map(|s| ((s + n / 2) / n) as u8));
+                depth.push(nearest);
+            }
+        }
+        Target { width: w, height: h, color, depth }
+    }
+
+    /// Writes the colour buffer as a PNG, atomically: into a temporary file
+    /// beside `path`, then renamed over it, so a crash never leaves a
+    /// half-written image.
+    pub fn write_png(&self, path: &Path) -> Result<(), crate::RasterError> {
+        write_png_atomic(path, self.rgba8(), self.width, self.height)
+    }
+}
+
+/// Writes RGBA8 pixels as a PNG at `path` atomically (temporary file, then
+/// rename).
+pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Result<(), crate::RasterError> {
+    let error = |source: std::io::Error| crate::RasterError::Write { path: path.to_path_buf(), source };
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().ok_or_else(|| error(std::io::Error::other("not a file name")))?;
+    let temporary = dir.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
+    let result = (|| {
+        let file = std::fs::File::create(&temporary)?;
+        let mut writer = std::io::BufWriter::new(file);
+        image::write_buffer_with_format(
+            &mut writer,
+            rgba,
+            width,
+            height,
+            image::ExtendedColorType::Rgba8,
+            image::ImageFormat::Png,
+        )
+        .map_err(std::io::Error::other)?;
+        let file = writer.into_inner().map_err(|e| e.into_error())?;
+        file.sync_all()?;
+        std::fs::rename(&temporary, path)
+    })();
+    if result.is_err() {
+        std::fs::remove_file(&temporary).ok();
+    }
+    result.map_err(error)
+}
