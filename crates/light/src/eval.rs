@@ -96,6 +96,7 @@ pub struct Breakdown {
 }
 
 /// The eye vector E at eye-space `position` for a viewer.
+#[inline]
 pub fn eye_vector(viewer: Viewer, position: Vec3) -> Vec3 {
     match viewer {
         Viewer::Infinite => Vec3::Z,
@@ -105,6 +106,7 @@ pub fn eye_vector(viewer: Viewer, position: Vec3) -> Vec3 {
 
 /// One light's terms at eye-space `position` with unit normal `n`, unit eye
 /// vector `e` and unit (or zero) tangent `t`.
+#[inline]
 pub fn light_terms(
     position: Vec3,
     n: Vec3,
@@ -120,9 +122,15 @@ pub fn light_terms(
         (light.position.xyz().normalize_or_zero(), None)
     } else {
         let to_light = light.position.xyz() / light.position.w - position;
-        (to_light.normalize_or_zero(), Some(to_light.length()))
+        let distance = to_light.length();
+        let l = if distance > 0.0 && distance.is_finite() { to_light / distance } else { Vec3::ZERO };
+        (l, Some(distance))
     };
-    let attenuation = distance.map_or(1.0, |d| terms::attenuation(&light.attenuation, d));
+    // OpenGL's default attenuation (1, 0, 0) is exactly 1: skip the division.
+    let attenuation = match distance {
+        Some(d) if light.attenuation != crate::Attenuation::NONE => terms::attenuation(&light.attenuation, d),
+        _ => 1.0,
+    };
     let spot_cosine = if light.spot.is_spot() { terms::spot_cosine(&light.spot, l) } else { 1.0 };
     let spot = terms::spot_factor(&light.spot, spot_cosine);
     let scale = attenuation * spot;
@@ -175,8 +183,9 @@ pub fn light_terms(
 }
 
 /// The lit colour at `point` (the crate docs give the equation).
+#[inline]
 pub fn shade(point: &SurfacePoint, material: &Material, lights: &[Light], model: &LightModel, rules: Rules) -> Vec4 {
-    let (n, e, t) = unit_vectors(point, model);
+    let (n, e, t) = unit_vectors(point, model, rules);
     let mut sum = unlit(material, model);
     for light in lights {
         sum += light_terms(point.position, n, e, t, material, light, rules).sum();
@@ -185,6 +194,7 @@ pub fn shade(point: &SurfacePoint, material: &Material, lights: &[Light], model:
 }
 
 /// The same evaluation as [`shade`], with every term kept.
+#[inline]
 pub fn breakdown(
     point: &SurfacePoint,
     material: &Material,
@@ -192,7 +202,7 @@ pub fn breakdown(
     model: &LightModel,
     rules: Rules,
 ) -> Breakdown {
-    let (n, e, t) = unit_vectors(point, model);
+    let (n, e, t) = unit_vectors(point, model, rules);
     let lights: Vec<LightTerms> =
         lights.iter().map(|light| light_terms(point.position, n, e, t, material, light, rules)).collect();
     // Summed in the same order as `shade`, so the colours agree to the bit.
@@ -209,16 +219,24 @@ pub fn breakdown(
     }
 }
 
-fn unit_vectors(point: &SurfacePoint, model: &LightModel) -> (Vec3, Vec3, Vec3) {
-    (point.normal.normalize_or_zero(), eye_vector(model.viewer, point.position), point.tangent.normalize_or_zero())
+#[inline]
+fn unit_vectors(point: &SurfacePoint, model: &LightModel, rules: Rules) -> (Vec3, Vec3, Vec3) {
+    // Only anisotropic specular reads the tangent.
+    let t = match rules.specular {
+        Specular::Anisotropic(_) => point.tangent.normalize_or_zero(),
+        _ => Vec3::ZERO,
+    };
+    (point.normal.normalize_or_zero(), eye_vector(model.viewer, point.position), t)
 }
 
 /// Emission plus the global ambient term: what a point gets with no light.
+#[inline]
 fn unlit(material: &Material, model: &LightModel) -> Vec3 {
     material.emission.xyz() + terms::ambient(model.ambient.xyz(), material.ambient.xyz())
 }
 
 /// Clamp each channel to [0, 1] as OpenGL does, with NaN as 0.
+#[inline]
 fn finish(sum: Vec3, alpha: f32) -> Vec4 {
     let clamp = |x: f32| if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) };
     Vec4::new(clamp(sum.x), clamp(sum.y), clamp(sum.z), clamp(alpha))

@@ -1,0 +1,300 @@
+//! [`Mesh`], the indexed triangle list every generator returns, and its
+//! bounding box [`Aabb`].
+//!
+//! A mesh is a struct of arrays (one entry per vertex in each) rather than an
+//! array of vertex structs: renderers upload the arrays as separate vertex
+//! attributes (`aVertex`, `aNormal`, `aTexCoord0`, `aTangent`, `aColor`), and
+//! optional attributes cost nothing when absent.
+
+use std::io::{self, Write};
+
+use glam::{Vec2, Vec3, Vec4};
+
+use crate::error::GeometryError;
+use crate::surface::Surface;
+
+/// An indexed triangle mesh with per-vertex attributes.
+///
+/// Every per-vertex array has [`Mesh::vertex_count`] entries (`tangents`,
+/// `colors` when present; `patches` when not empty). Triangles are wound
+/// counter-clockwise seen from outside, i.e. from the side the normals point
+/// to: OpenGL's default front face.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Mesh {
+    /// Object-space positions (GLSL `aVertex`).
+    pub positions: Vec<Vec3>,
+    /// Unit normals, one per vertex (`aNormal`).
+    pub normals: Vec<Vec3>,
+    /// Unit tangents perpendicular to the normal (`aTangent`), where the shape
+    /// defines a direction (the sphere's latitude or longitude, a hair strand,
+    /// the teapot's ∂P/∂u, the texture's s direction for OBJ files).
+    pub tangents: Option<Vec<Vec3>>,
+    /// Texture coordinates (`aTexCoord0`), zeros if the shape has none. For the
+    /// teapot these are the (u, v) Bézier parameters within each patch.
+    pub tex_coords: Vec<Vec2>,
+    /// Optional per-vertex colours (`aColor`).
+    pub colors: Option<Vec<Vec4>>,
+    /// Triangle list: three indices per triangle.
+    pub indices: Vec<u32>,
+    /// The exact surface this mesh samples, for exact shading.
+    pub surface: Option<Surface>,
+    /// Per-vertex Bézier patch number (0–31) for the teapot, empty otherwise;
+    /// with `tex_coords` it lets [`Surface::normal_at`] evaluate the patch.
+    pub patches: Vec<u32>,
+}
+
+/// An axis-aligned bounding box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aabb {
+    /// The smallest coordinates.
+    pub min: Vec3,
+    /// The largest coordinates.
+    pub max: Vec3,
+}
+
+impl Aabb {
+    /// The smallest box containing all `points`; a box of zero size at the
+    /// origin when there are none.
+    pub fn from_points(points: &[Vec3]) -> Aabb {
+        let Some(&first) = points.first() else {
+            return Aabb { min: Vec3::ZERO, max: Vec3::ZERO };
+        };
+        let (min, max) = points.iter().fold((first, first), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        Aabb { min, max }
+    }
+
+    /// The centre of the box.
+    pub fn center(&self) -> Vec3 {
+        (self.min + self.max) * 0.5
+    }
+
+    /// The box's extent along each axis (`max - min`).
+    pub fn size(&self) -> Vec3 {
+        self.max - self.min
+    }
+}
+
+/// How far a unit vector's length may be from 1 in [`Mesh::validate`].
+const UNIT_TOLERANCE: f32 = 1e-3;
+
+/// [`Mesh::write_obj`] hands its text to the writer in chunks of this size.
+const OBJ_CHUNK: usize = 1 << 16;
+
+impl Mesh {
+    /// Number of vertices.
+    pub fn vertex_count(&self) -> usize {
+        self.positions.len()
+    }
+
+    /// Number of triangles.
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    /// The triangles as index triples.
+    pub fn triangles(&self) -> impl Iterator<Item = [u32; 3]> + '_ {
+        self.indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]])
+    }
+
+    /// The bounding box of the positions (zero-sized at the origin for an
+    /// empty mesh).
+    pub fn bounds(&self) -> Aabb {
+        Aabb::from_points(&self.positions)
+    }
+
+    /// Checks that the mesh is consistent: every per-vertex array has one
+    /// entry per vertex, the index count is a multiple of three, every index
+    /// is in range, every number is finite, normals and tangents are unit
+    /// length (within 10⁻³) and tangents perpendicular to normals (within
+    /// 10⁻³), and teapot patch numbers are below 32.
+    pub fn validate(&self) -> Result<(), GeometryError> {
+        let fail = |reason: String| Err(GeometryError::InvalidMesh { reason });
+        let n = self.vertex_count();
+        let check_len = |name: &str, len: usize| {
+            if len == n { Ok(()) } else { fail(format!("{len} {name} for {n} vertices")) }
+        };
+        check_len("normals", self.normals.len())?;
+        check_len("texture coordinates", self.tex_coords.len())?;
+        if let Some(t) = &self.tangents {
+            check_len("tangents", t.len())?;
+        }
+        if let Some(c) = &self.colors {
+            check_len("colours", c.len())?;
+        }
+        if !self.patches.is_empty() {
+            check_len("patch numbers", self.patches.len())?;
+        }
+        if !self.indices.chunks_exact(3).remainder().is_empty() {
+            return fail(format!("{} indices is not a whole number of triangles", self.indices.len()));
+        }
+        if let Some(i) = self.indices.iter().find(|&&i| i as usize >= n) {
+            return fail(format!("index {i} out of range ({n} vertices)"));
+        }
+        if let Some(v) = self.positions.iter().position(|p| !p.is_finite()) {
+            return fail(format!("vertex {v} has a non-finite position"));
+        }
+        if let Some(v) = self.tex_coords.iter().position(|t| !t.is_finite()) {
+            return fail(format!("vertex {v} has non-finite texture coordinates"));
+        }
+        if let Some(v) = self.normals.iter().position(|m| !is_unit(*m)) {
+            return fail(format!(
+                "vertex {v} has a normal of length {} ({:?})",
+                self.normals[v].length(),
+                self.normals[v]
+            ));
+        }
+        if let Some(t) = &self.tangents {
+            if let Some(v) = t.iter().position(|t| !is_unit(*t)) {
+                return fail(format!("vertex {v} has a tangent of length {}", t[v].length()));
+            }
+            if let Some(v) = (0..n).find(|&v| t[v].dot(self.normals[v]).abs() > UNIT_TOLERANCE) {
+                return fail(format!(
+                    "vertex {v}'s tangent is not perpendicular to its normal (cosine {})",
+                    t[v].dot(self.normals[v])
+                ));
+            }
+        }
+        let bad_colour = (self.colors.as_ref()).and_then(|c| c.iter().position(|c| !c.is_finite()));
+        if let Some(v) = bad_colour {
+            return fail(format!("vertex {v} has a non-finite colour"));
+        }
+        if let Some(&p) = self.patches.iter().find(|&&p| p as usize >= crate::TEAPOT_PATCH_COUNT) {
+            return fail(format!("patch number {p} out of range"));
+        }
+        Ok(())
+    }
+
+    /// Writes the mesh as a Wavefront OBJ file: one `v` (with `r g b` when the
+    /// mesh has colours; alpha is not written), `vt` and `vn` line per vertex
+    /// and one `f a/a/a b/b/b c/c/c` line per triangle. Numbers are written so
+    /// that [`crate::parse_obj`] reads back the very same `f32` values.
+    /// Tangents, the surface and patch numbers are not written.
+    pub fn write_obj(&self, w: &mut impl Write) -> io::Result<()> {
+        use std::fmt::Write as _;
+        let mut buf = String::with_capacity(OBJ_CHUNK + 256);
+        // Formatting into a String cannot fail.
+        let _ = writeln!(
+            buf,
+            "# shadelab-geometry mesh: {} vertices, {} triangles",
+            self.vertex_count(),
+            self.triangle_count()
+        );
+        for (v, p) in self.positions.iter().enumerate() {
+            let _ = write!(buf, "v {} {} {}", p.x, p.y, p.z);
+            if let Some(c) = self.colors.as_ref().and_then(|c| c.get(v)) {
+                let _ = write!(buf, " {} {} {}", c.x, c.y, c.z);
+            }
+            buf.push('\n');
+            flush(&mut buf, w, false)?;
+        }
+        for t in &self.tex_coords {
+            let _ = writeln!(buf, "vt {} {}", t.x, t.y);
+            flush(&mut buf, w, false)?;
+        }
+        for m in &self.normals {
+            let _ = writeln!(buf, "vn {} {} {}", m.x, m.y, m.z);
+            flush(&mut buf, w, false)?;
+        }
+        let has_uv = self.tex_coords.len() == self.vertex_count();
+        let has_normals = self.normals.len() == self.vertex_count();
+        for tri in self.triangles() {
+            buf.push('f');
+            for i in tri {
+                let i = u64::from(i) + 1;
+                let _ = match (has_uv, has_normals) {
+                    (true, true) => write!(buf, " {i}/{i}/{i}"),
+                    (true, false) => write!(buf, " {i}/{i}"),
+                    (false, true) => write!(buf, " {i}//{i}"),
+                    (false, false) => write!(buf, " {i}"),
+                };
+            }
+            buf.push('\n');
+            flush(&mut buf, w, false)?;
+        }
+        flush(&mut buf, w, true)
+    }
+}
+
+/// Writes `buf` out and empties it when it is full, or always if `force`.
+fn flush(buf: &mut String, w: &mut impl Write, force: bool) -> io::Result<()> {
+    if force || buf.len() >= OBJ_CHUNK {
+        w.write_all(buf.as_bytes())?;
+        buf.clear();
+    }
+    Ok(())
+}
+
+fn is_unit(v: Vec3) -> bool {
+    v.is_finite() && (v.length() - 1.0).abs() <= UNIT_TOLERANCE
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn triangle() -> Mesh {
+        Mesh {
+            positions: vec![Vec3::ZERO, Vec3::X, Vec3::Y],
+            normals: vec![Vec3::Z; 3],
+            tangents: Some(vec![Vec3::X; 3]),
+            tex_coords: vec![Vec2::ZERO, Vec2::X, Vec2::Y],
+            colors: None,
+            indices: vec![0, 1, 2],
+            surface: None,
+            patches: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn a_consistent_mesh_validates() {
+        triangle().validate().unwrap();
+    }
+
+    #[test]
+    fn validate_catches_each_inconsistency() {
+        type Breakage = fn(&mut Mesh);
+        let cases: Vec<(Breakage, &str)> = vec![
+            (|m| m.indices[2] = 3, "index 3 out of range (3 vertices)"),
+            (|m| m.indices.push(0), "not a whole number of triangles"),
+            (
+                |m| {
+                    m.normals.pop();
+                },
+                "2 normals for 3 vertices",
+            ),
+            (|m| m.positions[1].x = f32::NAN, "non-finite position"),
+            (|m| m.normals[0] = Vec3::new(0.0, 0.0, 2.0), "normal of length 2"),
+            (|m| m.tangents = Some(vec![Vec3::Z; 3]), "not perpendicular"),
+            (|m| m.patches = vec![0, 1, 40], "patch number 40"),
+            (|m| m.colors = Some(vec![Vec4::ONE]), "1 colours for 3 vertices"),
+        ];
+        for (break_it, expected) in cases {
+            let mut m = triangle();
+            break_it(&mut m);
+            let message = m.validate().unwrap_err().to_string();
+            assert!(message.contains(expected), "{message:?} lacks {expected:?}");
+        }
+    }
+
+    #[test]
+    fn bounds_of_points_and_of_nothing() {
+        let b = triangle().bounds();
+        assert_eq!((b.min, b.max), (Vec3::ZERO, Vec3::new(1.0, 1.0, 0.0)));
+        assert_eq!(b.center(), Vec3::new(0.5, 0.5, 0.0));
+        assert_eq!(b.size(), Vec3::new(1.0, 1.0, 0.0));
+        assert_eq!(Mesh::default().bounds().size(), Vec3::ZERO);
+    }
+
+    #[test]
+    fn obj_text_lists_every_attribute() {
+        let mut m = triangle();
+        m.colors = Some(vec![Vec4::new(1.0, 0.5, 0.25, 1.0); 3]);
+        let mut out = Vec::new();
+        m.write_obj(&mut out).unwrap();
+        let text = String::from_utf8(out).unwrap();
+        assert!(text.contains("\nv 1 0 0 1 0.5 0.25\n"), "{text}");
+        assert!(text.contains("\nvt 0 1\n"), "{text}");
+        assert!(text.contains("\nvn 0 0 1\n"), "{text}");
+        assert!(text.ends_with("\nf 1/1/1 2/2/2 3/3/3\n"), "{text}");
+    }
+}

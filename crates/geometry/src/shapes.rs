@@ -1,0 +1,252 @@
+//! The flat-faced and ruled shapes: [`cube`], [`quad`], [`cylinder`], [`cone`]
+//! and [`disk`], each laid out as glman, GLUT or GLU lays it out.
+//!
+//! Every face carries a tangent along its texture's s direction. Round shapes
+//! are built from one row along their axis: their normals do not change along
+//! it, so more rows would add vertices without changing what smooth shading
+//! shows. Angles are computed in `f64` and seams are exact copies.
+
+use glam::{Vec2, Vec3};
+
+use crate::limits::{MAX_SEGMENTS, MIN_SLICES};
+use crate::mesh::Mesh;
+use crate::surface::Surface;
+
+/// The plane a [`quad`] lies in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum QuadPlane {
+    /// glman's `QuadXY`: normal +Z, s along +X, t along +Y.
+    XY,
+    /// glman's `QuadXZ`: normal +Y, s along +X, t along −Z.
+    XZ,
+    /// glman's `QuadYZ`: normal +X, s along −Z, t along +Y.
+    YZ,
+}
+
+impl QuadPlane {
+    /// The plane's (normal, s axis, t axis), with s × t = normal.
+    fn frame(self) -> (Vec3, Vec3, Vec3) {
+        match self {
+            QuadPlane::XY => (Vec3::Z, Vec3::X, Vec3::Y),
+            QuadPlane::XZ => (Vec3::Y, Vec3::X, Vec3::NEG_Z),
+            QuadPlane::YZ => (Vec3::X, Vec3::NEG_Z, Vec3::Y),
+        }
+    }
+}
+
+/// An empty mesh with room for `vertices` vertices and `triangles` triangles.
+fn with_capacity(vertices: usize, triangles: usize, surface: Surface) -> Mesh {
+    Mesh {
+        positions: Vec::with_capacity(vertices),
+        normals: Vec::with_capacity(vertices),
+        tangents: Some(Vec::with_capacity(vertices)),
+        tex_coords: Vec::with_capacity(vertices),
+        colors: None,
+        indices: Vec::with_capacity(3 * triangles),
+        surface: Some(surface),
+        patches: Vec::new(),
+    }
+}
+
+/// Appends one vertex (the mesh's tangents must be present).
+fn push(mesh: &mut Mesh, position: Vec3, normal: Vec3, tangent: Vec3, uv: Vec2) -> u32 {
+    let index = mesh.positions.len() as u32;
+    mesh.positions.push(position);
+    mesh.normals.push(normal);
+    if let Some(t) = mesh.tangents.as_mut() {
+        t.push(tangent);
+    }
+    mesh.tex_coords.push(uv);
+    index
+}
+
+/// Appends an (nx + 1) × (ny + 1) grid spanning `origin + a s + b t` for
+/// a ∈ [0, `extent_s`], b ∈ [0, `extent_t`], with texture coordinates 0–1,
+/// wound counter-clockwise around `s × t`.
+fn grid(mesh: &mut Mesh, origin: Vec3, s: Vec3, t: Vec3, extent: Vec2, nx: u32, ny: u32) {
+    let normal = s.cross(t);
+    let base = mesh.positions.len() as u32;
+    for j in 0..=ny {
+        for i in 0..=nx {
+            let uv = Vec2::new(i as f32 / nx as f32, j as f32 / ny as f32);
+            let p = origin + s * (uv.x * extent.x) + t * (uv.y * extent.y);
+            push(mesh, p, normal, s, uv);
+        }
+    }
+    let row = nx + 1;
+    for j in 0..ny {
+        for i in 0..nx {
+            let a = base + j * row + i;
+            let (b, c, d) = (a + 1, a + row + 1, a + row);
+            mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
+        }
+    }
+}
+
+/// A box `size_x` × `size_y` × `size_z` centred at the origin, with flat
+/// faces: 24 vertices (4 per face, so each face has its own normal, tangent
+/// and 0–1 texture square) and 12 triangles; `surface` is
+/// [`Surface::Cuboid`].
+pub fn cube(size_x: f32, size_y: f32, size_z: f32) -> Mesh {
+    let half = Vec3::new(size_x, size_y, size_z).abs() * 0.5;
+    let mut mesh = with_capacity(24, 12, Surface::Cuboid { half_extents: half });
+    // (normal, s, t) per face, s × t = normal; each face as seen from outside.
+    let faces = [
+        (Vec3::X, Vec3::NEG_Z, Vec3::Y),
+        (Vec3::NEG_X, Vec3::Z, Vec3::Y),
+        (Vec3::Y, Vec3::X, Vec3::NEG_Z),
+        (Vec3::NEG_Y, Vec3::X, Vec3::Z),
+        (Vec3::Z, Vec3::X, Vec3::Y),
+        (Vec3::NEG_Z, Vec3::NEG_X, Vec3::Y),
+    ];
+    for (n, s, t) in faces {
+        let origin = (n - s - t) * half;
+        let extent = Vec2::new((s * half).length(), (t * half).length()) * 2.0;
+        grid(&mut mesh, origin, s, t, extent, 1, 1);
+    }
+    mesh
+}
+
+/// A square in `plane` at `offset` along the plane's normal axis, spanning
+/// ±`half_size` in the other two, split into `nx` × `ny` quads (each clamped
+/// to 1..=[`MAX_SEGMENTS`]): glman's `QuadXY z size [nx ny]` and its
+/// siblings. The normal is +Z, +Y or +X (see [`QuadPlane`] for the texture
+/// axes); (nx + 1)(ny + 1) vertices, 2 · nx · ny triangles; `surface` is
+/// [`Surface::Plane`].
+pub fn quad(plane: QuadPlane, offset: f32, half_size: f32, nx: u32, ny: u32) -> Mesh {
+    let half = half_size.abs();
+    let nx = nx.clamp(1, MAX_SEGMENTS);
+    let ny = ny.clamp(1, MAX_SEGMENTS);
+    let (normal, s, t) = plane.frame();
+    let vertices = (nx as usize + 1) * (ny as usize + 1);
+    let mut mesh = with_capacity(vertices, 2 * nx as usize * ny as usize, Surface::Plane { normal });
+    let origin = normal * offset - (s + t) * half;
+    grid(&mut mesh, origin, s, t, Vec2::splat(2.0 * half), nx, ny);
+    mesh
+}
+
+/// (sin θ, cos θ) for θ = 2πk/n, k = 0..=n, the last a copy of the first.
+fn circle(n: u32) -> Vec<(f32, f32)> {
+    (0..=n)
+        .map(|k| {
+            let k = if k == n { 0 } else { k };
+            let a = std::f64::consts::TAU * f64::from(k) / f64::from(n);
+            (a.sin() as f32, a.cos() as f32)
+        })
+        .collect()
+}
+
+/// Appends a disk of `radius` at height `z` facing +Z (`up`) or −Z, as a fan
+/// of `slices` triangles around a centre vertex, with planar texture
+/// coordinates (s along +X, t along +Y, the disk inscribed in the unit
+/// square) and tangents along +X.
+fn fan(mesh: &mut Mesh, radius: f32, z: f32, ring: &[(f32, f32)], up: bool) {
+    let normal = if up { Vec3::Z } else { Vec3::NEG_Z };
+    let centre = push(mesh, Vec3::new(0.0, 0.0, z), normal, Vec3::X, Vec2::splat(0.5));
+    let slices = ring.len() - 1;
+    for &(sin, cos) in &ring[..slices] {
+        let uv = Vec2::new(0.5 + 0.5 * cos, 0.5 + 0.5 * sin);
+        push(mesh, Vec3::new(radius * cos, radius * sin, z), normal, Vec3::X, uv);
+    }
+    for i in 0..slices as u32 {
+        let a = centre + 1 + i;
+        let b = centre + 1 + (i + 1) % slices as u32;
+        if up {
+            mesh.indices.extend_from_slice(&[centre, a, b]);
+        } else {
+            mesh.indices.extend_from_slice(&[centre, b, a]);
+        }
+    }
+}
+
+/// A disk of `radius` in the XY plane centred at the origin, normal +Z
+/// (glman's `DiskXY`): a fan of `slices` (clamped to 3..=[`MAX_SEGMENTS`])
+/// triangles, slices + 1 vertices, planar texture coordinates; `surface` is
+/// [`Surface::Plane`].
+pub fn disk(radius: f32, slices: u32) -> Mesh {
+    let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
+    let mut mesh = with_capacity(slices as usize + 1, slices as usize, Surface::Plane { normal: Vec3::Z });
+    fan(&mut mesh, radius.abs(), 0.0, &circle(slices), true);
+    mesh
+}
+
+/// A capped cylinder of `radius` along +Z from z = 0 to z = `length`, as
+/// `gluCylinder` places it (and glman's `Cylinder radius length`), closed by
+/// a disk at each end as `glutSolidCylinder` closes it.
+///
+/// `slices` is clamped to 3..=[`MAX_SEGMENTS`]. The side has
+/// 2 (slices + 1) vertices with texture coordinates (θ / 2π, z / length) and
+/// tangents around the axis; each cap is a fan of its own slices + 1 vertices
+/// facing −Z or +Z. In all 4 · slices + 4 vertices and 4 · slices triangles;
+/// `surface` is [`Surface::Cylinder`].
+pub fn cylinder(radius: f32, length: f32, slices: u32) -> Mesh {
+    let (radius, length) = (radius.abs(), length.abs());
+    let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
+    let ring = circle(slices);
+    let mut mesh = with_capacity(4 * slices as usize + 4, 4 * slices as usize, Surface::Cylinder { radius, length });
+    for (v, z) in [(0.0, 0.0), (1.0, length)] {
+        for (i, &(sin, cos)) in ring.iter().enumerate() {
+            push(
+                &mut mesh,
+                Vec3::new(radius * cos, radius * sin, z),
+                Vec3::new(cos, sin, 0.0),
+                Vec3::new(-sin, cos, 0.0),
+                Vec2::new(i as f32 / slices as f32, v),
+            );
+        }
+    }
+    let row = slices + 1;
+    for i in 0..slices {
+        // ∂P/∂θ × ∂P/∂z points outward: (a, b, c) is counter-clockwise.
+        let (a, b, c, d) = (i, i + 1, i + 1 + row, i + row);
+        mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
+    }
+    fan(&mut mesh, radius, 0.0, &ring, false);
+    fan(&mut mesh, radius, length, &ring, true);
+    mesh
+}
+
+/// A cone as `glutSolidCone` builds it: base of `radius` in the XY plane at
+/// z = 0, apex on the Z axis at z = `height`, with a base disk facing −Z.
+///
+/// `slices` is clamped to 3..=[`MAX_SEGMENTS`]. The side's normal at angle θ
+/// is `normalize(h cos θ, h sin θ, r)`, the same along the whole line from
+/// base to apex; the apex, where no normal exists, is one vertex per slice
+/// carrying the normal at the slice's middle angle. Texture coordinates on
+/// the side are (θ / 2π, z / height); tangents run around the axis. In all
+/// 3 · slices + 2 vertices and 2 · slices triangles; `surface` is
+/// [`Surface::Cone`].
+pub fn cone(radius: f32, height: f32, slices: u32) -> Mesh {
+    let (radius, height) = (radius.abs(), height.abs());
+    let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
+    let ring = circle(slices);
+    let mut mesh = with_capacity(3 * slices as usize + 2, 2 * slices as usize, Surface::Cone { radius, height });
+    let side_normal =
+        |sin: f32, cos: f32| Vec3::new(height * cos, height * sin, radius).normalize_or(Vec3::new(cos, sin, 0.0));
+    for (i, &(sin, cos)) in ring.iter().enumerate() {
+        push(
+            &mut mesh,
+            Vec3::new(radius * cos, radius * sin, 0.0),
+            side_normal(sin, cos),
+            Vec3::new(-sin, cos, 0.0),
+            Vec2::new(i as f32 / slices as f32, 0.0),
+        );
+    }
+    let apex = mesh.positions.len() as u32;
+    for i in 0..slices {
+        let a = std::f64::consts::TAU * (f64::from(i) + 0.5) / f64::from(slices);
+        let (sin, cos) = (a.sin() as f32, a.cos() as f32);
+        push(
+            &mut mesh,
+            Vec3::new(0.0, 0.0, height),
+            side_normal(sin, cos),
+            Vec3::new(-sin, cos, 0.0),
+            Vec2::new((i as f32 + 0.5) / slices as f32, 1.0),
+        );
+    }
+    for i in 0..slices {
+        mesh.indices.extend_from_slice(&[i, i + 1, apex + i]);
+    }
+    fan(&mut mesh, radius, 0.0, &ring, false);
+    mesh
+}
