@@ -13,7 +13,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use glam::UVec2;
 use shadelab_raster::{RenderOptions, render_counted};
 use shadelab_scene::Scene;
-use shadelab_scene::overrides::Overrides;
+use shadelab_scene::Overrides;
 
 #[derive(Parser)]
 #[command(name = "shadelab", version, about = "A lighting and shading lab: glman's GLIB scenes, rendered and explained")]

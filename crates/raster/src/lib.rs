@@ -18,14 +18,14 @@
 
 pub mod pipeline;
 pub mod programs;
-//TMP pub mod render;
+pub mod render;
 mod target;
 
 pub use pipeline::{
     Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, Program, Provoking, Smooth, Varyings,
     Weights, draw,
 };
-//TMP pub use render::{RenderError, RenderOptions, render, render_counted};
+pub use render::{RenderError, RenderOptions, render, render_counted};
 pub use target::{Target, write_png_atomic};
 
 pub use pipeline::to_rgba8;

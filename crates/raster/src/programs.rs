@@ -172,6 +172,7 @@ impl ColourVarying for Smooth<Vec4> {
 impl<C: ColourVarying> Program for PerVertex<'_, C> {
     /// The front and the back colour (equal unless lighting is two-sided).
     type Varyings = (C, C);
+    const MAY_DISCARD: bool = false;
 
     fn vertex(&self, index: u32) -> (Vec4, (C, C)) {
         let i = index as usize;
@@ -202,6 +203,7 @@ pub struct Phong<'a> {
 impl Program for Phong<'_> {
     /// `vNormal`, `vECpos`.
     type Varyings = (Smooth<Vec3>, Smooth<Vec3>);
+    const MAY_DISCARD: bool = false;
 
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
         let i = index as usize;
@@ -227,6 +229,7 @@ pub struct Anisotropic<'a> {
 impl Program for Anisotropic<'_> {
     /// `vNormal`, `vTangent`, `vECpos`.
     type Varyings = (Smooth<Vec3>, Smooth<Vec3>, Smooth<Vec3>);
+    const MAY_DISCARD: bool = false;
 
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
         let i = index as usize;
@@ -256,6 +259,7 @@ impl Program for Exact<'_> {
     /// Object position, patch (u, v), patch index, interpolated eye normal,
     /// eye position.
     type Varyings = (Smooth<Vec3>, Smooth<glam::Vec2>, Flat<u32>, Smooth<Vec3>, Smooth<Vec3>);
+    const MAY_DISCARD: bool = false;
 
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
         let i = index as usize;

@@ -176,3 +176,25 @@ fn threads_do_not_change_the_image() {
     assert_eq!(with(1), with(2));
     assert_eq!(with(1), with(3));
 }
+
+/// A program drawn forward: the same stages, but declared as discarding.
+struct Forward<P>(P);
+
+impl<P: Program> Program for Forward<P> {
+    type Varyings = P::Varyings;
+    fn vertex(&self, index: u32) -> (Vec4, P::Varyings) {
+        self.0.vertex(index)
+    }
+    fn fragment(&self, fragment: &shadelab_raster::Fragment, v: &P::Varyings) -> Option<Vec4> {
+        self.0.fragment(fragment, v)
+    }
+}
+
+#[test]
+fn deferred_shading_gives_the_forward_image() {
+    let s = teapot_setup();
+    let phong = Phong { uniforms: uniforms(&s, Rules::BOOK) };
+    assert_eq!(render(&phong, &s), render(&Forward(phong), &s));
+    let flat = PerVertex::flat(uniforms(&s, Rules::OPENGL));
+    assert_eq!(render(&flat, &s), render(&Forward(flat), &s));
+}

@@ -45,6 +45,12 @@ pub trait Program: Sync {
     /// What the vertex stage passes to the fragment stage.
     type Varyings: Varyings;
 
+    /// Whether [`fragment`](Program::fragment) may return `None`. A program
+    /// that never discards sets this to `false`, which lets the rasterizer
+    /// shade each pixel once instead of once per fragment that passes the
+    /// depth test (the image is the same).
+    const MAY_DISCARD: bool = true;
+
     /// The vertex stage for vertex `index` of the draw's vertex range:
     /// its clip-space position (`gl_Position`) and varyings.
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings);

@@ -40,6 +40,8 @@ pub(super) struct Triangle<V> {
     z: [f32; 3],
     /// 1/w of each vertex, for perspective correction.
     inv_w: [f32; 3],
+    /// 1 / (twice the area in snapped units), for barycentrics.
+    inv_area: f32,
     varyings: [V; 3],
     /// Pixel bounds, inclusive, y down.
     min: (i32, i32),
@@ -48,7 +50,11 @@ pub(super) struct Triangle<V> {
     primitive: u32,
 }
 
-/// Clips, divides, snaps, culls and bins the triangles of a draw, in order.
+/// Triangles set up per parallel task.
+const SETUP_CHUNK: usize = 2048;
+
+/// Clips, divides, snaps and culls the triangles of a draw, in parallel
+/// chunks whose results are joined in submission order.
 pub(super) fn setup<V: Varyings>(
     width: u32,
     height: u32,
@@ -56,9 +62,30 @@ pub(super) fn setup<V: Varyings>(
     vertices: &[ClipVertex<V>],
     indices: &[u32],
 ) -> Vec<Triangle<V>> {
+    let chunks: Vec<Vec<Triangle<V>>> = indices
+        .par_chunks(3 * SETUP_CHUNK)
+        .enumerate()
+        .map(|(chunk, indices)| setup_chunk(width, height, state, vertices, indices, (chunk * SETUP_CHUNK) as u32))
+        .collect();
+    let mut triangles = Vec::with_capacity(chunks.iter().map(Vec::len).sum());
+    for chunk in chunks {
+        triangles.extend(chunk);
+    }
+    triangles
+}
+
+fn setup_chunk<V: Varyings>(
+    width: u32,
+    height: u32,
+    state: &DrawState,
+    vertices: &[ClipVertex<V>],
+    indices: &[u32],
+    first_primitive: u32,
+) -> Vec<Triangle<V>> {
     let mut triangles = Vec::with_capacity(indices.len() / 3);
     let mut scratch = (Vec::new(), Vec::new());
     for (primitive, corners) in indices.chunks_exact(3).enumerate() {
+        let primitive = first_primitive + primitive as u32;
         let fetch = |i: u32| vertices.get(i as usize).copied();
         let (Some(mut a), Some(mut b), Some(mut c)) = (fetch(corners[0]), fetch(corners[1]), fetch(corners[2])) else {
             continue;
@@ -76,7 +103,7 @@ pub(super) fn setup<V: Varyings>(
         }
         let planes = codes[0] | codes[1] | codes[2];
         let mut emit = |t: [ClipVertex<V>; 3]| {
-            if let Some(t) = window_triangle(width, height, state.cull, t, primitive as u32) {
+            if let Some(t) = window_triangle(width, height, state.cull, t, primitive) {
                 triangles.push(t);
             }
         };
@@ -142,39 +169,158 @@ fn window_triangle<V: Varyings>(
     if min.0 > max.0 || min.1 > max.1 {
         return None;
     }
-    Some(Triangle { x, y, z, inv_w, varyings, min, max, front_facing, primitive })
+    let inv_area = 1.0 / area.abs() as f32;
+    Some(Triangle { x, y, z, inv_w, inv_area, varyings, min, max, front_facing, primitive })
 }
 
-/// One edge function `E(p) = (b.x − a.x)(p.y − a.y) − (b.y − a.y)(p.x − a.x)`,
-/// positive inside.
-#[derive(Clone, Copy)]
-struct Edge {
-    /// E at the first pixel centre of the current row.
-    row: i64,
-    /// E change per pixel to the right and per row down.
-    step_x: i64,
-    step_y: i64,
-    /// The top-left rule: 0 on a top edge (horizontal, interior below) or a
-    /// left edge (interior to the right), whose pixels exactly on the edge are
-    /// drawn; −1 on the others, whose are not.
-    bias: i64,
+/// The edge function of edge `k` (opposite vertex `k`) at `(px, py)`:
+/// `E(p) = (b.x − a.x)(p.y − a.y) − (b.y − a.y)(p.x − a.x)`, positive inside,
+/// with its steps per pixel right and per row down, and its top-left bias: 0
+/// on a top edge (horizontal, interior below) or a left edge (interior to the
+/// right), whose pixels exactly on the edge are drawn; −1 on the others.
+#[inline(always)]
+fn edge<V>(t: &Triangle<V>, k: usize, px: i64, py: i64) -> (i64, i64, i64, i64) {
+    let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+    let (dx, dy) = (t.x[b] - t.x[a], t.y[b] - t.y[a]);
+    let top_left = (dy == 0 && dx > 0) || dy < 0;
+    (dx * (py - t.y[a]) - dy * (px - t.x[a]), -dy * ONE, dx * ONE, if top_left { 0 } else { -1 })
 }
 
-impl Edge {
-    fn new(ax: i64, ay: i64, bx: i64, by: i64, px: i64, py: i64) -> Edge {
-        let (dx, dy) = (bx - ax, by - ay);
-        let top_left = (dy == 0 && dx > 0) || dy < 0;
-        Edge {
-            row: dx * (py - ay) - dy * (px - ax),
-            step_x: -dy * ONE,
-            step_y: dx * ONE,
-            bias: if top_left { 0 } else { -1 },
+/// Calls `visit(x, y, e)` for every pixel of the band's `rows` that `t`
+/// covers, in row order, with the three edge values at the pixel's centre.
+#[inline(always)]
+fn cover<V>(t: &Triangle<V>, rows: &std::ops::Range<i32>, mut visit: impl FnMut(i32, i32, [i64; 3])) {
+    let y0 = t.min.1.max(rows.start);
+    let y1 = t.max.1.min(rows.end - 1);
+    if y0 > y1 {
+        return;
+    }
+    let (px, py) = (i64::from(t.min.0) * ONE + HALF, i64::from(y0) * ONE + HALF);
+    let e = [edge(t, 0, px, py), edge(t, 1, px, py), edge(t, 2, px, py)];
+    let mut row = [e[0].0, e[1].0, e[2].0];
+    for y in y0..=y1 {
+        let mut w = row;
+        for x in t.min.0..=t.max.0 {
+            if ((w[0] + e[0].3) | (w[1] + e[1].3) | (w[2] + e[2].3)) >= 0 {
+                visit(x, y, w);
+            }
+            w[0] += e[0].1;
+            w[1] += e[1].1;
+            w[2] += e[2].1;
         }
+        row[0] += e[0].2;
+        row[1] += e[1].2;
+        row[2] += e[2].2;
     }
 }
 
-/// Draws every band of `target` in parallel, each band's triangles in order.
-/// Returns the number of fragments shaded.
+/// The three edge values of `t` at the centre of pixel (x, y): exactly the
+/// values [`cover`] reaches there by stepping.
+#[inline(always)]
+fn edges_at<V>(t: &Triangle<V>, x: i32, y: i32) -> [i64; 3] {
+    let (px, py) = (i64::from(x) * ONE + HALF, i64::from(y) * ONE + HALF);
+    [edge(t, 0, px, py).0, edge(t, 1, px, py).0, edge(t, 2, px, py).0]
+}
+
+/// Screen-space barycentrics and window depth from edge values.
+#[inline(always)]
+fn barycentrics<V>(t: &Triangle<V>, w: [i64; 3]) -> ([f32; 3], f32) {
+    let b = [w[0] as f32 * t.inv_area, w[1] as f32 * t.inv_area, w[2] as f32 * t.inv_area];
+    (b, b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2])
+}
+
+/// Runs the fragment stage for pixel (x, y) of `t`.
+#[inline(always)]
+fn shade<P: Program>(program: &P, t: &Triangle<P::Varyings>, x: i32, y: i32, height: usize, b: [f32; 3], z: f32) -> Option<Vec4> {
+    let p = [b[0] * t.inv_w[0], b[1] * t.inv_w[1], b[2] * t.inv_w[2]];
+    let s = 1.0 / (p[0] + p[1] + p[2]);
+    let weights = Weights { screen: b, perspective: [p[0] * s, p[1] * s, p[2] * s] };
+    let fragment = Fragment {
+        position: Vec2::new(x as f32 + 0.5, (height as i32 - 1 - y) as f32 + 0.5),
+        depth: z,
+        front_facing: t.front_facing,
+        primitive: t.primitive,
+    };
+    let varyings = P::Varyings::interpolate([&t.varyings[0], &t.varyings[1], &t.varyings[2]], &weights);
+    program.fragment(&fragment, &varyings)
+}
+
+/// Draws a band's triangles in order and returns the fragments shaded.
+///
+/// A program that never discards is drawn deferred: the first pass runs
+/// only the depth test and keeps, per pixel, the triangle that won it; the
+/// second shades each pixel once. Its result is the same as drawing forward
+/// (the same winner, the same arithmetic), but overdrawn fragments — half a
+/// closed mesh's when back faces are not culled — cost no shading.
+#[allow(clippy::too_many_arguments)]
+fn draw_band<P: Program>(
+    triangles: &[Triangle<P::Varyings>],
+    bin: &[u32],
+    rows: std::ops::Range<i32>,
+    width: usize,
+    height: usize,
+    state: &DrawState,
+    program: &P,
+    color: &mut [[u8; 4]],
+    depth: &mut [f32],
+) -> u64 {
+    let top = rows.start as usize;
+    let index = |x: i32, y: i32| (y as usize - top) * width + x as usize;
+    let test = |z: f32, d: f32| match state.depth {
+        DepthTest::Less => z < d,
+        DepthTest::Off => true,
+    };
+    let mut fragments = 0;
+    if P::MAY_DISCARD {
+        for &i in bin {
+            let t = &triangles[i as usize];
+            cover(t, &rows, |x, y, w| {
+                let (b, z) = barycentrics(t, w);
+                let i = index(x, y);
+                if test(z, depth[i]) {
+                    fragments += 1;
+                    if let Some(c) = shade(program, t, x, y, height, b, z) {
+                        color[i] = to_rgba8(c);
+                        if state.depth == DepthTest::Less {
+                            depth[i] = z;
+                        }
+                    }
+                }
+            });
+        }
+        return fragments;
+    }
+    let mut winners = vec![u32::MAX; color.len()];
+    for &i in bin {
+        let t = &triangles[i as usize];
+        cover(t, &rows, |x, y, w| {
+            let (_, z) = barycentrics(t, w);
+            let p = index(x, y);
+            if test(z, depth[p]) {
+                winners[p] = i;
+                if state.depth == DepthTest::Less {
+                    depth[p] = z;
+                }
+            }
+        });
+    }
+    for (p, &winner) in winners.iter().enumerate() {
+        if winner == u32::MAX {
+            continue;
+        }
+        let t = &triangles[winner as usize];
+        let (x, y) = ((p % width) as i32, (top + p / width) as i32);
+        let (b, z) = barycentrics(t, edges_at(t, x, y));
+        fragments += 1;
+        if let Some(c) = shade(program, t, x, y, height, b, z) {
+            color[p] = to_rgba8(c);
+        }
+    }
+    fragments
+}
+
+/// Draws every band of `target` in parallel, each band's triangles in
+/// order; returns the number of fragments shaded.
 pub(super) fn rasterize<P: Program>(
     target: &mut Target,
     state: &DrawState,
@@ -198,86 +344,9 @@ pub(super) fn rasterize<P: Program>(
         .enumerate()
         .map(|(band, ((color, depth), bin))| {
             let rows = (band * BAND_ROWS) as i32..((band + 1) * BAND_ROWS).min(height) as i32;
-            let mut fragments = 0;
-            for &i in bin {
-                fragments +=
-                    draw_in_band(&triangles[i as usize], rows.clone(), width, height, state, program, color, depth);
-            }
-            fragments
+            draw_band(triangles, bin, rows, width, height, state, program, color, depth)
         })
         .sum()
-}
-
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn draw_in_band<P: Program>(
-    t: &Triangle<P::Varyings>,
-    rows: std::ops::Range<i32>,
-    width: usize,
-    height: usize,
-    state: &DrawState,
-    program: &P,
-    color: &mut [[u8; 4]],
-    depth: &mut [f32],
-) -> u64 {
-    let y0 = t.min.1.max(rows.start);
-    let y1 = t.max.1.min(rows.end - 1);
-    if y0 > y1 {
-        return 0;
-    }
-    let mut fragments = 0;
-    let (px, py) = (i64::from(t.min.0) * ONE + HALF, i64::from(y0) * ONE + HALF);
-    let mut e = [
-        Edge::new(t.x[1], t.y[1], t.x[2], t.y[2], px, py), // opposite vertex 0
-        Edge::new(t.x[2], t.y[2], t.x[0], t.y[0], px, py), // opposite vertex 1
-        Edge::new(t.x[0], t.y[0], t.x[1], t.y[1], px, py), // opposite vertex 2
-    ];
-    let area = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) - (t.x[2] - t.x[0]) * (t.y[1] - t.y[0]);
-    let inv_area = 1.0 / area as f32;
-    let bias = [e[0].bias, e[1].bias, e[2].bias];
-    let band_top = rows.start as usize;
-    let v = [&t.varyings[0], &t.varyings[1], &t.varyings[2]];
-    for y in y0..=y1 {
-        let mut w = [e[0].row, e[1].row, e[2].row];
-        let row = (y as usize - band_top) * width;
-        for x in t.min.0..=t.max.0 {
-            if ((w[0] + bias[0]) | (w[1] + bias[1]) | (w[2] + bias[2])) >= 0 {
-                let b = [w[0] as f32 * inv_area, w[1] as f32 * inv_area, w[2] as f32 * inv_area];
-                let z = b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2];
-                let index = row + x as usize;
-                let passes = match state.depth {
-                    DepthTest::Less => z < depth[index],
-                    DepthTest::Off => true,
-                };
-                if passes {
-                    fragments += 1;
-                    let p = [b[0] * t.inv_w[0], b[1] * t.inv_w[1], b[2] * t.inv_w[2]];
-                    let s = 1.0 / (p[0] + p[1] + p[2]);
-                    let weights = Weights { screen: b, perspective: [p[0] * s, p[1] * s, p[2] * s] };
-                    let fragment = Fragment {
-                        position: Vec2::new(x as f32 + 0.5, (height as i32 - 1 - y) as f32 + 0.5),
-                        depth: z,
-                        front_facing: t.front_facing,
-                        primitive: t.primitive,
-                    };
-                    let varyings = P::Varyings::interpolate(v, &weights);
-                    if let Some(c) = program.fragment(&fragment, &varyings) {
-                        color[index] = to_rgba8(c);
-                        if state.depth == DepthTest::Less {
-                            depth[index] = z;
-                        }
-                    }
-                }
-            }
-            w[0] += e[0].step_x;
-            w[1] += e[1].step_x;
-            w[2] += e[2].step_x;
-        }
-        for edge in &mut e {
-            edge.row += edge.step_y;
-        }
-    }
-    fragments
 }
 
 /// Converts a colour to 8 bits as OpenGL writes it: clamp to [0, 1], then

@@ -1,0 +1,63 @@
+//! GLIB scene files: glman's scene language, parsed with diagnostics and
+//! lowered to a [`Scene`] that shadelab's renderers draw.
+//!
+//! # Brief overview
+//!
+//! A GLIB file's text is a [`Source`]; [`parse`] turns it into a [`Glib`]
+//! syntax tree ([`ast`]) whose every value keeps its byte [`Span`], and
+//! [`Scene::load`] (or [`Scene::from_source`]) lowers that tree into a
+//! [`Scene`]: a [`Camera`] built as `gluLookAt`/`gluPerspective`/`glOrtho`
+//! build theirs, [`Object`]s (a shared mesh from `shadelab-geometry`, the
+//! model matrix the matrix stack gave it, its colour, its resolved
+//! materials, its eye-space lights and light model from `shadelab-light`,
+//! and an index into the scene's [`Program`]s), and the [`Parameter`]s a
+//! viewer shows as glman's sliders, check boxes and colour pickers.
+//! [`Overrides`] (`--set name=value`) replace parameter values while
+//! lowering. Everything that can go wrong is an [`Error`]: file, line,
+//! column, a caret-ready span, and every other error found in the same pass.
+//!
+//! # The language
+//!
+//! `docs/glib.md` is the reference: glman's commands as course files write
+//! them, and shadelab's additions for lighting (`Light`, `Material`,
+//! `LightModel`, `Builtin`, `ProvokingVertex`, `Hair`, shape granularity,
+//! sliders in any numeric argument).
+//!
+//! ```
+//! use shadelab_scene::{Overrides, Scene, Source};
+//!
+//! let text = "##OpenGL GLIB\nLookAt 0 0 5  0 0 0  0 1 0\nBuiltin phong\n\
+//!             Program Phong uKa <0. .2 1.> uKd .6 uKs .3 uShininess 40\nSphere 1 32 16\n";
+//! let scene = Scene::from_source(&Source::new("demo.glib", text), &Overrides::new()).unwrap();
+//! assert_eq!(scene.objects.len(), 1);
+//! assert_eq!(scene.parameter("uKa").unwrap().position.line, 4);
+//! ```
+
+#![forbid(unsafe_code)]
+
+pub mod ast;
+pub mod camera;
+mod commands;
+mod diag;
+pub mod lex;
+mod lighting;
+mod lower;
+mod overrides;
+mod params;
+mod parse;
+mod scene;
+mod shapes;
+mod source;
+
+pub use ast::Glib;
+pub use camera::{Camera, Projection};
+pub use diag::{Error, ErrorKind};
+pub use lower::MAX_WINDOW_SIZE;
+pub use overrides::{Override, OverrideValue, Overrides};
+pub use parse::parse;
+pub use scene::{
+    Builtin, DEFAULT_WINDOW_SIZE, Object, Parameter, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform,
+    UniformValue, Widget,
+};
+pub use shapes::{DEFAULT_TEAPOT_GRANULARITY, DEFAULT_WIRE_TEAPOT_GRANULARITY, MAX_TRIANGLES};
+pub use source::{Position, Source, Span};

@@ -1,0 +1,568 @@
+//! Lowering: walking a parsed GLIB file as glman runs it, into a [`Scene`].
+//!
+//! The walk keeps OpenGL's state: the matrix stack (each `Translate`,
+//! `Rotate`, `Scale` post-multiplies the current matrix, so the transform
+//! listed last acts first on the geometry; `PushMatrix`/`PopMatrix` save and
+//! restore it), the current colour, the current program, and the lighting
+//! state (`lighting.rs`). Each shape becomes an [`Object`] with the state in
+//! effect when it appears.
+//!
+//! The camera commands (`WindowSize`, `Perspective`, `Ortho`, `LookAt`) are
+//! global in glman, wherever they appear: a first pass reads them, so that a
+//! `Light` placed before the `LookAt` is still transformed by the view. When
+//! one appears twice, the later one wins (with a message).
+//!
+//! Errors do not stop the walk: every problem is collected and reported
+//! together; a shape whose arguments are wrong is skipped.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use glam::{Mat4, UVec2, Vec3, Vec4};
+use shadelab_light::{AmbientRule, Brush, Rules, Specular};
+
+use crate::ast::{Command, Glib, Op, Value};
+use crate::camera::{self, Camera, DEFAULT_FAR, DEFAULT_FOVY, DEFAULT_NEAR, Projection};
+use crate::commands::spec_of;
+use crate::diag::{Error, ErrorKind};
+use crate::lighting::{BOOK_UNIFORMS, Lighting, MAX_LIGHTS};
+use crate::overrides::Overrides;
+use crate::params::{Params, VectorKind, color_of};
+use crate::parse::parse;
+use crate::scene::{Builtin, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue};
+use crate::shapes::ShapeCache;
+use crate::source::{Source, Span};
+
+/// Largest window side.
+pub const MAX_WINDOW_SIZE: u32 = 8192;
+
+/// Reads, parses and lowers the file at `path`.
+pub(crate) fn load(path: &Path, overrides: &Overrides) -> Result<Scene, Error> {
+    let bytes = std::fs::read(path).map_err(|e| Error::in_file(path, ErrorKind::Io(e.to_string())))?;
+    let (source, lossy) = Source::from_bytes(path, &bytes);
+    let mut scene = lower_source(&source, overrides)?;
+    if lossy {
+        scene.messages.insert(0, format!("{}: not valid UTF-8; each bad byte reads as `?`", path.display()));
+    }
+    Ok(scene)
+}
+
+/// Parses and lowers `source`.
+pub(crate) fn lower_source(source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
+    let glib = parse(source)?;
+    let mut lowerer = Lowerer::new(source, overrides, &glib);
+    lowerer.run(&glib);
+    lowerer.finish()
+}
+
+/// Where the next `Program` gets its shaders.
+#[derive(Debug, Clone, Copy)]
+enum Mode {
+    /// No `Vertex`, `Fragment` or `Builtin` yet.
+    Nothing,
+    /// The last shader lines were `Vertex`/`Fragment`.
+    Glsl,
+    /// The last was `Builtin`; the program it made, while no shape used it
+    /// yet, is the one a following `Program` line names.
+    Builtin(Builtin, Option<usize>),
+}
+
+/// The walk's state.
+pub(crate) struct Lowerer<'a> {
+    source: &'a Source,
+    pub(crate) base_dir: PathBuf,
+    pub(crate) params: Params<'a>,
+    scene: Scene,
+    view: Mat4,
+    model: Mat4,
+    stack: Vec<(Mat4, Span, String)>,
+    color: Vec4,
+    lighting: Lighting,
+    /// The last `Vertex`/`Fragment` files (`Err` after a reported error).
+    vertex: Option<Result<PathBuf, ()>>,
+    fragment: Option<Result<PathBuf, ()>>,
+    mode: Mode,
+    current: Option<usize>,
+    pub(crate) shapes: ShapeCache,
+    counts: HashMap<&'static str, usize>,
+    light_counts: HashMap<usize, usize>,
+    program_counts: HashMap<String, usize>,
+    /// How many `Program` lines set each uniform name.
+    uniform_programs: HashMap<String, usize>,
+    /// Where each camera command was last seen, for repeat messages.
+    camera_lines: HashMap<Op, usize>,
+}
+
+impl<'a> Lowerer<'a> {
+    fn new(source: &'a Source, overrides: &Overrides, glib: &Glib) -> Lowerer<'a> {
+        let base_dir = match source.path().parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let mut uniform_programs = HashMap::new();
+        for cmd in glib.commands.iter().filter(|c| c.op == Op::Program) {
+            for u in &cmd.uniforms {
+                *uniform_programs.entry(u.name.text.clone()).or_insert(0) += 1;
+            }
+        }
+        let file_has_lights = glib.commands.iter().any(|c| c.op == Op::Light);
+        Lowerer {
+            source,
+            base_dir,
+            params: Params::new(source, overrides),
+            scene: Scene { path: source.path().to_path_buf(), ..Scene::default() },
+            view: Camera::default().view,
+            model: Mat4::IDENTITY,
+            stack: Vec::new(),
+            color: Vec4::ONE,
+            lighting: Lighting::new(file_has_lights),
+            vertex: None,
+            fragment: None,
+            mode: Mode::Nothing,
+            current: None,
+            shapes: ShapeCache::default(),
+            counts: HashMap::new(),
+            light_counts: HashMap::new(),
+            program_counts: HashMap::new(),
+            uniform_programs,
+            camera_lines: HashMap::new(),
+        }
+    }
+
+    fn line(&self, span: Span) -> usize {
+        self.source.position(span.start).line
+    }
+
+    /// `translate2`: the command's name and its occurrence number, which
+    /// prefixes its parameters' names.
+    fn base(&mut self, op: Op) -> String {
+        let name = spec_of(op).name;
+        let n = self.counts.entry(name).or_insert(0);
+        *n += 1;
+        format!("{}{n}", name.to_ascii_lowercase())
+    }
+
+    /// Positional argument `i` as a number (a slider is registered).
+    pub(crate) fn num_arg(&mut self, cmd: &Command, base: &str, i: usize) -> Option<f32> {
+        let scalar = cmd.scalar(i)?;
+        let arg = if cmd.op == Op::Scale && cmd.args.len() == 1 { "s" } else { spec_of(cmd.op).args[i].name };
+        Some(self.params.scalar(&format!("{base}.{arg}"), &[], scalar, false, false))
+    }
+
+    fn run(&mut self, glib: &Glib) {
+        let is_camera = |op| matches!(op, Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt);
+        for cmd in glib.commands.iter().filter(|c| is_camera(c.op)) {
+            self.camera_command(cmd);
+        }
+        self.view = self.scene.camera.view;
+        for cmd in glib.commands.iter().filter(|c| !is_camera(c.op)) {
+            self.command(cmd);
+        }
+        for (_, span, name) in std::mem::take(&mut self.stack) {
+            self.params.fail(span, ErrorKind::PushNeverPopped(name));
+        }
+    }
+
+    fn finish(mut self) -> Result<Scene, Error> {
+        self.params.finish();
+        let mut parameters = std::mem::take(&mut self.params.list);
+        parameters.sort_by_key(|p| p.span.start);
+        self.scene.parameters = parameters;
+        match Error::combine(std::mem::take(&mut self.params.errors)) {
+            Some(error) => Err(error),
+            None => Ok(self.scene),
+        }
+    }
+
+    fn note_repeat(&mut self, cmd: &Command) {
+        let line = self.line(cmd.span);
+        let op = if cmd.op == Op::Ortho { Op::Perspective } else { cmd.op };
+        if let Some(previous) = self.camera_lines.insert(op, line) {
+            self.scene.messages.push(format!(
+                "{}: line {line}: {} replaces the projection or view given on line {previous}",
+                self.source.path().display(),
+                cmd.name.text
+            ));
+        }
+    }
+
+    fn camera_command(&mut self, cmd: &Command) {
+        self.note_repeat(cmd);
+        let base = self.base(cmd.op);
+        let nums: Vec<Option<f32>> = (0..cmd.args.len()).map(|i| self.num_arg(cmd, &base, i)).collect();
+        let n = |i: usize| nums.get(i).copied().flatten();
+        let span = |i: usize| cmd.scalar(i).map_or(cmd.name.span, |s| s.value_span());
+        match cmd.op {
+            Op::WindowSize => {
+                if let (Some(w), Some(h)) = (n(0), n(1)) {
+                    let w = self.check_count("window width", w, span(0), 1, MAX_WINDOW_SIZE);
+                    let h = self.check_count("window height", h, span(1), 1, MAX_WINDOW_SIZE);
+                    if let (Some(w), Some(h)) = (w, h) {
+                        self.scene.window_size = UVec2::new(w, h);
+                    }
+                }
+            }
+            Op::Perspective => {
+                let fovy = n(0).unwrap_or(DEFAULT_FOVY);
+                let (near, far) = (n(1).unwrap_or(DEFAULT_NEAR), n(2).unwrap_or(DEFAULT_FAR));
+                let mut ok = true;
+                if !(fovy > 0.0 && fovy < 180.0) {
+                    self.invalid(span(0), format!("the field of view must be between 0 and 180 degrees, found {fovy}"));
+                    ok = false;
+                }
+                if near <= 0.0 {
+                    self.invalid(span(1), format!("the near plane must be in front of the eye (> 0), found {near}"));
+                    ok = false;
+                } else if far <= near {
+                    self.invalid(span(2), format!("the far plane ({far}) must be beyond the near plane ({near})"));
+                    ok = false;
+                }
+                if ok {
+                    self.scene.camera.projection = Projection::Perspective { fovy_degrees: fovy, near, far };
+                }
+            }
+            Op::Ortho => {
+                let [left, right, bottom, top] =
+                    [0, 1, 2, 3].map(|i| n(i).unwrap_or(if i % 2 == 0 { -1.0 } else { 1.0 }));
+                let (near, far) = (n(4).unwrap_or(DEFAULT_NEAR), n(5).unwrap_or(DEFAULT_FAR));
+                let mut ok = true;
+                for (a, b, i, what) in [
+                    (left, right, 1, "left and right"),
+                    (bottom, top, 3, "bottom and top"),
+                    (near, far, 5, "near and far"),
+                ] {
+                    if a == b {
+                        self.invalid(span(i), format!("Ortho: the {what} planes are the same ({a})"));
+                        ok = false;
+                    }
+                }
+                if ok {
+                    self.scene.camera.projection = Projection::Ortho { left, right, bottom, top, near, far };
+                }
+            }
+            _ => {
+                let v = |i: usize| Vec3::new(n(i).unwrap_or(0.0), n(i + 1).unwrap_or(0.0), n(i + 2).unwrap_or(0.0));
+                let (eye, center, up) = (v(0), v(3), v(6));
+                let sight = center - eye;
+                if sight.length_squared() == 0.0 {
+                    self.invalid(cmd.name.span, "LookAt: the eye and the center are the same point".into());
+                } else if sight.normalize().cross(up).length_squared() <= 1e-12 {
+                    self.invalid(span(6), "LookAt: the up vector is zero or along the line of sight".into());
+                } else {
+                    let projection = self.scene.camera.projection;
+                    self.scene.camera = Camera { projection, view: camera::look_at(eye, center, up), eye, center, up };
+                }
+            }
+        }
+    }
+
+    fn invalid(&mut self, span: Span, message: String) {
+        self.params.fail(span, ErrorKind::Invalid(message));
+    }
+
+    fn command(&mut self, cmd: &Command) {
+        match cmd.op {
+            Op::Background | Op::Color => {
+                let base = self.base(cmd.op);
+                let values: Vec<f32> = (0..cmd.args.len()).filter_map(|i| self.num_arg(cmd, &base, i)).collect();
+                let c = color_of(&values);
+                if cmd.op == Op::Color { self.color = c } else { self.scene.background = c }
+            }
+            Op::Translate | Op::Rotate | Op::Scale => self.transform(cmd),
+            Op::PushMatrix => self.stack.push((self.model, cmd.name.span, cmd.name.text.clone())),
+            Op::PopMatrix => match self.stack.pop() {
+                Some((m, _, _)) => self.model = m,
+                None => self.params.fail(cmd.name.span, ErrorKind::PopWithoutPush(cmd.name.text.clone())),
+            },
+            Op::Vertex => self.vertex = Some(self.shader(cmd, "vertex", "vert")),
+            Op::Fragment => self.fragment = Some(self.shader(cmd, "fragment", "frag")),
+            Op::Geometry
+            | Op::TessControl
+            | Op::TessEvaluation
+            | Op::ObjAdj
+            | Op::LinesAdjacency
+            | Op::GlBegin
+            | Op::NumPatchVertices => {
+                self.params.fail(cmd.name.span, ErrorKind::NoSuchStage { command: cmd.name.text.clone() });
+            }
+            Op::GlVertex | Op::GlEnd => {} // reported with their glBegin
+            Op::Program => self.program(cmd),
+            Op::Builtin => self.builtin(cmd),
+            Op::Light => self.light(cmd),
+            Op::Material => {
+                let base = self.base(cmd.op);
+                self.lighting.material(cmd, &base, &mut self.params);
+            }
+            Op::LightModel => {
+                let base = self.base(cmd.op);
+                self.lighting.light_model(cmd, &base, &mut self.params);
+            }
+            Op::ProvokingVertex => {
+                let first = cmd.word(0).is_some_and(|w| w.text == "first");
+                self.scene.provoking = if first { ProvokingVertex::First } else { ProvokingVertex::Last };
+            }
+            Op::Verbose => self.scene.verbose = true,
+            Op::MessageBox => self.scene.messages.push(cmd.word(0).map_or(String::new(), |w| w.text.clone())),
+            Op::Gstap => {} // the book's names are always available
+            Op::LineWidth => {
+                let base = self.base(cmd.op);
+                self.num_arg(cmd, &base, 0);
+                let line = self.line(cmd.span);
+                self.scene.messages.push(format!("line {line}: LineWidth is ignored: lines are drawn one pixel wide"));
+            }
+            Op::Texture1D | Op::Texture2D | Op::Texture3D | Op::CubeMap => {
+                self.not_yet(cmd, "textures come in a later version of shadelab")
+            }
+            Op::RenderToTexture | Op::Clear => {
+                self.not_yet(cmd, "render-to-texture comes in a later version of shadelab")
+            }
+            Op::Noise2D | Op::Noise3D => self.not_yet(cmd, "noise textures come in a later version of shadelab"),
+            Op::Timer => self.not_yet(cmd, "animation (the Timer uniform) comes in a later version of shadelab"),
+            Op::Triangles => {
+                self.not_yet(cmd, "triangle lists written in the file come in a later version of shadelab")
+            }
+            Op::Teapot
+            | Op::WireTeapot
+            | Op::Sphere
+            | Op::Torus
+            | Op::Cube
+            | Op::Cylinder
+            | Op::Cone
+            | Op::DiskXY
+            | Op::QuadXY
+            | Op::QuadXZ
+            | Op::QuadYZ
+            | Op::Obj
+            | Op::Hair => self.shape(cmd),
+            Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt => {}
+        }
+    }
+
+    fn not_yet(&mut self, cmd: &Command, reason: &str) {
+        self.params
+            .fail(cmd.name.span, ErrorKind::NotSupportedYet { command: cmd.name.text.clone(), reason: reason.into() });
+    }
+
+    fn transform(&mut self, cmd: &Command) {
+        let base = self.base(cmd.op);
+        let n: Vec<f32> = (0..cmd.args.len()).map(|i| self.num_arg(cmd, &base, i).unwrap_or(0.0)).collect();
+        let get = |i: usize| n.get(i).copied().unwrap_or(0.0);
+        let m = match cmd.op {
+            Op::Translate => Mat4::from_translation(Vec3::new(get(0), get(1), get(2))),
+            Op::Scale if n.len() == 1 => Mat4::from_scale(Vec3::splat(get(0))),
+            Op::Scale => Mat4::from_scale(Vec3::new(get(0), get(1), get(2))),
+            _ => {
+                let axis = Vec3::new(get(1), get(2), get(3));
+                if axis.length_squared() == 0.0 {
+                    self.invalid(cmd.name.span, "Rotate: the axis is zero".into());
+                    return;
+                }
+                camera::rotate(get(0), axis)
+            }
+        };
+        self.model *= m;
+    }
+
+    /// Finds a shader file: as written, then with the stage's extension.
+    fn shader(&mut self, cmd: &Command, stage: &str, extension: &str) -> Result<PathBuf, ()> {
+        let Some(file) = cmd.word(0) else { return Err(()) };
+        let given = self.base_dir.join(&file.text);
+        let mut tried = vec![given.clone()];
+        if given.is_file() {
+            return Ok(given);
+        }
+        if Path::new(&file.text).extension().is_none_or(|e| e != extension) {
+            let mut with = given.into_os_string();
+            with.push(format!(".{extension}"));
+            let with = PathBuf::from(with);
+            if with.is_file() {
+                return Ok(with);
+            }
+            tried.push(with);
+        }
+        self.params.fail(file.span, ErrorKind::ShaderNotFound { stage: stage.into(), tried });
+        self.mode = Mode::Glsl;
+        Err(())
+    }
+
+    fn builtin(&mut self, cmd: &Command) {
+        let shading = match cmd.word(0).map_or("phong", |w| w.text.as_str()) {
+            "flat" => Shading::Flat,
+            "smooth" | "gouraud" => Shading::Smooth,
+            "phong" => Shading::Phong,
+            "anisotropic" => Shading::Anisotropic,
+            "spot" => Shading::Spot,
+            "exact" => Shading::Exact,
+            _ => Shading::FixedFunction,
+        };
+        let mut rules = match shading {
+            Shading::FixedFunction => Rules::OPENGL,
+            Shading::Anisotropic => Rules { specular: Specular::Anisotropic(Brush::Tangent), ..Rules::BOOK },
+            _ => Rules::BOOK,
+        };
+        let word = |key: &str| match cmd.prop(key).map(|p| &p.value) {
+            Some(Value::Word(w)) => Some(w.clone()),
+            _ => None,
+        };
+        if let Some(w) = word("specular") {
+            rules.specular = match w.text.as_str() {
+                "reflection" => Specular::Reflection,
+                "halfangle" => Specular::HalfAngle,
+                _ => Specular::Anisotropic(Brush::Tangent),
+            };
+        }
+        if let Some(w) = word("brush") {
+            let brush = if w.text == "bitangent" { Brush::Bitangent } else { Brush::Tangent };
+            match rules.specular {
+                Specular::Anisotropic(_) => rules.specular = Specular::Anisotropic(brush),
+                _ => self.invalid(w.span, "`brush` applies to anisotropic specular: add `specular anisotropic`".into()),
+            }
+        }
+        if let Some(w) = word("ambient") {
+            rules.ambient = if w.text == "book" { AmbientRule::Book } else { AmbientRule::OpenGl };
+        }
+        let builtin = Builtin { shading, rules };
+        let index = self.scene.programs.len();
+        let line = self.line(cmd.span);
+        self.scene.programs.push(Program {
+            name: shading.name().to_string(),
+            source: ProgramSource::Builtin(builtin),
+            uniforms: Vec::new(),
+            line,
+        });
+        self.current = Some(index);
+        self.mode = Mode::Builtin(builtin, Some(index));
+    }
+
+    fn program(&mut self, cmd: &Command) {
+        let name = cmd.word(0).map_or(String::new(), |w| w.text.clone());
+        let line = self.line(cmd.span);
+        let (source, reuse) = match self.mode {
+            Mode::Builtin(builtin, reuse) => (ProgramSource::Builtin(builtin), reuse),
+            _ => {
+                let missing = |stage: &str, command: &str| ErrorKind::ProgramIncomplete {
+                    program: name.clone(),
+                    stage: stage.into(),
+                    command: command.into(),
+                };
+                match (&self.vertex, &self.fragment) {
+                    (Some(Ok(vertex)), Some(Ok(fragment))) => {
+                        (ProgramSource::Glsl { vertex: vertex.clone(), fragment: fragment.clone() }, None)
+                    }
+                    (Some(Err(())), _) | (_, Some(Err(()))) => {
+                        self.current = None;
+                        return;
+                    }
+                    (None, _) => {
+                        self.params.fail(cmd.name.span, missing("vertex", "Vertex"));
+                        self.current = None;
+                        return;
+                    }
+                    (_, None) => {
+                        self.params.fail(cmd.name.span, missing("fragment", "Fragment"));
+                        self.current = None;
+                        return;
+                    }
+                }
+            }
+        };
+        let k = self.program_counts.entry(name.clone()).or_insert(0);
+        *k += 1;
+        let qualified = if *k > 1 { format!("{name}#{k}") } else { name.clone() };
+        let shading = match source {
+            ProgramSource::Builtin(b) => Some(b.shading),
+            ProgramSource::Glsl { .. } => None,
+        };
+        let mut uniforms = Vec::new();
+        for u in &cmd.uniforms {
+            let short = u.name.text.clone();
+            let long = format!("{qualified}.{short}");
+            let shared = self.uniform_programs.get(&short).copied().unwrap_or(0) > 1;
+            let (pname, aliases) = if shared { (long, vec![short.clone()]) } else { (short.clone(), vec![long]) };
+            let mut value = match &u.value {
+                Value::Scalar(s) => self.params.scalar_value(&pname, &aliases, s, true, true),
+                Value::Check(c) => {
+                    UniformValue::Bool(self.params.check(&pname, &aliases, c.value, c.word, c.boxed, true))
+                }
+                Value::Vector(v) if v.delim == Some(crate::lex::Delim::Brace) => UniformValue::Color(color_of(
+                    &self.params.vector(&pname, &aliases, v, VectorKind::Color, true, true, &[]),
+                )),
+                Value::Vector(v) => {
+                    UniformValue::Array(self.params.vector(&pname, &aliases, v, VectorKind::Array, true, true, &[]))
+                }
+                Value::Word(_) => continue,
+            };
+            if shading == Some(Shading::FixedFunction) {
+                self.scene.messages.push(format!(
+                    "line {line}: Program {name}: the fixed-function program uses no uniforms; `{short}` is ignored"
+                ));
+            } else if shading.is_some() {
+                if !BOOK_UNIFORMS.contains(&short.as_str()) {
+                    self.scene.messages.push(format!(
+                        "line {line}: Program {name}: the built-in program does not use `{short}` (it uses {})",
+                        BOOK_UNIFORMS.join(", ")
+                    ));
+                } else if let UniformValue::Int(i) = value {
+                    value = UniformValue::Float(i as f32);
+                }
+            }
+            uniforms.push(Uniform { name: short, value });
+        }
+        let program = Program { name, source, uniforms, line };
+        let index = match reuse {
+            Some(index) if index < self.scene.programs.len() => {
+                self.scene.programs[index] = program;
+                index
+            }
+            _ => {
+                self.scene.programs.push(program);
+                self.scene.programs.len() - 1
+            }
+        };
+        if let Mode::Builtin(_, reuse) = &mut self.mode {
+            *reuse = None;
+        }
+        self.current = Some(index);
+    }
+
+    fn light(&mut self, cmd: &Command) {
+        let Some(scalar) = cmd.scalar(0) else { return };
+        let span = scalar.value_span();
+        let Some(index) = self.check_count("Light index", scalar.value(), span, 0, MAX_LIGHTS as u32 - 1) else {
+            return;
+        };
+        let index = index as usize;
+        let k = self.light_counts.entry(index).or_insert(0);
+        *k += 1;
+        let base = if *k > 1 { format!("light{index}#{k}") } else { format!("light{index}") };
+        let modelview = self.view * self.model;
+        self.lighting.light(cmd, index, &base, modelview, &mut self.params);
+    }
+
+    fn shape(&mut self, cmd: &Command) {
+        let base = self.base(cmd.op);
+        let Some(mesh) = self.shape_mesh(cmd, &base) else { return };
+        let builtin = self.current.and_then(|i| self.scene.programs.get(i)).and_then(|p| match p.source {
+            ProgramSource::Builtin(b) => Some((b.shading, p.uniforms.as_slice())),
+            ProgramSource::Glsl { .. } => None,
+        });
+        let resolved = self.lighting.resolve(self.color, builtin, self.view * self.model);
+        let line = self.line(cmd.span);
+        self.scene.objects.push(Object {
+            mesh,
+            model: self.model,
+            color: self.color,
+            program: self.current,
+            materials: resolved.materials,
+            lights: resolved.lights,
+            light_model: resolved.light_model,
+            wireframe: cmd.op == Op::WireTeapot,
+            label: format!("{} (line {line})", spec_of(cmd.op).name),
+        });
+        if let Mode::Builtin(_, reuse) = &mut self.mode
+            && *reuse == self.current
+        {
+            *reuse = None;
+        }
+    }
+}

@@ -1,0 +1,303 @@
+//! The lowered scene: what a renderer draws.
+//!
+//! A [`Scene`] is plain data: a camera, a list of [`Object`]s (each a mesh with
+//! its model matrix, colour, resolved materials, the lights in effect when it
+//! was drawn, in eye space, and the [`Program`] that shades it), and the
+//! [`Parameter`]s a viewer shows as sliders. Everything a GLIB file leaves
+//! implicit (OpenGL's default light, the book uniforms of a built-in
+//! program) is already resolved here, so renderers read values and never
+//! interpret GLIB.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use glam::{Mat4, UVec2, Vec4};
+use shadelab_geometry::Mesh;
+use shadelab_light::{Light, LightModel, Materials, Rules};
+
+use crate::camera::Camera;
+use crate::diag::Error;
+use crate::overrides::Overrides;
+use crate::source::{Position, Source, Span};
+
+/// glman's window size when a file has no `WindowSize` (the book's default).
+pub const DEFAULT_WINDOW_SIZE: UVec2 = UVec2::new(600, 600);
+
+/// A GLIB scene, lowered and ready to render.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    /// The GLIB file it came from.
+    pub path: PathBuf,
+    /// `WindowSize` (default 600 × 600).
+    pub window_size: UVec2,
+    /// `Background` (default opaque black).
+    pub background: Vec4,
+    /// `LookAt` and `Perspective`/`Ortho`.
+    pub camera: Camera,
+    /// Every shape, in drawing order.
+    pub objects: Vec<Object>,
+    /// Every program (`Program` lines, and built-ins named by `Builtin`).
+    pub programs: Vec<Program>,
+    /// Which vertex of a triangle gives a flat-shaded face its colour.
+    pub provoking: ProvokingVertex,
+    /// Every named value `--set` can change: uniforms, sliders, lighting
+    /// properties, in file order.
+    pub parameters: Vec<Parameter>,
+    /// `MessageBox` texts and notes about things parsed but ignored.
+    pub messages: Vec<String>,
+    /// Whether the file asked for `Verbose` output.
+    pub verbose: bool,
+}
+
+impl Scene {
+    /// Reads, parses and lowers the GLIB file at `path`, applying `overrides`.
+    pub fn load(path: impl AsRef<Path>, overrides: &Overrides) -> Result<Scene, Error> {
+        crate::lower::load(path.as_ref(), overrides)
+    }
+
+    /// Parses and lowers GLIB text; relative file names resolve against the
+    /// folder of `source.path()`.
+    pub fn from_source(source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
+        crate::lower::lower_source(source, overrides)
+    }
+
+    /// `window_size.x / window_size.y`, the aspect `gluPerspective` gets.
+    pub fn aspect(&self) -> f32 {
+        self.window_size.x as f32 / self.window_size.y.max(1) as f32
+    }
+
+    /// The parameter named `name` (its name or one of its aliases).
+    pub fn parameter(&self, name: &str) -> Option<&Parameter> {
+        self.parameters.iter().find(|p| p.name == name || p.aliases.iter().any(|a| a == name))
+    }
+
+    /// Triangles in all objects together.
+    pub fn triangle_count(&self) -> usize {
+        self.objects.iter().map(|o| o.mesh.triangle_count()).sum()
+    }
+}
+
+impl Default for Scene {
+    /// An empty scene with glman's defaults.
+    fn default() -> Self {
+        Scene {
+            path: PathBuf::new(),
+            window_size: DEFAULT_WINDOW_SIZE,
+            background: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            camera: Camera::default(),
+            objects: Vec::new(),
+            programs: Vec::new(),
+            provoking: ProvokingVertex::Last,
+            parameters: Vec::new(),
+            messages: Vec::new(),
+            verbose: false,
+        }
+    }
+}
+
+/// Which vertex of a triangle a flat-shaded face takes its values from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ProvokingVertex {
+    /// OpenGL's convention (and GLIB's default): the last vertex.
+    #[default]
+    Last,
+    /// Vulkan's and wgpu's convention: the first vertex.
+    First,
+}
+
+/// One shape to draw.
+#[derive(Debug, Clone)]
+pub struct Object {
+    /// The mesh in model coordinates; identical shapes share one mesh.
+    pub mesh: Arc<Mesh>,
+    /// The model matrix (the matrix stack when the shape appeared); the
+    /// modelview is `camera.view * model`.
+    pub model: Mat4,
+    /// The current `Color` (the book's `aColor`; default white).
+    pub color: Vec4,
+    /// Index into [`Scene::programs`]; `None` is fixed-function OpenGL.
+    pub program: Option<usize>,
+    /// Front and back materials, resolved (book uniforms applied).
+    pub materials: Materials,
+    /// The lights in effect, in eye space (book uniforms applied).
+    pub lights: Arc<[Light]>,
+    /// The light model in effect (book uniforms applied).
+    pub light_model: LightModel,
+    /// Drawn as lines (`WireTeapot`).
+    pub wireframe: bool,
+    /// What it is and where: `"Teapot (line 12)"`.
+    pub label: String,
+}
+
+/// A shader program.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Program {
+    /// The name on its `Program` line (a built-in used without one is named
+    /// after its shading, e.g. `phong`).
+    pub name: String,
+    /// Built-in or the user's GLSL.
+    pub source: ProgramSource,
+    /// The uniforms its `Program` line sets, with current values.
+    pub uniforms: Vec<Uniform>,
+    /// The line of its `Program` (or `Builtin`) command.
+    pub line: usize,
+}
+
+impl Program {
+    /// The uniform named `name`.
+    pub fn uniform(&self, name: &str) -> Option<&UniformValue> {
+        self.uniforms.iter().find(|u| u.name == name).map(|u| &u.value)
+    }
+}
+
+/// Where a program's shaders come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ProgramSource {
+    /// One of the CPU renderer's built-in programs.
+    Builtin(Builtin),
+    /// The user's GLSL files (paths resolved, files known to exist).
+    Glsl {
+        /// The vertex shader.
+        vertex: PathBuf,
+        /// The fragment shader.
+        fragment: PathBuf,
+    },
+}
+
+/// A built-in program: a shading method and the lighting rules it follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Builtin {
+    /// Where lighting is computed and how it is interpolated.
+    pub shading: Shading,
+    /// Specular formula and ambient rule.
+    pub rules: Rules,
+}
+
+/// The shading methods of the chapter (and OpenGL's fixed function).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shading {
+    /// Lighting per vertex, the provoking vertex's colour over the face (Figure 6.3).
+    Flat,
+    /// Lighting per vertex, colours interpolated (Gouraud, Figure 6.4).
+    Smooth,
+    /// Normals interpolated, lighting per fragment (Figure 6.5).
+    Phong,
+    /// Per-fragment lighting with anisotropic specular (Figure 6.7).
+    Anisotropic,
+    /// The chapter's spot-light program (Figure 6.2).
+    Spot,
+    /// Per-fragment lighting with exact surface normals (chapter 8).
+    Exact,
+    /// OpenGL's fixed-function per-vertex lighting.
+    FixedFunction,
+}
+
+impl Shading {
+    /// The lower-case name `Builtin` takes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Shading::Flat => "flat",
+            Shading::Smooth => "smooth",
+            Shading::Phong => "phong",
+            Shading::Anisotropic => "anisotropic",
+            Shading::Spot => "spot",
+            Shading::Exact => "exact",
+            Shading::FixedFunction => "fixedfunction",
+        }
+    }
+}
+
+/// One uniform of a program and its value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Uniform {
+    /// The GLSL name.
+    pub name: String,
+    /// The current value (a slider's current value; its range is in the
+    /// matching [`Parameter`]).
+    pub value: UniformValue,
+}
+
+/// A uniform's or parameter's value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum UniformValue {
+    /// A number written with a `.` or exponent, or a slider with one.
+    Float(f32),
+    /// A number written as an integer (`uTexUnit 6`), or a slider whose
+    /// three numbers all are. A GPU back end converts by the shader's
+    /// declaration, as glman does.
+    Int(i32),
+    /// `[a b c]`, or a vector property such as a light's position.
+    Array(Vec<f32>),
+    /// `<true>` / `<false>`.
+    Bool(bool),
+    /// `{r g b [a]}` (alpha 1 when not given).
+    Color(Vec4),
+}
+
+impl UniformValue {
+    /// The value as one number (an int widened, a bool as 0/1); `None` for
+    /// arrays and colours.
+    pub fn as_f32(&self) -> Option<f32> {
+        match *self {
+            UniformValue::Float(v) => Some(v),
+            UniformValue::Int(v) => Some(v as f32),
+            UniformValue::Bool(v) => Some(f32::from(u8::from(v))),
+            _ => None,
+        }
+    }
+
+    /// The value as a colour: a colour, a 3- or 4-array (alpha 1), or a
+    /// number as a grey.
+    pub fn as_color(&self) -> Option<Vec4> {
+        match self {
+            UniformValue::Color(c) => Some(*c),
+            UniformValue::Array(a) if a.len() == 3 => Some(Vec4::new(a[0], a[1], a[2], 1.0)),
+            UniformValue::Array(a) if a.len() == 4 => Some(Vec4::from_slice(a)),
+            other => other.as_f32().map(|v| Vec4::new(v, v, v, 1.0)),
+        }
+    }
+}
+
+/// How a viewer shows a parameter.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Widget {
+    /// A plain value (a number field).
+    Value,
+    /// glman's slider, with its range.
+    Slider {
+        /// Lower end.
+        min: f32,
+        /// Upper end.
+        max: f32,
+    },
+    /// glman's check box.
+    CheckBox,
+    /// glman's colour picker.
+    ColorPicker,
+    /// Several numbers.
+    Array,
+}
+
+/// A named value of the scene that `--set name=value` (or a viewer) can
+/// change.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    /// The unique name: a uniform's name (`uKa`), qualified by its program
+    /// when several programs have it (`Ovals.uKa`); `light0.spotcutoff`;
+    /// `translate2.tx` for a slider in the second `Translate`; …
+    pub name: String,
+    /// Other names `--set` accepts for it (a uniform's bare name when it is
+    /// qualified: `--set uKa=…` sets every program's `uKa`).
+    pub aliases: Vec<String>,
+    /// How a viewer shows it.
+    pub widget: Widget,
+    /// The value in effect (after overrides).
+    pub value: UniformValue,
+    /// The value as the file writes it.
+    pub written: UniformValue,
+    /// The bytes to rewrite to store a new value in the file: a slider's
+    /// current value, a check box's word, or the whole value otherwise.
+    pub span: Span,
+    /// Where `span` starts.
+    pub position: Position,
+}

@@ -1,0 +1,301 @@
+//! Shapes: reading a shape command's arguments, checking them against
+//! shadelab's limits, and building (or reusing) its mesh.
+//!
+//! A shape's arguments become a [`ShapeKey`]; identical keys within one load
+//! share one `Arc<Mesh>`, so a file that draws forty teapots tessellates one.
+//! Before a mesh is built its triangle count is estimated from the key, so a
+//! file asking for more than [`MAX_TRIANGLES`] gets an error instead of
+//! running out of memory.
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use shadelab_geometry::{self as geometry, HairParams, Mesh, ObjOptions, QuadPlane, SphereTangent, limits};
+
+use crate::ast::{Command, Op, Value};
+use crate::diag::ErrorKind;
+use crate::lower::Lowerer;
+use crate::source::Span;
+
+/// Most triangles in one scene, all objects together.
+pub const MAX_TRIANGLES: u64 = 20_000_000;
+/// The teapot's granularity when none is given (GLUT's `glutSolidTeapot`).
+pub const DEFAULT_TEAPOT_GRANULARITY: u32 = 14;
+/// The wire teapot's granularity when none is given (GLUT's `glutWireTeapot`).
+pub const DEFAULT_WIRE_TEAPOT_GRANULARITY: u32 = 10;
+
+/// Everything that determines a mesh; floats by their bits.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub(crate) enum ShapeKey {
+    Teapot { granularity: u32, bottom: bool },
+    Sphere { radius: u32, slices: u32, stacks: u32, poles: bool },
+    Torus { major: u32, minor: u32, slices: u32, rings: u32 },
+    Cube { size: [u32; 3] },
+    Cylinder { radius: u32, length: u32, slices: u32 },
+    Cone { radius: u32, height: u32, slices: u32 },
+    Disk { radius: u32, slices: u32 },
+    Quad { plane: u8, offset: u32, size: u32, nx: u32, ny: u32 },
+    Obj { path: PathBuf, crease: Option<u32> },
+    Hair { count: u32, length: u32, curl: u32, width: u32, segments: u32, seed: u64, cap: u32, radius: u32 },
+}
+
+fn f(bits: u32) -> f32 {
+    f32::from_bits(bits)
+}
+
+impl ShapeKey {
+    /// Triangles the mesh will have (an upper bound for OBJ files: 0, their
+    /// count is checked after loading).
+    fn estimate(&self) -> u64 {
+        let n = |v: u32| u64::from(v);
+        match *self {
+            ShapeKey::Teapot { granularity, .. } => 32 * 2 * n(granularity) * n(granularity),
+            ShapeKey::Sphere { slices, stacks, .. } => 2 * n(slices) * n(stacks),
+            ShapeKey::Torus { slices, rings, .. } => 2 * n(slices) * n(rings),
+            ShapeKey::Cube { .. } => 12,
+            ShapeKey::Cylinder { slices, .. } | ShapeKey::Cone { slices, .. } => 4 * n(slices),
+            ShapeKey::Disk { slices, .. } => n(slices),
+            ShapeKey::Quad { nx, ny, .. } => 2 * n(nx) * n(ny),
+            ShapeKey::Obj { .. } => 0,
+            ShapeKey::Hair { count, segments, .. } => 2 * n(count) * n(segments),
+        }
+    }
+
+    fn build(&self) -> Result<Mesh, geometry::GeometryError> {
+        Ok(match self {
+            ShapeKey::Teapot { granularity, bottom } => geometry::teapot(*granularity, *bottom),
+            ShapeKey::Sphere { radius, slices, stacks, poles } => {
+                let tangent = if *poles { SphereTangent::TowardPoles } else { SphereTangent::AroundAxis };
+                geometry::sphere(f(*radius), *slices, *stacks, tangent)
+            }
+            ShapeKey::Torus { major, minor, slices, rings } => geometry::torus(f(*major), f(*minor), *slices, *rings),
+            ShapeKey::Cube { size } => geometry::cube(f(size[0]), f(size[1]), f(size[2])),
+            ShapeKey::Cylinder { radius, length, slices } => geometry::cylinder(f(*radius), f(*length), *slices),
+            ShapeKey::Cone { radius, height, slices } => geometry::cone(f(*radius), f(*height), *slices),
+            ShapeKey::Disk { radius, slices } => geometry::disk(f(*radius), *slices),
+            ShapeKey::Quad { plane, offset, size, nx, ny } => {
+                let plane = [QuadPlane::XY, QuadPlane::XZ, QuadPlane::YZ][usize::from(*plane).min(2)];
+                geometry::quad(plane, f(*offset), f(*size), *nx, *ny)
+            }
+            ShapeKey::Obj { path, crease } => {
+                geometry::load_obj(path, &ObjOptions { crease_angle_degrees: crease.map(f) })?
+            }
+            ShapeKey::Hair { count, length, curl, width, segments, seed, cap, radius } => geometry::hair(&HairParams {
+                count: *count,
+                length: f(*length),
+                curl: f(*curl),
+                width: f(*width),
+                segments: *segments,
+                seed: *seed,
+                cap_angle_degrees: f(*cap),
+                radius: f(*radius),
+            }),
+        })
+    }
+}
+
+/// Meshes built so far in this load, and their running triangle total.
+#[derive(Debug, Default)]
+pub(crate) struct ShapeCache {
+    meshes: HashMap<ShapeKey, Arc<Mesh>>,
+    pub triangles: u64,
+    /// Whether the limit was already reported (once is enough).
+    over_limit: bool,
+}
+
+impl Lowerer<'_> {
+    /// Positional argument `i` of a shape as a size (default when absent).
+    fn size_arg(&mut self, cmd: &Command, base: &str, i: usize, default: f32) -> u32 {
+        self.num_arg(cmd, base, i).unwrap_or(default).to_bits()
+    }
+
+    /// Positional argument `i` as a count in `min..=max`; `None` (after an
+    /// error) when it is not.
+    fn count_arg(&mut self, cmd: &Command, base: &str, i: usize, default: u32, (min, max): (u32, u32)) -> Option<u32> {
+        let what =
+            format!("{} {}", crate::commands::spec_of(cmd.op).name, crate::commands::spec_of(cmd.op).args[i].name);
+        match (self.num_arg(cmd, base, i), cmd.scalar(i).map(|s| s.value_span())) {
+            (Some(v), Some(span)) => self.check_count(&what, v, span, min, max),
+            _ => Some(default),
+        }
+    }
+
+    /// Checks that `v` is a whole number in `min..=max`.
+    pub(crate) fn check_count(&mut self, what: &str, v: f32, span: Span, min: u32, max: u32) -> Option<u32> {
+        if v.fract() != 0.0 {
+            self.params.fail(span, ErrorKind::Invalid(format!("{what} must be a whole number, found {v}")));
+            None
+        } else if v < min as f32 {
+            self.params.fail(span, ErrorKind::Invalid(format!("{what} must be at least {min}, found {v}")));
+            None
+        } else if v > max as f32 {
+            self.params.fail(span, ErrorKind::Limit { what: what.to_string(), value: v as u64, limit: u64::from(max) });
+            None
+        } else {
+            Some(v as u32)
+        }
+    }
+
+    /// The key of a shape command, or `None` after reporting why not.
+    fn shape_key(&mut self, cmd: &Command, base: &str) -> Option<ShapeKey> {
+        let segments = (limits::MIN_SLICES, limits::MAX_SEGMENTS);
+        let bool_prop = |key: &str, default: bool| {
+            match cmd.prop(key).map(|p| &p.value) {
+                Some(Value::Check(c)) => Some((c.value, c.word, c.boxed)),
+                _ => None,
+            }
+            .map_or((default, None), |(v, word, boxed)| (v, Some((word, boxed))))
+        };
+        Some(match cmd.op {
+            Op::Teapot | Op::WireTeapot => {
+                let default =
+                    if cmd.op == Op::Teapot { DEFAULT_TEAPOT_GRANULARITY } else { DEFAULT_WIRE_TEAPOT_GRANULARITY };
+                let granularity = self.count_arg(cmd, base, 0, default, (1, limits::MAX_TEAPOT_GRANULARITY))?;
+                let (mut bottom, written) = bool_prop("bottom", true);
+                if let Some((word, boxed)) = written {
+                    bottom = self.params.check(&format!("{base}.bottom"), &[], bottom, word, boxed, false);
+                }
+                ShapeKey::Teapot { granularity, bottom }
+            }
+            Op::Sphere => ShapeKey::Sphere {
+                radius: self.size_arg(cmd, base, 0, 1.0),
+                slices: self.count_arg(cmd, base, 1, 64, segments)?,
+                stacks: self.count_arg(cmd, base, 2, 32, (limits::MIN_STACKS, limits::MAX_SEGMENTS))?,
+                poles: matches!(cmd.prop("tangent").map(|p| &p.value), Some(Value::Word(w)) if w.text == "poles"),
+            },
+            Op::Torus => ShapeKey::Torus {
+                major: self.size_arg(cmd, base, 0, 1.0),
+                minor: self.size_arg(cmd, base, 1, 0.25),
+                slices: self.count_arg(cmd, base, 2, 32, segments)?,
+                rings: self.count_arg(cmd, base, 3, 64, segments)?,
+            },
+            Op::Cube => {
+                let s = self.num_arg(cmd, base, 0).unwrap_or(2.0);
+                let size = match cmd.args.len() {
+                    3 => [s, self.num_arg(cmd, base, 1).unwrap_or(s), self.num_arg(cmd, base, 2).unwrap_or(s)],
+                    _ => [s; 3],
+                };
+                ShapeKey::Cube { size: size.map(f32::to_bits) }
+            }
+            Op::Cylinder => ShapeKey::Cylinder {
+                radius: self.size_arg(cmd, base, 0, 1.0),
+                length: self.size_arg(cmd, base, 1, 1.0),
+                slices: self.count_arg(cmd, base, 2, 64, segments)?,
+            },
+            Op::Cone => ShapeKey::Cone {
+                radius: self.size_arg(cmd, base, 0, 1.0),
+                height: self.size_arg(cmd, base, 1, 1.0),
+                slices: self.count_arg(cmd, base, 2, 64, segments)?,
+            },
+            Op::DiskXY => ShapeKey::Disk {
+                radius: self.size_arg(cmd, base, 0, 1.0),
+                slices: self.count_arg(cmd, base, 1, 64, segments)?,
+            },
+            Op::QuadXY | Op::QuadXZ | Op::QuadYZ => ShapeKey::Quad {
+                plane: match cmd.op {
+                    Op::QuadXY => 0,
+                    Op::QuadXZ => 1,
+                    _ => 2,
+                },
+                offset: self.size_arg(cmd, base, 0, 0.0),
+                size: self.size_arg(cmd, base, 1, 1.0),
+                nx: self.count_arg(cmd, base, 2, 16, (1, limits::MAX_SEGMENTS))?,
+                ny: self.count_arg(cmd, base, 3, 16, (1, limits::MAX_SEGMENTS))?,
+            },
+            Op::Obj => {
+                let file = cmd.word(0)?;
+                let crease = match cmd.prop("crease").map(|p| &p.value) {
+                    Some(Value::Scalar(s)) => Some(self.params.scalar(&format!("{base}.crease"), &[], s, false, false)),
+                    _ => None,
+                };
+                let path = self.base_dir.join(&file.text);
+                if !path.is_file() {
+                    let message = format!("{}: no such file", path.display());
+                    self.params.fail(file.span, ErrorKind::Obj { path, message });
+                    return None;
+                }
+                ShapeKey::Obj { path, crease: crease.map(f32::to_bits) }
+            }
+            Op::Hair => {
+                let d = HairParams::default();
+                let seed = self.count_arg(cmd, base, 3, 1, (0, u32::MAX))?;
+                let prop = |key: &str| match cmd.prop(key).map(|p| &p.value) {
+                    Some(Value::Scalar(s)) => Some(*s),
+                    _ => None,
+                };
+                let named = |me: &mut Self, key: &str, default: f32| match prop(key) {
+                    Some(s) => me.params.scalar(&format!("{base}.{key}"), &[], &s, false, false),
+                    None => default,
+                };
+                let width = named(self, "width", d.width);
+                let cap = named(self, "capangle", d.cap_angle_degrees);
+                let radius = named(self, "radius", d.radius);
+                let segments = match prop("segments") {
+                    Some(s) => {
+                        let v = named(self, "segments", d.segments as f32);
+                        self.check_count("Hair segments", v, s.value_span(), 1, limits::MAX_HAIR_SEGMENTS)?
+                    }
+                    None => d.segments,
+                };
+                ShapeKey::Hair {
+                    count: self.count_arg(cmd, base, 0, d.count, (0, limits::MAX_HAIR_STRANDS))?,
+                    length: self.size_arg(cmd, base, 1, d.length),
+                    curl: self.size_arg(cmd, base, 2, d.curl),
+                    width: width.to_bits(),
+                    segments,
+                    seed: u64::from(seed),
+                    cap: cap.to_bits(),
+                    radius: radius.to_bits(),
+                }
+            }
+            _ => return None,
+        })
+    }
+
+    /// The mesh of a shape command (shared with identical earlier shapes),
+    /// or `None` after reporting why not.
+    pub(crate) fn shape_mesh(&mut self, cmd: &Command, base: &str) -> Option<Arc<Mesh>> {
+        let key = self.shape_key(cmd, base)?;
+        if self.shapes.over_limit {
+            return None;
+        }
+        let mesh = match self.shapes.meshes.get(&key) {
+            Some(mesh) => mesh.clone(),
+            None => {
+                let estimate = self.shapes.triangles + key.estimate();
+                if estimate > MAX_TRIANGLES {
+                    self.params.fail(cmd.name.span, too_many(estimate));
+                    self.shapes.over_limit = true;
+                    return None;
+                }
+                let mesh = match key.build() {
+                    Ok(mesh) => Arc::new(mesh),
+                    Err(error) => {
+                        let span = cmd.word(0).map_or(cmd.name.span, |w| w.span);
+                        let path = match &key {
+                            ShapeKey::Obj { path, .. } => path.clone(),
+                            _ => PathBuf::new(),
+                        };
+                        self.params.fail(span, ErrorKind::Obj { path, message: error.to_string() });
+                        return None;
+                    }
+                };
+                self.shapes.meshes.insert(key, mesh.clone());
+                mesh
+            }
+        };
+        let total = self.shapes.triangles + mesh.triangle_count() as u64;
+        if total > MAX_TRIANGLES {
+            self.params.fail(cmd.name.span, too_many(total));
+            self.shapes.over_limit = true;
+            return None;
+        }
+        self.shapes.triangles = total;
+        Some(mesh)
+    }
+}
+
+fn too_many(total: u64) -> ErrorKind {
+    ErrorKind::Limit { what: "the scene's triangle count".into(), value: total, limit: MAX_TRIANGLES }
+}
