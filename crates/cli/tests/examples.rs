@@ -1,0 +1,115 @@
+//! End to end: every example scene renders, is not blank, and matches its
+//! golden image; the `shadelab render` command writes PNGs and reports bad
+//! input clearly.
+//!
+//! Tolerance: the CPU renderer is deterministic; a channel may differ by 1
+//! (libm's `powf` rounding on another platform) in at most 0.5% of pixels.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use glam::UVec2;
+use shadelab_golden::{Tolerance, assert_golden};
+use shadelab_raster::{RenderOptions, render};
+use shadelab_scene::{Overrides, Scene};
+
+const LONG_SIDE: u32 = 160;
+const TOLERANCE: Tolerance = Tolerance { max_channel_delta: 1, max_bad_fraction: 0.005 };
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn examples() -> Vec<PathBuf> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(workspace().join("examples"))
+        .expect("examples/ exists")
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "glib"))
+        .collect();
+    paths.sort();
+    paths
+}
+
+/// The scene's window size scaled so its long side is `LONG_SIDE`.
+fn test_size(scene: &Scene) -> UVec2 {
+    let w = scene.window_size.as_vec2();
+    (w * (LONG_SIDE as f32 / w.max_element())).round().as_uvec2().max(UVec2::ONE)
+}
+
+#[test]
+fn every_example_renders_and_matches_its_golden() {
+    let examples = examples();
+    assert!(examples.len() >= 14, "the chapter's scenes are missing: {examples:?}");
+    for path in examples {
+        let scene = Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+        let size = test_size(&scene);
+        let image = render(&scene, &RenderOptions { size: Some(size), samples: 1 }).unwrap();
+        let background = shadelab_raster::to_rgba8(scene.background);
+        let lit = image.rgba8().chunks_exact(4).filter(|p| **p != background).count();
+        let share = lit as f32 / (size.x * size.y) as f32;
+        assert!(share > 0.03, "{} is nearly blank ({:.1}% of pixels drawn)", path.display(), share * 100.0);
+        let name = path.file_stem().unwrap().to_string_lossy();
+        let golden = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("tests/golden/examples/{name}.png"));
+        assert_golden(&golden, image.rgba8(), size.x, size.y, TOLERANCE);
+    }
+}
+
+fn shadelab(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_shadelab")).args(args).current_dir(workspace()).output().unwrap()
+}
+
+#[test]
+fn render_writes_a_png_and_honours_set() {
+    let dir = std::env::temp_dir().join(format!("shadelab-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("teapot.png");
+    let out_text = out.to_string_lossy().into_owned();
+    let args = ["render", "examples/phong-teapot.glib", "-o", &out_text, "--size", "64x48"];
+    let run = shadelab(&args);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let first = image::open(&out).unwrap().to_rgba8();
+    assert_eq!(first.dimensions(), (64, 48));
+    let run = shadelab(&[&args[..], &["--set", "uKd=0", "--set", "uKs=0"]].concat());
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let dimmer = image::open(&out).unwrap().to_rgba8();
+    let sum = |i: &image::RgbaImage| i.as_raw().iter().map(|&b| u64::from(b)).sum::<u64>();
+    assert!(sum(&dimmer) < sum(&first), "--set uKd=0 uKs=0 must darken the teapot");
+    // No temporary files are left beside the output.
+    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, vec![std::ffi::OsString::from("teapot.png")]);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn render_reports_bad_input() {
+    let out = std::env::temp_dir().join("shadelab-cli-never-written.png");
+    let out = out.to_string_lossy();
+    let cases: [(&[&str], &str); 5] = [
+        (&["render", "examples/phong-teapot.glib", "-o", &out, "--set", "uNope=1"], "uNope"),
+        (&["render", "examples/phong-teapot.glib", "-o", &out, "--size", "0x10"], "1 to 8192"),
+        (&["render", "examples/phong-teapot.glib", "-o", &out, "--samples", "3"], "1, 4, 9 or 16"),
+        (&["render", "crates/cli/tests/data/ovals.glib", "-o", &out, "--renderer", "cpu"], "Ovals"),
+        (&["render", "no-such-scene.glib", "-o", &out], "no-such-scene.glib"),
+    ];
+    for (args, expected) in cases {
+        let run = shadelab(args);
+        let stderr = String::from_utf8_lossy(&run.stderr);
+        assert!(!run.status.success(), "{args:?} succeeded");
+        assert!(stderr.contains(expected), "{args:?}: expected {expected:?} in:\n{stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+    assert!(!Path::new(&*out).exists());
+}
+
+#[test]
+fn supersampling_smooths_edges() {
+    let scene = Scene::load(workspace().join("examples/flat-teapot.glib"), &Overrides::new()).unwrap();
+    let size = Some(UVec2::new(80, 80));
+    let one = render(&scene, &RenderOptions { size, samples: 1 }).unwrap();
+    let four = render(&scene, &RenderOptions { size, samples: 4 }).unwrap();
+    let distinct = |t: &shadelab_raster::Target| {
+        t.rgba8().chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect::<std::collections::HashSet<_>>().len()
+    };
+    // Resolved edge pixels blend face and background colours.
+    assert!(distinct(&four) > distinct(&one));
+}
