@@ -12,11 +12,18 @@ use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 use glam::UVec2;
 use shadelab_raster::{RenderOptions, render_counted};
-use shadelab_scene::Scene;
 use shadelab_scene::Overrides;
+use shadelab_scene::Scene;
+
+mod compare;
+mod explain;
 
 #[derive(Parser)]
-#[command(name = "shadelab", version, about = "A lighting and shading lab: glman's GLIB scenes, rendered and explained")]
+#[command(
+    name = "shadelab",
+    version,
+    about = "A lighting and shading lab: glman's GLIB scenes, rendered and explained"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -34,6 +41,10 @@ enum Command {
         #[command(flatten)]
         common: Common,
     },
+    /// Explain one pixel: the object and triangle, the varyings, and the lighting term by term.
+    Explain(explain::Args),
+    /// Render two scenes (or one scene two ways) side by side with a heat map of their difference.
+    Compare(compare::Args),
     /// Render a scene repeatedly and report the time per frame.
     Bench {
         /// The GLIB scene file.
@@ -71,7 +82,7 @@ enum Renderer {
     Cpu,
 }
 
-fn parse_size(text: &str) -> Result<UVec2, String> {
+pub(crate) fn parse_size(text: &str) -> Result<UVec2, String> {
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(|| format!("`{text}` is not WxH, e.g. 800x600"))?;
     let number = |s: &str| s.trim().parse::<u32>().map_err(|_| format!("`{s}` in `{text}` is not a whole number"));
     let size = UVec2::new(number(w)?, number(h)?);
@@ -107,6 +118,8 @@ fn run(cli: Cli) -> Result<()> {
             eprintln!("wrote {} ({}×{}, CPU renderer)", output.display(), target.width(), target.height());
             Ok(())
         }
+        Command::Explain(args) => explain::run(args),
+        Command::Compare(args) => compare::run(args),
         Command::Bench { scene: path, frames, common } => {
             let (scene, options) = prepare(&path, &common)?;
             if frames == 0 {
@@ -150,10 +163,26 @@ fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames:
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];
     println!("scene       {}", path.display());
-    println!("size        {}×{}, {} sample(s)/pixel, {} thread(s)", warm.width(), warm.height(), options.samples, rayon::current_num_threads());
+    println!(
+        "size        {}×{}, {} sample(s)/pixel, {} thread(s)",
+        warm.width(),
+        warm.height(),
+        options.samples,
+        rayon::current_num_threads()
+    );
     println!("frames      {frames} after 1 warm-up");
-    println!("median      {:.2} ms/frame (min {:.2}, max {:.2})", median * 1e3, times[0] * 1e3, times[times.len() - 1] * 1e3);
-    println!("triangles   {} submitted, {} rasterized: {:.1} M/s", stats.triangles, stats.rasterized, stats.triangles as f64 / median / 1e6);
+    println!(
+        "median      {:.2} ms/frame (min {:.2}, max {:.2})",
+        median * 1e3,
+        times[0] * 1e3,
+        times[times.len() - 1] * 1e3
+    );
+    println!(
+        "triangles   {} submitted, {} rasterized: {:.1} M/s",
+        stats.triangles,
+        stats.rasterized,
+        stats.triangles as f64 / median / 1e6
+    );
     println!("fragments   {}: {:.1} M/s", stats.fragments, stats.fragments as f64 / median / 1e6);
     match peak_memory_kib() {
         Some(kib) => println!("peak memory {:.1} MiB", kib as f64 / 1024.0),

@@ -1,4 +1,5 @@
-//! Golden-image comparison for shadelab's tests.
+//! Image comparison: golden images for shadelab's tests, and the numbers
+//! and heat map of `shadelab compare`.
 //!
 //! # Brief overview
 //!
@@ -40,14 +41,23 @@ pub struct Comparison {
     pub bad_pixels: usize,
     /// All pixels.
     pub pixels: usize,
-    /// Mean absolute channel difference, in 8-bit units.
+    /// Mean absolute difference of the colour channels (alpha aside), in
+    /// 8-bit units.
     pub mean_delta: f64,
+    /// Mean squared difference of the colour channels, in 8-bit units².
+    pub mean_squared: f64,
 }
 
 impl Comparison {
     /// The share of bad pixels.
     pub fn bad_fraction(&self) -> f32 {
         if self.pixels == 0 { 0.0 } else { self.bad_pixels as f32 / self.pixels as f32 }
+    }
+
+    /// Peak signal-to-noise ratio of the colour channels in decibels,
+    /// `10 log10(255² / mean_squared)`; infinite for identical images.
+    pub fn psnr(&self) -> f64 {
+        10.0 * (255.0f64 * 255.0 / self.mean_squared).log10()
     }
 
     /// Whether the comparison is within `tolerance` (whose channel delta must
@@ -67,14 +77,25 @@ pub fn compare(a: &[u8], b: &[u8], threshold: u8) -> Comparison {
     assert_eq!(a.len() % 4, 0, "not RGBA8");
     let mut max_delta = 0;
     let mut bad_pixels = 0;
-    let mut total = 0u64;
+    let (mut total, mut squares) = (0u64, 0u64);
     for (pa, pb) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
         let delta = pa.iter().zip(pb).map(|(x, y)| x.abs_diff(*y)).fold(0, u8::max);
-        total += pa.iter().zip(pb).map(|(x, y)| u64::from(x.abs_diff(*y))).sum::<u64>();
+        for (x, y) in pa[..3].iter().zip(&pb[..3]) {
+            let d = u64::from(x.abs_diff(*y));
+            total += d;
+            squares += d * d;
+        }
         max_delta = max_delta.max(delta);
         bad_pixels += usize::from(delta > threshold);
     }
-    Comparison { max_delta, bad_pixels, pixels: a.len() / 4, mean_delta: total as f64 / a.len().max(1) as f64 }
+    let channels = (a.len() / 4 * 3).max(1) as f64;
+    Comparison {
+        max_delta,
+        bad_pixels,
+        pixels: a.len() / 4,
+        mean_delta: total as f64 / channels,
+        mean_squared: squares as f64 / channels,
+    }
 }
 
 /// Checks an RGBA8 image against the golden PNG at `golden`; panics with a
@@ -86,7 +107,13 @@ pub fn assert_golden(golden: &Path, rgba: &[u8], width: u32, height: u32, tolera
 }
 
 /// [`assert_golden`] as a `Result`: the error is the report.
-pub fn check_golden(golden: &Path, rgba: &[u8], width: u32, height: u32, tolerance: Tolerance) -> Result<Comparison, String> {
+pub fn check_golden(
+    golden: &Path,
+    rgba: &[u8],
+    width: u32,
+    height: u32,
+    tolerance: Tolerance,
+) -> Result<Comparison, String> {
     assert_eq!(rgba.len(), width as usize * height as usize * 4, "buffer is not {width}×{height} RGBA8");
     let bless = std::env::var_os("SHADELAB_BLESS").is_some_and(|v| v == "1");
     if bless && std::env::var_os("CI").is_some() {
@@ -150,6 +177,28 @@ pub fn diff_image(a: &[u8], b: &[u8]) -> Vec<u8> {
         .collect()
 }
 
+/// A heat map of where two images differ: each pixel's largest channel
+/// difference `d` on a black → blue → red → yellow → white ramp, black for
+/// equal pixels and white for `d ≥ 64` (a quarter of the range), with the ramp
+/// following `sqrt(d / 64)` so that differences of 1 or 2 are visible.
+pub fn heat_map(a: &[u8], b: &[u8]) -> Vec<u8> {
+    const RAMP: [[f32; 3]; 5] = [[0.0, 0.0, 0.0], [0.1, 0.1, 0.8], [0.9, 0.1, 0.1], [1.0, 0.85, 0.0], [1.0, 1.0, 1.0]];
+    a.chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .flat_map(|(pa, pb)| {
+            let d = pa.iter().zip(pb).map(|(x, y)| x.abs_diff(*y)).fold(0, u8::max);
+            if d == 0 {
+                return [0, 0, 0, 255];
+            }
+            let t = (f32::from(d.min(64)) / 64.0).sqrt() * 4.0;
+            let i = (t.floor() as usize).min(3);
+            let f = t - i as f32;
+            let c = |k: usize| ((RAMP[i][k] + (RAMP[i + 1][k] - RAMP[i][k]) * f) * 255.0).round() as u8;
+            [c(0), c(1), c(2), 255]
+        })
+        .collect()
+}
+
 /// Writes `actual.png` (and `diff.png` when a reference is given) under
 /// `target/golden/<name>/` and returns the actual image's path.
 fn write_artifacts(golden: &Path, rgba: &[u8], width: u32, height: u32, reference: Option<&[u8]>) -> PathBuf {
@@ -189,12 +238,34 @@ mod tests {
     use super::*;
 
     #[test]
+    fn identical_images_compare_equal() {
+        let a = [1, 2, 3, 255, 200, 100, 0, 255];
+        let c = compare(&a, &a, 0);
+        assert_eq!((c.max_delta, c.bad_pixels, c.mean_delta, c.mean_squared), (0, 0, 0.0, 0.0));
+        assert_eq!(c.psnr(), f64::INFINITY);
+        assert_eq!(heat_map(&a, &a), [0, 0, 0, 255, 0, 0, 0, 255]);
+    }
+
+    #[test]
+    fn heat_map_ramps_from_blue_to_white() {
+        let black = [0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255];
+        let b = [4, 0, 0, 255, 16, 0, 0, 255, 200, 0, 0, 255];
+        let map = heat_map(&black, &b);
+        // d = 4: t = 1 exactly, the blue stop; d = 16: t = 2, red; d ≥ 64: white.
+        assert_eq!(&map[..4], &[26, 26, 204, 255]);
+        assert_eq!(&map[4..8], &[230, 26, 26, 255]);
+        assert_eq!(&map[8..], &[255, 255, 255, 255]);
+    }
+
+    #[test]
     fn compare_counts_pixels_beyond_the_threshold() {
         let a = [10, 10, 10, 255, 0, 0, 0, 255, 100, 100, 100, 255];
         let b = [12, 10, 10, 255, 0, 0, 9, 255, 100, 100, 100, 255];
         let c = compare(&a, &b, 2);
         assert_eq!((c.max_delta, c.bad_pixels, c.pixels), (9, 1, 3));
-        assert!((c.mean_delta - 11.0 / 12.0).abs() < 1e-9);
+        assert!((c.mean_delta - 11.0 / 9.0).abs() < 1e-9);
+        assert!((c.mean_squared - 85.0 / 9.0).abs() < 1e-9);
+        assert!((c.psnr() - 10.0 * (65025.0f64 * 9.0 / 85.0).log10()).abs() < 1e-9);
         assert!(c.within(Tolerance { max_channel_delta: 2, max_bad_fraction: 0.34 }));
         assert!(!c.within(Tolerance { max_channel_delta: 2, max_bad_fraction: 0.33 }));
     }

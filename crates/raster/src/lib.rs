@@ -16,11 +16,13 @@
 
 #![forbid(unsafe_code)]
 
+pub mod explain;
 pub mod pipeline;
 pub mod programs;
 pub mod render;
 mod target;
 
+pub use explain::{Explanation, explain};
 pub use pipeline::{
     Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, Program, Provoking, Smooth, Varyings,
     Weights, draw,

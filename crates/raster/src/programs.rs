@@ -21,8 +21,9 @@
 
 use glam::{Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 use shadelab_geometry::Mesh;
-use shadelab_light::{Light, LightModel, Materials, Rules, SurfacePoint, shade};
+use shadelab_light::{Light, LightModel, Materials, Rules, SurfacePoint, breakdown, shade};
 
+use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
 use crate::pipeline::{Flat, Fragment, Program, Smooth};
 
 /// The built-in uniforms every program reads: GLSL's `uModelViewMatrix`,
@@ -100,6 +101,43 @@ impl<'a> Uniforms<'a> {
         let (normal, material) = self.light_model.orient(normal, front_facing, self.materials);
         shade(&SurfacePoint { position, normal, tangent }, material, self.lights, self.light_model, self.rules)
     }
+
+    /// [`light`](Self::light) with every term kept, for `explain`: the same
+    /// orientation and the same evaluation, so the colours agree to the bit.
+    fn evaluate(
+        &self,
+        stage: Stage,
+        weight: f32,
+        position: Vec3,
+        normal: Vec3,
+        tangent: Vec3,
+        front: bool,
+    ) -> Evaluation {
+        let point = SurfacePoint { position, normal, tangent };
+        let (oriented, material) = self.light_model.orient(normal, front, self.materials);
+        let lit = SurfacePoint { normal: oriented, ..point };
+        let breakdown = breakdown(&lit, material, self.lights, self.light_model, self.rules);
+        Evaluation { stage, weight, point, front, breakdown }
+    }
+
+    /// The per-vertex evaluations behind an interpolated colour: each corner
+    /// lit on `front`, weighted as `flat` or `smooth` interpolation weights it.
+    fn vertex_evaluations(&self, site: &Site, corners: [u32; 3], flat: bool, front: bool) -> Vec<Evaluation> {
+        (0..3)
+            .map(|k| {
+                let weight = if flat { f32::from(u8::from(k == site.provoking)) } else { site.weights.perspective[k] };
+                let i = corners[k] as usize;
+                self.evaluate(
+                    Stage::Vertex(corners[k]),
+                    weight,
+                    self.eye_position(i),
+                    self.eye_normal(i),
+                    Vec3::ZERO,
+                    front,
+                )
+            })
+            .collect()
+    }
 }
 
 /// The normal matrix: the inverse transpose of the upper 3×3 of the
@@ -145,6 +183,8 @@ impl<'a> PerVertex<'a, Smooth<Vec4>> {
 
 /// A colour varying: [`Flat`] or [`Smooth`] around a `Vec4`.
 pub trait ColourVarying: crate::Varyings {
+    /// Whether the colour is the provoking vertex's (`flat`).
+    const FLAT: bool;
     /// Wraps a colour.
     fn wrap(c: Vec4) -> Self;
     /// Unwraps it.
@@ -152,6 +192,7 @@ pub trait ColourVarying: crate::Varyings {
 }
 
 impl ColourVarying for Flat<Vec4> {
+    const FLAT: bool = true;
     fn wrap(c: Vec4) -> Self {
         Flat(c)
     }
@@ -161,6 +202,7 @@ impl ColourVarying for Flat<Vec4> {
 }
 
 impl ColourVarying for Smooth<Vec4> {
+    const FLAT: bool = false;
     fn wrap(c: Vec4) -> Self {
         Smooth(c)
     }
@@ -273,13 +315,19 @@ impl Program for Exact<'_> {
     }
 
     fn fragment(&self, fragment: &Fragment, v: &Self::Varyings) -> Option<Vec4> {
+        Some(self.uniforms.light(v.4.0, self.normal(v), Vec3::ZERO, fragment.front_facing))
+    }
+}
+
+impl Exact<'_> {
+    /// The eye-space normal: the analytic surface's at the object-space point
+    /// (through the normal matrix), else the interpolated one.
+    fn normal(&self, (object, uv, patch, interpolated, _): &<Self as Program>::Varyings) -> Vec3 {
         let u = &self.uniforms;
-        let (object, uv, patch, interpolated, position) = v;
-        let normal = match &u.mesh.surface {
+        match &u.mesh.surface {
             Some(surface) => u.normal_matrix * surface.normal_at(object.0, uv.0, patch.0),
             None => interpolated.0,
-        };
-        Some(u.light(position.0, normal, Vec3::ZERO, fragment.front_facing))
+        }
     }
 }
 
@@ -345,5 +393,81 @@ impl Program for Wireframe<'_> {
 
     fn fragment(&self, _: &Fragment, (distance, colour): &Self::Varyings) -> Option<Vec4> {
         (distance.0.min_element() <= 0.5 * self.width).then_some(colour.0)
+    }
+}
+
+impl<C: ColourVarying> Explain for PerVertex<'_, C> {
+    fn explain(&self, site: &Site, (front, back): &(C, C)) -> Detail {
+        let u = &self.uniforms;
+        let mut varyings = vec![("vColor (front)", front.colour().to_array().to_vec())];
+        if u.light_model.two_sided {
+            varyings.push(("vColor (back)", back.colour().to_array().to_vec()));
+        }
+        let side = !u.light_model.two_sided || site.fragment.front_facing;
+        Detail { varyings, evaluations: u.vertex_evaluations(site, site.vertices, C::FLAT, side) }
+    }
+}
+
+impl Explain for Phong<'_> {
+    fn explain(&self, site: &Site, (normal, position): &Self::Varyings) -> Detail {
+        let evaluation =
+            self.uniforms.evaluate(Stage::Fragment, 1.0, position.0, normal.0, Vec3::ZERO, site.fragment.front_facing);
+        Detail {
+            varyings: vec![("vNormal", normal.0.to_array().to_vec()), ("vECpos", position.0.to_array().to_vec())],
+            evaluations: vec![evaluation],
+        }
+    }
+}
+
+impl Explain for Anisotropic<'_> {
+    fn explain(&self, site: &Site, (normal, tangent, position): &Self::Varyings) -> Detail {
+        let evaluation =
+            self.uniforms.evaluate(Stage::Fragment, 1.0, position.0, normal.0, tangent.0, site.fragment.front_facing);
+        Detail {
+            varyings: vec![
+                ("vNormal", normal.0.to_array().to_vec()),
+                ("vTangent", tangent.0.to_array().to_vec()),
+                ("vECpos", position.0.to_array().to_vec()),
+            ],
+            evaluations: vec![evaluation],
+        }
+    }
+}
+
+impl Explain for Exact<'_> {
+    fn explain(&self, site: &Site, v: &Self::Varyings) -> Detail {
+        let (object, uv, patch, interpolated, position) = v;
+        let evaluation = self.uniforms.evaluate(
+            Stage::Fragment,
+            1.0,
+            position.0,
+            self.normal(v),
+            Vec3::ZERO,
+            site.fragment.front_facing,
+        );
+        Detail {
+            varyings: vec![
+                ("vObject", object.0.to_array().to_vec()),
+                ("vST", uv.0.to_array().to_vec()),
+                ("vPatch", vec![patch.0 as f32]),
+                ("vNormal (interpolated, not used)", interpolated.0.to_array().to_vec()),
+                ("vECpos", position.0.to_array().to_vec()),
+            ],
+            evaluations: vec![evaluation],
+        }
+    }
+}
+
+impl Explain for Wireframe<'_> {
+    fn explain(&self, site: &Site, (distance, colour): &Self::Varyings) -> Detail {
+        let corners = site.vertices.map(|c| self.mesh_vertex(c));
+        Detail {
+            varyings: vec![("vEdgeDistance", distance.0.to_array().to_vec()), ("vColor", colour.0.to_array().to_vec())],
+            evaluations: self.uniforms.vertex_evaluations(site, corners, false, true),
+        }
+    }
+
+    fn mesh_vertex(&self, corner: u32) -> u32 {
+        self.uniforms.mesh.indices[corner as usize]
     }
 }

@@ -4,9 +4,10 @@ use glam::UVec2;
 use shadelab_light::Rules;
 use shadelab_scene::{ProgramSource, ProvokingVertex, Scene, Shading};
 
+use crate::Target;
+use crate::explain::Explain;
 use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
 use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Uniforms, Wireframe};
-use crate::Target;
 
 /// The largest image, per side, before supersampling.
 pub const MAX_SIZE: u32 = 8192;
@@ -48,6 +49,18 @@ pub enum RenderError {
     /// The size is 0 or too large.
     #[error("image size {0}×{1} is out of range (1 to {MAX_SIZE} per side)")]
     Size(u32, u32),
+    /// A pixel outside the image.
+    #[error("pixel {x},{y} is outside the {width}×{height} image (x from 0 to width − 1, y from 0 at the top)")]
+    Pixel {
+        /// Its column.
+        x: u32,
+        /// Its row from the top.
+        y: u32,
+        /// The image width.
+        width: u32,
+        /// The image height.
+        height: u32,
+    },
     /// Not a supported sample count.
     #[error("{0} samples per pixel: use 1, 4, 9 or 16 (an n×n ordered grid)")]
     Samples(u32),
@@ -80,6 +93,15 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Target, RenderEr
 /// [`render`], also returning what the draws did.
 pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target, DrawStats), RenderError> {
     check(scene)?;
+    let (size, factor) = checked_size(scene, options)?;
+    let mut pass = Render { target: Target::new(size.x * factor, size.y * factor, scene.background) };
+    let stats = draw_scene(scene, size, &mut pass);
+    Ok((pass.target.downsample(factor), stats))
+}
+
+/// The image size (before supersampling) and the supersampling factor per
+/// side that `options` ask for, checked.
+pub(crate) fn checked_size(scene: &Scene, options: &RenderOptions) -> Result<(UVec2, u32), RenderError> {
     let size = options.size.unwrap_or(scene.window_size);
     if size.x == 0 || size.y == 0 || size.x > MAX_SIZE || size.y > MAX_SIZE {
         return Err(RenderError::Size(size.x, size.y));
@@ -91,7 +113,49 @@ pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target,
         16 => 4,
         n => return Err(RenderError::Samples(n)),
     };
-    let mut target = Target::new(size.x * factor, size.y * factor, scene.background);
+    Ok((size, factor))
+}
+
+/// Where [`draw_scene`] sends each object's draw: the plain render, or a
+/// probe (`crate::explain`) that watches one pixel.
+pub(crate) trait Pass {
+    /// The target drawn into (its size is the viewport).
+    fn target(&mut self) -> &mut Target;
+    /// Draws `indices` of object `object` with `program`.
+    fn draw<P: Explain>(
+        &mut self,
+        object: usize,
+        state: &DrawState,
+        program: &P,
+        vertices: u32,
+        indices: &[u32],
+    ) -> DrawStats;
+}
+
+struct Render {
+    target: Target,
+}
+
+impl Pass for Render {
+    fn target(&mut self) -> &mut Target {
+        &mut self.target
+    }
+    fn draw<P: Explain>(
+        &mut self,
+        _: usize,
+        state: &DrawState,
+        program: &P,
+        vertices: u32,
+        indices: &[u32],
+    ) -> DrawStats {
+        draw(&mut self.target, state, program, vertices, indices)
+    }
+}
+
+/// Draws every object of `scene` through `pass` with the program it names:
+/// the one place a scene object becomes a built-in program. `size` is the
+/// image size before supersampling (it sets the aspect ratio).
+pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> DrawStats {
     let projection = scene.camera.projection_matrix(size.x as f32 / size.y as f32);
     let state = DrawState {
         cull: Cull::None,
@@ -102,11 +166,8 @@ pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target,
         depth: DepthTest::Less,
     };
     let mut stats = DrawStats::default();
-    for object in &scene.objects {
-        let (shading, rules) = match object.program.map(|p| &scene.programs[p].source) {
-            Some(ProgramSource::Builtin(builtin)) => (builtin.shading, builtin.rules),
-            _ => (FIXED_FUNCTION, Rules::OPENGL),
-        };
+    for (n, object) in scene.objects.iter().enumerate() {
+        let (shading, rules) = object_program(scene, n);
         let uniforms = Uniforms::new(
             &object.mesh,
             scene.camera.view * object.model,
@@ -120,22 +181,31 @@ pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target,
         let vertices = mesh.positions.len() as u32;
         let indices = &mesh.indices;
         if object.wireframe {
-            let wire = Wireframe::new(uniforms, target.width(), target.height());
-            stats += draw(&mut target, &state, &wire, wire.corners().len() as u32, wire.corners());
+            let (width, height) = (pass.target().width(), pass.target().height());
+            let wire = Wireframe::new(uniforms, width, height);
+            stats += pass.draw(n, &state, &wire, wire.corners().len() as u32, wire.corners());
             continue;
         }
         stats += match shading {
-            Shading::Flat => draw(&mut target, &state, &PerVertex::flat(uniforms), vertices, indices),
-            Shading::Smooth => draw(&mut target, &state, &PerVertex::smooth(uniforms), vertices, indices),
-            Shading::FixedFunction => {
-                let uniforms = Uniforms { rules: Rules::OPENGL, ..uniforms };
-                draw(&mut target, &state, &PerVertex::smooth(uniforms), vertices, indices)
+            Shading::Flat => pass.draw(n, &state, &PerVertex::flat(uniforms), vertices, indices),
+            Shading::Smooth | Shading::FixedFunction => {
+                pass.draw(n, &state, &PerVertex::smooth(uniforms), vertices, indices)
             }
-            Shading::Phong | Shading::Spot => draw(&mut target, &state, &Phong { uniforms }, vertices, indices),
-            Shading::Anisotropic => draw(&mut target, &state, &Anisotropic { uniforms }, vertices, indices),
-            Shading::Exact => draw(&mut target, &state, &Exact { uniforms }, vertices, indices),
+            Shading::Phong | Shading::Spot => pass.draw(n, &state, &Phong { uniforms }, vertices, indices),
+            Shading::Anisotropic => pass.draw(n, &state, &Anisotropic { uniforms }, vertices, indices),
+            Shading::Exact => pass.draw(n, &state, &Exact { uniforms }, vertices, indices),
         };
     }
-    Ok((target.downsample(factor), stats))
+    stats
 }
 
+/// The shading and the rules object `n` is drawn with: its built-in program,
+/// or fixed-function OpenGL (per vertex, OpenGL's rules) when it names none.
+pub fn object_program(scene: &Scene, n: usize) -> (Shading, Rules) {
+    match scene.objects[n].program.map(|p| &scene.programs[p].source) {
+        Some(ProgramSource::Builtin(builtin)) if builtin.shading != Shading::FixedFunction => {
+            (builtin.shading, builtin.rules)
+        }
+        _ => (FIXED_FUNCTION, Rules::OPENGL),
+    }
+}

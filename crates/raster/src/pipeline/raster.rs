@@ -231,7 +231,15 @@ fn barycentrics<V>(t: &Triangle<V>, w: [i64; 3]) -> ([f32; 3], f32) {
 
 /// Runs the fragment stage for pixel (x, y) of `t`.
 #[inline(always)]
-fn shade<P: Program>(program: &P, t: &Triangle<P::Varyings>, x: i32, y: i32, height: usize, b: [f32; 3], z: f32) -> Option<Vec4> {
+fn shade<P: Program>(
+    program: &P,
+    t: &Triangle<P::Varyings>,
+    x: i32,
+    y: i32,
+    height: usize,
+    b: [f32; 3],
+    z: f32,
+) -> Option<Vec4> {
     let p = [b[0] * t.inv_w[0], b[1] * t.inv_w[1], b[2] * t.inv_w[2]];
     let s = 1.0 / (p[0] + p[1] + p[2]);
     let weights = Weights { screen: b, perspective: [p[0] * s, p[1] * s, p[2] * s] };

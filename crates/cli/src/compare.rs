@@ -1,0 +1,212 @@
+//! `shadelab compare`: two renders side by side with a heat map of their
+//! difference, and the difference in numbers (max and mean channel
+//! difference, PSNR, share of pixels beyond a threshold).
+//!
+//! Each side is a GLIB scene (rendered with its own `--set` values and,
+//! optionally, another shading or specular formula for every built-in
+//! program) or a PNG (e.g. a GPU render to hold against the CPU's).
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use clap::ValueEnum;
+use glam::UVec2;
+use shadelab_golden::{Comparison, compare, heat_map};
+use shadelab_light::{Brush, Specular};
+use shadelab_raster::{RenderOptions, render, write_png_atomic};
+use shadelab_scene::{Overrides, ProgramSource, Scene, Shading};
+
+/// `shadelab compare A [B] -o OUT.png`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The first side: a GLIB scene or a PNG.
+    a: PathBuf,
+    /// The second side (default: the first again, with the `--*-b` options).
+    b: Option<PathBuf>,
+    /// The PNG to write: A | B | heat map (black = equal, blue → red → yellow → white = up to 64/255).
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Image size as WxH for scenes (default: the first scene's WindowSize).
+    #[arg(long, value_parser = crate::parse_size)]
+    size: Option<UVec2>,
+    /// Samples per pixel for scenes: 1, 4, 9 or 16.
+    #[arg(long, default_value_t = 1)]
+    samples: u32,
+    /// A pixel counts as different when a channel differs by more than this (out of 255).
+    #[arg(long, default_value_t = 1)]
+    threshold: u8,
+    /// `--set` for side A.
+    #[arg(long = "set-a", value_name = "NAME=VALUE")]
+    set_a: Vec<String>,
+    /// `--set` for side B.
+    #[arg(long = "set-b", value_name = "NAME=VALUE")]
+    set_b: Vec<String>,
+    /// Shade every built-in program of side A this way.
+    #[arg(long = "shading-a", value_enum)]
+    shading_a: Option<ShadingArg>,
+    /// Shade every built-in program of side B this way.
+    #[arg(long = "shading-b", value_enum)]
+    shading_b: Option<ShadingArg>,
+    /// The specular formula of every built-in program of side A.
+    #[arg(long = "specular-a", value_enum)]
+    specular_a: Option<SpecularArg>,
+    /// The specular formula of every built-in program of side B.
+    #[arg(long = "specular-b", value_enum)]
+    specular_b: Option<SpecularArg>,
+}
+
+/// A built-in shading, as `Builtin` names it.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum ShadingArg {
+    /// Figure 6.3.
+    Flat,
+    /// Gouraud, Figure 6.4.
+    Smooth,
+    /// Figure 6.5.
+    Phong,
+    /// Figure 6.7.
+    Anisotropic,
+    /// Exact normals.
+    Exact,
+    /// OpenGL's fixed function.
+    Fixedfunction,
+}
+
+impl ShadingArg {
+    fn shading(self) -> Shading {
+        match self {
+            ShadingArg::Flat => Shading::Flat,
+            ShadingArg::Smooth => Shading::Smooth,
+            ShadingArg::Phong => Shading::Phong,
+            ShadingArg::Anisotropic => Shading::Anisotropic,
+            ShadingArg::Exact => Shading::Exact,
+            ShadingArg::Fixedfunction => Shading::FixedFunction,
+        }
+    }
+}
+
+/// A specular formula.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum SpecularArg {
+    /// (R·E)^SH, the chapter's ADSLightModel.
+    Reflection,
+    /// (N·H)^SH, fixed-function OpenGL (Figure 6.6).
+    Halfangle,
+    /// The chapter's anisotropic term along the tangent.
+    Anisotropic,
+}
+
+impl SpecularArg {
+    fn specular(self) -> Specular {
+        match self {
+            SpecularArg::Reflection => Specular::Reflection,
+            SpecularArg::Halfangle => Specular::HalfAngle,
+            SpecularArg::Anisotropic => Specular::Anisotropic(Brush::Tangent),
+        }
+    }
+}
+
+/// One side, as the options describe it.
+struct Side<'a> {
+    path: &'a Path,
+    set: &'a [String],
+    shading: Option<ShadingArg>,
+    specular: Option<SpecularArg>,
+}
+
+/// An RGBA8 image.
+struct Image {
+    rgba: Vec<u8>,
+    size: UVec2,
+}
+
+/// Runs the subcommand.
+pub fn run(args: Args) -> Result<()> {
+    let a = Side { path: &args.a, set: &args.set_a, shading: args.shading_a, specular: args.specular_a };
+    let b = Side {
+        path: args.b.as_deref().unwrap_or(&args.a),
+        set: &args.set_b,
+        shading: args.shading_b,
+        specular: args.specular_b,
+    };
+    let options = RenderOptions { size: args.size, samples: args.samples };
+    let image_a = load(&a, &options)?;
+    let options = RenderOptions { size: Some(args.size.unwrap_or(image_a.size)), ..options };
+    let image_b = load(&b, &options)?;
+    if image_a.size != image_b.size {
+        bail!(
+            "{} is {}×{} but {} is {}×{}; compare images of one size (--size applies to scenes)",
+            a.path.display(),
+            image_a.size.x,
+            image_a.size.y,
+            b.path.display(),
+            image_b.size.x,
+            image_b.size.y
+        );
+    }
+    let comparison = compare(&image_a.rgba, &image_b.rgba, args.threshold);
+    let sheet = side_by_side(&image_a, &image_b);
+    write_png_atomic(&args.output, &sheet.rgba, sheet.size.x, sheet.size.y)?;
+    print!("{}", report(&comparison, args.threshold));
+    eprintln!("wrote {} (A | B | heat map, {}×{})", args.output.display(), sheet.size.x, sheet.size.y);
+    Ok(())
+}
+
+/// The numbers, one per line.
+fn report(c: &Comparison, threshold: u8) -> String {
+    let psnr = if c.psnr().is_finite() { format!("{:.2} dB", c.psnr()) } else { "∞ (identical)".into() };
+    format!(
+        "max difference   {} / 255\nmean difference  {:.4} / 255 (colour channels)\nPSNR             {psnr}\n\
+         above threshold  {} of {} pixels ({:.3}%) differ by more than {threshold} / 255\n",
+        c.max_delta,
+        c.mean_delta,
+        c.bad_pixels,
+        c.pixels,
+        100.0 * c.bad_fraction()
+    )
+}
+
+fn load(side: &Side, options: &RenderOptions) -> Result<Image> {
+    if side.path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
+        if !side.set.is_empty() || side.shading.is_some() || side.specular.is_some() {
+            bail!("{} is an image: --set, --shading and --specular apply to scenes", side.path.display());
+        }
+        let image = image::open(side.path).with_context(|| format!("cannot read {}", side.path.display()))?.to_rgba8();
+        let size = UVec2::new(image.width(), image.height());
+        return Ok(Image { rgba: image.into_raw(), size });
+    }
+    let mut scene = Scene::load(side.path, &Overrides::parse(side.set)?)?;
+    for program in &mut scene.programs {
+        if let ProgramSource::Builtin(builtin) = &mut program.source {
+            if let Some(shading) = side.shading {
+                builtin.shading = shading.shading();
+            }
+            if let Some(specular) = side.specular {
+                builtin.rules.specular = specular.specular();
+            }
+        }
+    }
+    let target = render(&scene, options)?;
+    Ok(Image { rgba: target.rgba8().to_vec(), size: UVec2::new(target.width(), target.height()) })
+}
+
+/// A | B | heat map, with a 4-pixel dark grey gutter between them.
+fn side_by_side(a: &Image, b: &Image) -> Image {
+    const GUTTER: u32 = 4;
+    let heat = heat_map(&a.rgba, &b.rgba);
+    let (w, h) = (a.size.x, a.size.y);
+    let width = 3 * w + 2 * GUTTER;
+    let mut rgba = vec![0u8; (width * h * 4) as usize];
+    for px in rgba.chunks_exact_mut(4) {
+        px.copy_from_slice(&[40, 40, 40, 255]);
+    }
+    let row = (w * 4) as usize;
+    for (k, image) in [&a.rgba, &b.rgba, &heat].into_iter().enumerate() {
+        let x0 = (k as u32 * (w + GUTTER) * 4) as usize;
+        for y in 0..h as usize {
+            let start = y * (width as usize * 4) + x0;
+            rgba[start..start + row].copy_from_slice(&image[y * row..(y + 1) * row]);
+        }
+    }
+    Image { rgba, size: UVec2::new(width, h) }
+}

@@ -1,0 +1,255 @@
+//! `shadelab explain`: one pixel's lighting, term by term, as text or JSON
+//! (the JSON schema is in docs/explain.md). The numbers come from
+//! `shadelab_raster::explain`, which runs the renderer's own evaluation.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use anyhow::Result;
+use glam::{UVec2, Vec3, Vec4};
+use serde_json::{Value, json};
+use shadelab_light::{AmbientRule, Brush, LightTerms, Rules, Specular, SpecularVector};
+use shadelab_raster::explain::{Evaluation, Explanation, Stage};
+use shadelab_scene::{Overrides, Scene};
+
+/// `shadelab explain SCENE --pixel X,Y`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The GLIB scene file.
+    scene: PathBuf,
+    /// The pixel as X,Y: X from the left, Y from the top, both from 0.
+    #[arg(long, value_parser = parse_pixel)]
+    pixel: UVec2,
+    /// Image size as WxH (default: the scene's WindowSize).
+    #[arg(long, value_parser = crate::parse_size)]
+    size: Option<UVec2>,
+    /// Override a uniform, slider or lighting parameter: NAME=VALUE.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_pixel(text: &str) -> Result<UVec2, String> {
+    let (x, y) = text.split_once(',').ok_or_else(|| format!("`{text}` is not X,Y, e.g. 300,200"))?;
+    let number = |s: &str| s.trim().parse::<u32>().map_err(|_| format!("`{s}` in `{text}` is not a whole number"));
+    Ok(UVec2::new(number(x)?, number(y)?))
+}
+
+/// Runs the subcommand.
+pub fn run(args: Args) -> Result<()> {
+    let scene = Scene::load(&args.scene, &Overrides::parse(&args.set)?)?;
+    let explanation = shadelab_raster::explain(&scene, args.size, args.pixel)?;
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&to_json(&scene, args.pixel, explanation.as_ref()))?);
+    } else {
+        print!("{}", to_text(&scene, args.pixel, explanation.as_ref()));
+    }
+    Ok(())
+}
+
+fn rules_name(rules: Rules) -> String {
+    let specular = match rules.specular {
+        Specular::Reflection => "reflection specular (R·E)^SH",
+        Specular::HalfAngle => "half-angle specular (N·H)^SH",
+        Specular::Anisotropic(Brush::Tangent) => "anisotropic specular along the tangent",
+        Specular::Anisotropic(Brush::Bitangent) => "anisotropic specular along the bitangent",
+    };
+    let ambient = match rules.ambient {
+        AmbientRule::OpenGl => "OpenGL's ambient (attenuated, spot-scaled)",
+        AmbientRule::Book => "the book's ambient (not attenuated)",
+    };
+    format!("{specular}, {ambient}")
+}
+
+fn v3(v: Vec3) -> String {
+    format!("({:.4}, {:.4}, {:.4})", v.x, v.y, v.z)
+}
+
+fn v4(v: Vec4) -> String {
+    format!("({:.4}, {:.4}, {:.4}, {:.4})", v.x, v.y, v.z, v.w)
+}
+
+fn list(values: &[f32]) -> String {
+    let items: Vec<String> = values.iter().map(|v| format!("{v:.4}")).collect();
+    format!("({})", items.join(", "))
+}
+
+/// The readable form.
+pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -> String {
+    let mut out = String::new();
+    let Some(x) = explanation else {
+        let _ = writeln!(out, "pixel {},{} shows the background {}", pixel.x, pixel.y, v4(scene.background));
+        return out;
+    };
+    let w = &mut out;
+    let _ = writeln!(w, "pixel {},{} of {}×{}: {}", pixel.x, pixel.y, x.size.x, x.size.y, x.label);
+    let side = if x.front_facing { "front" } else { "back" };
+    let _ = writeln!(w, "  triangle {} ({side} face), vertices {:?}, depth {:.6}", x.triangle, x.vertices, x.depth);
+    let program = if x.wireframe { "wireframe (per-vertex colours, smooth)" } else { x.shading.name() };
+    let _ = writeln!(w, "  program {program}: {}", rules_name(x.rules));
+    let _ = writeln!(
+        w,
+        "  weights: perspective-correct {}, screen {}, provoking vertex {}",
+        list(&x.weights.perspective),
+        list(&x.weights.screen),
+        x.vertices[x.provoking]
+    );
+    let _ = writeln!(w, "varyings (interpolated):");
+    for (name, value) in &x.detail.varyings {
+        let _ = writeln!(w, "  {name} = {}", list(value));
+    }
+    for evaluation in &x.detail.evaluations {
+        evaluation_text(w, evaluation);
+    }
+    if let [only] = x.detail.evaluations.as_slice() {
+        let _ = writeln!(w, "colour = the fragment evaluation's = {}", v4(only.breakdown.color));
+    } else {
+        let weighted: Vec4 = x.detail.evaluations.iter().map(|e| e.weight * e.breakdown.color).sum();
+        let _ = writeln!(w, "colour = Σ weight × vertex colour = {} (interpolated: {})", v4(weighted), v4(x.color));
+    }
+    let _ = writeln!(w, "pixel  = {:?} (RGBA8, each channel round(255 × c))", x.rgba8);
+    out
+}
+
+fn evaluation_text(w: &mut String, e: &Evaluation) {
+    let b = &e.breakdown;
+    let side = if e.front { "front" } else { "back" };
+    let _ = match e.stage {
+        Stage::Fragment => writeln!(w, "lighting at the fragment ({side} material):"),
+        Stage::Vertex(i) => writeln!(w, "lighting at vertex {i}, weight {:.4} ({side} material):", e.weight),
+    };
+    let _ = writeln!(w, "  V = {}  N = {}  E = {}", v3(e.point.position), v3(b.n), v3(b.e));
+    if b.t != Vec3::ZERO {
+        let _ = writeln!(w, "  T = {}", v3(b.t));
+    }
+    let _ = writeln!(w, "  emission              {}", v3(b.emission));
+    let _ = writeln!(w, "  global ambient a_m·a  {}", v3(b.scene_ambient));
+    for (i, light) in b.lights.iter().enumerate() {
+        light_text(w, i, light);
+    }
+    let clamped = b.color.truncate();
+    let note = if clamped == b.sum { "" } else { " (clamped to [0, 1])" };
+    let _ = writeln!(w, "  sum {} → {}{note}, alpha {:.4}", v3(b.sum), v3(clamped), b.color.w);
+}
+
+fn light_text(w: &mut String, i: usize, t: &LightTerms) {
+    let distance = t.distance.map_or("directional".to_string(), |d| format!("distance {d:.4}"));
+    let _ = writeln!(w, "  light {i}: L = {} ({distance}), N·L = {:.4}", v3(t.l), t.n_dot_l);
+    let (name, vector, cosine) = match t.specular_vector {
+        SpecularVector::Reflection(r) => ("R", r, "R·E"),
+        SpecularVector::HalfAngle(h) => ("H", h, "N·H"),
+        SpecularVector::Brush(b) => ("T", b, "anisotropic cosine"),
+    };
+    let _ = writeln!(
+        w,
+        "    {name} = {}, {cosine} = {:.4}, max(·, 0)^SH = {:.6}{}",
+        v3(vector),
+        t.specular_cosine,
+        t.specular_power,
+        if t.n_dot_l > 0.0 { "" } else { " (no specular: N·L ≤ 0)" }
+    );
+    let _ = writeln!(
+        w,
+        "    attenuation {:.4}, spot −L·D = {:.4} → spot factor {:.4}",
+        t.attenuation, t.spot_cosine, t.spot
+    );
+    let _ = writeln!(
+        w,
+        "    ambient {} + diffuse {} + specular {} = {}",
+        v3(t.ambient),
+        v3(t.diffuse),
+        v3(t.specular),
+        v3(t.sum())
+    );
+}
+
+fn j3(v: Vec3) -> Value {
+    json!([v.x, v.y, v.z])
+}
+
+fn j4(v: Vec4) -> Value {
+    json!([v.x, v.y, v.z, v.w])
+}
+
+/// The JSON form (schema in docs/explain.md).
+pub fn to_json(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -> Value {
+    let Some(x) = explanation else {
+        return json!({ "pixel": [pixel.x, pixel.y], "hit": null, "color": j4(scene.background) });
+    };
+    let varyings: serde_json::Map<String, Value> =
+        x.detail.varyings.iter().map(|(name, value)| (name.to_string(), json!(value))).collect();
+    let evaluations: Vec<Value> = x.detail.evaluations.iter().map(evaluation_json).collect();
+    json!({
+        "pixel": [pixel.x, pixel.y],
+        "size": [x.size.x, x.size.y],
+        "hit": {
+            "object": x.object,
+            "label": x.label,
+            "triangle": x.triangle,
+            "vertices": x.vertices,
+            "front_facing": x.front_facing,
+            "depth": x.depth,
+            "provoking": x.vertices[x.provoking],
+            "weights": { "perspective": x.weights.perspective, "screen": x.weights.screen },
+        },
+        "program": {
+            "shading": if x.wireframe { "wireframe" } else { x.shading.name() },
+            "specular": match x.rules.specular {
+                Specular::Reflection => "reflection",
+                Specular::HalfAngle => "halfangle",
+                Specular::Anisotropic(Brush::Tangent) => "anisotropic-tangent",
+                Specular::Anisotropic(Brush::Bitangent) => "anisotropic-bitangent",
+            },
+            "ambient": match x.rules.ambient { AmbientRule::OpenGl => "opengl", AmbientRule::Book => "book" },
+        },
+        "varyings": varyings,
+        "evaluations": evaluations,
+        "color": j4(x.color),
+        "rgba8": x.rgba8,
+    })
+}
+
+fn evaluation_json(e: &Evaluation) -> Value {
+    let b = &e.breakdown;
+    let lights: Vec<Value> = b
+        .lights
+        .iter()
+        .map(|t| {
+            let (kind, vector) = match t.specular_vector {
+                SpecularVector::Reflection(r) => ("R", r),
+                SpecularVector::HalfAngle(h) => ("H", h),
+                SpecularVector::Brush(v) => ("T", v),
+            };
+            json!({
+                "L": j3(t.l),
+                "distance": t.distance,
+                "n_dot_l": t.n_dot_l,
+                "specular_vector": { "kind": kind, "value": j3(vector) },
+                "specular_cosine": t.specular_cosine,
+                "specular_power": t.specular_power,
+                "spot_cosine": t.spot_cosine,
+                "attenuation": t.attenuation,
+                "spot": t.spot,
+                "ambient": j3(t.ambient),
+                "diffuse": j3(t.diffuse),
+                "specular": j3(t.specular),
+            })
+        })
+        .collect();
+    json!({
+        "stage": match e.stage { Stage::Fragment => json!("fragment"), Stage::Vertex(i) => json!({ "vertex": i }) },
+        "weight": e.weight,
+        "front": e.front,
+        "V": j3(e.point.position),
+        "N": j3(b.n),
+        "E": j3(b.e),
+        "T": j3(b.t),
+        "emission": j3(b.emission),
+        "global_ambient": j3(b.scene_ambient),
+        "lights": lights,
+        "sum": j3(b.sum),
+        "color": j4(b.color),
+    })
+}

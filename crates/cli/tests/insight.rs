@@ -1,0 +1,105 @@
+//! `shadelab explain` and `shadelab compare` end to end: the explained colour
+//! is the rendered pixel, the JSON has the documented schema
+//! (docs/explain.md), and compare's numbers are the known ones.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn shadelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shadelab")).args(args).current_dir(workspace()).output().unwrap()
+}
+
+fn ok(output: Output) -> String {
+    assert!(output.status.success(), "failed: {}", String::from_utf8_lossy(&output.stderr));
+    String::from_utf8(output.stdout).unwrap()
+}
+
+const SCENE: &str = "crates/raster/tests/data/explain.glib";
+
+#[test]
+fn explain_json_has_the_schema_and_the_rendered_colour() {
+    let dir = tempdir("explain");
+    let png = dir.join("scene.png");
+    ok(shadelab(&["render", SCENE, "-o", png.to_str().unwrap()]));
+    let image = image::open(&png).unwrap().to_rgba8();
+    for (x, y, shading) in [(15, 15, "flat"), (100, 15, "anisotropic"), (20, 45, "spot"), (55, 17, "smooth")] {
+        let text = ok(shadelab(&["explain", SCENE, "--pixel", &format!("{x},{y}"), "--json"]));
+        let json: Value = serde_json::from_str(&text).expect("explain --json prints JSON");
+        assert_eq!(json["program"]["shading"], shading, "pixel {x},{y}");
+        let rgba: Vec<u8> = json["rgba8"].as_array().unwrap().iter().map(|v| v.as_u64().unwrap() as u8).collect();
+        assert_eq!(rgba, image.get_pixel(x, y).0, "pixel {x},{y}");
+        for key in ["object", "label", "triangle", "vertices", "front_facing", "depth", "provoking", "weights"] {
+            assert!(!json["hit"][key].is_null(), "hit.{key} missing at {x},{y}");
+        }
+        let evaluations = json["evaluations"].as_array().unwrap();
+        assert!(!evaluations.is_empty());
+        for evaluation in evaluations {
+            for key in ["stage", "weight", "front", "V", "N", "E", "emission", "global_ambient", "sum", "color"] {
+                assert!(!evaluation[key].is_null(), "evaluation.{key} missing at {x},{y}");
+            }
+            let light = &evaluation["lights"][0];
+            for key in ["L", "n_dot_l", "specular_vector", "specular_power", "attenuation", "spot", "diffuse"] {
+                assert!(!light[key].is_null(), "lights[0].{key} missing at {x},{y}");
+            }
+        }
+    }
+    let background = ok(shadelab(&["explain", SCENE, "--pixel", "60,45", "--json"]));
+    let json: Value = serde_json::from_str(&background).unwrap();
+    assert!(json["hit"].is_null());
+}
+
+#[test]
+fn explain_text_shows_the_equation() {
+    let text = ok(shadelab(&["explain", SCENE, "--pixel", "100,15"]));
+    for needle in ["Sphere (line", "program anisotropic", "light 0: L =", "N·L =", "attenuation", "pixel  = ["] {
+        assert!(text.contains(needle), "`{needle}` missing from:\n{text}");
+    }
+    let error = shadelab(&["explain", SCENE, "--pixel", "500,1"]);
+    assert!(!error.status.success());
+    assert!(String::from_utf8_lossy(&error.stderr).contains("outside the 120×64 image"));
+}
+
+#[test]
+fn compare_of_a_scene_with_itself_is_zero_and_of_two_known_images_known() {
+    let dir = tempdir("compare");
+    let out = dir.join("same.png");
+    let same = ok(shadelab(&["compare", SCENE, SCENE, "-o", out.to_str().unwrap()]));
+    assert!(same.contains("max difference   0 / 255"), "{same}");
+    assert!(same.contains("PSNR             ∞"), "{same}");
+    assert!(same.contains("above threshold  0 of 7680 pixels"), "{same}");
+    let sheet = image::open(&out).unwrap();
+    assert_eq!((sheet.width(), sheet.height()), (3 * 120 + 8, 64));
+
+    // Two 2×1 images: pixel 0 differs by (10, 0, 0), pixel 1 by (0, 0, 1).
+    let a = dir.join("a.png");
+    let b = dir.join("b.png");
+    image::save_buffer(&a, &[100, 100, 100, 255, 50, 50, 50, 255], 2, 1, image::ExtendedColorType::Rgba8).unwrap();
+    image::save_buffer(&b, &[110, 100, 100, 255, 50, 50, 51, 255], 2, 1, image::ExtendedColorType::Rgba8).unwrap();
+    let known = ok(shadelab(&["compare", a.to_str().unwrap(), b.to_str().unwrap(), "-o", out.to_str().unwrap()]));
+    // mean = 11 / 6 channels; mse = 101 / 6; PSNR = 10 log10(255² · 6 / 101) = 35.87 dB.
+    assert!(known.contains("max difference   10 / 255"), "{known}");
+    assert!(known.contains("mean difference  1.8333"), "{known}");
+    assert!(known.contains("PSNR             35.87 dB"), "{known}");
+    assert!(known.contains("above threshold  1 of 2 pixels (50.000%)"), "{known}");
+}
+
+#[test]
+fn compare_shading_b_differs_from_a() {
+    let dir = tempdir("compare-shading");
+    let out = dir.join("flat-vs-phong.png");
+    let text =
+        ok(shadelab(&["compare", SCENE, "-o", out.to_str().unwrap(), "--shading-a", "flat", "--shading-b", "phong"]));
+    assert!(!text.contains("max difference   0 / 255"), "{text}");
+}
+
+fn tempdir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("shadelab-test-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}

@@ -1,0 +1,253 @@
+//! Explaining one pixel (`shadelab explain`): which object and triangle it
+//! shows, the varyings the rasterizer interpolated there, and the lighting
+//! equation term by term, from `shadelab_light::breakdown` — the same
+//! evaluation the programs run, so the explained colour is the rendered one.
+//!
+//! The scene is drawn exactly as [`render`](crate::render()) draws it, with
+//! each program wrapped in a probe that watches one pixel: every fragment the
+//! program shades there is recorded with its varyings. The fragment that
+//! holds the pixel at the end is the first one drawn at the final depth
+//! (depth test `less`: a later fragment at the same depth loses).
+//!
+//! Per-fragment programs explain with one evaluation at the fragment;
+//! per-vertex programs with the evaluations at the triangle's three vertices
+//! and the weights the colour was interpolated with (flat: the provoking
+//! vertex with weight 1).
+
+use std::sync::Mutex;
+
+use glam::{UVec2, Vec2, Vec3, Vec4};
+use shadelab_light::{Breakdown, Rules, SurfacePoint};
+use shadelab_scene::{Scene, Shading};
+
+use crate::pipeline::{DrawState, DrawStats, Fragment, Program, Provoking, Weights, draw};
+use crate::render::{Pass, RenderError, RenderOptions, check, checked_size, draw_scene, object_program};
+use crate::{Target, to_rgba8};
+
+/// Where a fragment lies in its triangle, for [`Explain::explain`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Site {
+    /// The fragment.
+    pub fragment: Fragment,
+    /// The triangle's three vertices, as indices into the draw's vertex range.
+    pub vertices: [u32; 3],
+    /// The fragment's weights, recomputed from the vertices' clip positions
+    /// (the rasterizer's own, from snapped coordinates, differ in the last bits).
+    pub weights: Weights,
+    /// Which of the three is the provoking vertex.
+    pub provoking: usize,
+}
+
+/// Where a lighting evaluation ran.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// In the fragment stage, at the fragment.
+    Fragment,
+    /// In the vertex stage, at this mesh vertex.
+    Vertex(u32),
+}
+
+/// One evaluation of the lighting equation that went into the pixel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Evaluation {
+    /// Where it ran.
+    pub stage: Stage,
+    /// Its weight in the pixel's colour (1 for a fragment evaluation).
+    pub weight: f32,
+    /// The point lit, in eye space, as the program passed it (before the
+    /// normal is normalized or flipped for a back face).
+    pub point: SurfacePoint,
+    /// Which side was lit (the back with two-sided lighting on a back face).
+    pub front: bool,
+    /// Every term.
+    pub breakdown: Breakdown,
+}
+
+/// What a program tells about one of its fragments.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Detail {
+    /// The interpolated varyings, by their GLSL names, as the fragment stage saw them.
+    pub varyings: Vec<(&'static str, Vec<f32>)>,
+    /// The lighting evaluations the colour came from.
+    pub evaluations: Vec<Evaluation>,
+}
+
+/// A program that can say how it coloured a fragment.
+pub trait Explain: Program {
+    /// The varyings and lighting evaluations behind `varyings` at `site`.
+    fn explain(&self, site: &Site, varyings: &Self::Varyings) -> Detail;
+
+    /// The mesh vertex that draw vertex `index` is (programs that de-index
+    /// the mesh map it back).
+    fn mesh_vertex(&self, index: u32) -> u32 {
+        index
+    }
+}
+
+/// The explanation of one pixel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Explanation {
+    /// The pixel, x from the left and y from the top of the image.
+    pub pixel: UVec2,
+    /// The image size.
+    pub size: UVec2,
+    /// Index of the object in `Scene::objects`.
+    pub object: usize,
+    /// The object's label (`"Teapot (line 12)"`).
+    pub label: String,
+    /// The program that shaded it.
+    pub shading: Shading,
+    /// Whether it was drawn as a wireframe (`WireTeapot`: per-vertex
+    /// colours, smooth, fragments away from the edges discarded).
+    pub wireframe: bool,
+    /// The rules it followed.
+    pub rules: Rules,
+    /// Index of the triangle in the mesh.
+    pub triangle: u32,
+    /// The triangle's mesh vertices.
+    pub vertices: [u32; 3],
+    /// The fragment's weights in the triangle.
+    pub weights: Weights,
+    /// Which of the three vertices is the provoking one.
+    pub provoking: usize,
+    /// Window depth in [0, 1].
+    pub depth: f32,
+    /// Whether the triangle faces the viewer.
+    pub front_facing: bool,
+    /// The program's varyings and evaluations.
+    pub detail: Detail,
+    /// The colour the fragment stage returned.
+    pub color: Vec4,
+    /// That colour as the image stores it.
+    pub rgba8: [u8; 4],
+}
+
+/// Explains pixel `pixel` (x from the left, y from the top) of `scene`
+/// rendered at `size` (default: its `WindowSize`) with one sample per pixel.
+/// `None` when the pixel shows the background.
+pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Option<Explanation>, RenderError> {
+    check(scene)?;
+    let (size, _) = checked_size(scene, &RenderOptions { size, samples: 1 })?;
+    if pixel.x >= size.x || pixel.y >= size.y {
+        return Err(RenderError::Pixel { x: pixel.x, y: pixel.y, width: size.x, height: size.y });
+    }
+    // Window coordinates: y up, pixel centres at .5.
+    let window = Vec2::new(pixel.x as f32 + 0.5, (size.y - pixel.y) as f32 - 0.5);
+    let mut probe = ProbePass { target: Target::new(size.x, size.y, scene.background), window, found: Vec::new() };
+    draw_scene(scene, size, &mut probe);
+    let depth = probe.target.depth(pixel.x, pixel.y);
+    let Some(found) = probe.found.into_iter().find(|f| f.site.fragment.depth == depth) else {
+        return Ok(None);
+    };
+    let (shading, rules) = object_program(scene, found.object);
+    Ok(Some(Explanation {
+        pixel,
+        size,
+        object: found.object,
+        label: scene.objects[found.object].label.clone(),
+        shading,
+        wireframe: scene.objects[found.object].wireframe,
+        rules,
+        triangle: found.site.fragment.primitive,
+        vertices: found.mesh_vertices,
+        weights: found.site.weights,
+        provoking: found.site.provoking,
+        depth,
+        front_facing: found.site.fragment.front_facing,
+        detail: found.detail,
+        color: found.color,
+        rgba8: to_rgba8(found.color),
+    }))
+}
+
+/// A fragment shaded at the watched pixel.
+struct Found {
+    object: usize,
+    site: Site,
+    mesh_vertices: [u32; 3],
+    detail: Detail,
+    color: Vec4,
+}
+
+/// The pass that draws the scene with every program wrapped in a [`Probe`].
+struct ProbePass {
+    target: Target,
+    window: Vec2,
+    found: Vec<Found>,
+}
+
+impl Pass for ProbePass {
+    fn target(&mut self) -> &mut Target {
+        &mut self.target
+    }
+
+    fn draw<P: Explain>(
+        &mut self,
+        object: usize,
+        state: &DrawState,
+        program: &P,
+        vertices: u32,
+        indices: &[u32],
+    ) -> DrawStats {
+        let probe = Probe { program, window: self.window, seen: Mutex::new(Vec::new()) };
+        let stats = draw(&mut self.target, state, &probe, vertices, indices);
+        let viewport = Vec2::new(self.target.width() as f32, self.target.height() as f32);
+        let seen = probe.seen.into_inner().unwrap_or_else(|poisoned| poisoned.into_inner());
+        for (fragment, varyings, color) in seen {
+            let first = fragment.primitive as usize * 3;
+            let corners = [indices[first], indices[first + 1], indices[first + 2]];
+            let clip = corners.map(|i| program.vertex(i).0);
+            let provoking = match state.provoking {
+                Provoking::First => 0,
+                Provoking::Last => 2,
+            };
+            let site =
+                Site { fragment, vertices: corners, weights: weights_at(clip, fragment.position, viewport), provoking };
+            let detail = program.explain(&site, &varyings);
+            let mesh_vertices = corners.map(|i| program.mesh_vertex(i));
+            self.found.push(Found { object, site, mesh_vertices, detail, color });
+        }
+        stats
+    }
+}
+
+/// A program that records the fragments it shades at one window position.
+struct Probe<'p, P: Program> {
+    program: &'p P,
+    window: Vec2,
+    seen: Mutex<Vec<(Fragment, P::Varyings, Vec4)>>,
+}
+
+impl<P: Program> Program for Probe<'_, P> {
+    type Varyings = P::Varyings;
+    const MAY_DISCARD: bool = P::MAY_DISCARD;
+
+    fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
+        self.program.vertex(index)
+    }
+
+    fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4> {
+        let color = self.program.fragment(fragment, varyings)?;
+        if fragment.position == self.window {
+            let mut seen = self.seen.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+            seen.push((*fragment, *varyings, color));
+        }
+        Some(color)
+    }
+}
+
+/// The weights of window position `window` in the triangle with clip-space
+/// corners `clip`, from homogeneous coordinates (valid for clipped triangles
+/// too): the perspective-correct weights `b` solve `Σ b_i (x_i − p_x w_i) = 0`,
+/// `Σ b_i (y_i − p_y w_i) = 0`, `Σ b_i = 1` with `p` in normalized device
+/// coordinates; the screen-space weights are `∝ b_i w_i`.
+fn weights_at(clip: [Vec4; 3], window: Vec2, viewport: Vec2) -> Weights {
+    let ndc = window / viewport * 2.0 - 1.0;
+    let rx = Vec3::new(clip[0].x - ndc.x * clip[0].w, clip[1].x - ndc.x * clip[1].w, clip[2].x - ndc.x * clip[2].w);
+    let ry = Vec3::new(clip[0].y - ndc.y * clip[0].w, clip[1].y - ndc.y * clip[1].w, clip[2].y - ndc.y * clip[2].w);
+    let b = rx.cross(ry);
+    let b = b / (b.x + b.y + b.z);
+    let s = b * Vec3::new(clip[0].w, clip[1].w, clip[2].w);
+    let s = s / (s.x + s.y + s.z);
+    Weights { screen: s.to_array(), perspective: b.to_array() }
+}

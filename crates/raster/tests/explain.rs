@@ -1,0 +1,73 @@
+//! `explain` against `render`: on a scene with one object per built-in
+//! program (tests/data/explain.glib), the explanation of a pixel must give
+//! exactly the rendered pixel, its single fragment evaluation must be the
+//! colour to the bit, and a per-vertex program's weighted vertex colours must
+//! sum to the interpolated colour.
+
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+
+use glam::{UVec2, Vec4};
+use shadelab_raster::explain::Stage;
+use shadelab_raster::{RenderError, RenderOptions, explain, render, to_rgba8};
+use shadelab_scene::{Overrides, Scene};
+
+fn scene() -> Scene {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/explain.glib");
+    Scene::load(&path, &Overrides::default()).expect("test scene loads")
+}
+
+#[test]
+fn every_explained_pixel_is_the_rendered_pixel() {
+    let scene = scene();
+    let image = render(&scene, &RenderOptions::default()).unwrap();
+    let (width, height) = (image.width(), image.height());
+    let mut programs = BTreeSet::new();
+    let mut explained = 0;
+    for y in (1..height).step_by(3) {
+        for x in (1..width).step_by(3) {
+            let pixel = image.pixel(x, y);
+            let Some(e) = explain(&scene, None, UVec2::new(x, y)).unwrap() else {
+                assert_eq!(pixel, to_rgba8(scene.background), "pixel {x},{y} explained as background");
+                continue;
+            };
+            explained += 1;
+            assert_eq!(e.rgba8, pixel, "pixel {x},{y}: {} ({:?})", e.label, e.shading);
+            programs.insert(if e.wireframe { "wireframe" } else { e.shading.name() });
+            match e.detail.evaluations.as_slice() {
+                [one] => {
+                    assert_eq!(one.stage, Stage::Fragment);
+                    assert_eq!(one.breakdown.color, e.color, "pixel {x},{y}: breakdown differs from the fragment");
+                }
+                three => {
+                    assert_eq!(three.len(), 3, "pixel {x},{y}");
+                    let weighted: Vec4 = three.iter().map(|v| v.weight * v.breakdown.color).sum();
+                    let error = (weighted - e.color).abs().max_element();
+                    assert!(error < 2e-3, "pixel {x},{y}: Σ w·c = {weighted} but the fragment has {}", e.color);
+                    let weights: f32 = three.iter().map(|v| v.weight).sum();
+                    assert!((weights - 1.0).abs() < 1e-4, "pixel {x},{y}: weights sum to {weights}");
+                }
+            }
+        }
+    }
+    let expected = ["anisotropic", "exact", "fixedfunction", "flat", "phong", "smooth", "spot", "wireframe"];
+    assert_eq!(programs, expected.into_iter().collect(), "every built-in program explained");
+    assert!(explained > 150, "only {explained} pixels hit an object");
+}
+
+#[test]
+fn a_back_face_is_explained_with_the_back_material() {
+    let scene = scene();
+    // The spot quad is turned away from the viewer, and two-sided lighting is on.
+    let e = explain(&scene, None, UVec2::new(20, 45)).unwrap().expect("the quad covers this pixel");
+    assert!(!e.front_facing);
+    assert!(e.detail.evaluations.iter().all(|v| !v.front));
+}
+
+#[test]
+fn a_pixel_outside_the_image_is_an_error() {
+    let scene = scene();
+    let error = explain(&scene, None, UVec2::new(120, 0)).unwrap_err();
+    assert_eq!(error, RenderError::Pixel { x: 120, y: 0, width: 120, height: 64 });
+    assert!(error.to_string().contains("outside the 120×64 image"));
+}
