@@ -115,9 +115,11 @@ struct Side<'a> {
 }
 
 /// An RGBA8 image.
-struct Image {
-    rgba: Vec<u8>,
-    size: UVec2,
+pub struct Image {
+    /// The pixels, top row first.
+    pub rgba: Vec<u8>,
+    /// Its size.
+    pub size: UVec2,
 }
 
 /// Runs the subcommand.
@@ -191,7 +193,7 @@ fn load(side: &Side, options: &RenderOptions) -> Result<Image> {
 }
 
 /// A | B | heat map, with a 4-pixel dark grey gutter between them.
-fn side_by_side(a: &Image, b: &Image) -> Image {
+pub fn side_by_side(a: &Image, b: &Image) -> Image {
     const GUTTER: u32 = 4;
     let heat = heat_map(&a.rgba, &b.rgba);
     let (w, h) = (a.size.x, a.size.y);

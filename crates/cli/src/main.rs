@@ -16,6 +16,7 @@ use shadelab_scene::Overrides;
 use shadelab_scene::Scene;
 
 mod compare;
+mod experiment;
 mod explain;
 
 #[derive(Parser)]
@@ -45,6 +46,8 @@ enum Command {
     Explain(explain::Args),
     /// Render two scenes (or one scene two ways) side by side with a heat map of their difference.
     Compare(compare::Args),
+    /// The chapter's exercises as experiments: granularity (exercise 1), shininess (exercise 2).
+    Experiment(experiment::Args),
     /// Render a scene repeatedly and report the time per frame.
     Bench {
         /// The GLIB scene file.
@@ -120,6 +123,7 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Explain(args) => explain::run(args),
         Command::Compare(args) => compare::run(args),
+        Command::Experiment(args) => experiment::run(args),
         Command::Bench { scene: path, frames, common } => {
             let (scene, options) = prepare(&path, &common)?;
             if frames == 0 {

@@ -103,3 +103,50 @@ fn tempdir(name: &str) -> PathBuf {
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
+
+#[test]
+fn the_granularity_experiment_writes_its_csv_plot_and_sheet() {
+    let dir = tempdir("granularity");
+    let text = ok(shadelab(&[
+        "experiment",
+        "granularity",
+        "examples/granularity-teapot.glib",
+        "--ladder",
+        "1,4,16",
+        "--size",
+        "48x48",
+        "-o",
+        dir.to_str().unwrap(),
+    ]));
+    assert!(text.contains("varying teapot1.granularity"), "{text}");
+    let csv = std::fs::read_to_string(dir.join("granularity.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().collect();
+    assert_eq!(rows.len(), 4, "{csv}");
+    assert!(rows[0].starts_with("granularity,triangles,max_difference"));
+    // Granularity 1 is 32 patches × 2 triangles; the mean difference falls as it grows.
+    assert!(rows[1].starts_with("1,64,"), "{csv}");
+    let mean = |row: &str| row.split(',').nth(3).unwrap().parse::<f64>().unwrap();
+    assert!(mean(rows[3]) < mean(rows[1]), "{csv}");
+    let svg = std::fs::read_to_string(dir.join("granularity.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("Gouraud against Phong"));
+    let sheet = image::open(dir.join("granularity.png")).unwrap();
+    assert_eq!((sheet.width(), sheet.height()), (3 * 48 + 8, 3 * 48 + 8));
+    let leftovers: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+        .collect();
+    assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+}
+
+#[test]
+fn the_shininess_experiment_finds_about_four_times() {
+    let dir = tempdir("shininess");
+    let text = ok(shadelab(&["experiment", "shininess", "--exponents", "32,128", "-o", dir.to_str().unwrap()]));
+    let csv = std::fs::read_to_string(dir.join("shininess.csv")).unwrap();
+    for row in csv.lines().skip(1) {
+        let ratio: f64 = row.split(',').nth(3).unwrap().parse().unwrap();
+        assert!((ratio - 4.0).abs() < 0.1, "{row}");
+    }
+    assert!(text.contains("s' = 4 cos(α/2) s = 4.000 s"), "{text}");
+}
