@@ -20,7 +20,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use shadelab_golden::compare;
 use shadelab_light::terms;
-use shadelab_raster::{RenderOptions, render};
+use shadelab_raster::{RenderOptions, render, write_atomic, write_png_atomic};
 use shadelab_scene::{Overrides, ProgramSource, Scene, Shading};
 
 use crate::compare::{Image, side_by_side};
@@ -93,16 +93,6 @@ fn progress(len: usize, what: &str) -> ProgressBar {
     );
     bar.set_message(what.to_string());
     bar
-}
-
-/// Writes `bytes` to `path` through a temporary file in the same folder.
-fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    let name = path.file_name().map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-    let temp = dir.join(format!(".{name}.{}.tmp", std::process::id()));
-    std::fs::write(&temp, bytes).with_context(|| format!("cannot write {}", temp.display()))?;
-    std::fs::rename(&temp, path).with_context(|| format!("cannot write {}", path.display()))
 }
 
 /// One rung of the granularity ladder.
@@ -203,18 +193,10 @@ fn granularity(
     }
     let svg = granularity_plot(&rungs, criterion)?;
     let contact = stack(&sheet);
-    let mut png = Vec::new();
-    image::write_buffer_with_format(
-        &mut std::io::Cursor::new(&mut png),
-        &contact.rgba,
-        contact.size.x,
-        contact.size.y,
-        image::ExtendedColorType::Rgba8,
-        image::ImageFormat::Png,
-    )?;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     write_atomic(&out.join("granularity.csv"), csv.as_bytes())?;
     write_atomic(&out.join("granularity.svg"), svg.as_bytes())?;
-    write_atomic(&out.join("granularity.png"), &png)?;
+    write_png_atomic(&out.join("granularity.png"), &contact.rgba, contact.size.x, contact.size.y)?;
 
     println!("scene {} at {}×{}, varying {parameter}", path.display(), size.x, size.y);
     println!("granularity  triangles   max  mean     PSNR    >{level}/255");
@@ -417,6 +399,7 @@ fn shininess(light_angle: f32, exponents: &[f32], out: &Path) -> Result<()> {
         csv += &format!("{s},{area:.6},{m:.3},{:.4}\n", m / s);
     }
     let svg = shininess_plot(&points, &fit, light_angle)?;
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     write_atomic(&out.join("shininess.csv"), csv.as_bytes())?;
     write_atomic(&out.join("shininess.svg"), svg.as_bytes())?;
 

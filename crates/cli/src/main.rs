@@ -18,6 +18,8 @@ use shadelab_scene::Scene;
 mod compare;
 mod experiment;
 mod explain;
+#[cfg(feature = "viewer")]
+mod view;
 
 #[derive(Parser)]
 #[command(
@@ -48,6 +50,9 @@ enum Command {
     Compare(compare::Args),
     /// The chapter's exercises as experiments: granularity (exercise 1), shininess (exercise 2).
     Experiment(experiment::Args),
+    /// Open the interactive viewer: sliders, live reload, compare, explain on click.
+    #[cfg(feature = "viewer")]
+    View(view::Args),
     /// Render a scene repeatedly and report the time per frame.
     Bench {
         /// The GLIB scene file.
@@ -124,6 +129,8 @@ fn run(cli: Cli) -> Result<()> {
         Command::Explain(args) => explain::run(args),
         Command::Compare(args) => compare::run(args),
         Command::Experiment(args) => experiment::run(args),
+        #[cfg(feature = "viewer")]
+        Command::View(args) => view::run(args),
         Command::Bench { scene: path, frames, common } => {
             let (scene, options) = prepare(&path, &common)?;
             if frames == 0 {

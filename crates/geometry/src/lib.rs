@@ -54,5 +54,5 @@ pub use obj::{ObjOptions, load_obj, parse_obj, parse_obj_bytes};
 pub use shapes::{QuadPlane, cone, cube, cylinder, disk, quad};
 pub use sphere::{SphereTangent, sphere};
 pub use surface::Surface;
-pub use teapot::{TEAPOT_PATCH_COUNT, teapot};
+pub use teapot::{TEAPOT_PATCH_COUNT, TeapotPatch, teapot, teapot_patches};
 pub use torus::torus;

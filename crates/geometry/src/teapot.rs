@@ -210,6 +210,24 @@ struct Patch {
     flipped: bool,
 }
 
+/// One of the teapot's patches as the GPU's exact shading needs it: its
+/// control points in Newell's Z-up frame, row by row (`points[4 * row +
+/// column]`), and whether its `∂P/∂u × ∂P/∂v` points inward (then the
+/// outward normal is the negated cross product, as [`teapot`]'s normals are).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TeapotPatch {
+    /// Control points, row by row, Z up (the mesh turns them to Y up).
+    pub points: [Vec3; 16],
+    /// Whether the patch's derivative cross product points inward.
+    pub flipped: bool,
+}
+
+/// The 32 patches in the order of the mesh's patch numbers
+/// ([`Mesh::patches`](crate::Mesh)).
+pub fn teapot_patches() -> Vec<TeapotPatch> {
+    patches().iter().map(|p| TeapotPatch { points: p.cp, flipped: p.flipped }).collect()
+}
+
 /// The 32 patches, built once.
 fn patches() -> &'static [Patch] {
     static PATCHES_READY: OnceLock<Vec<Patch>> = OnceLock::new();

@@ -100,23 +100,31 @@ impl Target {
 /// Writes RGBA8 pixels as a PNG at `path` atomically (temporary file, then
 /// rename).
 pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Result<(), crate::RasterError> {
+    let mut png = Vec::new();
+    image::write_buffer_with_format(
+        &mut std::io::Cursor::new(&mut png),
+        rgba,
+        width,
+        height,
+        image::ExtendedColorType::Rgba8,
+        image::ImageFormat::Png,
+    )
+    .map_err(|e| crate::RasterError::Write { path: path.to_path_buf(), source: std::io::Error::other(e) })?;
+    write_atomic(path, &png)
+}
+
+/// Writes `bytes` to `path` atomically: into a temporary file beside it,
+/// synced, then renamed over it, so that a crash or an interruption never
+/// leaves a half-written file (the temporary is removed on failure).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), crate::RasterError> {
     let error = |source: std::io::Error| crate::RasterError::Write { path: path.to_path_buf(), source };
     let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let name = path.file_name().ok_or_else(|| error(std::io::Error::other("not a file name")))?;
     let temporary = dir.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
     let result = (|| {
-        let file = std::fs::File::create(&temporary)?;
-        let mut writer = std::io::BufWriter::new(file);
-        image::write_buffer_with_format(
-            &mut writer,
-            rgba,
-            width,
-            height,
-            image::ExtendedColorType::Rgba8,
-            image::ImageFormat::Png,
-        )
-        .map_err(std::io::Error::other)?;
-        let file = writer.into_inner().map_err(|e| e.into_error())?;
+        use std::io::Write as _;
+        let mut file = std::fs::File::create(&temporary)?;
+        file.write_all(bytes)?;
         file.sync_all()?;
         std::fs::rename(&temporary, path)
     })();

@@ -1,0 +1,72 @@
+//! `shadelab view`: glman's window — the scene, a slider for every
+//! parameter, live reload, compare mode, save and explain-on-click.
+//!
+//! | module | owns |
+//! | --- | --- |
+//! | [`session`] | the GLIB file, the values changed, reload keeping the last good scene, saving back |
+//! | [`app`] | the window's contents: image, panel, mouse and keys, compare, screenshots |
+//!
+//! The window is eframe's, drawn by egui on wgpu; the image is rendered by
+//! the CPU renderer.
+
+pub mod app;
+pub mod session;
+
+#[cfg(test)]
+mod tests;
+
+use std::path::PathBuf;
+
+use anyhow::{Result, anyhow};
+use eframe::egui;
+
+use app::{Backend, Viewer};
+use session::Session;
+
+/// `shadelab view SCENE.glib`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// The GLIB scene file.
+    scene: PathBuf,
+    /// Start with these values: NAME=VALUE.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// Close the window after this many frames (for tests and scripts; the
+    /// window then redraws continuously).
+    #[arg(long, value_name = "N")]
+    exit_after_frames: Option<u64>,
+}
+
+/// Opens the window and runs until it is closed.
+pub fn run(args: Args) -> Result<()> {
+    let session = Session::open(&args.scene, &args.set)?;
+    let size = session.scene.window_size.as_vec2();
+    let scale = (900.0 / size.max_element()).min(1.0);
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title(format!("shadelab — {}", args.scene.display()))
+            .with_inner_size([size.x * scale + 340.0, size.y * scale + 40.0]),
+        renderer: eframe::Renderer::Wgpu,
+        ..Default::default()
+    };
+    let exit_after = args.exit_after_frames;
+    eframe::run_native(
+        "shadelab",
+        options,
+        Box::new(move |cc| {
+            let mut viewer = Viewer::new(session, Backend::Cpu, None);
+            viewer.exit_after = exit_after;
+            viewer.watch(&cc.egui_ctx);
+            Ok(Box::new(Window(viewer)))
+        }),
+    )
+    .map_err(|e| anyhow!("the window could not open: {e}"))
+}
+
+struct Window(Viewer);
+
+impl eframe::App for Window {
+    fn ui(&mut self, ui: &mut egui::Ui, _: &mut eframe::Frame) {
+        self.0.show(ui);
+    }
+}

@@ -1,0 +1,123 @@
+//! The viewer's logic in egui_kittest's harness: a slider for every
+//! parameter, a slider that changes the image, a broken edit that keeps the
+//! last image, save that writes back only what changed, compare and explain.
+
+use std::path::{Path, PathBuf};
+
+use eframe::egui;
+use egui::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+
+use super::app::{Backend, Viewer};
+use super::session::Session;
+
+fn copy_example(name: &str, test: &str) -> PathBuf {
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
+    let dir = std::env::temp_dir().join(format!("shadelab-viewer-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::copy(source, &path).unwrap();
+    path
+}
+
+fn harness(path: &Path) -> Harness<'static, Viewer> {
+    let viewer = Viewer::new(Session::open(path, &[]).unwrap(), Backend::Cpu, None);
+    let mut harness = Harness::builder()
+        .with_size(egui::Vec2::new(900.0, 600.0))
+        .build_ui_state(|ui, viewer: &mut Viewer| viewer.show(ui), viewer);
+    harness.run();
+    harness
+}
+
+fn image(harness: &Harness<'_, Viewer>) -> Vec<u8> {
+    harness.state().shown().first().expect("an image is shown").rgba.clone()
+}
+
+#[test]
+fn every_parameter_of_an_example_has_a_widget() {
+    let path = copy_example("phong-teapot.glib", "widgets");
+    let harness = harness(&path);
+    for slider in ["uKa", "uKd", "uKs", "uShininess", "uLightX", "uLightY", "uLightZ"] {
+        harness.get_by_role_and_label(Role::Slider, slider);
+    }
+    harness.get_by_label_contains("uSpecularColor");
+    assert_eq!(harness.state().session.parameters().len(), 8);
+    assert!(harness.state().renders >= 1);
+}
+
+#[test]
+fn dragging_a_slider_changes_the_image() {
+    let path = copy_example("phong-teapot.glib", "drag");
+    let mut harness = harness(&path);
+    let before = image(&harness);
+    let renders = harness.state().renders;
+    harness.get_by_role_and_label(Role::Slider, "uShininess").set_value_accesskit(8.0);
+    harness.run();
+    assert!(harness.state().renders > renders, "no new render");
+    assert_ne!(image(&harness), before, "the image did not change");
+    // A frame with nothing changed renders nothing.
+    let renders = harness.state().renders;
+    harness.run();
+    assert_eq!(harness.state().renders, renders);
+}
+
+#[test]
+fn a_broken_edit_shows_its_error_and_keeps_the_last_image() {
+    let path = copy_example("phong-teapot.glib", "broken");
+    let mut harness = harness(&path);
+    let before = image(&harness);
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(&path, text.replace("Teapot 16", "Teapott 16")).unwrap();
+    harness.state_mut().session.reload();
+    harness.run();
+    let error = harness.state().session.error.clone().expect("the error is kept");
+    assert!(error.contains("Teapott"), "{error}");
+    harness.get_by_label_contains("Teapott");
+    assert_eq!(image(&harness), before, "the last good image stays");
+    std::fs::write(&path, text).unwrap();
+    harness.state_mut().session.reload();
+    harness.run();
+    assert!(harness.state().session.error.is_none());
+}
+
+#[test]
+fn save_writes_back_only_the_changed_values() {
+    let path = copy_example("phong-teapot.glib", "save");
+    let original = std::fs::read_to_string(&path).unwrap();
+    let mut harness = harness(&path);
+    harness.get_by_role_and_label(Role::Slider, "uKd").set_value_accesskit(0.45);
+    harness.run();
+    harness.get_by_label("Save").click();
+    harness.run();
+    let saved = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(saved, original.replace("uKd <0. .7 1.>", "uKd <0. 0.45 1.>"));
+    assert!(harness.state().status.starts_with("saved 1 value"), "{}", harness.state().status);
+}
+
+#[test]
+fn compare_mode_shows_two_halves_and_their_difference() {
+    let path = copy_example("specular-half-angle-vs-reflection.glib", "compare");
+    let mut harness = harness(&path);
+    harness.state_mut().toggle_compare();
+    harness.run();
+    let shown = harness.state().shown();
+    assert_eq!(shown.len(), 2);
+    assert_ne!(shown[0].rgba, shown[1].rgba, "half-angle and reflection look the same");
+    harness.state_mut().difference = true;
+    harness.run();
+    let heat = &harness.state().shown()[1].rgba;
+    assert!(heat.chunks_exact(4).any(|p| p[0] > 0 || p[2] > 0), "the heat map is black");
+}
+
+#[test]
+fn clicking_the_image_explains_the_pixel() {
+    let path = copy_example("phong-teapot.glib", "explain");
+    let mut harness = harness(&path);
+    let size = harness.state().shown()[0].size;
+    harness.state_mut().explain(0, size / 2, size);
+    harness.run();
+    let text = harness.state().explanation.clone().unwrap();
+    assert!(text.contains("Teapot") && text.contains("light 0"), "{text}");
+    harness.get_by_label_contains("lighting at the fragment");
+}
