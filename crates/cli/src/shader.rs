@@ -1,0 +1,176 @@
+//! `shadelab shader`: glman-style GLSL pairs checked and exported.
+//!
+//! `check` runs a vertex + fragment pair through `shadelab_glsl::translate`
+//! (the same path the GPU renderer takes) and prints what the program reads
+//! — attributes, user uniforms with their std140 offsets, linked varyings,
+//! the built-in state — or the first error at the user's file:line:col.
+//! `export --wgsl` writes each translated stage as a WGSL file, with a header
+//! naming the bindings and locations the runtime must provide.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use shadelab_glsl::{Program, Reflection, Source};
+
+/// `shadelab shader …`.
+#[derive(clap::Args)]
+pub struct Args {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(clap::Subcommand)]
+enum Command {
+    /// Translate and validate a vertex + fragment pair, and report the uniforms, attributes and varyings.
+    Check {
+        /// The vertex shader (.vert).
+        vertex: PathBuf,
+        /// The fragment shader (.frag).
+        fragment: PathBuf,
+        /// Also print the generated Vulkan-style GLSL of both stages.
+        #[arg(long)]
+        glsl: bool,
+    },
+    /// Write the translated pair as WGSL, one file per stage (NAME.vert.wgsl, NAME.frag.wgsl).
+    Export {
+        /// Write WGSL (the only format so far; required, so that later formats stay explicit).
+        #[arg(long)]
+        wgsl: bool,
+        /// The vertex shader (.vert).
+        vertex: PathBuf,
+        /// The fragment shader (.frag).
+        fragment: PathBuf,
+        /// The folder to write into (default: the current one).
+        #[arg(short = 'o', long = "output", value_name = "DIR", default_value = ".")]
+        output: PathBuf,
+    },
+}
+
+/// Runs a `shader` subcommand.
+pub fn run(args: Args) -> Result<()> {
+    match args.command {
+        Command::Check { vertex, fragment, glsl } => {
+            let program = load(&vertex, &fragment)?;
+            print!("{}", report(&vertex, &fragment, &program.reflection));
+            if glsl {
+                println!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
+                println!("// ==== {} (generated) ====\n{}", fragment.display(), program.fragment.glsl);
+            }
+            Ok(())
+        }
+        Command::Export { wgsl, vertex, fragment, output } => {
+            if !wgsl {
+                bail!("say which format to export: --wgsl");
+            }
+            let program = load(&vertex, &fragment)?;
+            std::fs::create_dir_all(&output).with_context(|| format!("cannot create {}", output.display()))?;
+            let header = bindings_comment(&program.reflection);
+            for (path, stage) in [(&vertex, &program.vertex), (&fragment, &program.fragment)] {
+                let name =
+                    path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "shader".into());
+                let target = output.join(format!("{name}.wgsl"));
+                let text = format!("// {} translated by shadelab\n{header}\n{}", path.display(), stage.wgsl()?);
+                write_atomic(&target, &text)?;
+                eprintln!("wrote {}", target.display());
+            }
+            Ok(())
+        }
+    }
+}
+
+/// Reads and translates a pair; the error, if any, is the translator's
+/// (file:line:col, the line, a caret).
+fn load(vertex: &Path, fragment: &Path) -> Result<Program> {
+    let v = Source::read(vertex)?;
+    let f = Source::read(fragment)?;
+    Ok(shadelab_glsl::translate(&v, &f)?)
+}
+
+/// The report `check` prints.
+fn report(vertex: &Path, fragment: &Path, r: &Reflection) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "ok: {} + {} translate and validate", vertex.display(), fragment.display());
+    let _ = writeln!(out, "attributes:");
+    for a in &r.attributes {
+        let _ = writeln!(out, "  location {}  {}", a.location, a.kind.name());
+    }
+    if r.uniforms.is_empty() {
+        let _ = writeln!(out, "uniforms: none");
+    } else {
+        let _ = writeln!(
+            out,
+            "uniforms (block ShadelabUniforms, group 0 binding 1, std140, {} bytes):",
+            r.uniform_block_size
+        );
+        for u in &r.uniforms {
+            let _ = writeln!(out, "  offset {:>4}  {:<6} {}", u.offset, u.ty.glsl(), u.name);
+        }
+    }
+    if r.varyings.is_empty() {
+        let _ = writeln!(out, "varyings: none");
+    } else {
+        let _ = writeln!(out, "varyings:");
+        for v in &r.varyings {
+            let mode = if v.flat {
+                "flat"
+            } else if v.noperspective {
+                "noperspective"
+            } else {
+                "smooth"
+            };
+            let unused = if v.used_by_fragment { "" } else { "  (not read by the fragment shader)" };
+            let _ = writeln!(out, "  location {}  {:<13} {:<6} {}{unused}", v.location, mode, v.ty, v.name);
+        }
+    }
+    for s in &r.samplers {
+        let _ = writeln!(
+            out,
+            "sampler {} ({:?}): texture binding {}, sampler binding {}",
+            s.name, s.kind, s.texture_binding, s.sampler_binding
+        );
+    }
+    let _ = writeln!(out, "state block (ShadelabState, binding 0): {}", if r.uses_state { "read" } else { "not read" });
+    if r.uses_surface {
+        let _ = writeln!(out, "surface block (ShadelabSurface, binding 2): read");
+    }
+    out
+}
+
+/// A WGSL comment listing what the exported shader expects.
+fn bindings_comment(r: &Reflection) -> String {
+    let mut out = String::from("// group 0, binding 0: ShadelabState (shadelab_glsl::state::GpuState, std140)\n");
+    if r.uniform_block_size > 0 {
+        let fields: Vec<String> =
+            r.uniforms.iter().map(|u| format!("{} {} @{}", u.ty.glsl(), u.name, u.offset)).collect();
+        let _ = writeln!(
+            out,
+            "// group 0, binding 1: ShadelabUniforms, {} bytes: {}",
+            r.uniform_block_size,
+            fields.join(", ")
+        );
+    }
+    if r.uses_surface {
+        out.push_str("// group 0, binding 2: ShadelabSurface (shadelab_glsl::state::GpuSurface)\n");
+    }
+    for s in &r.samplers {
+        let _ = writeln!(
+            out,
+            "// group 0, bindings {} and {}: texture and sampler of {}",
+            s.texture_binding, s.sampler_binding, s.name
+        );
+    }
+    let attributes: Vec<String> = r.attributes.iter().map(|a| format!("{} {}", a.location, a.kind.name())).collect();
+    let _ = writeln!(out, "// vertex inputs (location name): {}", attributes.join(", "));
+    out.push_str("// the vertex stage writes wgpu clip space (depth already mapped to [0, w])\n");
+    out
+}
+
+/// Writes `text` to `path` through a temporary file, so that an existing
+/// file is never left half-written.
+fn write_atomic(path: &Path, text: &str) -> Result<()> {
+    let tmp = path.with_extension("wgsl.tmp");
+    std::fs::write(&tmp, text).with_context(|| format!("cannot write {}", tmp.display()))?;
+    std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}

@@ -1,0 +1,91 @@
+//! `shadelab shader check` and `shadelab shader export --wgsl`, run as a user runs them.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn shadelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shadelab")).args(args).current_dir(root()).output().expect("shadelab runs")
+}
+
+fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}
+
+#[test]
+fn check_reports_uniforms_attributes_and_varyings() {
+    let out = shadelab(&[
+        "shader",
+        "check",
+        "crates/glsl/tests/corpus/course-ads-perfragment.vert",
+        "crates/glsl/tests/corpus/course-ads-perfragment.frag",
+    ]);
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", text(&out.stderr));
+    assert!(stdout.contains("translate and validate"), "{stdout}");
+    assert!(stdout.contains("location 0  aVertex"), "{stdout}");
+    assert!(stdout.contains("location 1  aNormal"), "{stdout}");
+    assert!(stdout.contains("uniforms (block ShadelabUniforms, group 0 binding 1, std140, 80 bytes):"), "{stdout}");
+    assert!(stdout.contains("offset   12  float  uKa"), "{stdout}");
+    assert!(stdout.contains("offset   32  vec4   uColor"), "{stdout}");
+    assert!(stdout.contains("offset   68  bool   uFlat"), "{stdout}");
+    assert!(stdout.contains("location 0  flat          vec3   vNf"), "{stdout}");
+    assert!(stdout.contains("location 1  smooth        vec3   vNs"), "{stdout}");
+    assert!(stdout.contains("state block (ShadelabState, binding 0): read"), "{stdout}");
+}
+
+#[test]
+fn check_accepts_the_builtin_programs() {
+    let out = shadelab(&["shader", "check", "shaders/phong.vert", "shaders/phong.frag"]);
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", text(&out.stderr));
+    assert!(stdout.contains("uniforms: none"), "{stdout}");
+    assert!(stdout.contains("vECpos"), "{stdout}");
+}
+
+#[test]
+fn check_reports_errors_at_the_users_line_and_column() {
+    let out = shadelab(&[
+        "shader",
+        "check",
+        "crates/glsl/tests/broken/unknown-variable.vert",
+        "crates/glsl/tests/broken/unknown-variable.frag",
+    ]);
+    assert!(!out.status.success());
+    let stderr = text(&out.stderr);
+    assert!(stderr.contains("unknown-variable.frag:6:53: unknown variable `vColour`"), "{stderr}");
+    assert!(stderr.contains("6 |     fFragColor = vec4( normalize( vNormal ), 1. ) * vColour;"), "{stderr}");
+    assert!(stderr.contains('^'), "{stderr}");
+}
+
+#[test]
+fn check_reports_a_missing_file() {
+    let out = shadelab(&["shader", "check", "no/such.vert", "shaders/phong.frag"]);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("no/such.vert: cannot read the shader"), "{}", text(&out.stderr));
+}
+
+#[test]
+fn export_writes_wgsl_for_both_stages() {
+    let dir = std::env::temp_dir().join(format!("shadelab-shader-export-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = shadelab(&[
+        "shader",
+        "export",
+        "--wgsl",
+        "crates/glsl/tests/corpus/chapter-spot.vert",
+        "crates/glsl/tests/corpus/chapter-spot.frag",
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let vert = std::fs::read_to_string(dir.join("chapter-spot.vert.wgsl")).expect("vertex WGSL written");
+    let frag = std::fs::read_to_string(dir.join("chapter-spot.frag.wgsl")).expect("fragment WGSL written");
+    assert!(vert.contains("@vertex"), "{vert}");
+    assert!(frag.contains("@fragment"), "{frag}");
+    assert!(frag.contains("// group 0, binding 1: ShadelabUniforms, 16 bytes: float uAngle @0"), "{frag}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,461 @@
+//! glman-style GLSL translated into the Vulkan-style GLSL 450 that naga
+//! accepts, validated, with a reflection of everything the runtime must feed.
+//!
+//! # Brief overview
+//!
+//! [`translate`] takes a glman pair of [`Source`]s (a vertex and a fragment
+//! shader as users write them for OpenGL: `#version 120`…`460`,
+//! compatibility built-ins such as `gl_Vertex` and `gl_ModelViewMatrix`, the
+//! book's aliases `aVertex` and `uModelViewMatrix`, loose `uniform float uKa;`
+//! declarations, `attribute`/`varying`, `gl_FragColor`, `texture2D`) and
+//! returns a [`Program`]: one validated naga [`Stage`] per shader, each with
+//! the GLSL it was compiled from, and a [`Reflection`] of the vertex
+//! [`Attribute`]s, the user's [`UniformField`]s with their std140 offsets, the
+//! linked [`Varying`]s and whether the [state block](state) is read.
+//! [`builtin`] does the same for the programs in the repository's `shaders/`
+//! folder. Every failure is an [`Error`] that points into the user's file.
+//!
+//! # The interface a translated program has
+//!
+//! - Bind group 0, binding 0: `ShadelabState`, the state block
+//!   ([`state::GLSL`], mirrored by [`state::GpuState`]).
+//! - Binding 1: `ShadelabUniforms`, the user's loose uniforms in declaration
+//!   order, vertex stage first (absent when [`Reflection::uniform_block_size`] is 0).
+//! - Binding 2: `ShadelabSurface` ([`state::SURFACE_GLSL`], mirrored by
+//!   [`state::GpuSurface`]), only in stages that read it (the `exact` program).
+//! - Bindings 8 and up: a texture and a sampler for each `sampler2D`,
+//!   `sampler3D` or `samplerCube` uniform ([`Sampler`]).
+//! - Vertex inputs at the fixed locations of [`AttributeKind::location`].
+//! - Varyings located in the vertex shader's declaration order.
+//! - Fragment output 0: the colour (`gl_FragColor`, `gl_FragData[0]` or the
+//!   user's first `out vec4`).
+//! - The vertex stage writes OpenGL clip space; the translator's epilogue maps
+//!   depth to wgpu's [0, 1] (`z' = (z + w) / 2`) after the user's `main`.
+//!
+//! How the translation works, and why it is a token pass and not a parser, is
+//! told in the `translate` module.
+
+#![forbid(unsafe_code)]
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+
+mod lex;
+pub mod state;
+mod translate;
+
+/// A shader file as the user wrote it.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Source {
+    /// Where it came from (used in error messages).
+    pub path: PathBuf,
+    /// Its text.
+    pub text: String,
+}
+
+impl Source {
+    /// A source from a path and its text.
+    pub fn new(path: impl Into<PathBuf>, text: impl Into<String>) -> Source {
+        Source { path: path.into(), text: text.into() }
+    }
+
+    /// Reads a shader file.
+    pub fn read(path: impl AsRef<Path>) -> Result<Source, Error> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::without_location(path, format!("cannot read the shader: {e}")))?;
+        Ok(Source::new(path, text))
+    }
+}
+
+/// A translated, validated vertex + fragment pair.
+#[derive(Debug, Clone)]
+pub struct Program {
+    /// The vertex stage.
+    pub vertex: Stage,
+    /// The fragment stage.
+    pub fragment: Stage,
+    /// What the runtime must feed.
+    pub reflection: Reflection,
+}
+
+/// One translated stage.
+#[derive(Debug, Clone)]
+pub struct Stage {
+    /// The naga module (entry point `main`).
+    pub module: naga::Module,
+    /// naga's validation result for it.
+    pub info: naga::valid::ModuleInfo,
+    /// The generated Vulkan-style GLSL the module was compiled from.
+    pub glsl: String,
+}
+
+impl Stage {
+    /// The stage as WGSL (naga's WGSL back end), for use in one's own wgpu
+    /// application.
+    pub fn wgsl(&self) -> Result<String, Error> {
+        naga::back::wgsl::write_string(&self.module, &self.info, naga::back::wgsl::WriterFlags::EXPLICIT_TYPES)
+            .map_err(|e| Error::without_location("<generated>", format!("cannot write WGSL: {e}")))
+    }
+}
+
+/// Everything a translated program reads from the runtime.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Reflection {
+    /// The vertex inputs the vertex stage declares or uses, by location.
+    pub attributes: Vec<Attribute>,
+    /// The user's loose uniforms: the members of `ShadelabUniforms` (binding 1), in order.
+    pub uniforms: Vec<UniformField>,
+    /// Size in bytes of `ShadelabUniforms` (0: no user uniforms, binding 1 absent).
+    pub uniform_block_size: u32,
+    /// The linked varyings (vertex outputs), by location.
+    pub varyings: Vec<Varying>,
+    /// Whether either stage reads the state block (binding 0).
+    pub uses_state: bool,
+    /// Whether either stage reads the surface block (binding 2).
+    pub uses_surface: bool,
+    /// The texture uniforms, each a texture and a sampler binding.
+    pub samplers: Vec<Sampler>,
+}
+
+impl Reflection {
+    /// The user uniform called `name`.
+    pub fn uniform(&self, name: &str) -> Option<&UniformField> {
+        self.uniforms.iter().find(|u| u.name == name)
+    }
+}
+
+/// A vertex input the program reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Attribute {
+    /// Which mesh attribute.
+    pub kind: AttributeKind,
+    /// Its shader location (always `kind.location()`).
+    pub location: u32,
+}
+
+/// The mesh attributes shadelab feeds, at fixed locations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AttributeKind {
+    /// Location 0: `gl_Vertex`, `aVertex` (vec4, w = 1).
+    Vertex,
+    /// Location 1: `gl_Normal`, `aNormal` (vec3).
+    Normal,
+    /// Location 2: `gl_Color`, `aColor` (vec4).
+    Color,
+    /// Location 3: `gl_MultiTexCoord0`, `aTexCoord0` (vec4 (s, t, 0, 1)).
+    TexCoord0,
+    /// Location 4: `aTangent` (vec3, shadelab).
+    Tangent,
+    /// Location 5: `aBarycentric` (vec3, shadelab; the wireframe program).
+    Barycentric,
+    /// Location 6: `aPatch` (uint, shadelab): the Bézier patch a vertex lies
+    /// on (`Mesh::patches`), for exact shading of the teapot.
+    Patch,
+}
+
+impl AttributeKind {
+    /// Every kind, by location.
+    pub const ALL: [AttributeKind; 7] = [
+        AttributeKind::Vertex,
+        AttributeKind::Normal,
+        AttributeKind::Color,
+        AttributeKind::TexCoord0,
+        AttributeKind::Tangent,
+        AttributeKind::Barycentric,
+        AttributeKind::Patch,
+    ];
+
+    /// The fixed shader location.
+    pub fn location(self) -> u32 {
+        self as u32
+    }
+
+    /// The book's name (`aVertex`, …), which the translated GLSL uses.
+    pub fn name(self) -> &'static str {
+        match self {
+            AttributeKind::Vertex => "aVertex",
+            AttributeKind::Normal => "aNormal",
+            AttributeKind::Color => "aColor",
+            AttributeKind::TexCoord0 => "aTexCoord0",
+            AttributeKind::Tangent => "aTangent",
+            AttributeKind::Barycentric => "aBarycentric",
+            AttributeKind::Patch => "aPatch",
+        }
+    }
+
+    /// OpenGL's compatibility name, where there is one.
+    pub fn gl_name(self) -> Option<&'static str> {
+        match self {
+            AttributeKind::Vertex => Some("gl_Vertex"),
+            AttributeKind::Normal => Some("gl_Normal"),
+            AttributeKind::Color => Some("gl_Color"),
+            AttributeKind::TexCoord0 => Some("gl_MultiTexCoord0"),
+            AttributeKind::Tangent | AttributeKind::Barycentric | AttributeKind::Patch => None,
+        }
+    }
+
+    /// The GLSL type the translator declares when the shader uses the
+    /// attribute without declaring it (OpenGL's types for the `gl_` names).
+    pub fn glsl_type(self) -> &'static str {
+        match self {
+            AttributeKind::Vertex | AttributeKind::Color | AttributeKind::TexCoord0 => "vec4",
+            AttributeKind::Normal | AttributeKind::Tangent | AttributeKind::Barycentric => "vec3",
+            AttributeKind::Patch => "uint",
+        }
+    }
+
+    /// The kind a GLSL name (book or OpenGL) denotes.
+    pub fn from_name(name: &str) -> Option<AttributeKind> {
+        AttributeKind::ALL.into_iter().find(|k| k.name() == name || k.gl_name() == Some(name))
+    }
+}
+
+/// One member of the user block `ShadelabUniforms`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UniformField {
+    /// The uniform's name as declared (what a GLIB slider binds to).
+    pub name: String,
+    /// Its type.
+    pub ty: UniformType,
+    /// Its std140 byte offset in the block, as naga lays it out.
+    pub offset: u32,
+}
+
+/// The types a loose uniform may have.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum UniformType {
+    /// `float`.
+    Float,
+    /// `int`.
+    Int,
+    /// `bool`, stored as a 4-byte int (0 or 1): GPU buffers cannot hold bools.
+    Bool,
+    /// `vec2`.
+    Vec2,
+    /// `vec3`.
+    Vec3,
+    /// `vec4`.
+    Vec4,
+    /// `ivec2`.
+    IVec2,
+    /// `ivec3`.
+    IVec3,
+    /// `ivec4`.
+    IVec4,
+    /// `mat3`, std140: three columns of 16 bytes.
+    Mat3,
+    /// `mat4`.
+    Mat4,
+}
+
+impl UniformType {
+    /// The type of a GLSL type name.
+    pub fn from_glsl(name: &str) -> Option<UniformType> {
+        Some(match name {
+            "float" => UniformType::Float,
+            "int" => UniformType::Int,
+            "bool" => UniformType::Bool,
+            "vec2" => UniformType::Vec2,
+            "vec3" => UniformType::Vec3,
+            "vec4" => UniformType::Vec4,
+            "ivec2" => UniformType::IVec2,
+            "ivec3" => UniformType::IVec3,
+            "ivec4" => UniformType::IVec4,
+            "mat3" | "mat3x3" => UniformType::Mat3,
+            "mat4" | "mat4x4" => UniformType::Mat4,
+            _ => return None,
+        })
+    }
+
+    /// The GLSL name.
+    pub fn glsl(self) -> &'static str {
+        match self {
+            UniformType::Float => "float",
+            UniformType::Int => "int",
+            UniformType::Bool => "bool",
+            UniformType::Vec2 => "vec2",
+            UniformType::Vec3 => "vec3",
+            UniformType::Vec4 => "vec4",
+            UniformType::IVec2 => "ivec2",
+            UniformType::IVec3 => "ivec3",
+            UniformType::IVec4 => "ivec4",
+            UniformType::Mat3 => "mat3",
+            UniformType::Mat4 => "mat4",
+        }
+    }
+
+    /// Bytes the value occupies in the block (a `mat3` is 48: std140 pads
+    /// each column to 16).
+    pub fn size(self) -> u32 {
+        match self {
+            UniformType::Float | UniformType::Int | UniformType::Bool => 4,
+            UniformType::Vec2 | UniformType::IVec2 => 8,
+            UniformType::Vec3 | UniformType::IVec3 => 12,
+            UniformType::Vec4 | UniformType::IVec4 => 16,
+            UniformType::Mat3 => 48,
+            UniformType::Mat4 => 64,
+        }
+    }
+
+    /// Number of scalar components (9 and 16 for the matrices).
+    pub fn components(self) -> usize {
+        match self {
+            UniformType::Float | UniformType::Int | UniformType::Bool => 1,
+            UniformType::Vec2 | UniformType::IVec2 => 2,
+            UniformType::Vec3 | UniformType::IVec3 => 3,
+            UniformType::Vec4 | UniformType::IVec4 => 4,
+            UniformType::Mat3 => 9,
+            UniformType::Mat4 => 16,
+        }
+    }
+}
+
+impl fmt::Display for UniformType {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.glsl())
+    }
+}
+
+/// A varying: a vertex output linked by name to a fragment input.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Varying {
+    /// Its name in both stages.
+    pub name: String,
+    /// Its GLSL type (`vec3`, `float`, …, with `[N]` for an array).
+    pub ty: String,
+    /// The location both stages use.
+    pub location: u32,
+    /// `flat`: not interpolated (the provoking vertex's value).
+    pub flat: bool,
+    /// `noperspective`: interpolated linearly in window space.
+    pub noperspective: bool,
+    /// Whether the fragment stage reads it.
+    pub used_by_fragment: bool,
+}
+
+/// A texture uniform (`uniform sampler2D uTex;`), split as Vulkan GLSL needs
+/// into a texture and a sampler binding.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Sampler {
+    /// The uniform's name.
+    pub name: String,
+    /// Its dimension.
+    pub kind: SamplerKind,
+    /// Binding of the texture in group 0.
+    pub texture_binding: u32,
+    /// Binding of the sampler in group 0.
+    pub sampler_binding: u32,
+}
+
+/// The sampler types the translator understands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SamplerKind {
+    /// `sampler2D`.
+    D2,
+    /// `sampler3D`.
+    D3,
+    /// `samplerCube`.
+    Cube,
+}
+
+/// A translation or compilation error, located in the user's file.
+///
+/// Displayed as `file:line:col: message`, then the offending line and a
+/// caret under the column. `line` and `column` are 1-based; 0 when the error
+/// has no place in a file (an unreadable file).
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{}", self.render())]
+pub struct Error {
+    /// The user's file.
+    pub file: PathBuf,
+    /// 1-based line (0: none).
+    pub line: u32,
+    /// 1-based column in characters (0: none).
+    pub column: u32,
+    /// What is wrong.
+    pub message: String,
+    /// The text of the offending line (empty when there is none).
+    pub source_line: String,
+}
+
+impl Error {
+    pub(crate) fn without_location(file: impl Into<PathBuf>, message: impl Into<String>) -> Error {
+        Error { file: file.into(), line: 0, column: 0, message: message.into(), source_line: String::new() }
+    }
+
+    /// Builds an error at byte `offset` of `source`.
+    pub(crate) fn at(source: &Source, offset: usize, message: impl Into<String>) -> Error {
+        let (line, column, text) = lex::line_col(&source.text, offset);
+        Error { file: source.path.clone(), line, column, message: message.into(), source_line: text.to_string() }
+    }
+
+    /// `file:line:col: message`, the line, and a caret.
+    pub fn render(&self) -> String {
+        if self.line == 0 {
+            return format!("{}: {}", self.file.display(), self.message);
+        }
+        let mut out = format!("{}:{}:{}: {}", self.file.display(), self.line, self.column, self.message);
+        if !self.source_line.is_empty() {
+            let gutter = self.line.to_string();
+            let pad: String = self
+                .source_line
+                .chars()
+                .take(self.column.saturating_sub(1) as usize)
+                .map(|c| if c == '\t' { '\t' } else { ' ' })
+                .collect();
+            out.push_str(&format!("\n {gutter} | {}\n {} | {pad}^", self.source_line, " ".repeat(gutter.len())));
+        }
+        out
+    }
+}
+
+/// Translates and validates a glman-style vertex + fragment pair.
+pub fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
+    translate::translate(vertex, fragment)
+}
+
+/// The names of the built-in programs, each `shaders/NAME.vert` + `.frag`.
+pub const BUILTINS: [&str; 8] =
+    ["flat", "smooth", "phong", "anisotropic", "spot", "exact", "fixedfunction", "wireframe"];
+
+/// A built-in program (one of [`BUILTINS`]), from the repository's `shaders/`
+/// folder (embedded at build time), translated like any user program.
+pub fn builtin(name: &str) -> Result<Program, Error> {
+    let (vert, frag) = builtin_source(name)?;
+    translate(&vert, &frag)
+}
+
+/// The sources of a built-in program, as they are in `shaders/`.
+pub fn builtin_source(name: &str) -> Result<(Source, Source), Error> {
+    macro_rules! pair {
+        ($name:literal) => {
+            (
+                Source::new(
+                    concat!("shaders/", $name, ".vert"),
+                    include_str!(concat!("../../../shaders/", $name, ".vert")),
+                ),
+                Source::new(
+                    concat!("shaders/", $name, ".frag"),
+                    include_str!(concat!("../../../shaders/", $name, ".frag")),
+                ),
+            )
+        };
+    }
+    Ok(match name {
+        "flat" => pair!("flat"),
+        "smooth" => pair!("smooth"),
+        "phong" => pair!("phong"),
+        "anisotropic" => pair!("anisotropic"),
+        "spot" => pair!("spot"),
+        "exact" => pair!("exact"),
+        "fixedfunction" => pair!("fixedfunction"),
+        "wireframe" => pair!("wireframe"),
+        _ => {
+            return Err(Error::without_location(
+                format!("shaders/{name}"),
+                format!("no built-in program `{name}` (there are: {})", BUILTINS.join(", ")),
+            ));
+        }
+    })
+}

@@ -1,0 +1,8 @@
+#version 330 compatibility
+uniform sampler2DShadow uShadow;
+in vec3 vNormal;
+out vec4 fFragColor;
+void main()
+{
+    fFragColor = vec4( vNormal, 1. );
+}

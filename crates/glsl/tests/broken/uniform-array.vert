@@ -1,0 +1,8 @@
+#version 330 compatibility
+uniform float uWeights[4];
+out vec3 vNormal;
+void main()
+{
+    vNormal = uWeights[0] * aNormal;
+    gl_Position = uModelViewProjectionMatrix * aVertex;
+}

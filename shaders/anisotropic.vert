@@ -1,0 +1,25 @@
+#version 330 compatibility
+// Anisotropic shading
+// The chapter's Figure 6.7: Phong's set-up plus the eye-space tangent (tangents transform with the
+// model-view, normals with its inverse transpose).
+// The vertex shader sets up the normal and the eye-coordinate position; the fragment
+// shader lights each fragment.
+
+out vec3 vNormal;
+out vec3 vECpos;
+out vec3 vTangent;
+
+// glam's normalize_or_zero: v / |v|, or 0 where 1/|v| is not a positive finite number.
+vec3 normalizeOrZero( vec3 v )
+{
+    float rcp = 1. / length( v );
+    return ( rcp > 0. && rcp < 3.402823e38 ) ? v * rcp : vec3( 0. );
+}
+
+void main( )
+{
+    vNormal = normalizeOrZero( uNormalMatrix * aNormal );
+    vECpos = ( uModelViewMatrix * aVertex ).xyz;
+    vTangent = normalizeOrZero( mat3( uModelViewMatrix ) * aTangent );
+    gl_Position = uModelViewProjectionMatrix * aVertex;
+}

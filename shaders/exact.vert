@@ -1,0 +1,30 @@
+#version 330 compatibility
+// Exact shading
+// The chapter's "exact normals at each pixel": the fragment shader asks the analytic surface
+// (the surface block: uSurfaceKind, uSurfaceParams, uPatchPoints) for the normal at the
+// interpolated object-space point, or the teapot patch at the interpolated (u, v).
+// The vertex shader sets up the normal and the eye-coordinate position; the fragment
+// shader lights each fragment.
+
+out vec3 vNormal;
+out vec3 vECpos;
+out vec3 vMCposition;
+out vec2 vST;
+flat out uint vPatch;
+
+// glam's normalize_or_zero: v / |v|, or 0 where 1/|v| is not a positive finite number.
+vec3 normalizeOrZero( vec3 v )
+{
+    float rcp = 1. / length( v );
+    return ( rcp > 0. && rcp < 3.402823e38 ) ? v * rcp : vec3( 0. );
+}
+
+void main( )
+{
+    vNormal = normalizeOrZero( uNormalMatrix * aNormal );
+    vECpos = ( uModelViewMatrix * aVertex ).xyz;
+    vMCposition = aVertex.xyz;
+    vST = aTexCoord0.st;
+    vPatch = aPatch;
+    gl_Position = uModelViewProjectionMatrix * aVertex;
+}
