@@ -18,6 +18,8 @@ use shadelab_scene::Scene;
 mod compare;
 mod experiment;
 mod explain;
+mod gpu;
+mod shader;
 #[cfg(feature = "viewer")]
 mod view;
 
@@ -50,6 +52,10 @@ enum Command {
     Compare(compare::Args),
     /// The chapter's exercises as experiments: granularity (exercise 1), shininess (exercise 2).
     Experiment(experiment::Args),
+    /// Check glman-style GLSL shader pairs, or export them as WGSL.
+    Shader(shader::Args),
+    /// List the GPU adapters wgpu finds (what --adapter picks from).
+    Adapters,
     /// Open the interactive viewer: sliders, live reload, compare, explain on click.
     #[cfg(feature = "viewer")]
     View(view::Args),
@@ -76,6 +82,9 @@ struct Common {
     /// Which renderer draws.
     #[arg(long, value_enum, default_value_t = Renderer::Cpu)]
     renderer: Renderer,
+    /// The GPU adapter: an index or part of a name from `shadelab adapters` (default: the best).
+    #[arg(long, value_name = "NAME|INDEX")]
+    adapter: Option<String>,
     /// Samples per pixel on an ordered grid: 1, 4, 9 or 16.
     #[arg(long, default_value_t = 1)]
     samples: u32,
@@ -88,6 +97,10 @@ struct Common {
 enum Renderer {
     /// The CPU reference renderer.
     Cpu,
+    /// The GPU renderer (wgpu: Vulkan, Metal, DX12 or OpenGL; Mesa's lavapipe without a GPU).
+    Gpu,
+    /// The GPU when an adapter exists, else the CPU (stderr says which).
+    Auto,
 }
 
 pub(crate) fn parse_size(text: &str) -> Result<UVec2, String> {
@@ -118,6 +131,9 @@ fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Render { scene, output, common } => {
             let (scene, options) = prepare(&scene, &common)?;
+            if gpu::resolve(&common)? == gpu::Resolved::Gpu {
+                return gpu::render(&scene, &options, &output, &common);
+            }
             let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
             target.write_png(&output)?;
             for message in &scene.messages {
@@ -127,6 +143,8 @@ fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Explain(args) => explain::run(args),
+        Command::Adapters => gpu::list_adapters(),
+        Command::Shader(args) => shader::run(args),
         Command::Compare(args) => compare::run(args),
         Command::Experiment(args) => experiment::run(args),
         #[cfg(feature = "viewer")]
@@ -135,6 +153,9 @@ fn run(cli: Cli) -> Result<()> {
             let (scene, options) = prepare(&path, &common)?;
             if frames == 0 {
                 bail!("--frames must be at least 1");
+            }
+            if gpu::resolve(&common)? == gpu::Resolved::Gpu {
+                return gpu::bench(&path, &scene, &options, frames, &common);
             }
             with_threads(common.threads, || bench(&path, &scene, &options, frames))?
         }
@@ -147,6 +168,7 @@ fn prepare(path: &std::path::Path, common: &Common) -> Result<(Scene, RenderOpti
     let scene = Scene::load(path, &overrides)?;
     match common.renderer {
         Renderer::Cpu => shadelab_raster::render::check(&scene)?,
+        Renderer::Gpu | Renderer::Auto => {}
     }
     Ok((scene, RenderOptions { size: common.size, samples: common.samples }))
 }

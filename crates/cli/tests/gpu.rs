@@ -1,0 +1,164 @@
+//! The GPU renderer through the command line: `--renderer gpu|auto`,
+//! `--adapter`, `shadelab adapters`, a user's GLSL program with sliders and
+//! `--set`, and `shadelab bench --renderer gpu`.
+//!
+//! Without an adapter these tests skip with a loud message, unless
+//! `SHADELAB_REQUIRE_GPU=1` (set by `.ci/run`), which makes that a failure.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn shadelab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_shadelab"))
+        .args(args)
+        .current_dir(workspace())
+        .env("XDG_RUNTIME_DIR", std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".into()))
+        .output()
+        .unwrap()
+}
+
+fn out_dir() -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli-gpu");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn text(output: &Output) -> String {
+    format!("{}{}", String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr))
+}
+
+fn pixel(path: &Path, x: u32, y: u32) -> [u8; 4] {
+    image::open(path).unwrap().to_rgba8().get_pixel(x, y).0
+}
+
+#[test]
+fn render_gpu_writes_the_cpu_renderers_image() {
+    if !shadelab_gpu::testing::adapter_or_skip("render_gpu_writes_the_cpu_renderers_image") {
+        return;
+    }
+    let (gpu, cpu) = (out_dir().join("phong-gpu.png"), out_dir().join("phong-cpu.png"));
+    for (renderer, path) in [("gpu", &gpu), ("cpu", &cpu)] {
+        let output = shadelab(&[
+            "render",
+            "examples/phong-teapot.glib",
+            "-o",
+            path.to_str().unwrap(),
+            "--size",
+            "128x128",
+            "--renderer",
+            renderer,
+        ]);
+        assert!(output.status.success(), "{}", text(&output));
+    }
+    let (a, b) = (image::open(&gpu).unwrap().to_rgba8(), image::open(&cpu).unwrap().to_rgba8());
+    assert_eq!(a.dimensions(), (128, 128));
+    let far = a.pixels().zip(b.pixels()).filter(|(p, q)| (0..4).any(|c| p.0[c].abs_diff(q.0[c]) > 3)).count();
+    assert!(far < 128 * 128 / 100, "{far} pixels differ by more than 3/255");
+}
+
+#[test]
+fn auto_says_which_renderer_it_used() {
+    let path = out_dir().join("auto.png");
+    let output = shadelab(&[
+        "render",
+        "examples/flat-teapot.glib",
+        "-o",
+        path.to_str().unwrap(),
+        "--size",
+        "64x64",
+        "--renderer",
+        "auto",
+    ]);
+    assert!(output.status.success(), "{}", text(&output));
+    let said = text(&output);
+    assert!(said.contains("GPU renderer") || said.contains("CPU renderer"), "{said}");
+    if shadelab_gpu::adapter_available() {
+        assert!(said.contains("GPU renderer on"), "{said}");
+    }
+}
+
+#[test]
+fn user_glsl_with_sliders_renders_and_follows_set() {
+    if !shadelab_gpu::testing::adapter_or_skip("user_glsl_with_sliders_renders_and_follows_set") {
+        return;
+    }
+    let glib = "crates/cli/tests/data/ovals.glib";
+    let (plain, set) = (out_dir().join("ovals.png"), out_dir().join("ovals-set.png"));
+    let output = shadelab(&["render", glib, "-o", plain.to_str().unwrap(), "--size", "96x96", "--renderer", "gpu"]);
+    assert!(output.status.success(), "{}", text(&output));
+    let args = ["render", glib, "-o", set.to_str().unwrap(), "--size", "96x96", "--renderer", "gpu"];
+    let output = shadelab(&[&args[..], &["--set", "uColor=0,1,0,1"]].concat());
+    assert!(output.status.success(), "{}", text(&output));
+    // ovals.frag: gl_FragColor = uColor * vST.s, so the sphere's centre is
+    // orange, and green once uColor is.
+    let (a, b) = (pixel(&plain, 48, 48), pixel(&set, 48, 48));
+    assert!(a[0] > 60 && a[1] > 20 && a[1] < a[0] && a[2] == 0, "{a:?}");
+    assert!(b[0] == 0 && b[1] > 60 && b[2] == 0, "{b:?}");
+    // The CPU renderer refuses the user's GLSL and says to use the GPU.
+    let output = shadelab(&["render", glib, "-o", plain.to_str().unwrap(), "--renderer", "cpu"]);
+    assert!(!output.status.success() && text(&output).contains("use the GPU renderer"), "{}", text(&output));
+}
+
+#[test]
+fn adapters_are_listed_and_chosen() {
+    if !shadelab_gpu::testing::adapter_or_skip("adapters_are_listed_and_chosen") {
+        return;
+    }
+    let output = shadelab(&["adapters"]);
+    assert!(output.status.success(), "{}", text(&output));
+    assert!(String::from_utf8_lossy(&output.stdout).starts_with("0: "), "{}", text(&output));
+    let path = out_dir().join("adapter0.png");
+    let output = shadelab(&[
+        "render",
+        "examples/flat-teapot.glib",
+        "-o",
+        path.to_str().unwrap(),
+        "--size",
+        "32x32",
+        "--renderer",
+        "gpu",
+        "--adapter",
+        "0",
+    ]);
+    assert!(output.status.success(), "{}", text(&output));
+    let output = shadelab(&[
+        "render",
+        "examples/flat-teapot.glib",
+        "-o",
+        path.to_str().unwrap(),
+        "--renderer",
+        "gpu",
+        "--adapter",
+        "no-such-gpu",
+    ]);
+    assert!(!output.status.success());
+    assert!(text(&output).contains("no adapter matches `no-such-gpu`; the adapters are:"), "{}", text(&output));
+    let output = shadelab(&["render", "examples/flat-teapot.glib", "-o", path.to_str().unwrap(), "--adapter", "0"]);
+    assert!(!output.status.success() && text(&output).contains("--adapter chooses a GPU adapter"), "{}", text(&output));
+}
+
+#[test]
+fn bench_reports_cpu_and_gpu_time_separately() {
+    if !shadelab_gpu::testing::adapter_or_skip("bench_reports_cpu_and_gpu_time_separately") {
+        return;
+    }
+    let output = shadelab(&[
+        "bench",
+        "crates/cli/tests/data/ovals.glib",
+        "--renderer",
+        "gpu",
+        "--size",
+        "64x64",
+        "--frames",
+        "2",
+    ]);
+    assert!(output.status.success(), "{}", text(&output));
+    let said = String::from_utf8_lossy(&output.stdout);
+    assert!(said.contains("CPU ") && said.contains("ms/frame median: uniform updates"), "{said}");
+    assert!(said.contains("GPU ") && (said.contains("timestamp queries") || said.contains("wall time")), "{said}");
+    assert!(said.contains("slider      `uAd`") && said.contains("one buffer write"), "{said}");
+}

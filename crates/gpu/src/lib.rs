@@ -1,0 +1,54 @@
+//! shadelab's GPU renderer: GLIB scenes drawn with wgpu, on any backend wgpu
+//! finds (Vulkan, Metal, DX12, OpenGL), Mesa's lavapipe included.
+//!
+//! # Brief overview
+//!
+//! [`Renderer`] owns an open device ([`Gpu`], chosen by [`AdapterChoice`]
+//! from [`adapters`]) and its caches. [`Renderer::render`] draws a
+//! `shadelab_scene::Scene` into an [`Image`] exactly as
+//! `shadelab_raster::render` draws it on the CPU: the same program per
+//! object (the built-in programs are the GLSL pairs in `shaders/`, the
+//! user's GLSL is translated by `shadelab_glsl`), the same state (the state
+//! block `shadelab_glsl::state::GpuState` at binding 0, the user's uniforms
+//! at binding 1), the same image orientation, 8-bit conversion and
+//! supersampling resolve. For interactive use a scene is
+//! [prepared](Renderer::prepare) once and then drawn frame after frame
+//! ([`Renderer::frame`]), a slider being one buffer write
+//! ([`Renderer::set_uniform`]).
+//!
+//! | module | owns |
+//! | --- | --- |
+//! | [`device`] | adapters, the device, and turning wgpu's asynchronous failures into errors |
+//! | `mesh` (private) | meshes in vertex and index buffers, OpenGL's provoking vertex, wireframe corners |
+//! | [`program`] | shader modules, bind group layouts, the pipeline cache |
+//! | [`uniforms`] | the user block: GLIB values converted by the declared GLSL type |
+//! | [`renderer`] | drawing a scene, frame timing, readback |
+//! | `image` (private; [`Image`]) | the RGBA8 result and the supersampling resolve |
+//! | [`testing`] | how tests find an adapter or loudly skip |
+//!
+//! OpenGL conventions kept, and where: counter-clockwise front faces and
+//! `GL_LESS` ([`program`]); OpenGL's last provoking vertex by rotating each
+//! index triple where the backend's convention differs (`mesh`,
+//! [`Gpu::provoking_vertex`]); clip depth mapped from [-1, 1] to [0, 1] in the
+//! translated vertex shader (`shadelab_glsl`); no sRGB anywhere
+//! ([`program::COLOR_FORMAT`]).
+//!
+//! Not yet: texture uniforms (issue 10) are reported as unsupported; more
+//! than [`MAX_LIGHTS`](shadelab_glsl::state::MAX_LIGHTS) lights on one
+//! object is an error (the CPU renderer draws them all).
+
+#![forbid(unsafe_code)]
+
+pub mod device;
+mod error;
+mod image;
+mod mesh;
+pub mod program;
+pub mod renderer;
+pub mod testing;
+pub mod uniforms;
+
+pub use device::{AdapterChoice, AdapterSummary, Gpu, adapter_available, adapters};
+pub use error::GpuError;
+pub use image::Image;
+pub use renderer::{FrameTiming, PreparedScene, Renderer, supersampling_factor};

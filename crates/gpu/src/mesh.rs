@@ -1,0 +1,212 @@
+//! Meshes in GPU buffers: one vertex buffer per attribute (the mesh is a
+//! struct of arrays, so each array uploads as it is) and an index buffer.
+//!
+//! # Provoking vertex
+//!
+//! OpenGL takes a flat varying from the LAST vertex of a triangle (OpenGL 2.1
+//! §2.14.7, table 2.12); Vulkan, Metal and DX12, and so wgpu on them, from
+//! the FIRST — but wgpu's OpenGL (ES) backend leaves OpenGL's default, the
+//! last (found by the agreement test on Mesa's llvmpipe GL). When the scene's
+//! convention is not the backend's, each index triple `(a, b, c)` is uploaded
+//! rotated — as `(c, a, b)` to make the last vertex first, as `(b, c, a)` to
+//! make the first vertex last: the same triangle with the same winding (a
+//! rotation, not a swap, so front faces stay front faces). Smooth varyings
+//! are unchanged by the rotation.
+//!
+//! # Wireframe
+//!
+//! The wireframe program needs each corner to know which corner it is, so
+//! its mesh is de-indexed: three vertices per triangle, each with every
+//! attribute copied and `aBarycentric` (location 5) set to (1,0,0), (0,1,0)
+//! or (0,0,1), drawn without an index buffer.
+
+use glam::Vec3;
+use shadelab_geometry::Mesh;
+use wgpu::util::DeviceExt;
+
+use shadelab_glsl::AttributeKind;
+use shadelab_scene::ProvokingVertex;
+
+/// How a mesh is laid out in its buffers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) enum Layout {
+    /// Indexed, each triple rotated as `rotation` says.
+    Indexed {
+        /// How the triples are rotated.
+        rotation: Rotation,
+    },
+    /// De-indexed corners with barycentric coordinates (wireframe).
+    Corners,
+}
+
+/// How each index triple `(a, b, c)` is rotated (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub(crate) enum Rotation {
+    /// As it is.
+    None,
+    /// `(c, a, b)`: the last vertex becomes the first.
+    LastFirst,
+    /// `(b, c, a)`: the first vertex becomes the last.
+    FirstLast,
+}
+
+impl Rotation {
+    /// The rotation that makes the backend's provoking vertex the scene's.
+    pub fn between(scene: ProvokingVertex, backend: ProvokingVertex) -> Rotation {
+        match (scene, backend) {
+            (ProvokingVertex::Last, ProvokingVertex::First) => Rotation::LastFirst,
+            (ProvokingVertex::First, ProvokingVertex::Last) => Rotation::FirstLast,
+            _ => Rotation::None,
+        }
+    }
+
+    fn apply(self, [a, b, c]: [u32; 3]) -> [u32; 3] {
+        match self {
+            Rotation::None => [a, b, c],
+            Rotation::LastFirst => [c, a, b],
+            Rotation::FirstLast => [b, c, a],
+        }
+    }
+}
+
+/// A mesh's buffers on the GPU.
+#[derive(Debug)]
+pub(crate) struct MeshBuffers {
+    positions: wgpu::Buffer,
+    normals: wgpu::Buffer,
+    tex_coords: Option<wgpu::Buffer>,
+    tangents: Option<wgpu::Buffer>,
+    colors: Option<wgpu::Buffer>,
+    barycentric: Option<wgpu::Buffer>,
+    patches: Option<wgpu::Buffer>,
+    /// The index buffer and its length; `None` for [`Layout::Corners`].
+    pub indices: Option<(wgpu::Buffer, u32)>,
+    /// Vertices in the buffers.
+    pub vertex_count: u32,
+    /// Bytes uploaded, for reports.
+    pub bytes: u64,
+}
+
+fn buffer(device: &wgpu::Device, label: &str, contents: &[u8], usage: wgpu::BufferUsages) -> wgpu::Buffer {
+    device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
+}
+
+impl MeshBuffers {
+    /// Uploads `mesh` in `layout`.
+    pub fn upload(device: &wgpu::Device, mesh: &Mesh, layout: Layout) -> MeshBuffers {
+        let n = mesh.positions.len();
+        // A triangle whose index is out of range is skipped, as the CPU
+        // pipeline skips it.
+        let valid: Vec<[u32; 3]> = mesh.triangles().filter(|t| t.iter().all(|&i| (i as usize) < n)).collect();
+        let has = |len: usize| len == n && n > 0;
+        let vertex = wgpu::BufferUsages::VERTEX;
+        let mut bytes = 0u64;
+        let mut up = |label: &str, data: &[u8], usage| {
+            bytes += data.len() as u64;
+            buffer(device, label, data, usage)
+        };
+        match layout {
+            Layout::Indexed { rotation } => {
+                let indices: Vec<u32> = valid.iter().flat_map(|&t| rotation.apply(t)).collect();
+                let count = indices.len() as u32;
+                MeshBuffers {
+                    positions: up("aVertex", bytemuck::cast_slice(&mesh.positions), vertex),
+                    normals: up("aNormal", bytemuck::cast_slice(&normals_or_zero(mesh)), vertex),
+                    tex_coords: has(mesh.tex_coords.len())
+                        .then(|| up("aTexCoord0", bytemuck::cast_slice(&mesh.tex_coords), vertex)),
+                    tangents: mesh
+                        .tangents
+                        .as_ref()
+                        .filter(|t| has(t.len()))
+                        .map(|t| up("aTangent", bytemuck::cast_slice(t), vertex)),
+                    colors: mesh
+                        .colors
+                        .as_ref()
+                        .filter(|c| has(c.len()))
+                        .map(|c| up("aColor", bytemuck::cast_slice(c), vertex)),
+                    barycentric: None,
+                    patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
+                    indices: Some((up("indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX), count)),
+                    vertex_count: n as u32,
+                    bytes,
+                }
+            }
+            Layout::Corners => {
+                let corners: Vec<u32> = valid.iter().flatten().copied().collect();
+                let gather = |data: &[Vec3]| -> Vec<Vec3> { corners.iter().map(|&i| data[i as usize]).collect() };
+                let normals = normals_or_zero(mesh);
+                let bary: Vec<Vec3> = (0..corners.len()).map(|k| Vec3::AXES[k % 3]).collect();
+                let positions = gather(&mesh.positions);
+                let normals = gather(&normals);
+                let tex: Option<Vec<glam::Vec2>> =
+                    has(mesh.tex_coords.len()).then(|| corners.iter().map(|&i| mesh.tex_coords[i as usize]).collect());
+                let tangents = mesh.tangents.as_ref().filter(|t| has(t.len())).map(|t| gather(t));
+                let colors: Option<Vec<glam::Vec4>> = mesh
+                    .colors
+                    .as_ref()
+                    .filter(|c| has(c.len()))
+                    .map(|c| corners.iter().map(|&i| c[i as usize]).collect());
+                MeshBuffers {
+                    positions: up("aVertex", bytemuck::cast_slice(&positions), vertex),
+                    normals: up("aNormal", bytemuck::cast_slice(&normals), vertex),
+                    tex_coords: tex.map(|t| up("aTexCoord0", bytemuck::cast_slice(&t), vertex)),
+                    tangents: tangents.map(|t| up("aTangent", bytemuck::cast_slice(&t), vertex)),
+                    colors: colors.map(|c| up("aColor", bytemuck::cast_slice(&c), vertex)),
+                    barycentric: Some(up("aBarycentric", bytemuck::cast_slice(&bary), vertex)),
+                    patches: has(mesh.patches.len()).then(|| {
+                        let p: Vec<u32> = corners.iter().map(|&i| mesh.patches[i as usize]).collect();
+                        up("aPatch", bytemuck::cast_slice(&p), vertex)
+                    }),
+                    indices: None,
+                    vertex_count: corners.len() as u32,
+                    bytes,
+                }
+            }
+        }
+    }
+
+    /// The per-vertex buffer of an attribute, or `None` when the mesh lacks
+    /// it (the draw then feeds a constant, see [`crate::renderer`]).
+    pub fn attribute(&self, kind: AttributeKind) -> Option<&wgpu::Buffer> {
+        match kind {
+            AttributeKind::Vertex => Some(&self.positions),
+            AttributeKind::Normal => Some(&self.normals),
+            AttributeKind::Color => self.colors.as_ref(),
+            AttributeKind::TexCoord0 => self.tex_coords.as_ref(),
+            AttributeKind::Tangent => self.tangents.as_ref(),
+            AttributeKind::Barycentric => self.barycentric.as_ref(),
+            AttributeKind::Patch => self.patches.as_ref(),
+        }
+    }
+
+    /// Triangles drawn.
+    pub fn triangle_count(&self) -> u32 {
+        match &self.indices {
+            Some((_, n)) => n / 3,
+            None => self.vertex_count / 3,
+        }
+    }
+}
+
+/// The mesh's normals, or zeros when it has none (a malformed mesh).
+fn normals_or_zero(mesh: &Mesh) -> Vec<Vec3> {
+    if mesh.normals.len() == mesh.positions.len() {
+        mesh.normals.clone()
+    } else {
+        vec![Vec3::ZERO; mesh.positions.len()]
+    }
+}
+
+/// The vertex format each attribute is uploaded in (the contract's table;
+/// the shader's wider types get OpenGL's defaults for missing components,
+/// e.g. `aVertex.w = 1`, as Vulkan fills them).
+pub(crate) fn format(kind: AttributeKind) -> wgpu::VertexFormat {
+    match kind {
+        AttributeKind::Vertex | AttributeKind::Normal | AttributeKind::Tangent | AttributeKind::Barycentric => {
+            wgpu::VertexFormat::Float32x3
+        }
+        AttributeKind::Color => wgpu::VertexFormat::Float32x4,
+        AttributeKind::TexCoord0 => wgpu::VertexFormat::Float32x2,
+        AttributeKind::Patch => wgpu::VertexFormat::Uint32,
+    }
+}

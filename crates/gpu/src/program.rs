@@ -1,0 +1,279 @@
+//! Programs on the device: translated GLSL ([`shadelab_glsl`]) made into
+//! shader modules and a bind group layout, and the render pipelines built
+//! from them, cached.
+//!
+//! # Design
+//!
+//! A program is compiled once per renderer ([`ProgramKey`]: a built-in's
+//! name, or the user's two files with their text, so an edited file
+//! compiles anew). A pipeline is one program with one vertex layout: which
+//! attributes come from the mesh and which are constants
+//! ([`PipelineKey`]); everything else about it is fixed by the GLIB model
+//! and the same for every draw — triangle lists, counter-clockwise front
+//! faces (`glFrontFace(GL_CCW)`), no culling (OpenGL's default), depth test
+//! `GL_LESS` with writes into `Depth32Float`, no blending, one `Rgba8Unorm`
+//! target (never `…Srgb`: OpenGL and glman write shader output as it is).
+//! Pipelines are cached by key and never rebuilt per frame;
+//! [`Pipelines::built`] counts how many were ever built, so a test can see
+//! that drawing a scene again builds none.
+//!
+//! Bindings (all group 0) are read from the naga modules' global variables
+//! rather than assumed: 0 is the state block, 1 the user block, 2 the
+//! surface block of exact shading; anything else (textures, issue 10) is
+//! reported as unsupported instead of failing inside wgpu.
+
+use std::borrow::Cow;
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use shadelab_glsl::{AttributeKind, Program, Reflection};
+
+use crate::GpuError;
+use crate::device::Gpu;
+use crate::mesh;
+
+/// The colour target's format: 8-bit unsigned normalized, no sRGB encoding.
+pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+/// The depth buffer's format.
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
+
+/// Which program: a built-in by name, or the user's files with their text.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub enum ProgramKey {
+    /// One of [`shadelab_glsl::BUILTINS`].
+    Builtin(&'static str),
+    /// The user's vertex and fragment shader, with the text compiled.
+    Glsl {
+        /// The vertex shader's path.
+        vertex: PathBuf,
+        /// The fragment shader's path.
+        fragment: PathBuf,
+        /// The vertex shader's text.
+        vertex_text: String,
+        /// The fragment shader's text.
+        fragment_text: String,
+    },
+}
+
+/// A program compiled for the device.
+#[derive(Debug)]
+pub struct CompiledProgram {
+    /// A name for messages.
+    pub name: String,
+    /// What it reads.
+    pub reflection: Reflection,
+    /// Whether it declares the surface block (binding 2).
+    pub uses_surface: bool,
+    vertex: wgpu::ShaderModule,
+    fragment: wgpu::ShaderModule,
+    /// The layout of its bind group 0.
+    pub bind_group_layout: wgpu::BindGroupLayout,
+    layout: wgpu::PipelineLayout,
+}
+
+/// Where a draw's attribute comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AttributeSource {
+    /// A per-vertex buffer of the mesh.
+    Mesh,
+    /// A constant for the whole draw (OpenGL's current value of an attribute
+    /// with no array enabled): the object's `Color` for `aColor`, zero for
+    /// the others. Fed as a one-instance buffer.
+    Constant,
+}
+
+/// What makes two pipelines different.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct PipelineKey {
+    /// Index into the renderer's compiled programs.
+    pub program: usize,
+    /// The attributes the program reads, by location, and where each comes from.
+    pub attributes: Vec<(AttributeKind, AttributeSource)>,
+}
+
+/// Offset of each constant attribute in a draw's constants buffer: the
+/// colour at 0, zeros at 16.
+pub(crate) fn constant_offset(kind: AttributeKind) -> u64 {
+    if kind == AttributeKind::Color { 0 } else { 16 }
+}
+
+/// Bindings of group 0 a module declares.
+fn bindings(module: &naga::Module) -> Vec<(u32, naga::AddressSpace)> {
+    module
+        .global_variables
+        .iter()
+        .filter_map(|(_, var)| var.binding.as_ref().filter(|b| b.group == 0).map(|b| (b.binding, var.space)))
+        .collect()
+}
+
+impl CompiledProgram {
+    /// Makes the shader modules and layouts of `program`.
+    pub fn new(gpu: &Gpu, name: &str, program: &Program) -> Result<CompiledProgram, GpuError> {
+        if !program.reflection.samplers.is_empty() {
+            return Err(GpuError::Unsupported {
+                program: name.to_string(),
+                message: "texture uniforms are not fed by the GPU renderer yet (issue 10)".to_string(),
+            });
+        }
+        let mut used: Vec<(u32, naga::AddressSpace)> = bindings(&program.vertex.module);
+        used.extend(bindings(&program.fragment.module));
+        used.sort_by_key(|b| b.0);
+        used.dedup_by_key(|b| b.0);
+        let mut uses_surface = false;
+        for &(binding, space) in &used {
+            let known = matches!(space, naga::AddressSpace::Uniform) && binding <= 2;
+            if !known {
+                return Err(GpuError::Unsupported {
+                    program: name.to_string(),
+                    message: format!(
+                        "binding {binding} ({space:?}) is not one the GPU renderer feeds (0 state, 1 user uniforms, 2 surface)"
+                    ),
+                });
+            }
+            uses_surface |= binding == 2;
+        }
+        let uniform = |binding: u32| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let mut entries = vec![uniform(0)];
+        if program.reflection.uniform_block_size > 0 {
+            entries.push(uniform(1));
+        }
+        if uses_surface {
+            entries.push(uniform(2));
+        }
+        gpu.scoped(
+            || format!("the shaders of program `{name}`"),
+            || {
+                let module = |stage: &shadelab_glsl::Stage, label: String| {
+                    gpu.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                        label: Some(&label),
+                        source: wgpu::ShaderSource::Naga(Cow::Owned(stage.module.clone())),
+                    })
+                };
+                let vertex = module(&program.vertex, format!("{name}.vert"));
+                let fragment = module(&program.fragment, format!("{name}.frag"));
+                let bind_group_layout = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some(name),
+                    entries: &entries,
+                });
+                let layout = gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some(name),
+                    bind_group_layouts: &[Some(&bind_group_layout)],
+                    immediate_size: 0,
+                });
+                CompiledProgram {
+                    name: name.to_string(),
+                    reflection: program.reflection.clone(),
+                    uses_surface,
+                    vertex,
+                    fragment,
+                    bind_group_layout,
+                    layout,
+                }
+            },
+        )
+    }
+}
+
+/// The pipeline cache.
+#[derive(Debug, Default)]
+pub struct Pipelines {
+    cache: HashMap<PipelineKey, wgpu::RenderPipeline>,
+    built: u64,
+}
+
+impl Pipelines {
+    /// Pipelines built since the renderer was made (cache misses).
+    pub fn built(&self) -> u64 {
+        self.built
+    }
+
+    /// The pipeline for `key`, built on first use.
+    pub fn get(
+        &mut self,
+        gpu: &Gpu,
+        program: &CompiledProgram,
+        key: &PipelineKey,
+    ) -> Result<wgpu::RenderPipeline, GpuError> {
+        if let Some(p) = self.cache.get(key) {
+            return Ok(p.clone());
+        }
+        let attributes: Vec<[wgpu::VertexAttribute; 1]> = key
+            .attributes
+            .iter()
+            .map(|&(kind, _)| {
+                [wgpu::VertexAttribute { format: mesh::format(kind), offset: 0, shader_location: kind.location() }]
+            })
+            .collect();
+        let buffers: Vec<Option<wgpu::VertexBufferLayout>> = key
+            .attributes
+            .iter()
+            .zip(&attributes)
+            .map(|(&(kind, source), attribute)| {
+                Some(wgpu::VertexBufferLayout {
+                    array_stride: mesh::format(kind).size(),
+                    step_mode: match source {
+                        AttributeSource::Mesh => wgpu::VertexStepMode::Vertex,
+                        AttributeSource::Constant => wgpu::VertexStepMode::Instance,
+                    },
+                    attributes: attribute,
+                })
+            })
+            .collect();
+        let pipeline = gpu.scoped(
+            || format!("the pipeline of program `{}`", program.name),
+            || {
+                gpu.device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                    label: Some(&program.name),
+                    layout: Some(&program.layout),
+                    vertex: wgpu::VertexState {
+                        module: &program.vertex,
+                        entry_point: None,
+                        compilation_options: Default::default(),
+                        buffers: &buffers,
+                    },
+                    primitive: wgpu::PrimitiveState {
+                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        strip_index_format: None,
+                        front_face: wgpu::FrontFace::Ccw,
+                        cull_mode: None,
+                        unclipped_depth: false,
+                        polygon_mode: wgpu::PolygonMode::Fill,
+                        conservative: false,
+                    },
+                    depth_stencil: Some(wgpu::DepthStencilState {
+                        format: DEPTH_FORMAT,
+                        depth_write_enabled: Some(true),
+                        depth_compare: Some(wgpu::CompareFunction::Less),
+                        stencil: Default::default(),
+                        bias: Default::default(),
+                    }),
+                    multisample: Default::default(),
+                    fragment: Some(wgpu::FragmentState {
+                        module: &program.fragment,
+                        entry_point: None,
+                        compilation_options: Default::default(),
+                        targets: &[Some(wgpu::ColorTargetState {
+                            format: COLOR_FORMAT,
+                            blend: None,
+                            write_mask: wgpu::ColorWrites::ALL,
+                        })],
+                    }),
+                    multiview_mask: None,
+                    cache: None,
+                })
+            },
+        )?;
+        self.built += 1;
+        self.cache.insert(key.clone(), pipeline.clone());
+        Ok(pipeline)
+    }
+}

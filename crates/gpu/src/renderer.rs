@@ -1,0 +1,745 @@
+//! [`Renderer`]: a GLIB [`Scene`] drawn on the device, the way
+//! `shadelab_raster::render` draws it on the CPU.
+//!
+//! # Per object, as the CPU renderer does it
+//!
+//! Each object gets the program the CPU renderer would run (a `WireTeapot`
+//! the wireframe program; a built-in its shader pair from `shaders/`, with
+//! fixed-function forced to OpenGL's rules; no program fixed-function
+//! OpenGL; the user's GLSL translated by [`shadelab_glsl`]), its state block
+//! (binding 0, [`GpuState`]: matrices from the camera and its model matrix,
+//! its materials, lights already in eye space, light model, rules, and the
+//! viewport in target pixels), and its program's user block (binding 1,
+//! see [`crate::uniforms`]). Objects are drawn in scene order into one pass
+//! cleared to the background colour and depth 1 (`glClear`), with the same
+//! projection (`Camera::projection_matrix` of the image's aspect).
+//!
+//! # Orientation and depth
+//!
+//! Shaders write OpenGL clip coordinates; the translator's epilogue maps
+//! depth from OpenGL's [-1, 1] to wgpu's [0, 1] (`z' = (z + w)/2`, the same
+//! clip volume, so the image is unchanged). wgpu's normalized device
+//! coordinates have +y up like OpenGL's, and its framebuffer row 0 is the
+//! top of the image: reading the texture back row by row gives the CPU
+//! renderer's top-row-first layout with no flip, and window-space winding,
+//! hence `gl_FrontFacing` and the front face (CCW), is OpenGL's.
+//!
+//! # Frames
+//!
+//! [`Renderer::prepare`] uploads a scene once (meshes cached by identity,
+//! programs and pipelines cached by key) into a [`PreparedScene`];
+//! [`Renderer::update`] rewrites every object's blocks after the scene
+//! changed, and [`Renderer::set_uniform`] rewrites one user uniform, one
+//! buffer write; [`Renderer::frame`] encodes and submits a frame, optionally
+//! timing it on the GPU with timestamp queries; [`Renderer::read`] copies
+//! it back (rows padded to 256 bytes on the GPU, unpadded here) and resolves
+//! supersampling. [`Renderer::render`] does all of that once.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use glam::{UVec2, Vec2, Vec4};
+use shadelab_geometry::{Mesh, Surface};
+use shadelab_glsl::state::{GpuState, GpuSurface, MAX_LIGHTS, surface_kind};
+use shadelab_glsl::{AttributeKind, Source};
+use shadelab_light::Rules;
+use shadelab_raster::{RenderError, RenderOptions};
+use shadelab_scene::{ProgramSource, Scene, Shading, UniformValue};
+use wgpu::util::DeviceExt;
+
+use crate::device::{AdapterChoice, AdapterSummary, Gpu};
+use crate::mesh::{Layout, MeshBuffers, Rotation};
+use crate::program::{
+    AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, Pipelines, ProgramKey, constant_offset,
+};
+use crate::{GpuError, Image, uniforms};
+
+/// The supersampling factor per side for a sample count (the CPU
+/// renderer's ordered grids: 1, 4, 9 or 16 samples).
+pub fn supersampling_factor(samples: u32) -> Result<u32, RenderError> {
+    match samples {
+        1 => Ok(1),
+        4 => Ok(2),
+        9 => Ok(3),
+        16 => Ok(4),
+        n => Err(RenderError::Samples(n)),
+    }
+}
+
+/// The colour target, depth buffer and readback buffer of one size.
+#[derive(Debug)]
+struct RenderTarget {
+    size: UVec2,
+    color: wgpu::Texture,
+    color_view: wgpu::TextureView,
+    depth_view: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+}
+
+/// Timestamp queries around the render pass.
+#[derive(Debug)]
+struct Timer {
+    queries: wgpu::QuerySet,
+    resolve: wgpu::Buffer,
+    read: wgpu::Buffer,
+}
+
+/// One object's draw.
+#[derive(Debug)]
+struct Draw {
+    object: usize,
+    rules: Rules,
+    pipeline: wgpu::RenderPipeline,
+    bind_group: wgpu::BindGroup,
+    state: wgpu::Buffer,
+    constants: wgpu::Buffer,
+    mesh: Arc<MeshBuffers>,
+    attributes: Vec<(AttributeKind, AttributeSource)>,
+}
+
+/// A program's user block, shared by the objects that use the program.
+#[derive(Debug)]
+struct UserBlock {
+    program: usize,
+    buffer: wgpu::Buffer,
+}
+
+/// A scene uploaded for drawing: buffers, bind groups and pipelines.
+#[derive(Debug)]
+pub struct PreparedScene {
+    size: UVec2,
+    factor: u32,
+    projection: glam::Mat4,
+    clear: wgpu::Color,
+    draws: Vec<Draw>,
+    /// Per scene program (index into `Scene::programs`).
+    user_blocks: Vec<Option<UserBlock>>,
+    triangles: u64,
+}
+
+impl PreparedScene {
+    /// The render target's size (the image size times the supersampling factor).
+    pub fn target_size(&self) -> UVec2 {
+        self.size
+    }
+
+    /// The image size after the resolve.
+    pub fn image_size(&self) -> UVec2 {
+        self.size / self.factor
+    }
+
+    /// Triangles drawn per frame.
+    pub fn triangles(&self) -> u64 {
+        self.triangles
+    }
+
+    /// Draw calls per frame.
+    pub fn draw_calls(&self) -> usize {
+        self.draws.len()
+    }
+
+    /// Bytes of vertex and index data the draws read (each mesh once).
+    pub fn mesh_bytes(&self) -> u64 {
+        let mut seen = std::collections::HashSet::new();
+        self.draws.iter().filter(|d| seen.insert(Arc::as_ptr(&d.mesh))).map(|d| d.mesh.bytes).sum()
+    }
+}
+
+/// How long a frame took.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameTiming {
+    /// CPU time to encode the frame's commands and submit them.
+    pub encode: Duration,
+    /// GPU time of the render pass, from timestamp queries (`None` when the
+    /// adapter has none).
+    pub gpu: Option<Duration>,
+    /// Wall time from submission until the GPU finished.
+    pub wait: Duration,
+}
+
+/// The GPU renderer: a device with its caches.
+#[derive(Debug)]
+pub struct Renderer {
+    gpu: Gpu,
+    program_index: HashMap<ProgramKey, usize>,
+    programs: Vec<CompiledProgram>,
+    pipelines: Pipelines,
+    meshes: HashMap<(usize, Layout), (Arc<Mesh>, Arc<MeshBuffers>)>,
+    target: Option<RenderTarget>,
+    timer: Option<Timer>,
+}
+
+/// The program an object is drawn with, and its rules, as
+/// `shadelab_raster::render` chooses them.
+fn program_of(scene: &Scene, object: &shadelab_scene::Object) -> Result<(ProgramKey, Rules, String), GpuError> {
+    let source = object.program.map(|p| &scene.programs[p]);
+    let builtin_rules = match source.map(|p| &p.source) {
+        Some(ProgramSource::Builtin(b)) if b.shading != Shading::FixedFunction => b.rules,
+        _ => Rules::OPENGL,
+    };
+    if object.wireframe {
+        return Ok((ProgramKey::Builtin("wireframe"), builtin_rules, "wireframe".to_string()));
+    }
+    match source {
+        None => Ok((ProgramKey::Builtin("fixedfunction"), Rules::OPENGL, "fixedfunction".to_string())),
+        Some(program) => match &program.source {
+            ProgramSource::Builtin(b) => {
+                Ok((ProgramKey::Builtin(b.shading.name()), builtin_rules, program.name.clone()))
+            }
+            ProgramSource::Glsl { vertex, fragment } => {
+                let read = |path: &std::path::Path| {
+                    std::fs::read_to_string(path).map_err(|source| GpuError::Read { path: path.to_path_buf(), source })
+                };
+                Ok((
+                    ProgramKey::Glsl {
+                        vertex: vertex.clone(),
+                        fragment: fragment.clone(),
+                        vertex_text: read(vertex)?,
+                        fragment_text: read(fragment)?,
+                    },
+                    Rules::OPENGL,
+                    program.name.clone(),
+                ))
+            }
+        },
+    }
+}
+
+/// The surface block of exact shading (binding 2) for a mesh: which
+/// analytic surface it samples and its parameters, as
+/// `shadelab_geometry::Surface` holds them.
+///
+/// The teapot's 32 patches go in `uPatchPoints` as the shader reads them:
+/// patch p's point `4·row + column` at `16·p + 4·row + column`, in Newell's
+/// Z-up frame, with w = −1 on point 0 of a patch whose `∂P/∂u × ∂P/∂v`
+/// points inward.
+fn surface_block(surface: Option<&Surface>) -> GpuSurface {
+    match surface {
+        None => GpuSurface::new(surface_kind::NONE, [0.0; 4]),
+        Some(Surface::Teapot { .. }) => {
+            let mut block = GpuSurface::new(surface_kind::TEAPOT, [0.0; 4]);
+            for (p, patch) in shadelab_geometry::teapot_patches().iter().enumerate() {
+                for (k, point) in patch.points.iter().enumerate() {
+                    let w = if k == 0 && patch.flipped { -1.0 } else { 1.0 };
+                    if let Some(slot) = block.patch_points.get_mut(16 * p + k) {
+                        *slot = point.extend(w).to_array();
+                    }
+                }
+            }
+            block
+        }
+        Some(Surface::Sphere { radius }) => GpuSurface::new(surface_kind::SPHERE, [*radius, 0.0, 0.0, 0.0]),
+        Some(Surface::Torus { major, minor }) => GpuSurface::new(surface_kind::TORUS, [*major, *minor, 0.0, 0.0]),
+        Some(Surface::Plane { normal }) => GpuSurface::new(surface_kind::PLANE, normal.extend(0.0).to_array()),
+        Some(Surface::Cuboid { half_extents }) => {
+            GpuSurface::new(surface_kind::CUBOID, half_extents.extend(0.0).to_array())
+        }
+        Some(Surface::Cylinder { radius, length }) => {
+            GpuSurface::new(surface_kind::CYLINDER, [*radius, *length, 0.0, 0.0])
+        }
+        Some(Surface::Cone { radius, height }) => GpuSurface::new(surface_kind::CONE, [*radius, *height, 0.0, 0.0]),
+    }
+}
+
+impl Renderer {
+    /// Opens the adapter `choice` picks.
+    pub fn new(choice: &AdapterChoice) -> Result<Renderer, GpuError> {
+        Ok(Renderer::with_gpu(Gpu::open(choice)?))
+    }
+
+    /// A renderer on an open device.
+    pub fn with_gpu(gpu: Gpu) -> Renderer {
+        Renderer {
+            gpu,
+            program_index: HashMap::new(),
+            programs: Vec::new(),
+            pipelines: Pipelines::default(),
+            meshes: HashMap::new(),
+            target: None,
+            timer: None,
+        }
+    }
+
+    /// The adapter in use.
+    pub fn adapter(&self) -> &AdapterSummary {
+        &self.gpu.info
+    }
+
+    /// The device.
+    pub fn gpu(&self) -> &Gpu {
+        &self.gpu
+    }
+
+    /// The colour texture the last frame was drawn into (`Rgba8Unorm`, the
+    /// target size: the image size times the supersampling factor), for a
+    /// window to show without reading it back; `None` before the first
+    /// [`prepare`](Renderer::prepare).
+    pub fn color_texture(&self) -> Option<&wgpu::Texture> {
+        self.target.as_ref().map(|t| &t.color)
+    }
+
+    /// Render pipelines built so far (each cache miss builds one).
+    pub fn pipelines_built(&self) -> u64 {
+        self.pipelines.built()
+    }
+
+    /// Programs compiled so far.
+    pub fn programs_compiled(&self) -> usize {
+        self.programs.len()
+    }
+
+    /// Renders `scene` to an image, as `shadelab_raster::render` does on the CPU.
+    pub fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<Image, GpuError> {
+        let prepared = self.prepare(scene, options)?;
+        self.frame(&prepared, false)?;
+        self.read(&prepared)
+    }
+
+    /// The compiled program for `key`, compiling it on first use.
+    fn program(&mut self, key: ProgramKey, name: &str) -> Result<usize, GpuError> {
+        if let Some(&i) = self.program_index.get(&key) {
+            return Ok(i);
+        }
+        let program = match &key {
+            ProgramKey::Builtin(builtin) => shadelab_glsl::builtin(builtin)?,
+            ProgramKey::Glsl { vertex, fragment, vertex_text, fragment_text } => shadelab_glsl::translate(
+                &Source::new(vertex.clone(), vertex_text.clone()),
+                &Source::new(fragment.clone(), fragment_text.clone()),
+            )?,
+        };
+        let compiled = CompiledProgram::new(&self.gpu, name, &program)?;
+        self.programs.push(compiled);
+        let index = self.programs.len() - 1;
+        self.program_index.insert(key, index);
+        Ok(index)
+    }
+
+    fn mesh(&mut self, mesh: &Arc<Mesh>, layout: Layout) -> Result<Arc<MeshBuffers>, GpuError> {
+        let key = (Arc::as_ptr(mesh) as usize, layout);
+        if let Some((_, buffers)) = self.meshes.get(&key) {
+            return Ok(buffers.clone());
+        }
+        let device = &self.gpu.device;
+        let buffers =
+            Arc::new(self.gpu.scoped(|| "uploading a mesh".to_string(), || MeshBuffers::upload(device, mesh, layout))?);
+        // The Arc is kept so the address stays this mesh's for the cache's life.
+        self.meshes.insert(key, (mesh.clone(), buffers.clone()));
+        Ok(buffers)
+    }
+
+    fn ensure_target(&mut self, size: UVec2) -> Result<(), GpuError> {
+        if self.target.as_ref().is_some_and(|t| t.size == size) {
+            return Ok(());
+        }
+        self.target = None;
+        let device = &self.gpu.device;
+        let target = self.gpu.scoped(
+            || format!("creating a {}×{} render target", size.x, size.y),
+            || {
+                let extent = wgpu::Extent3d { width: size.x, height: size.y, depth_or_array_layers: 1 };
+                let texture = |label, format, usage| {
+                    device.create_texture(&wgpu::TextureDescriptor {
+                        label: Some(label),
+                        size: extent,
+                        mip_level_count: 1,
+                        sample_count: 1,
+                        dimension: wgpu::TextureDimension::D2,
+                        format,
+                        usage,
+                        view_formats: &[],
+                    })
+                };
+                let color = texture(
+                    "colour",
+                    COLOR_FORMAT,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+                );
+                let depth = texture("depth", DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+                let padded_row =
+                    (size.x * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+                let readback = device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("readback"),
+                    size: u64::from(padded_row) * u64::from(size.y),
+                    usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                    mapped_at_creation: false,
+                });
+                RenderTarget {
+                    size,
+                    color_view: color.create_view(&Default::default()),
+                    depth_view: depth.create_view(&Default::default()),
+                    color,
+                    readback,
+                    padded_row,
+                }
+            },
+        )?;
+        self.target = Some(target);
+        Ok(())
+    }
+
+    /// Uploads `scene` for drawing at the size and sample count of `options`.
+    pub fn prepare(&mut self, scene: &Scene, options: &RenderOptions) -> Result<PreparedScene, GpuError> {
+        let image = options.size.unwrap_or(scene.window_size);
+        if image.x == 0
+            || image.y == 0
+            || image.x > shadelab_raster::render::MAX_SIZE
+            || image.y > shadelab_raster::render::MAX_SIZE
+        {
+            return Err(RenderError::Size(image.x, image.y).into());
+        }
+        let factor = supersampling_factor(options.samples)?;
+        let size = image * factor;
+        let max = self.gpu.max_texture_side();
+        if size.x > max || size.y > max {
+            return Err(GpuError::TooLarge { width: size.x, height: size.y, max });
+        }
+        self.gpu.check("preparing a scene")?;
+        // Meshes no scene holds any more (a reloaded file's old shapes) leave
+        // the cache; the current scene's are held by its objects.
+        self.meshes.retain(|_, (mesh, _)| Arc::strong_count(mesh) > 1);
+        let projection = scene.camera.projection_matrix(image.x as f32 / image.y as f32);
+        let rotation = Rotation::between(scene.provoking, self.gpu.provoking_vertex());
+        let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();
+        let mut draws = Vec::with_capacity(scene.objects.len());
+        let mut triangles = 0;
+        for (index, object) in scene.objects.iter().enumerate() {
+            if object.lights.len() > MAX_LIGHTS {
+                return Err(GpuError::TooManyLights {
+                    object: object.label.clone(),
+                    count: object.lights.len(),
+                    max: MAX_LIGHTS,
+                });
+            }
+            let (key, rules, name) = program_of(scene, object)?;
+            let is_user = matches!(key, ProgramKey::Glsl { .. });
+            let program = self.program(key, &name)?;
+            let layout = if object.wireframe { Layout::Corners } else { Layout::Indexed { rotation } };
+            let mesh = self.mesh(&object.mesh, layout)?;
+            if mesh.triangle_count() == 0 {
+                continue;
+            }
+            triangles += u64::from(mesh.triangle_count());
+            let compiled = &self.programs[program];
+            let attributes: Vec<(AttributeKind, AttributeSource)> = {
+                let mut kinds: Vec<AttributeKind> = compiled.reflection.attributes.iter().map(|a| a.kind).collect();
+                kinds.sort_by_key(|k| k.location());
+                kinds.dedup();
+                kinds
+                    .into_iter()
+                    .map(|k| {
+                        (k, if mesh.attribute(k).is_some() { AttributeSource::Mesh } else { AttributeSource::Constant })
+                    })
+                    .collect()
+            };
+            if let Some(&(AttributeKind::Barycentric, AttributeSource::Constant)) =
+                attributes.iter().find(|a| a.0 == AttributeKind::Barycentric)
+            {
+                return Err(GpuError::Unsupported {
+                    program: name,
+                    message: "`aBarycentric` exists only for wireframe objects (WireTeapot)".to_string(),
+                });
+            }
+            let pipeline =
+                self.pipelines.get(&self.gpu, compiled, &PipelineKey { program, attributes: attributes.clone() })?;
+            let device = &self.gpu.device;
+            let scene_program = object.program.filter(|_| is_user || compiled.reflection.uniform_block_size > 0);
+            let user_buffer = match (scene_program, compiled.reflection.uniform_block_size) {
+                (_, 0) => None,
+                (None, size) => Some(device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("ShadelabUniforms (unset)"),
+                    size: u64::from(size.max(16)),
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                })),
+                (Some(p), size) => {
+                    let slot = &mut user_blocks[p];
+                    if slot.as_ref().is_none_or(|b| b.program != program) {
+                        *slot = Some(UserBlock {
+                            program,
+                            buffer: device.create_buffer(&wgpu::BufferDescriptor {
+                                label: Some("ShadelabUniforms"),
+                                size: u64::from(size.max(16)),
+                                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                                mapped_at_creation: false,
+                            }),
+                        });
+                    }
+                    slot.as_ref().map(|b| b.buffer.clone())
+                }
+            };
+            let (state, constants, bind_group) = self.gpu.scoped(
+                || format!("the buffers of {}", object.label),
+                || {
+                    let state = device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some("ShadelabState"),
+                        size: std::mem::size_of::<GpuState>() as u64,
+                        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                        mapped_at_creation: false,
+                    });
+                    let constants = device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some("constant attributes"),
+                        size: 32,
+                        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                        mapped_at_creation: false,
+                    });
+                    let surface = compiled.uses_surface.then(|| {
+                        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                            label: Some("ShadelabSurface"),
+                            contents: surface_block(object.mesh.surface.as_ref()).as_bytes(),
+                            usage: wgpu::BufferUsages::UNIFORM,
+                        })
+                    });
+                    let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: state.as_entire_binding() }];
+                    if let Some(user) = &user_buffer {
+                        entries.push(wgpu::BindGroupEntry { binding: 1, resource: user.as_entire_binding() });
+                    }
+                    if let Some(surface) = &surface {
+                        entries.push(wgpu::BindGroupEntry { binding: 2, resource: surface.as_entire_binding() });
+                    }
+                    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some(&object.label),
+                        layout: &compiled.bind_group_layout,
+                        entries: &entries,
+                    });
+                    (state, constants, bind_group)
+                },
+            )?;
+            draws.push(Draw { object: index, rules, pipeline, bind_group, state, constants, mesh, attributes });
+        }
+        let background = shadelab_raster::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
+        let prepared = PreparedScene {
+            size,
+            factor,
+            projection,
+            clear: wgpu::Color { r: background[0], g: background[1], b: background[2], a: background[3] },
+            draws,
+            user_blocks,
+            triangles,
+        };
+        self.ensure_target(size)?;
+        self.update(&prepared, scene)?;
+        Ok(prepared)
+    }
+
+    /// Rewrites every object's state block, constants and every program's
+    /// user block from `scene` (the scene `prepared` was made from, with
+    /// new values: a moved light, a slider).
+    pub fn update(&self, prepared: &PreparedScene, scene: &Scene) -> Result<(), GpuError> {
+        let queue = &self.gpu.queue;
+        let viewport = Vec2::new(prepared.size.x as f32, prepared.size.y as f32);
+        for draw in &prepared.draws {
+            let object = &scene.objects[draw.object];
+            let state = GpuState::new(
+                scene.camera.view * object.model,
+                prepared.projection,
+                object.model,
+                object.color,
+                viewport,
+                &object.materials,
+                &object.lights,
+                &object.light_model,
+                draw.rules,
+            );
+            queue.write_buffer(&draw.state, 0, state.as_bytes());
+            let constants = [object.color, Vec4::ZERO];
+            queue.write_buffer(&draw.constants, 0, bytemuck::cast_slice(&constants));
+        }
+        for (p, block) in prepared.user_blocks.iter().enumerate() {
+            let Some(block) = block else { continue };
+            let program = &scene.programs[p];
+            let reflection = &self.programs[block.program].reflection;
+            let bytes = uniforms::pack(reflection, |name| program.uniform(name))
+                .map_err(|e| GpuError::Unsupported { program: program.name.clone(), message: e.to_string() })?;
+            queue.write_buffer(&block.buffer, 0, &bytes);
+        }
+        Ok(())
+    }
+
+    /// Sets one user uniform of scene program `program` (an index into
+    /// `Scene::programs`): one buffer write, whatever the scene's size.
+    /// Returns whether the program's shaders declare the uniform.
+    pub fn set_uniform(
+        &self,
+        prepared: &PreparedScene,
+        program: usize,
+        name: &str,
+        value: &UniformValue,
+    ) -> Result<bool, GpuError> {
+        let Some(Some(block)) = prepared.user_blocks.get(program) else { return Ok(false) };
+        let compiled = &self.programs[block.program];
+        let Some(field) = compiled.reflection.uniform(name) else { return Ok(false) };
+        let bytes = uniforms::encode(name, field.ty, value)
+            .map_err(|e| GpuError::Unsupported { program: compiled.name.clone(), message: e.to_string() })?;
+        self.gpu.queue.write_buffer(&block.buffer, u64::from(field.offset), &bytes);
+        Ok(true)
+    }
+
+    /// Encodes and submits one frame of `prepared` and waits for it;
+    /// `time_gpu` adds timestamp queries around the pass where the adapter
+    /// has them.
+    pub fn frame(&mut self, prepared: &PreparedScene, time_gpu: bool) -> Result<FrameTiming, GpuError> {
+        let time_gpu = time_gpu && self.gpu.has_timestamps();
+        if time_gpu && self.timer.is_none() {
+            let device = &self.gpu.device;
+            self.timer = Some(Timer {
+                queries: device.create_query_set(&wgpu::QuerySetDescriptor {
+                    label: Some("frame timestamps"),
+                    ty: wgpu::QueryType::Timestamp,
+                    count: 2,
+                }),
+                resolve: device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("timestamps"),
+                    size: 16,
+                    usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+                    mapped_at_creation: false,
+                }),
+                read: device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("timestamps read"),
+                    size: 16,
+                    usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                    mapped_at_creation: false,
+                }),
+            });
+        }
+        let target = self.target.as_ref().filter(|t| t.size == prepared.size).ok_or_else(|| GpuError::Validation {
+            during: "drawing a frame".to_string(),
+            message: "the scene was prepared for another target size; prepare it again".to_string(),
+        })?;
+        let timer = self.timer.as_ref().filter(|_| time_gpu);
+        let start = Instant::now();
+        let mut encoder =
+            self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        {
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &target.color_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(prepared.clear), store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &target.depth_view,
+                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: timer.map(|t| wgpu::RenderPassTimestampWrites {
+                    query_set: &t.queries,
+                    beginning_of_pass_write_index: Some(0),
+                    end_of_pass_write_index: Some(1),
+                }),
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            for draw in &prepared.draws {
+                pass.set_pipeline(&draw.pipeline);
+                pass.set_bind_group(0, &draw.bind_group, &[]);
+                for (slot, &(kind, source)) in draw.attributes.iter().enumerate() {
+                    match source {
+                        AttributeSource::Mesh => {
+                            let buffer = draw.mesh.attribute(kind).expect("checked when prepared");
+                            pass.set_vertex_buffer(slot as u32, buffer.slice(..));
+                        }
+                        AttributeSource::Constant => {
+                            let offset = constant_offset(kind);
+                            pass.set_vertex_buffer(slot as u32, draw.constants.slice(offset..offset + 16));
+                        }
+                    }
+                }
+                match &draw.mesh.indices {
+                    Some((indices, count)) => {
+                        pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+                        pass.draw_indexed(0..*count, 0, 0..1);
+                    }
+                    None => pass.draw(0..draw.mesh.vertex_count, 0..1),
+                }
+            }
+        }
+        if let Some(t) = timer {
+            encoder.resolve_query_set(&t.queries, 0..2, &t.resolve, 0);
+            encoder.copy_buffer_to_buffer(&t.resolve, 0, &t.read, 0, 16);
+        }
+        let commands = encoder.finish();
+        let submission = self.gpu.scoped(|| "submitting a frame".to_string(), || self.gpu.queue.submit([commands]))?;
+        let encode = start.elapsed();
+        let (sender, receiver) = std::sync::mpsc::channel();
+        if let Some(t) = timer {
+            t.read.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+                sender.send(r).ok();
+            });
+        }
+        let waited = Instant::now();
+        self.gpu.wait(submission, "drawing a frame")?;
+        let wait = waited.elapsed();
+        let gpu = match timer {
+            None => None,
+            Some(t) => {
+                receiver
+                    .recv_timeout(crate::device::WAIT_TIMEOUT)
+                    .map_err(|e| GpuError::Readback(e.to_string()))?
+                    .map_err(|e| GpuError::Readback(e.to_string()))?;
+                let ticks: [u64; 2] = {
+                    let view = t.read.slice(..).get_mapped_range().map_err(|e| GpuError::Readback(e.to_string()))?;
+                    bytemuck::pod_read_unaligned(&view[..16])
+                };
+                t.read.unmap();
+                let period = f64::from(self.gpu.queue.get_timestamp_period());
+                Some(Duration::from_nanos((ticks[1].saturating_sub(ticks[0]) as f64 * period) as u64))
+            }
+        };
+        Ok(FrameTiming { encode, gpu, wait })
+    }
+
+    /// Copies the last frame drawn for `prepared` back and resolves its
+    /// supersampling.
+    pub fn read(&mut self, prepared: &PreparedScene) -> Result<Image, GpuError> {
+        let target = self
+            .target
+            .as_ref()
+            .filter(|t| t.size == prepared.size)
+            .ok_or_else(|| GpuError::Readback("the scene was prepared for another target size".to_string()))?;
+        let size = target.size;
+        let mut encoder =
+            self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("readback") });
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &target.color,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &target.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(target.padded_row),
+                    rows_per_image: Some(size.y),
+                },
+            },
+            wgpu::Extent3d { width: size.x, height: size.y, depth_or_array_layers: 1 },
+        );
+        let submission = self.gpu.queue.submit([encoder.finish()]);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        target.readback.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            sender.send(r).ok();
+        });
+        self.gpu.wait(submission, "reading the image back")?;
+        receiver
+            .recv_timeout(crate::device::WAIT_TIMEOUT)
+            .map_err(|e| GpuError::Readback(e.to_string()))?
+            .map_err(|e| GpuError::Readback(e.to_string()))?;
+        let row = size.x as usize * 4;
+        let mut rgba = Vec::with_capacity(row * size.y as usize);
+        {
+            let view = target.readback.slice(..).get_mapped_range().map_err(|e| GpuError::Readback(e.to_string()))?;
+            for y in 0..size.y as usize {
+                let start = y * target.padded_row as usize;
+                rgba.extend_from_slice(&view[start..start + row]);
+            }
+        }
+        target.readback.unmap();
+        Ok(Image::from_rgba8(size.x, size.y, rgba).downsample(prepared.factor))
+    }
+}
