@@ -162,7 +162,7 @@ fn granularity(
     let mut rungs = Vec::new();
     let mut sheet: Vec<Image> = Vec::new();
     for &g in ladder {
-        let overrides = Overrides::parse(&[set, &[format!("{parameter}={g}")]].concat())?;
+        let overrides = Overrides::parse([set, &[format!("{parameter}={g}")]].concat())?;
         let scene = Scene::load(path, &overrides)?;
         let triangles = scene.objects.iter().map(|o| o.mesh.indices.len() / 3).sum();
         let gouraud = render(&with_shading(scene.clone(), Shading::Smooth), &options)?;
@@ -266,7 +266,8 @@ fn granularity_plot(rungs: &[Rung], criterion: Criterion) -> Result<String> {
             .x_desc("granularity (patch subdivisions per side)")
             .y_desc("levels of 255 / % of pixels")
             .draw()?;
-        let series: [(&str, RGBColor, Vec<(f64, f64)>); 3] = [
+        type Series<'a> = (&'a str, RGBColor, Vec<(f64, f64)>);
+        let series: [Series; 3] = [
             (
                 "max difference",
                 RED,
@@ -373,7 +374,7 @@ fn matching_exponent(target: f64, light: Vec3, n: u32) -> f32 {
 }
 
 fn shininess(light_angle: f32, exponents: &[f32], out: &Path) -> Result<()> {
-    if exponents.is_empty() || exponents.iter().any(|&s| !(s >= 1.0 && s <= 4096.0)) {
+    if exponents.is_empty() || exponents.iter().any(|s| !(1.0..=4096.0).contains(s)) {
         bail!("--exponents must be between 1 and 4096");
     }
     if !(0.0..80.0).contains(&light_angle) {

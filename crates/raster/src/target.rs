@@ -61,12 +61,12 @@ impl Target {
     /// # Panics
     /// If the size is not a multiple of `factor`.
     pub fn downsample(&self, factor: u32) -> Target {
-        assert!(factor > 0 && self.width % factor == 0 && self.height % factor == 0, "size not a multiple of {factor}");
+        assert!(factor > 0 && self.width.is_multiple_of(factor) && self.height.is_multiple_of(factor), "size not a multiple of {factor}");
         if factor == 1 {
             return self.clone();
         }
         let (w, h) = (self.width / factor, self.height / factor);
-        let n = (factor * factor) as u32;
+        let n = factor * factor;
         let mut color = Vec::with_capacity(w as usize * h as usize);
         let mut depth = Vec::with_capacity(w as usize * h as usize);
         for y in 0..h {

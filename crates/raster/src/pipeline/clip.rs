@@ -32,8 +32,8 @@ pub fn outcode(p: Vec4) -> u8 {
     let d = distances(p);
     let mut code = 0;
     for (i, d) in d.iter().enumerate() {
-        // `!(d >= 0)` also rejects NaN.
-        if !(*d >= 0.0) {
+        // NaN is outside too.
+        if d.is_nan() || *d < 0.0 {
             code |= 1 << i;
         }
     }
