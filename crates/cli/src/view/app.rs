@@ -14,7 +14,7 @@ use eframe::egui;
 use egui::{Color32, Key, Pos2, Rect, Sense, TextureHandle, TextureOptions, Vec2};
 use glam::{Mat4, Quat, UVec2, Vec3, Vec4};
 use shadelab_light::{Brush, Specular, SpotEdge};
-use shadelab_raster::{RenderOptions, Target};
+use shadelab_raster::RenderOptions;
 
 use shadelab_scene::{Parameter, ProgramSource, Projection, Scene, Shading, UniformValue, Widget};
 
@@ -126,23 +126,97 @@ impl ViewControls {
     }
 }
 
-/// What the viewer can render with.
+/// What the viewer renders with.
 pub enum Backend {
     /// The CPU reference renderer.
     Cpu,
+    /// The GPU renderer, with each half's scene kept prepared: when only
+    /// values changed (a slider, the view) a frame rewrites the uniform
+    /// buffers and draws; only a change of meshes or programs prepares the
+    /// scene again (pipelines and meshes stay cached in the renderer).
+    Gpu {
+        /// The renderer.
+        renderer: Box<shadelab_gpu::Renderer>,
+        /// Per half: what it was prepared from, and the prepared scene.
+        prepared: [Option<(Structure, shadelab_gpu::PreparedScene)>; 2],
+        /// Scenes prepared so far (a slider should prepare none).
+        prepares: u64,
+    },
+}
+
+/// What decides whether a prepared scene can be reused: the image size, the
+/// programs, and each object's mesh (by identity), program and wireframe flag.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Structure {
+    loads: u64,
+    size: UVec2,
+    programs: Vec<ProgramSource>,
+    objects: Vec<(usize, Option<usize>, bool)>,
+}
+
+impl Structure {
+    fn of(scene: &Scene, size: UVec2, loads: u64) -> Structure {
+        Structure {
+            loads,
+            size,
+            programs: scene.programs.iter().map(|p| p.source.clone()).collect(),
+            objects: scene
+                .objects
+                .iter()
+                .map(|o| (std::sync::Arc::as_ptr(&o.mesh) as usize, o.program, o.wireframe))
+                .collect(),
+        }
+    }
 }
 
 impl Backend {
-    fn render(&mut self, scene: &Scene, size: UVec2) -> Result<Target, String> {
+    /// The GPU when an adapter opens (`None` and why otherwise).
+    pub fn gpu(choice: &shadelab_gpu::AdapterChoice) -> Result<Backend, String> {
+        let renderer = shadelab_gpu::Renderer::new(choice).map_err(|e| e.to_string())?;
+        Ok(Backend::Gpu { renderer: Box::new(renderer), prepared: [None, None], prepares: 0 })
+    }
+
+    /// Renders `scene` as half `half` of the view.
+    /// Renders `scene` as half `half` of the view; `loads` counts the times
+    /// the files were read (a shader edit needs its program built again).
+    fn render(&mut self, half: usize, scene: &Scene, size: UVec2, loads: u64) -> Result<Vec<u8>, String> {
+        let options = RenderOptions { size: Some(size), samples: 1 };
         match self {
-            Backend::Cpu => shadelab_raster::render(scene, &RenderOptions { size: Some(size), samples: 1 })
-                .map_err(|e| e.to_string()),
+            Backend::Cpu => {
+                shadelab_raster::render(scene, &options).map(|t| t.rgba8().to_vec()).map_err(|e| e.to_string())
+            }
+            Backend::Gpu { renderer, prepared, prepares } => {
+                let structure = Structure::of(scene, size, loads);
+                let slot = &mut prepared[half.min(1)];
+                let reuse = slot.as_ref().is_some_and(|(s, _)| *s == structure);
+                if reuse {
+                    let (_, p) = slot.as_ref().expect("checked");
+                    renderer.update(p, scene).map_err(|e| e.to_string())?;
+                } else {
+                    *slot = None;
+                    *prepares += 1;
+                    let p = renderer.prepare(scene, &options).map_err(|e| e.to_string())?;
+                    *slot = Some((structure, p));
+                }
+                let (_, p) = slot.as_ref().expect("prepared");
+                renderer.frame(p, false).map_err(|e| e.to_string())?;
+                Ok(renderer.read(p).map_err(|e| e.to_string())?.rgba8().to_vec())
+            }
         }
     }
 
-    fn name(&self) -> &'static str {
+    /// How many times the GPU prepared a scene (0 on the CPU).
+    pub fn prepares(&self) -> u64 {
         match self {
-            Backend::Cpu => "CPU renderer",
+            Backend::Cpu => 0,
+            Backend::Gpu { prepares, .. } => *prepares,
+        }
+    }
+
+    fn name(&self) -> String {
+        match self {
+            Backend::Cpu => "CPU renderer".into(),
+            Backend::Gpu { renderer, .. } => format!("GPU: {}", renderer.adapter().name),
         }
     }
 }
@@ -290,9 +364,9 @@ impl Viewer {
             return;
         }
         let mut images = Vec::new();
-        for scene in self.scenes() {
-            match self.backend.render(&scene, size) {
-                Ok(target) => images.push(target.rgba8().to_vec()),
+        for (half, scene) in self.scenes().iter().enumerate() {
+            match self.backend.render(half, scene, size, self.session.loads) {
+                Ok(rgba) => images.push(rgba),
                 Err(message) => {
                     self.render_error = Some(message);
                     self.shown_key = Some(key);
@@ -315,6 +389,11 @@ impl Viewer {
             })
             .collect();
         self.shown_key = Some(key);
+    }
+
+    /// What renders the images.
+    pub fn backend(&self) -> &Backend {
+        &self.backend
     }
 
     /// The images shown now (one, or two in compare mode).
@@ -463,7 +542,12 @@ impl Viewer {
         let size = UVec2::new(((half.x * ppp) as u32).clamp(16, 4096), ((half.y * ppp) as u32).clamp(16, 4096));
         self.refresh(ui.ctx(), size);
         ui.horizontal(|ui| {
-            ui.label(self.backend.name());
+            let backend = self.backend();
+            ui.label(backend.name()).on_hover_text(format!(
+                "{} image(s) rendered; the GPU prepared the scene {} time(s) (a slider prepares nothing)",
+                self.renders,
+                backend.prepares()
+            ));
             if let Some(notice) = &self.notice {
                 ui.colored_label(Color32::YELLOW, notice);
             }

@@ -6,8 +6,10 @@
 //! | [`session`] | the GLIB file, the values changed, reload keeping the last good scene, saving back |
 //! | [`app`] | the window's contents: image, panel, mouse and keys, compare, screenshots |
 //!
-//! The window is eframe's, drawn by egui on wgpu; the image is rendered by
-//! the CPU renderer.
+//! The window is eframe's, drawn by egui on wgpu. The image is rendered by
+//! the GPU renderer (its own device; a slider is a uniform-buffer write and a
+//! frame, then a readback into egui's texture) or, where no adapter opens, by
+//! the CPU renderer, with a notice.
 
 pub mod app;
 pub mod session;
@@ -31,15 +33,42 @@ pub struct Args {
     /// Start with these values: NAME=VALUE.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
+    /// Which renderer draws the image: the GPU when an adapter opens (auto),
+    /// the GPU or nothing, or the CPU reference renderer.
+    #[arg(long, value_enum, default_value_t = Draw::Auto)]
+    renderer: Draw,
+    /// The GPU adapter: an index or part of a name from `shadelab adapters`.
+    #[arg(long, value_name = "NAME|INDEX")]
+    adapter: Option<String>,
     /// Close the window after this many frames (for tests and scripts; the
     /// window then redraws continuously).
     #[arg(long, value_name = "N")]
     exit_after_frames: Option<u64>,
 }
 
+/// The `--renderer` of the viewer.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Draw {
+    /// The GPU when an adapter opens, else the CPU (with a notice).
+    Auto,
+    /// The GPU renderer (wgpu).
+    Gpu,
+    /// The CPU reference renderer.
+    Cpu,
+}
+
 /// Opens the window and runs until it is closed.
 pub fn run(args: Args) -> Result<()> {
     let session = Session::open(&args.scene, &args.set)?;
+    let choice = args.adapter.as_deref().map_or_else(Default::default, shadelab_gpu::AdapterChoice::parse);
+    let (backend, notice) = match args.renderer {
+        Draw::Cpu => (Backend::Cpu, None),
+        Draw::Gpu => (Backend::gpu(&choice).map_err(|e| anyhow!("{e}"))?, None),
+        Draw::Auto => match Backend::gpu(&choice) {
+            Ok(backend) => (backend, None),
+            Err(why) => (Backend::Cpu, Some(format!("no GPU renderer ({why}): the CPU renderer draws"))),
+        },
+    };
     let size = session.scene.window_size.as_vec2();
     let scale = (900.0 / size.max_element()).min(1.0);
     let options = eframe::NativeOptions {
@@ -54,7 +83,7 @@ pub fn run(args: Args) -> Result<()> {
         "shadelab",
         options,
         Box::new(move |cc| {
-            let mut viewer = Viewer::new(session, Backend::Cpu, None);
+            let mut viewer = Viewer::new(session, backend, notice);
             viewer.exit_after = exit_after;
             viewer.watch(&cc.egui_ctx);
             Ok(Box::new(Window(viewer)))

@@ -29,6 +29,9 @@ pub struct Session {
     pub error: Option<String>,
     /// Increases whenever `scene` changes.
     pub revision: u64,
+    /// Increases whenever the files were read again (the user's shaders may
+    /// have changed even when the scene did not).
+    pub loads: u64,
 }
 
 impl Session {
@@ -40,7 +43,7 @@ impl Session {
         let overrides = Overrides::parse(set)?;
         let scene = Scene::from_source(&source, &overrides)?;
         let values = overrides.iter().map(|o| (o.name.clone(), o.value.clone())).collect();
-        Ok(Session { path: path.to_path_buf(), bytes, source, scene, values, error: None, revision: 0 })
+        Ok(Session { path: path.to_path_buf(), bytes, source, scene, values, error: None, revision: 0, loads: 0 })
     }
 
     /// The file.
@@ -87,18 +90,29 @@ impl Session {
         self.scene.parameters.iter().any(|p| p.value != p.written)
     }
 
+    /// Lowers `source` with the values set. Meshes equal to the current
+    /// scene's are shared with it, so a renderer that keeps meshes on the GPU
+    /// sees the same mesh and uploads nothing when only values changed.
     fn lower(&self, source: &Source) -> Result<Scene, String> {
         let mut overrides = Overrides::new();
         for (name, value) in &self.values {
             overrides.set(name.clone(), value.clone());
         }
-        Scene::from_source(source, &overrides).map_err(|e| e.render())
+        let mut scene = Scene::from_source(source, &overrides).map_err(|e| e.render())?;
+        for (new, old) in scene.objects.iter_mut().zip(&self.scene.objects) {
+            if !std::sync::Arc::ptr_eq(&new.mesh, &old.mesh) && *new.mesh == *old.mesh {
+                new.mesh = old.mesh.clone();
+            }
+        }
+        Ok(scene)
     }
 
     /// Reads the file again. Values the user set are kept where their
     /// parameter still exists; a file that fails to load keeps the last good
     /// scene and sets [`Session::error`].
     pub fn reload(&mut self) {
+        self.loads += 1;
+        self.revision += 1;
         let bytes = match std::fs::read(&self.path) {
             Ok(bytes) => bytes,
             Err(e) => {
@@ -121,7 +135,6 @@ impl Session {
                 self.bytes = bytes;
                 self.source = source;
                 self.error = None;
-                self.revision += 1;
             }
             Err(message) => self.error = Some(message),
         }
@@ -271,13 +284,12 @@ mod tests {
         let path = scene_file("reload", SCENE);
         let mut session = Session::open(&path, &[]).unwrap();
         session.set("uKa", OverrideValue::Number(0.5)).unwrap();
-        let revision = session.revision;
         std::fs::write(&path, SCENE.replace("Sphere 1 24 12", "Sphear 1 24 12")).unwrap();
         session.reload();
         let error = session.error.clone().expect("the broken file is reported");
         assert!(error.contains("Sphear") && error.contains(":5:"), "{error}");
-        assert_eq!(session.revision, revision, "the last good scene stays");
-        assert_eq!(session.scene.objects.len(), 1);
+        assert_eq!(session.scene.objects.len(), 1, "the last good scene stays");
+        assert_eq!(session.scene.parameter("uKa").unwrap().value, UniformValue::Float(0.5));
         // Fixed again, with a new slider: the value set survives.
         std::fs::write(&path, SCENE.replace("Sphere 1 24 12", "Sphere 1 24 12\r\nTranslate <0 1 2> 0 0")).unwrap();
         session.reload();

@@ -9,6 +9,8 @@ use egui::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
+use shadelab_scene::OverrideValue;
+
 use super::app::{Backend, Viewer};
 use super::session::Session;
 
@@ -34,6 +36,11 @@ fn image(harness: &Harness<'_, Viewer>) -> Vec<u8> {
     harness.state().shown().first().expect("an image is shown").rgba.clone()
 }
 
+/// Pixels that are not the background's colour (the top-left pixel's).
+fn drawn(rgba: &[u8]) -> usize {
+    rgba.chunks_exact(4).filter(|p| *p != &rgba[..4]).count()
+}
+
 #[test]
 fn every_parameter_of_an_example_has_a_widget() {
     let path = copy_example("phong-teapot.glib", "widgets");
@@ -55,7 +62,7 @@ fn dragging_a_slider_changes_the_image() {
     harness.get_by_role_and_label(Role::Slider, "uShininess").set_value_accesskit(8.0);
     harness.run();
     assert!(harness.state().renders > renders, "no new render");
-    assert_ne!(image(&harness), before, "the image did not change");
+    assert!(image(&harness) != before, "the image did not change");
     // A frame with nothing changed renders nothing.
     let renders = harness.state().renders;
     harness.run();
@@ -74,7 +81,7 @@ fn a_broken_edit_shows_its_error_and_keeps_the_last_image() {
     let error = harness.state().session.error.clone().expect("the error is kept");
     assert!(error.contains("Teapott"), "{error}");
     harness.get_by_label_contains("Teapott");
-    assert_eq!(image(&harness), before, "the last good image stays");
+    assert!(image(&harness) == before, "the last good image was replaced");
     std::fs::write(&path, text).unwrap();
     harness.state_mut().session.reload();
     harness.run();
@@ -103,7 +110,7 @@ fn compare_mode_shows_two_halves_and_their_difference() {
     harness.run();
     let shown = harness.state().shown();
     assert_eq!(shown.len(), 2);
-    assert_ne!(shown[0].rgba, shown[1].rgba, "half-angle and reflection look the same");
+    assert!(shown[0].rgba != shown[1].rgba, "half-angle and reflection look the same");
     harness.state_mut().difference = true;
     harness.run();
     let heat = &harness.state().shown()[1].rgba;
@@ -120,4 +127,67 @@ fn clicking_the_image_explains_the_pixel() {
     let text = harness.state().explanation.clone().unwrap();
     assert!(text.contains("Teapot") && text.contains("light 0"), "{text}");
     harness.get_by_label_contains("lighting at the fragment");
+}
+
+/// The GPU backend, or a loud skip (a failure with `SHADELAB_REQUIRE_GPU=1`).
+fn gpu_backend(test: &str) -> Option<Backend> {
+    if !shadelab_gpu::testing::adapter_or_skip(test) {
+        return None;
+    }
+    Some(Backend::gpu(&Default::default()).expect("the adapter opens"))
+}
+
+fn gpu_harness(path: &Path, backend: Backend) -> Harness<'static, Viewer> {
+    let viewer = Viewer::new(Session::open(path, &[]).unwrap(), backend, None);
+    let mut harness = Harness::builder()
+        .with_size(egui::Vec2::new(900.0, 600.0))
+        .build_ui_state(|ui, viewer: &mut Viewer| viewer.show(ui), viewer);
+    harness.run();
+    harness
+}
+
+#[test]
+fn on_the_gpu_a_slider_is_a_buffer_write_not_a_new_scene() {
+    let Some(backend) = gpu_backend("on_the_gpu_a_slider_is_a_buffer_write_not_a_new_scene") else { return };
+    let path = copy_example("phong-teapot.glib", "gpu-slider");
+    let mut harness = gpu_harness(&path, backend);
+    assert!(harness.state().render_error.is_none(), "{:?}", harness.state().render_error);
+    let before = image(&harness);
+    let prepares = harness.state().backend().prepares();
+    assert!(prepares >= 1);
+    harness.get_by_role_and_label(Role::Slider, "uShininess").set_value_accesskit(8.0);
+    harness.run();
+    assert!(image(&harness) != before, "the image did not change");
+    assert_eq!(harness.state().backend().prepares(), prepares, "a slider prepared the scene again");
+}
+
+#[test]
+fn on_the_gpu_a_broken_shader_edit_shows_its_error_and_keeps_the_last_image() {
+    let Some(backend) = gpu_backend("on_the_gpu_a_broken_shader_edit_shows_its_error_and_keeps_the_last_image") else {
+        return;
+    };
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    let dir = std::env::temp_dir().join(format!("shadelab-viewer-shader-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for file in ["ovals.glib", "ovals.vert", "ovals.frag"] {
+        std::fs::copy(data.join(file), dir.join(file)).unwrap();
+    }
+    let mut harness = gpu_harness(&dir.join("ovals.glib"), backend);
+    assert!(harness.state().render_error.is_none(), "{:?}", harness.state().render_error);
+    let before = image(&harness);
+    assert!(drawn(&before) > before.len() / 40, "the ovals sphere is not drawn");
+    let fragment = std::fs::read_to_string(dir.join("ovals.frag")).unwrap();
+    std::fs::write(dir.join("ovals.frag"), fragment.replacen("void main", "void main_is_missing_a_brace(", 1)).unwrap();
+    harness.state_mut().session.reload();
+    harness.run();
+    let error = harness.state().render_error.clone().expect("the shader error is shown");
+    assert!(error.contains("ovals.frag"), "{error}");
+    assert!(image(&harness) == before, "the last good image was replaced");
+    std::fs::write(dir.join("ovals.frag"), fragment).unwrap();
+    harness.state_mut().session.reload();
+    // The colour picker's value (ovals.frag colours by uColor).
+    harness.state_mut().session.set("uColor", OverrideValue::Numbers(vec![0.0, 1.0, 0.0, 1.0])).unwrap();
+    harness.run();
+    assert!(harness.state().render_error.is_none(), "{:?}", harness.state().render_error);
+    assert!(image(&harness) != before, "the new colour does not show");
 }
