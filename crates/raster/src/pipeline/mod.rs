@@ -27,6 +27,21 @@
 //! Tried and rejected: floating-point edge functions (shared edges leak or
 //! double-draw under rounding); a tile grid instead of bands (no faster on two
 //! cores for these scenes, and bands keep each thread's writes contiguous).
+//!
+//! # What was measured
+//!
+//! The reference frame (examples/bench-sphere.glib: 65,024 triangles,
+//! 1024², 414,372 fragments, Phong with half-angle specular), on the 2-core
+//! development machine: 52 ms on one thread, 26–30 ms on two; Gouraud 21 and
+//! 14.5 ms; Mesa's llvmpipe (through lavapipe) 43 and 24 ms on the same
+//! machine. `perf record` of the Phong frame on one thread: the lighting
+//! (`shadelab_light::shade`) 49%, `powf` 12%, the band loop with
+//! interpolation 24%, triangle setup 2.4%, page faults of the fresh buffers
+//! 3%. Inside `shade` the time is the three square roots and divisions (N, L
+//! and H normalized) per fragment; removing the divisions by w = 1 changed
+//! nothing measurable. The next step is shading several fragments at once
+//! (the fragment loop in structure-of-arrays form, as llvmpipe's 8-wide
+//! SIMD), which needs the `Program` trait to take fragment batches.
 
 pub mod clip;
 mod raster;
