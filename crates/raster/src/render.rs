@@ -96,7 +96,8 @@ pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target,
     let (size, factor) = checked_size(scene, options)?;
     let mut pass = Render { target: Target::new(size.x * factor, size.y * factor, scene.background) };
     let stats = draw_scene(scene, size, &mut pass);
-    Ok((pass.target.downsample(factor), stats))
+    let target = if factor == 1 { pass.target } else { pass.target.downsample(factor) };
+    Ok((target, stats))
 }
 
 /// The image size (before supersampling) and the supersampling factor per

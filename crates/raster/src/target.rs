@@ -4,6 +4,7 @@
 use std::path::Path;
 
 use glam::Vec4;
+use rayon::prelude::*;
 
 /// A colour and depth buffer, top row first (as images are stored; OpenGL's
 /// window row 0 is the last row here).
@@ -23,7 +24,16 @@ impl Target {
     pub fn new(width: u32, height: u32, background: Vec4) -> Target {
         assert!(width > 0 && height > 0, "empty target");
         let n = width as usize * height as usize;
-        Target { width, height, color: vec![crate::to_rgba8(background); n], depth: vec![1.0; n] }
+        // Cleared in parallel: the first touch of a fresh buffer is also
+        // where its pages fault in, which is most of a clear's time.
+        let clear = crate::to_rgba8(background);
+        let mut color = Vec::with_capacity(n);
+        let mut depth = Vec::with_capacity(n);
+        rayon::join(
+            || color.par_extend(rayon::iter::repeat_n(clear, n)),
+            || depth.par_extend(rayon::iter::repeat_n(1.0f32, n)),
+        );
+        Target { width, height, color, depth }
     }
 
     /// Width in pixels.

@@ -34,6 +34,14 @@ pub struct Look {
 }
 
 impl Look {
+    /// The scene as it is.
+    pub const NONE: Look = Look { shading: None, specular: None, hard_spots: false, wireframe: false };
+
+    /// Every built-in program shaded `shading`.
+    const fn shaded(shading: Shading) -> Look {
+        Look { shading: Some(shading), ..Look::NONE }
+    }
+
     fn describe(&self) -> String {
         let shading = self.shading.map_or("as the scene says", Shading::name);
         let specular = match self.specular {
@@ -634,6 +642,19 @@ impl Viewer {
             if ui.button("Help").on_hover_text("H").clicked() {
                 self.help = !self.help;
             }
+            if ui.button("Reset view").on_hover_text("R").clicked() {
+                self.view = ViewControls::default();
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            ui.label("compare:");
+            for (name, left, right) in PRESETS {
+                if ui.button(*name).on_hover_text("the chapter's comparison, left | right").clicked() {
+                    self.look = Look { ..*left };
+                    self.compare = Some(Look { ..*right });
+                    self.difference = false;
+                }
+            }
         });
         ui.label(format!("left: {}", self.look.describe()));
         if let Some(right) = self.compare {
@@ -679,6 +700,18 @@ impl Viewer {
         }
     }
 }
+
+/// The chapter's comparisons, one click each: (button, left, right).
+const PRESETS: &[(&str, Look, Look)] = &[
+    ("flat | smooth", Look::shaded(Shading::Flat), Look::shaded(Shading::Smooth)),
+    ("smooth | Phong", Look::shaded(Shading::Smooth), Look::shaded(Shading::Phong)),
+    (
+        "reflection | half-angle",
+        Look { specular: Some(Specular::Reflection), ..Look::NONE },
+        Look { specular: Some(Specular::HalfAngle), ..Look::NONE },
+    ),
+    ("hard | fuzzy spot", Look { hard_spots: true, ..Look::NONE }, Look::NONE),
+];
 
 const HELP: &[(&str, &str)] = &[
     ("drag", "rotate about the look-at point"),

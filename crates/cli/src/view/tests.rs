@@ -118,6 +118,19 @@ fn compare_mode_shows_two_halves_and_their_difference() {
 }
 
 #[test]
+fn a_preset_button_compares_flat_with_smooth() {
+    let path = copy_example("phong-teapot.glib", "preset");
+    let mut harness = harness(&path);
+    harness.get_by_label("flat | smooth").click();
+    harness.run();
+    let viewer = harness.state();
+    assert_eq!(viewer.look.shading, Some(shadelab_scene::Shading::Flat));
+    assert_eq!(viewer.compare.and_then(|l| l.shading), Some(shadelab_scene::Shading::Smooth));
+    assert_eq!(viewer.shown().len(), 2);
+    assert!(viewer.shown()[0].rgba != viewer.shown()[1].rgba);
+}
+
+#[test]
 fn clicking_the_image_explains_the_pixel() {
     let path = copy_example("phong-teapot.glib", "explain");
     let mut harness = harness(&path);
@@ -190,4 +203,27 @@ fn on_the_gpu_a_broken_shader_edit_shows_its_error_and_keeps_the_last_image() {
     harness.run();
     assert!(harness.state().render_error.is_none(), "{:?}", harness.state().render_error);
     assert!(image(&harness) != before, "the new colour does not show");
+}
+
+#[test]
+fn dragging_the_image_turns_the_teapot() {
+    let path = copy_example("phong-teapot.glib", "trackball");
+    let mut harness = harness(&path);
+    let before = image(&harness);
+    let start = egui::pos2(200.0, 300.0);
+    harness.hover_at(start);
+    harness.drag_at(start);
+    harness.step();
+    for dx in [20.0, 40.0, 60.0] {
+        harness.hover_at(start + egui::vec2(dx, 0.0));
+        harness.step();
+    }
+    harness.drop_at(start + egui::vec2(60.0, 0.0));
+    harness.run();
+    assert!(harness.state().view.rotation != glam::Quat::IDENTITY, "the drag did not rotate");
+    assert!(image(&harness) != before, "the image did not turn");
+    harness.key_press(egui::Key::R);
+    harness.run();
+    assert_eq!(harness.state().view.rotation, glam::Quat::IDENTITY, "R resets the view");
+    assert!(image(&harness) == before);
 }
