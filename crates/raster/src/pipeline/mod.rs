@@ -157,7 +157,8 @@ pub fn draw<P: Program>(
             clip::ClipVertex { position, varyings }
         })
         .collect();
-    let triangles = raster::setup(target.width(), target.height(), state, &vertices, indices);
+    let chunks = raster::setup(target.width(), target.height(), state, &vertices, indices);
+    let triangles: Vec<_> = chunks.iter().flatten().collect();
     let fragments = raster::rasterize(target, state, program, &triangles);
     DrawStats { triangles: (indices.len() / 3) as u64, rasterized: triangles.len() as u64, fragments }
 }

@@ -61,17 +61,14 @@ pub(super) fn setup<V: Varyings>(
     state: &DrawState,
     vertices: &[ClipVertex<V>],
     indices: &[u32],
-) -> Vec<Triangle<V>> {
-    let chunks: Vec<Vec<Triangle<V>>> = indices
+) -> Vec<Vec<Triangle<V>>> {
+    // The chunks stay apart (joining them was a serial copy of every
+    // triangle); `rasterize` reads them through a list of references.
+    indices
         .par_chunks(3 * SETUP_CHUNK)
         .enumerate()
         .map(|(chunk, indices)| setup_chunk(width, height, state, vertices, indices, (chunk * SETUP_CHUNK) as u32))
-        .collect();
-    let mut triangles = Vec::with_capacity(chunks.iter().map(Vec::len).sum());
-    for chunk in chunks {
-        triangles.extend(chunk);
-    }
-    triangles
+        .collect()
 }
 
 fn setup_chunk<V: Varyings>(
@@ -262,7 +259,7 @@ fn shade<P: Program>(
 /// closed mesh's when back faces are not culled — cost no shading.
 #[allow(clippy::too_many_arguments)]
 fn draw_band<P: Program>(
-    triangles: &[Triangle<P::Varyings>],
+    triangles: &[&Triangle<P::Varyings>],
     bin: &[u32],
     rows: std::ops::Range<i32>,
     width: usize,
@@ -333,7 +330,7 @@ pub(super) fn rasterize<P: Program>(
     target: &mut Target,
     state: &DrawState,
     program: &P,
-    triangles: &[Triangle<P::Varyings>],
+    triangles: &[&Triangle<P::Varyings>],
 ) -> u64 {
     let width = target.width() as usize;
     let height = target.height() as usize;
