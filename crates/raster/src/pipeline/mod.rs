@@ -32,12 +32,13 @@
 //!
 //! The reference frame (examples/bench-sphere.glib: 65,024 triangles,
 //! 1024², 414,372 fragments, Phong with half-angle specular), on the 2-core
-//! development machine: 52 ms on one thread, 26–30 ms on two; Gouraud 21 and
-//! 14.5 ms; Mesa's llvmpipe (through lavapipe) 43 and 24 ms on the same
-//! machine. `perf record` of the Phong frame on one thread: the lighting
+//! development machine: 46.9 ms on one thread, 26.2 ms on two; Gouraud 15.9
+//! and 10.4 ms; Mesa's llvmpipe (through lavapipe) 43.0 and 21.3 ms on the
+//! same machine. Before mimalloc, the parallel clear and the unjoined setup
+//! chunks: 52 / 29 ms and 21 / 14.5 ms (page faults of the fresh buffers
+//! were 9% of a Gouraud frame, the serial join of setup chunks 3.6%). `perf record` of the Phong frame on one thread: the lighting
 //! (`shadelab_light::shade`) 49%, `powf` 12%, the band loop with
-//! interpolation 24%, triangle setup 2.4%, page faults of the fresh buffers
-//! 3%. Inside `shade` the time is the three square roots and divisions (N, L
+//! interpolation 24%, triangle setup 2.4%. Inside `shade` the time is the three square roots and divisions (N, L
 //! and H normalized) per fragment; removing the divisions by w = 1 changed
 //! nothing measurable. The next step is shading several fragments at once
 //! (the fragment loop in structure-of-arrays form, as llvmpipe's 8-wide
