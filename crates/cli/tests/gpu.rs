@@ -162,3 +162,29 @@ fn bench_reports_cpu_and_gpu_time_separately() {
     assert!(said.contains("GPU ") && (said.contains("timestamp queries") || said.contains("wall time")), "{said}");
     assert!(said.contains("slider      `uAd`") && said.contains("one buffer write"), "{said}");
 }
+
+#[test]
+fn render_gpu_takes_the_timer_from_set_and_shows_a_texture() {
+    if !shadelab_gpu::testing::adapter_or_skip("render_gpu_takes_the_timer_from_set_and_shows_a_texture") {
+        return;
+    }
+    let data = "crates/gpu/tests/data/textures";
+    let render = |scene: &str, name: &str, set: &[&str]| {
+        let path = out_dir().join(name);
+        let mut args = vec!["render", scene, "-o", path.to_str().unwrap(), "--size", "66x66", "--renderer", "gpu"];
+        for s in set {
+            args.extend(["--set", s]);
+        }
+        let output = shadelab(&args);
+        assert!(output.status.success(), "{}", text(&output));
+        path
+    };
+    // glman's Timer: 0 in a still image unless --set gives it.
+    let timer = format!("{data}/timer.glib");
+    assert_eq!(pixel(&render(&timer, "timer-0.png", &[]), 33, 33), [0, 0, 255, 255]);
+    assert_eq!(pixel(&render(&timer, "timer-half.png", &["Timer=0.5"]), 33, 33), [128, 0, 128, 255]);
+    // The 2×2 checker PNG on unit 6: its top-left texel (red) at the top left.
+    let textured = render(&format!("{data}/textured.glib"), "textured.png", &[]);
+    assert_eq!(pixel(&textured, 16, 16), [255, 0, 0, 255]);
+    assert_eq!(pixel(&textured, 49, 49), [255, 255, 255, 255]);
+}

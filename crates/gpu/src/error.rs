@@ -111,6 +111,19 @@ pub enum GpuError {
         /// What is missing.
         message: String,
     },
+    /// A sampler uniform whose texture unit holds no texture of its kind
+    /// (or whose value is no unit), at the program's GLIB line.
+    #[error("{}:{line}: program `{program}`: {message}", file.display())]
+    Texture {
+        /// The GLIB file.
+        file: PathBuf,
+        /// The line of the `Program` command.
+        line: usize,
+        /// The program's name.
+        program: String,
+        /// What is wrong.
+        message: String,
+    },
     /// An image could not be written.
     #[error(transparent)]
     Write(#[from] shadelab_raster::RasterError),

@@ -21,7 +21,8 @@
 //! | [`device`] | adapters, the device, and turning wgpu's asynchronous failures into errors |
 //! | `mesh` (private) | meshes in vertex and index buffers, OpenGL's provoking vertex, wireframe corners |
 //! | [`program`] | shader modules, bind group layouts, the pipeline cache |
-//! | [`uniforms`] | the user block: GLIB values converted by the declared GLSL type |
+//! | [`uniforms`] | the user block: GLIB values converted by the declared GLSL type, glman's `Timer` |
+//! | [`textures`] | `Texture2D` images and glman's `Noise2`/`Noise3` with mipmaps; which unit a sampler reads |
 //! | [`renderer`] | drawing a scene, frame timing, readback |
 //! | `image` (private; [`Image`]) | the RGBA8 result and the supersampling resolve |
 //! | [`testing`] | how tests find an adapter or loudly skip |
@@ -33,9 +34,10 @@
 //! translated vertex shader (`shadelab_glsl`); no sRGB anywhere
 //! ([`program::COLOR_FORMAT`]).
 //!
-//! Not yet: texture uniforms (issue 10) are reported as unsupported; more
-//! than [`MAX_LIGHTS`](shadelab_glsl::state::MAX_LIGHTS) lights on one
-//! object is an error (the CPU renderer draws them all).
+//! Not yet: 1D, 3D-file and cube-map textures (the scene refuses their
+//! commands; a `samplerCube` finds no texture); more than
+//! [`MAX_LIGHTS`](shadelab_glsl::state::MAX_LIGHTS) lights on one object is
+//! an error (the CPU renderer draws them all).
 
 #![forbid(unsafe_code)]
 
@@ -46,6 +48,7 @@ mod mesh;
 pub mod program;
 pub mod renderer;
 pub mod testing;
+pub mod textures;
 pub mod uniforms;
 
 pub use device::{AdapterChoice, AdapterSummary, Gpu, adapter_available, adapters};

@@ -19,14 +19,15 @@
 //!
 //! Bindings (all group 0) are read from the naga modules' global variables
 //! rather than assumed: 0 is the state block, 1 the user block, 2 the
-//! surface block of exact shading; anything else (textures, issue 10) is
-//! reported as unsupported instead of failing inside wgpu.
+//! surface block of exact shading, 8 and up a texture and a sampler per
+//! sampler uniform (see [`crate::textures`]); anything else is reported as
+//! unsupported instead of failing inside wgpu.
 
 use std::borrow::Cow;
 use std::collections::HashMap;
 use std::path::PathBuf;
 
-use shadelab_glsl::{AttributeKind, Program, Reflection};
+use shadelab_glsl::{AttributeKind, Program, Reflection, SamplerKind};
 
 use crate::GpuError;
 use crate::device::Gpu;
@@ -109,24 +110,23 @@ fn bindings(module: &naga::Module) -> Vec<(u32, naga::AddressSpace)> {
 impl CompiledProgram {
     /// Makes the shader modules and layouts of `program`.
     pub fn new(gpu: &Gpu, name: &str, program: &Program) -> Result<CompiledProgram, GpuError> {
-        if !program.reflection.samplers.is_empty() {
-            return Err(GpuError::Unsupported {
-                program: name.to_string(),
-                message: "texture uniforms are not fed by the GPU renderer yet (issue 10)".to_string(),
-            });
-        }
         let mut used: Vec<(u32, naga::AddressSpace)> = bindings(&program.vertex.module);
         used.extend(bindings(&program.fragment.module));
         used.sort_by_key(|b| b.0);
         used.dedup_by_key(|b| b.0);
         let mut uses_surface = false;
+        let samplers = &program.reflection.samplers;
+        let is_texture =
+            |binding: u32| samplers.iter().any(|s| s.texture_binding == binding || s.sampler_binding == binding);
         for &(binding, space) in &used {
-            let known = matches!(space, naga::AddressSpace::Uniform) && binding <= 2;
+            let known = (matches!(space, naga::AddressSpace::Uniform) && binding <= 2)
+                || (matches!(space, naga::AddressSpace::Handle) && is_texture(binding));
             if !known {
                 return Err(GpuError::Unsupported {
                     program: name.to_string(),
                     message: format!(
-                        "binding {binding} ({space:?}) is not one the GPU renderer feeds (0 state, 1 user uniforms, 2 surface)"
+                        "binding {binding} ({space:?}) is not one the GPU renderer feeds (0 state, 1 user uniforms, \
+                         2 surface, 8 and up textures)"
                     ),
                 });
             }
@@ -148,6 +148,31 @@ impl CompiledProgram {
         }
         if uses_surface {
             entries.push(uniform(2));
+        }
+        // Each sampler uniform: a filterable float texture of its dimension
+        // and a filtering sampler (the translator's split of `sampler2D`).
+        for sampler in samplers {
+            let view_dimension = match sampler.kind {
+                SamplerKind::D2 => wgpu::TextureViewDimension::D2,
+                SamplerKind::D3 => wgpu::TextureViewDimension::D3,
+                SamplerKind::Cube => wgpu::TextureViewDimension::Cube,
+            };
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: sampler.texture_binding,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                    view_dimension,
+                    multisampled: false,
+                },
+                count: None,
+            });
+            entries.push(wgpu::BindGroupLayoutEntry {
+                binding: sampler.sampler_binding,
+                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            });
         }
         gpu.scoped(
             || format!("the shaders of program `{name}`"),

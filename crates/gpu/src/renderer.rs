@@ -30,8 +30,10 @@
 //! programs and pipelines cached by key) into a [`PreparedScene`];
 //! [`Renderer::update`] rewrites every object's blocks after the scene
 //! changed, and [`Renderer::set_uniform`] rewrites one user uniform, one
-//! buffer write; [`Renderer::frame`] encodes and submits a frame, optionally
-//! timing it on the GPU with timestamp queries; [`Renderer::read`] copies
+//! buffer write ([`Renderer::set_timer`] glman's `Timer`, which a user
+//! block gets from `Scene::timer` unless its `Program` line sets it);
+//! [`Renderer::frame`] encodes and submits a frame, optionally timing it on
+//! the GPU with timestamp queries; [`Renderer::read`] copies
 //! it back (rows padded to 256 bytes on the GPU, unpadded here) and resolves
 //! supersampling. [`Renderer::render`] does all of that once.
 
@@ -45,7 +47,7 @@ use shadelab_glsl::state::{GpuState, GpuSurface, MAX_LIGHTS, surface_kind};
 use shadelab_glsl::{AttributeKind, Source};
 use shadelab_light::Rules;
 use shadelab_raster::{RenderError, RenderOptions};
-use shadelab_scene::{ProgramSource, Scene, Shading, UniformValue};
+use shadelab_scene::{ProgramSource, Scene, Shading, TIMER_UNIFORM, UniformValue};
 use wgpu::util::DeviceExt;
 
 use crate::device::{AdapterChoice, AdapterSummary, Gpu};
@@ -53,6 +55,7 @@ use crate::mesh::{Layout, MeshBuffers, Rotation};
 use crate::program::{
     AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, Pipelines, ProgramKey, constant_offset,
 };
+use crate::textures::Textures;
 use crate::{GpuError, Image, uniforms};
 
 /// The supersampling factor per side for a sample count (the CPU
@@ -169,6 +172,7 @@ pub struct Renderer {
     meshes: HashMap<(usize, Layout), (Arc<Mesh>, Arc<MeshBuffers>)>,
     target: Option<RenderTarget>,
     timer: Option<Timer>,
+    textures: Textures,
 }
 
 /// The program an object is drawn with, and its rules, as
@@ -259,6 +263,7 @@ impl Renderer {
             meshes: HashMap::new(),
             target: None,
             timer: None,
+            textures: Textures::default(),
         }
     }
 
@@ -399,6 +404,7 @@ impl Renderer {
         // Meshes no scene holds any more (a reloaded file's old shapes) leave
         // the cache; the current scene's are held by its objects.
         self.meshes.retain(|_, (mesh, _)| Arc::strong_count(mesh) > 1);
+        self.textures.trim();
         let projection = scene.camera.projection_matrix(image.x as f32 / image.y as f32);
         let rotation = Rotation::between(scene.provoking, self.gpu.provoking_vertex());
         let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();
@@ -469,6 +475,19 @@ impl Renderer {
                     slot.as_ref().map(|b| b.buffer.clone())
                 }
             };
+            // The textures its sampler uniforms read (user programs only:
+            // the built-in programs have none).
+            let mut views = Vec::new();
+            if let Some(p) = object.program.filter(|_| is_user) {
+                let scene_program = &scene.programs[p];
+                for sampler in &compiled.reflection.samplers {
+                    let view = self.textures.view_for(&self.gpu, scene, scene_program, sampler)?;
+                    views.push((sampler.texture_binding, sampler.sampler_binding, view));
+                }
+            }
+            let texture_sampler = (!views.is_empty()).then(|| self.textures.sampler(&self.gpu));
+            let compiled = &self.programs[program];
+            let device = &self.gpu.device;
             let (state, constants, bind_group) = self.gpu.scoped(
                 || format!("the buffers of {}", object.label),
                 || {
@@ -497,6 +516,18 @@ impl Renderer {
                     }
                     if let Some(surface) = &surface {
                         entries.push(wgpu::BindGroupEntry { binding: 2, resource: surface.as_entire_binding() });
+                    }
+                    for (texture, sampler, view) in &views {
+                        entries.push(wgpu::BindGroupEntry {
+                            binding: *texture,
+                            resource: wgpu::BindingResource::TextureView(view),
+                        });
+                        if let Some(s) = &texture_sampler {
+                            entries.push(wgpu::BindGroupEntry {
+                                binding: *sampler,
+                                resource: wgpu::BindingResource::Sampler(s),
+                            });
+                        }
                     }
                     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some(&object.label),
@@ -550,8 +581,11 @@ impl Renderer {
             let Some(block) = block else { continue };
             let program = &scene.programs[p];
             let reflection = &self.programs[block.program].reflection;
-            let bytes = uniforms::pack(reflection, |name| program.uniform(name))
-                .map_err(|e| GpuError::Unsupported { program: program.name.clone(), message: e.to_string() })?;
+            // glman's built-in `Timer`, unless the Program line sets it.
+            let timer = UniformValue::Float(scene.timer.value);
+            let bytes =
+                uniforms::pack(reflection, |name| program.uniform(name).or((name == TIMER_UNIFORM).then_some(&timer)))
+                    .map_err(|e| GpuError::Unsupported { program: program.name.clone(), message: e.to_string() })?;
             queue.write_buffer(&block.buffer, 0, &bytes);
         }
         Ok(())
@@ -574,6 +608,28 @@ impl Renderer {
             .map_err(|e| GpuError::Unsupported { program: compiled.name.clone(), message: e.to_string() })?;
         self.gpu.queue.write_buffer(&block.buffer, u64::from(field.offset), &bytes);
         Ok(true)
+    }
+
+    /// Sets glman's `Timer` uniform to `value` in every program that
+    /// declares it and whose `Program` line does not set it: one buffer
+    /// write per such program. A viewer calls this each frame with
+    /// [`shadelab_scene::Timer::at`] of the time since it started.
+    pub fn set_timer(&self, prepared: &PreparedScene, scene: &Scene, value: f32) -> Result<(), GpuError> {
+        for (p, block) in prepared.user_blocks.iter().enumerate() {
+            if block.is_none() {
+                continue;
+            }
+            if scene.programs.get(p).is_some_and(|program| program.uniform(TIMER_UNIFORM).is_some()) {
+                continue;
+            }
+            self.set_uniform(prepared, p, TIMER_UNIFORM, &UniformValue::Float(value))?;
+        }
+        Ok(())
+    }
+
+    /// Textures uploaded so far (images and noise; each cache miss uploads one).
+    pub fn textures_uploaded(&self) -> u64 {
+        self.textures.uploads()
     }
 
     /// Encodes and submits one frame of `prepared` and waits for it;

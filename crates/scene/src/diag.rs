@@ -136,6 +136,14 @@ pub enum ErrorKind {
         /// line and column when a line is at fault).
         message: String,
     },
+    /// An image a `Texture2D` line names that could not be loaded.
+    #[error("cannot load texture image {}: {message}", path.display())]
+    Texture {
+        /// The resolved path.
+        path: PathBuf,
+        /// Why not.
+        message: String,
+    },
     /// A glman command shadelab parses but does not implement yet.
     #[error("{command} is not supported yet: {reason}")]
     NotSupportedYet {

@@ -13,8 +13,12 @@
 //! and an index into the scene's [`Program`]s), and the [`Parameter`]s a
 //! viewer shows as glman's sliders, check boxes and colour pickers.
 //! [`Overrides`] (`--set name=value`) replace parameter values while
-//! lowering. Everything that can go wrong is an [`Error`]: file, line,
-//! column, a caret-ready span, and every other error found in the same pass.
+//! lowering. glman's textures and built-ins are scene data too: the
+//! [`Texture`]s a file loads per unit (`Texture2D`, `Texture3D`, `CubeMap`),
+//! the [`Timer`] (`Timer seconds`, `--set Timer=…`), and the sizes of the
+//! built-in noise textures, which [`noise`] generates and caches.
+//! Everything that can go wrong is an [`Error`]: file, line, column, a
+//! caret-ready span, and every other error found in the same pass.
 //!
 //! # The language
 //!
@@ -42,12 +46,14 @@ mod diag;
 pub mod lex;
 mod lighting;
 mod lower;
+pub mod noise;
 mod overrides;
 mod params;
 mod parse;
 mod scene;
 mod shapes;
 mod source;
+mod textures;
 
 pub use ast::Glib;
 pub use camera::{Camera, Projection};
@@ -56,8 +62,9 @@ pub use lower::MAX_WINDOW_SIZE;
 pub use overrides::{Override, OverrideValue, Overrides};
 pub use parse::parse;
 pub use scene::{
-    Builtin, DEFAULT_WINDOW_SIZE, Object, Parameter, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform,
-    UniformValue, Widget,
+    Builtin, DEFAULT_TIMER_PERIOD, DEFAULT_WINDOW_SIZE, NoiseSizes, Object, Parameter, Program, ProgramSource,
+    ProvokingVertex, Scene, Shading, TIMER_UNIFORM, Texture, TextureKind, Timer, Uniform, UniformValue, Widget,
 };
 pub use shapes::{DEFAULT_TEAPOT_GRANULARITY, DEFAULT_WIRE_TEAPOT_GRANULARITY, MAX_TRIANGLES};
 pub use source::{Position, Source, Span};
+pub use textures::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, read_raw3d};

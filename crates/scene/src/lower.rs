@@ -72,7 +72,7 @@ pub(crate) struct Lowerer<'a> {
     source: &'a Source,
     pub(crate) base_dir: PathBuf,
     pub(crate) params: Params<'a>,
-    scene: Scene,
+    pub(crate) scene: Scene,
     view: Mat4,
     model: Mat4,
     stack: Vec<(Mat4, Span, String)>,
@@ -129,13 +129,13 @@ impl<'a> Lowerer<'a> {
         }
     }
 
-    fn line(&self, span: Span) -> usize {
+    pub(crate) fn line(&self, span: Span) -> usize {
         self.source.position(span.start).line
     }
 
     /// `translate2`: the command's name and its occurrence number, which
     /// prefixes its parameters' names.
-    fn base(&mut self, op: Op) -> String {
+    pub(crate) fn base(&mut self, op: Op) -> String {
         let name = spec_of(op).name;
         let n = self.counts.entry(name).or_insert(0);
         *n += 1;
@@ -164,6 +164,7 @@ impl<'a> Lowerer<'a> {
     }
 
     fn finish(mut self) -> Result<Scene, Error> {
+        self.timer_override();
         self.params.finish();
         let mut parameters = std::mem::take(&mut self.params.list);
         parameters.sort_by_key(|p| p.span.start);
@@ -310,14 +311,15 @@ impl<'a> Lowerer<'a> {
                 let line = self.line(cmd.span);
                 self.scene.messages.push(format!("line {line}: LineWidth is ignored: lines are drawn one pixel wide"));
             }
-            Op::Texture1D | Op::Texture2D | Op::Texture3D | Op::CubeMap => {
-                self.not_yet(cmd, "textures come in a later version of shadelab")
-            }
+            Op::Texture2D => self.texture2d(cmd),
+            Op::Texture3D => self.texture3d(cmd),
+            Op::CubeMap => self.cube_map(cmd),
+            Op::Texture1D => self.not_yet(cmd, "1D textures come in a later version of shadelab"),
             Op::RenderToTexture | Op::Clear => {
                 self.not_yet(cmd, "render-to-texture comes in a later version of shadelab")
             }
-            Op::Noise2D | Op::Noise3D => self.not_yet(cmd, "noise textures come in a later version of shadelab"),
-            Op::Timer => self.not_yet(cmd, "animation (the Timer uniform) comes in a later version of shadelab"),
+            Op::Noise2D | Op::Noise3D => self.noise_size(cmd),
+            Op::Timer => self.timer(cmd),
             Op::Triangles => {
                 self.not_yet(cmd, "triangle lists written in the file come in a later version of shadelab")
             }

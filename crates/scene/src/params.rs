@@ -102,6 +102,24 @@ impl<'a> Params<'a> {
         value
     }
 
+    /// The last override named exactly `name` (marked used), for values that
+    /// are not parameters of the file (glman's built-in `Timer`).
+    pub fn take_named(&mut self, name: &str) -> Option<Override> {
+        let mut found = None;
+        for (o, used) in &mut self.overrides {
+            if o.name == name {
+                *used = true;
+                found = Some(o.clone());
+            }
+        }
+        found
+    }
+
+    /// Records an error about the override typed as `text`.
+    pub fn fail_override(&mut self, text: &str, message: &str) {
+        self.errors.push(Error::new(ErrorKind::BadOverride { text: text.to_string(), message: message.to_string() }));
+    }
+
     /// Records an error at `span` of the file.
     pub fn fail(&mut self, span: Span, kind: ErrorKind) {
         self.errors.push(Error::at(self.source, span, kind));

@@ -47,6 +47,14 @@ pub struct Scene {
     pub messages: Vec<String>,
     /// Whether the file asked for `Verbose` output.
     pub verbose: bool,
+    /// glman's `Timer` uniform: its period (`Timer seconds`) and the value
+    /// a still image uses (`--set Timer=…`).
+    pub timer: Timer,
+    /// The textures the file loads (`Texture2D …`), one per unit, in file
+    /// order.
+    pub textures: Vec<Texture>,
+    /// The sizes of glman's built-in noise textures (`Noise2D n`, `Noise3D n`).
+    pub noise: NoiseSizes,
 }
 
 impl Scene {
@@ -71,6 +79,11 @@ impl Scene {
         self.parameters.iter().find(|p| p.name == name || p.aliases.iter().any(|a| a == name))
     }
 
+    /// The texture bound to texture unit `unit`, if the file loads one.
+    pub fn texture(&self, unit: u32) -> Option<&Texture> {
+        self.textures.iter().find(|t| t.unit == unit)
+    }
+
     /// Triangles in all objects together.
     pub fn triangle_count(&self) -> usize {
         self.objects.iter().map(|o| o.mesh.triangle_count()).sum()
@@ -91,6 +104,9 @@ impl Default for Scene {
             parameters: Vec::new(),
             messages: Vec::new(),
             verbose: false,
+            timer: Timer::default(),
+            textures: Vec::new(),
+            noise: NoiseSizes::default(),
         }
     }
 }
@@ -300,4 +316,130 @@ pub struct Parameter {
     pub span: Span,
     /// Where `span` starts.
     pub position: Position,
+}
+
+/// glman's built-in `uniform float Timer`: it ramps from 0 to 1 over
+/// `period` seconds and starts again (Graphics Shaders, p. 478: 10 s a cycle
+/// unless `Timer seconds` says otherwise).
+///
+/// A still image has no clock: it uses `value`, 0 unless
+/// `--set Timer=…` gives one. A viewer animates it as
+/// [`Timer::at`] says.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Timer {
+    /// Seconds per cycle (`Timer seconds`; default [`DEFAULT_TIMER_PERIOD`]).
+    pub period: f32,
+    /// The value of `Timer` for a still image (`--set Timer=…`; default 0).
+    pub value: f32,
+}
+
+/// glman's Timer period when a file has no `Timer` command, in seconds.
+pub const DEFAULT_TIMER_PERIOD: f32 = 10.0;
+
+/// The name of glman's built-in timer uniform (and of the `--set` name).
+pub const TIMER_UNIFORM: &str = "Timer";
+
+impl Default for Timer {
+    fn default() -> Self {
+        Timer { period: DEFAULT_TIMER_PERIOD, value: 0.0 }
+    }
+}
+
+impl Timer {
+    /// The value `Timer` has `seconds` after the start: the fraction of the
+    /// current cycle, in [0, 1). A non-finite time gives 0.
+    pub fn at(&self, seconds: f64) -> f32 {
+        let period = f64::from(self.period);
+        let t = (seconds / period).rem_euclid(1.0);
+        if t.is_finite() { t as f32 } else { 0.0 }
+    }
+}
+
+/// What kind of texture a unit holds, which decides the sampler type that
+/// may read it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TextureKind {
+    /// `Texture2D`: a `sampler2D` reads it.
+    D2,
+    /// `Texture3D`: a `sampler3D` reads it.
+    D3,
+    /// `CubeMap`: six square faces, +x −x +y −y +z −z; a `samplerCube` reads it.
+    Cube,
+}
+
+/// A texture a GLIB file binds to a texture unit.
+#[derive(Clone, PartialEq)]
+pub struct Texture {
+    /// The texture unit (`Texture2D unit …`), which a sampler uniform names
+    /// on the `Program` line (`uTexUnit 6`).
+    pub unit: u32,
+    /// 2D or 3D.
+    pub kind: TextureKind,
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// Depth in texels (1 for a 2D texture; 6 faces for a cube map).
+    pub depth: u32,
+    /// The texels, RGBA8, x fastest, then y, then z (`None`: an empty
+    /// texture, all zeros, `Texture2D unit w h`). A 2D image's (and each
+    /// cube face's) rows run from the image's top; a 3D file's slices and rows are as the file
+    /// stores them (glman hands them to `glTexImage3D` as they are, so row
+    /// 0 is t = 0 and slice 0 is p = 0).
+    pub rgba: Option<Arc<[u8]>>,
+    /// The file it was read from (`None` for an empty texture and for a cube
+    /// map, which has six).
+    pub path: Option<PathBuf>,
+    /// The line of its command.
+    pub line: usize,
+}
+
+impl std::fmt::Debug for Texture {
+    /// The texels by their count, not one by one.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Texture")
+            .field("unit", &self.unit)
+            .field("kind", &self.kind)
+            .field("size", &(self.width, self.height, self.depth))
+            .field("bytes", &self.rgba.as_ref().map(|r| r.len()))
+            .field("path", &self.path)
+            .field("line", &self.line)
+            .finish()
+    }
+}
+
+impl Texture {
+    /// The texel at column `x`, row `y` of slice 0 (row 0 a 2D image's top),
+    /// as floats in [0, 1]; `None` outside the texture. An empty texture is
+    /// all zeros.
+    pub fn texel(&self, x: u32, y: u32) -> Option<Vec4> {
+        self.texel_at(x, y, 0)
+    }
+
+    /// The texel at column `x`, row `y`, slice `z`, as [`Texture::texel`].
+    pub fn texel_at(&self, x: u32, y: u32, z: u32) -> Option<Vec4> {
+        if x >= self.width || y >= self.height || z >= self.depth {
+            return None;
+        }
+        let Some(rgba) = &self.rgba else { return Some(Vec4::ZERO) };
+        let i = 4 * ((z as usize * self.height as usize + y as usize) * self.width as usize + x as usize);
+        let c = rgba.get(i..i + 4)?;
+        Some(Vec4::new(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32) / 255.0)
+    }
+}
+
+/// The sizes of glman's built-in noise textures: `Noise2` (a 2D texture on
+/// unit 2) is `noise2 × noise2` texels, `Noise3` (3D, unit 3) `noise3`³.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct NoiseSizes {
+    /// `Noise2D n` (default [`crate::noise::DEFAULT_NOISE2_SIZE`]).
+    pub noise2: u32,
+    /// `Noise3D n` (default [`crate::noise::DEFAULT_NOISE3_SIZE`]).
+    pub noise3: u32,
+}
+
+impl Default for NoiseSizes {
+    fn default() -> Self {
+        NoiseSizes { noise2: crate::noise::DEFAULT_NOISE2_SIZE, noise3: crate::noise::DEFAULT_NOISE3_SIZE }
+    }
 }

@@ -133,20 +133,12 @@ fn missing_shader_and_obj_files() {
 #[test]
 fn unsupported_commands_say_so() {
     assert_eq!(
-        error("Texture2D 5 wood.bmp"),
-        "2:1: Texture2D is not supported yet: textures come in a later version of shadelab"
+        error("Texture1D 5 ramp.tex"),
+        "2:1: Texture1D is not supported yet: 1D textures come in a later version of shadelab"
     );
     assert_eq!(
         error("RenderToTexture 6"),
         "2:1: RenderToTexture is not supported yet: render-to-texture comes in a later version of shadelab"
-    );
-    assert_eq!(
-        error("Noise3D 128"),
-        "2:1: Noise3D is not supported yet: noise textures come in a later version of shadelab"
-    );
-    assert_eq!(
-        error("Timer 10"),
-        "2:1: Timer is not supported yet: animation (the Timer uniform) comes in a later version of shadelab"
     );
     assert_eq!(error("Geometry silh.geom"), "2:1: Geometry is not supported: wgpu has no geometry/tessellation stage");
     assert_eq!(

@@ -1,0 +1,261 @@
+//! glman's textures and built-ins on the GPU: a `Texture2D` image (PNG and
+//! BMP) sampled by the user's GLSL through the unit its `Program` line
+//! gives, repeat wrap and mipmaps, a raw `Texture3D`, a `CubeMap`'s faces,
+//! glman's `Timer` fed from `--set Timer=…` and [`Renderer::set_timer`], the
+//! `Noise2`/`Noise3` textures texel for texel, a course-style Noise3-bumped
+//! sphere, and clear errors for a sampler with no texture.
+
+mod common;
+
+use std::path::PathBuf;
+
+use glam::UVec2;
+use shadelab_gpu::{GpuError, Renderer};
+use shadelab_raster::RenderOptions;
+use shadelab_scene::{Overrides, Scene, Source, noise};
+
+fn data() -> PathBuf {
+    common::workspace().join("crates/gpu/tests/data/textures")
+}
+
+fn load(name: &str, set: &[&str]) -> Scene {
+    Scene::load(data().join(name), &Overrides::parse(set).unwrap()).unwrap_or_else(|e| panic!("{}", e.render()))
+}
+
+/// `textured.glib` with its last lines replaced by `tail`.
+fn textured_with(tail: &str) -> Scene {
+    let path = data().join("textured.glib");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let head = &text[..text.find("Program").unwrap()];
+    Scene::from_source(&Source::new(path, format!("{head}{tail}")), &Overrides::new())
+        .unwrap_or_else(|e| panic!("{}", e.render()))
+}
+
+fn options(size: u32) -> RenderOptions {
+    RenderOptions { size: Some(UVec2::splat(size)), samples: 1 }
+}
+
+/// The four quadrants' centres of a `size`² image: top-left, top-right,
+/// bottom-left, bottom-right. (With `size` = 4k + 2 each is a pixel centre,
+/// and on the full-view quad the centre of one of a 2×2 texture's texels.)
+fn quadrants(renderer: &mut Renderer, scene: &Scene, size: u32) -> [[u8; 4]; 4] {
+    let image = renderer.render(scene, &options(size)).unwrap_or_else(|e| panic!("{e}"));
+    let (a, b) = (size / 4, 3 * size / 4);
+    [image.pixel(a, a), image.pixel(b, a), image.pixel(a, b), image.pixel(b, b)]
+}
+
+const RED: [u8; 4] = [255, 0, 0, 255];
+const GREEN: [u8; 4] = [0, 255, 0, 255];
+const BLUE: [u8; 4] = [0, 0, 255, 255];
+const WHITE: [u8; 4] = [255, 255, 255, 255];
+
+#[test]
+fn a_png_and_a_bmp_texture_show_their_texels_the_right_way_up() {
+    let Some(mut renderer) = common::renderer("a_png_and_a_bmp_texture_show_their_texels_the_right_way_up") else {
+        return;
+    };
+    // The quad's (s, t) run with x and y, so each quadrant's centre is a
+    // texel's centre: linear filtering gives the texel exactly, and the
+    // image's top row (red, green) is at the top (t = 1), as in glman.
+    let png = load("textured.glib", &[]);
+    assert_eq!(quadrants(&mut renderer, &png, 66), [RED, GREEN, BLUE, WHITE]);
+    // The same texels from the 24-bit BMP on unit 7, chosen by `--set`.
+    let bmp = load("textured.glib", &["uTexUnit=7"]);
+    assert_eq!(quadrants(&mut renderer, &bmp, 66), [RED, GREEN, BLUE, WHITE]);
+    // Between two texel centres linear filtering blends them: the middle of
+    // the top edge's row is half red, half green.
+    let image = renderer.render(&png, &options(66)).unwrap();
+    let middle = image.pixel(32, 16);
+    assert!((120..=136).contains(&middle[0]) && (120..=136).contains(&middle[1]) && middle[2] == 0, "{middle:?}");
+    // Preparing again uploads nothing new: the textures are cached.
+    let uploads = renderer.textures_uploaded();
+    renderer.render(&png, &options(64)).unwrap();
+    assert_eq!(renderer.textures_uploaded(), uploads);
+}
+
+#[test]
+fn texture_coordinates_repeat_and_minified_textures_use_mipmaps() {
+    let Some(mut renderer) = common::renderer("texture_coordinates_repeat_and_minified_textures_use_mipmaps") else {
+        return;
+    };
+    // Two tiles across: GL_REPEAT shows the checker twice, the top-left
+    // quadrant's centre is the red texel's centre of the second copy,
+    let twice = textured_with("Vertex textured\nFragment tiled\nProgram Tiled uTexUnit 6 uTiles 2.\nQuadXY 0 1 1 1\n");
+    // At 68 pixels, pixels 8, 25, 42 and 59 are texel centres.
+    let image = renderer.render(&twice, &options(68)).unwrap();
+    assert_eq!(image.pixel(8, 8), RED);
+    assert_eq!(image.pixel(25, 8), GREEN);
+    assert_eq!(image.pixel(42, 8), RED, "the texture does not repeat");
+    assert_eq!(image.pixel(59, 59), WHITE);
+    // and 64 tiles across 64 pixels minify the 2×2 texture by two: its
+    // 1×1 mipmap, the average of the four texels, fills the image.
+    let minified =
+        textured_with("Vertex textured\nFragment tiled\nProgram Tiled uTexUnit 6 uTiles 64.\nQuadXY 0 1 1 1\n");
+    let image = renderer.render(&minified, &options(64)).unwrap();
+    let p = image.pixel(20, 30);
+    // (255 + 0 + 0 + 255) / 2 / 2 ≈ 128 red, 128 green, 128 blue.
+    for c in &p[..3] {
+        assert!((118..=138).contains(c), "minified texel {p:?} is not the mipmap average");
+    }
+}
+
+#[test]
+fn the_timer_comes_from_set_and_from_set_timer() {
+    let Some(mut renderer) = common::renderer("the_timer_comes_from_set_and_from_set_timer") else { return };
+    let still = load("timer.glib", &[]);
+    assert_eq!(still.timer.period, 4.0);
+    let image = renderer.render(&still, &options(16)).unwrap();
+    assert_eq!(image.pixel(8, 8), [0, 0, 255, 255], "Timer defaults to 0");
+    let half = load("timer.glib", &["Timer=0.5"]);
+    let image = renderer.render(&half, &options(16)).unwrap();
+    assert_eq!(image.pixel(8, 8), [128, 0, 128, 255], "--set Timer=0.5");
+    // A viewer animates it: one write per program, no new pipeline.
+    let prepared = renderer.prepare(&still, &options(16)).unwrap();
+    let pipelines = renderer.pipelines_built();
+    renderer.set_timer(&prepared, &still, still.timer.at(1.0)).unwrap();
+    renderer.frame(&prepared, false).unwrap();
+    assert_eq!(renderer.read(&prepared).unwrap().pixel(8, 8), [64, 0, 191, 255], "1 s of a 4 s Timer");
+    assert_eq!(renderer.pipelines_built(), pipelines);
+}
+
+#[test]
+fn noise3_and_noise2_are_glmans_units_3_and_2_texel_for_texel() {
+    let Some(mut renderer) = common::renderer("noise3_and_noise2_are_glmans_units_3_and_2_texel_for_texel") else {
+        return;
+    };
+    for two in [false, true] {
+        let scene = load("noise.glib", &[if two { "uTwo=true" } else { "uTwo=false" }]);
+        assert_eq!((scene.noise.noise3, scene.noise.noise2), (32, 32));
+        let image = renderer.render(&scene, &options(32)).unwrap();
+        let texture = if two { noise::noise2(32) } else { noise::noise3(32) };
+        let mut sums = [0.0f64; 4];
+        for y in 0..32 {
+            for x in 0..32 {
+                // Pixel row y is t = 1 − (y + ½)/32: texel row 31 − y; slice 5.
+                let want: Vec<u8> = (0..4).map(|c| (texture.get(x, 31 - y, 5, c) * 255.0).round() as u8).collect();
+                let got = image.pixel(x, y);
+                for c in 0..4 {
+                    assert!(
+                        got[c].abs_diff(want[c]) <= 1,
+                        "Noise{} at ({x}, {y}) channel {c}: GPU {got:?}, texture {want:?}",
+                        if two { 2 } else { 3 }
+                    );
+                    sums[c] += f64::from(got[c]) / 255.0;
+                }
+            }
+        }
+        for (c, sum) in sums.iter().enumerate() {
+            let mean = sum / 1024.0;
+            assert!((mean - 0.5).abs() < 0.06, "channel {c}: mean {mean}");
+        }
+    }
+}
+
+#[test]
+fn a_sampler_without_a_texture_is_an_error_at_the_program_line() {
+    let Some(mut renderer) = common::renderer("a_sampler_without_a_texture_is_an_error_at_the_program_line") else {
+        return;
+    };
+    let line = |scene: &Scene| scene.programs.last().unwrap().line;
+    // Not set on the Program line: unit 0, which has no texture.
+    let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured\nQuadXY 0 1 1 1\n");
+    let error = renderer.render(&scene, &options(16)).unwrap_err();
+    assert!(matches!(error, GpuError::Texture { .. }), "{error}");
+    let text = error.to_string();
+    let want = format!(
+        "{}:{}: program `Textured`: sampler `uTexUnit` reads texture unit 0 (not set on the Program line), \
+         which has no texture",
+        scene.path.display(),
+        line(&scene)
+    );
+    assert!(text.starts_with(&want), "{text}\nwanted: {want}");
+    let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit 9\nQuadXY 0 1 1 1\n");
+    let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
+    assert!(
+        text.contains("sampler `uTexUnit` reads texture unit 9, which has no texture: add a `Texture2D 9"),
+        "{text}"
+    );
+    // A 2D sampler on glman's 3D noise unit.
+    let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit 3\nQuadXY 0 1 1 1\n");
+    let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
+    assert!(text.contains("`sampler2D uTexUnit` reads texture unit 3, which holds a 3D texture"), "{text}");
+    let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit <true>\nQuadXY 0 1 1 1\n");
+    let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
+    assert!(text.contains("sampler uniform `uTexUnit` takes a texture unit"), "{text}");
+}
+
+#[test]
+fn a_raw_3d_texture_samples_to_its_texels() {
+    let Some(mut renderer) = common::renderer("a_raw_3d_texture_samples_to_its_texels") else { return };
+    // Row 0 of the file is t = 0, the bottom of the quad.
+    let slice0 = load("volume.glib", &[]);
+    assert_eq!(quadrants(&mut renderer, &slice0, 66), [BLUE, WHITE, RED, GREEN]);
+    let slice1 = load("volume.glib", &["uSlice=0.75"]);
+    assert_eq!(
+        quadrants(&mut renderer, &slice1, 66),
+        [[255, 255, 0, 255], [0, 0, 0, 255], [0, 255, 255, 255], [255, 0, 255, 255]]
+    );
+    // Halfway between the slices, linear filtering blends them.
+    let between = load("volume.glib", &["uSlice=0.5"]);
+    let [top_left, ..] = quadrants(&mut renderer, &between, 66);
+    assert!(top_left[0].abs_diff(128) <= 2 && top_left[1].abs_diff(128) <= 2 && top_left[2].abs_diff(128) <= 2);
+    // A 2D sampler on it is an error.
+    let scene =
+        textured_with("Texture3D 5 volume.tex\nVertex textured\nFragment textured\nProgram T uTexUnit 5\nQuadXY 0 1\n");
+    let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
+    assert!(text.contains("`sampler2D uTexUnit` reads texture unit 5, which holds a 3D texture"), "{text}");
+}
+
+#[test]
+fn a_cube_map_gives_each_face_in_opengl_order() {
+    let Some(mut renderer) = common::renderer("a_cube_map_gives_each_face_in_opengl_order") else { return };
+    for (dir, want) in [
+        ("1,0,0", [255, 0, 0, 255]),
+        ("-1,0,0", [0, 255, 255, 255]),
+        ("0,1,0", [0, 255, 0, 255]),
+        ("0,-1,0", [255, 0, 255, 255]),
+        ("0,0,1", [0, 0, 255, 255]),
+        ("0,0,-1", [255, 255, 0, 255]),
+        ("0.2,-0.9,0.3", [255, 0, 255, 255]),
+    ] {
+        let scene = load("cube.glib", &[&format!("uDir={dir}")]);
+        let image = renderer.render(&scene, &options(8)).unwrap();
+        assert_eq!(image.pixel(4, 4), want, "direction {dir}");
+    }
+}
+
+/// Mean |second difference| `|a − 2b + c|` (summed over r, g, b) along rows,
+/// over runs of three pixels on the object (not the black background), and
+/// how many there are. Smooth shading's gradients cancel; bumps do not.
+fn roughness(image: &shadelab_gpu::Image) -> (f64, usize) {
+    let (mut sum, mut count) = (0.0, 0);
+    for y in 0..image.height() {
+        for x in 1..image.width() - 1 {
+            let [a, b, c] = [image.pixel(x - 1, y), image.pixel(x, y), image.pixel(x + 1, y)];
+            if [a, b, c].iter().all(|p| p[..3] != [0, 0, 0]) {
+                sum += (0..3).map(|k| (f64::from(a[k]) - 2.0 * f64::from(b[k]) + f64::from(c[k])).abs()).sum::<f64>();
+                count += 1;
+            }
+        }
+    }
+    (sum / count.max(1) as f64, count)
+}
+
+#[test]
+fn a_course_style_noise3_bumped_sphere_renders_bumpy() {
+    let Some(mut renderer) = common::renderer("a_course_style_noise3_bumped_sphere_renders_bumpy") else { return };
+    let bumped = renderer.render(&load("bumpy.glib", &[]), &options(128)).unwrap();
+    let smooth = renderer.render(&load("bumpy.glib", &["uNoiseAmp=0"]), &options(128)).unwrap();
+    // The sphere is there and lit: the centre is orange (red > green > blue).
+    let centre = smooth.pixel(64, 64);
+    assert!(centre[0] > centre[1] && centre[1] > centre[2] && centre[0] > 100, "{centre:?}");
+    let (smooth_step, sphere) = roughness(&smooth);
+    let (bumped_step, _) = roughness(&bumped);
+    assert!(sphere > 2500, "the sphere covers {sphere} pixel runs");
+    eprintln!("roughness: bumped {bumped_step:.2}, smooth {smooth_step:.2} over {sphere} pairs");
+    // Unbumped, shading varies smoothly (second differences near 0); Noise3
+    // tilting the normals makes them several times larger.
+    assert!(bumped_step > 3.0 * smooth_step, "bumped {bumped_step} vs smooth {smooth_step}");
+    let differing = (0..128 * 128).filter(|i| bumped.pixel(i % 128, i / 128) != smooth.pixel(i % 128, i / 128)).count();
+    assert!(differing > sphere / 2, "only {differing} pixels change with the bumps");
+}

@@ -1,0 +1,333 @@
+//! Lowering glman's texture and built-in commands: `Texture2D`,
+//! `Texture3D`, `CubeMap`, `Timer`, `Noise2D`, `Noise3D`, and the
+//! `--set Timer=…` value.
+//!
+//! Texture files are read while lowering (relative paths against the GLIB
+//! file's folder, as every file name), so a missing, unreadable, truncated
+//! or oversized file is an error at its line like any other, before a
+//! renderer starts.
+//!
+//! - `Texture2D unit file` and each `CubeMap` face: glman reads uncompressed
+//!   BMP (24- and 32-bit); shadelab reads BMP, PNG and JPEG through the
+//!   `image` crate, choosing by content (then by extension). The texels are
+//!   kept RGBA8, rows from the image's top; a renderer uploads them bottom
+//!   row first, as glman hands a BMP's rows (stored bottom-up) to
+//!   `glTexImage2D`, so texture coordinate t = 0 is the image's bottom edge.
+//! - `Texture2D unit w h`: an empty texture (glman's render target).
+//! - `Texture3D unit file`: glman's raw format ([`read_raw3d`]).
+//!
+//! Units: OpenGL 3.x guarantees 16 texture image units
+//! (`GL_MAX_TEXTURE_IMAGE_UNITS` ≥ 16), so units 0–15; units 2 and 3 are
+//! glman's noise textures (Graphics Shaders, p. 106) and refused. A second
+//! texture on a unit replaces the first, as a second `glBindTexture` on a
+//! unit would (with a message).
+
+use std::path::Path;
+use std::sync::Arc;
+
+use crate::ast::{Command, Op, Value};
+use crate::diag::ErrorKind;
+use crate::lex::parse_number;
+use crate::lower::Lowerer;
+use crate::noise::{MAX_NOISE2_SIZE, MAX_NOISE3_SIZE, NOISE2_UNIT, NOISE3_UNIT};
+use crate::overrides::OverrideValue;
+use crate::scene::{TIMER_UNIFORM, Texture, TextureKind};
+use crate::source::Span;
+
+/// Texture units a file may bind: 0 to this (OpenGL's guaranteed 16).
+pub const MAX_TEXTURE_UNIT: u32 = 15;
+/// The largest texture side (wgpu's default `max_texture_dimension_2d`).
+pub const MAX_TEXTURE_SIZE: u32 = 8192;
+
+/// A raw argument: its text (quotes removed) and span.
+fn raw_arg(cmd: &Command, i: usize) -> Option<(String, Span)> {
+    match cmd.arg(i)? {
+        Value::Word(w) => {
+            let text = w.text.as_str();
+            let unquoted = text.strip_prefix('"').and_then(|t| t.strip_suffix('"')).unwrap_or(text);
+            Some((unquoted.to_string(), w.span))
+        }
+        other => Some((String::new(), other.span())),
+    }
+}
+
+/// Reads an image file as RGBA8, or says why not.
+fn read_image(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
+    let open = || image::ImageReader::open(path).and_then(|r| r.with_guessed_format()).map_err(|e| e.to_string());
+    let reader = open()?;
+    if reader.format().is_none() {
+        return Err("not a BMP, PNG or JPEG image".to_string());
+    }
+    let (width, height) = reader.into_dimensions().map_err(|e| e.to_string())?;
+    if width == 0 || height == 0 {
+        return Err(format!("the image is {width}×{height} texels"));
+    }
+    if width > MAX_TEXTURE_SIZE || height > MAX_TEXTURE_SIZE {
+        return Err(format!("the image is {width}×{height} texels; textures are at most {MAX_TEXTURE_SIZE} on a side"));
+    }
+    let image = open()?.decode().map_err(|e| e.to_string())?;
+    let rgba = image.to_rgba8();
+    Ok((rgba.width(), rgba.height(), rgba.into_raw()))
+}
+
+/// The largest raw 3D texture, in texels (256³: 64 MiB of RGBA8).
+pub const MAX_TEXTURE3D_TEXELS: u64 = 256 * 256 * 256;
+
+/// glman's raw 3D texture file (Graphics Shaders, p. 106): three 32-bit
+/// little-endian integers, the sizes s, t and p, then the texels, s
+/// fastest, then t, then p, four components each: bytes (0–255), or
+/// 32-bit floats in [0, 1] — told apart by the file's length, which must be
+/// exactly one of the two.
+pub fn read_raw3d(bytes: &[u8]) -> Result<([u32; 3], Vec<u8>), String> {
+    let header: Vec<i32> =
+        bytes.chunks_exact(4).take(3).map(|c| i32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    let &[s, t, p] = header.as_slice() else {
+        return Err(format!("a raw 3D texture starts with three 32-bit sizes; the file has {} bytes", bytes.len()));
+    };
+    if s < 1 || t < 1 || p < 1 {
+        return Err(format!("the sizes {s}×{t}×{p} in the header are not all at least 1"));
+    }
+    let (s, t, p) = (s as u32, t as u32, p as u32);
+    let texels = u64::from(s) * u64::from(t) * u64::from(p);
+    if texels > MAX_TEXTURE3D_TEXELS || s.max(t).max(p) > 2048 {
+        return Err(format!("{s}×{t}×{p} texels is over the limit of {MAX_TEXTURE3D_TEXELS} texels (2048 a side)"));
+    }
+    let data = &bytes[12..];
+    let as_bytes = texels * 4;
+    if data.len() as u64 == as_bytes {
+        Ok(([s, t, p], data.to_vec()))
+    } else if data.len() as u64 == as_bytes * 4 {
+        let rgba = data
+            .chunks_exact(4)
+            .map(|c| {
+                let v = f32::from_le_bytes([c[0], c[1], c[2], c[3]]);
+                if v.is_finite() { (v.clamp(0.0, 1.0) * 255.0).round() as u8 } else { 0 }
+            })
+            .collect();
+        Ok(([s, t, p], rgba))
+    } else {
+        Err(format!(
+            "a {s}×{t}×{p} texture needs {as_bytes} bytes of texels (RGBA bytes) or {} (RGBA floats) after the \
+             12-byte header; the file has {} (truncated?)",
+            as_bytes * 4,
+            data.len()
+        ))
+    }
+}
+
+impl Lowerer<'_> {
+    /// A whole number in `min..=max` from a raw argument, or an error at it.
+    fn raw_count(&mut self, what: &str, text: &str, span: Span, min: u32, max: u32) -> Option<u32> {
+        match parse_number(text) {
+            Some((v, _)) => self.check_count(what, v, span, min, max),
+            None => {
+                self.params
+                    .fail(span, ErrorKind::Expected { expected: format!("a number ({what})"), found: text.into() });
+                None
+            }
+        }
+    }
+
+    fn missing(&mut self, cmd: &Command, argument: &str, usage: &str) {
+        self.params.fail(
+            cmd.name.span,
+            ErrorKind::MissingArgument {
+                command: cmd.name.text.clone(),
+                argument: argument.to_string(),
+                usage: usage.to_string(),
+            },
+        );
+    }
+
+    /// The unit of a texture command (argument 0), or `None` after an error.
+    fn texture_unit(&mut self, text: &str, span: Span) -> Option<u32> {
+        let unit = self.raw_count("texture unit", text, span, 0, MAX_TEXTURE_UNIT)?;
+        if unit == NOISE2_UNIT || unit == NOISE3_UNIT {
+            let noise = if unit == NOISE2_UNIT { "Noise2" } else { "Noise3" };
+            let message = format!("texture unit {unit} is glman's {noise} noise texture; use another unit (0–15)");
+            self.params.fail(span, ErrorKind::Invalid(message));
+            return None;
+        }
+        Some(unit)
+    }
+
+    /// Binds `texture` to its unit, replacing (with a message) what was there.
+    fn bind_texture(&mut self, texture: Texture) {
+        let (line, unit) = (texture.line, texture.unit);
+        if let Some(old) = self.scene.textures.iter().position(|t| t.unit == unit) {
+            let was = self.scene.textures.remove(old).line;
+            let message =
+                format!("line {line}: texture unit {unit} is loaded again; the one of line {was} is replaced");
+            self.scene.messages.push(message);
+        }
+        self.scene.textures.push(texture);
+    }
+
+    /// `Texture3D unit file`: glman's raw 3D texture (see [`read_raw3d`]).
+    pub(crate) fn texture3d(&mut self, cmd: &Command) {
+        const USAGE: &str = "Texture3D unit file";
+        let Some((unit_text, unit_span)) = raw_arg(cmd, 0) else {
+            return self.missing(cmd, "`unit`", USAGE);
+        };
+        let Some((file, file_span)) = raw_arg(cmd, 1) else {
+            return self.missing(cmd, "`file`", USAGE);
+        };
+        if let Some((extra, span)) = raw_arg(cmd, 2) {
+            let kind =
+                ErrorKind::UnexpectedArgument { command: cmd.name.text.clone(), found: extra, usage: USAGE.into() };
+            return self.params.fail(span, kind);
+        }
+        let unit = self.texture_unit(&unit_text, unit_span);
+        let path = self.base_dir.join(&file);
+        let read = std::fs::read(&path).map_err(|e| e.to_string()).and_then(|b| read_raw3d(&b));
+        let ([width, height, depth], rgba) = match read {
+            Ok(texture) => texture,
+            Err(message) => return self.params.fail(file_span, ErrorKind::Texture { path, message }),
+        };
+        let Some(unit) = unit else { return };
+        let line = self.line(cmd.span);
+        let rgba = Some(Arc::from(rgba));
+        self.bind_texture(Texture { unit, kind: TextureKind::D3, width, height, depth, rgba, path: Some(path), line });
+    }
+
+    /// `CubeMap unit +x -x +y -y +z -z`: six square images of one size, the
+    /// faces in OpenGL's order (`GL_TEXTURE_CUBE_MAP_POSITIVE_X` …).
+    pub(crate) fn cube_map(&mut self, cmd: &Command) {
+        const USAGE: &str = "CubeMap unit +x -x +y -y +z -z";
+        const FACES: [&str; 6] = ["+x", "-x", "+y", "-y", "+z", "-z"];
+        let Some((unit_text, unit_span)) = raw_arg(cmd, 0) else {
+            return self.missing(cmd, "`unit`", USAGE);
+        };
+        if cmd.args.len() < 7 {
+            let face = FACES[cmd.args.len().saturating_sub(1).min(5)];
+            return self.missing(cmd, &format!("the `{face}` face's file"), USAGE);
+        }
+        if let Some((extra, span)) = raw_arg(cmd, 7) {
+            let kind =
+                ErrorKind::UnexpectedArgument { command: cmd.name.text.clone(), found: extra, usage: USAGE.into() };
+            return self.params.fail(span, kind);
+        }
+        let unit = self.texture_unit(&unit_text, unit_span);
+        let mut size: Option<(u32, Span, &str)> = None;
+        let mut rgba = Vec::new();
+        let mut ok = true;
+        for (i, face) in FACES.iter().enumerate() {
+            let (file, span) = raw_arg(cmd, i + 1).unwrap_or_default();
+            let path = self.base_dir.join(&file);
+            let (w, h, texels) = match read_image(&path) {
+                Ok(image) => image,
+                Err(message) => {
+                    self.params.fail(span, ErrorKind::Texture { path, message });
+                    ok = false;
+                    continue;
+                }
+            };
+            let message = if w != h {
+                Some(format!("the {face} face is {w}×{h} texels; cube map faces are square"))
+            } else if let Some((n, _, first)) = size.filter(|(n, _, _)| *n != w) {
+                Some(format!("the {face} face is {w}×{h} texels but the {first} face is {n}×{n}; all six must match"))
+            } else {
+                None
+            };
+            if let Some(message) = message {
+                self.params.fail(span, ErrorKind::Texture { path, message });
+                ok = false;
+                continue;
+            }
+            size.get_or_insert((w, span, face));
+            rgba.extend(texels);
+        }
+        let (Some(unit), Some((n, _, _)), true) = (unit, size, ok) else { return };
+        let line = self.line(cmd.span);
+        let rgba = Some(Arc::from(rgba));
+        self.bind_texture(Texture {
+            unit,
+            kind: TextureKind::Cube,
+            width: n,
+            height: n,
+            depth: 6,
+            rgba,
+            path: None,
+            line,
+        });
+    }
+
+    /// `Texture2D unit file` or `Texture2D unit w h`.
+    pub(crate) fn texture2d(&mut self, cmd: &Command) {
+        const USAGE: &str = "Texture2D unit file  or  Texture2D unit w h";
+        let Some((unit_text, unit_span)) = raw_arg(cmd, 0) else {
+            return self.missing(cmd, "`unit`", USAGE);
+        };
+        if cmd.args.len() < 2 {
+            return self.missing(cmd, "`file` (or `w h`)", USAGE);
+        }
+        if let Some((extra, span)) = raw_arg(cmd, 3) {
+            let kind =
+                ErrorKind::UnexpectedArgument { command: cmd.name.text.clone(), found: extra, usage: USAGE.into() };
+            return self.params.fail(span, kind);
+        }
+        let Some(unit) = self.texture_unit(&unit_text, unit_span) else { return };
+        let unit = Some(unit);
+        let line = self.line(cmd.span);
+        let texture = if cmd.args.len() == 3 {
+            let (w, w_span) = raw_arg(cmd, 1).unwrap_or_default();
+            let (h, h_span) = raw_arg(cmd, 2).unwrap_or_default();
+            let width = self.raw_count("texture width", &w, w_span, 1, MAX_TEXTURE_SIZE);
+            let height = self.raw_count("texture height", &h, h_span, 1, MAX_TEXTURE_SIZE);
+            let (Some(unit), Some(width), Some(height)) = (unit, width, height) else { return };
+            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba: None, path: None, line }
+        } else {
+            let (file, file_span) = raw_arg(cmd, 1).unwrap_or_default();
+            let path = self.base_dir.join(&file);
+            let (width, height, rgba) = match read_image(&path) {
+                Ok(image) => image,
+                Err(message) => {
+                    self.params.fail(file_span, ErrorKind::Texture { path, message });
+                    return;
+                }
+            };
+            let Some(unit) = unit else { return };
+            let rgba = Some(Arc::from(rgba));
+            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba, path: Some(path), line }
+        };
+        self.bind_texture(texture);
+    }
+
+    /// `Timer seconds`: the period of glman's `Timer` uniform.
+    pub(crate) fn timer(&mut self, cmd: &Command) {
+        let base = self.base(cmd.op);
+        let Some(seconds) = self.num_arg(cmd, &base, 0) else { return };
+        if seconds <= 0.0 || !seconds.is_finite() {
+            let span = cmd.scalar(0).map_or(cmd.name.span, |s| s.value_span());
+            let message = format!("the Timer period must be a positive number of seconds, found {seconds}");
+            return self.params.fail(span, ErrorKind::Invalid(message));
+        }
+        self.scene.timer.period = seconds;
+    }
+
+    /// `Noise2D n` / `Noise3D n`: the size of a built-in noise texture.
+    pub(crate) fn noise_size(&mut self, cmd: &Command) {
+        let base = self.base(cmd.op);
+        let Some(n) = self.num_arg(cmd, &base, 0) else { return };
+        let span = cmd.scalar(0).map_or(cmd.name.span, |s| s.value_span());
+        let (what, max) = match cmd.op {
+            Op::Noise2D => ("Noise2D size", MAX_NOISE2_SIZE),
+            _ => ("Noise3D size", MAX_NOISE3_SIZE),
+        };
+        let Some(n) = self.check_count(what, n, span, 1, max) else { return };
+        match cmd.op {
+            Op::Noise2D => self.scene.noise.noise2 = n,
+            _ => self.scene.noise.noise3 = n,
+        }
+    }
+
+    /// `--set Timer=…`: the still image's Timer value (any finite number;
+    /// glman's own stays in [0, 1)).
+    pub(crate) fn timer_override(&mut self) {
+        let Some(o) = self.params.take_named(TIMER_UNIFORM) else { return };
+        match o.value {
+            OverrideValue::Number(v) if v.is_finite() => self.scene.timer.value = v,
+            _ => self.params.fail_override(&o.text, "`Timer` takes a number (glman's Timer runs from 0 to 1)"),
+        }
+    }
+}
