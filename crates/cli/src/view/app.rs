@@ -146,7 +146,7 @@ pub enum Backend {
         /// The renderer.
         renderer: Box<shadelab_gpu::Renderer>,
         /// Per half: what it was prepared from, and the prepared scene.
-        prepared: [Option<(Structure, shadelab_gpu::PreparedScene)>; 2],
+        prepared: Box<[Option<(Structure, shadelab_gpu::PreparedScene)>; 2]>,
         /// Scenes prepared so far (a slider should prepare none).
         prepares: u64,
     },
@@ -181,7 +181,7 @@ impl Backend {
     /// The GPU when an adapter opens (`None` and why otherwise).
     pub fn gpu(choice: &shadelab_gpu::AdapterChoice) -> Result<Backend, String> {
         let renderer = shadelab_gpu::Renderer::new(choice).map_err(|e| e.to_string())?;
-        Ok(Backend::Gpu { renderer: Box::new(renderer), prepared: [None, None], prepares: 0 })
+        Ok(Backend::Gpu { renderer: Box::new(renderer), prepared: Box::new([None, None]), prepares: 0 })
     }
 
     /// Renders `scene` as half `half` of the view.
@@ -229,6 +229,10 @@ impl Backend {
     }
 }
 
+/// What the shown images were rendered from: the scene's revision, the view,
+/// the looks, the difference flag, the size and `Timer`'s bits.
+type ShownKey = (u64, ViewControls, Look, Option<Look>, bool, UVec2, Option<u32>);
+
 /// One rendered half (or the whole) of the view.
 pub struct Shown {
     /// Its pixels, RGBA8, top row first.
@@ -256,7 +260,7 @@ pub struct Viewer {
     notice: Option<String>,
     shown: Vec<Shown>,
     /// What the shown images were rendered from.
-    shown_key: Option<(u64, ViewControls, Look, Option<Look>, bool, UVec2)>,
+    shown_key: Option<ShownKey>,
     /// Images rendered so far (for tests and the status line).
     pub renders: u64,
     /// The last render error (e.g. the user's GLSL on the CPU renderer).
@@ -271,6 +275,31 @@ pub struct Viewer {
     pub frames: u64,
     /// Close the window after this many frames (for tests).
     pub exit_after: Option<u64>,
+    /// Animate glman's `Timer` (when a shader reads it).
+    pub animate: bool,
+    /// Whether a shader reads `Timer`, as of the last load.
+    timer_used: Option<(u64, bool)>,
+    /// The clock `Timer` runs on; tests set it.
+    pub clock: Clock,
+}
+
+/// Where the seconds for `Timer` come from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Clock {
+    /// Real time since the viewer started.
+    Since(std::time::Instant),
+    /// A fixed time (tests).
+    #[cfg_attr(not(test), expect(dead_code, reason = "only tests stop the clock"))]
+    At(f64),
+}
+
+impl Clock {
+    fn seconds(&self) -> f64 {
+        match self {
+            Clock::Since(start) => start.elapsed().as_secs_f64(),
+            Clock::At(seconds) => *seconds,
+        }
+    }
 }
 
 impl Viewer {
@@ -296,7 +325,24 @@ impl Viewer {
             screenshots: 0,
             frames: 0,
             exit_after: None,
+            animate: true,
+            timer_used: None,
+            clock: Clock::Since(std::time::Instant::now()),
         }
+    }
+
+    /// Whether `Timer` is animated now: asked for, and a shader reads it.
+    fn animating(&mut self) -> bool {
+        let loads = self.session.loads;
+        let used = match self.timer_used {
+            Some((at, used)) if at == loads => used,
+            _ => {
+                let used = self.session.uses_timer();
+                self.timer_used = Some((loads, used));
+                used
+            }
+        };
+        self.animate && used
     }
 
     /// Watches the scene's files and wakes `ctx` when one changes.
@@ -350,8 +396,8 @@ impl Viewer {
         }
     }
 
-    /// The scene each half shows.
-    fn scenes(&self) -> Vec<Scene> {
+    /// The scene each half shows; `timer` is `Timer`'s value when animated.
+    fn scenes(&self, timer: Option<f32>) -> Vec<Scene> {
         let mut looks = vec![self.look];
         looks.extend(self.compare);
         looks
@@ -360,19 +406,29 @@ impl Viewer {
                 let mut scene = self.session.scene.clone();
                 look.apply(&mut scene);
                 self.view.apply(&mut scene);
+                if let Some(value) = timer {
+                    scene.timer.value = value;
+                }
                 scene
             })
             .collect()
     }
 
+    /// `Timer`'s value now, when it is animated.
+    fn timer_value(&mut self) -> Option<f32> {
+        if self.animating() { Some(self.session.scene.timer.at(self.clock.seconds())) } else { None }
+    }
+
     /// Renders again if anything changed; `size` is each half's size.
     fn refresh(&mut self, ctx: &egui::Context, size: UVec2) {
-        let key = (self.session.revision, self.view, self.look, self.compare, self.difference, size);
+        let timer = self.timer_value();
+        let key =
+            (self.session.revision, self.view, self.look, self.compare, self.difference, size, timer.map(f32::to_bits));
         if self.shown_key == Some(key) {
             return;
         }
         let mut images = Vec::new();
-        for (half, scene) in self.scenes().iter().enumerate() {
+        for (half, scene) in self.scenes(timer).iter().enumerate() {
             match self.backend.render(half, scene, size, self.session.loads) {
                 Ok(rgba) => images.push(rgba),
                 Err(message) => {
@@ -432,6 +488,9 @@ impl Viewer {
             if !open {
                 self.explanation = None;
             }
+        }
+        if self.animating() {
+            ctx.request_repaint();
         }
         if let Some(limit) = self.exit_after {
             if self.frames >= limit {
@@ -604,7 +663,8 @@ impl Viewer {
 
     /// Explains pixel `pixel` of half `i`.
     pub fn explain(&mut self, i: usize, pixel: UVec2, size: UVec2) {
-        let Some(scene) = self.scenes().into_iter().nth(i) else { return };
+        let timer = self.timer_value();
+        let Some(scene) = self.scenes(timer).into_iter().nth(i) else { return };
         self.explanation = Some(match shadelab_raster::explain(&scene, Some(size), pixel) {
             Ok(found) => crate::explain::to_text(&scene, pixel, found.as_ref()),
             Err(e) => format!("cannot explain: {e}"),
@@ -659,6 +719,9 @@ impl Viewer {
         ui.label(format!("left: {}", self.look.describe()));
         if let Some(right) = self.compare {
             ui.label(format!("right: {}", right.describe()));
+        }
+        if self.animating() || (!self.animate && self.session.uses_timer()) {
+            ui.checkbox(&mut self.animate, format!("animate Timer (period {} s)", self.session.scene.timer.period));
         }
         ui.horizontal(|ui| {
             let mut on = self.compare.is_some();

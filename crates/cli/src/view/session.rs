@@ -140,6 +140,17 @@ impl Session {
         }
     }
 
+    /// Whether one of the user's shaders reads glman's `Timer` (the viewer
+    /// then animates it).
+    pub fn uses_timer(&self) -> bool {
+        self.watched_files().iter().skip(1).any(|file| {
+            std::fs::read_to_string(file).is_ok_and(|text| {
+                text.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+                    .any(|word| word == shadelab_scene::TIMER_UNIFORM)
+            })
+        })
+    }
+
     /// The files whose change should reload the scene: the GLIB file and
     /// the user's shaders.
     pub fn watched_files(&self) -> Vec<PathBuf> {

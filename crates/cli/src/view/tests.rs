@@ -227,3 +227,28 @@ fn dragging_the_image_turns_the_teapot() {
     assert_eq!(harness.state().view.rotation, glam::Quat::IDENTITY, "R resets the view");
     assert!(image(&harness) == before);
 }
+
+#[test]
+fn on_the_gpu_the_viewer_animates_timer() {
+    let Some(backend) = gpu_backend("on_the_gpu_the_viewer_animates_timer") else { return };
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../gpu/tests/data/textures/timer.glib");
+    let viewer = Viewer::new(Session::open(&data, &[]).unwrap(), backend, None);
+    let mut harness = Harness::builder()
+        .with_size(egui::Vec2::new(700.0, 400.0))
+        .build_ui_state(|ui, viewer: &mut Viewer| viewer.show(ui), viewer);
+    // Timer 4.: one second in is a quarter cycle, three seconds three quarters.
+    harness.state_mut().clock = super::app::Clock::At(1.0);
+    harness.run_steps(3);
+    let quarter = image(&harness);
+    harness.state_mut().clock = super::app::Clock::At(3.0);
+    harness.run_steps(3);
+    let three_quarters = image(&harness);
+    let centre = |rgba: &[u8], size: glam::UVec2| {
+        let i = ((size.y / 2 * size.x + size.x / 2) * 4) as usize;
+        [rgba[i], rgba[i + 1], rgba[i + 2]]
+    };
+    let size = harness.state().shown()[0].size;
+    assert_eq!(centre(&quarter, size), [64, 0, 191], "Timer = 0.25");
+    assert_eq!(centre(&three_quarters, size), [191, 0, 64], "Timer = 0.75");
+    harness.get_by_label_contains("animate Timer");
+}
