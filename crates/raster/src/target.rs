@@ -71,7 +71,10 @@ impl Target {
     /// # Panics
     /// If the size is not a multiple of `factor`.
     pub fn downsample(&self, factor: u32) -> Target {
-        assert!(factor > 0 && self.width.is_multiple_of(factor) && self.height.is_multiple_of(factor), "size not a multiple of {factor}");
+        assert!(
+            factor > 0 && self.width.is_multiple_of(factor) && self.height.is_multiple_of(factor),
+            "size not a multiple of {factor}"
+        );
         if factor == 1 {
             return self.clone();
         }
