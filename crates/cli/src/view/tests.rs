@@ -252,3 +252,26 @@ fn on_the_gpu_the_viewer_animates_timer() {
     assert_eq!(centre(&three_quarters, size), [191, 0, 64], "Timer = 0.75");
     harness.get_by_label_contains("animate Timer");
 }
+
+#[test]
+fn every_example_opens_and_renders_in_the_viewer() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let mut opened = 0;
+    for entry in std::fs::read_dir(examples).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "glib") {
+            continue;
+        }
+        let viewer = Viewer::new(Session::open(&path, &[]).unwrap(), Backend::Cpu, None);
+        let mut harness = Harness::builder()
+            .with_size(egui::Vec2::new(640.0, 400.0))
+            .build_ui_state(|ui, viewer: &mut Viewer| viewer.show(ui), viewer);
+        harness.run();
+        let viewer = harness.state();
+        assert!(viewer.render_error.is_none(), "{}: {:?}", path.display(), viewer.render_error);
+        let shown = &viewer.shown()[0].rgba;
+        assert!(drawn(shown) > shown.len() / 4 / 50, "{} is nearly blank in the viewer", path.display());
+        opened += 1;
+    }
+    assert!(opened >= 16, "only {opened} examples");
+}
