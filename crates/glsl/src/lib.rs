@@ -351,6 +351,8 @@ pub struct Sampler {
 /// The sampler types the translator understands.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SamplerKind {
+    /// `sampler1D`.
+    D1,
     /// `sampler2D`.
     D2,
     /// `sampler3D`.

@@ -830,6 +830,7 @@ fn layout_location(s: &Scan, inner: &[usize]) -> Option<u32> {
 
 fn sampler_kind(ty: &str) -> Option<SamplerKind> {
     match ty {
+        "sampler1D" => Some(SamplerKind::D1),
         "sampler2D" => Some(SamplerKind::D2),
         "sampler3D" => Some(SamplerKind::D3),
         "samplerCube" => Some(SamplerKind::Cube),
@@ -1044,6 +1045,7 @@ fn rename(s: &mut Scan, shared: &Shared) -> Result<(), Error> {
                     && !s.globals.contains(&word)
                 {
                     let ctor = match tex.kind {
+                        SamplerKind::D1 => "sampler1D",
                         SamplerKind::D2 => "sampler2D",
                         SamplerKind::D3 => "sampler3D",
                         SamplerKind::Cube => "samplerCube",
@@ -1133,6 +1135,7 @@ fn emit(s: &Scan, shared: &Shared, link: &Link) -> Out {
     }
     for (tex, texture_binding, sampler_binding) in &shared.textures {
         let ty = match tex.kind {
+            SamplerKind::D1 => "texture1D",
             SamplerKind::D2 => "texture2D",
             SamplerKind::D3 => "texture3D",
             SamplerKind::Cube => "textureCube",

@@ -153,6 +153,7 @@ impl CompiledProgram {
         // and a filtering sampler (the translator's split of `sampler2D`).
         for sampler in samplers {
             let view_dimension = match sampler.kind {
+                SamplerKind::D1 => wgpu::TextureViewDimension::D1,
                 SamplerKind::D2 => wgpu::TextureViewDimension::D2,
                 SamplerKind::D3 => wgpu::TextureViewDimension::D3,
                 SamplerKind::Cube => wgpu::TextureViewDimension::Cube,

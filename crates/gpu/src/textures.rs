@@ -136,6 +136,7 @@ pub fn unit_of(program: &Program, sampler: &Sampler) -> Result<u32, String> {
 
 fn kind_name(kind: SamplerKind) -> &'static str {
     match kind {
+        SamplerKind::D1 => "sampler1D",
         SamplerKind::D2 => "sampler2D",
         SamplerKind::D3 => "sampler3D",
         SamplerKind::Cube => "samplerCube",
@@ -193,6 +194,7 @@ impl Textures {
             _ => match scene.texture(unit) {
                 Some(t) => {
                     let dims = match t.kind {
+                        TextureKind::D1 => SamplerKind::D1,
                         TextureKind::D2 => SamplerKind::D2,
                         TextureKind::D3 => SamplerKind::D3,
                         TextureKind::Cube => SamplerKind::Cube,
@@ -215,6 +217,7 @@ impl Textures {
         };
         if dims != sampler.kind {
             let has = match dims {
+                SamplerKind::D1 => "a 1D texture",
                 SamplerKind::D2 => "a 2D texture",
                 SamplerKind::D3 => "a 3D texture",
                 SamplerKind::Cube => "a cube map",
@@ -240,17 +243,24 @@ impl Textures {
                     TextureKind::Cube => {
                         rgba.chunks_exact(face).flat_map(|f| f.chunks_exact(row).rev().flatten().copied()).collect()
                     }
-                    // A raw 3D file's rows are already as glTexImage3D takes them.
-                    TextureKind::D3 => rgba.to_vec(),
+                    // A raw file's texels are already as glTexImage1D/3D take them.
+                    TextureKind::D1 | TextureKind::D3 => rgba.to_vec(),
                 };
                 (t.width, t.height, t.depth, texels, Some(rgba))
             }
         };
-        let dimension = if dims == SamplerKind::D3 { wgpu::TextureDimension::D3 } else { wgpu::TextureDimension::D2 };
+        let dimension = match dims {
+            SamplerKind::D1 => wgpu::TextureDimension::D1,
+            SamplerKind::D3 => wgpu::TextureDimension::D3,
+            SamplerKind::D2 | SamplerKind::Cube => wgpu::TextureDimension::D2,
+        };
         let cube = dims == SamplerKind::Cube;
-        // A cube map's faces are layers of a 2D texture, each with its own mip chain.
+        // A cube map's faces are layers of a 2D texture, each with its own mip
+        // chain; WebGPU's 1D textures have one level (linear filtering only).
         let levels: Vec<Vec<MipLevel>> = if cube {
             rgba.chunks_exact((width * height * 4) as usize).map(|f| mip_chain(width, height, 1, f)).collect()
+        } else if dims == SamplerKind::D1 {
+            vec![vec![(width, 1, 1, rgba.clone())]]
         } else {
             vec![mip_chain(width, height, depth, &rgba)]
         };

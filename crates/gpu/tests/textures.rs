@@ -207,6 +207,17 @@ fn a_raw_3d_texture_samples_to_its_texels() {
 }
 
 #[test]
+fn a_raw_1d_texture_samples_to_its_texels() {
+    let Some(mut renderer) = common::renderer("a_raw_1d_texture_samples_to_its_texels") else { return };
+    let scene = load("ramp.glib", &[]);
+    assert_eq!(quadrants(&mut renderer, &scene, 66), [RED, BLUE, RED, BLUE]);
+    // Linear filtering between the two texels in the middle.
+    let image = renderer.render(&scene, &options(66)).unwrap();
+    let middle = image.pixel(33, 16);
+    assert!(middle[0].abs_diff(middle[2]) <= 12 && middle[0] > 100, "{middle:?}");
+}
+
+#[test]
 fn a_cube_map_gives_each_face_in_opengl_order() {
     let Some(mut renderer) = common::renderer("a_cube_map_gives_each_face_in_opengl_order") else { return };
     for (dir, want) in [

@@ -67,4 +67,4 @@ pub use scene::{
 };
 pub use shapes::{DEFAULT_TEAPOT_GRANULARITY, DEFAULT_WIRE_TEAPOT_GRANULARITY, MAX_TRIANGLES};
 pub use source::{Position, Source, Span};
-pub use textures::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, read_raw3d};
+pub use textures::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, read_raw, read_raw3d};

@@ -29,6 +29,7 @@ use crate::lighting::{BOOK_UNIFORMS, Lighting, MAX_LIGHTS};
 use crate::overrides::Overrides;
 use crate::params::{Params, VectorKind, color_of};
 use crate::parse::parse;
+use crate::scene::TextureKind;
 use crate::scene::{Builtin, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue};
 use crate::shapes::ShapeCache;
 use crate::source::{Source, Span};
@@ -312,9 +313,9 @@ impl<'a> Lowerer<'a> {
                 self.scene.messages.push(format!("line {line}: LineWidth is ignored: lines are drawn one pixel wide"));
             }
             Op::Texture2D => self.texture2d(cmd),
-            Op::Texture3D => self.texture3d(cmd),
+            Op::Texture3D => self.texture_raw(cmd, TextureKind::D3),
             Op::CubeMap => self.cube_map(cmd),
-            Op::Texture1D => self.not_yet(cmd, "1D textures come in a later version of shadelab"),
+            Op::Texture1D => self.texture_raw(cmd, TextureKind::D1),
             Op::RenderToTexture | Op::Clear => {
                 self.not_yet(cmd, "render-to-texture comes in a later version of shadelab")
             }

@@ -359,6 +359,8 @@ impl Timer {
 /// may read it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TextureKind {
+    /// `Texture1D`: a `sampler1D` reads it.
+    D1,
     /// `Texture2D`: a `sampler2D` reads it.
     D2,
     /// `Texture3D`: a `sampler3D` reads it.

@@ -73,29 +73,38 @@ fn read_image(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
 /// The largest raw 3D texture, in texels (256³: 64 MiB of RGBA8).
 pub const MAX_TEXTURE3D_TEXELS: u64 = 256 * 256 * 256;
 
-/// glman's raw 3D texture file (Graphics Shaders, p. 106): three 32-bit
-/// little-endian integers, the sizes s, t and p, then the texels, s
-/// fastest, then t, then p, four components each: bytes (0–255), or
-/// 32-bit floats in [0, 1] — told apart by the file's length, which must be
-/// exactly one of the two.
-pub fn read_raw3d(bytes: &[u8]) -> Result<([u32; 3], Vec<u8>), String> {
+/// glman's raw texture file (Graphics Shaders, p. 106): `N` 32-bit
+/// little-endian integers, the sizes (s; or s, t and p for 3D), then the
+/// texels, s fastest, then t, then p, four components each: bytes (0–255),
+/// or 32-bit floats in [0, 1] — told apart by the file's length, which must
+/// be exactly one of the two. Returns the sizes and RGBA8 texels.
+pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], Vec<u8>), String> {
     let header: Vec<i32> =
-        bytes.chunks_exact(4).take(3).map(|c| i32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
-    let &[s, t, p] = header.as_slice() else {
-        return Err(format!("a raw 3D texture starts with three 32-bit sizes; the file has {} bytes", bytes.len()));
+        bytes.chunks_exact(4).take(N).map(|c| i32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+    let what = if N == 1 {
+        "a raw 1D texture starts with its 32-bit size"
+    } else {
+        "a raw 3D texture starts with three 32-bit sizes"
     };
-    if s < 1 || t < 1 || p < 1 {
-        return Err(format!("the sizes {s}×{t}×{p} in the header are not all at least 1"));
+    if header.len() < N {
+        return Err(format!("{what}; the file has {} bytes", bytes.len()));
     }
-    let (s, t, p) = (s as u32, t as u32, p as u32);
-    let texels = u64::from(s) * u64::from(t) * u64::from(p);
-    if texels > MAX_TEXTURE3D_TEXELS || s.max(t).max(p) > 2048 {
-        return Err(format!("{s}×{t}×{p} texels is over the limit of {MAX_TEXTURE3D_TEXELS} texels (2048 a side)"));
+    let shown = header.iter().map(i32::to_string).collect::<Vec<_>>().join("×");
+    if header.iter().any(|&n| n < 1) {
+        let (which, are) = if N == 1 { ("size", "is not") } else { ("sizes", "are not all") };
+        return Err(format!("the {which} {shown} in the header {are} at least 1"));
     }
-    let data = &bytes[12..];
+    let sizes: [u32; N] = std::array::from_fn(|i| header[i] as u32);
+    let texels: u64 = sizes.iter().map(|&n| u64::from(n)).product();
+    let (limit, side) =
+        if N == 1 { (u64::from(MAX_TEXTURE_SIZE), MAX_TEXTURE_SIZE) } else { (MAX_TEXTURE3D_TEXELS, 2048) };
+    if texels > limit || sizes.iter().any(|&n| n > side) {
+        return Err(format!("{shown} texels is over the limit of {limit} texels ({side} a side)"));
+    }
+    let data = &bytes[4 * N..];
     let as_bytes = texels * 4;
     if data.len() as u64 == as_bytes {
-        Ok(([s, t, p], data.to_vec()))
+        Ok((sizes, data.to_vec()))
     } else if data.len() as u64 == as_bytes * 4 {
         let rgba = data
             .chunks_exact(4)
@@ -104,15 +113,21 @@ pub fn read_raw3d(bytes: &[u8]) -> Result<([u32; 3], Vec<u8>), String> {
                 if v.is_finite() { (v.clamp(0.0, 1.0) * 255.0).round() as u8 } else { 0 }
             })
             .collect();
-        Ok(([s, t, p], rgba))
+        Ok((sizes, rgba))
     } else {
         Err(format!(
-            "a {s}×{t}×{p} texture needs {as_bytes} bytes of texels (RGBA bytes) or {} (RGBA floats) after the \
-             12-byte header; the file has {} (truncated?)",
+            "a {shown} texture needs {as_bytes} bytes of texels (RGBA bytes) or {} (RGBA floats) after the \
+             {}-byte header; the file has {} (truncated?)",
             as_bytes * 4,
+            4 * N,
             data.len()
         ))
     }
+}
+
+/// [`read_raw`] for glman's raw 3D texture.
+pub fn read_raw3d(bytes: &[u8]) -> Result<([u32; 3], Vec<u8>), String> {
+    read_raw::<3>(bytes)
 }
 
 impl Lowerer<'_> {
@@ -163,23 +178,26 @@ impl Lowerer<'_> {
         self.scene.textures.push(texture);
     }
 
-    /// `Texture3D unit file`: glman's raw 3D texture (see [`read_raw3d`]).
-    pub(crate) fn texture3d(&mut self, cmd: &Command) {
-        const USAGE: &str = "Texture3D unit file";
+    /// `Texture1D unit file` and `Texture3D unit file`: glman's raw textures
+    /// (see [`read_raw`]).
+    pub(crate) fn texture_raw(&mut self, cmd: &Command, kind: TextureKind) {
+        let usage = if kind == TextureKind::D1 { "Texture1D unit file" } else { "Texture3D unit file" };
         let Some((unit_text, unit_span)) = raw_arg(cmd, 0) else {
-            return self.missing(cmd, "`unit`", USAGE);
+            return self.missing(cmd, "`unit`", usage);
         };
         let Some((file, file_span)) = raw_arg(cmd, 1) else {
-            return self.missing(cmd, "`file`", USAGE);
+            return self.missing(cmd, "`file`", usage);
         };
         if let Some((extra, span)) = raw_arg(cmd, 2) {
             let kind =
-                ErrorKind::UnexpectedArgument { command: cmd.name.text.clone(), found: extra, usage: USAGE.into() };
+                ErrorKind::UnexpectedArgument { command: cmd.name.text.clone(), found: extra, usage: usage.into() };
             return self.params.fail(span, kind);
         }
         let unit = self.texture_unit(&unit_text, unit_span);
         let path = self.base_dir.join(&file);
-        let read = std::fs::read(&path).map_err(|e| e.to_string()).and_then(|b| read_raw3d(&b));
+        let read = std::fs::read(&path).map_err(|e| e.to_string()).and_then(|b| {
+            if kind == TextureKind::D1 { read_raw::<1>(&b).map(|([s], t)| ([s, 1, 1], t)) } else { read_raw::<3>(&b) }
+        });
         let ([width, height, depth], rgba) = match read {
             Ok(texture) => texture,
             Err(message) => return self.params.fail(file_span, ErrorKind::Texture { path, message }),
@@ -187,7 +205,7 @@ impl Lowerer<'_> {
         let Some(unit) = unit else { return };
         let line = self.line(cmd.span);
         let rgba = Some(Arc::from(rgba));
-        self.bind_texture(Texture { unit, kind: TextureKind::D3, width, height, depth, rgba, path: Some(path), line });
+        self.bind_texture(Texture { unit, kind, width, height, depth, rgba, path: Some(path), line });
     }
 
     /// `CubeMap unit +x -x +y -y +z -z`: six square images of one size, the

@@ -133,10 +133,6 @@ fn missing_shader_and_obj_files() {
 #[test]
 fn unsupported_commands_say_so() {
     assert_eq!(
-        error("Texture1D 5 ramp.tex"),
-        "2:1: Texture1D is not supported yet: 1D textures come in a later version of shadelab"
-    );
-    assert_eq!(
         error("RenderToTexture 6"),
         "2:1: RenderToTexture is not supported yet: render-to-texture comes in a later version of shadelab"
     );

@@ -430,3 +430,38 @@ fn a_cube_map_loads_six_square_faces_of_one_size() {
         ["2:1: CubeMap: missing the `+y` face's file (usage: `CubeMap unit +x -x +y -y +z -z`)"]
     );
 }
+
+#[test]
+fn a_raw_1d_texture_loads_and_bad_ones_are_named() {
+    let dir = project("tex-1d");
+    let d = dir.display();
+    // Three texels, bytes: one int size, then RGBA each.
+    let mut file = 3i32.to_le_bytes().to_vec();
+    file.extend([255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255]);
+    fs::write(dir.join("ramp.tex"), &file).unwrap();
+    let scene = ok(&dir, "Texture1D 4 ramp.tex");
+    let t = scene.texture(4).unwrap();
+    assert_eq!((t.kind, t.width, t.height, t.depth), (shadelab_scene::TextureKind::D1, 3, 1, 1));
+    assert_eq!((t.texel_at(1, 0, 0).unwrap() * 255.0).to_array(), [0.0, 255.0, 0.0, 255.0]);
+    fs::write(dir.join("cut.tex"), &file[..10]).unwrap();
+    assert_eq!(
+        fail(&dir, "Texture1D 4 cut.tex"),
+        [format!(
+            "2:13: cannot load texture image {d}/cut.tex: a 3 texture needs 12 bytes of texels (RGBA bytes) or 48 \
+             (RGBA floats) after the 4-byte header; the file has 6 (truncated?)"
+        )]
+    );
+    fs::write(dir.join("empty.tex"), [7, 0]).unwrap();
+    assert_eq!(
+        fail(&dir, "Texture1D 4 empty.tex"),
+        [format!(
+            "2:13: cannot load texture image {d}/empty.tex: a raw 1D texture starts with its 32-bit size; the file \
+             has 2 bytes"
+        )]
+    );
+    fs::write(dir.join("zero.tex"), 0i32.to_le_bytes()).unwrap();
+    assert_eq!(
+        fail(&dir, "Texture1D 4 zero.tex"),
+        [format!("2:13: cannot load texture image {d}/zero.tex: the size 0 in the header is not at least 1")]
+    );
+}
