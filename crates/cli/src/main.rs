@@ -82,7 +82,7 @@ struct Common {
     /// Image size as WxH (default: the scene's WindowSize).
     #[arg(long, value_parser = parse_size)]
     size: Option<UVec2>,
-    /// Override a uniform, slider or lighting parameter: NAME=VALUE (a number, r,g,b[,a] or true/false).
+    /// Override a uniform, slider or lighting parameter: NAME=VALUE (a number, r,g,b or r,g,b,a, or true/false).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// Which renderer draws.

@@ -8,7 +8,7 @@
 //! [`NoPerspective`]) is drawn by [`draw`] under a [`DrawState`] into a
 //! [`Target`]. [`programs`] holds the chapter's shading models as programs
 //! (flat, smooth, Phong, anisotropic, exact, fixed-function), all of them
-//! lighting through `shadelab_light`. [`render`] draws a whole
+//! lighting through `shadelab_light`. [`render()`] draws a whole
 //! `shadelab_scene::Scene` with them and returns the image.
 //!
 //! This crate knows nothing of GPUs: it runs anywhere, and the GPU renderer's

@@ -14,7 +14,7 @@
 //! | [`Exact`] | setup | object position and patch parameters | exact normal, lighting |
 //!
 //! Per-vertex colours are clamped before interpolation (OpenGL 2.1 §2.14.8),
-//! which [`shade`](shadelab_light::shade) already does. Two-sided lighting:
+//! which [`shadelab_light::shade`] already does. Two-sided lighting:
 //! per-vertex programs light both sides at each vertex and the fragment picks
 //! by facing, as OpenGL's front and back colours; per-fragment programs flip
 //! the interpolated normal of back faces.
