@@ -290,6 +290,11 @@ impl Renderer {
         self.pipelines.built()
     }
 
+    /// Meshes held in vertex buffers now.
+    pub fn meshes_cached(&self) -> usize {
+        self.meshes.len()
+    }
+
     /// Programs compiled so far.
     pub fn programs_compiled(&self) -> usize {
         self.programs.len()
@@ -405,6 +410,10 @@ impl Renderer {
         // the cache; the current scene's are held by its objects.
         self.meshes.retain(|_, (mesh, _)| Arc::strong_count(mesh) > 1);
         self.textures.trim();
+        // Meshes no scene holds any more (the viewer's granularity slider
+        // makes a new one per step) are dropped; a prepared scene keeps the
+        // buffers it draws with.
+        self.meshes.retain(|_, (mesh, _)| Arc::strong_count(mesh) > 1);
         let projection = scene.camera.projection_matrix(image.x as f32 / image.y as f32);
         let rotation = Rotation::between(scene.provoking, self.gpu.provoking_vertex());
         let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();

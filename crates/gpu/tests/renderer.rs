@@ -37,6 +37,27 @@ fn rendering_the_same_scene_twice_builds_no_new_pipeline() {
     assert_eq!(renderer.pipelines_built(), pipelines);
 }
 
+#[test]
+fn meshes_no_scene_holds_are_dropped() {
+    let Some(mut renderer) = common::renderer("meshes_no_scene_holds_are_dropped") else { return };
+    let path = common::workspace().join("examples/granularity-teapot.glib");
+    for granularity in [2, 3, 4, 5] {
+        let set = Overrides::parse([format!("teapot1.granularity={granularity}")]).unwrap();
+        let scene = Scene::load(&path, &set).unwrap();
+        renderer.render(&scene, &small(32)).unwrap();
+    }
+    // Each render's scene is gone by the next prepare: only the last mesh stays.
+    assert_eq!(renderer.meshes_cached(), 1);
+    let scene = example("granularity.glib");
+    let prepared = renderer.prepare(&scene, &small(32)).unwrap();
+    let held = renderer.meshes_cached();
+    // Five spheres, two of them alike (16 × 8), which the scene shares.
+    assert_eq!(held, 4, "the granularity ladder's meshes");
+    renderer.prepare(&scene, &small(32)).unwrap();
+    assert_eq!(renderer.meshes_cached(), held, "a scene still held keeps its meshes");
+    drop(prepared);
+}
+
 /// The flat teapot with `ProvokingVertex first` prepended or not.
 fn flat_teapot(first: bool) -> Scene {
     let path = common::workspace().join("examples/flat-teapot.glib");
