@@ -14,7 +14,9 @@ use glam::UVec2;
 use shadelab_golden::{Comparison, compare, heat_map};
 use shadelab_light::{Brush, Specular};
 use shadelab_raster::{RenderOptions, render, write_png_atomic};
-use shadelab_scene::{Overrides, ProgramSource, Scene, Shading};
+use shadelab_scene::{Overrides, Scene, Shading};
+
+use crate::look::Look;
 
 /// `shadelab compare A [B] -o OUT.png`.
 #[derive(clap::Args)]
@@ -178,16 +180,12 @@ fn load(side: &Side, options: &RenderOptions) -> Result<Image> {
         return Ok(Image { rgba: image.into_raw(), size });
     }
     let mut scene = Scene::load(side.path, &Overrides::parse(side.set)?)?;
-    for program in &mut scene.programs {
-        if let ProgramSource::Builtin(builtin) = &mut program.source {
-            if let Some(shading) = side.shading {
-                builtin.shading = shading.shading();
-            }
-            if let Some(specular) = side.specular {
-                builtin.rules.specular = specular.specular();
-            }
-        }
-    }
+    let look = Look {
+        shading: side.shading.map(ShadingArg::shading),
+        specular: side.specular.map(SpecularArg::specular),
+        ..Look::NONE
+    };
+    look.apply(&mut scene);
     let target = render(&scene, options)?;
     Ok(Image { rgba: target.rgba8().to_vec(), size: UVec2::new(target.width(), target.height()) })
 }

@@ -21,9 +21,10 @@ use plotters::prelude::*;
 use shadelab_golden::compare;
 use shadelab_light::terms;
 use shadelab_raster::{RenderOptions, render, write_atomic, write_png_atomic};
-use shadelab_scene::{Overrides, ProgramSource, Scene, Shading};
+use shadelab_scene::{Overrides, Scene, Shading};
 
 use crate::compare::{Image, side_by_side};
+use crate::look::Look;
 
 /// `shadelab experiment …`.
 #[derive(clap::Args)]
@@ -122,11 +123,7 @@ pub struct Criterion {
 }
 
 fn with_shading(mut scene: Scene, shading: Shading) -> Scene {
-    for program in &mut scene.programs {
-        if let ProgramSource::Builtin(builtin) = &mut program.source {
-            builtin.shading = shading;
-        }
-    }
+    Look::shaded(shading).apply(&mut scene);
     scene
 }
 

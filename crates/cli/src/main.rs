@@ -19,6 +19,7 @@ mod compare;
 mod experiment;
 mod explain;
 mod gpu;
+mod look;
 mod shader;
 #[cfg(feature = "viewer")]
 mod view;

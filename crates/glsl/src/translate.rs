@@ -1240,26 +1240,20 @@ fn link(v: &Scan, f: &Scan) -> Result<Link, Error> {
     let mut varyings: Vec<Varying> = Vec::new();
     let mut interp = HashMap::new();
     // Vertex outputs, in declaration order, then built-in varyings.
-    let mut outputs: Vec<InOut> = v.outputs.clone();
-    for &(g, at) in &v.gl_varyings {
-        outputs.push(InOut {
-            name: GL_VARYINGS[g].2.to_string(),
-            ty: "vec4".into(),
-            interp: Interp::Default,
-            at,
-            location: None,
-        });
-    }
-    let mut inputs: Vec<InOut> = f.inputs.clone();
-    for &(g, at) in &f.gl_varyings {
-        inputs.push(InOut {
-            name: GL_VARYINGS[g].2.to_string(),
-            ty: "vec4".into(),
-            interp: Interp::Default,
-            at,
-            location: None,
-        });
-    }
+    let builtin = |s: &Scan| -> Vec<InOut> {
+        s.gl_varyings
+            .iter()
+            .map(|&(g, at)| InOut {
+                name: GL_VARYINGS[g].2.to_string(),
+                ty: "vec4".into(),
+                interp: Interp::Default,
+                at,
+                location: None,
+            })
+            .collect()
+    };
+    let outputs: Vec<InOut> = v.outputs.iter().cloned().chain(builtin(v)).collect();
+    let inputs: Vec<InOut> = f.inputs.iter().cloned().chain(builtin(f)).collect();
     for (location, out) in outputs.iter().enumerate() {
         if outputs[..location].iter().any(|o| o.name == out.name) {
             return Err(Error::at(v.source, out.at, format!("`{}` is declared twice", out.name)));

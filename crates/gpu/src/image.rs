@@ -5,9 +5,9 @@
 //! colour buffer: top row first (wgpu's framebuffer row 0 is the top of the
 //! image, while OpenGL's window row 0 is the bottom; both renderers flip
 //! OpenGL's convention the same way), four bytes per pixel, no sRGB
-//! encoding. [`Image::downsample`] is `Target::downsample`'s arithmetic
-//! (the mean of each block, rounded to nearest), so a supersampled frame
-//! resolves to the same bytes on both renderers.
+//! encoding. [`Image::downsample`] calls the CPU renderer's own resolve
+//! ([`shadelab_raster::resolve_rgba8`]), so a supersampled frame resolves to
+//! the same bytes on both renderers.
 //!
 //! `Target` has no public constructor from pixels, so the GPU path cannot
 //! fill one; [`Image`] offers the same reading methods (`width`, `height`,
@@ -56,38 +56,15 @@ impl Image {
         [self.rgba[i], self.rgba[i + 1], self.rgba[i + 2], self.rgba[i + 3]]
     }
 
-    /// Averages each `factor × factor` block into one pixel, rounding to
-    /// nearest: the resolve of ordered-grid supersampling, as
-    /// `shadelab_raster::Target::downsample` does it.
+    /// Averages each `factor × factor` block into one pixel: the resolve of
+    /// ordered-grid supersampling, [`shadelab_raster::resolve_rgba8`], the
+    /// CPU renderer's own.
     ///
     /// # Panics
     /// If the size is not a multiple of `factor`.
     pub fn downsample(&self, factor: u32) -> Image {
-        assert!(
-            factor > 0 && self.width.is_multiple_of(factor) && self.height.is_multiple_of(factor),
-            "size not a multiple of {factor}"
-        );
-        if factor == 1 {
-            return self.clone();
-        }
-        let (w, h) = (self.width / factor, self.height / factor);
-        let n = factor * factor;
-        let mut rgba = Vec::with_capacity(w as usize * h as usize * 4);
-        for y in 0..h {
-            for x in 0..w {
-                let mut sum = [0u32; 4];
-                for sy in 0..factor {
-                    for sx in 0..factor {
-                        let i = (((y * factor + sy) * self.width + x * factor + sx) * 4) as usize;
-                        for c in 0..4 {
-                            sum[c] += u32::from(self.rgba[i + c]);
-                        }
-                    }
-                }
-                rgba.extend(sum.map(|s| ((s + n / 2) / n) as u8));
-            }
-        }
-        Image { width: w, height: h, rgba }
+        let rgba = shadelab_raster::resolve_rgba8(&self.rgba, self.width, self.height, factor);
+        Image { width: self.width / factor, height: self.height / factor, rgba }
     }
 
     /// Writes the image as a PNG, atomically (a temporary file beside `path`,

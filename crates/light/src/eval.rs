@@ -121,11 +121,9 @@ pub fn light_terms(
     let (l, distance) = if light.position.w == 0.0 {
         (light.position.xyz().normalize_or_zero(), None)
     } else {
-        // w = 1 (the usual case) divides by nothing.
-        let at = if light.position.w == 1.0 { light.position.xyz() } else { light.position.xyz() / light.position.w };
-        let to_light = at - position;
+        let to_light = light.position.xyz() / light.position.w - position;
         let distance = to_light.length();
-        let l = if distance > 0.0 && distance.is_finite() { to_light * distance.recip() } else { Vec3::ZERO };
+        let l = if distance > 0.0 && distance.is_finite() { to_light / distance } else { Vec3::ZERO };
         (l, Some(distance))
     };
     // OpenGL's default attenuation (1, 0, 0) is exactly 1: skip the division.

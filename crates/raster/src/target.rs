@@ -66,36 +66,22 @@ impl Target {
     }
 
     /// Averages each `factor × factor` block into one pixel (the resolve of
-    /// ordered-grid supersampling), rounding to nearest.
+    /// ordered-grid supersampling, [`resolve_rgba8`]); the depth keeps each
+    /// block's nearest.
     ///
     /// # Panics
     /// If the size is not a multiple of `factor`.
     pub fn downsample(&self, factor: u32) -> Target {
-        assert!(
-            factor > 0 && self.width.is_multiple_of(factor) && self.height.is_multiple_of(factor),
-            "size not a multiple of {factor}"
-        );
-        if factor == 1 {
-            return self.clone();
-        }
+        let rgba = resolve_rgba8(self.rgba8(), self.width, self.height, factor);
         let (w, h) = (self.width / factor, self.height / factor);
-        let n = factor * factor;
-        let mut color = Vec::with_capacity(w as usize * h as usize);
+        let color = rgba.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]).collect();
         let mut depth = Vec::with_capacity(w as usize * h as usize);
         for y in 0..h {
             for x in 0..w {
-                let mut sum = [0u32; 4];
-                let mut nearest = 1.0f32;
-                for sy in 0..factor {
-                    for sx in 0..factor {
-                        let i = ((y * factor + sy) * self.width + x * factor + sx) as usize;
-                        for c in 0..4 {
-                            sum[c] += u32::from(self.color[i][c]);
-                        }
-                        nearest = nearest.min(self.depth[i]);
-                    }
-                }
-                color.push(sum.map(|s| ((s + n / 2) / n) as u8));
+                let block = (0..factor).flat_map(|sy| (0..factor).map(move |sx| (sx, sy)));
+                let nearest = block.fold(1.0f32, |d, (sx, sy)| {
+                    d.min(self.depth[((y * factor + sy) * self.width + x * factor + sx) as usize])
+                });
                 depth.push(nearest);
             }
         }
@@ -108,6 +94,41 @@ impl Target {
     pub fn write_png(&self, path: &Path) -> Result<(), crate::RasterError> {
         write_png_atomic(path, self.rgba8(), self.width, self.height)
     }
+}
+
+/// The resolve of ordered-grid supersampling: each `factor × factor` block
+/// of a `width × height` RGBA8 image averaged into one pixel, rounding to
+/// nearest. Both renderers resolve with it, so their images agree exactly.
+///
+/// # Panics
+/// If the size is not a multiple of `factor`, or `rgba` is not that size.
+pub fn resolve_rgba8(rgba: &[u8], width: u32, height: u32, factor: u32) -> Vec<u8> {
+    assert!(
+        factor > 0 && width.is_multiple_of(factor) && height.is_multiple_of(factor),
+        "size not a multiple of {factor}"
+    );
+    assert_eq!(rgba.len(), width as usize * height as usize * 4, "not a {width}×{height} RGBA8 image");
+    if factor == 1 {
+        return rgba.to_vec();
+    }
+    let (w, h) = (width / factor, height / factor);
+    let n = factor * factor;
+    let mut out = Vec::with_capacity(w as usize * h as usize * 4);
+    for y in 0..h {
+        for x in 0..w {
+            let mut sum = [0u32; 4];
+            for sy in 0..factor {
+                for sx in 0..factor {
+                    let i = (((y * factor + sy) * width + x * factor + sx) * 4) as usize;
+                    for c in 0..4 {
+                        sum[c] += u32::from(rgba[i + c]);
+                    }
+                }
+            }
+            out.extend(sum.map(|s| ((s + n / 2) / n) as u8));
+        }
+    }
+    out
 }
 
 /// Writes RGBA8 pixels as a PNG at `path` atomically (temporary file, then

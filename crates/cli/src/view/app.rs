@@ -13,77 +13,14 @@ use std::sync::mpsc::{Receiver, channel};
 use eframe::egui;
 use egui::{Color32, Key, Pos2, Rect, Sense, TextureHandle, TextureOptions, Vec2};
 use glam::{Mat4, Quat, UVec2, Vec3, Vec4};
-use shadelab_light::{Brush, Specular, SpotEdge};
+use shadelab_light::{Brush, Specular};
 use shadelab_raster::RenderOptions;
 
 use shadelab_scene::{Parameter, ProgramSource, Projection, Scene, Shading, UniformValue, Widget};
 
+pub use crate::look::Look;
+
 use super::session::{Session, override_value};
-
-/// How one image is drawn, on top of what the scene says.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Look {
-    /// Every built-in program shaded this way instead.
-    pub shading: Option<Shading>,
-    /// Every built-in program's specular formula instead.
-    pub specular: Option<Specular>,
-    /// Every spot light's edge made hard (OpenGL's cutoff).
-    pub hard_spots: bool,
-    /// Every shape drawn as a wireframe.
-    pub wireframe: bool,
-}
-
-impl Look {
-    /// The scene as it is.
-    pub const NONE: Look = Look { shading: None, specular: None, hard_spots: false, wireframe: false };
-
-    /// Every built-in program shaded `shading`.
-    const fn shaded(shading: Shading) -> Look {
-        Look { shading: Some(shading), ..Look::NONE }
-    }
-
-    fn describe(&self) -> String {
-        let shading = self.shading.map_or("as the scene says", Shading::name);
-        let specular = match self.specular {
-            None => "scene's",
-            Some(Specular::Reflection) => "reflection",
-            Some(Specular::HalfAngle) => "half-angle",
-            Some(Specular::Anisotropic(_)) => "anisotropic",
-        };
-        let spots = if self.hard_spots { ", hard spots" } else { "" };
-        let wire = if self.wireframe { ", wireframe" } else { "" };
-        format!("shading {shading}, specular {specular}{spots}{wire}")
-    }
-
-    /// `scene` with this look applied.
-    fn apply(&self, scene: &mut Scene) {
-        for program in &mut scene.programs {
-            if let ProgramSource::Builtin(builtin) = &mut program.source {
-                if let Some(shading) = self.shading {
-                    builtin.shading = shading;
-                }
-                if let Some(specular) = self.specular {
-                    builtin.rules.specular = specular;
-                }
-            }
-        }
-        for object in &mut scene.objects {
-            object.wireframe |= self.wireframe;
-            if self.hard_spots {
-                let lights: Vec<_> = object
-                    .lights
-                    .iter()
-                    .map(|l| {
-                        let mut l = *l;
-                        l.spot.edge = SpotEdge::Hard;
-                        l
-                    })
-                    .collect();
-                object.lights = lights.into();
-            }
-        }
-    }
-}
 
 /// The mouse's view: a trackball rotation about the look-at point, a zoom
 /// and a pan, applied in eye space before the scene's own view (the lights,
@@ -331,18 +268,22 @@ impl Viewer {
         }
     }
 
-    /// Whether `Timer` is animated now: asked for, and a shader reads it.
-    fn animating(&mut self) -> bool {
+    /// Whether a shader reads `Timer`: the files are read once per load.
+    fn timer_used(&mut self) -> bool {
         let loads = self.session.loads;
-        let used = match self.timer_used {
+        match self.timer_used {
             Some((at, used)) if at == loads => used,
             _ => {
                 let used = self.session.uses_timer();
                 self.timer_used = Some((loads, used));
                 used
             }
-        };
-        self.animate && used
+        }
+    }
+
+    /// Whether `Timer` is animated now: asked for, and a shader reads it.
+    fn animating(&mut self) -> bool {
+        self.animate && self.timer_used()
     }
 
     /// Watches the scene's files and wakes `ctx` when one changes.
@@ -720,7 +661,7 @@ impl Viewer {
         if let Some(right) = self.compare {
             ui.label(format!("right: {}", right.describe()));
         }
-        if self.animating() || (!self.animate && self.session.uses_timer()) {
+        if self.timer_used() {
             ui.checkbox(&mut self.animate, format!("animate Timer (period {} s)", self.session.scene.timer.period));
         }
         ui.horizontal(|ui| {
