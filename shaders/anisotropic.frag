@@ -4,6 +4,10 @@
 in vec3 vNormal;
 in vec3 vECpos;
 in vec3 vTangent;
+in vec2 vTexCoord;
+// GL_MODULATE texturing (OpenGL 2.1 §3.13, Table 3.22): the colour times the texel of the
+// Program line's uTexUnit at the shape's texture coordinates; a white texel when none.
+uniform sampler2D uTexUnit;
 out vec4 fFragColor;
 
 // ---- ADS lighting: shadelab_light, line for line (keep every copy identical) ----
@@ -180,5 +184,5 @@ vec4 ADSLightModel( vec3 V, vec3 N, vec3 T, bool front )
 
 void main( )
 {
-    fFragColor = ADSLightModel( vECpos, vNormal, vTangent, gl_FrontFacing );
+    fFragColor = ( ADSLightModel( vECpos, vNormal, vTangent, gl_FrontFacing ) ) * texture( uTexUnit, vTexCoord );
 }

@@ -8,6 +8,7 @@
 out vec3 vNormal;
 out vec3 vECpos;
 out vec3 vTangent;
+out vec2 vTexCoord;
 
 // glam's normalize_or_zero: v / |v|, or 0 where 1/|v| is not a positive finite number.
 vec3 normalizeOrZero( vec3 v )
@@ -21,5 +22,6 @@ void main( )
     vNormal = normalizeOrZero( uNormalMatrix * aNormal );
     vECpos = ( uModelViewMatrix * aVertex ).xyz;
     vTangent = normalizeOrZero( mat3( uModelViewMatrix ) * aTangent );
+    vTexCoord = aTexCoord0.st;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

@@ -6,6 +6,10 @@ in vec3 vECpos;
 in vec3 vMCposition;
 in vec2 vST;
 flat in uint vPatch;
+in vec2 vTexCoord;
+// GL_MODULATE texturing (OpenGL 2.1 §3.13, Table 3.22): the colour times the texel of the
+// Program line's uTexUnit at the shape's texture coordinates; a white texel when none.
+uniform sampler2D uTexUnit;
 out vec4 fFragColor;
 
 // ---- ADS lighting: shadelab_light, line for line (keep every copy identical) ----
@@ -353,5 +357,5 @@ vec3 surfaceNormal( vec3 p, vec2 uv, int patchIndex )
 void main( )
 {
     vec3 normal = uSurfaceKind.x == 0 ? vNormal : uNormalMatrix * surfaceNormal( vMCposition, vST, int( vPatch ) );
-    fFragColor = ADSLightModel( vECpos, normal, vec3( 0. ), gl_FrontFacing );
+    fFragColor = ( ADSLightModel( vECpos, normal, vec3( 0. ), gl_FrontFacing ) ) * texture( uTexUnit, vTexCoord );
 }

@@ -11,6 +11,7 @@ out vec3 vECpos;
 out vec3 vMCposition;
 out vec2 vST;
 flat out uint vPatch;
+out vec2 vTexCoord;
 
 // glam's normalize_or_zero: v / |v|, or 0 where 1/|v| is not a positive finite number.
 vec3 normalizeOrZero( vec3 v )
@@ -26,5 +27,6 @@ void main( )
     vMCposition = aVertex.xyz;
     vST = aTexCoord0.st;
     vPatch = aPatch;
+    vTexCoord = aTexCoord0.st;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

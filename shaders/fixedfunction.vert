@@ -7,6 +7,7 @@
 
 out vec4 vColor;
 out vec4 vBackColor;
+out vec2 vTexCoord;
 
 // ---- ADS lighting: shadelab_light, line for line (keep every copy identical) ----
 // Symbols (the chapter's Figure 6.1), all unit vectors in eye coordinates:
@@ -186,5 +187,6 @@ void main( )
     vec3 transNorm = normalizeOrZero( uNormalMatrix * aNormal );
     vColor = ADSLightModel( ECpos, transNorm, vec3( 0. ), true );
     vBackColor = uTwoSided != 0 ? ADSLightModel( ECpos, transNorm, vec3( 0. ), false ) : vColor;
+    vTexCoord = aTexCoord0.st;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

@@ -7,6 +7,7 @@
 
 out vec3 vNormal;
 out vec3 vECpos;
+out vec2 vTexCoord;
 
 // glam's normalize_or_zero: v / |v|, or 0 where 1/|v| is not a positive finite number.
 vec3 normalizeOrZero( vec3 v )
@@ -19,5 +20,6 @@ void main( )
 {
     vNormal = normalizeOrZero( uNormalMatrix * aNormal );
     vECpos = ( uModelViewMatrix * aVertex ).xyz;
+    vTexCoord = aTexCoord0.st;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

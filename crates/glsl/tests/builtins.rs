@@ -29,12 +29,19 @@ fn varyings(name: &str) -> Vec<(String, bool, bool)> {
 
 #[test]
 fn per_vertex_programs_pass_front_and_back_colours() {
-    let flat = |f: bool| vec![("vColor".to_string(), f, false), ("vBackColor".to_string(), f, false)];
+    // The colours are flat or smooth; the texture coordinate is always smooth.
+    let flat = |f: bool| {
+        vec![
+            ("vColor".to_string(), f, false),
+            ("vBackColor".to_string(), f, false),
+            ("vTexCoord".to_string(), false, false),
+        ]
+    };
     assert_eq!(varyings("flat"), flat(true));
     assert_eq!(varyings("smooth"), flat(false));
     assert_eq!(varyings("fixedfunction"), flat(false));
     for name in ["flat", "smooth", "fixedfunction", "phong", "spot"] {
-        assert_eq!(attributes(name), [A::Vertex, A::Normal], "{name}");
+        assert_eq!(attributes(name), [A::Vertex, A::Normal, A::TexCoord0], "{name}");
     }
 }
 
@@ -45,7 +52,16 @@ fn per_fragment_programs_pass_the_normal_and_eye_position() {
         assert_eq!(v[0].0, "vNormal", "{name}");
         assert_eq!(v[1].0, "vECpos", "{name}");
     }
-    assert_eq!(attributes("anisotropic"), [A::Vertex, A::Normal, A::Tangent]);
+    assert_eq!(attributes("anisotropic"), [A::Vertex, A::Normal, A::TexCoord0, A::Tangent]);
+}
+
+#[test]
+fn every_builtin_but_the_wireframe_modulates_by_utexunit() {
+    for name in BUILTINS {
+        let samplers: Vec<String> = builtin(name).unwrap().reflection.samplers.iter().map(|s| s.name.clone()).collect();
+        let expect: Vec<String> = if name == "wireframe" { vec![] } else { vec!["uTexUnit".to_string()] };
+        assert_eq!(samplers, expect, "{name}");
+    }
 }
 
 #[test]

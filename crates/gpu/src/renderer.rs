@@ -100,6 +100,20 @@ struct Draw {
     constants: wgpu::Buffer,
     mesh: Arc<MeshBuffers>,
     attributes: Vec<(AttributeKind, AttributeSource)>,
+    /// Its pass's projection and viewport (the window's or a render target's).
+    projection: glam::Mat4,
+    viewport: UVec2,
+}
+
+/// A run of draws into one target ([`shadelab_scene::Scene::passes`]).
+#[derive(Debug)]
+struct PreparedPass {
+    /// The window, or a `RenderToTexture` unit.
+    target: Option<u32>,
+    /// Whether it begins with `Clear`.
+    clear: bool,
+    /// Its draws, indices into `PreparedScene::draws`.
+    draws: std::ops::Range<usize>,
 }
 
 /// A program's user block, shared by the objects that use the program.
@@ -114,7 +128,7 @@ struct UserBlock {
 pub struct PreparedScene {
     size: UVec2,
     factor: u32,
-    projection: glam::Mat4,
+    passes: Vec<PreparedPass>,
     clear: wgpu::Color,
     draws: Vec<Draw>,
     /// Per scene program (index into `Scene::programs`).
@@ -408,151 +422,203 @@ impl Renderer {
         self.gpu.check("preparing a scene")?;
         // Meshes no scene holds any more (a reloaded file's old shapes) leave
         // the cache; the current scene's are held by its objects.
+        // (The viewer's granularity slider makes a new mesh per step.)
         self.meshes.retain(|_, (mesh, _)| Arc::strong_count(mesh) > 1);
         self.textures.trim();
-        // Meshes no scene holds any more (the viewer's granularity slider
-        // makes a new one per step) are dropped; a prepared scene keeps the
-        // buffers it draws with.
-        self.meshes.retain(|_, (mesh, _)| Arc::strong_count(mesh) > 1);
-        let projection = scene.camera.projection_matrix(image.x as f32 / image.y as f32);
+        self.textures.prepare_targets(&self.gpu, scene)?;
         let rotation = Rotation::between(scene.provoking, self.gpu.provoking_vertex());
         let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();
         let mut draws = Vec::with_capacity(scene.objects.len());
+        let mut passes = Vec::new();
         let mut triangles = 0;
-        for (index, object) in scene.objects.iter().enumerate() {
-            if object.lights.len() > MAX_LIGHTS {
-                return Err(GpuError::TooManyLights {
-                    object: object.label.clone(),
-                    count: object.lights.len(),
-                    max: MAX_LIGHTS,
-                });
-            }
-            let (key, rules, name) = program_of(scene, object)?;
-            let is_user = matches!(key, ProgramKey::Glsl { .. });
-            let program = self.program(key, &name)?;
-            let layout = if object.wireframe { Layout::Corners } else { Layout::Indexed { rotation } };
-            let mesh = self.mesh(&object.mesh, layout)?;
-            if mesh.triangle_count() == 0 {
-                continue;
-            }
-            triangles += u64::from(mesh.triangle_count());
-            let compiled = &self.programs[program];
-            let attributes: Vec<(AttributeKind, AttributeSource)> = {
-                let mut kinds: Vec<AttributeKind> = compiled.reflection.attributes.iter().map(|a| a.kind).collect();
-                kinds.sort_by_key(|k| k.location());
-                kinds.dedup();
-                kinds
-                    .into_iter()
-                    .map(|k| {
-                        (k, if mesh.attribute(k).is_some() { AttributeSource::Mesh } else { AttributeSource::Constant })
-                    })
-                    .collect()
+        let mut scene_passes = scene.passes();
+        if !scene_passes.iter().any(|p| p.target.is_none()) {
+            // The window is cleared even when nothing is drawn into it.
+            scene_passes.push(shadelab_scene::Pass { target: None, clear: false, objects: 0..0 });
+        }
+        for scene_pass in scene_passes {
+            // The pass's viewport and projection: the window's, or its texture's.
+            let viewport = match scene_pass.target {
+                None => size,
+                Some(unit) => self.textures.target(unit).expect("prepared above").size,
             };
-            if let Some(&(AttributeKind::Barycentric, AttributeSource::Constant)) =
-                attributes.iter().find(|a| a.0 == AttributeKind::Barycentric)
-            {
-                return Err(GpuError::Unsupported {
-                    program: name,
-                    message: "`aBarycentric` exists only for wireframe objects (WireTeapot)".to_string(),
-                });
-            }
-            let pipeline =
-                self.pipelines.get(&self.gpu, compiled, &PipelineKey { program, attributes: attributes.clone() })?;
-            let device = &self.gpu.device;
-            let scene_program = object.program.filter(|_| is_user || compiled.reflection.uniform_block_size > 0);
-            let user_buffer = match (scene_program, compiled.reflection.uniform_block_size) {
-                (_, 0) => None,
-                (None, size) => Some(device.create_buffer(&wgpu::BufferDescriptor {
-                    label: Some("ShadelabUniforms (unset)"),
-                    size: u64::from(size.max(16)),
-                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                    mapped_at_creation: false,
-                })),
-                (Some(p), size) => {
-                    let slot = &mut user_blocks[p];
-                    if slot.as_ref().is_none_or(|b| b.program != program) {
-                        *slot = Some(UserBlock {
-                            program,
-                            buffer: device.create_buffer(&wgpu::BufferDescriptor {
-                                label: Some("ShadelabUniforms"),
-                                size: u64::from(size.max(16)),
-                                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                                mapped_at_creation: false,
-                            }),
-                        });
-                    }
-                    slot.as_ref().map(|b| b.buffer.clone())
-                }
+            let projection = match scene_pass.target {
+                None => scene.camera.projection_matrix(image.x as f32 / image.y as f32),
+                Some(_) => scene.camera.projection_matrix(viewport.x as f32 / viewport.y as f32),
             };
-            // The textures its sampler uniforms read (user programs only:
-            // the built-in programs have none).
-            let mut views = Vec::new();
-            if let Some(p) = object.program.filter(|_| is_user) {
-                let scene_program = &scene.programs[p];
-                for sampler in &compiled.reflection.samplers {
-                    let view = self.textures.view_for(&self.gpu, scene, scene_program, sampler)?;
-                    views.push((sampler.texture_binding, sampler.sampler_binding, view));
+            let first_draw = draws.len();
+            for index in scene_pass.objects.clone() {
+                let object = &scene.objects[index];
+                if object.lights.len() > MAX_LIGHTS {
+                    return Err(GpuError::TooManyLights {
+                        object: object.label.clone(),
+                        count: object.lights.len(),
+                        max: MAX_LIGHTS,
+                    });
                 }
-            }
-            let texture_sampler = (!views.is_empty()).then(|| self.textures.sampler(&self.gpu));
-            let compiled = &self.programs[program];
-            let device = &self.gpu.device;
-            let (state, constants, bind_group) = self.gpu.scoped(
-                || format!("the buffers of {}", object.label),
-                || {
-                    let state = device.create_buffer(&wgpu::BufferDescriptor {
-                        label: Some("ShadelabState"),
-                        size: std::mem::size_of::<GpuState>() as u64,
+                let (key, rules, name) = program_of(scene, object)?;
+                let is_user = matches!(key, ProgramKey::Glsl { .. });
+                let program = self.program(key, &name)?;
+                let layout = if object.wireframe { Layout::Corners } else { Layout::Indexed { rotation } };
+                let mesh = self.mesh(&object.mesh, layout)?;
+                if mesh.triangle_count() == 0 {
+                    continue;
+                }
+                triangles += u64::from(mesh.triangle_count());
+                let compiled = &self.programs[program];
+                let attributes: Vec<(AttributeKind, AttributeSource)> = {
+                    let mut kinds: Vec<AttributeKind> = compiled.reflection.attributes.iter().map(|a| a.kind).collect();
+                    kinds.sort_by_key(|k| k.location());
+                    kinds.dedup();
+                    kinds
+                        .into_iter()
+                        .map(|k| {
+                            (
+                                k,
+                                if mesh.attribute(k).is_some() {
+                                    AttributeSource::Mesh
+                                } else {
+                                    AttributeSource::Constant
+                                },
+                            )
+                        })
+                        .collect()
+                };
+                if let Some(&(AttributeKind::Barycentric, AttributeSource::Constant)) =
+                    attributes.iter().find(|a| a.0 == AttributeKind::Barycentric)
+                {
+                    return Err(GpuError::Unsupported {
+                        program: name,
+                        message: "`aBarycentric` exists only for wireframe objects (WireTeapot)".to_string(),
+                    });
+                }
+                let pipeline = self.pipelines.get(
+                    &self.gpu,
+                    compiled,
+                    &PipelineKey { program, attributes: attributes.clone() },
+                )?;
+                let device = &self.gpu.device;
+                let scene_program = object.program.filter(|_| is_user || compiled.reflection.uniform_block_size > 0);
+                let user_buffer = match (scene_program, compiled.reflection.uniform_block_size) {
+                    (_, 0) => None,
+                    (None, size) => Some(device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some("ShadelabUniforms (unset)"),
+                        size: u64::from(size.max(16)),
                         usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                         mapped_at_creation: false,
-                    });
-                    let constants = device.create_buffer(&wgpu::BufferDescriptor {
-                        label: Some("constant attributes"),
-                        size: 32,
-                        usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-                        mapped_at_creation: false,
-                    });
-                    let surface = compiled.uses_surface.then(|| {
-                        device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                            label: Some("ShadelabSurface"),
-                            contents: surface_block(object.mesh.surface.as_ref()).as_bytes(),
-                            usage: wgpu::BufferUsages::UNIFORM,
-                        })
-                    });
-                    let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: state.as_entire_binding() }];
-                    if let Some(user) = &user_buffer {
-                        entries.push(wgpu::BindGroupEntry { binding: 1, resource: user.as_entire_binding() });
-                    }
-                    if let Some(surface) = &surface {
-                        entries.push(wgpu::BindGroupEntry { binding: 2, resource: surface.as_entire_binding() });
-                    }
-                    for (texture, sampler, view) in &views {
-                        entries.push(wgpu::BindGroupEntry {
-                            binding: *texture,
-                            resource: wgpu::BindingResource::TextureView(view),
-                        });
-                        if let Some(s) = &texture_sampler {
-                            entries.push(wgpu::BindGroupEntry {
-                                binding: *sampler,
-                                resource: wgpu::BindingResource::Sampler(s),
+                    })),
+                    (Some(p), size) => {
+                        let slot = &mut user_blocks[p];
+                        if slot.as_ref().is_none_or(|b| b.program != program) {
+                            *slot = Some(UserBlock {
+                                program,
+                                buffer: device.create_buffer(&wgpu::BufferDescriptor {
+                                    label: Some("ShadelabUniforms"),
+                                    size: u64::from(size.max(16)),
+                                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                                    mapped_at_creation: false,
+                                }),
                             });
                         }
+                        slot.as_ref().map(|b| b.buffer.clone())
                     }
-                    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                        label: Some(&object.label),
-                        layout: &compiled.bind_group_layout,
-                        entries: &entries,
-                    });
-                    (state, constants, bind_group)
-                },
-            )?;
-            draws.push(Draw { object: index, rules, pipeline, bind_group, state, constants, mesh, attributes });
+                };
+                // The textures its sampler uniforms read: a user program's by
+                // glman's rules, a built-in's `uTexUnit` the object's texture
+                // (lowering checked it) or a white texel.
+                let mut views = Vec::new();
+                for sampler in &compiled.reflection.samplers {
+                    let view = match object.program.filter(|_| is_user) {
+                        Some(p) => {
+                            self.textures.view_for(&self.gpu, scene, &scene.programs[p], sampler, object.target)?
+                        }
+                        None => match object.texture {
+                            Some(unit) => self
+                                .textures
+                                .view_of_unit(&self.gpu, scene, unit, sampler.kind, &sampler.name, true)
+                                .map_err(|message| GpuError::Unsupported { program: name.clone(), message })?,
+                            None => self.textures.white(&self.gpu)?,
+                        },
+                    };
+                    views.push((sampler.texture_binding, sampler.sampler_binding, view));
+                }
+                let texture_sampler = (!views.is_empty()).then(|| self.textures.sampler(&self.gpu));
+                let compiled = &self.programs[program];
+                let device = &self.gpu.device;
+                let (state, constants, bind_group) = self.gpu.scoped(
+                    || format!("the buffers of {}", object.label),
+                    || {
+                        let state = device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("ShadelabState"),
+                            size: std::mem::size_of::<GpuState>() as u64,
+                            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                            mapped_at_creation: false,
+                        });
+                        let constants = device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("constant attributes"),
+                            size: 32,
+                            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                            mapped_at_creation: false,
+                        });
+                        let surface = compiled.uses_surface.then(|| {
+                            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                                label: Some("ShadelabSurface"),
+                                contents: surface_block(object.mesh.surface.as_ref()).as_bytes(),
+                                usage: wgpu::BufferUsages::UNIFORM,
+                            })
+                        });
+                        let mut entries =
+                            vec![wgpu::BindGroupEntry { binding: 0, resource: state.as_entire_binding() }];
+                        if let Some(user) = &user_buffer {
+                            entries.push(wgpu::BindGroupEntry { binding: 1, resource: user.as_entire_binding() });
+                        }
+                        if let Some(surface) = &surface {
+                            entries.push(wgpu::BindGroupEntry { binding: 2, resource: surface.as_entire_binding() });
+                        }
+                        for (texture, sampler, view) in &views {
+                            entries.push(wgpu::BindGroupEntry {
+                                binding: *texture,
+                                resource: wgpu::BindingResource::TextureView(view),
+                            });
+                            if let Some(s) = &texture_sampler {
+                                entries.push(wgpu::BindGroupEntry {
+                                    binding: *sampler,
+                                    resource: wgpu::BindingResource::Sampler(s),
+                                });
+                            }
+                        }
+                        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                            label: Some(&object.label),
+                            layout: &compiled.bind_group_layout,
+                            entries: &entries,
+                        });
+                        (state, constants, bind_group)
+                    },
+                )?;
+                draws.push(Draw {
+                    object: index,
+                    rules,
+                    pipeline,
+                    bind_group,
+                    state,
+                    constants,
+                    mesh,
+                    attributes,
+                    projection,
+                    viewport,
+                });
+            }
+            passes.push(PreparedPass {
+                target: scene_pass.target,
+                clear: scene_pass.clear,
+                draws: first_draw..draws.len(),
+            });
         }
         let background = shadelab_raster::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
         let prepared = PreparedScene {
             size,
             factor,
-            projection,
+            passes,
             clear: wgpu::Color { r: background[0], g: background[1], b: background[2], a: background[3] },
             draws,
             user_blocks,
@@ -568,12 +634,12 @@ impl Renderer {
     /// new values: a moved light, a slider).
     pub fn update(&self, prepared: &PreparedScene, scene: &Scene) -> Result<(), GpuError> {
         let queue = &self.gpu.queue;
-        let viewport = Vec2::new(prepared.size.x as f32, prepared.size.y as f32);
         for draw in &prepared.draws {
+            let viewport = Vec2::new(draw.viewport.x as f32, draw.viewport.y as f32);
             let object = &scene.objects[draw.object];
             let state = GpuState::new(
                 scene.camera.view * object.model,
-                prepared.projection,
+                draw.projection,
                 object.model,
                 object.color,
                 viewport,
@@ -676,29 +742,52 @@ impl Renderer {
         let start = Instant::now();
         let mut encoder =
             self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
-        {
+        // Each target starts the frame cleared (the window to the background,
+        // a render target to transparent black), and again at a `Clear`.
+        let mut started: Vec<Option<u32>> = Vec::new();
+        let last = prepared.passes.len().saturating_sub(1);
+        for (i, scene_pass) in prepared.passes.iter().enumerate() {
+            let first_use = !started.contains(&scene_pass.target);
+            started.push(scene_pass.target);
+            let (color_view, depth_view, initial) = match scene_pass.target {
+                None => (&target.color_view, &target.depth_view, prepared.clear),
+                Some(unit) => {
+                    let t = self.textures.target(unit).ok_or_else(|| GpuError::Validation {
+                        during: "drawing a frame".to_string(),
+                        message: format!("the render target of texture unit {unit} is gone; prepare the scene again"),
+                    })?;
+                    (&t.color_view, &t.depth_view, wgpu::Color::TRANSPARENT)
+                }
+            };
+            let (color_load, depth_load) = if scene_pass.clear {
+                (wgpu::LoadOp::Clear(prepared.clear), wgpu::LoadOp::Clear(1.0))
+            } else if first_use {
+                (wgpu::LoadOp::Clear(initial), wgpu::LoadOp::Clear(1.0))
+            } else {
+                (wgpu::LoadOp::Load, wgpu::LoadOp::Load)
+            };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &target.color_view,
+                    view: color_view,
                     depth_slice: None,
                     resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(prepared.clear), store: wgpu::StoreOp::Store },
+                    ops: wgpu::Operations { load: color_load, store: wgpu::StoreOp::Store },
                 })],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &target.depth_view,
-                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                    view: depth_view,
+                    depth_ops: Some(wgpu::Operations { load: depth_load, store: wgpu::StoreOp::Store }),
                     stencil_ops: None,
                 }),
                 timestamp_writes: timer.map(|t| wgpu::RenderPassTimestampWrites {
                     query_set: &t.queries,
-                    beginning_of_pass_write_index: Some(0),
-                    end_of_pass_write_index: Some(1),
+                    beginning_of_pass_write_index: (i == 0).then_some(0),
+                    end_of_pass_write_index: (i == last).then_some(1),
                 }),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            for draw in &prepared.draws {
+            for draw in &prepared.draws[scene_pass.draws.clone()] {
                 pass.set_pipeline(&draw.pipeline);
                 pass.set_bind_group(0, &draw.bind_group, &[]);
                 for (slot, &(kind, source)) in draw.attributes.iter().enumerate() {
@@ -720,6 +809,11 @@ impl Renderer {
                     }
                     None => pass.draw(0..draw.mesh.vertex_count, 0..1),
                 }
+            }
+            drop(pass);
+            if let Some(unit) = scene_pass.target {
+                // What later passes sample: the image with OpenGL's row order.
+                self.textures.target(unit).expect("found above").copy_turned(&mut encoder);
             }
         }
         if let Some(t) = timer {

@@ -19,13 +19,10 @@
 //!
 //! glman builds mipmaps for its textures and samples them with
 //! `GL_LINEAR_MIPMAP_LINEAR` minification, `GL_LINEAR` magnification and
-//! `GL_REPEAT` wrap; one shared wgpu sampler does exactly that. Mipmaps are
-//! made here, on the CPU, by averaging 2×2 (2×2×2 in 3D) blocks, as
-//! `gluBuild2DMipmaps` does; wgpu has no mipmap generator. Images are
-//! uploaded bottom row first (what glman gives `glTexImage2D` from a BMP),
-//! so texture coordinate t = 0 is the image's bottom edge; a raw 3D file's
-//! rows go up as the file stores them, as glman passes them to
-//! `glTexImage3D`.
+//! `GL_REPEAT` wrap; one shared wgpu sampler does exactly that. The texels
+//! and their mipmaps are laid out by `shadelab_raster::texture` (wgpu has
+//! no mipmap generator), the same the CPU renderer samples: images bottom
+//! row first, so texture coordinate t = 0 is the image's bottom edge.
 //!
 //! Uploads are cached: an image by the identity of its texels (the scene
 //! shares them), a noise texture by its size, so preparing a scene again
@@ -34,12 +31,16 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
+use glam::UVec2;
+
 use shadelab_glsl::{Sampler, SamplerKind};
+use shadelab_raster::texture::{Filter, Sampled, SamplerState, Wrap};
 use shadelab_scene::noise::{self, NOISE2_UNIFORM, NOISE2_UNIT, NOISE3_UNIFORM, NOISE3_UNIT};
 use shadelab_scene::{Program, Scene, TextureKind, UniformValue};
 
 use crate::GpuError;
 use crate::device::Gpu;
+use crate::program::{COLOR_FORMAT, DEPTH_FORMAT};
 
 /// The format of every texture: 8-bit RGBA, no sRGB decoding (glman's
 /// `GL_RGBA8`; OpenGL samples it as stored).
@@ -56,64 +57,94 @@ enum Key {
     Noise2(u32),
     /// `Noise3` of this size.
     Noise3(u32),
+    /// The 1×1 white texture.
+    White,
 }
 
 /// An upload: the image texels it holds alive (so their address stays its
 /// key), and its view.
 type Upload = (Option<Arc<[u8]>>, wgpu::TextureView);
 
-/// The texels to upload: width, height, depth, RGBA8 (bottom row first),
-/// and the scene's image they came from.
-type Texels = (u32, u32, u32, Vec<u8>, Option<Arc<[u8]>>);
-
-/// One mip level: width, height, depth and its RGBA8 texels.
-pub type MipLevel = (u32, u32, u32, Vec<u8>);
-
 /// Uploaded textures and the shared sampler.
 #[derive(Debug, Default)]
 pub(crate) struct Textures {
     cache: HashMap<Key, Upload>,
+    targets: HashMap<u32, RenderTexture>,
     sampler: Option<wgpu::Sampler>,
     uploads: u64,
 }
 
-/// The mip chain of an RGBA8 image `w × h × d`: level 0 as given, then
-/// each level the average of 2×2×2 blocks of the one before (a side of 1
-/// stays 1), rounding to nearest.
-pub fn mip_chain(width: u32, height: u32, depth: u32, rgba: &[u8]) -> Vec<MipLevel> {
-    let mut levels = vec![(width, height, depth, rgba.to_vec())];
-    loop {
-        let (w, h, d, ref src) = *levels.last().expect("level 0");
-        if w == 1 && h == 1 && d == 1 {
-            break;
+/// The textures of a `RenderToTexture unit`: the target drawn into (with
+/// its depth buffer) and the copy samplers read, its rows turned so that
+/// t = 0 is the image's bottom, as OpenGL's framebuffer (wgpu's row 0 is
+/// the top).
+#[derive(Debug)]
+pub struct RenderTexture {
+    /// Its size.
+    pub size: UVec2,
+    /// Drawn into.
+    pub color: wgpu::Texture,
+    /// Its view.
+    pub color_view: wgpu::TextureView,
+    /// Its depth buffer's view.
+    pub depth_view: wgpu::TextureView,
+    /// What samplers read: `color` with its rows turned.
+    pub sampled: wgpu::Texture,
+    sampled_view: wgpu::TextureView,
+}
+
+impl RenderTexture {
+    fn new(gpu: &Gpu, unit: u32, size: UVec2) -> RenderTexture {
+        let texture = |label: String, format, usage| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(&label),
+                size: wgpu::Extent3d { width: size.x, height: size.y, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let color = texture(
+            format!("RenderToTexture {unit}"),
+            COLOR_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let depth =
+            texture(format!("RenderToTexture {unit} depth"), DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
+        let sampled = texture(
+            format!("texture unit {unit} (rendered)"),
+            TEXTURE_FORMAT,
+            wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        );
+        RenderTexture {
+            size,
+            color_view: color.create_view(&Default::default()),
+            depth_view: depth.create_view(&Default::default()),
+            sampled_view: sampled.create_view(&Default::default()),
+            color,
+            sampled,
         }
-        let (nw, nh, nd) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
-        let mut dst = vec![0u8; (nw * nh * nd * 4) as usize];
-        let at = |x: u32, y: u32, z: u32, c: usize| u32::from(src[(((z * h + y) * w + x) * 4) as usize + c]);
-        for z in 0..nd {
-            for y in 0..nh {
-                for x in 0..nw {
-                    let xs: &[u32] = if w > 1 { &[2 * x, 2 * x + 1] } else { &[0] };
-                    let ys: &[u32] = if h > 1 { &[2 * y, 2 * y + 1] } else { &[0] };
-                    let zs: &[u32] = if d > 1 { &[2 * z, 2 * z + 1] } else { &[0] };
-                    let count = (xs.len() * ys.len() * zs.len()) as u32;
-                    for c in 0..4 {
-                        let mut sum = 0;
-                        for &sz in zs {
-                            for &sy in ys {
-                                for &sx in xs {
-                                    sum += at(sx, sy, sz, c);
-                                }
-                            }
-                        }
-                        dst[(((z * nh + y) * nw + x) * 4) as usize + c] = ((sum + count / 2) / count) as u8;
-                    }
-                }
-            }
-        }
-        levels.push((nw, nh, nd, dst));
     }
-    levels
+
+    /// Copies the target into the sampled texture, row y to row h − 1 − y.
+    pub fn copy_turned(&self, encoder: &mut wgpu::CommandEncoder) {
+        for y in 0..self.size.y {
+            let at = |texture, y| wgpu::TexelCopyTextureInfo {
+                texture,
+                mip_level: 0,
+                origin: wgpu::Origin3d { x: 0, y, z: 0 },
+                aspect: wgpu::TextureAspect::All,
+            };
+            encoder.copy_texture_to_texture(
+                at(&self.color, y),
+                at(&self.sampled, self.size.y - 1 - y),
+                wgpu::Extent3d { width: self.size.x, height: 1, depth_or_array_layers: 1 },
+            );
+        }
+    }
 }
 
 /// The texture unit a sampler reads, by glman's rules (see the module docs).
@@ -131,6 +162,35 @@ pub fn unit_of(program: &Program, sampler: &Sampler) -> Result<u32, String> {
             "sampler uniform `{}` takes a texture unit, a whole number ≥ 0 (`{} 6`), not {other:?}",
             sampler.name, sampler.name
         )),
+    }
+}
+
+/// wgpu's sampler for an OpenGL sampler state.
+fn descriptor(state: &SamplerState) -> wgpu::SamplerDescriptor<'static> {
+    let filter = |f: Filter| match f {
+        Filter::Nearest => wgpu::FilterMode::Nearest,
+        Filter::Linear => wgpu::FilterMode::Linear,
+    };
+    let wrap = match state.wrap {
+        Wrap::Repeat => wgpu::AddressMode::Repeat,
+        Wrap::ClampToEdge => wgpu::AddressMode::ClampToEdge,
+        Wrap::MirroredRepeat => wgpu::AddressMode::MirrorRepeat,
+    };
+    let (mipmap_filter, lod_max_clamp) = match state.mipmap {
+        None => (wgpu::MipmapFilterMode::Nearest, 0.0),
+        Some(Filter::Nearest) => (wgpu::MipmapFilterMode::Nearest, 32.0),
+        Some(Filter::Linear) => (wgpu::MipmapFilterMode::Linear, 32.0),
+    };
+    wgpu::SamplerDescriptor {
+        label: Some("an OpenGL sampler state"),
+        address_mode_u: wrap,
+        address_mode_v: wrap,
+        address_mode_w: wrap,
+        mag_filter: filter(state.mag),
+        min_filter: filter(state.min),
+        mipmap_filter,
+        lod_max_clamp,
+        ..Default::default()
     }
 }
 
@@ -154,31 +214,21 @@ impl Textures {
         self.cache.retain(|_, (held, _)| held.as_ref().is_none_or(|a| Arc::strong_count(a) > 1));
     }
 
-    /// The shared sampler: linear, mipmapped, repeating.
+    /// The shared sampler: glman's state ([`SamplerState::GLMAN`]), the one
+    /// the CPU renderer samples with.
     pub fn sampler(&mut self, gpu: &Gpu) -> wgpu::Sampler {
-        self.sampler
-            .get_or_insert_with(|| {
-                gpu.device.create_sampler(&wgpu::SamplerDescriptor {
-                    label: Some("glman: GL_LINEAR_MIPMAP_LINEAR, GL_REPEAT"),
-                    address_mode_u: wgpu::AddressMode::Repeat,
-                    address_mode_v: wgpu::AddressMode::Repeat,
-                    address_mode_w: wgpu::AddressMode::Repeat,
-                    mag_filter: wgpu::FilterMode::Linear,
-                    min_filter: wgpu::FilterMode::Linear,
-                    mipmap_filter: wgpu::MipmapFilterMode::Linear,
-                    ..Default::default()
-                })
-            })
-            .clone()
+        self.sampler.get_or_insert_with(|| gpu.device.create_sampler(&descriptor(&SamplerState::GLMAN))).clone()
     }
 
-    /// The view `sampler` of scene program `program` reads.
+    /// The view `sampler` of scene program `program` reads, drawn into
+    /// `target` (a sampler may not read the texture its draw writes).
     pub fn view_for(
         &mut self,
         gpu: &Gpu,
         scene: &Scene,
         program: &Program,
         sampler: &Sampler,
+        target: Option<u32>,
     ) -> Result<wgpu::TextureView, GpuError> {
         let fail = |message: String| GpuError::Texture {
             file: scene.path.clone(),
@@ -187,7 +237,71 @@ impl Textures {
             message,
         };
         let unit = unit_of(program, sampler).map_err(fail)?;
-        let want = kind_name(sampler.kind);
+        if target == Some(unit) {
+            return Err(fail(format!(
+                "sampler `{}` reads texture unit {unit}, which this shape is drawn into (RenderToTexture {unit}): \
+                 a texture cannot be read while it is drawn into",
+                sampler.name
+            )));
+        }
+        let set = program.uniform(&sampler.name).is_some();
+        self.view_of_unit(gpu, scene, unit, sampler.kind, &sampler.name, set).map_err(fail)
+    }
+
+    /// The view of a 1×1 white texture: what a built-in program's
+    /// `uTexUnit` samples when its `Program` line names no texture, so
+    /// `GL_MODULATE` leaves the colour as it is.
+    pub fn white(&mut self, gpu: &Gpu) -> Result<wgpu::TextureView, GpuError> {
+        let white = Sampled::new(TextureKind::D2, 1, 1, 1, &[255; 4]);
+        self.upload(gpu, Key::White, &white, None, SamplerKind::D2, "a white texel".to_string())
+    }
+
+    /// Makes one render target per `RenderToTexture` unit of `scene` (at
+    /// its `Texture2D unit w h` size), keeping those of the same size, and
+    /// returns nothing; [`Textures::target`] finds them.
+    pub fn prepare_targets(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), GpuError> {
+        let units = scene.render_targets();
+        self.targets.retain(|unit, t| {
+            units.contains(unit) && scene.texture(*unit).is_some_and(|s| (s.width, s.height) == (t.size.x, t.size.y))
+        });
+        for unit in units {
+            if self.targets.contains_key(&unit) {
+                continue;
+            }
+            let texture = scene.texture(unit).expect("lowering checks RenderToTexture units");
+            let size = UVec2::new(texture.width, texture.height);
+            let target = gpu.scoped(
+                || format!("creating the render target of texture unit {unit}"),
+                || RenderTexture::new(gpu, unit, size),
+            )?;
+            self.targets.insert(unit, target);
+        }
+        Ok(())
+    }
+
+    /// The render target of `RenderToTexture unit` (after [`Textures::prepare_targets`]).
+    pub fn target(&self, unit: u32) -> Option<&RenderTexture> {
+        self.targets.get(&unit)
+    }
+
+    /// The view of the texture on `unit`, which a sampler of `kind`
+    /// reads; `set` says whether the `Program` line names the unit.
+    pub fn view_of_unit(
+        &mut self,
+        gpu: &Gpu,
+        scene: &Scene,
+        unit: u32,
+        kind: SamplerKind,
+        name: &str,
+        set: bool,
+    ) -> Result<wgpu::TextureView, String> {
+        let want = kind_name(kind);
+        if let Some(target) = self.targets.get(&unit) {
+            if kind != SamplerKind::D2 {
+                return Err(format!("`{want} {name}` reads texture unit {unit}, which holds a 2D render target"));
+            }
+            return Ok(target.sampled_view.clone());
+        }
         let (key, dims) = match unit {
             NOISE2_UNIT => (Key::Noise2(scene.noise.noise2), SamplerKind::D2),
             NOISE3_UNIT => (Key::Noise3(scene.noise.noise3), SamplerKind::D3),
@@ -205,67 +319,63 @@ impl Textures {
                     }
                 }
                 None => {
-                    let how =
-                        if program.uniform(&sampler.name).is_some() { "" } else { " (not set on the Program line)" };
-                    return Err(fail(format!(
-                        "sampler `{}` reads texture unit {unit}{how}, which has no texture: add a \
-                         `Texture2D {unit} file` line, or give the uniform the unit of one (`{} 6`)",
-                        sampler.name, sampler.name
-                    )));
+                    let how = if set { "" } else { " (not set on the Program line)" };
+                    return Err(format!(
+                        "sampler `{name}` reads texture unit {unit}{how}, which has no texture: add a \
+                         `Texture2D {unit} file` line, or give the uniform the unit of one (`{name} 6`)"
+                    ));
                 }
             },
         };
-        if dims != sampler.kind {
+        if dims != kind {
             let has = match dims {
                 SamplerKind::D1 => "a 1D texture",
                 SamplerKind::D2 => "a 2D texture",
                 SamplerKind::D3 => "a 3D texture",
                 SamplerKind::Cube => "a cube map",
             };
-            return Err(fail(format!("`{want} {}` reads texture unit {unit}, which holds {has}", sampler.name)));
+            return Err(format!("`{want} {name}` reads texture unit {unit}, which holds {has}"));
         }
         if let Some((_, view)) = self.cache.get(&key) {
             return Ok(view.clone());
         }
-        let (width, height, depth, rgba, held): Texels = match &key {
-            Key::Noise2(n) => (*n, *n, 1, noise::noise2(*n).rgba.clone(), None),
-            Key::Noise3(n) => (*n, *n, *n, noise::noise3(*n).rgba.clone(), None),
-            Key::Empty(w, h) => (*w, *h, 1, vec![0; (*w as usize) * (*h as usize) * 4], None),
-            Key::Image(_) => {
+        // Laid out and mipmapped as the CPU renderer samples it (shadelab_raster::texture).
+        let (sampled, held) = match &key {
+            Key::Noise2(n) => (Sampled::new(TextureKind::D2, *n, *n, 1, &noise::noise2(*n).rgba), None),
+            Key::Noise3(n) => (Sampled::new(TextureKind::D3, *n, *n, *n, &noise::noise3(*n).rgba), None),
+            // The file's image, or its empty texture.
+            _ => {
                 let t = scene.texture(unit).expect("found above");
-                let rgba = t.rgba.clone().expect("an image");
-                let row = t.width as usize * 4;
-                let face = row * t.height as usize;
-                let texels = match t.kind {
-                    // Bottom row first: texture coordinate t = 0 is the image's bottom.
-                    TextureKind::D2 => rgba.chunks_exact(row).rev().flatten().copied().collect(),
-                    // Each face likewise, in OpenGL's face order (Vulkan's layers 0–5).
-                    TextureKind::Cube => {
-                        rgba.chunks_exact(face).flat_map(|f| f.chunks_exact(row).rev().flatten().copied()).collect()
-                    }
-                    // A raw file's texels are already as glTexImage1D/3D take them.
-                    TextureKind::D1 | TextureKind::D3 => rgba.to_vec(),
-                };
-                (t.width, t.height, t.depth, texels, Some(rgba))
+                (Sampled::from_scene(t), t.rgba.clone())
             }
         };
+        self.upload(gpu, key, &sampled, held, dims, format!("texture unit {unit}")).map_err(|e| e.to_string())
+    }
+
+    /// Uploads `sampled` (every layer and level) as a texture a sampler of
+    /// `dims` reads, caches its view under `key` and returns it.
+    fn upload(
+        &mut self,
+        gpu: &Gpu,
+        key: Key,
+        sampled: &Sampled,
+        held: Option<Arc<[u8]>>,
+        dims: SamplerKind,
+        label: String,
+    ) -> Result<wgpu::TextureView, GpuError> {
+        if let Some((_, view)) = self.cache.get(&key) {
+            return Ok(view.clone());
+        }
+        let (width, height, depth) = sampled.size();
+        let depth = if dims == SamplerKind::Cube { 6 } else { depth };
         let dimension = match dims {
             SamplerKind::D1 => wgpu::TextureDimension::D1,
             SamplerKind::D3 => wgpu::TextureDimension::D3,
             SamplerKind::D2 | SamplerKind::Cube => wgpu::TextureDimension::D2,
         };
         let cube = dims == SamplerKind::Cube;
-        // A cube map's faces are layers of a 2D texture, each with its own mip
-        // chain; WebGPU's 1D textures have one level (linear filtering only).
-        let levels: Vec<Vec<MipLevel>> = if cube {
-            rgba.chunks_exact((width * height * 4) as usize).map(|f| mip_chain(width, height, 1, f)).collect()
-        } else if dims == SamplerKind::D1 {
-            vec![vec![(width, 1, 1, rgba.clone())]]
-        } else {
-            vec![mip_chain(width, height, depth, &rgba)]
-        };
+        let levels = &sampled.layers;
         let level_count = levels[0].len() as u32;
-        let label = format!("texture unit {unit}");
         let view = gpu.scoped(
             || format!("uploading {label}"),
             || {
@@ -307,24 +417,5 @@ impl Textures {
         self.uploads += 1;
         self.cache.insert(key, (held, view.clone()));
         Ok(view)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn mipmaps_average_blocks_down_to_one_texel() {
-        // 2×2: red, green / blue, white → one texel, their average.
-        let rgba = [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255];
-        let levels = mip_chain(2, 2, 1, &rgba);
-        assert_eq!(levels.len(), 2);
-        assert_eq!(levels[1].3, [128, 128, 128, 255]);
-        // 4×1×2 goes 2×1×1, then 1×1×1.
-        let levels = mip_chain(4, 1, 2, &[10; 32]);
-        let sizes: Vec<_> = levels.iter().map(|l| (l.0, l.1, l.2)).collect();
-        assert_eq!(sizes, [(4, 1, 2), (2, 1, 1), (1, 1, 1)]);
-        assert_eq!(levels[2].3, [10; 4]);
     }
 }

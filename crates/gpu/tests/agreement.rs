@@ -159,3 +159,41 @@ fn corner_cases_agree_with_the_cpu_renderer() {
     }
     assert!(failures.is_empty(), "CPU and GPU disagree:\n{}", failures.join("\n"));
 }
+
+/// Textured built-in programs (`GL_MODULATE` with `uTexUnit`: a PNG and a
+/// BMP magnified, glman's `Noise2` minified through its mipmaps on a quad
+/// seen at a grazing angle) and a two-pass scene (`RenderToTexture`: a
+/// teapot drawn into a texture that textures a turned quad): the CPU's
+/// sampler (crates/raster/src/texture.rs) against the GPU's.
+#[test]
+fn textured_and_two_pass_scenes_agree_with_the_cpu_renderer() {
+    let Some(mut renderer) = common::renderer("textured_and_two_pass_scenes_agree_with_the_cpu_renderer") else {
+        return;
+    };
+    let lights = "Perspective 50\nLookAt 0 .5 3.5  0 0 0  0 1 0\nLightModel  ambient {.2 .2 .2}\n\
+                  Light 0  position [1 2 3 0]  diffuse {1 1 1}  specular {1 1 1}\n\
+                  Material  ambient {1 1 1}  diffuse {.8 .8 .8}  specular {.5 .5 .5}  shininess 30\n";
+    let scenes = [
+        ("textured-phong-teapot-png", "Texture2D 6 checker.png\nBuiltin phong\nProgram P  uTexUnit 6\nTeapot 8"),
+        (
+            "textured-smooth-sphere-bmp",
+            "Texture2D 7 checker.bmp\nBuiltin smooth\nProgram S  uTexUnit 7\nSphere 1 48 24",
+        ),
+        ("noise2-minified-quad", "Builtin fixedfunction\nProgram F  uTexUnit 2\nRotate -75 1 0 0\nQuadXY 0 3 32 32"),
+        (
+            "two-pass-render-to-texture",
+            "Texture2D 5 128 96\nRenderToTexture 5\nClear\nBuiltin phong\nTeapot 8\nRenderToTexture\n\
+             Builtin flat\nProgram Screen  uTexUnit 5\nRotate 35 0 1 0\nQuadXY 0 1.3 8 8",
+        ),
+    ];
+    let data = common::workspace().join("crates/gpu/tests/data/textures");
+    let mut failures = Vec::new();
+    for (name, body) in scenes {
+        let text = format!("##OpenGL GLIB\nWindowSize 240 200\nBackground .1 .1 .12\n{lights}{body}\n");
+        let scene =
+            Scene::from_source(&Source::new(data.join(format!("{name}.glib")), text.as_str()), &Overrides::new())
+                .unwrap_or_else(|e| panic!("{name}: {}", e.render()));
+        check(name, &scene, &mut renderer, &mut failures);
+    }
+    assert!(failures.is_empty(), "CPU and GPU disagree:\n{}", failures.join("\n"));
+}

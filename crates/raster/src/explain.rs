@@ -70,6 +70,8 @@ pub struct Detail {
     pub varyings: Vec<(&'static str, Vec<f32>)>,
     /// The lighting evaluations the colour came from.
     pub evaluations: Vec<Evaluation>,
+    /// The texel that multiplied the lit colour, for a textured program.
+    pub texture: Option<crate::programs::TextureLookup>,
 }
 
 /// A program that can say how it coloured a fragment.
@@ -249,5 +251,5 @@ fn weights_at(clip: [Vec4; 3], window: Vec2, viewport: Vec2) -> Weights {
     let b = b / (b.x + b.y + b.z);
     let s = b * Vec3::new(clip[0].w, clip[1].w, clip[2].w);
     let s = s / (s.x + s.y + s.z);
-    Weights { screen: s.to_array(), perspective: b.to_array() }
+    Weights { screen: s.to_array(), perspective: b.to_array(), differences: [[0.0; 3]; 2] }
 }

@@ -21,6 +21,7 @@ pub mod pipeline;
 pub mod programs;
 pub mod render;
 mod target;
+pub mod texture;
 
 pub use explain::{Explanation, explain};
 pub use pipeline::{

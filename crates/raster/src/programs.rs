@@ -12,6 +12,7 @@
 //! | [`Phong`] (Figures 6.5, 6.6, 6.2) | setup | normal and eye position | lighting |
 //! | [`Anisotropic`] (Figure 6.7) | setup | normal, tangent, eye position | lighting |
 //! | [`Exact`] | setup | object position and patch parameters | exact normal, lighting |
+//! | [`Textured`] around any of them | theirs, and `gl_MultiTexCoord0` | theirs, and the texture coordinate with its derivatives | theirs, times the texel |
 //!
 //! Per-vertex colours are clamped before interpolation (OpenGL 2.1 §2.14.8),
 //! which [`shadelab_light::shade`] already does. Two-sided lighting:
@@ -24,7 +25,8 @@ use shadelab_geometry::Mesh;
 use shadelab_light::{Light, LightModel, Materials, Rules, SurfacePoint, breakdown, shade};
 
 use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
-use crate::pipeline::{Flat, Fragment, Program, Smooth};
+use crate::pipeline::{Derivatives, Flat, Fragment, Program, Smooth};
+use crate::texture::{Sampled, SamplerState};
 
 /// The built-in uniforms every program reads: GLSL's `uModelViewMatrix`,
 /// `uProjectionMatrix`, `uModelViewProjectionMatrix`, `uNormalMatrix`,
@@ -396,6 +398,75 @@ impl Program for Wireframe<'_> {
     }
 }
 
+/// A program textured as OpenGL's fixed function textures with
+/// `GL_MODULATE` (OpenGL 2.1 §3.13, Table 3.22: C = C_f·C_t, A = A_f·A_t):
+/// the program's colour times the texel of a 2D texture at the mesh's
+/// texture coordinate (`gl_MultiTexCoord0`; (0, 0) on a mesh without
+/// them), sampled as glman samples ([`SamplerState::GLMAN`]) with the
+/// level of detail from the coordinate's screen-space derivatives.
+#[derive(Debug, Clone, Copy)]
+pub struct Textured<'a, P> {
+    /// The program textured.
+    pub program: P,
+    /// The texture.
+    pub texture: &'a Sampled,
+    /// Its texture unit (for `explain`).
+    pub unit: u32,
+    /// The mesh's texture coordinates, by mesh vertex.
+    pub tex_coords: &'a [glam::Vec2],
+}
+
+/// The lookup of one textured fragment, for `explain`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TextureLookup {
+    /// The texture unit.
+    pub unit: u32,
+    /// The texture coordinate (s, t).
+    pub st: glam::Vec2,
+    /// The level of detail λ (≤ 0: magnified, level 0).
+    pub lod: f32,
+    /// The filtered texel, which multiplies the program's colour.
+    pub texel: Vec4,
+}
+
+impl<P: Explain> Textured<'_, P> {
+    fn lookup(&self, st: &Derivatives<glam::Vec2>) -> TextureLookup {
+        let lod = self.texture.lod(st.dx.extend(0.0), st.dy.extend(0.0));
+        let texel = self.texture.sample(&SamplerState::GLMAN, st.value.extend(0.0), lod);
+        TextureLookup { unit: self.unit, st: st.value, lod, texel }
+    }
+}
+
+impl<P: Explain> Program for Textured<'_, P> {
+    /// The program's, and `vST` with its derivatives.
+    type Varyings = (P::Varyings, Derivatives<glam::Vec2>);
+    const MAY_DISCARD: bool = P::MAY_DISCARD;
+
+    fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
+        let (clip, varyings) = self.program.vertex(index);
+        let st = self.tex_coords.get(self.program.mesh_vertex(index) as usize).copied().unwrap_or_default();
+        (clip, (varyings, Derivatives::new(st)))
+    }
+
+    fn fragment(&self, fragment: &Fragment, (varyings, st): &Self::Varyings) -> Option<Vec4> {
+        let colour = self.program.fragment(fragment, varyings)?;
+        Some(colour * self.lookup(st).texel)
+    }
+}
+
+impl<P: Explain> Explain for Textured<'_, P> {
+    fn explain(&self, site: &Site, (varyings, st): &Self::Varyings) -> Detail {
+        let mut detail = self.program.explain(site, varyings);
+        detail.varyings.push(("vST", st.value.to_array().to_vec()));
+        detail.texture = Some(self.lookup(st));
+        detail
+    }
+
+    fn mesh_vertex(&self, index: u32) -> u32 {
+        self.program.mesh_vertex(index)
+    }
+}
+
 impl<C: ColourVarying> Explain for PerVertex<'_, C> {
     fn explain(&self, site: &Site, (front, back): &(C, C)) -> Detail {
         let u = &self.uniforms;
@@ -404,7 +475,7 @@ impl<C: ColourVarying> Explain for PerVertex<'_, C> {
             varyings.push(("vColor (back)", back.colour().to_array().to_vec()));
         }
         let side = !u.light_model.two_sided || site.fragment.front_facing;
-        Detail { varyings, evaluations: u.vertex_evaluations(site, site.vertices, C::FLAT, side) }
+        Detail { varyings, evaluations: u.vertex_evaluations(site, site.vertices, C::FLAT, side), ..Detail::default() }
     }
 }
 
@@ -415,6 +486,7 @@ impl Explain for Phong<'_> {
         Detail {
             varyings: vec![("vNormal", normal.0.to_array().to_vec()), ("vECpos", position.0.to_array().to_vec())],
             evaluations: vec![evaluation],
+            ..Detail::default()
         }
     }
 }
@@ -430,6 +502,7 @@ impl Explain for Anisotropic<'_> {
                 ("vECpos", position.0.to_array().to_vec()),
             ],
             evaluations: vec![evaluation],
+            ..Detail::default()
         }
     }
 }
@@ -454,6 +527,7 @@ impl Explain for Exact<'_> {
                 ("vECpos", position.0.to_array().to_vec()),
             ],
             evaluations: vec![evaluation],
+            ..Detail::default()
         }
     }
 }
@@ -464,6 +538,7 @@ impl Explain for Wireframe<'_> {
         Detail {
             varyings: vec![("vEdgeDistance", distance.0.to_array().to_vec()), ("vColor", colour.0.to_array().to_vec())],
             evaluations: self.uniforms.vertex_evaluations(site, corners, false, true),
+            ..Detail::default()
         }
     }
 

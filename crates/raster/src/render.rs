@@ -1,13 +1,16 @@
 //! Rendering a whole GLIB [`Scene`] with the built-in programs.
 
-use glam::UVec2;
+use std::collections::HashMap;
+
+use glam::{Mat4, UVec2, Vec4};
 use shadelab_light::Rules;
-use shadelab_scene::{ProgramSource, ProvokingVertex, Scene, Shading};
+use shadelab_scene::{ProgramSource, ProvokingVertex, Scene, Shading, TextureKind, noise};
 
 use crate::Target;
 use crate::explain::Explain;
 use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
-use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Uniforms, Wireframe};
+use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Textured, Uniforms, Wireframe};
+use crate::texture::Sampled;
 
 /// The largest image, per side, before supersampling.
 pub const MAX_SIZE: u32 = 8192;
@@ -94,9 +97,9 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Target, RenderEr
 pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target, DrawStats), RenderError> {
     check(scene)?;
     let (size, factor) = checked_size(scene, options)?;
-    let mut pass = Render { target: Target::new(size.x * factor, size.y * factor, scene.background) };
-    let stats = draw_scene(scene, size, &mut pass);
-    let target = if factor == 1 { pass.target } else { pass.target.downsample(factor) };
+    let mut target = Target::new(size.x * factor, size.y * factor, scene.background);
+    let stats = draw_scene(scene, size, &mut Render { target: &mut target });
+    let target = if factor == 1 { target } else { target.downsample(factor) };
     Ok((target, stats))
 }
 
@@ -133,13 +136,13 @@ pub(crate) trait Pass {
     ) -> DrawStats;
 }
 
-struct Render {
-    target: Target,
+struct Render<'a> {
+    target: &'a mut Target,
 }
 
-impl Pass for Render {
+impl Pass for Render<'_> {
     fn target(&mut self) -> &mut Target {
-        &mut self.target
+        self.target
     }
     fn draw<P: Explain>(
         &mut self,
@@ -149,15 +152,17 @@ impl Pass for Render {
         vertices: u32,
         indices: &[u32],
     ) -> DrawStats {
-        draw(&mut self.target, state, program, vertices, indices)
+        draw(self.target, state, program, vertices, indices)
     }
 }
 
-/// Draws every object of `scene` through `pass` with the program it names:
-/// the one place a scene object becomes a built-in program. `size` is the
-/// image size before supersampling (it sets the aspect ratio).
+/// Draws every pass of `scene` ([`Scene::passes`]): the window's through
+/// `pass`, each render target's into its own target, whose image the
+/// passes after it sample (as a one-level texture, bottom row first). The
+/// one place a scene object becomes a built-in program. `size` is the
+/// window's image size before supersampling (it sets the aspect ratio); a
+/// render target's pass has its texture's size and aspect.
 pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> DrawStats {
-    let projection = scene.camera.projection_matrix(size.x as f32 / size.y as f32);
     let state = DrawState {
         cull: Cull::None,
         provoking: match scene.provoking {
@@ -166,38 +171,137 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
         },
         depth: DepthTest::Less,
     };
+    let mut textures = SceneTextures::default();
     let mut stats = DrawStats::default();
-    for (n, object) in scene.objects.iter().enumerate() {
-        let (shading, rules) = object_program(scene, n);
-        let uniforms = Uniforms::new(
-            &object.mesh,
-            scene.camera.view * object.model,
-            projection,
-            &object.materials,
-            &object.lights,
-            &object.light_model,
-            rules,
-        );
-        let mesh = &object.mesh;
-        let vertices = mesh.positions.len() as u32;
-        let indices = &mesh.indices;
-        if object.wireframe {
-            let (width, height) = (pass.target().width(), pass.target().height());
-            let wire = Wireframe::new(uniforms, width, height);
-            stats += pass.draw(n, &state, &wire, wire.corners().len() as u32, wire.corners());
-            continue;
-        }
-        stats += match shading {
-            Shading::Flat => pass.draw(n, &state, &PerVertex::flat(uniforms), vertices, indices),
-            Shading::Smooth | Shading::FixedFunction => {
-                pass.draw(n, &state, &PerVertex::smooth(uniforms), vertices, indices)
+    for scene_pass in scene.passes() {
+        match scene_pass.target {
+            None => {
+                if scene_pass.clear {
+                    pass.target().clear(scene.background);
+                }
+                let projection = scene.camera.projection_matrix(size.x as f32 / size.y as f32);
+                for n in scene_pass.objects {
+                    stats += draw_object(scene, n, projection, &state, &mut textures, pass);
+                }
             }
-            Shading::Phong | Shading::Spot => pass.draw(n, &state, &Phong { uniforms }, vertices, indices),
-            Shading::Anisotropic => pass.draw(n, &state, &Anisotropic { uniforms }, vertices, indices),
-            Shading::Exact => pass.draw(n, &state, &Exact { uniforms }, vertices, indices),
-        };
+            Some(unit) => {
+                let mut target = textures.targets.remove(&unit).unwrap_or_else(|| {
+                    let texture = scene.texture(unit).expect("lowering checks RenderToTexture units");
+                    Target::new(texture.width, texture.height, Vec4::ZERO)
+                });
+                if scene_pass.clear {
+                    target.clear(scene.background);
+                }
+                let projection = scene.camera.projection_matrix(target.width() as f32 / target.height() as f32);
+                let mut into = Render { target: &mut target };
+                for n in scene_pass.objects {
+                    stats += draw_object(scene, n, projection, &state, &mut textures, &mut into);
+                }
+                textures.sampled.insert(unit, Sampled::from_target(&target));
+                textures.targets.insert(unit, target);
+            }
+        }
     }
     stats
+}
+
+/// The textures of a scene as the CPU samples them, made when first
+/// sampled, and the render targets' images so far.
+#[derive(Default)]
+struct SceneTextures {
+    sampled: HashMap<u32, Sampled>,
+    targets: HashMap<u32, Target>,
+}
+
+impl SceneTextures {
+    /// The texture on `unit`: glman's `Noise2` on unit 2, a render target's
+    /// image (transparent black before its first pass), or the file's.
+    fn get(&mut self, scene: &Scene, unit: u32) -> &Sampled {
+        self.sampled.entry(unit).or_insert_with(|| {
+            if scene.render_targets().contains(&unit) {
+                let texture = scene.texture(unit).expect("lowering checks RenderToTexture units");
+                return Sampled::from_target(&Target::new(texture.width, texture.height, Vec4::ZERO));
+            }
+            match scene.texture(unit) {
+                Some(texture) => Sampled::from_scene(texture),
+                None => {
+                    let n = scene.noise.noise2;
+                    Sampled::new(TextureKind::D2, n, n, 1, &noise::noise2(n).rgba)
+                }
+            }
+        })
+    }
+}
+
+/// Draws object `n` of `scene` through `pass` with its program, textured
+/// when its program is ([`Textured`]).
+fn draw_object(
+    scene: &Scene,
+    n: usize,
+    projection: Mat4,
+    state: &DrawState,
+    textures: &mut SceneTextures,
+    pass: &mut impl Pass,
+) -> DrawStats {
+    let object = &scene.objects[n];
+    let (shading, rules) = object_program(scene, n);
+    let uniforms = Uniforms::new(
+        &object.mesh,
+        scene.camera.view * object.model,
+        projection,
+        &object.materials,
+        &object.lights,
+        &object.light_model,
+        rules,
+    );
+    let mesh = &object.mesh;
+    let texture = object.texture.map(|unit| (unit, textures.get(scene, unit)));
+    let vertices = mesh.positions.len() as u32;
+    let indices = &mesh.indices;
+    if object.wireframe {
+        let (width, height) = (pass.target().width(), pass.target().height());
+        let wire = Wireframe::new(uniforms, width, height);
+        // Lines are not textured (the GPU's wireframe program has no sampler).
+        return pass.draw(n, state, &wire, wire.corners().len() as u32, wire.corners());
+    }
+    let tex_coords = &mesh.tex_coords;
+    match shading {
+        Shading::Flat => {
+            draw_textured(pass, n, state, PerVertex::flat(uniforms), texture, tex_coords, vertices, indices)
+        }
+        Shading::Smooth | Shading::FixedFunction => {
+            draw_textured(pass, n, state, PerVertex::smooth(uniforms), texture, tex_coords, vertices, indices)
+        }
+        Shading::Phong | Shading::Spot => {
+            draw_textured(pass, n, state, Phong { uniforms }, texture, tex_coords, vertices, indices)
+        }
+        Shading::Anisotropic => {
+            draw_textured(pass, n, state, Anisotropic { uniforms }, texture, tex_coords, vertices, indices)
+        }
+        Shading::Exact => draw_textured(pass, n, state, Exact { uniforms }, texture, tex_coords, vertices, indices),
+    }
+}
+
+/// Draws `program`, or `program` textured with `texture` (its unit and
+/// texels) at `tex_coords`.
+#[allow(clippy::too_many_arguments)]
+fn draw_textured<P: Explain>(
+    pass: &mut impl Pass,
+    n: usize,
+    state: &DrawState,
+    program: P,
+    texture: Option<(u32, &Sampled)>,
+    tex_coords: &[glam::Vec2],
+    vertices: u32,
+    indices: &[u32],
+) -> DrawStats {
+    match texture {
+        None => pass.draw(n, state, &program, vertices, indices),
+        Some((unit, texture)) => {
+            let textured = Textured { program, texture, unit, tex_coords };
+            pass.draw(n, state, &textured, vertices, indices)
+        }
+    }
 }
 
 /// The shading and the rules object `n` is drawn with: its built-in program,

@@ -36,6 +36,13 @@ impl Target {
         Target { width, height, color, depth }
     }
 
+    /// Clears colour to `background` and depth to 1 (`glClear`).
+    pub fn clear(&mut self, background: Vec4) {
+        let clear = crate::to_rgba8(background);
+        self.color.par_iter_mut().for_each(|c| *c = clear);
+        self.depth.par_iter_mut().for_each(|d| *d = 1.0);
+    }
+
     /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.width

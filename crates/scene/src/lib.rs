@@ -62,9 +62,10 @@ pub use lower::MAX_WINDOW_SIZE;
 pub use overrides::{Override, OverrideValue, Overrides};
 pub use parse::parse;
 pub use scene::{
-    Builtin, DEFAULT_TIMER_PERIOD, DEFAULT_WINDOW_SIZE, NoiseSizes, Object, Parameter, Program, ProgramSource,
-    ProvokingVertex, Scene, Shading, TIMER_UNIFORM, Texture, TextureKind, Timer, Uniform, UniformValue, Widget,
+    Builtin, Clear, DEFAULT_TIMER_PERIOD, DEFAULT_WINDOW_SIZE, NoiseSizes, Object, Parameter, Pass, Program,
+    ProgramSource, ProvokingVertex, Scene, Shading, TIMER_UNIFORM, Texture, TextureKind, Timer, Uniform, UniformValue,
+    Widget,
 };
 pub use shapes::{DEFAULT_TEAPOT_GRANULARITY, DEFAULT_WIRE_TEAPOT_GRANULARITY, MAX_TRIANGLES};
 pub use source::{Position, Source, Span};
-pub use textures::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, read_raw, read_raw3d};
+pub use textures::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, TEXTURE_UNIFORM, read_raw, read_raw3d};

@@ -33,6 +33,7 @@ use crate::scene::TextureKind;
 use crate::scene::{Builtin, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue};
 use crate::shapes::ShapeCache;
 use crate::source::{Source, Span};
+use crate::textures::TEXTURE_UNIFORM;
 
 /// Largest window side.
 pub const MAX_WINDOW_SIZE: u32 = 8192;
@@ -92,6 +93,8 @@ pub(crate) struct Lowerer<'a> {
     uniform_programs: HashMap<String, usize>,
     /// Where each camera command was last seen, for repeat messages.
     camera_lines: HashMap<Op, usize>,
+    /// Where shapes are drawn: the window, or a `RenderToTexture` unit.
+    pub(crate) target: Option<u32>,
 }
 
 impl<'a> Lowerer<'a> {
@@ -127,6 +130,7 @@ impl<'a> Lowerer<'a> {
             program_counts: HashMap::new(),
             uniform_programs,
             camera_lines: HashMap::new(),
+            target: None,
         }
     }
 
@@ -316,8 +320,10 @@ impl<'a> Lowerer<'a> {
             Op::Texture3D => self.texture_raw(cmd, TextureKind::D3),
             Op::CubeMap => self.cube_map(cmd),
             Op::Texture1D => self.texture_raw(cmd, TextureKind::D1),
-            Op::RenderToTexture | Op::Clear => {
-                self.not_yet(cmd, "render-to-texture comes in a later version of shadelab")
+            Op::RenderToTexture => self.render_to_texture(cmd),
+            Op::Clear => {
+                let clear = crate::scene::Clear { before: self.scene.objects.len(), target: self.target };
+                self.scene.clears.push(clear);
             }
             Op::Noise2D | Op::Noise3D => self.noise_size(cmd),
             Op::Timer => self.timer(cmd),
@@ -339,6 +345,11 @@ impl<'a> Lowerer<'a> {
             | Op::Hair => self.shape(cmd),
             Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt => {}
         }
+    }
+
+    /// The program shapes are drawn with now.
+    pub(crate) fn current_program(&self) -> Option<usize> {
+        self.current
     }
 
     fn not_yet(&mut self, cmd: &Command, reason: &str) {
@@ -495,7 +506,9 @@ impl<'a> Lowerer<'a> {
                 }
                 Value::Word(_) => continue,
             };
-            if shading == Some(Shading::FixedFunction) {
+            if shading.is_some() && short == TEXTURE_UNIFORM {
+                value = self.builtin_texture_unit(&value, u.value.span());
+            } else if shading == Some(Shading::FixedFunction) {
                 self.scene.messages.push(format!(
                     "line {line}: Program {name}: the fixed-function program uses no uniforms; `{short}` is ignored"
                 ));
@@ -545,6 +558,7 @@ impl<'a> Lowerer<'a> {
     fn shape(&mut self, cmd: &Command) {
         let base = self.base(cmd.op);
         let Some(mesh) = self.shape_mesh(cmd, &base) else { return };
+        let texture = self.builtin_texture(cmd);
         let builtin = self.current.and_then(|i| self.scene.programs.get(i)).and_then(|p| match p.source {
             ProgramSource::Builtin(b) => Some((b.shading, p.uniforms.as_slice())),
             ProgramSource::Glsl { .. } => None,
@@ -561,6 +575,8 @@ impl<'a> Lowerer<'a> {
             light_model: resolved.light_model,
             wireframe: cmd.op == Op::WireTeapot,
             label: format!("{} (line {line})", spec_of(cmd.op).name),
+            texture,
+            target: self.target,
         });
         if let Mode::Builtin(_, reuse) = &mut self.mode
             && *reuse == self.current

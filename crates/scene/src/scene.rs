@@ -55,6 +55,8 @@ pub struct Scene {
     pub textures: Vec<Texture>,
     /// The sizes of glman's built-in noise textures (`Noise2D n`, `Noise3D n`).
     pub noise: NoiseSizes,
+    /// The `Clear` commands, in file order ([`Scene::passes`] places them).
+    pub clears: Vec<Clear>,
 }
 
 impl Scene {
@@ -84,6 +86,39 @@ impl Scene {
         self.textures.iter().find(|t| t.unit == unit)
     }
 
+    /// The passes a frame draws, in order: runs of objects with one target
+    /// ([`Object::target`]), split where a `Clear` stands.
+    ///
+    /// Before the first pass the window is cleared to the background and
+    /// depth 1 (glman clears it every frame), and each render target to
+    /// transparent black and depth 1 (`Texture2D unit w h` is empty); a
+    /// pass that starts with `Clear` clears its target to the background
+    /// and depth 1 first (`glClear` with glman's clear colour).
+    pub fn passes(&self) -> Vec<Pass> {
+        let mut passes: Vec<Pass> = Vec::new();
+        let mut clears = self.clears.iter().peekable();
+        for n in 0..=self.objects.len() {
+            while let Some(clear) = clears.next_if(|c| c.before <= n) {
+                passes.push(Pass { target: clear.target, clear: true, objects: n..n });
+            }
+            let Some(object) = self.objects.get(n) else { break };
+            match passes.last_mut() {
+                Some(last) if last.target == object.target && last.objects.end == n => last.objects.end = n + 1,
+                _ => passes.push(Pass { target: object.target, clear: false, objects: n..n + 1 }),
+            }
+        }
+        passes
+    }
+
+    /// The texture units drawn into (`RenderToTexture unit`), each once.
+    pub fn render_targets(&self) -> Vec<u32> {
+        let mut units: Vec<u32> =
+            self.objects.iter().filter_map(|o| o.target).chain(self.clears.iter().filter_map(|c| c.target)).collect();
+        units.sort_unstable();
+        units.dedup();
+        units
+    }
+
     /// Triangles in all objects together.
     pub fn triangle_count(&self) -> usize {
         self.objects.iter().map(|o| o.mesh.triangle_count()).sum()
@@ -107,6 +142,7 @@ impl Default for Scene {
             timer: Timer::default(),
             textures: Vec::new(),
             noise: NoiseSizes::default(),
+            clears: Vec::new(),
         }
     }
 }
@@ -143,6 +179,35 @@ pub struct Object {
     pub wireframe: bool,
     /// What it is and where: `"Teapot (line 12)"`.
     pub label: String,
+    /// The 2D texture unit a built-in program textures it with (`uTexUnit`
+    /// on the program's `Program` line; OpenGL's `GL_MODULATE`); `None`
+    /// for an untextured built-in and for the user's GLSL, whose samplers
+    /// say what they read.
+    pub texture: Option<u32>,
+    /// Where it is drawn: the window (`None`), or the texture on this unit
+    /// (after `RenderToTexture unit`, until a `RenderToTexture` without one).
+    pub target: Option<u32>,
+}
+
+/// A `Clear` command: it clears `target` (the window, or a render
+/// target's unit) after the first `before` objects are drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Clear {
+    /// How many objects come before it.
+    pub before: usize,
+    /// What it clears: the window or a `RenderToTexture` unit.
+    pub target: Option<u32>,
+}
+
+/// A run of objects drawn into one target ([`Scene::passes`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Pass {
+    /// The window (`None`) or the texture on this unit.
+    pub target: Option<u32>,
+    /// Whether it begins with a `Clear`.
+    pub clear: bool,
+    /// Its objects, indices into [`Scene::objects`].
+    pub objects: std::ops::Range<usize>,
 }
 
 /// A shader program.

@@ -31,11 +31,14 @@ use crate::lex::parse_number;
 use crate::lower::Lowerer;
 use crate::noise::{MAX_NOISE2_SIZE, MAX_NOISE3_SIZE, NOISE2_UNIT, NOISE3_UNIT};
 use crate::overrides::OverrideValue;
-use crate::scene::{TIMER_UNIFORM, Texture, TextureKind};
+use crate::scene::{ProgramSource, TIMER_UNIFORM, Texture, TextureKind, UniformValue};
 use crate::source::Span;
 
 /// Texture units a file may bind: 0 to this (OpenGL's guaranteed 16).
 pub const MAX_TEXTURE_UNIT: u32 = 15;
+/// The uniform that gives a built-in program its 2D texture's unit (the
+/// course's name for a sampler uniform).
+pub const TEXTURE_UNIFORM: &str = "uTexUnit";
 /// The largest texture side (wgpu's default `max_texture_dimension_2d`).
 pub const MAX_TEXTURE_SIZE: u32 = 8192;
 
@@ -346,6 +349,99 @@ impl Lowerer<'_> {
         match o.value {
             OverrideValue::Number(v) if v.is_finite() => self.scene.timer.value = v,
             _ => self.params.fail_override(&o.text, "`Timer` takes a number (glman's Timer runs from 0 to 1)"),
+        }
+    }
+
+    /// The unit a built-in program's `uTexUnit` names, checked: a whole
+    /// number for a unit that holds a 2D texture (or glman's `Noise2`).
+    /// Returns the value as an integer, or as given after an error.
+    pub(crate) fn builtin_texture_unit(&mut self, value: &UniformValue, span: Span) -> UniformValue {
+        let unit = match value.as_f32() {
+            Some(v) if v.fract() == 0.0 && (0.0..=MAX_TEXTURE_UNIT as f32).contains(&v) => v as u32,
+            _ => {
+                let message = format!(
+                    "`{TEXTURE_UNIFORM}` names a texture unit, a whole number from 0 to {MAX_TEXTURE_UNIT}, not {value:?}"
+                );
+                self.params.fail(span, ErrorKind::Invalid(message));
+                return value.clone();
+            }
+        };
+        let problem = match self.scene.texture(unit).map(|t| t.kind) {
+            Some(TextureKind::D2) => None,
+            None if unit == NOISE2_UNIT => None,
+            None if unit == NOISE3_UNIT => Some("glman's 3D noise texture".to_string()),
+            None => Some(format!("no texture yet: load one first with `Texture2D {unit} file`")),
+            Some(kind) => Some(format!(
+                "a {} texture",
+                match kind {
+                    TextureKind::D1 => "1D",
+                    TextureKind::D3 => "3D",
+                    _ => "cube map",
+                }
+            )),
+        };
+        if let Some(problem) = problem {
+            let message = format!(
+                "a built-in program textures with a 2D texture at the shape's texture coordinates, \
+                 and texture unit {unit} holds {problem}"
+            );
+            self.params.fail(span, ErrorKind::Invalid(message));
+        }
+        UniformValue::Int(unit as i32)
+    }
+
+    /// The texture unit the current built-in program textures a shape
+    /// with, or `None`; an error when the shape is drawn into that unit.
+    pub(crate) fn builtin_texture(&mut self, cmd: &Command) -> Option<u32> {
+        let program = self.scene.programs.get(self.current_program()?)?;
+        if !matches!(program.source, ProgramSource::Builtin(_)) {
+            return None;
+        }
+        let unit = match program.uniform(TEXTURE_UNIFORM)? {
+            UniformValue::Int(u) => *u as u32,
+            _ => return None,
+        };
+        if self.target == Some(unit) {
+            let message = format!(
+                "this shape is drawn into texture unit {unit} (RenderToTexture {unit}) and its program `{}` \
+                 textures with that unit: a texture cannot be read while it is drawn into",
+                program.name
+            );
+            self.params.fail(cmd.name.span, ErrorKind::Invalid(message));
+            return None;
+        }
+        Some(unit)
+    }
+
+    /// `RenderToTexture unit`: the shapes that follow are drawn into the
+    /// empty texture on `unit` (`Texture2D unit w h`); `RenderToTexture`
+    /// alone: into the window again.
+    pub(crate) fn render_to_texture(&mut self, cmd: &Command) {
+        const USAGE: &str = "RenderToTexture [unit]";
+        let Some((text, span)) = raw_arg(cmd, 0) else {
+            self.target = None;
+            return;
+        };
+        if let Some((extra, span)) = raw_arg(cmd, 1) {
+            let kind =
+                ErrorKind::UnexpectedArgument { command: cmd.name.text.clone(), found: extra, usage: USAGE.into() };
+            return self.params.fail(span, kind);
+        }
+        let Some(unit) = self.texture_unit(&text, span) else { return };
+        let problem = match self.scene.texture(unit) {
+            None => {
+                Some(format!("texture unit {unit} has no texture: create the target first with `Texture2D {unit} w h`"))
+            }
+            Some(t) if t.kind != TextureKind::D2 || t.rgba.is_some() => Some(format!(
+                "texture unit {unit} holds {} (line {}); render into an empty texture made by `Texture2D {unit} w h`",
+                t.path.as_ref().map_or("a texture".to_string(), |p| format!("the image {}", p.display())),
+                t.line
+            )),
+            Some(_) => None,
+        };
+        match problem {
+            Some(message) => self.params.fail(span, ErrorKind::Invalid(message)),
+            None => self.target = Some(unit),
         }
     }
 }

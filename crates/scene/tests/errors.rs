@@ -132,10 +132,6 @@ fn missing_shader_and_obj_files() {
 
 #[test]
 fn unsupported_commands_say_so() {
-    assert_eq!(
-        error("RenderToTexture 6"),
-        "2:1: RenderToTexture is not supported yet: render-to-texture comes in a later version of shadelab"
-    );
     assert_eq!(error("Geometry silh.geom"), "2:1: Geometry is not supported: wgpu has no geometry/tessellation stage");
     assert_eq!(
         error("TessControl b.tcs"),

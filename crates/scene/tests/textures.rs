@@ -465,3 +465,79 @@ fn a_raw_1d_texture_loads_and_bad_ones_are_named() {
         [format!("2:13: cannot load texture image {d}/zero.tex: the size 0 in the header is not at least 1")]
     );
 }
+
+#[test]
+fn render_to_texture_and_clear_make_passes() {
+    let dir = project("passes");
+    let scene = ok(
+        &dir,
+        "Texture2D 5 64 32\nSphere\nRenderToTexture 5\nClear\nTeapot\nCube\nRenderToTexture\nClear\nTorus\n\
+         RenderToTexture 5\nSphere",
+    );
+    let targets: Vec<_> = scene.objects.iter().map(|o| o.target).collect();
+    assert_eq!(targets, [None, Some(5), Some(5), None, Some(5)]);
+    let passes: Vec<_> = scene.passes().into_iter().map(|p| (p.target, p.clear, p.objects)).collect();
+    assert_eq!(passes, [(None, false, 0..1), (Some(5), true, 1..3), (None, true, 3..4), (Some(5), false, 4..5)],);
+    assert_eq!(scene.render_targets(), [5]);
+    // A file without them draws everything into the window in one pass.
+    let plain = ok(&dir, "Sphere\nTeapot");
+    let passes: Vec<_> = plain.passes().into_iter().map(|p| (p.target, p.clear, p.objects)).collect();
+    assert_eq!(passes, [(None, false, 0..2)]);
+    // A Clear with nothing after it still clears.
+    let cleared = ok(&dir, "Texture2D 5 8 8\nRenderToTexture 5\nClear");
+    let passes: Vec<_> = cleared.passes().into_iter().map(|p| (p.target, p.clear, p.objects)).collect();
+    assert_eq!(passes, [(Some(5), true, 0..0)]);
+}
+
+#[test]
+fn render_to_texture_needs_an_empty_texture_on_its_unit() {
+    let dir = project("rtt-errors");
+    png(&dir.join("i.png"), 2, 2, |_, _| [9, 9, 9, 255]);
+    assert_eq!(
+        fail(&dir, "RenderToTexture 5"),
+        ["2:17: texture unit 5 has no texture: create the target first with `Texture2D 5 w h`"]
+    );
+    let image = fail(&dir, "Texture2D 5 i.png\nRenderToTexture 5");
+    assert_eq!(image.len(), 1);
+    assert!(image[0].starts_with("3:17: texture unit 5 holds the image "), "{image:?}");
+    assert!(image[0].ends_with("i.png (line 2); render into an empty texture made by `Texture2D 5 w h`"), "{image:?}");
+    assert_eq!(
+        fail(&dir, "RenderToTexture 3"),
+        ["2:17: texture unit 3 is glman's Noise3 noise texture; use another unit (0–15)"]
+    );
+    assert_eq!(fail(&dir, "Texture2D 5 8 8\nRenderToTexture 5 6").len(), 1);
+}
+
+#[test]
+fn a_built_in_program_textures_with_utexunit() {
+    let dir = project("builtin-texture");
+    png(&dir.join("i.png"), 2, 2, |_, _| [9, 9, 9, 255]);
+    let scene = ok(&dir, "Texture2D 5 i.png\nBuiltin phong\nProgram P  uTexUnit 5\nSphere\nBuiltin smooth\nTeapot");
+    let textures: Vec<_> = scene.objects.iter().map(|o| o.texture).collect();
+    assert_eq!(textures, [Some(5), None]);
+    assert!(scene.messages.is_empty(), "{:?}", scene.messages);
+    // glman's Noise2 on unit 2 is a 2D texture too; fixed function textures.
+    let noise = ok(&dir, "Builtin fixedfunction\nProgram F  uTexUnit 2\nSphere");
+    assert_eq!(noise.objects[0].texture, Some(2));
+    assert!(noise.messages.is_empty(), "{:?}", noise.messages);
+    let missing = fail(&dir, "Builtin phong\nProgram P  uTexUnit 6\nSphere");
+    assert_eq!(
+        missing,
+        ["3:21: a built-in program textures with a 2D texture at the shape's texture coordinates, and texture \
+          unit 6 holds no texture yet: load one first with `Texture2D 6 file`"]
+    );
+    let three_d = fail(&dir, "Builtin phong\nProgram P  uTexUnit 3\nSphere");
+    assert!(three_d[0].ends_with("texture unit 3 holds glman's 3D noise texture"), "{three_d:?}");
+    let fraction = fail(&dir, "Texture2D 5 i.png\nBuiltin phong\nProgram P  uTexUnit 5.5\nSphere");
+    assert!(
+        fraction[0].starts_with("4:21: `uTexUnit` names a texture unit, a whole number from 0 to 15"),
+        "{fraction:?}"
+    );
+    // A shape may not sample the texture it is drawn into.
+    let feedback = fail(&dir, "Texture2D 5 8 8\nRenderToTexture 5\nBuiltin phong\nProgram P  uTexUnit 5\nSphere");
+    assert_eq!(
+        feedback,
+        ["6:1: this shape is drawn into texture unit 5 (RenderToTexture 5) and its program `P` textures with \
+          that unit: a texture cannot be read while it is drawn into"]
+    );
+}

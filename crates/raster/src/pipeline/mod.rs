@@ -52,7 +52,7 @@ use glam::Vec4;
 use rayon::prelude::*;
 
 pub use raster::{BAND_ROWS, Fragment, to_rgba8};
-pub use varying::{Flat, Interpolate, NoPerspective, Smooth, Varyings, Weights};
+pub use varying::{Derivatives, Flat, Interpolate, NoPerspective, Smooth, Varyings, Weights};
 
 use crate::Target;
 

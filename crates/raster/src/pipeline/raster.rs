@@ -226,6 +226,15 @@ fn barycentrics<V>(t: &Triangle<V>, w: [i64; 3]) -> ([f32; 3], f32) {
     (b, b[0] * t.z[0] + b[1] * t.z[1] + b[2] * t.z[2])
 }
 
+/// Perspective-correct barycentrics from screen-space ones:
+/// `(b_i / w_i) / Σ_j (b_j / w_j)`.
+#[inline(always)]
+fn perspective_weights<V>(t: &Triangle<V>, b: [f32; 3]) -> [f32; 3] {
+    let p = [b[0] * t.inv_w[0], b[1] * t.inv_w[1], b[2] * t.inv_w[2]];
+    let s = 1.0 / (p[0] + p[1] + p[2]);
+    [p[0] * s, p[1] * s, p[2] * s]
+}
+
 /// Runs the fragment stage for pixel (x, y) of `t`.
 #[inline(always)]
 fn shade<P: Program>(
@@ -237,9 +246,15 @@ fn shade<P: Program>(
     b: [f32; 3],
     z: f32,
 ) -> Option<Vec4> {
-    let p = [b[0] * t.inv_w[0], b[1] * t.inv_w[1], b[2] * t.inv_w[2]];
-    let s = 1.0 / (p[0] + p[1] + p[2]);
-    let weights = Weights { screen: b, perspective: [p[0] * s, p[1] * s, p[2] * s] };
+    let perspective = perspective_weights(t, b);
+    let mut differences = [[0.0; 3]; 2];
+    if P::Varyings::DERIVATIVES {
+        for (d, (nx, ny)) in differences.iter_mut().zip([(x + 1, y), (x, y - 1)]) {
+            let at = perspective_weights(t, barycentrics(t, edges_at(t, nx, ny)).0);
+            *d = [at[0] - perspective[0], at[1] - perspective[1], at[2] - perspective[2]];
+        }
+    }
+    let weights = Weights { screen: b, perspective, differences };
     let fragment = Fragment {
         position: Vec2::new(x as f32 + 0.5, (height as i32 - 1 - y) as f32 + 0.5),
         depth: z,

@@ -39,11 +39,19 @@ pub struct Weights {
     pub screen: [f32; 3],
     /// Perspective-correct barycentrics: `(b_i / w_i) / Σ_j (b_j / w_j)`.
     pub perspective: [f32; 3],
+    /// How `perspective` changes to the pixel on the right and to the pixel
+    /// above (window y up): the forward differences GLSL's `dFdx`/`dFdy`
+    /// take. Computed only for varyings that ask ([`Varyings::DERIVATIVES`]),
+    /// else zero.
+    pub differences: [[f32; 3]; 2],
 }
 
 /// The varyings of a program: built per fragment from its triangle's three
 /// vertices.
 pub trait Varyings: Copy + Send + Sync {
+    /// Whether some value needs its screen-space derivatives
+    /// ([`Weights::differences`]; [`Derivatives`]).
+    const DERIVATIVES: bool = false;
     /// The fragment's value from the three vertex values.
     fn interpolate(v: [&Self; 3], w: &Weights) -> Self;
     /// A vertex made by clipping, `t` of the way from `a` to `b` in clip space.
@@ -72,6 +80,47 @@ impl<T: Interpolate> Varyings for Smooth<T> {
     }
     fn lerp(a: &Self, b: &Self, t: f32) -> Self {
         Smooth(T::lerp(a.0, b.0, t))
+    }
+    #[inline(always)]
+    fn provoke(&mut self, _: &Self) {}
+}
+
+/// A perspective-correct varying with its screen-space derivatives, GLSL's
+/// `dFdx`/`dFdy` of a `smooth` value: the differences to the pixel on the
+/// right and the pixel above. GPUs difference within 2×2 quads, so a
+/// GPU's value is this one's or its neighbour's; either chooses the same
+/// mipmap level to within the quad's change. The vertex stage gives the
+/// value ([`Derivatives::new`]); the rasterizer fills in the rest.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Derivatives<T> {
+    /// The value.
+    pub value: T,
+    /// Its change one pixel to the right.
+    pub dx: T,
+    /// Its change one pixel up.
+    pub dy: T,
+}
+
+impl<T: Interpolate + Default> Derivatives<T> {
+    /// A vertex's value.
+    pub fn new(value: T) -> Self {
+        Derivatives { value, dx: T::default(), dy: T::default() }
+    }
+}
+
+impl<T: Interpolate + Default> Varyings for Derivatives<T> {
+    const DERIVATIVES: bool = true;
+    #[inline(always)]
+    fn interpolate(v: [&Self; 3], w: &Weights) -> Self {
+        let values = [v[0].value, v[1].value, v[2].value];
+        Derivatives {
+            value: T::weighted(values, w.perspective),
+            dx: T::weighted(values, w.differences[0]),
+            dy: T::weighted(values, w.differences[1]),
+        }
+    }
+    fn lerp(a: &Self, b: &Self, t: f32) -> Self {
+        Derivatives::new(T::lerp(a.value, b.value, t))
     }
     #[inline(always)]
     fn provoke(&mut self, _: &Self) {}
@@ -116,6 +165,7 @@ impl Varyings for () {
 macro_rules! varyings_tuple {
     ($($name:ident $index:tt),+) => {
         impl<$($name: Varyings),+> Varyings for ($($name,)+) {
+            const DERIVATIVES: bool = $($name::DERIVATIVES)||+;
             #[inline(always)]
             fn interpolate(v: [&Self; 3], w: &Weights) -> Self {
                 ($($name::interpolate([&v[0].$index, &v[1].$index, &v[2].$index], w),)+)

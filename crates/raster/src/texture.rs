@@ -1,0 +1,385 @@
+//! Texture sampling as OpenGL does it, for the CPU renderer — and the one
+//! place that decides how a scene's texels are laid out for sampling, which
+//! the GPU renderer uploads as they are here.
+//!
+//! - Layout: a 2D image's (and each cube face's) rows go bottom row first,
+//!   as glman hands a BMP's rows to `glTexImage2D`, so t = 0 is the image's
+//!   bottom edge; a raw 1D/3D file's texels as the file stores them.
+//! - Mipmaps ([`mip_chain`]): each level the rounded average of 2×2(×2)
+//!   blocks of the one before, as `gluBuild2DMipmaps` builds them. A 1D
+//!   texture has one level (WebGPU's 1D textures cannot have more).
+//! - Level of detail (OpenGL 2.1 §3.8.8, eq. 3.18–3.20):
+//!   ρ = max(|∂(u,v,w)/∂x|, |∂(u,v,w)/∂y|) with u = s·width (and so on),
+//!   λ = log2 ρ, clamped to the levels there are.
+//! - Filtering: λ ≤ 0 magnifies (the magnification filter on level 0); else
+//!   the minification filter, with `*_MIPMAP_LINEAR` blending levels ⌊λ⌋
+//!   and ⌊λ⌋ + 1 by the fraction of λ (§3.8.8). `LINEAR` is eq. 3.23:
+//!   u' = u − ½, the texels ⌊u'⌋ and ⌊u'⌋ + 1 weighted by the fraction.
+//! - Wrap modes (§3.8.7): `REPEAT` takes coordinates modulo the size,
+//!   `CLAMP_TO_EDGE` clamps to the edge texels, `MIRRORED_REPEAT` mirrors
+//!   every other repeat.
+//! - Cube maps (§3.8.6, Table 3.21): the major axis picks the face, which is
+//!   sampled with `CLAMP_TO_EDGE`.
+//!
+//! glman samples every texture `GL_LINEAR_MIPMAP_LINEAR` / `GL_LINEAR` /
+//! `GL_REPEAT` ([`SamplerState::GLMAN`]); the other states exist so the
+//! sampler is the whole of OpenGL's, and are tested against its formulas.
+
+use glam::{Vec3, Vec4};
+use shadelab_scene::{Texture, TextureKind};
+
+use crate::Target;
+
+/// How texels are filtered (`GL_NEAREST`, `GL_LINEAR`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Filter {
+    /// The texel the coordinate falls in.
+    Nearest,
+    /// The 2ⁿ nearest texels, weighted by distance.
+    Linear,
+}
+
+/// What happens outside [0, 1] (`GL_TEXTURE_WRAP_*`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Wrap {
+    /// `GL_REPEAT`.
+    Repeat,
+    /// `GL_CLAMP_TO_EDGE`.
+    ClampToEdge,
+    /// `GL_MIRRORED_REPEAT`.
+    MirroredRepeat,
+}
+
+/// A sampler's state: filters and wrap mode (one for every axis).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct SamplerState {
+    /// `GL_TEXTURE_MAG_FILTER`.
+    pub mag: Filter,
+    /// The within-level part of `GL_TEXTURE_MIN_FILTER`.
+    pub min: Filter,
+    /// Between levels: `None` is no mipmapping (`GL_NEAREST`/`GL_LINEAR`),
+    /// else `*_MIPMAP_NEAREST` or `*_MIPMAP_LINEAR`.
+    pub mipmap: Option<Filter>,
+    /// `GL_TEXTURE_WRAP_S/T/R`.
+    pub wrap: Wrap,
+}
+
+impl SamplerState {
+    /// glman's: `GL_LINEAR_MIPMAP_LINEAR`, `GL_LINEAR`, `GL_REPEAT`.
+    pub const GLMAN: SamplerState =
+        SamplerState { mag: Filter::Linear, min: Filter::Linear, mipmap: Some(Filter::Linear), wrap: Wrap::Repeat };
+}
+
+/// One mip level: width, height, depth and its RGBA8 texels (x fastest).
+pub type MipLevel = (u32, u32, u32, Vec<u8>);
+
+/// The mip chain of an RGBA8 image `w × h × d`: level 0 as given, then
+/// each level the average of 2×2×2 blocks of the one before (a side of 1
+/// stays 1), rounding to nearest, down to 1×1×1.
+pub fn mip_chain(width: u32, height: u32, depth: u32, rgba: &[u8]) -> Vec<MipLevel> {
+    let mut levels = vec![(width, height, depth, rgba.to_vec())];
+    loop {
+        let (w, h, d, ref src) = *levels.last().expect("level 0");
+        if w == 1 && h == 1 && d == 1 {
+            break;
+        }
+        let (nw, nh, nd) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
+        let mut dst = vec![0u8; (nw * nh * nd * 4) as usize];
+        let at = |x: u32, y: u32, z: u32, c: usize| u32::from(src[(((z * h + y) * w + x) * 4) as usize + c]);
+        let span = |n: u32, i: u32| if n > 1 { 2 * i..2 * i + 2 } else { 0..1 };
+        for z in 0..nd {
+            for y in 0..nh {
+                for x in 0..nw {
+                    let count = span(w, x).len() * span(h, y).len() * span(d, z).len();
+                    for c in 0..4 {
+                        let mut sum = 0;
+                        for sz in span(d, z) {
+                            for sy in span(h, y) {
+                                for sx in span(w, x) {
+                                    sum += at(sx, sy, sz, c);
+                                }
+                            }
+                        }
+                        let count = count as u32;
+                        dst[(((z * nh + y) * nw + x) * 4) as usize + c] = ((sum + count / 2) / count) as u8;
+                    }
+                }
+            }
+        }
+        levels.push((nw, nh, nd, dst));
+    }
+    levels
+}
+
+/// A texture ready to sample: its kind and, per layer (six for a cube map,
+/// else one), the mip chain.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sampled {
+    /// What samples it.
+    pub kind: TextureKind,
+    /// Per layer, levels 0 … n.
+    pub layers: Vec<Vec<MipLevel>>,
+}
+
+impl Sampled {
+    /// The texels laid out for sampling (module docs): `width × height ×
+    /// depth` RGBA8 (six faces for a cube map), already bottom row first.
+    pub fn new(kind: TextureKind, width: u32, height: u32, depth: u32, rgba: &[u8]) -> Sampled {
+        let layers = match kind {
+            TextureKind::D1 => vec![vec![(width, 1, 1, rgba.to_vec())]],
+            TextureKind::Cube => {
+                rgba.chunks_exact((width * height * 4) as usize).map(|f| mip_chain(width, height, 1, f)).collect()
+            }
+            TextureKind::D2 | TextureKind::D3 => vec![mip_chain(width, height, depth, rgba)],
+        };
+        Sampled { kind, layers }
+    }
+
+    /// A scene's texture, laid out for sampling (2D rows and cube faces
+    /// turned bottom row first; an empty texture all zeros).
+    pub fn from_scene(texture: &Texture) -> Sampled {
+        let (w, h, d) = (texture.width, texture.height, texture.depth);
+        let texels = match &texture.rgba {
+            None => vec![0; (w * h * d * 4) as usize],
+            Some(rgba) => match texture.kind {
+                TextureKind::D2 | TextureKind::Cube => bottom_up(rgba, w, h),
+                TextureKind::D1 | TextureKind::D3 => rgba.to_vec(),
+            },
+        };
+        Sampled::new(texture.kind, w, h, d, &texels)
+    }
+
+    /// A rendered image as a 2D texture (one level, as a render target is
+    /// sampled): the image's bottom row is t = 0, as OpenGL's framebuffer.
+    pub fn from_target(target: &Target) -> Sampled {
+        let (w, h) = (target.width(), target.height());
+        let levels = vec![(w, h, 1, bottom_up(target.rgba8(), w, h))];
+        Sampled { kind: TextureKind::D2, layers: vec![levels] }
+    }
+
+    /// Level 0's width, height and depth.
+    pub fn size(&self) -> (u32, u32, u32) {
+        let (w, h, d, _) = &self.layers[0][0];
+        (*w, *h, *d)
+    }
+
+    /// The level of detail λ for coordinate derivatives `dx`, `dy` (per
+    /// pixel right and up; in texture coordinates, s t r), before clamping
+    /// (module docs).
+    pub fn lod(&self, dx: Vec3, dy: Vec3) -> f32 {
+        let (w, h, d) = self.size();
+        let scale = match self.kind {
+            TextureKind::D1 => Vec3::new(w as f32, 0.0, 0.0),
+            TextureKind::D2 | TextureKind::Cube => Vec3::new(w as f32, h as f32, 0.0),
+            TextureKind::D3 => Vec3::new(w as f32, h as f32, d as f32),
+        };
+        let rho = (dx * scale).length().max((dy * scale).length());
+        rho.log2()
+    }
+
+    /// The filtered texel at coordinate `stp` (1D reads s, 2D s t, 3D all
+    /// three) and level of detail `lod`, as floats in [0, 1].
+    pub fn sample(&self, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {
+        self.sample_layer(0, state, stp, lod)
+    }
+
+    /// A cube map's filtered texel in direction `r` (OpenGL 2.1 Table 3.21).
+    pub fn sample_cube(&self, state: &SamplerState, r: Vec3, lod: f32) -> Vec4 {
+        let a = r.abs();
+        let (face, sc, tc, ma) = if a.x >= a.y && a.x >= a.z {
+            if r.x >= 0.0 { (0, -r.z, -r.y, a.x) } else { (1, r.z, -r.y, a.x) }
+        } else if a.y >= a.z {
+            if r.y >= 0.0 { (2, r.x, r.z, a.y) } else { (3, r.x, -r.z, a.y) }
+        } else if r.z >= 0.0 {
+            (4, r.x, -r.y, a.z)
+        } else {
+            (5, -r.x, -r.y, a.z)
+        };
+        let st = Vec3::new((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0, 0.0);
+        self.sample_layer(face, &SamplerState { wrap: Wrap::ClampToEdge, ..*state }, st, lod)
+    }
+
+    fn sample_layer(&self, layer: usize, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {
+        let levels = &self.layers[layer];
+        let last = (levels.len() - 1) as f32;
+        // λ ≤ 0 magnifies (c = 0 for a LINEAR magnification filter, §3.8.8).
+        if lod.is_nan() || lod <= 0.0 {
+            return filter(&levels[0], state.mag, state.wrap, stp);
+        }
+        match state.mipmap {
+            None => filter(&levels[0], state.min, state.wrap, stp),
+            Some(Filter::Nearest) => {
+                // The level nearest λ: ⌈λ + ½⌉ − 1, clamped (§3.8.8).
+                let level = ((lod + 0.5).ceil() - 1.0).clamp(0.0, last) as usize;
+                filter(&levels[level], state.min, state.wrap, stp)
+            }
+            Some(Filter::Linear) => {
+                let lod = lod.min(last);
+                let base = lod.floor();
+                let lower = filter(&levels[base as usize], state.min, state.wrap, stp);
+                if base == last {
+                    return lower;
+                }
+                let upper = filter(&levels[base as usize + 1], state.min, state.wrap, stp);
+                lower.lerp(upper, lod - base)
+            }
+        }
+    }
+}
+
+/// RGBA8 rows `w × h` (per slice), reordered bottom row first.
+fn bottom_up(rgba: &[u8], w: u32, h: u32) -> Vec<u8> {
+    let row = w as usize * 4;
+    rgba.chunks_exact(row * h as usize).flat_map(|f| f.chunks_exact(row).rev().flatten().copied()).collect()
+}
+
+/// Texel index `i` on an axis of `n` texels under `wrap` (§3.8.7, §3.8.8).
+#[inline]
+fn wrap_index(i: i64, n: u32, wrap: Wrap) -> u32 {
+    let n = i64::from(n);
+    let j = match wrap {
+        Wrap::Repeat => i.rem_euclid(n),
+        Wrap::ClampToEdge => i.clamp(0, n - 1),
+        Wrap::MirroredRepeat => {
+            let m = i.rem_euclid(2 * n);
+            if m < n { m } else { 2 * n - 1 - m }
+        }
+    };
+    j as u32
+}
+
+/// One level filtered at `stp`: the texels and weights along each axis the
+/// level has (a side of 1 is one texel), combined.
+fn filter(level: &MipLevel, filter: Filter, wrap: Wrap, stp: Vec3) -> Vec4 {
+    let (w, h, d, texels) = level;
+    let axis = |coord: f32, n: u32| -> [(u32, f32); 2] {
+        if n == 1 {
+            return [(0, 1.0), (0, 0.0)];
+        }
+        let u = coord * n as f32;
+        match filter {
+            Filter::Nearest => [(wrap_index(u.floor() as i64, n, wrap), 1.0), (0, 0.0)],
+            Filter::Linear => {
+                let u = u - 0.5;
+                let i = u.floor();
+                let a = u - i;
+                let i = i as i64;
+                [(wrap_index(i, n, wrap), 1.0 - a), (wrap_index(i + 1, n, wrap), a)]
+            }
+        }
+    };
+    let (xs, ys, zs) = (axis(stp.x, *w), axis(stp.y, *h), axis(stp.z, *d));
+    let mut sum = Vec4::ZERO;
+    for (z, wz) in zs {
+        for (y, wy) in ys {
+            for (x, wx) in xs {
+                let weight = wx * wy * wz;
+                if weight == 0.0 {
+                    continue;
+                }
+                let i = (((z * h + y) * w + x) * 4) as usize;
+                let c = &texels[i..i + 4];
+                sum += Vec4::new(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32) * weight;
+            }
+        }
+    }
+    sum / 255.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 2×2 texture, bottom row red, green; top row blue, white.
+    fn checker() -> Sampled {
+        let rgba = [255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255];
+        Sampled::new(TextureKind::D2, 2, 2, 1, &rgba)
+    }
+
+    const RED: Vec4 = Vec4::new(1.0, 0.0, 0.0, 1.0);
+    const GREEN: Vec4 = Vec4::new(0.0, 1.0, 0.0, 1.0);
+    const BLUE: Vec4 = Vec4::new(0.0, 0.0, 1.0, 1.0);
+
+    #[test]
+    fn mipmaps_average_blocks_down_to_one_texel() {
+        let levels = &checker().layers[0];
+        assert_eq!(levels.len(), 2);
+        assert_eq!(levels[1].3, [128, 128, 128, 255]);
+        // 4×1×2 goes 2×1×1, then 1×1×1.
+        let levels = mip_chain(4, 1, 2, &[10; 32]);
+        let sizes: Vec<_> = levels.iter().map(|l| (l.0, l.1, l.2)).collect();
+        assert_eq!(sizes, [(4, 1, 2), (2, 1, 1), (1, 1, 1)]);
+        assert_eq!(levels[2].3, [10; 4]);
+    }
+
+    #[test]
+    fn texel_centres_give_the_texels_and_between_them_the_average() {
+        let t = checker();
+        let s = SamplerState::GLMAN;
+        assert_eq!(t.sample(&s, Vec3::new(0.25, 0.25, 0.0), -1.0), RED);
+        assert_eq!(t.sample(&s, Vec3::new(0.75, 0.25, 0.0), -1.0), GREEN);
+        assert_eq!(t.sample(&s, Vec3::new(0.25, 0.75, 0.0), -1.0), BLUE);
+        // Halfway between red and green: (½, 0.25) → (0.5, 0.5, 0, 1).
+        assert_eq!(t.sample(&s, Vec3::new(0.5, 0.25, 0.0), -1.0), Vec4::new(0.5, 0.5, 0.0, 1.0));
+        // At s = 0 the linear filter wraps: half red, half green (REPEAT) …
+        assert_eq!(t.sample(&s, Vec3::new(0.0, 0.25, 0.0), -1.0), Vec4::new(0.5, 0.5, 0.0, 1.0));
+        // … and clamps to red (CLAMP_TO_EDGE); 1.25 repeats to 0.25.
+        let clamp = SamplerState { wrap: Wrap::ClampToEdge, ..s };
+        assert_eq!(t.sample(&clamp, Vec3::new(0.0, 0.25, 0.0), -1.0), RED);
+        assert_eq!(t.sample(&s, Vec3::new(1.25, 0.25, 0.0), -1.0), RED);
+        // Mirrored: 1.25 reads 0.75's texel (green).
+        let mirror = SamplerState { wrap: Wrap::MirroredRepeat, mag: Filter::Nearest, ..s };
+        assert_eq!(t.sample(&mirror, Vec3::new(1.25, 0.25, 0.0), -1.0), GREEN);
+    }
+
+    #[test]
+    fn minification_blends_levels_by_the_fraction_of_lambda() {
+        let t = checker();
+        let s = SamplerState::GLMAN;
+        // One texel per pixel: λ = log2(1 · 2) … here derivatives of ½ per pixel → ρ = 1, λ = 0.
+        assert_eq!(t.lod(Vec3::new(0.5, 0.0, 0.0), Vec3::new(0.0, 0.25, 0.0)), 0.0);
+        assert_eq!(t.lod(Vec3::new(1.0, 0.0, 0.0), Vec3::ZERO), 1.0);
+        let grey = Vec4::new(128.0, 128.0, 128.0, 255.0) / 255.0;
+        assert_eq!(t.sample(&s, Vec3::new(0.25, 0.25, 0.0), 1.0), grey);
+        assert_eq!(t.sample(&s, Vec3::new(0.25, 0.25, 0.0), 5.0), grey);
+        let half = t.sample(&s, Vec3::new(0.25, 0.25, 0.0), 0.5);
+        assert!((half - (RED + grey) / 2.0).abs().max_element() < 1e-6, "{half}");
+        // MIPMAP_NEAREST switches levels at λ = ½.
+        let nearest = SamplerState { mipmap: Some(Filter::Nearest), ..s };
+        assert_eq!(t.sample(&nearest, Vec3::new(0.25, 0.25, 0.0), 0.4), RED);
+        assert_eq!(t.sample(&nearest, Vec3::new(0.25, 0.25, 0.0), 0.6), grey);
+    }
+
+    #[test]
+    fn three_d_textures_filter_between_slices() {
+        // 1×1×2: slice 0 black, slice 1 white.
+        let t = Sampled::new(TextureKind::D3, 1, 1, 2, &[0, 0, 0, 255, 255, 255, 255, 255]);
+        let s = SamplerState { wrap: Wrap::ClampToEdge, ..SamplerState::GLMAN };
+        assert_eq!(t.sample(&s, Vec3::new(0.5, 0.5, 0.25), 0.0), Vec4::new(0.0, 0.0, 0.0, 1.0));
+        assert_eq!(t.sample(&s, Vec3::new(0.5, 0.5, 0.5), 0.0), Vec4::new(0.5, 0.5, 0.5, 1.0));
+        assert_eq!(t.sample(&s, Vec3::new(0.5, 0.5, 0.75), 0.0), Vec4::ONE);
+    }
+
+    #[test]
+    fn a_cube_map_picks_the_face_of_the_major_axis() {
+        // Six 1×1 faces, grey levels 10, 20, … 60 in +x −x +y −y +z −z order.
+        let rgba: Vec<u8> = (1..=6).flat_map(|i| [i * 10, 0, 0, 255]).collect();
+        let t = Sampled::new(TextureKind::Cube, 1, 1, 6, &rgba);
+        let s = SamplerState::GLMAN;
+        let dirs = [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z];
+        for (i, dir) in dirs.into_iter().enumerate() {
+            let expect = ((i + 1) * 10) as f32 / 255.0;
+            assert_eq!(t.sample_cube(&s, dir * 3.0 + Vec3::splat(0.1), 0.0).x, expect, "{dir}");
+        }
+    }
+
+    #[test]
+    fn a_rendered_image_is_sampled_bottom_row_first() {
+        let mut target = Target::new(1, 2, Vec4::ZERO);
+        target.buffers_mut().0[0] = [255, 0, 0, 255];
+        let t = Sampled::from_target(&target);
+        // Row 0 of the image is its top: t = 0.75.
+        assert_eq!(t.sample(&SamplerState::GLMAN, Vec3::new(0.5, 0.75, 0.0), 0.0), RED);
+        assert_eq!(t.sample(&SamplerState::GLMAN, Vec3::new(0.5, 0.25, 0.0), 0.0), Vec4::ZERO);
+    }
+}
