@@ -14,3 +14,10 @@ for scene in examples/*.glib; do
   if [ "$w" -ge "$h" ]; then size="480x$((480 * h / w))"; else size="$((480 * w / h))x480"; fi
   target/release/shadelab render "$scene" -o "docs/figures/$name.png" --size "$size" --samples 4 "$@"
 done
+# The course-style scenes run the user's GLSL: the GPU renders them (into
+# docs/figures/course/, long side 320).
+mkdir -p docs/figures/course
+for scene in examples/course/*.glib; do
+  name=$(basename "$scene" .glib)
+  target/release/shadelab render "$scene" -o "docs/figures/course/$name.png" --size 320x320 --samples 4 --renderer gpu
+done

@@ -2,8 +2,8 @@
 //! BMP) sampled by the user's GLSL through the unit its `Program` line
 //! gives, repeat wrap and mipmaps, a raw `Texture3D`, a `CubeMap`'s faces,
 //! glman's `Timer` fed from `--set Timer=…` and [`Renderer::set_timer`], the
-//! `Noise2`/`Noise3` textures texel for texel, a course-style Noise3-bumped
-//! sphere, and clear errors for a sampler with no texture.
+//! `Noise2`/`Noise3` textures texel for texel, and clear errors for a
+//! sampler with no texture. (The course-style scenes are in `course.rs`.)
 
 mod common;
 
@@ -233,40 +233,4 @@ fn a_cube_map_gives_each_face_in_opengl_order() {
         let image = renderer.render(&scene, &options(8)).unwrap();
         assert_eq!(image.pixel(4, 4), want, "direction {dir}");
     }
-}
-
-/// Mean |second difference| `|a − 2b + c|` (summed over r, g, b) along rows,
-/// over runs of three pixels on the object (not the black background), and
-/// how many there are. Smooth shading's gradients cancel; bumps do not.
-fn roughness(image: &shadelab_gpu::Image) -> (f64, usize) {
-    let (mut sum, mut count) = (0.0, 0);
-    for y in 0..image.height() {
-        for x in 1..image.width() - 1 {
-            let [a, b, c] = [image.pixel(x - 1, y), image.pixel(x, y), image.pixel(x + 1, y)];
-            if [a, b, c].iter().all(|p| p[..3] != [0, 0, 0]) {
-                sum += (0..3).map(|k| (f64::from(a[k]) - 2.0 * f64::from(b[k]) + f64::from(c[k])).abs()).sum::<f64>();
-                count += 1;
-            }
-        }
-    }
-    (sum / count.max(1) as f64, count)
-}
-
-#[test]
-fn a_course_style_noise3_bumped_sphere_renders_bumpy() {
-    let Some(mut renderer) = common::renderer("a_course_style_noise3_bumped_sphere_renders_bumpy") else { return };
-    let bumped = renderer.render(&load("bumpy.glib", &[]), &options(128)).unwrap();
-    let smooth = renderer.render(&load("bumpy.glib", &["uNoiseAmp=0"]), &options(128)).unwrap();
-    // The sphere is there and lit: the centre is orange (red > green > blue).
-    let centre = smooth.pixel(64, 64);
-    assert!(centre[0] > centre[1] && centre[1] > centre[2] && centre[0] > 100, "{centre:?}");
-    let (smooth_step, sphere) = roughness(&smooth);
-    let (bumped_step, _) = roughness(&bumped);
-    assert!(sphere > 2500, "the sphere covers {sphere} pixel runs");
-    eprintln!("roughness: bumped {bumped_step:.2}, smooth {smooth_step:.2} over {sphere} pairs");
-    // Unbumped, shading varies smoothly (second differences near 0); Noise3
-    // tilting the normals makes them several times larger.
-    assert!(bumped_step > 3.0 * smooth_step, "bumped {bumped_step} vs smooth {smooth_step}");
-    let differing = (0..128 * 128).filter(|i| bumped.pixel(i % 128, i / 128) != smooth.pixel(i % 128, i / 128)).count();
-    assert!(differing > sphere / 2, "only {differing} pixels change with the bumps");
 }

@@ -1,0 +1,183 @@
+//! The course-style scenes of `examples/course/`, written as students write
+//! GLIB files and shaders for glman, run unchanged on the GPU and look as
+//! their comments say: every one renders, a Noise3-bumped sphere is bumpy,
+//! an OBJ's texture is the right way up, the Timer moves a pattern and
+//! loops, a `uFlat` check box switches flat and smooth shading, and a
+//! two-pass `RenderToTexture` scene post-processes its first pass.
+
+mod common;
+
+use std::collections::HashSet;
+use std::path::PathBuf;
+
+use glam::UVec2;
+use shadelab_gpu::{Image, Renderer};
+use shadelab_raster::RenderOptions;
+use shadelab_scene::{Overrides, Scene};
+
+const SIZE: u32 = 160;
+
+fn course() -> PathBuf {
+    common::workspace().join("examples/course")
+}
+
+fn render(renderer: &mut Renderer, name: &str, set: &[&str]) -> Image {
+    let scene =
+        Scene::load(course().join(name), &Overrides::parse(set).unwrap()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let options = RenderOptions { size: Some(UVec2::splat(SIZE)), samples: 1 };
+    renderer.render(&scene, &options).unwrap_or_else(|e| panic!("{name} {set:?}: {e}"))
+}
+
+fn pixels(image: &Image) -> impl Iterator<Item = [u8; 4]> + '_ {
+    (0..image.height()).flat_map(move |y| (0..image.width()).map(move |x| image.pixel(x, y)))
+}
+
+fn differing(a: &Image, b: &Image) -> usize {
+    pixels(a).zip(pixels(b)).filter(|(p, q)| p != q).count()
+}
+
+/// Mean |second difference| `|a − 2b + c|` (summed over r, g, b) along rows,
+/// over runs of three pixels on the object (not the black background), and
+/// how many there are. Smooth shading's gradients cancel; bumps do not.
+fn roughness(image: &Image) -> (f64, usize) {
+    let (mut sum, mut count) = (0.0, 0);
+    for y in 0..image.height() {
+        for x in 1..image.width() - 1 {
+            let [a, b, c] = [image.pixel(x - 1, y), image.pixel(x, y), image.pixel(x + 1, y)];
+            if [a, b, c].iter().all(|p| p[..3] != [0, 0, 0]) {
+                sum += (0..3).map(|k| (f64::from(a[k]) - 2.0 * f64::from(b[k]) + f64::from(c[k])).abs()).sum::<f64>();
+                count += 1;
+            }
+        }
+    }
+    (sum / count.max(1) as f64, count)
+}
+
+#[test]
+fn every_course_scene_renders_on_the_gpu() {
+    let Some(mut renderer) = common::renderer("every_course_scene_renders_on_the_gpu") else { return };
+    let mut scenes: Vec<_> = std::fs::read_dir(course())
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "glib"))
+        .collect();
+    scenes.sort();
+    assert!(scenes.len() >= 5, "{scenes:?}");
+    for path in scenes {
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        let scene = Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+        let image = render(&mut renderer, &name, &[]);
+        let background = shadelab_raster::to_rgba8(scene.background);
+        let drawn = pixels(&image).filter(|p| *p != background).count();
+        assert!(drawn > (SIZE * SIZE / 20) as usize, "{name}: only {drawn} pixels drawn");
+        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("course");
+        std::fs::create_dir_all(&dir).unwrap();
+        image.write_png(&dir.join(format!("{}.png", path.file_stem().unwrap().to_string_lossy()))).unwrap();
+    }
+}
+
+#[test]
+fn the_noise3_bumped_sphere_is_bumpy() {
+    let Some(mut renderer) = common::renderer("the_noise3_bumped_sphere_is_bumpy") else { return };
+    let bumped = render(&mut renderer, "noise-bumped-sphere.glib", &[]);
+    let smooth = render(&mut renderer, "noise-bumped-sphere.glib", &["uNoiseAmp=0"]);
+    // Lit: the centre is orange (red > green > blue).
+    let centre = smooth.pixel(SIZE / 2, SIZE / 2);
+    assert!(centre[0] > centre[1] && centre[1] > centre[2] && centre[0] > 60, "{centre:?}");
+    let (smooth_step, runs) = roughness(&smooth);
+    let (bumped_step, _) = roughness(&bumped);
+    eprintln!("roughness: bumped {bumped_step:.2}, smooth {smooth_step:.2} over {runs} runs");
+    assert!(runs > 4000, "the sphere covers {runs} pixel runs");
+    // Unbumped, shading varies smoothly (second differences near 0); Noise3
+    // tilting the normals makes them several times larger.
+    assert!(bumped_step > 3.0 * smooth_step, "bumped {bumped_step} vs smooth {smooth_step}");
+}
+
+/// The centroid and extent (x, y, width, height) of the pixels `keep` picks.
+fn blob(image: &Image, keep: impl Fn([u8; 4]) -> bool) -> (f32, f32, u32, u32, usize) {
+    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0);
+    let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0, 0);
+    for y in 0..image.height() {
+        for x in 0..image.width() {
+            if keep(image.pixel(x, y)) {
+                (sx, sy, n) = (sx + x as f32, sy + y as f32, n + 1);
+                (x0, y0, x1, y1) = (x0.min(x), y0.min(y), x1.max(x), y1.max(y));
+            }
+        }
+    }
+    (sx / n.max(1) as f32, sy / n.max(1) as f32, x1.saturating_sub(x0), y1.saturating_sub(y0), n)
+}
+
+#[test]
+fn the_textured_obj_shows_its_texture_the_right_way_up() {
+    let Some(mut renderer) = common::renderer("the_textured_obj_shows_its_texture_the_right_way_up") else { return };
+    // Unlit (ambient 1, no diffuse or specular): the texture as it is.
+    let image = render(&mut renderer, "textured-obj.glib", &["uKa=1", "uKd=0", "uKs=0"]);
+    // The texture paints a red arrow along +s and a green one along +t.
+    let red = blob(&image, |p| p[0] > 150 && p[1] < 80 && p[2] < 80);
+    let green = blob(&image, |p| p[1] > 150 && p[0] < 100 && p[2] < 100);
+    eprintln!("red arrow {red:?}, green arrow {green:?}");
+    assert!(red.4 > 20 && green.4 > 20, "the arrows are missing: red {red:?}, green {green:?}");
+    // +s runs to the right along the barrel, +t up it (image y grows down).
+    assert!(red.2 > 2 * red.3, "the red (+s) arrow is not horizontal: {red:?}");
+    assert!(green.3 > 2 * green.2, "the green (+t) arrow is not vertical: {green:?}");
+    assert!(green.1 < red.1, "the green (+t) arrow is below the red one: the texture is upside down");
+    // Lit, the wood is brown: red > green > blue at the barrel's middle.
+    let lit = render(&mut renderer, "textured-obj.glib", &[]);
+    let wood = blob(&lit, |p| p[0] > p[1] && p[1] > p[2] && p[0] > 60);
+    assert!(wood.4 > 2000, "the barrel's wood covers only {} pixels", wood.4);
+}
+
+#[test]
+fn the_timer_moves_the_stripes_and_loops() {
+    let Some(mut renderer) = common::renderer("the_timer_moves_the_stripes_and_loops") else { return };
+    let start = render(&mut renderer, "timer-pattern.glib", &[]);
+    let zero = render(&mut renderer, "timer-pattern.glib", &["Timer=0"]);
+    let quarter = render(&mut renderer, "timer-pattern.glib", &["Timer=0.25"]);
+    let one = render(&mut renderer, "timer-pattern.glib", &["Timer=1"]);
+    assert_eq!(differing(&start, &zero), 0, "a still image has Timer = 0");
+    assert!(differing(&zero, &quarter) > 2000, "Timer 0.25 moves the stripes");
+    // The phase moves by whole stripes per period: Timer 1 is Timer 0.
+    assert!(differing(&zero, &one) < 20, "the loop jumps: {} pixels", differing(&zero, &one));
+}
+
+/// How many horizontally adjacent pairs of object pixels are exactly equal.
+fn equal_neighbours(image: &Image) -> usize {
+    let mut equal = 0;
+    for y in 0..image.height() {
+        for x in 1..image.width() {
+            let (a, b) = (image.pixel(x - 1, y), image.pixel(x, y));
+            equal += usize::from(a == b && a[..3] != [0, 0, 0]);
+        }
+    }
+    equal
+}
+
+#[test]
+fn the_uflat_check_box_switches_flat_and_smooth_shading() {
+    let Some(mut renderer) = common::renderer("the_uflat_check_box_switches_flat_and_smooth_shading") else { return };
+    let smooth = render(&mut renderer, "flat-smooth-toggle.glib", &[]);
+    let flat = render(&mut renderer, "flat-smooth-toggle.glib", &["uFlat=true"]);
+    let (smooth_equal, flat_equal) = (equal_neighbours(&smooth), equal_neighbours(&flat));
+    eprintln!("equal neighbours: smooth {smooth_equal}, flat {flat_equal}");
+    // Flat: each facet one colour, so most neighbours match; smooth: few do.
+    assert!(flat_equal > 3 * smooth_equal.max(1), "flat {flat_equal} vs smooth {smooth_equal}");
+    assert!(differing(&smooth, &flat) > 3000, "the check box changes little");
+}
+
+#[test]
+fn the_two_pass_scene_post_processes_its_first_pass() {
+    let Some(mut renderer) = common::renderer("the_two_pass_scene_post_processes_its_first_pass") else { return };
+    let toon = render(&mut renderer, "two-pass-toon.glib", &[]);
+    let plain = render(&mut renderer, "two-pass-toon.glib", &["uLevels=256", "uEdge=100"]);
+    let colours = |image: &Image| pixels(image).collect::<HashSet<_>>().len();
+    let black = |image: &Image| pixels(image).filter(|p| p[..3] == [0, 0, 0]).count();
+    eprintln!("toon: {} colours, {} black; plain: {} colours", colours(&toon), black(&toon), colours(&plain));
+    // The first pass's teapot reaches the window through the texture: orange.
+    let teapot = blob(&plain, |p| p[0] > p[1].saturating_add(30) && p[1] > p[2]);
+    eprintln!("teapot {teapot:?}");
+    assert!(teapot.4 > 2000, "the teapot covers only {} pixels", teapot.4);
+    // Toon shading bands it into a few colours and inks its outlines.
+    assert!(colours(&toon) * 4 < colours(&plain), "toon {} vs plain {}", colours(&toon), colours(&plain));
+    assert!(black(&toon) > 100 && black(&plain) == 0, "outlines: toon {}, plain {}", black(&toon), black(&plain));
+}
