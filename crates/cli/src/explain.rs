@@ -103,12 +103,27 @@ pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
     for evaluation in &x.detail.evaluations {
         evaluation_text(w, evaluation);
     }
-    if let [only] = x.detail.evaluations.as_slice() {
-        let _ = writeln!(w, "colour = the fragment evaluation's = {}", v4(only.breakdown.color));
+    let lit = if let [only] = x.detail.evaluations.as_slice() {
+        let _ = writeln!(w, "lit colour = the fragment evaluation's = {}", v4(only.breakdown.color));
+        only.breakdown.color
     } else {
         let weighted: Vec4 = x.detail.evaluations.iter().map(|e| e.weight * e.breakdown.color).sum();
-        let _ = writeln!(w, "colour = Σ weight × vertex colour = {} (interpolated: {})", v4(weighted), v4(x.color));
+        let _ = writeln!(w, "lit colour = Σ weight × vertex colour = {}", v4(weighted));
+        weighted
+    };
+    if let Some(t) = &x.detail.texture {
+        let level = if t.lod <= 0.0 { "magnified, level 0".to_string() } else { format!("λ = {:.3}", t.lod) };
+        let _ = writeln!(
+            w,
+            "texture unit {} at (s, t) = ({:.4}, {:.4}), {level}: texel {}",
+            t.unit,
+            t.st.x,
+            t.st.y,
+            v4(t.texel)
+        );
+        let _ = writeln!(w, "colour = lit colour × texel (GL_MODULATE) = {}", v4(lit * t.texel));
     }
+    let _ = writeln!(w, "colour = {} (as the fragment stage returned it)", v4(x.color));
     let _ = writeln!(w, "pixel  = {:?} (RGBA8, each channel round(255 × c))", x.rgba8);
     out
 }
@@ -206,6 +221,12 @@ pub fn to_json(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
         },
         "varyings": varyings,
         "evaluations": evaluations,
+        "texture": x.detail.texture.map(|t| json!({
+            "unit": t.unit,
+            "st": [t.st.x, t.st.y],
+            "lod": t.lod,
+            "texel": j4(t.texel),
+        })),
         "color": j4(x.color),
         "rgba8": x.rgba8,
     })

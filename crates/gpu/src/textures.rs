@@ -159,7 +159,7 @@ pub fn unit_of(program: &Program, sampler: &Sampler) -> Result<u32, String> {
         Some(UniformValue::Int(u)) if *u >= 0 => Ok(*u as u32),
         Some(UniformValue::Float(f)) if *f >= 0.0 && f.fract() == 0.0 && *f < 1e6 => Ok(*f as u32),
         Some(other) => Err(format!(
-            "sampler uniform `{}` takes a texture unit, a whole number ≥ 0 (`{} 6`), not {other:?}",
+            "sampler uniform `{}` takes a texture unit, a whole number ≥ 0 (`{} 6`), not {other}",
             sampler.name, sampler.name
         )),
     }

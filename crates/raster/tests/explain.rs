@@ -71,3 +71,43 @@ fn a_pixel_outside_the_image_is_an_error() {
     assert_eq!(error, RenderError::Pixel { x: 120, y: 0, width: 120, height: 64 });
     assert!(error.to_string().contains("outside the 120×64 image"));
 }
+
+/// The explain scene with every built-in program textured by glman's
+/// `Noise2` (`uTexUnit 2`): each explained pixel is still the rendered one,
+/// and its colour is the lit colour times the texel it reports.
+#[test]
+fn a_textured_pixel_is_explained_with_its_texel() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/explain.glib");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut textured = String::new();
+    for line in text.lines() {
+        textured.push_str(line);
+        if line.trim_start().starts_with("Builtin") && !line.contains("spot") {
+            textured.push_str("\nProgram Textured  uTexUnit 2");
+        } else if line.trim_start().starts_with("Program Spot") {
+            textured.push_str("  uTexUnit 2");
+        }
+        textured.push('\n');
+    }
+    let scene = Scene::from_source(&shadelab_scene::Source::new(path, textured), &Overrides::default())
+        .unwrap_or_else(|e| panic!("{}", e.render()));
+    let image = render(&scene, &RenderOptions::default()).unwrap();
+    let mut seen = 0;
+    for y in (1..image.height()).step_by(4) {
+        for x in (1..image.width()).step_by(4) {
+            let Some(e) = explain(&scene, None, UVec2::new(x, y)).unwrap() else { continue };
+            assert_eq!(e.rgba8, image.pixel(x, y), "pixel {x},{y}: {}", e.label);
+            if e.wireframe {
+                assert!(e.detail.texture.is_none(), "lines are not textured");
+                continue;
+            }
+            let t = e.detail.texture.unwrap_or_else(|| panic!("pixel {x},{y}: {} has no texel", e.label));
+            assert_eq!(t.unit, 2);
+            let lit: Vec4 = e.detail.evaluations.iter().map(|v| v.weight * v.breakdown.color).sum();
+            let error = (lit * t.texel - e.color).abs().max_element();
+            assert!(error < 2e-3, "pixel {x},{y}: lit {lit} × texel {} ≠ {}", t.texel, e.color);
+            seen += 1;
+        }
+    }
+    assert!(seen > 60, "only {seen} textured pixels");
+}

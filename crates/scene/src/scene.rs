@@ -339,6 +339,20 @@ impl UniformValue {
     }
 }
 
+impl std::fmt::Display for UniformValue {
+    /// As a GLIB file writes it: `2.5`, `6`, `[1 2 3]`, `true`, `{1 .5 0 1}`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let join = |v: &[f32]| v.iter().map(f32::to_string).collect::<Vec<_>>().join(" ");
+        match self {
+            UniformValue::Float(v) => write!(f, "{v}"),
+            UniformValue::Int(v) => write!(f, "{v}"),
+            UniformValue::Array(a) => write!(f, "[{}]", join(a)),
+            UniformValue::Bool(b) => write!(f, "{b}"),
+            UniformValue::Color(c) => write!(f, "{{{}}}", join(&c.to_array())),
+        }
+    }
+}
+
 /// How a viewer shows a parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Widget {

@@ -360,7 +360,7 @@ impl Lowerer<'_> {
             Some(v) if v.fract() == 0.0 && (0.0..=MAX_TEXTURE_UNIT as f32).contains(&v) => v as u32,
             _ => {
                 let message = format!(
-                    "`{TEXTURE_UNIFORM}` names a texture unit, a whole number from 0 to {MAX_TEXTURE_UNIT}, not {value:?}"
+                    "`{TEXTURE_UNIFORM}` names a texture unit, a whole number from 0 to {MAX_TEXTURE_UNIT}, not {value}"
                 );
                 self.params.fail(span, ErrorKind::Invalid(message));
                 return value.clone();

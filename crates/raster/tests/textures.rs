@@ -1,0 +1,132 @@
+//! The CPU renderer's textures: a PNG, a BMP and a raw 3D texture made here
+//! load through a GLIB file and sample to their texels (t = 0 the image's
+//! bottom), a built-in program textured with them shows each texel the
+//! right way up, and a two-pass scene's first pass textures its second.
+
+use std::path::{Path, PathBuf};
+
+use glam::{Vec3, Vec4};
+use shadelab_raster::texture::{Sampled, SamplerState};
+use shadelab_raster::{RenderOptions, render};
+use shadelab_scene::{Overrides, Scene, Source};
+
+/// Image quadrants, top row first: red, green / blue, grey.
+const QUADRANTS: [[u8; 3]; 4] = [[255, 0, 0], [0, 255, 0], [0, 0, 255], [128, 128, 128]];
+
+/// The 4×4 RGB image of [`QUADRANTS`], 2×2 texels each, top row first.
+fn quadrant_texels() -> Vec<u8> {
+    (0..16).flat_map(|i| QUADRANTS[(i / 8) * 2 + (i % 4) / 2]).collect()
+}
+
+/// A folder with `q.png`, `q.bmp` (24-bit) and `v.tex`, a raw 2×2×2
+/// texture whose texel (x, y, z) is `(40x + 1, 40y + 2, 40z + 3, 255)`.
+fn data() -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("raster-textures");
+    std::fs::create_dir_all(&dir).unwrap();
+    for name in ["q.png", "q.bmp"] {
+        image::save_buffer(dir.join(name), &quadrant_texels(), 4, 4, image::ColorType::Rgb8).unwrap();
+    }
+    let mut raw: Vec<u8> = [2i32, 2, 2].iter().flat_map(|n| n.to_le_bytes()).collect();
+    for z in 0..2u8 {
+        for y in 0..2u8 {
+            for x in 0..2u8 {
+                raw.extend([40 * x + 1, 40 * y + 2, 40 * z + 3, 255]);
+            }
+        }
+    }
+    std::fs::write(dir.join("v.tex"), raw).unwrap();
+    dir
+}
+
+fn scene(dir: &Path, body: &str) -> Scene {
+    let text = format!("##OpenGL GLIB\n{body}\n");
+    Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new())
+        .unwrap_or_else(|e| panic!("{}", e.render()))
+}
+
+fn rgba(c: [u8; 3]) -> Vec4 {
+    Vec4::new(f32::from(c[0]), f32::from(c[1]), f32::from(c[2]), 255.0) / 255.0
+}
+
+#[test]
+fn a_png_a_bmp_and_a_raw_3d_texture_sample_to_their_texels() {
+    let dir = data();
+    let scene = scene(&dir, "Texture2D 6 q.png\nTexture2D 7 q.bmp\nTexture3D 8 v.tex");
+    let glman = SamplerState::GLMAN;
+    for unit in [6, 7] {
+        let t = Sampled::from_scene(scene.texture(unit).unwrap());
+        assert_eq!(t.layers[0].len(), 3, "4×4, 2×2 and 1×1 mipmaps");
+        // Inside a quadrant every linear neighbour is the same colour; the
+        // image's top-left quadrant is at t near 1.
+        let at = |s: f32, t_: f32| t.sample(&glman, Vec3::new(s, t_, 0.0), -1.0);
+        assert_eq!(at(0.25, 0.75), rgba(QUADRANTS[0]), "unit {unit}: top-left");
+        assert_eq!(at(0.75, 0.75), rgba(QUADRANTS[1]), "unit {unit}: top-right");
+        assert_eq!(at(0.25, 0.25), rgba(QUADRANTS[2]), "unit {unit}: bottom-left");
+        assert_eq!(at(0.75, 0.25), rgba(QUADRANTS[3]), "unit {unit}: bottom-right");
+        // The last mipmap is the average (rounded), which λ = 2 reads.
+        let mean = |c: usize| (QUADRANTS.iter().map(|q| u32::from(q[c])).sum::<u32>() + 2) / 4;
+        let want = Vec4::new(mean(0) as f32, mean(1) as f32, mean(2) as f32, 255.0) / 255.0;
+        assert_eq!(t.sample(&glman, Vec3::new(0.3, 0.6, 0.0), 2.0), want, "unit {unit}: level 2");
+    }
+    let volume = Sampled::from_scene(scene.texture(8).unwrap());
+    for (x, y, z) in [(0u8, 0u8, 0u8), (1, 0, 0), (0, 1, 1), (1, 1, 1)] {
+        let centre = Vec3::new(f32::from(x) + 0.5, f32::from(y) + 0.5, f32::from(z) + 0.5) / 2.0;
+        let want = Vec4::new(f32::from(40 * x + 1), f32::from(40 * y + 2), f32::from(40 * z + 3), 255.0) / 255.0;
+        assert_eq!(volume.sample(&glman, centre, -1.0), want, "texel {x},{y},{z}");
+    }
+    // Halfway between slices (p = ½, on texel centres in s and t): their mean.
+    let between = volume.sample(&glman, Vec3::new(0.25, 0.25, 0.5), -1.0);
+    assert_eq!(between, Vec4::new(1.0, 2.0, 23.0, 255.0) / 255.0);
+}
+
+/// A quad filling the view, lit so that its colour is exactly 1 (the
+/// global ambient on a white ambient material, no light's terms): textured,
+/// each pixel is the texel.
+const UNLIT_QUAD: &str = "Ortho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nLightModel  ambient {1 1 1}\n\
+                          Light 0  ambient {0 0 0}  diffuse {0 0 0}  specular {0 0 0}\n\
+                          Material  ambient {1 1 1}  diffuse {0 0 0}  specular {0 0 0}\n";
+
+#[test]
+fn a_textured_built_in_shows_each_texel_the_right_way_up() {
+    let dir = data();
+    for (builtin, unit) in [("phong", 6), ("smooth", 7), ("flat", 6), ("fixedfunction", 7)] {
+        let body = format!(
+            "WindowSize 64 64\nTexture2D 6 q.png\nTexture2D 7 q.bmp\n{UNLIT_QUAD}\
+             Builtin {builtin}\nProgram Unlit  uTexUnit {unit}\nQuadXY 0 1"
+        );
+        let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+        let quadrant = |i: usize| {
+            let c = QUADRANTS[i];
+            [c[0], c[1], c[2], 255]
+        };
+        // Image rows run from the top, as the texture's.
+        assert_eq!(image.pixel(16, 16), quadrant(0), "{builtin}: top-left");
+        assert_eq!(image.pixel(48, 16), quadrant(1), "{builtin}: top-right");
+        assert_eq!(image.pixel(16, 48), quadrant(2), "{builtin}: bottom-left");
+        assert_eq!(image.pixel(48, 48), quadrant(3), "{builtin}: bottom-right");
+    }
+}
+
+#[test]
+fn a_first_pass_textures_the_second() {
+    let dir = data();
+    // Pass 1 draws the PNG, textured on the unlit quad, into unit 5; pass 2
+    // draws unit 5 on the same quad: the window shows the PNG again.
+    let body = format!(
+        "WindowSize 64 64\nBackground 0 0 0\nTexture2D 6 q.png\nTexture2D 5 32 32\n{UNLIT_QUAD}\
+         RenderToTexture 5\nBuiltin phong\nProgram First  uTexUnit 6\nQuadXY 0 1\n\
+         RenderToTexture\nBuiltin phong\nProgram Second  uTexUnit 5\nQuadXY 0 1"
+    );
+    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    for (i, (x, y)) in [(16, 16), (48, 16), (16, 48), (48, 48)].into_iter().enumerate() {
+        let c = QUADRANTS[i];
+        assert_eq!(image.pixel(x, y), [c[0], c[1], c[2], 255], "pixel {x},{y}");
+    }
+    // Without the first pass, unit 5 is transparent black.
+    let body = format!(
+        "WindowSize 64 64\nBackground .5 .5 .5\nTexture2D 5 32 32\n{UNLIT_QUAD}\
+         Builtin phong\nProgram Second  uTexUnit 5\nQuadXY 0 1"
+    );
+    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    assert_eq!(image.pixel(32, 32), [0, 0, 0, 0]);
+}
