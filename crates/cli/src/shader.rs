@@ -1,6 +1,6 @@
 //! `shadelab shader`: glman-style GLSL pairs checked and exported.
 //!
-//! `check` runs a vertex + fragment pair through `shadelab_glsl::translate`
+//! `check` runs a vertex + fragment pair (or each pair a GLIB scene links) through `shadelab_glsl::translate`
 //! (the same path the GPU renderer takes) and prints what the program reads
 //! — attributes, user uniforms with their std140 offsets, linked varyings,
 //! the built-in state — or the first error at the user's file:line:col.
@@ -24,10 +24,10 @@ pub struct Args {
 enum Command {
     /// Translate and validate a vertex + fragment pair, and report the uniforms, attributes and varyings.
     Check {
-        /// The vertex shader (.vert).
+        /// The vertex shader (.vert), or a GLIB scene (.glib): then every program its `Program` lines link is checked.
         vertex: PathBuf,
-        /// The fragment shader (.frag).
-        fragment: PathBuf,
+        /// The fragment shader (.frag); not with a GLIB scene.
+        fragment: Option<PathBuf>,
         /// Also print the generated Vulkan-style GLSL of both stages.
         #[arg(long)]
         glsl: bool,
@@ -47,10 +47,40 @@ enum Command {
     },
 }
 
+/// `shader check scene.glib`: checks the shaders of each of the scene's
+/// programs that are the user's GLSL, as `shader check a.vert a.frag` would.
+fn check_scene(path: &Path, glsl: bool) -> Result<()> {
+    if path.extension().is_none_or(|e| !e.eq_ignore_ascii_case("glib")) {
+        bail!(
+            "{}: give a vertex and a fragment shader (`shader check a.vert a.frag`), or one GLIB scene (.glib)",
+            path.display()
+        );
+    }
+    let scene = shadelab_scene::Scene::load(path, &shadelab_scene::Overrides::new())
+        .map_err(|e| anyhow::anyhow!("{}", e.render()))?;
+    let mut checked = 0;
+    for program in &scene.programs {
+        let shadelab_scene::ProgramSource::Glsl { vertex, fragment } = &program.source else { continue };
+        println!("== program {} (line {}): {} + {}", program.name, program.line, vertex.display(), fragment.display());
+        let compiled = load(vertex, fragment)?;
+        print!("{}", report(vertex, fragment, &compiled.reflection));
+        if glsl {
+            println!("\n// ==== {} (generated) ====\n{}", vertex.display(), compiled.vertex.glsl);
+            println!("// ==== {} (generated) ====\n{}", fragment.display(), compiled.fragment.glsl);
+        }
+        checked += 1;
+    }
+    if checked == 0 {
+        println!("{}: no program uses the user's GLSL (only built-in programs)", path.display());
+    }
+    Ok(())
+}
+
 /// Runs a `shader` subcommand.
 pub fn run(args: Args) -> Result<()> {
     match args.command {
-        Command::Check { vertex, fragment, glsl } => {
+        Command::Check { vertex, fragment: None, glsl } => check_scene(&vertex, glsl),
+        Command::Check { vertex, fragment: Some(fragment), glsl } => {
             let program = load(&vertex, &fragment)?;
             print!("{}", report(&vertex, &fragment, &program.reflection));
             if glsl {

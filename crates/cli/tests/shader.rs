@@ -89,3 +89,22 @@ fn export_writes_wgsl_for_both_stages() {
     assert!(frag.contains("// group 0, binding 1: ShadelabUniforms, 16 bytes: float uAngle @0"), "{frag}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn check_of_a_glib_scene_checks_each_of_its_programs() {
+    let out = shadelab(&["shader", "check", "examples/course/two-pass-toon.glib"]);
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", text(&out.stderr));
+    assert!(stdout.contains("== program Scene (line 30): examples/course/two-pass-scene.vert + "), "{stdout}");
+    assert!(stdout.contains("== program Toon (line 43): examples/course/two-pass-toon.vert + "), "{stdout}");
+    assert_eq!(stdout.matches("translate and validate").count(), 2, "{stdout}");
+    assert!(stdout.contains("uImageUnit"), "{stdout}");
+    // Only built-ins: nothing to check, said so.
+    let out = shadelab(&["shader", "check", "examples/phong-teapot.glib"]);
+    assert!(out.status.success());
+    assert!(text(&out.stdout).contains("no program uses the user's GLSL"), "{}", text(&out.stdout));
+    // One shader alone is neither a pair nor a scene.
+    let out = shadelab(&["shader", "check", "examples/course/two-pass-toon.vert"]);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("give a vertex and a fragment shader"), "{}", text(&out.stderr));
+}

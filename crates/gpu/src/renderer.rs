@@ -10,9 +10,15 @@
 //! (binding 0, [`GpuState`]: matrices from the camera and its model matrix,
 //! its materials, lights already in eye space, light model, rules, and the
 //! viewport in target pixels), and its program's user block (binding 1,
-//! see [`crate::uniforms`]). Objects are drawn in scene order into one pass
-//! cleared to the background colour and depth 1 (`glClear`), with the same
-//! projection (`Camera::projection_matrix` of the image's aspect).
+//! see [`crate::uniforms`]), and the textures its samplers read (a
+//! built-in's `uTexUnit` the object's texture or a white texel). Objects are
+//! drawn in scene order, one render pass per `Scene::passes` entry: into the
+//! window, cleared to the background colour and depth 1 (`glClear`) at the
+//! frame's start, or into a `RenderToTexture` target (cleared to
+//! transparent black), each pass with the projection of its target's aspect
+//! (`Camera::projection_matrix`). After a pass into a target, its rows are
+//! copied turned into the texture samplers read, so that t = 0 is the
+//! rendered image's bottom as in OpenGL.
 //!
 //! # Orientation and depth
 //!

@@ -8,8 +8,11 @@
 //! [`NoPerspective`]) is drawn by [`draw`] under a [`DrawState`] into a
 //! [`Target`]. [`programs`] holds the chapter's shading models as programs
 //! (flat, smooth, Phong, anisotropic, exact, fixed-function), all of them
-//! lighting through `shadelab_light`. [`render()`] draws a whole
-//! `shadelab_scene::Scene` with them and returns the image.
+//! lighting through `shadelab_light`; [`texture`] samples textures as
+//! OpenGL does, for built-ins textured with `GL_MODULATE`
+//! ([`programs::Textured`]). [`render()`] draws a whole
+//! `shadelab_scene::Scene` with them, pass by pass (`RenderToTexture`), and
+//! returns the image.
 //!
 //! This crate knows nothing of GPUs: it runs anywhere, and the GPU renderer's
 //! images are checked against it.
