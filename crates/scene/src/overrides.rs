@@ -65,6 +65,10 @@ impl FromStr for Override {
             _ if value.contains(',') => {
                 OverrideValue::Numbers(value.split(',').map(|part| number(part, text)).collect::<Result<_, _>>()?)
             }
+            _ if value.parse::<f32>().is_err() => {
+                let message = format!("`{value}` is not a number, `true`/`false` (a check box) or numbers like `1,.5,0`");
+                return Err(bad(text, message));
+            }
             _ => OverrideValue::Number(number(value, text)?),
         };
         Ok(Override { name: name.to_string(), value, text: text.to_string() })
@@ -143,6 +147,10 @@ mod tests {
         assert_eq!("x=nan".parse::<Override>().unwrap_err().to_string(), "--set x=nan: `nan` is not a finite number");
         assert_eq!("x".parse::<Override>().unwrap_err().to_string(), "--set x: expected name=value");
         assert_eq!("x=1,a".parse::<Override>().unwrap_err().to_string(), "--set x=1,a: `a` is not a number");
+        assert_eq!(
+            "uFlat=yes".parse::<Override>().unwrap_err().to_string(),
+            "--set uFlat=yes: `yes` is not a number, `true`/`false` (a check box) or numbers like `1,.5,0`"
+        );
         assert!(Overrides::parse(["a=1", "b", "c=inf"]).unwrap_err().count() == 2);
     }
 }
