@@ -368,19 +368,7 @@ impl Renderer {
         let target = self.gpu.scoped(
             || format!("creating a {}×{} render target", size.x, size.y),
             || {
-                let extent = wgpu::Extent3d { width: size.x, height: size.y, depth_or_array_layers: 1 };
-                let texture = |label, format, usage| {
-                    device.create_texture(&wgpu::TextureDescriptor {
-                        label: Some(label),
-                        size: extent,
-                        mip_level_count: 1,
-                        sample_count: 1,
-                        dimension: wgpu::TextureDimension::D2,
-                        format,
-                        usage,
-                        view_formats: &[],
-                    })
-                };
+                let texture = |label, format, usage| crate::textures::attachment(device, label, size, format, usage);
                 let color = texture(
                     "colour",
                     COLOR_FORMAT,

@@ -93,20 +93,30 @@ pub struct RenderTexture {
     sampled_view: wgpu::TextureView,
 }
 
+/// A 2D texture of one level and one sample: a render target, a depth
+/// buffer, or a copy of one.
+pub(crate) fn attachment(
+    device: &wgpu::Device,
+    label: &str,
+    size: UVec2,
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
+    device.create_texture(&wgpu::TextureDescriptor {
+        label: Some(label),
+        size: wgpu::Extent3d { width: size.x, height: size.y, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage,
+        view_formats: &[],
+    })
+}
+
 impl RenderTexture {
     fn new(gpu: &Gpu, unit: u32, size: UVec2) -> RenderTexture {
-        let texture = |label: String, format, usage| {
-            gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(&label),
-                size: wgpu::Extent3d { width: size.x, height: size.y, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
+        let texture = |label: String, format, usage| attachment(&gpu.device, &label, size, format, usage);
         let color = texture(
             format!("RenderToTexture {unit}"),
             COLOR_FORMAT,

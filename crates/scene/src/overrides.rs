@@ -66,7 +66,8 @@ impl FromStr for Override {
                 OverrideValue::Numbers(value.split(',').map(|part| number(part, text)).collect::<Result<_, _>>()?)
             }
             _ if value.parse::<f32>().is_err() => {
-                let message = format!("`{value}` is not a number, `true`/`false` (a check box) or numbers like `1,.5,0`");
+                let message =
+                    format!("`{value}` is not a number, `true`/`false` (a check box) or numbers like `1,.5,0`");
                 return Err(bad(text, message));
             }
             _ => OverrideValue::Number(number(value, text)?),
