@@ -224,6 +224,8 @@ impl<'a> Params<'a> {
     /// Errors for overrides that named nothing, listing every name.
     pub fn finish(&mut self) {
         let mut known: Vec<String> = self.list.iter().map(|p| p.name.clone()).collect();
+        // glman's built-in `Timer` can always be set (`--set Timer=0.5`).
+        known.push(crate::scene::TIMER_UNIFORM.to_string());
         known.sort();
         known.dedup();
         let mut candidates = known.clone();
