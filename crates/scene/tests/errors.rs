@@ -230,7 +230,7 @@ fn override_errors() {
     let e: Error = lower_set(&text, &["uKx=1"]).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "--set uKx: the scene has no parameter `uKx`; did you mean `uKa`?; its parameters are: light0.spotcutoff, uKa, uKd, uOn"
+        "--set uKx: the scene has no parameter `uKx`; did you mean `uKa`?; its parameters are: Timer, light0.spotcutoff, uKa, uKd, uOn"
     );
     let e = lower_set(&text, &["uKa=1,2,3"]).unwrap_err();
     assert_eq!(e.to_string(), "--set uKa=1,2,3: `uKa` takes a number");
