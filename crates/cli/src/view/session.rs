@@ -143,7 +143,7 @@ impl Session {
     /// Whether one of the user's shaders reads glman's `Timer` (the viewer
     /// then animates it).
     pub fn uses_timer(&self) -> bool {
-        self.watched_files().iter().skip(1).any(|file| {
+        self.shader_files().iter().any(|file| {
             std::fs::read_to_string(file).is_ok_and(|text| {
                 text.split(|c: char| !(c.is_alphanumeric() || c == '_'))
                     .any(|word| word == shadelab_scene::TIMER_UNIFORM)
@@ -151,15 +151,23 @@ impl Session {
         })
     }
 
-    /// The files whose change should reload the scene: the GLIB file and
-    /// the user's shaders.
-    pub fn watched_files(&self) -> Vec<PathBuf> {
-        let mut files = vec![self.path.clone()];
+    /// The user's shader files the scene's programs link.
+    fn shader_files(&self) -> Vec<PathBuf> {
+        let mut files = Vec::new();
         for program in &self.scene.programs {
             if let ProgramSource::Glsl { vertex, fragment } = &program.source {
                 files.extend([vertex.clone(), fragment.clone()]);
             }
         }
+        files
+    }
+
+    /// The files whose change should reload the scene: the GLIB file, the
+    /// user's shaders and the texture images it loads.
+    pub fn watched_files(&self) -> Vec<PathBuf> {
+        let mut files = vec![self.path.clone()];
+        files.extend(self.shader_files());
+        files.extend(self.scene.textures.iter().filter_map(|t| t.path.clone()));
         files.sort();
         files.dedup();
         files
@@ -271,6 +279,22 @@ mod tests {
 
     const SCENE: &str = "##OpenGL GLIB\r\n# a comment   with  spaces\r\nBuiltin phong\r\n\
         Program P  uKa <0. .2 1.>   uKd <0. .7 1.>  uSpecularColor {1. 1. 1.}\r\nSphere 1 24 12  // trailing\r\n";
+
+    #[test]
+    fn the_scene_its_shaders_and_its_textures_are_watched() {
+        let path = scene_file("watch", "##OpenGL GLIB\nTexture2D 5 wood.png\nVertex s\nFragment s\nProgram S\nSphere\n");
+        let dir = path.parent().unwrap().to_path_buf();
+        let png = image::RgbaImage::from_pixel(1, 1, image::Rgba([1, 2, 3, 255]));
+        png.save(dir.join("wood.png")).unwrap();
+        for stage in ["s.vert", "s.frag"] {
+            std::fs::write(dir.join(stage), "#version 330 compatibility\nuniform float Timer;\nvoid main() {}\n").unwrap();
+        }
+        let session = Session::open(&path, &[]).unwrap();
+        let watched: Vec<String> =
+            session.watched_files().iter().map(|p| p.file_name().unwrap().to_string_lossy().into_owned()).collect();
+        assert_eq!(watched, ["s.frag", "s.vert", "scene.glib", "wood.png"]);
+        assert!(session.uses_timer());
+    }
 
     #[test]
     fn save_writes_back_only_the_changed_values() {
