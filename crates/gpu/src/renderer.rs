@@ -738,6 +738,14 @@ impl Renderer {
             self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         // Each target starts the frame cleared (the window to the background,
         // a render target to transparent black), and again at a `Clear`.
+        let mut targets: Vec<u32> = prepared.passes.iter().filter_map(|p| p.target).collect();
+        targets.sort_unstable();
+        targets.dedup();
+        for unit in targets {
+            if let Some(t) = self.textures.target(unit) {
+                t.clear_sampled(&mut encoder);
+            }
+        }
         let mut started: Vec<Option<u32>> = Vec::new();
         let last = prepared.passes.len().saturating_sub(1);
         for (i, scene_pass) in prepared.passes.iter().enumerate() {

@@ -127,7 +127,9 @@ impl RenderTexture {
         let sampled = texture(
             format!("texture unit {unit} (rendered)"),
             TEXTURE_FORMAT,
-            wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            wgpu::TextureUsages::TEXTURE_BINDING
+                | wgpu::TextureUsages::COPY_DST
+                | wgpu::TextureUsages::RENDER_ATTACHMENT,
         );
         RenderTexture {
             size,
@@ -137,6 +139,25 @@ impl RenderTexture {
             color,
             sampled,
         }
+    }
+
+    /// Clears the sampled texture to transparent black, as each frame
+    /// starts (so a shape drawn before the target's first pass reads it
+    /// empty, as on the CPU, not the last frame's image).
+    pub fn clear_sampled(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("clearing a render target's sampled copy"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &self.sampled_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            ..Default::default()
+        });
     }
 
     /// Copies the target into the sampled texture, row y to row h − 1 − y.

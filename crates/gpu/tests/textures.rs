@@ -234,3 +234,26 @@ fn a_cube_map_gives_each_face_in_opengl_order() {
         assert_eq!(image.pixel(4, 4), want, "direction {dir}");
     }
 }
+
+/// A render target read before its pass is empty in every frame, on the
+/// GPU as on the CPU (not the last frame's image).
+#[test]
+fn a_render_target_read_before_its_pass_is_empty_every_frame() {
+    let Some(mut renderer) = common::renderer("a_render_target_read_before_its_pass_is_empty_every_frame") else {
+        return;
+    };
+    let text = "##OpenGL GLIB\nBackground 1 1 1\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n\
+                LightModel  ambient {1 1 1}\nLight 0  ambient {0 0 0}  diffuse {0 0 0}  specular {0 0 0}\n\
+                Material  ambient {1 1 1}  diffuse {0 0 0}  specular {0 0 0}\nTexture2D 5 8 8\n\
+                Builtin phong\nProgram Early  uTexUnit 5\nQuadXY 0 1\nRenderToTexture 5\nClear\nRenderToTexture\n";
+    let scene = Scene::from_source(&Source::new(data().join("early.glib"), text), &Overrides::new())
+        .unwrap_or_else(|e| panic!("{}", e.render()));
+    let cpu = shadelab_raster::render(&scene, &options(8)).unwrap();
+    assert_eq!(cpu.pixel(4, 4), [0, 0, 0, 0], "the CPU reads the target empty");
+    let prepared = renderer.prepare(&scene, &options(8)).unwrap();
+    for frame in 0..3 {
+        renderer.frame(&prepared, false).unwrap();
+        let image = renderer.read(&prepared).unwrap();
+        assert_eq!(image.pixel(4, 4), [0, 0, 0, 0], "frame {frame}");
+    }
+}

@@ -282,12 +282,14 @@ mod tests {
 
     #[test]
     fn the_scene_its_shaders_and_its_textures_are_watched() {
-        let path = scene_file("watch", "##OpenGL GLIB\nTexture2D 5 wood.png\nVertex s\nFragment s\nProgram S\nSphere\n");
+        let path =
+            scene_file("watch", "##OpenGL GLIB\nTexture2D 5 wood.png\nVertex s\nFragment s\nProgram S\nSphere\n");
         let dir = path.parent().unwrap().to_path_buf();
         let png = image::RgbaImage::from_pixel(1, 1, image::Rgba([1, 2, 3, 255]));
         png.save(dir.join("wood.png")).unwrap();
         for stage in ["s.vert", "s.frag"] {
-            std::fs::write(dir.join(stage), "#version 330 compatibility\nuniform float Timer;\nvoid main() {}\n").unwrap();
+            std::fs::write(dir.join(stage), "#version 330 compatibility\nuniform float Timer;\nvoid main() {}\n")
+                .unwrap();
         }
         let session = Session::open(&path, &[]).unwrap();
         let watched: Vec<String> =
