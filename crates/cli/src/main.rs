@@ -120,7 +120,22 @@ pub(crate) fn parse_size(text: &str) -> Result<UVec2, String> {
     Ok(size)
 }
 
+/// A reader that stops early (`shadelab shader check … | head`) closes the
+/// pipe, and `println!` then panics; exit quietly instead, with the status a
+/// program stopped by SIGPIPE has (128 + 13), as command-line tools do.
+fn quiet_on_broken_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let message = info.payload().downcast_ref::<String>().map_or("", String::as_str);
+        if message.starts_with("failed printing to stdout") && message.contains("Broken pipe") {
+            std::process::exit(141);
+        }
+        default(info);
+    }));
+}
+
 fn main() -> ExitCode {
+    quiet_on_broken_pipe();
     let cli = Cli::parse();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
