@@ -256,7 +256,9 @@ fn filter(level: &MipLevel, filter: Filter, wrap: Wrap, stp: Vec3) -> Vec4 {
         if n == 1 {
             return [(0, 1.0), (0, 0.0)];
         }
+        // A coordinate beyond ±2²⁴ texels has no fraction left; a NaN reads texel 0.
         let u = coord * n as f32;
+        let u = if u.is_nan() { 0.0 } else { u.clamp(-16_777_216.0, 16_777_216.0) };
         match filter {
             Filter::Nearest => [(wrap_index(u.floor() as i64, n, wrap), 1.0), (0, 0.0)],
             Filter::Linear => {
@@ -330,6 +332,11 @@ mod tests {
         // Mirrored: 1.25 reads 0.75's texel (green).
         let mirror = SamplerState { wrap: Wrap::MirroredRepeat, mag: Filter::Nearest, ..s };
         assert_eq!(t.sample(&mirror, Vec3::new(1.25, 0.25, 0.0), -1.0), GREEN);
+        // Coordinates that are not numbers, or huge, still give a texel.
+        for s_ in [f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30] {
+            let texel = t.sample(&s, Vec3::new(s_, 0.25, 0.0), f32::NAN);
+            assert!(texel.is_finite(), "{s_}: {texel}");
+        }
     }
 
     #[test]
