@@ -235,6 +235,19 @@ fn perspective_weights<V>(t: &Triangle<V>, b: [f32; 3]) -> [f32; 3] {
     [p[0] * s, p[1] * s, p[2] * s]
 }
 
+/// How the screen barycentrics of `t` change one pixel right and one pixel
+/// up: the steps of its edge functions ([`edge`]) times `1 / area`.
+#[inline(always)]
+fn screen_steps<V>(t: &Triangle<V>) -> ([f32; 3], [f32; 3]) {
+    let step = |k: usize| {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        let (dx, dy) = (t.x[b] - t.x[a], t.y[b] - t.y[a]);
+        ((-dy * ONE) as f32 * t.inv_area, (-dx * ONE) as f32 * t.inv_area)
+    };
+    let s = [step(0), step(1), step(2)];
+    ([s[0].0, s[1].0, s[2].0], [s[0].1, s[1].1, s[2].1])
+}
+
 /// Runs the fragment stage for pixel (x, y) of `t`.
 #[inline(always)]
 fn shade<P: Program>(
@@ -249,8 +262,11 @@ fn shade<P: Program>(
     let perspective = perspective_weights(t, b);
     let mut differences = [[0.0; 3]; 2];
     if P::Varyings::DERIVATIVES {
-        for (d, (nx, ny)) in differences.iter_mut().zip([(x + 1, y), (x, y - 1)]) {
-            let at = perspective_weights(t, barycentrics(t, edges_at(t, nx, ny)).0);
+        // The screen barycentrics are linear: one pixel right adds the edge
+        // functions' x steps, one pixel up (a row less) subtracts their y steps.
+        let (right, up) = screen_steps(t);
+        for (d, step) in differences.iter_mut().zip([right, up]) {
+            let at = perspective_weights(t, [b[0] + step[0], b[1] + step[1], b[2] + step[2]]);
             *d = [at[0] - perspective[0], at[1] - perspective[1], at[2] - perspective[2]];
         }
     }
