@@ -47,6 +47,18 @@ enum Command {
     },
 }
 
+/// `shader check a.vert a.frag`: the report, and with `glsl` the
+/// generated GLSL of both stages.
+fn check_pair(vertex: &Path, fragment: &Path, glsl: bool) -> Result<()> {
+    let program = load(vertex, fragment)?;
+    print!("{}", report(vertex, fragment, &program.reflection));
+    if glsl {
+        println!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
+        println!("// ==== {} (generated) ====\n{}", fragment.display(), program.fragment.glsl);
+    }
+    Ok(())
+}
+
 /// `shader check scene.glib`: checks the shaders of each of the scene's
 /// programs that are the user's GLSL, as `shader check a.vert a.frag` would.
 fn check_scene(path: &Path, glsl: bool) -> Result<()> {
@@ -62,12 +74,7 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
     for program in &scene.programs {
         let shadelab_scene::ProgramSource::Glsl { vertex, fragment } = &program.source else { continue };
         println!("== program {} (line {}): {} + {}", program.name, program.line, vertex.display(), fragment.display());
-        let compiled = load(vertex, fragment)?;
-        print!("{}", report(vertex, fragment, &compiled.reflection));
-        if glsl {
-            println!("\n// ==== {} (generated) ====\n{}", vertex.display(), compiled.vertex.glsl);
-            println!("// ==== {} (generated) ====\n{}", fragment.display(), compiled.fragment.glsl);
-        }
+        check_pair(vertex, fragment, glsl)?;
         checked += 1;
     }
     if checked == 0 {
@@ -80,15 +87,7 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
 pub fn run(args: Args) -> Result<()> {
     match args.command {
         Command::Check { vertex, fragment: None, glsl } => check_scene(&vertex, glsl),
-        Command::Check { vertex, fragment: Some(fragment), glsl } => {
-            let program = load(&vertex, &fragment)?;
-            print!("{}", report(&vertex, &fragment, &program.reflection));
-            if glsl {
-                println!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
-                println!("// ==== {} (generated) ====\n{}", fragment.display(), program.fragment.glsl);
-            }
-            Ok(())
-        }
+        Command::Check { vertex, fragment: Some(fragment), glsl } => check_pair(&vertex, &fragment, glsl),
         Command::Export { wgsl, vertex, fragment, output } => {
             if !wgsl {
                 bail!("say which format to export: --wgsl");

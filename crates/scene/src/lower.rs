@@ -84,7 +84,8 @@ pub(crate) struct Lowerer<'a> {
     vertex: Option<Result<PathBuf, ()>>,
     fragment: Option<Result<PathBuf, ()>>,
     mode: Mode,
-    current: Option<usize>,
+    /// The program shapes are drawn with now.
+    pub(crate) current: Option<usize>,
     pub(crate) shapes: ShapeCache,
     counts: HashMap<&'static str, usize>,
     light_counts: HashMap<usize, usize>,
@@ -345,11 +346,6 @@ impl<'a> Lowerer<'a> {
             | Op::Hair => self.shape(cmd),
             Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt => {}
         }
-    }
-
-    /// The program shapes are drawn with now.
-    pub(crate) fn current_program(&self) -> Option<usize> {
-        self.current
     }
 
     fn not_yet(&mut self, cmd: &Command, reason: &str) {

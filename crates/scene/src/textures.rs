@@ -393,7 +393,7 @@ impl Lowerer<'_> {
     /// The texture unit the current built-in program textures a shape
     /// with, or `None`; an error when the shape is drawn into that unit.
     pub(crate) fn builtin_texture(&mut self, cmd: &Command) -> Option<u32> {
-        let program = self.scene.programs.get(self.current_program()?)?;
+        let program = self.scene.programs.get(self.current?)?;
         if !matches!(program.source, ProgramSource::Builtin(_)) {
             return None;
         }
