@@ -397,6 +397,166 @@ impl Renderer {
         Ok(())
     }
 
+    /// The draw of object `index` of `scene` in a pass with `projection`
+    /// and `viewport`: its program, pipeline, buffers and bind group
+    /// (`None` for a mesh with no triangles). A program's user block is
+    /// made once, in `user_blocks`, and shared by its objects.
+    fn prepare_draw(
+        &mut self,
+        scene: &Scene,
+        index: usize,
+        rotation: Rotation,
+        projection: glam::Mat4,
+        viewport: UVec2,
+        user_blocks: &mut [Option<UserBlock>],
+    ) -> Result<Option<Draw>, GpuError> {
+        let object = &scene.objects[index];
+        if object.lights.len() > MAX_LIGHTS {
+            return Err(GpuError::TooManyLights {
+                object: object.label.clone(),
+                count: object.lights.len(),
+                max: MAX_LIGHTS,
+            });
+        }
+        let (key, rules, name) = program_of(scene, object)?;
+        let is_user = matches!(key, ProgramKey::Glsl { .. });
+        let program = self.program(key, &name)?;
+        let layout = if object.wireframe { Layout::Corners } else { Layout::Indexed { rotation } };
+        let mesh = self.mesh(&object.mesh, layout)?;
+        if mesh.triangle_count() == 0 {
+            return Ok(None);
+        }
+        let compiled = &self.programs[program];
+        let attributes: Vec<(AttributeKind, AttributeSource)> = {
+            let mut kinds: Vec<AttributeKind> = compiled.reflection.attributes.iter().map(|a| a.kind).collect();
+            kinds.sort_by_key(|k| k.location());
+            kinds.dedup();
+            kinds
+                .into_iter()
+                .map(|k| {
+                    (k, if mesh.attribute(k).is_some() { AttributeSource::Mesh } else { AttributeSource::Constant })
+                })
+                .collect()
+        };
+        if let Some(&(AttributeKind::Barycentric, AttributeSource::Constant)) =
+            attributes.iter().find(|a| a.0 == AttributeKind::Barycentric)
+        {
+            return Err(GpuError::Unsupported {
+                program: name,
+                message: "`aBarycentric` exists only for wireframe objects (WireTeapot)".to_string(),
+            });
+        }
+        let pipeline =
+            self.pipelines.get(&self.gpu, compiled, &PipelineKey { program, attributes: attributes.clone() })?;
+        let device = &self.gpu.device;
+        let scene_program = object.program.filter(|_| is_user || compiled.reflection.uniform_block_size > 0);
+        let user_buffer = match (scene_program, compiled.reflection.uniform_block_size) {
+            (_, 0) => None,
+            (None, size) => Some(device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("ShadelabUniforms (unset)"),
+                size: u64::from(size.max(16)),
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })),
+            (Some(p), size) => {
+                let slot = &mut user_blocks[p];
+                if slot.as_ref().is_none_or(|b| b.program != program) {
+                    *slot = Some(UserBlock {
+                        program,
+                        buffer: device.create_buffer(&wgpu::BufferDescriptor {
+                            label: Some("ShadelabUniforms"),
+                            size: u64::from(size.max(16)),
+                            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                            mapped_at_creation: false,
+                        }),
+                    });
+                }
+                slot.as_ref().map(|b| b.buffer.clone())
+            }
+        };
+        // The textures its sampler uniforms read: a user program's by
+        // glman's rules, a built-in's `uTexUnit` the object's texture
+        // (lowering checked it) or a white texel.
+        let mut views = Vec::new();
+        for sampler in &compiled.reflection.samplers {
+            let view = match object.program.filter(|_| is_user) {
+                Some(p) => self.textures.view_for(&self.gpu, scene, &scene.programs[p], sampler, object.target)?,
+                None => match object.texture {
+                    Some(unit) => self
+                        .textures
+                        .view_of_unit(&self.gpu, scene, unit, sampler.kind, &sampler.name, true)
+                        .map_err(|message| GpuError::Unsupported { program: name.clone(), message })?,
+                    None => self.textures.white(&self.gpu)?,
+                },
+            };
+            views.push((sampler.texture_binding, sampler.sampler_binding, view));
+        }
+        let texture_sampler = (!views.is_empty()).then(|| self.textures.sampler(&self.gpu));
+        let compiled = &self.programs[program];
+        let device = &self.gpu.device;
+        let (state, constants, bind_group) = self.gpu.scoped(
+            || format!("the buffers of {}", object.label),
+            || {
+                let state = device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("ShadelabState"),
+                    size: std::mem::size_of::<GpuState>() as u64,
+                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                });
+                let constants = device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("constant attributes"),
+                    size: 32,
+                    usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                    mapped_at_creation: false,
+                });
+                let surface = compiled.uses_surface.then(|| {
+                    device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("ShadelabSurface"),
+                        contents: surface_block(object.mesh.surface.as_ref()).as_bytes(),
+                        usage: wgpu::BufferUsages::UNIFORM,
+                    })
+                });
+                let mut entries = vec![wgpu::BindGroupEntry { binding: 0, resource: state.as_entire_binding() }];
+                if let Some(user) = &user_buffer {
+                    entries.push(wgpu::BindGroupEntry { binding: 1, resource: user.as_entire_binding() });
+                }
+                if let Some(surface) = &surface {
+                    entries.push(wgpu::BindGroupEntry { binding: 2, resource: surface.as_entire_binding() });
+                }
+                for (texture, sampler, view) in &views {
+                    entries.push(wgpu::BindGroupEntry {
+                        binding: *texture,
+                        resource: wgpu::BindingResource::TextureView(view),
+                    });
+                    if let Some(s) = &texture_sampler {
+                        entries.push(wgpu::BindGroupEntry {
+                            binding: *sampler,
+                            resource: wgpu::BindingResource::Sampler(s),
+                        });
+                    }
+                }
+                let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some(&object.label),
+                    layout: &compiled.bind_group_layout,
+                    entries: &entries,
+                });
+                (state, constants, bind_group)
+            },
+        )?;
+        Ok(Some(Draw {
+            object: index,
+            rules,
+            pipeline,
+            bind_group,
+            state,
+            constants,
+            mesh,
+            attributes,
+            projection,
+            viewport,
+        }))
+    }
+
     /// Uploads `scene` for drawing at the size and sample count of `options`.
     pub fn prepare(&mut self, scene: &Scene, options: &RenderOptions) -> Result<PreparedScene, GpuError> {
         let image = options.size.unwrap_or(scene.window_size);
@@ -424,7 +584,6 @@ impl Renderer {
         let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();
         let mut draws = Vec::with_capacity(scene.objects.len());
         let mut passes = Vec::new();
-        let mut triangles = 0;
         let mut scene_passes = scene.passes();
         if !scene_passes.iter().any(|p| p.target.is_none()) {
             // The window is cleared even when nothing is drawn into it.
@@ -436,171 +595,12 @@ impl Renderer {
                 None => size,
                 Some(unit) => self.textures.target(unit).expect("prepared above").size,
             };
-            let projection = match scene_pass.target {
-                None => scene.camera.projection_matrix(image.x as f32 / image.y as f32),
-                Some(_) => scene.camera.projection_matrix(viewport.x as f32 / viewport.y as f32),
-            };
+            let projection = scene.camera.projection_matrix(viewport.x as f32 / viewport.y as f32);
             let first_draw = draws.len();
             for index in scene_pass.objects.clone() {
-                let object = &scene.objects[index];
-                if object.lights.len() > MAX_LIGHTS {
-                    return Err(GpuError::TooManyLights {
-                        object: object.label.clone(),
-                        count: object.lights.len(),
-                        max: MAX_LIGHTS,
-                    });
+                if let Some(draw) = self.prepare_draw(scene, index, rotation, projection, viewport, &mut user_blocks)? {
+                    draws.push(draw);
                 }
-                let (key, rules, name) = program_of(scene, object)?;
-                let is_user = matches!(key, ProgramKey::Glsl { .. });
-                let program = self.program(key, &name)?;
-                let layout = if object.wireframe { Layout::Corners } else { Layout::Indexed { rotation } };
-                let mesh = self.mesh(&object.mesh, layout)?;
-                if mesh.triangle_count() == 0 {
-                    continue;
-                }
-                triangles += u64::from(mesh.triangle_count());
-                let compiled = &self.programs[program];
-                let attributes: Vec<(AttributeKind, AttributeSource)> = {
-                    let mut kinds: Vec<AttributeKind> = compiled.reflection.attributes.iter().map(|a| a.kind).collect();
-                    kinds.sort_by_key(|k| k.location());
-                    kinds.dedup();
-                    kinds
-                        .into_iter()
-                        .map(|k| {
-                            (
-                                k,
-                                if mesh.attribute(k).is_some() {
-                                    AttributeSource::Mesh
-                                } else {
-                                    AttributeSource::Constant
-                                },
-                            )
-                        })
-                        .collect()
-                };
-                if let Some(&(AttributeKind::Barycentric, AttributeSource::Constant)) =
-                    attributes.iter().find(|a| a.0 == AttributeKind::Barycentric)
-                {
-                    return Err(GpuError::Unsupported {
-                        program: name,
-                        message: "`aBarycentric` exists only for wireframe objects (WireTeapot)".to_string(),
-                    });
-                }
-                let pipeline = self.pipelines.get(
-                    &self.gpu,
-                    compiled,
-                    &PipelineKey { program, attributes: attributes.clone() },
-                )?;
-                let device = &self.gpu.device;
-                let scene_program = object.program.filter(|_| is_user || compiled.reflection.uniform_block_size > 0);
-                let user_buffer = match (scene_program, compiled.reflection.uniform_block_size) {
-                    (_, 0) => None,
-                    (None, size) => Some(device.create_buffer(&wgpu::BufferDescriptor {
-                        label: Some("ShadelabUniforms (unset)"),
-                        size: u64::from(size.max(16)),
-                        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                        mapped_at_creation: false,
-                    })),
-                    (Some(p), size) => {
-                        let slot = &mut user_blocks[p];
-                        if slot.as_ref().is_none_or(|b| b.program != program) {
-                            *slot = Some(UserBlock {
-                                program,
-                                buffer: device.create_buffer(&wgpu::BufferDescriptor {
-                                    label: Some("ShadelabUniforms"),
-                                    size: u64::from(size.max(16)),
-                                    usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                                    mapped_at_creation: false,
-                                }),
-                            });
-                        }
-                        slot.as_ref().map(|b| b.buffer.clone())
-                    }
-                };
-                // The textures its sampler uniforms read: a user program's by
-                // glman's rules, a built-in's `uTexUnit` the object's texture
-                // (lowering checked it) or a white texel.
-                let mut views = Vec::new();
-                for sampler in &compiled.reflection.samplers {
-                    let view = match object.program.filter(|_| is_user) {
-                        Some(p) => {
-                            self.textures.view_for(&self.gpu, scene, &scene.programs[p], sampler, object.target)?
-                        }
-                        None => match object.texture {
-                            Some(unit) => self
-                                .textures
-                                .view_of_unit(&self.gpu, scene, unit, sampler.kind, &sampler.name, true)
-                                .map_err(|message| GpuError::Unsupported { program: name.clone(), message })?,
-                            None => self.textures.white(&self.gpu)?,
-                        },
-                    };
-                    views.push((sampler.texture_binding, sampler.sampler_binding, view));
-                }
-                let texture_sampler = (!views.is_empty()).then(|| self.textures.sampler(&self.gpu));
-                let compiled = &self.programs[program];
-                let device = &self.gpu.device;
-                let (state, constants, bind_group) = self.gpu.scoped(
-                    || format!("the buffers of {}", object.label),
-                    || {
-                        let state = device.create_buffer(&wgpu::BufferDescriptor {
-                            label: Some("ShadelabState"),
-                            size: std::mem::size_of::<GpuState>() as u64,
-                            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-                            mapped_at_creation: false,
-                        });
-                        let constants = device.create_buffer(&wgpu::BufferDescriptor {
-                            label: Some("constant attributes"),
-                            size: 32,
-                            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
-                            mapped_at_creation: false,
-                        });
-                        let surface = compiled.uses_surface.then(|| {
-                            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                                label: Some("ShadelabSurface"),
-                                contents: surface_block(object.mesh.surface.as_ref()).as_bytes(),
-                                usage: wgpu::BufferUsages::UNIFORM,
-                            })
-                        });
-                        let mut entries =
-                            vec![wgpu::BindGroupEntry { binding: 0, resource: state.as_entire_binding() }];
-                        if let Some(user) = &user_buffer {
-                            entries.push(wgpu::BindGroupEntry { binding: 1, resource: user.as_entire_binding() });
-                        }
-                        if let Some(surface) = &surface {
-                            entries.push(wgpu::BindGroupEntry { binding: 2, resource: surface.as_entire_binding() });
-                        }
-                        for (texture, sampler, view) in &views {
-                            entries.push(wgpu::BindGroupEntry {
-                                binding: *texture,
-                                resource: wgpu::BindingResource::TextureView(view),
-                            });
-                            if let Some(s) = &texture_sampler {
-                                entries.push(wgpu::BindGroupEntry {
-                                    binding: *sampler,
-                                    resource: wgpu::BindingResource::Sampler(s),
-                                });
-                            }
-                        }
-                        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                            label: Some(&object.label),
-                            layout: &compiled.bind_group_layout,
-                            entries: &entries,
-                        });
-                        (state, constants, bind_group)
-                    },
-                )?;
-                draws.push(Draw {
-                    object: index,
-                    rules,
-                    pipeline,
-                    bind_group,
-                    state,
-                    constants,
-                    mesh,
-                    attributes,
-                    projection,
-                    viewport,
-                });
             }
             passes.push(PreparedPass {
                 target: scene_pass.target,
@@ -614,9 +614,9 @@ impl Renderer {
             factor,
             passes,
             clear: wgpu::Color { r: background[0], g: background[1], b: background[2], a: background[3] },
+            triangles: draws.iter().map(|d| u64::from(d.mesh.triangle_count())).sum(),
             draws,
             user_blocks,
-            triangles,
         };
         self.ensure_target(size)?;
         self.update(&prepared, scene)?;

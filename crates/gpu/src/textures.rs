@@ -283,8 +283,8 @@ impl Textures {
     /// `uTexUnit` samples when its `Program` line names no texture, so
     /// `GL_MODULATE` leaves the colour as it is.
     pub fn white(&mut self, gpu: &Gpu) -> Result<wgpu::TextureView, GpuError> {
-        let white = Sampled::new(TextureKind::D2, 1, 1, 1, &[255; 4]);
-        self.upload(gpu, Key::White, &white, None, SamplerKind::D2, "a white texel".to_string())
+        let white = |_: &Key| (Sampled::new(TextureKind::D2, 1, 1, 1, &[255; 4]), None);
+        self.upload(gpu, Key::White, SamplerKind::D2, "a white texel".to_string(), white)
     }
 
     /// Makes one render target per `RenderToTexture` unit of `scene` (at
@@ -367,11 +367,8 @@ impl Textures {
             };
             return Err(format!("`{want} {name}` reads texture unit {unit}, which holds {has}"));
         }
-        if let Some((_, view)) = self.cache.get(&key) {
-            return Ok(view.clone());
-        }
         // Laid out and mipmapped as the CPU renderer samples it (shadelab_raster::texture).
-        let (sampled, held) = match &key {
+        let make = |key: &Key| match key {
             Key::Noise2(n) => (Sampled::new(TextureKind::D2, *n, *n, 1, &noise::noise2(*n).rgba), None),
             Key::Noise3(n) => (Sampled::new(TextureKind::D3, *n, *n, *n, &noise::noise3(*n).rgba), None),
             // The file's image, or its empty texture.
@@ -380,23 +377,25 @@ impl Textures {
                 (Sampled::from_scene(t), t.rgba.clone())
             }
         };
-        self.upload(gpu, key, &sampled, held, dims, format!("texture unit {unit}")).map_err(|e| e.to_string())
+        self.upload(gpu, key, dims, format!("texture unit {unit}"), make).map_err(|e| e.to_string())
     }
 
-    /// Uploads `sampled` (every layer and level) as a texture a sampler of
-    /// `dims` reads, caches its view under `key` and returns it.
+    /// The view cached under `key`, or the texels `make` lays out (and the
+    /// scene's image they come from, held so its address stays the key)
+    /// uploaded, every layer and level, as a texture a sampler of `dims`
+    /// reads.
     fn upload(
         &mut self,
         gpu: &Gpu,
         key: Key,
-        sampled: &Sampled,
-        held: Option<Arc<[u8]>>,
         dims: SamplerKind,
         label: String,
+        make: impl FnOnce(&Key) -> (Sampled, Option<Arc<[u8]>>),
     ) -> Result<wgpu::TextureView, GpuError> {
         if let Some((_, view)) = self.cache.get(&key) {
             return Ok(view.clone());
         }
+        let (sampled, held) = make(&key);
         let (width, height, depth) = sampled.size();
         let depth = if dims == SamplerKind::Cube { 6 } else { depth };
         let dimension = match dims {
