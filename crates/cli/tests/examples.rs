@@ -21,13 +21,7 @@ fn workspace() -> PathBuf {
 }
 
 fn examples() -> Vec<PathBuf> {
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(workspace().join("examples"))
-        .expect("examples/ exists")
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "glib"))
-        .collect();
-    paths.sort();
-    paths
+    shadelab_scene::glib_files(workspace().join("examples")).expect("examples/ exists")
 }
 
 /// The scene's window size scaled so its long side is `LONG_SIDE`.

@@ -1261,38 +1261,24 @@ fn link(v: &Scan, f: &Scan) -> Result<Link, Error> {
         let input = inputs.iter().find(|i| i.name == out.name);
         let mut mode = out.interp;
         if let Some(input) = input {
-            if input.ty != out.ty {
+            // The fragment shader's declaration disagrees with the vertex shader's.
+            let mismatch = |here: &str, there: &str| {
                 let (line, col, _) = lex::line_col(&v.source.text, out.at);
-                return Err(Error::at(
-                    f.source,
-                    input.at,
-                    format!(
-                        "varying `{}` is `{}` here but `{}` in the vertex shader ({}:{line}:{col})",
-                        input.name,
-                        input.ty,
-                        out.ty,
-                        v.source.path.display()
-                    ),
-                ));
+                let path = v.source.path.display();
+                let message = format!(
+                    "varying `{}` is `{here}` here but `{there}` in the vertex shader ({path}:{line}:{col})",
+                    input.name
+                );
+                Error::at(f.source, input.at, message)
+            };
+            if input.ty != out.ty {
+                return Err(mismatch(&input.ty, &out.ty));
             }
             mode = match (out.interp, input.interp) {
                 (a, Interp::Default) => a,
                 (Interp::Default, b) => b,
                 (a, b) if a == b => a,
-                (a, b) => {
-                    let (line, col, _) = lex::line_col(&v.source.text, out.at);
-                    return Err(Error::at(
-                        f.source,
-                        input.at,
-                        format!(
-                            "varying `{}` is `{}` here but `{}` in the vertex shader ({}:{line}:{col})",
-                            input.name,
-                            interp_word(b).trim(),
-                            interp_word(a).trim(),
-                            v.source.path.display()
-                        ),
-                    ));
-                }
+                (a, b) => return Err(mismatch(interp_word(b).trim(), interp_word(a).trim())),
             };
         }
         if is_integer(&out.ty) {

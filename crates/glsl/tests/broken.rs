@@ -66,13 +66,7 @@ fn broken_pairs_fail_where_they_are_broken() {
 
 #[test]
 fn every_broken_pair_has_a_case() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/broken");
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| e.ok()?.path().file_stem()?.to_str().map(String::from))
-        .collect();
-    names.sort();
-    names.dedup();
+    let names = common::pair_names("broken");
     let cases: Vec<&str> = CASES.iter().map(|c| c.0).collect();
     assert_eq!(names, cases);
 }

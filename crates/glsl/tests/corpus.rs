@@ -241,13 +241,7 @@ fn portability_idioms() {
 
 #[test]
 fn every_corpus_pair_is_tested() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/corpus");
-    let mut names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .filter_map(|e| e.ok()?.path().file_stem()?.to_str().map(String::from))
-        .collect();
-    names.sort();
-    names.dedup();
+    let names = common::pair_names("corpus");
     let tested = [
         "chapter-anisotropic",
         "chapter-flat",

@@ -56,12 +56,7 @@ fn roughness(image: &Image) -> (f64, usize) {
 #[test]
 fn every_course_scene_renders_on_the_gpu() {
     let Some(mut renderer) = common::renderer("every_course_scene_renders_on_the_gpu") else { return };
-    let mut scenes: Vec<_> = std::fs::read_dir(course())
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "glib"))
-        .collect();
-    scenes.sort();
+    let scenes = shadelab_scene::glib_files(course()).unwrap();
     assert!(scenes.len() >= 5, "{scenes:?}");
     for path in scenes {
         let name = path.file_name().unwrap().to_string_lossy().to_string();

@@ -68,4 +68,17 @@ pub use scene::{
 };
 pub use shapes::{DEFAULT_TEAPOT_GRANULARITY, DEFAULT_WIRE_TEAPOT_GRANULARITY, MAX_TRIANGLES};
 pub use source::{Position, Source, Span};
+
+/// The GLIB scene files (`*.glib`) directly in `dir`, sorted by path.
+pub fn glib_files(dir: impl AsRef<std::path::Path>) -> std::io::Result<Vec<std::path::PathBuf>> {
+    let mut paths = Vec::new();
+    for entry in std::fs::read_dir(dir)? {
+        let path = entry?.path();
+        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("glib")) {
+            paths.push(path);
+        }
+    }
+    paths.sort();
+    Ok(paths)
+}
 pub use textures::{MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, TEXTURE_UNIFORM, read_raw, read_raw3d};

@@ -257,11 +257,7 @@ fn on_the_gpu_the_viewer_animates_timer() {
 fn every_example_opens_and_renders_in_the_viewer() {
     let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
     let mut opened = 0;
-    for entry in std::fs::read_dir(examples).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_none_or(|e| e != "glib") {
-            continue;
-        }
+    for path in shadelab_scene::glib_files(examples).unwrap() {
         let viewer = Viewer::new(Session::open(&path, &[]).unwrap(), Backend::Cpu, None);
         let mut harness = Harness::builder()
             .with_size(egui::Vec2::new(640.0, 400.0))

@@ -16,6 +16,18 @@ pub fn pair(dir: &str, name: &str) -> (Source, Source) {
     (read("vert"), read("frag"))
 }
 
+/// The names of the shader pairs in `tests/<dir>` (file stems, each once, sorted).
+pub fn pair_names(dir: &str) -> Vec<String> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests").join(dir);
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok()?.path().file_stem()?.to_str().map(String::from))
+        .collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
 /// Translates a pair, panicking with the rendered error.
 pub fn translate(dir: &str, name: &str) -> Program {
     let (v, f) = pair(dir, name);
