@@ -21,6 +21,11 @@ fn shadelab(args: &[&str]) -> Output {
         .unwrap()
 }
 
+/// `shadelab render SCENE -o OUT` with more arguments.
+fn render(scene: &str, out: &Path, more: &[&str]) -> Output {
+    shadelab(&[&["render", scene, "-o", out.to_str().unwrap()], more].concat())
+}
+
 fn out_dir() -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli-gpu");
     std::fs::create_dir_all(&dir).unwrap();
@@ -42,16 +47,7 @@ fn render_gpu_writes_the_cpu_renderers_image() {
     }
     let (gpu, cpu) = (out_dir().join("phong-gpu.png"), out_dir().join("phong-cpu.png"));
     for (renderer, path) in [("gpu", &gpu), ("cpu", &cpu)] {
-        let output = shadelab(&[
-            "render",
-            "examples/phong-teapot.glib",
-            "-o",
-            path.to_str().unwrap(),
-            "--size",
-            "128x128",
-            "--renderer",
-            renderer,
-        ]);
+        let output = render("examples/phong-teapot.glib", &path, &["--size", "128x128", "--renderer", renderer]);
         assert!(output.status.success(), "{}", text(&output));
     }
     let (a, b) = (image::open(&gpu).unwrap().to_rgba8(), image::open(&cpu).unwrap().to_rgba8());
@@ -63,16 +59,7 @@ fn render_gpu_writes_the_cpu_renderers_image() {
 #[test]
 fn auto_says_which_renderer_it_used() {
     let path = out_dir().join("auto.png");
-    let output = shadelab(&[
-        "render",
-        "examples/flat-teapot.glib",
-        "-o",
-        path.to_str().unwrap(),
-        "--size",
-        "64x64",
-        "--renderer",
-        "auto",
-    ]);
+    let output = render("examples/flat-teapot.glib", &path, &["--size", "64x64", "--renderer", "auto"]);
     assert!(output.status.success(), "{}", text(&output));
     let said = text(&output);
     assert!(said.contains("GPU renderer") || said.contains("CPU renderer"), "{said}");
@@ -88,10 +75,9 @@ fn user_glsl_with_sliders_renders_and_follows_set() {
     }
     let glib = "crates/cli/tests/data/ovals.glib";
     let (plain, set) = (out_dir().join("ovals.png"), out_dir().join("ovals-set.png"));
-    let output = shadelab(&["render", glib, "-o", plain.to_str().unwrap(), "--size", "96x96", "--renderer", "gpu"]);
+    let output = render(glib, &plain, &["--size", "96x96", "--renderer", "gpu"]);
     assert!(output.status.success(), "{}", text(&output));
-    let args = ["render", glib, "-o", set.to_str().unwrap(), "--size", "96x96", "--renderer", "gpu"];
-    let output = shadelab(&[&args[..], &["--set", "uColor=0,1,0,1"]].concat());
+    let output = render(glib, &set, &["--size", "96x96", "--renderer", "gpu", "--set", "uColor=0,1,0,1"]);
     assert!(output.status.success(), "{}", text(&output));
     // ovals.frag: gl_FragColor = uColor * vST.s, so the sphere's centre is
     // orange, and green once uColor is.
@@ -99,7 +85,7 @@ fn user_glsl_with_sliders_renders_and_follows_set() {
     assert!(a[0] > 60 && a[1] > 20 && a[1] < a[0] && a[2] == 0, "{a:?}");
     assert!(b[0] == 0 && b[1] > 60 && b[2] == 0, "{b:?}");
     // The CPU renderer refuses the user's GLSL and says to use the GPU.
-    let output = shadelab(&["render", glib, "-o", plain.to_str().unwrap(), "--renderer", "cpu"]);
+    let output = render(glib, &plain, &["--renderer", "cpu"]);
     assert!(!output.status.success() && text(&output).contains("use the GPU renderer"), "{}", text(&output));
 }
 
@@ -112,32 +98,13 @@ fn adapters_are_listed_and_chosen() {
     assert!(output.status.success(), "{}", text(&output));
     assert!(String::from_utf8_lossy(&output.stdout).starts_with("0: "), "{}", text(&output));
     let path = out_dir().join("adapter0.png");
-    let output = shadelab(&[
-        "render",
-        "examples/flat-teapot.glib",
-        "-o",
-        path.to_str().unwrap(),
-        "--size",
-        "32x32",
-        "--renderer",
-        "gpu",
-        "--adapter",
-        "0",
-    ]);
+    let output =
+        render("examples/flat-teapot.glib", &path, &["--size", "32x32", "--renderer", "gpu", "--adapter", "0"]);
     assert!(output.status.success(), "{}", text(&output));
-    let output = shadelab(&[
-        "render",
-        "examples/flat-teapot.glib",
-        "-o",
-        path.to_str().unwrap(),
-        "--renderer",
-        "gpu",
-        "--adapter",
-        "no-such-gpu",
-    ]);
+    let output = render("examples/flat-teapot.glib", &path, &["--renderer", "gpu", "--adapter", "no-such-gpu"]);
     assert!(!output.status.success());
     assert!(text(&output).contains("no adapter matches `no-such-gpu`; the adapters are:"), "{}", text(&output));
-    let output = shadelab(&["render", "examples/flat-teapot.glib", "-o", path.to_str().unwrap(), "--adapter", "0"]);
+    let output = render("examples/flat-teapot.glib", &path, &["--adapter", "0"]);
     assert!(!output.status.success() && text(&output).contains("--adapter chooses a GPU adapter"), "{}", text(&output));
 }
 
@@ -169,22 +136,22 @@ fn render_gpu_takes_the_timer_from_set_and_shows_a_texture() {
         return;
     }
     let data = "crates/gpu/tests/data/textures";
-    let render = |scene: &str, name: &str, set: &[&str]| {
+    let render_66 = |scene: &str, name: &str, set: &[&str]| {
         let path = out_dir().join(name);
-        let mut args = vec!["render", scene, "-o", path.to_str().unwrap(), "--size", "66x66", "--renderer", "gpu"];
+        let mut args = vec!["--size", "66x66", "--renderer", "gpu"];
         for s in set {
             args.extend(["--set", s]);
         }
-        let output = shadelab(&args);
+        let output = render(scene, &path, &args);
         assert!(output.status.success(), "{}", text(&output));
         path
     };
     // glman's Timer: 0 in a still image unless --set gives it.
     let timer = format!("{data}/timer.glib");
-    assert_eq!(pixel(&render(&timer, "timer-0.png", &[]), 33, 33), [0, 0, 255, 255]);
-    assert_eq!(pixel(&render(&timer, "timer-half.png", &["Timer=0.5"]), 33, 33), [128, 0, 128, 255]);
+    assert_eq!(pixel(&render_66(&timer, "timer-0.png", &[]), 33, 33), [0, 0, 255, 255]);
+    assert_eq!(pixel(&render_66(&timer, "timer-half.png", &["Timer=0.5"]), 33, 33), [128, 0, 128, 255]);
     // The 2×2 checker PNG on unit 6: its top-left texel (red) at the top left.
-    let textured = render(&format!("{data}/textured.glib"), "textured.png", &[]);
+    let textured = render_66(&format!("{data}/textured.glib"), "textured.png", &[]);
     assert_eq!(pixel(&textured, 16, 16), [255, 0, 0, 255]);
     assert_eq!(pixel(&textured, 49, 49), [255, 255, 255, 255]);
 }
