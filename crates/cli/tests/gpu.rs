@@ -47,7 +47,7 @@ fn render_gpu_writes_the_cpu_renderers_image() {
     }
     let (gpu, cpu) = (out_dir().join("phong-gpu.png"), out_dir().join("phong-cpu.png"));
     for (renderer, path) in [("gpu", &gpu), ("cpu", &cpu)] {
-        let output = render("examples/phong-teapot.glib", &path, &["--size", "128x128", "--renderer", renderer]);
+        let output = render("examples/phong-teapot.glib", path, &["--size", "128x128", "--renderer", renderer]);
         assert!(output.status.success(), "{}", text(&output));
     }
     let (a, b) = (image::open(&gpu).unwrap().to_rgba8(), image::open(&cpu).unwrap().to_rgba8());
