@@ -90,25 +90,41 @@ pub enum Backend {
 }
 
 /// What decides whether a prepared scene can be reused: the image size, the
-/// programs, and each object's mesh (by identity), program and wireframe flag.
+/// programs (and the texture units the user's GLSL samples), and each
+/// object's mesh (by identity), program, wireframe flag, texture and target
+/// — everything a prepared scene's bind groups and passes are made from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Structure {
     loads: u64,
     size: UVec2,
-    programs: Vec<ProgramSource>,
-    objects: Vec<(usize, Option<usize>, bool)>,
+    /// Each program's source, and for the user's GLSL its integer uniforms
+    /// (a sampler's texture unit is one: another unit needs another bind group).
+    programs: Vec<(ProgramSource, Vec<i32>)>,
+    /// Each object's mesh, program, wireframe, texture unit and target.
+    objects: Vec<(usize, Option<usize>, bool, Option<u32>, Option<u32>)>,
 }
 
 impl Structure {
     fn of(scene: &Scene, size: UVec2, loads: u64) -> Structure {
+        let ints = |p: &shadelab_scene::Program| match p.source {
+            ProgramSource::Glsl { .. } => p
+                .uniforms
+                .iter()
+                .filter_map(|u| match u.value {
+                    UniformValue::Int(i) => Some(i),
+                    _ => None,
+                })
+                .collect(),
+            ProgramSource::Builtin(_) => Vec::new(),
+        };
         Structure {
             loads,
             size,
-            programs: scene.programs.iter().map(|p| p.source.clone()).collect(),
+            programs: scene.programs.iter().map(|p| (p.source.clone(), ints(p))).collect(),
             objects: scene
                 .objects
                 .iter()
-                .map(|o| (std::sync::Arc::as_ptr(&o.mesh) as usize, o.program, o.wireframe))
+                .map(|o| (std::sync::Arc::as_ptr(&o.mesh) as usize, o.program, o.wireframe, o.texture, o.target))
                 .collect(),
         }
     }

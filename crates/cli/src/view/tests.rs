@@ -206,6 +206,32 @@ fn on_the_gpu_a_broken_shader_edit_shows_its_error_and_keeps_the_last_image() {
 }
 
 #[test]
+fn on_the_gpu_another_texture_unit_binds_the_other_texture() {
+    let Some(backend) = gpu_backend("on_the_gpu_another_texture_unit_binds_the_other_texture") else { return };
+    let dir = std::env::temp_dir().join(format!("shadelab-viewer-units-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, rgb) in [("red.png", [255, 0, 0]), ("green.png", [0, 255, 0])] {
+        image::RgbaImage::from_pixel(2, 2, image::Rgba([rgb[0], rgb[1], rgb[2], 255])).save(dir.join(name)).unwrap();
+    }
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nLightModel  ambient {1 1 1}\n\
+                Light 0  ambient {0 0 0}  diffuse {0 0 0}  specular {0 0 0}\n\
+                Material  ambient {1 1 1}  diffuse {0 0 0}  specular {0 0 0}\n\
+                Texture2D 5 red.png\nTexture2D 6 green.png\nBuiltin phong\nProgram P  uTexUnit 5\nQuadXY 0 1\n";
+    std::fs::write(dir.join("units.glib"), glib).unwrap();
+    let mut harness = gpu_harness(&dir.join("units.glib"), backend);
+    assert!(harness.state().render_error.is_none(), "{:?}", harness.state().render_error);
+    let centre = |rgba: &[u8]| {
+        let i = rgba.len() / 2 + 4 * 10;
+        [rgba[i], rgba[i + 1], rgba[i + 2]]
+    };
+    assert_eq!(centre(&image(&harness)), [255, 0, 0]);
+    harness.state_mut().session.set("uTexUnit", OverrideValue::Number(6.0)).unwrap();
+    harness.run();
+    assert!(harness.state().render_error.is_none(), "{:?}", harness.state().render_error);
+    assert_eq!(centre(&image(&harness)), [0, 255, 0], "the old texture stayed bound");
+}
+
+#[test]
 fn dragging_the_image_turns_the_teapot() {
     let path = copy_example("phong-teapot.glib", "trackball");
     let mut harness = harness(&path);
