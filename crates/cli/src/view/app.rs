@@ -100,9 +100,12 @@ pub struct Structure {
     /// Each program's source, and for the user's GLSL its integer uniforms
     /// (a sampler's texture unit is one: another unit needs another bind group).
     programs: Vec<(ProgramSource, Vec<i32>)>,
-    /// Each object's mesh, program, wireframe, texture unit and target.
-    objects: Vec<(usize, Option<usize>, bool, Option<u32>, Option<u32>)>,
+    objects: Vec<ObjectStructure>,
 }
+
+/// An object's mesh (by address), program, wireframe flag, texture unit and
+/// target.
+type ObjectStructure = (usize, Option<usize>, bool, Option<u32>, Option<u32>);
 
 impl Structure {
     fn of(scene: &Scene, size: UVec2, loads: u64) -> Structure {
