@@ -18,10 +18,11 @@ fn quadrant_texels() -> Vec<u8> {
     (0..16).flat_map(|i| QUADRANTS[(i / 8) * 2 + (i % 4) / 2]).collect()
 }
 
-/// A folder with `q.png`, `q.bmp` (24-bit) and `v.tex`, a raw 2×2×2
-/// texture whose texel (x, y, z) is `(40x + 1, 40y + 2, 40z + 3, 255)`.
-fn data() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("raster-textures");
+/// A folder of the test's own (tests run at once, and one test's writes must
+/// not meet another's reads) with `q.png`, `q.bmp` (24-bit) and `v.tex`, a
+/// raw 2×2×2 texture whose texel (x, y, z) is `(40x + 1, 40y + 2, 40z + 3, 255)`.
+fn data(test: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("raster-textures").join(test);
     std::fs::create_dir_all(&dir).unwrap();
     for name in ["q.png", "q.bmp"] {
         image::save_buffer(dir.join(name), &quadrant_texels(), 4, 4, image::ColorType::Rgb8).unwrap();
@@ -50,7 +51,7 @@ fn rgba(c: [u8; 3]) -> Vec4 {
 
 #[test]
 fn a_png_a_bmp_and_a_raw_3d_texture_sample_to_their_texels() {
-    let dir = data();
+    let dir = data("sample");
     let scene = scene(&dir, "Texture2D 6 q.png\nTexture2D 7 q.bmp\nTexture3D 8 v.tex");
     let glman = SamplerState::GLMAN;
     for unit in [6, 7] {
@@ -88,7 +89,7 @@ const UNLIT_QUAD: &str = "Ortho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nLightMode
 
 #[test]
 fn a_textured_built_in_shows_each_texel_the_right_way_up() {
-    let dir = data();
+    let dir = data("built-in");
     for (builtin, unit) in [("phong", 6), ("smooth", 7), ("flat", 6), ("fixedfunction", 7)] {
         let body = format!(
             "WindowSize 64 64\nTexture2D 6 q.png\nTexture2D 7 q.bmp\n{UNLIT_QUAD}\
@@ -109,7 +110,7 @@ fn a_textured_built_in_shows_each_texel_the_right_way_up() {
 
 #[test]
 fn a_first_pass_textures_the_second() {
-    let dir = data();
+    let dir = data("two-pass");
     // Pass 1 draws the PNG, textured on the unlit quad, into unit 5; pass 2
     // draws unit 5 on the same quad: the window shows the PNG again.
     let body = format!(
