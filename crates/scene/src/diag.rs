@@ -209,6 +209,9 @@ struct Inner {
     span: Option<Span>,
     source: Option<NamedSource<Arc<str>>>,
     source_text: Option<Arc<str>>,
+    /// Where the value at fault came from when not from the file (a
+    /// `--set` item), said after the message.
+    note: Option<String>,
     related: Vec<Error>,
 }
 
@@ -223,6 +226,7 @@ impl Error {
             span: Some(span),
             source: Some(NamedSource::new(source.path().display().to_string(), text.clone())),
             source_text: Some(text),
+            note: None,
             related: Vec::new(),
         }))
     }
@@ -236,6 +240,7 @@ impl Error {
             span: None,
             source: None,
             source_text: None,
+            note: None,
             related: Vec::new(),
         }))
     }
@@ -249,6 +254,7 @@ impl Error {
             span: None,
             source: None,
             source_text: None,
+            note: None,
             related: Vec::new(),
         }))
     }
@@ -279,6 +285,18 @@ impl Error {
 
     pub(crate) fn kind_mut(&mut self) -> &mut ErrorKind {
         &mut self.0.kind
+    }
+
+    /// Says that the value at the error's place was set by the override
+    /// `text` (a `--set` item, or a viewer's slider), not written in the
+    /// file: the caret points at the file's value, which it replaced.
+    pub(crate) fn set_by_override(&mut self, text: &str) {
+        self.0.note = Some(format!("`{text}` was set in place of the file's value"));
+    }
+
+    /// Where the value at fault came from, when not from the file.
+    pub fn note(&self) -> Option<&str> {
+        self.0.note.as_deref()
     }
 
     /// The file concerned, if any.
@@ -333,6 +351,9 @@ impl Error {
             out.push_str(": ");
         }
         out.push_str(&self.0.kind.to_string());
+        if let Some(note) = &self.0.note {
+            out.push_str(&format!(" ({note})"));
+        }
         out
     }
 
@@ -384,7 +405,8 @@ impl miette::Diagnostic for Error {
 
     fn labels(&self) -> Option<Box<dyn Iterator<Item = LabeledSpan> + '_>> {
         let span = self.0.span?;
-        Some(Box::new(std::iter::once(LabeledSpan::new_primary_with_span(Some("here".to_string()), span))))
+        let label = if self.0.note.is_some() { "replaced" } else { "here" };
+        Some(Box::new(std::iter::once(LabeledSpan::new_primary_with_span(Some(label.to_string()), span))))
     }
 
     fn related<'a>(&'a self) -> Option<Box<dyn Iterator<Item = &'a dyn miette::Diagnostic> + 'a>> {

@@ -23,6 +23,20 @@ pub enum OverrideValue {
     Bool(bool),
 }
 
+impl std::fmt::Display for OverrideValue {
+    /// As typed on the command line: `0.5`, `1,0.5,0`, `true`.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            OverrideValue::Number(x) => write!(f, "{x}"),
+            OverrideValue::Numbers(n) => {
+                let parts: Vec<String> = n.iter().map(f32::to_string).collect();
+                f.write_str(&parts.join(","))
+            }
+            OverrideValue::Bool(b) => write!(f, "{b}"),
+        }
+    }
+}
+
 /// One `name=value` item.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Override {
@@ -116,7 +130,7 @@ impl Overrides {
     /// Adds `name = value`.
     pub fn set(&mut self, name: impl Into<String>, value: OverrideValue) {
         let name = name.into();
-        let text = format!("{name}=…");
+        let text = format!("{name}={value}");
         self.items.push(Override { name, value, text });
     }
 

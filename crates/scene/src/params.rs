@@ -41,6 +41,9 @@ pub(crate) struct Params<'a> {
     source: &'a Source,
     pub list: Vec<Parameter>,
     overrides: Vec<(Override, bool)>,
+    /// The file's values that an override replaced: their span and the
+    /// `--set` item, so that an error about one can say where it came from.
+    replaced: Vec<(Span, String)>,
     pub errors: Vec<Error>,
 }
 
@@ -55,6 +58,7 @@ impl<'a> Params<'a> {
             source,
             list: Vec::new(),
             overrides: overrides.iter().map(|o| (o.clone(), false)).collect(),
+            replaced: Vec::new(),
             errors: Vec::new(),
         }
     }
@@ -86,7 +90,10 @@ impl<'a> Params<'a> {
     ) -> UniformValue {
         let value = match self.take_override(&name, &aliases, uniform) {
             Some(o) => match coerce(&o.value, &written, lengths) {
-                Ok(v) => v,
+                Ok(v) => {
+                    self.replaced.push((span, o.text.clone()));
+                    v
+                }
                 Err(message) => {
                     self.errors.push(Error::new(ErrorKind::BadOverride {
                         text: o.text.clone(),
@@ -221,8 +228,16 @@ impl<'a> Params<'a> {
         values
     }
 
-    /// Errors for overrides that named nothing, listing every name.
+    /// Errors for overrides that named nothing, listing every name; errors
+    /// at a value an override replaced say so.
     pub fn finish(&mut self) {
+        for error in &mut self.errors {
+            let Some(at) = error.span() else { continue };
+            let by = self.replaced.iter().find(|(span, _)| span.start <= at.start && at.end <= span.end);
+            if let Some((_, text)) = by {
+                error.set_by_override(text);
+            }
+        }
         let mut known: Vec<String> = self.list.iter().map(|p| p.name.clone()).collect();
         // glman's built-in `Timer` can always be set (`--set Timer=0.5`).
         known.push(crate::scene::TIMER_UNIFORM.to_string());

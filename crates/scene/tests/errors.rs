@@ -240,3 +240,25 @@ fn override_errors() {
     assert_eq!(all.count(), 2);
     assert!(Overrides::parse(["uKa=NaN"]).is_err());
 }
+
+#[test]
+fn an_error_at_a_value_set_from_the_command_line_says_so() {
+    let text = glib("Builtin phong\nProgram P\nTeapot <1 8 64>\nSphere 1 <3 12 40> 12\n");
+    let e = lower_set(&text, &["teapot1.granularity=6.5"]).unwrap_err();
+    // The caret is under the file's 8, which --set replaced.
+    assert_eq!((e.line(), e.column()), (4, 11));
+    assert_eq!(e.note(), Some("`teapot1.granularity=6.5` was set in place of the file's value"));
+    assert!(
+        e.to_string().ends_with(
+            "Teapot granularity must be a whole number, found 6.5 \
+             (`teapot1.granularity=6.5` was set in place of the file's value)"
+        ),
+        "{e}"
+    );
+    // The file's own bad values, and values no override touched, say nothing of --set.
+    let e = lower_set(&glib("Builtin phong\nProgram P\nTeapot <1 8.5 64>\n"), &[]).unwrap_err();
+    assert_eq!(e.note(), None, "{e}");
+    let e = lower_set(&text, &["sphere1.slices=2.5"]).unwrap_err();
+    assert!(e.to_string().contains("(`sphere1.slices=2.5` was set"), "{e}");
+    assert_eq!(e.line(), 5);
+}
