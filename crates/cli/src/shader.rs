@@ -110,10 +110,21 @@ pub fn run(args: Args) -> Result<()> {
 
 /// Reads and translates a pair; the error, if any, is the translator's
 /// (file:line:col, the line, a caret).
+/// Translates the pair; when it fails and the files' extensions say they
+/// were given the wrong way round, the error says so.
 fn load(vertex: &Path, fragment: &Path) -> Result<Program> {
     let v = Source::read(vertex)?;
     let f = Source::read(fragment)?;
-    Ok(shadelab_glsl::translate(&v, &f)?)
+    shadelab_glsl::translate(&v, &f).map_err(|error| {
+        let stage = |path: &Path| path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+        let swapped = matches!(stage(vertex).as_deref(), Some("frag" | "fs"))
+            && matches!(stage(fragment).as_deref(), Some("vert" | "vs"));
+        if swapped {
+            anyhow::anyhow!("{error}\nhint: the vertex shader comes first: {} {}", fragment.display(), vertex.display())
+        } else {
+            error.into()
+        }
+    })
 }
 
 /// The report `check` prints.

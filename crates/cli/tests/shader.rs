@@ -62,6 +62,22 @@ fn check_reports_errors_at_the_users_line_and_column() {
 }
 
 #[test]
+fn check_hints_at_a_pair_given_the_wrong_way_round() {
+    let out = shadelab(&["shader", "check", "shaders/phong.frag", "shaders/phong.vert"]);
+    assert!(!out.status.success());
+    let stderr = text(&out.stderr);
+    assert!(stderr.contains("hint: the vertex shader comes first: shaders/phong.vert shaders/phong.frag"), "{stderr}");
+    // A pair in the right order that fails gets no such hint.
+    let out = shadelab(&[
+        "shader",
+        "check",
+        "crates/glsl/tests/broken/unknown-variable.vert",
+        "crates/glsl/tests/broken/unknown-variable.frag",
+    ]);
+    assert!(!text(&out.stderr).contains("hint:"), "{}", text(&out.stderr));
+}
+
+#[test]
 fn check_reports_a_missing_file() {
     let out = shadelab(&["shader", "check", "no/such.vert", "shaders/phong.frag"]);
     assert!(!out.status.success());
