@@ -107,3 +107,19 @@ fn supersampling_smooths_edges() {
     // Resolved edge pixels blend face and background colours.
     assert!(distinct(&four) > distinct(&one));
 }
+
+#[test]
+fn big_triangles_lose_their_pool_of_light_to_gouraud() {
+    let scene = Scene::load(workspace().join("examples/big-triangles.glib"), &Overrides::new()).unwrap();
+    let image = render(&scene, &RenderOptions { size: Some(UVec2::new(200, 100)), samples: 1 }).unwrap();
+    let luma = |x: u32, y: u32| image.pixel(x, y)[..3].iter().map(|&c| u32::from(c)).sum::<u32>();
+    // The light is above each square's centre (the left one's at pixel
+    // 73, 50, the right one's at 127, 50). Its four corners are equally far
+    // from it, so per-vertex lighting gives them one colour and interpolates
+    // it: the left square is one flat colour, centre as corner. Per-fragment
+    // lighting finds the bright pool and the highlight under the light.
+    let gouraud = luma(73, 50);
+    assert_eq!([luma(45, 67), luma(60, 50), luma(90, 35)], [gouraud; 3]);
+    let phong = luma(127, 50);
+    assert!(phong > 4 * gouraud, "Phong {phong}, Gouraud {gouraud}");
+}

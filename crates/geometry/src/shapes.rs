@@ -1,5 +1,6 @@
 //! The flat-faced and ruled shapes: [`cube`], [`quad`], [`cylinder`], [`cone`]
-//! and [`disk`], each laid out as glman, GLUT or GLU lays it out.
+//! and [`disk`], each laid out as glman, GLUT or GLU lays it out, and the
+//! [`triangles`] a GLIB file lists vertex by vertex.
 //!
 //! Every face carries a tangent along its texture's s direction. Round shapes
 //! are built from one row along their axis: their normals do not change along
@@ -167,6 +168,31 @@ pub fn disk(radius: f32, slices: u32) -> Mesh {
     let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
     let mut mesh = with_capacity(slices as usize + 1, slices as usize, Surface::Plane { normal: Vec3::Z });
     fan(&mut mesh, radius.abs(), 0.0, &circle(slices), true);
+    mesh
+}
+
+/// Triangles given corner by corner, three corners each (glman's
+/// `Triangles [x y z] …`; a remainder of one or two corners is ignored), with
+/// flat faces: each triangle has its own three vertices, all with its face
+/// normal (from the winding: counter-clockwise seen from the front, as
+/// OpenGL's `GL_CCW`), a tangent along its first edge, and texture
+/// coordinates (0, 0). A degenerate triangle gets the normal +Z. `surface` is
+/// `None`.
+pub fn triangles(corners: &[Vec3]) -> Mesh {
+    let count = corners.len() / 3;
+    let mut mesh = Mesh { surface: None, ..with_capacity(3 * count, count, Surface::Plane { normal: Vec3::Z }) };
+    for (i, corner) in corners.chunks_exact(3).enumerate() {
+        let (a, b, c) = (corner[0], corner[1], corner[2]);
+        let normal = (b - a).cross(c - a).try_normalize().unwrap_or(Vec3::Z);
+        let edge = (b - a).reject_from_normalized(normal);
+        let tangent = edge.try_normalize().unwrap_or_else(|| normal.any_orthonormal_vector());
+        mesh.positions.extend([a, b, c]);
+        mesh.normals.extend([normal; 3]);
+        mesh.tangents.as_mut().expect("with_capacity makes tangents").extend([tangent; 3]);
+        mesh.tex_coords.extend([Vec2::ZERO; 3]);
+        let first = 3 * i as u32;
+        mesh.indices.extend([first, first + 1, first + 2]);
+    }
     mesh
 }
 

@@ -6,7 +6,7 @@ mod common;
 use common::{assert_well_formed, assert_winding_agrees, min_outward_cosine};
 use shadelab_geometry::{
     HairParams, QuadPlane, SphereTangent, Surface, Vec2, Vec3, cone, cube, cylinder, disk, hair, limits, quad, sphere,
-    torus,
+    torus, triangles,
 };
 
 #[test]
@@ -195,6 +195,24 @@ fn cylinder_cone_disk() {
         assert!(d.normals.iter().all(|n| *n == Vec3::Z));
         assert!(d.positions.iter().all(|p| p.z == 0.0 && p.length() <= 1.5 + 1e-6));
     }
+}
+
+#[test]
+fn listed_triangles_are_flat_and_wound_as_written() {
+    // Counter-clockwise from +Z, then the same corners clockwise, then a
+    // degenerate one; the lone corner at the end is no triangle.
+    let (a, b, c) = (Vec3::ZERO, Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 3.0, 0.0));
+    let m = triangles(&[a, b, c, a, c, b, a, a, b, Vec3::ONE]);
+    assert_well_formed("triangles", &m);
+    assert_eq!((m.vertex_count(), m.triangle_count()), (9, 3));
+    assert_eq!(m.positions[..3], [a, b, c]);
+    assert_eq!(m.normals[..3], [Vec3::Z; 3]);
+    assert_eq!(m.normals[3..6], [Vec3::NEG_Z; 3]);
+    assert_eq!(m.normals[6..], [Vec3::Z; 3], "a degenerate triangle faces +Z");
+    assert_eq!(m.tangents.as_ref().unwrap()[0], Vec3::X, "along the first edge");
+    assert!(m.tex_coords.iter().all(|t| *t == Vec2::ZERO));
+    assert_eq!(m.indices, (0..9).collect::<Vec<u32>>());
+    assert!(m.surface.is_none());
 }
 
 #[test]

@@ -144,14 +144,6 @@ pub enum ErrorKind {
         /// Why not.
         message: String,
     },
-    /// A glman command shadelab parses but does not implement yet.
-    #[error("{command} is not supported yet: {reason}")]
-    NotSupportedYet {
-        /// The command as written.
-        command: String,
-        /// What is missing.
-        reason: String,
-    },
     /// A glman command shadelab cannot implement on its GPU back end.
     #[error("{command} is not supported: wgpu has no geometry/tessellation stage")]
     NoSuchStage {

@@ -328,9 +328,6 @@ impl<'a> Lowerer<'a> {
             }
             Op::Noise2D | Op::Noise3D => self.noise_size(cmd),
             Op::Timer => self.timer(cmd),
-            Op::Triangles => {
-                self.not_yet(cmd, "triangle lists written in the file come in a later version of shadelab")
-            }
             Op::Teapot
             | Op::WireTeapot
             | Op::Sphere
@@ -343,14 +340,10 @@ impl<'a> Lowerer<'a> {
             | Op::QuadXZ
             | Op::QuadYZ
             | Op::Obj
+            | Op::Triangles
             | Op::Hair => self.shape(cmd),
             Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt => {}
         }
-    }
-
-    fn not_yet(&mut self, cmd: &Command, reason: &str) {
-        self.params
-            .fail(cmd.name.span, ErrorKind::NotSupportedYet { command: cmd.name.text.clone(), reason: reason.into() });
     }
 
     fn transform(&mut self, cmd: &Command) {

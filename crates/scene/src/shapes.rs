@@ -11,7 +11,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use shadelab_geometry::{self as geometry, HairParams, Mesh, ObjOptions, QuadPlane, SphereTangent, limits};
+use shadelab_geometry::{self as geometry, HairParams, Mesh, ObjOptions, QuadPlane, SphereTangent, Vec3, limits};
 
 use crate::ast::{Command, Op, Value};
 use crate::diag::ErrorKind;
@@ -38,6 +38,7 @@ pub(crate) enum ShapeKey {
     Quad { plane: u8, offset: u32, size: u32, nx: u32, ny: u32 },
     Obj { path: PathBuf, crease: Option<u32> },
     Hair { count: u32, length: u32, curl: u32, width: u32, segments: u32, seed: u64, cap: u32, radius: u32 },
+    Triangles { corners: Vec<[u32; 3]> },
 }
 
 fn f(bits: u32) -> f32 {
@@ -59,6 +60,7 @@ impl ShapeKey {
             ShapeKey::Quad { nx, ny, .. } => 2 * n(nx) * n(ny),
             ShapeKey::Obj { .. } => 0,
             ShapeKey::Hair { count, segments, .. } => 2 * n(count) * n(segments),
+            ShapeKey::Triangles { ref corners } => corners.len() as u64 / 3,
         }
     }
 
@@ -91,6 +93,10 @@ impl ShapeKey {
                 cap_angle_degrees: f(*cap),
                 radius: f(*radius),
             }),
+            ShapeKey::Triangles { corners } => {
+                let corners: Vec<Vec3> = corners.iter().map(|c| Vec3::from_array(c.map(f))).collect();
+                geometry::triangles(&corners)
+            }
         })
     }
 }
@@ -249,8 +255,77 @@ impl Lowerer<'_> {
                     radius: radius.to_bits(),
                 }
             }
+            Op::Triangles => ShapeKey::Triangles { corners: self.listed_corners(cmd)? },
             _ => return None,
         })
+    }
+
+    /// The corners of `Triangles [x y z] [x y z] [x y z] …` (floats by their
+    /// bits), or `None` after reporting the first thing wrong: a vertex is
+    /// three numbers in brackets, and corners come in threes.
+    fn listed_corners(&mut self, cmd: &Command) -> Option<Vec<[u32; 3]>> {
+        const USAGE: &str = "Triangles [x y z] [x y z] [x y z] …";
+        let mut corners = Vec::new();
+        let mut spans = Vec::new();
+        let mut words = cmd.args.iter().filter_map(|a| match a {
+            Value::Word(w) => Some(w),
+            _ => None,
+        });
+        while let Some(open) = words.next() {
+            if open.text != "[" {
+                let expected = format!("`[` starting a vertex (usage: `{USAGE}`)");
+                self.params.fail(open.span, ErrorKind::Expected { expected, found: open.text.clone() });
+                return None;
+            }
+            let mut numbers = Vec::new();
+            let close = loop {
+                let Some(word) = words.next() else {
+                    self.params.fail(open.span, ErrorKind::Unclosed('['));
+                    return None;
+                };
+                if word.text == "]" {
+                    break word;
+                }
+                match crate::lex::parse_number(&word.text) {
+                    Some((v, _)) => numbers.push(v),
+                    None => {
+                        let expected = "a number (a vertex is `[x y z]`)".to_string();
+                        self.params.fail(word.span, ErrorKind::Expected { expected, found: word.text.clone() });
+                        return None;
+                    }
+                }
+            };
+            let span = open.span.to(close.span);
+            let Ok(corner) = <[f32; 3]>::try_from(numbers.as_slice()) else {
+                let message = format!("a Triangles vertex is `[x y z]`, three numbers; this one has {}", numbers.len());
+                self.params.fail(span, ErrorKind::Invalid(message));
+                return None;
+            };
+            corners.push(corner.map(f32::to_bits));
+            spans.push(span);
+        }
+        let left = corners.len() % 3;
+        if corners.is_empty() {
+            self.params.fail(
+                cmd.name.span,
+                ErrorKind::MissingArgument {
+                    command: cmd.name.text.clone(),
+                    argument: "the vertices".into(),
+                    usage: USAGE.into(),
+                },
+            );
+            return None;
+        }
+        if left != 0 {
+            let span = spans[spans.len() - left].to(spans[spans.len() - 1]);
+            let message = format!(
+                "Triangles takes its vertices in threes, one triangle each; {} vertices leave {left} over",
+                corners.len()
+            );
+            self.params.fail(span, ErrorKind::Invalid(message));
+            return None;
+        }
+        Some(corners)
     }
 
     /// The mesh of a shape command (shared with identical earlier shapes),

@@ -145,6 +145,23 @@ fn unsupported_commands_say_so() {
 }
 
 #[test]
+fn listed_triangles_are_checked_vertex_by_vertex() {
+    let usage = "usage: `Triangles [x y z] [x y z] [x y z] …`";
+    assert_eq!(error("Triangles"), format!("2:1: Triangles: missing the vertices ({usage})"));
+    assert_eq!(error("Triangles 0 0 0"), format!("2:11: expected `[` starting a vertex ({usage}), found `0`"));
+    assert_eq!(error("Triangles [0 x 0]"), "2:14: expected a number (a vertex is `[x y z]`), found `x`");
+    assert_eq!(
+        error("Triangles [0 0 0] [1 0] [0 1 0]"),
+        "2:19: a Triangles vertex is `[x y z]`, three numbers; this one has 2"
+    );
+    assert_eq!(
+        error("Triangles [0 0 0] [1 0 0] [0 1 0] \\\n  [0 0 1] [1 1 1]"),
+        "3:3: Triangles takes its vertices in threes, one triangle each; 5 vertices leave 2 over"
+    );
+    assert!(error("Triangles [0 0 0] [1 0 0] [0 1 0").contains("never closed"));
+}
+
+#[test]
 fn invalid_values_and_limits() {
     assert_eq!(error("WindowSize 9000 600"), "2:12: window width 9000 is over the limit of 8192");
     assert_eq!(error("WindowSize 600.5 600"), "2:12: window width must be a whole number, found 600.5");

@@ -391,6 +391,21 @@ fn identical_shapes_share_one_mesh() {
 }
 
 #[test]
+fn listed_triangles_are_a_shape() {
+    let s = scene(&glib(
+        "Color 1 0 0\nTranslate 0 0 -1\nTriangles [0 0 0] [1 0 0] [0 1 0] \\\n  [0 0 0] [0 1 0] [-1 0 0]\nTeapot 2",
+    ));
+    let t = &s.objects[0];
+    assert_eq!(t.label, "Triangles (line 4)");
+    assert_eq!(t.mesh.triangle_count(), 2);
+    assert_eq!(t.mesh.positions[4], Vec3::Y);
+    assert!(t.mesh.normals.iter().all(|n| *n == Vec3::Z));
+    assert_eq!(t.color, Vec4::new(1.0, 0.0, 0.0, 1.0));
+    assert_eq!(t.model, Mat4::from_translation(Vec3::new(0.0, 0.0, -1.0)));
+    assert_eq!(s.triangle_count(), 2 + 32 * 2 * 2 * 2);
+}
+
+#[test]
 fn course_files_lower() {
     let data = format!("{}/tests/data", env!("CARGO_MANIFEST_DIR"));
     let dir = common::project("course");
