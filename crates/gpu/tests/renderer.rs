@@ -159,6 +159,42 @@ fn user_glsl_uniforms_convert_by_their_declared_type() {
 }
 
 #[test]
+fn gl_light_source_is_indexed_by_the_light_number() {
+    let Some(mut renderer) = common::renderer("gl_light_source_is_indexed_by_the_light_number") else { return };
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("indexed-lights");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("l.vert"),
+        "#version 330 compatibility\nvoid main() { gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex; }\n",
+    )
+    .unwrap();
+    // Red from light 1's diffuse, green from light 0's, blue from light 2's.
+    std::fs::write(
+        dir.join("l.frag"),
+        "#version 330 compatibility\nvoid main() { gl_FragColor = vec4(gl_LightSource[1].diffuse.r, \
+         gl_LightSource[0].diffuse.g, gl_LightSource[2].diffuse.b, 1.); }\n",
+    )
+    .unwrap();
+    let path = dir.join("l.glib");
+    let centre = |renderer: &mut Renderer, lights: &str| {
+        let glib = format!(
+            "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n{lights}\n\
+             Vertex l.vert\nFragment l.frag\nProgram L\nQuadXY 0 4\n"
+        );
+        std::fs::write(&path, glib).unwrap();
+        let scene = Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+        renderer.render(&scene, &small(8)).unwrap().pixel(4, 4)
+    };
+    // Light 1 is gl_LightSource[1] even with light 0 switched off.
+    assert_eq!(
+        centre(&mut renderer, "Light 0 diffuse {0 1 0} enabled false\nLight 1 diffuse {1 0 0}"),
+        [255, 0, 0, 255]
+    );
+    assert_eq!(centre(&mut renderer, "Light 1 diffuse {1 1 1}"), [255, 0, 0, 255]);
+    assert_eq!(centre(&mut renderer, "Light 0 diffuse {1 1 1}\nLight 2 diffuse {1 1 1}"), [0, 255, 255, 255]);
+}
+
+#[test]
 fn errors_are_clear() {
     let Some(mut renderer) = common::renderer("errors_are_clear") else { return };
     let scene = example("flat-teapot.glib");

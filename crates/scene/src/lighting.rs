@@ -42,7 +42,10 @@ pub(crate) struct Lighting {
     /// diffuse, back ambient, back diffuse.
     tracks_color: [bool; 4],
     pub light_model: LightModel,
+    /// [`Lighting::lights`] and [`Lighting::indexed_lights`] since the last
+    /// `Light` command.
     cached: Option<Arc<[Light]>>,
+    cached_indexed: Option<Arc<[Light]>>,
 }
 
 /// What an object is lit with.
@@ -72,6 +75,7 @@ impl Lighting {
             tracks_color: [true; 4],
             light_model: LightModel::default(),
             cached: None,
+            cached_indexed: None,
         }
     }
 
@@ -145,6 +149,7 @@ impl Lighting {
         }
         self.lights.insert(index, (light, enabled));
         self.cached = None;
+        self.cached_indexed = None;
     }
 
     /// `Material [front|back|both] …`; `base` names its parameters.
@@ -253,16 +258,53 @@ impl Lighting {
         lights
     }
 
-    /// What an object drawn now is lit with under a built-in program whose
-    /// `Program` line set `uniforms` (see [`Book`]).
+    /// The lights by their GLIB index, as the user's GLSL reads them:
+    /// `gl_LightSource[i]` and `uLightSource[i]` are `Light i`, as OpenGL's
+    /// `GL_LIGHT0 + i`, for every i up to the highest defined (so
+    /// `uLightCount` is one past it). A light not defined below that, or
+    /// switched off with `enabled false`, is black: it adds nothing to a
+    /// shader that sums every light, and reads as off. A file without
+    /// `Light` commands has OpenGL's default light 0, as in [`Lighting::lights`].
+    pub fn indexed_lights(&mut self) -> Arc<[Light]> {
+        if let Some(cached) = &self.cached_indexed {
+            return cached.clone();
+        }
+        let lights: Arc<[Light]> = match self.lights.keys().next_back() {
+            Some(&last) if self.file_has_lights => (0..=last)
+                .map(|i| match self.lights.get(&i) {
+                    Some((light, true)) => *light,
+                    Some((light, false)) => {
+                        let black = Vec4::new(0.0, 0.0, 0.0, 1.0);
+                        Light { ambient: black, diffuse: black, specular: black, ..*light }
+                    }
+                    // Undefined: OpenGL's default for a light other than
+                    // 0 (black), light 0 included, as a file with `Light`
+                    // commands is lit only by the lights it defines.
+                    None => Light::gl_default(1),
+                })
+                .collect(),
+            _ => Arc::from([Light::gl_default(0)]),
+        };
+        self.cached_indexed = Some(lights.clone());
+        lights
+    }
+
+    /// What an object drawn now is lit with: under a built-in program whose
+    /// `Program` line set `uniforms` (see [`Book`]), the fixed-function
+    /// program, or (`None`) the user's GLSL.
     pub fn resolve(&mut self, color: Vec4, builtin: Option<(Shading, &[Uniform])>, modelview: Mat4) -> Resolved {
         match builtin {
             Some((shading, uniforms)) if shading != Shading::FixedFunction => {
                 Book::from_uniforms(uniforms).resolve(self, shading, color, modelview)
             }
-            _ => {
+            Some(_) => {
                 Resolved { materials: self.materials_for(color), lights: self.lights(), light_model: self.light_model }
             }
+            None => Resolved {
+                materials: self.materials_for(color),
+                lights: self.indexed_lights(),
+                light_model: self.light_model,
+            },
         }
     }
 }

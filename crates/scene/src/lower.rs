@@ -548,10 +548,14 @@ impl<'a> Lowerer<'a> {
         let base = self.base(cmd.op);
         let Some(mesh) = self.shape_mesh(cmd, &base) else { return };
         let texture = self.builtin_texture(cmd);
-        let builtin = self.current.and_then(|i| self.scene.programs.get(i)).and_then(|p| match p.source {
-            ProgramSource::Builtin(b) => Some((b.shading, p.uniforms.as_slice())),
-            ProgramSource::Glsl { .. } => None,
-        });
+        // No program at all draws with the fixed-function program.
+        let builtin = match self.current.and_then(|i| self.scene.programs.get(i)) {
+            None => Some((crate::scene::Shading::FixedFunction, &[][..])),
+            Some(p) => match p.source {
+                ProgramSource::Builtin(b) => Some((b.shading, p.uniforms.as_slice())),
+                ProgramSource::Glsl { .. } => None,
+            },
+        };
         let resolved = self.lighting.resolve(self.color, builtin, self.view * self.model);
         let line = self.line(cmd.span);
         self.scene.objects.push(Object {

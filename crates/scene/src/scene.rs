@@ -171,7 +171,10 @@ pub struct Object {
     pub program: Option<usize>,
     /// Front and back materials, resolved (book uniforms applied).
     pub materials: Materials,
-    /// The lights in effect, in eye space (book uniforms applied).
+    /// The lights in effect, in eye space (book uniforms applied). For the
+    /// user's GLSL they are indexed as OpenGL's are, `lights[i]` being
+    /// `Light i` (up to the highest defined; one switched off, or not
+    /// defined, is black), since a shader reads `gl_LightSource[i]` by number.
     pub lights: Arc<[Light]>,
     /// The light model in effect (book uniforms applied).
     pub light_model: LightModel,

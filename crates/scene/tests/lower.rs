@@ -247,6 +247,32 @@ fn glsl_programs_resolve_their_files() {
 }
 
 #[test]
+fn the_users_glsl_reads_each_light_by_its_number() {
+    let dir = common::project("indexed-lights");
+    let text = glib(
+        "Light 0 diffuse {0 1 0} enabled false\nLight 2 diffuse {1 0 0} position [1 2 3 1]\n\
+         Vertex light\nFragment light\nProgram L\nQuadXY 0 1\n\
+         Builtin phong\nQuadXY 0 1\nProgram Fixed\n",
+    );
+    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    let black = Vec4::new(0.0, 0.0, 0.0, 1.0);
+    // GLSL: gl_LightSource[2] is Light 2; Light 0 is off and Light 1 not
+    // defined, so both read black.
+    let glsl = &s.objects[0].lights;
+    assert_eq!(glsl.len(), 3);
+    assert_eq!(glsl[2].diffuse, Vec4::new(1.0, 0.0, 0.0, 1.0));
+    assert_eq!(glsl[2].position, s.camera.view * Vec4::new(1.0, 2.0, 3.0, 1.0));
+    assert_eq!([glsl[0].diffuse, glsl[0].specular, glsl[1].diffuse, glsl[1].specular], [black; 4]);
+    // A built-in program sums the lights in effect: only Light 2.
+    assert_eq!(s.objects[1].lights.len(), 1);
+    assert_eq!(s.objects[1].lights[0], glsl[2]);
+    // Without Light commands, light 0 is OpenGL's default either way.
+    let text = glib("Vertex light\nFragment light\nProgram L\nQuadXY 0 1\n");
+    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    assert_eq!(&s.objects[0].lights[..], &[Light::gl_default(0)]);
+}
+
+#[test]
 fn book_uniforms_drive_the_builtin_programs() {
     let s = scene(&glib(
         "Color 1 .5 0\nBuiltin phong\nProgram Phong uKa .2 uKd .6 uKs .3 uShininess 40 uSpecularColor {1 1 0}\nTeapot\n\
