@@ -134,6 +134,21 @@ fn quiet_on_broken_pipe() {
     }));
 }
 
+/// The error and its causes, `outer: inner: …`, leaving out a cause whose
+/// text the message before already holds (an error that says its source
+/// and also returns it).
+fn describe(error: &anyhow::Error) -> String {
+    let mut text = error.to_string();
+    for cause in error.chain().skip(1) {
+        let cause = cause.to_string();
+        if !text.contains(&cause) {
+            text.push_str(": ");
+            text.push_str(&cause);
+        }
+    }
+    text
+}
+
 fn main() -> ExitCode {
     quiet_on_broken_pipe();
     let cli = Cli::parse();
@@ -142,7 +157,7 @@ fn main() -> ExitCode {
         Err(error) => {
             match error.downcast_ref::<shadelab_scene::Error>() {
                 Some(scene_error) => eprintln!("{}", scene_error.render()),
-                None => eprintln!("error: {error:#}"),
+                None => eprintln!("error: {}", describe(&error)),
             }
             ExitCode::FAILURE
         }

@@ -100,7 +100,7 @@ pub fn run(args: Args) -> Result<()> {
                     path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "shader".into());
                 let target = output.join(format!("{name}.wgsl"));
                 let text = format!("// {} translated by shadelab\n{header}\n{}", path.display(), stage.wgsl()?);
-                write_atomic(&target, &text)?;
+                shadelab_raster::write_atomic(&target, text.as_bytes())?;
                 eprintln!("wrote {}", target.display());
             }
             Ok(())
@@ -204,13 +204,4 @@ fn bindings_comment(r: &Reflection) -> String {
     let _ = writeln!(out, "// vertex inputs (location name): {}", attributes.join(", "));
     out.push_str("// the vertex stage writes wgpu clip space (depth already mapped to [0, w])\n");
     out
-}
-
-/// Writes `text` to `path` through a temporary file, so that an existing
-/// file is never left half-written.
-fn write_atomic(path: &Path, text: &str) -> Result<()> {
-    let tmp = path.with_extension("wgsl.tmp");
-    std::fs::write(&tmp, text).with_context(|| format!("cannot write {}", tmp.display()))?;
-    std::fs::rename(&tmp, path).with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
 }

@@ -72,7 +72,7 @@ pub enum GpuError {
     #[error("cannot read the image back from the GPU: {0}")]
     Readback(String),
     /// A shader failed to translate or compile.
-    #[error("{0}")]
+    #[error(transparent)]
     Shader(#[from] shadelab_glsl::Error),
     /// The image is larger than the device's textures can be.
     #[error(

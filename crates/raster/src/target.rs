@@ -157,20 +157,53 @@ pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Re
 /// Writes `bytes` to `path` atomically: into a temporary file beside it,
 /// synced, then renamed over it, so that a crash or an interruption never
 /// leaves a half-written file (the temporary is removed on failure).
+///
+/// A symbolic link is written through (the file it names is replaced, the
+/// link stays). A path that is not a regular file (a device such as
+/// `/dev/stdout`, a pipe) is written to directly, as it cannot be replaced;
+/// a folder is an error.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), crate::RasterError> {
+    use std::io::Write as _;
     let error = |source: std::io::Error| crate::RasterError::Write { path: path.to_path_buf(), source };
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| error(std::io::Error::other("not a file name")))?;
+    let target = link_target(path).map_err(error)?;
+    match std::fs::metadata(&target) {
+        Ok(m) if m.is_dir() => return Err(error(std::io::Error::other("it is a folder"))),
+        Ok(m) if !m.is_file() => {
+            let mut file = std::fs::OpenOptions::new().write(true).open(&target).map_err(error)?;
+            return file.write_all(bytes).and_then(|()| file.flush()).map_err(error);
+        }
+        _ => {}
+    }
+    let dir = target.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = target.file_name().ok_or_else(|| error(std::io::Error::other("not a file name")))?;
     let temporary = dir.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
     let result = (|| {
-        use std::io::Write as _;
         let mut file = std::fs::File::create(&temporary)?;
         file.write_all(bytes)?;
         file.sync_all()?;
-        std::fs::rename(&temporary, path)
+        std::fs::rename(&temporary, &target)
     })();
     if result.is_err() {
         std::fs::remove_file(&temporary).ok();
     }
     result.map_err(error)
+}
+
+/// The file `path` names after following symbolic links (which need not
+/// exist yet); `path` itself when it is no link.
+fn link_target(path: &Path) -> std::io::Result<std::path::PathBuf> {
+    let mut target = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&target) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let link = std::fs::read_link(&target)?;
+                target = match target.parent() {
+                    Some(dir) if link.is_relative() => dir.join(link),
+                    _ => link,
+                };
+            }
+            _ => return Ok(target),
+        }
+    }
+    Err(std::io::Error::other("too many levels of symbolic links"))
 }

@@ -28,6 +28,9 @@ pub enum ErrorKind {
     /// The first line is not `##OpenGL GLIB`.
     #[error("a GLIB file starts with the line `##OpenGL GLIB`, found `{0}`")]
     MissingHeader(String),
+    /// The file is binary (an image, a program), not a GLIB text file.
+    #[error("this is not a GLIB file but binary data; a GLIB file is text starting with the line `##OpenGL GLIB`")]
+    NotText,
     /// A `"` without its closing partner on the same line.
     #[error("unterminated string: the closing `\"` is missing")]
     UnterminatedString,
@@ -172,6 +175,13 @@ pub enum ErrorKind {
         /// What is wrong with it.
         message: String,
     },
+}
+
+/// `text` with each control character but tab shown as one replacement
+/// character: file text in a message must not garble the terminal, and one
+/// character for one keeps a caret under its column.
+fn printable(text: &str) -> String {
+    text.chars().map(|c| if c.is_control() && c != '\t' { '\u{fffd}' } else { c }).collect()
 }
 
 fn did_you_mean(suggestion: &Option<String>) -> String {
@@ -346,7 +356,7 @@ impl Error {
         if let Some(note) = &self.0.note {
             out.push_str(&format!(" ({note})"));
         }
-        out
+        printable(&out)
     }
 
     /// Every error, each as its headline, the source line and a caret under
@@ -362,9 +372,12 @@ impl Error {
         for error in self.iter() {
             out.push_str(&error.headline());
             out.push('\n');
-            if let (Some(text), Some(span), Some(p)) = (&error.0.source_text, error.0.span, error.0.position) {
+            let binary = error.0.kind == ErrorKind::NotText;
+            if let (Some(text), Some(span), Some(p), false) =
+                (&error.0.source_text, error.0.span, error.0.position, binary)
+            {
                 let source = Source::new("", text.clone());
-                let line = source.line_text(p.line);
+                let line = printable(source.line_text(p.line));
                 let number = p.line.to_string();
                 let pad = " ".repeat(number.len());
                 let prefix: String =

@@ -100,10 +100,9 @@ pub(crate) struct Lowerer<'a> {
 
 impl<'a> Lowerer<'a> {
     fn new(source: &'a Source, overrides: &Overrides, glib: &Glib) -> Lowerer<'a> {
-        let base_dir = match source.path().parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
+        // Files the scene names are relative to its folder; for a scene in
+        // the working directory that is "", so they read as written.
+        let base_dir = source.path().parent().map(Path::to_path_buf).unwrap_or_default();
         let mut uniform_programs = HashMap::new();
         for cmd in glib.commands.iter().filter(|c| c.op == Op::Program) {
             for u in &cmd.uniforms {

@@ -15,6 +15,11 @@ use crate::source::{Source, Span};
 pub fn parse(source: &Source) -> Result<Glib, Error> {
     let mut errors = Vec::new();
     let header = check_header(source, &mut errors);
+    if !errors.is_empty() && looks_binary(source.text()) {
+        // An image or a program given as the scene: one error, not one per
+        // "line" of bytes.
+        return Err(Error::at(source, header, ErrorKind::NotText));
+    }
     let (lines, lex_errors) = lex::lex(source);
     errors.extend(lex_errors);
     let mut commands = Vec::new();
@@ -29,6 +34,12 @@ pub fn parse(source: &Source) -> Result<Glib, Error> {
         Some(error) => Err(error),
         None => Ok(Glib { header, commands }),
     }
+}
+
+/// Whether the start of `text` holds control characters that no text file
+/// has (NUL, or any but tab, line feed, form feed and carriage return).
+fn looks_binary(text: &str) -> bool {
+    text.chars().take(1024).any(|c| c.is_control() && !matches!(c, '\t' | '\n' | '\r' | '\x0c'))
 }
 
 fn check_header(source: &Source, errors: &mut Vec<Error>) -> Span {

@@ -231,6 +231,22 @@ fn display_and_render_name_the_file() {
 }
 
 #[test]
+fn a_binary_file_is_one_error_and_control_characters_stay_off_the_terminal() {
+    let png = "\u{89}PNG\r\n\u{1a}\n\0\0\0\rIHDR\nTeapot\nnot a command\n";
+    let e = lower(png).unwrap_err();
+    assert_eq!(e.count(), 1, "{}", e.render());
+    assert!(matches!(e.kind(), ErrorKind::NotText));
+    assert!(!e.render().contains('\u{1a}'), "{:?}", e.render());
+    // A text file with a stray control character: reported as text, the
+    // character shown as one replacement character under which the caret
+    // still lines up.
+    let e = lower(&glib("Teapot\u{1}x")).unwrap_err();
+    let rendered = e.render();
+    assert!(!rendered.contains('\u{1}'), "{rendered:?}");
+    assert!(rendered.contains(" 2 | Teapot\u{fffd}x\n"), "{rendered:?}");
+}
+
+#[test]
 fn unreadable_file() {
     let dir = common::scratch("unreadable");
     let e = Scene::load(dir.join("none.glib"), &Overrides::new()).unwrap_err();

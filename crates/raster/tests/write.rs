@@ -1,0 +1,63 @@
+//! Writing output files: atomically over a regular file, through a
+//! symbolic link, directly into what cannot be replaced (a pipe), and never
+//! over a folder.
+
+use std::path::PathBuf;
+
+use shadelab_raster::write_atomic;
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("raster-write").join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn a_regular_file_is_replaced_and_no_temporary_is_left() {
+    let dir = scratch("regular");
+    let path = dir.join("out.png");
+    std::fs::write(&path, b"old").unwrap();
+    write_atomic(&path, b"new").unwrap();
+    assert_eq!(std::fs::read(&path).unwrap(), b"new");
+    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, ["out.png"]);
+}
+
+#[cfg(unix)]
+#[test]
+fn a_symbolic_link_is_written_through() {
+    let dir = scratch("link");
+    std::fs::create_dir(dir.join("real")).unwrap();
+    std::os::unix::fs::symlink("real/target.png", dir.join("link.png")).unwrap();
+    // The link's file does not exist yet, then it does.
+    for bytes in [&b"first"[..], b"second"] {
+        write_atomic(&dir.join("link.png"), bytes).unwrap();
+        assert!(std::fs::symlink_metadata(dir.join("link.png")).unwrap().file_type().is_symlink());
+        assert_eq!(std::fs::read(dir.join("real/target.png")).unwrap(), bytes);
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn a_pipe_is_written_into_not_replaced() {
+    use std::os::unix::fs::FileTypeExt;
+    let dir = scratch("pipe");
+    let fifo = dir.join("fifo");
+    assert!(std::process::Command::new("mkfifo").arg(&fifo).status().unwrap().success());
+    let reader = {
+        let fifo = fifo.clone();
+        std::thread::spawn(move || std::fs::read(fifo).unwrap())
+    };
+    write_atomic(&fifo, b"through the pipe").unwrap();
+    assert_eq!(reader.join().unwrap(), b"through the pipe");
+    assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "the pipe is still a pipe");
+}
+
+#[test]
+fn a_folder_is_refused() {
+    let dir = scratch("folder");
+    let error = write_atomic(&dir, b"x").unwrap_err().to_string();
+    assert!(error.contains("it is a folder"), "{error}");
+    assert!(dir.is_dir());
+}
