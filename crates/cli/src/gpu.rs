@@ -67,9 +67,11 @@ fn open(common: &Common) -> Result<GpuRenderer> {
 /// the PNG atomically.
 pub(crate) fn render(scene: &Scene, options: &RenderOptions, output: &Path, common: &Common) -> Result<()> {
     let mut renderer = open(common)?;
-    let image = renderer.render(scene, options)?;
+    let prepared = renderer.prepare(scene, options)?;
+    renderer.frame(&prepared, false)?;
+    let image = renderer.read(&prepared)?;
     image.write_png(output)?;
-    for message in &scene.messages {
+    for message in scene.messages.iter().chain(prepared.notes()) {
         eprintln!("note: {message}");
     }
     eprintln!(

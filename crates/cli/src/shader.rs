@@ -49,14 +49,14 @@ enum Command {
 
 /// `shader check a.vert a.frag`: the report, and with `glsl` the
 /// generated GLSL of both stages.
-fn check_pair(vertex: &Path, fragment: &Path, glsl: bool) -> Result<()> {
+fn check_pair(vertex: &Path, fragment: &Path, glsl: bool) -> Result<Program> {
     let program = load(vertex, fragment)?;
     print!("{}", report(vertex, fragment, &program.reflection));
     if glsl {
         println!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
         println!("// ==== {} (generated) ====\n{}", fragment.display(), program.fragment.glsl);
     }
-    Ok(())
+    Ok(program)
 }
 
 /// `shader check scene.glib`: checks the shaders of each of the scene's
@@ -74,7 +74,10 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
     for program in &scene.programs {
         let shadelab_scene::ProgramSource::Glsl { vertex, fragment } = &program.source else { continue };
         println!("== program {} (line {}): {} + {}", program.name, program.line, vertex.display(), fragment.display());
-        check_pair(vertex, fragment, glsl)?;
+        let translated = check_pair(vertex, fragment, glsl)?;
+        if let Some(note) = shadelab_gpu::uniforms::undeclared(program, &translated.reflection) {
+            println!("note: {note}");
+        }
         checked += 1;
     }
     if checked == 0 {
@@ -87,7 +90,7 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
 pub fn run(args: Args) -> Result<()> {
     match args.command {
         Command::Check { vertex, fragment: None, glsl } => check_scene(&vertex, glsl),
-        Command::Check { vertex, fragment: Some(fragment), glsl } => check_pair(&vertex, &fragment, glsl),
+        Command::Check { vertex, fragment: Some(fragment), glsl } => check_pair(&vertex, &fragment, glsl).map(drop),
         Command::Export { wgsl, vertex, fragment, output } => {
             if !wgsl {
                 bail!("say which format to export: --wgsl");

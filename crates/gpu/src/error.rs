@@ -8,6 +8,7 @@
 //! user's file), or a wait for the GPU that timed out. Nothing waits forever:
 //! every wait on the device has a timeout (see [`crate::device`]).
 
+use shadelab_scene::{Program, Scene};
 use std::path::PathBuf;
 
 /// What can go wrong on the GPU path.
@@ -111,14 +112,21 @@ pub enum GpuError {
         /// What is missing.
         message: String,
     },
-    /// A sampler uniform whose texture unit holds no texture of its kind
-    /// (or whose value is no unit), at the program's GLIB line.
-    #[error("{}:{line}: program `{program}`: {message}", file.display())]
-    Texture {
+    /// A uniform of a `Program` line that does not fit the program (a value
+    /// of the wrong shape, a sampler unit with no texture of its kind), at
+    /// the uniform on that line (or the line, when it is not found).
+    #[error(
+        "{}:{line}{}: program `{program}`: {message}",
+        file.display(),
+        column.map_or(String::new(), |c| format!(":{c}"))
+    )]
+    ProgramLine {
         /// The GLIB file.
         file: PathBuf,
-        /// The line of the `Program` command.
+        /// The line.
         line: usize,
+        /// The uniform's column on it.
+        column: Option<usize>,
         /// The program's name.
         program: String,
         /// What is wrong.
@@ -139,6 +147,22 @@ pub enum GpuError {
 }
 
 impl GpuError {
+    /// A [`GpuError::ProgramLine`] about `uniform` of scene program `program`.
+    pub(crate) fn at_uniform(scene: &Scene, program: &Program, uniform: &str, message: String) -> GpuError {
+        let qualified = format!("{}.{uniform}", program.name);
+        let written = scene
+            .parameters
+            .iter()
+            .find(|p| (p.name == uniform || p.name == qualified) && p.position.line >= program.line);
+        GpuError::ProgramLine {
+            file: scene.path.clone(),
+            line: written.map_or(program.line, |p| p.position.line),
+            column: written.map(|p| p.position.column),
+            program: program.name.clone(),
+            message,
+        }
+    }
+
     /// Turns a wgpu error caught in an error scope into a [`GpuError`].
     pub(crate) fn from_wgpu(error: wgpu::Error, during: impl Into<String>) -> GpuError {
         let during = during.into();

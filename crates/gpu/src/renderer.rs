@@ -99,6 +99,8 @@ struct Timer {
 #[derive(Debug)]
 struct Draw {
     object: usize,
+    /// The compiled program (an index into `Renderer::programs`).
+    program: usize,
     rules: Rules,
     pipeline: wgpu::RenderPipeline,
     bind_group: wgpu::BindGroup,
@@ -140,6 +142,7 @@ pub struct PreparedScene {
     /// Per scene program (index into `Scene::programs`).
     user_blocks: Vec<Option<UserBlock>>,
     triangles: u64,
+    notes: Vec<String>,
 }
 
 impl PreparedScene {
@@ -156,6 +159,12 @@ impl PreparedScene {
     /// Triangles drawn per frame.
     pub fn triangles(&self) -> u64 {
         self.triangles
+    }
+
+    /// What a user should know of the scene's GLSL programs: uniforms their
+    /// `Program` lines set that the shaders do not declare.
+    pub fn notes(&self) -> &[String] {
+        &self.notes
     }
 
     /// Draw calls per frame.
@@ -545,6 +554,7 @@ impl Renderer {
         )?;
         Ok(Some(Draw {
             object: index,
+            program,
             rules,
             pipeline,
             bind_group,
@@ -609,6 +619,18 @@ impl Renderer {
             });
         }
         let background = shadelab_raster::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
+        // One note per user program drawn.
+        let mut drawn = std::collections::BTreeMap::new();
+        for draw in &draws {
+            let object = &scene.objects[draw.object];
+            if let Some(p) = object.program.filter(|&p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. }))
+            {
+                drawn.insert(p, draw.program);
+            }
+        }
+        let notes = (drawn.into_iter())
+            .filter_map(|(p, compiled)| uniforms::undeclared(&scene.programs[p], &self.programs[compiled].reflection))
+            .collect();
         let prepared = PreparedScene {
             size,
             factor,
@@ -617,6 +639,7 @@ impl Renderer {
             triangles: draws.iter().map(|d| u64::from(d.mesh.triangle_count())).sum(),
             draws,
             user_blocks,
+            notes,
         };
         self.ensure_target(size)?;
         self.update(&prepared, scene)?;
@@ -654,7 +677,7 @@ impl Renderer {
             let timer = UniformValue::Float(scene.timer.value);
             let bytes =
                 uniforms::pack(reflection, |name| program.uniform(name).or((name == TIMER_UNIFORM).then_some(&timer)))
-                    .map_err(|e| GpuError::Unsupported { program: program.name.clone(), message: e.to_string() })?;
+                    .map_err(|e| GpuError::at_uniform(scene, program, &e.name, e.to_string()))?;
             queue.write_buffer(&block.buffer, 0, &bytes);
         }
         Ok(())

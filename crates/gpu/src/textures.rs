@@ -261,12 +261,7 @@ impl Textures {
         sampler: &Sampler,
         target: Option<u32>,
     ) -> Result<wgpu::TextureView, GpuError> {
-        let fail = |message: String| GpuError::Texture {
-            file: scene.path.clone(),
-            line: program.line,
-            program: program.name.clone(),
-            message,
-        };
+        let fail = |message: String| GpuError::at_uniform(scene, program, &sampler.name, message);
         let unit = unit_of(program, sampler).map_err(fail)?;
         if target == Some(unit) {
             return Err(fail(format!(

@@ -89,6 +89,29 @@ pub fn encode(name: &str, ty: UniformType, value: &UniformValue) -> Result<Vec<u
     Ok(bytes)
 }
 
+/// A note on the uniforms that `program`'s `Program` line sets and its
+/// shaders do not declare (a misspelt name sets nothing, which would
+/// otherwise go unseen), naming those they do declare; `None` when all are.
+pub fn undeclared(program: &shadelab_scene::Program, reflection: &Reflection) -> Option<String> {
+    let declared =
+        |name: &str| reflection.uniform(name).is_some() || reflection.samplers.iter().any(|s| s.name == name);
+    let unused: Vec<String> =
+        program.uniforms.iter().filter(|u| !declared(&u.name)).map(|u| format!("`{}`", u.name)).collect();
+    if unused.is_empty() {
+        return None;
+    }
+    let mut names: Vec<&str> = reflection.uniforms.iter().map(|u| u.name.as_str()).collect();
+    names.extend(reflection.samplers.iter().map(|s| s.name.as_str()));
+    let names = if names.is_empty() { "none".to_string() } else { names.join(", ") };
+    let (it, them) = if unused.len() == 1 { ("a uniform", "it is") } else { ("uniforms", "they are") };
+    Some(format!(
+        "line {}: Program {}: the shaders declare no {it} {}, so {them} not used (they declare: {names})",
+        program.line,
+        program.name,
+        unused.join(", ")
+    ))
+}
+
 /// The whole user block for `reflection`, with the values `lookup` finds by
 /// name (unset uniforms are 0).
 pub fn pack<'a>(

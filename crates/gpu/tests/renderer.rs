@@ -156,6 +156,24 @@ fn user_glsl_uniforms_convert_by_their_declared_type() {
     assert!(renderer.set_uniform(&prepared, program, "uN", &shadelab_scene::UniformValue::Int(10)).unwrap());
     renderer.frame(&prepared, false).unwrap();
     assert_eq!(renderer.read(&prepared).unwrap().pixel(8, 8), [255, 128, 64, 255]);
+    assert!(prepared.notes().is_empty(), "{:?}", prepared.notes());
+}
+
+#[test]
+fn a_uniform_the_shaders_do_not_declare_is_noted() {
+    let Some(mut renderer) = common::renderer("a_uniform_the_shaders_do_not_declare_is_noted") else { return };
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("undeclared-uniforms");
+    std::fs::create_dir_all(&dir).unwrap();
+    user_scene(&dir, &[]);
+    let glib = std::fs::read_to_string(dir.join("typed.glib")).unwrap().replace("uK <0. .5 1.>", "uKk .5  uQ 1");
+    std::fs::write(dir.join("typed.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("typed.glib"), &Overrides::new()).unwrap();
+    let prepared = renderer.prepare(&scene, &small(8)).unwrap();
+    assert_eq!(
+        prepared.notes(),
+        ["line 6: Program Typed: the shaders declare no uniforms `uKk`, `uQ`, so they are not used \
+          (they declare: uN, uK, uFlag, uC)"]
+    );
 }
 
 #[test]

@@ -160,7 +160,7 @@ fn a_sampler_without_a_texture_is_an_error_at_the_program_line() {
     // Not set on the Program line: unit 0, which has no texture.
     let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured\nQuadXY 0 1 1 1\n");
     let error = renderer.render(&scene, &options(16)).unwrap_err();
-    assert!(matches!(error, GpuError::Texture { .. }), "{error}");
+    assert!(matches!(error, GpuError::ProgramLine { .. }), "{error}");
     let text = error.to_string();
     let want = format!(
         "{}:{}: program `Textured`: sampler `uTexUnit` reads texture unit 0 (not set on the Program line), \
@@ -169,8 +169,10 @@ fn a_sampler_without_a_texture_is_an_error_at_the_program_line() {
         line(&scene)
     );
     assert!(text.starts_with(&want), "{text}\nwanted: {want}");
+    // Set there: the error is at the value, line and column.
     let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit 9\nQuadXY 0 1 1 1\n");
     let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
+    assert!(text.starts_with(&format!("{}:{}:27: ", scene.path.display(), line(&scene))), "{text}");
     assert!(
         text.contains("sampler `uTexUnit` reads texture unit 9, which has no texture: add a `Texture2D 9"),
         "{text}"
