@@ -119,7 +119,8 @@ impl<'a> Uniforms<'a> {
         let (oriented, material) = self.light_model.orient(normal, front, self.materials);
         let lit = SurfacePoint { normal: oriented, ..point };
         let breakdown = breakdown(&lit, material, self.lights, self.light_model, self.rules);
-        Evaluation { stage, weight, point, front, breakdown }
+        // A back face is lit with the back material only under two-sided lighting.
+        Evaluation { stage, weight, point, front: front || !self.light_model.two_sided, breakdown }
     }
 
     /// The per-vertex evaluations behind an interpolated colour: each corner

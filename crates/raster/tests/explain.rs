@@ -62,6 +62,14 @@ fn a_back_face_is_explained_with_the_back_material() {
     let e = explain(&scene, None, UVec2::new(20, 45)).unwrap().expect("the quad covers this pixel");
     assert!(!e.front_facing);
     assert!(e.detail.evaluations.iter().all(|v| !v.front));
+    // Without two-sided lighting the same back face is lit with the front material.
+    let mut one_sided = scene.clone();
+    for object in &mut one_sided.objects {
+        object.light_model.two_sided = false;
+    }
+    let e = explain(&one_sided, None, UVec2::new(20, 45)).unwrap().expect("the quad covers this pixel");
+    assert!(!e.front_facing);
+    assert!(e.detail.evaluations.iter().all(|v| v.front), "{:?}", e.detail.evaluations);
 }
 
 #[test]
