@@ -1352,8 +1352,59 @@ fn explain_parse(kind: &naga::front::glsl::ErrorKind) -> String {
         ErrorKind::UnknownField(name) => format!("unknown field `{name}`"),
         ErrorKind::VariableAlreadyDeclared(name) => format!("`{name}` is already declared"),
         ErrorKind::NotImplemented(what) => format!("not supported by naga's GLSL front end: {what}"),
+        ErrorKind::InvalidToken(found, expected) => {
+            use naga::front::glsl::ExpectedToken;
+            let expected: Vec<String> = expected
+                .iter()
+                .map(|e| match e {
+                    ExpectedToken::Token(t) => token_text(t),
+                    ExpectedToken::TypeName => "a type".into(),
+                    ExpectedToken::Identifier => "a name".into(),
+                    ExpectedToken::IntLiteral => "an integer".into(),
+                    ExpectedToken::FloatLiteral => "a number".into(),
+                    ExpectedToken::BoolLiteral => "`true` or `false`".into(),
+                    ExpectedToken::Eof => "the end of the file".into(),
+                })
+                .collect();
+            let missing_semicolon = expected.iter().any(|e| e == "`;`");
+            let hint =
+                if missing_semicolon { " (is a `;` missing at the end of the statement before it?)" } else { "" };
+            format!("expected {}, found {}{hint}", expected.join(" or "), token_text(found))
+        }
         other => other.to_string(),
     }
+}
+
+/// A GLSL token as a message names it: punctuation quoted, a name quoted,
+/// the others by kind.
+fn token_text(token: &naga::front::glsl::TokenValue) -> String {
+    use naga::front::glsl::TokenValue as T;
+    let punctuation = match token {
+        T::Identifier(name) => return format!("`{name}`"),
+        T::FloatConstant(_) | T::IntConstant(_) => return "a number".into(),
+        T::BoolConstant(b) => return format!("`{b}`"),
+        T::TypeName(_) => return "a type name".into(),
+        T::Assign => "=",
+        T::Comma => ",",
+        T::Semicolon => ";",
+        T::Colon => ":",
+        T::Dot => ".",
+        T::LeftBrace => "{",
+        T::RightBrace => "}",
+        T::LeftParen => "(",
+        T::RightParen => ")",
+        T::LeftBracket => "[",
+        T::RightBracket => "]",
+        T::LeftAngle => "<",
+        T::RightAngle => ">",
+        T::Plus => "+",
+        T::Dash => "-",
+        T::Star => "*",
+        T::Slash => "/",
+        T::Question => "?",
+        other => return format!("`{}`", format!("{other:?}").to_lowercase()),
+    };
+    format!("`{punctuation}`")
 }
 
 /// A naga validation message, with the plain words for the common cases
