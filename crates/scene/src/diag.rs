@@ -265,6 +265,9 @@ impl Error {
     /// others become [`Error::related`]. `None` when the list is empty.
     pub fn combine(errors: Vec<Error>) -> Option<Error> {
         let mut all: Vec<Error> = errors.into_iter().flat_map(Error::into_all).collect();
+        for error in &mut all {
+            error.hint_slash_comment();
+        }
         all.sort_by_key(|e| (e.0.file.clone(), e.0.position));
         all.dedup_by(|a, b| a.0.position == b.0.position && a.0.kind == b.0.kind && a.0.file == b.0.file);
         let mut iter = all.into_iter();
@@ -296,9 +299,36 @@ impl Error {
         self.0.note = Some(format!("`{text}` was set in place of the file's value"));
     }
 
-    /// Where the value at fault came from, when not from the file.
+    /// What else the user should know: where the value at fault came from
+    /// when not from the file, or why an argument that seems written is
+    /// missing.
     pub fn note(&self) -> Option<&str> {
         self.0.note.as_deref()
+    }
+
+    /// For a missing argument on a line where `/` begins a comment right
+    /// before a word (`Texture2D 6 /tmp/x.png`, glman's single-slash
+    /// comment), a note that the path needs quotes.
+    fn hint_slash_comment(&mut self) {
+        let (ErrorKind::MissingArgument { .. }, Some(text), Some(p)) =
+            (&self.0.kind, &self.0.source_text, self.0.position)
+        else {
+            return;
+        };
+        let source = Source::new("", text.clone());
+        let line = source.line_text(p.line);
+        let after_space = line.char_indices().filter(|&(i, c)| {
+            c == '/' && (i == 0 || line[..i].ends_with(char::is_whitespace)) && !line[..i].contains('#')
+        });
+        for (i, _) in after_space {
+            let word = line[i..].split_whitespace().next().unwrap_or("");
+            if word.len() > 1 && !word.starts_with("//") {
+                self.0.note = Some(format!(
+                    "`/` starts a comment in GLIB, so `{word}` is not read: write the path in quotes, \"{word}\""
+                ));
+                return;
+            }
+        }
     }
 
     /// The file concerned, if any.

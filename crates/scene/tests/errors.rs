@@ -247,6 +247,23 @@ fn a_binary_file_is_one_error_and_control_characters_stay_off_the_terminal() {
 }
 
 #[test]
+fn an_unquoted_absolute_path_is_a_comment_and_the_error_says_so() {
+    let e = lower(&glib("Obj /data/cow.obj")).unwrap_err();
+    assert!(matches!(e.kind(), ErrorKind::MissingArgument { .. }));
+    assert_eq!(
+        e.note(),
+        Some(
+            "`/` starts a comment in GLIB, so `/data/cow.obj` is not read: write the path in quotes, \"/data/cow.obj\""
+        )
+    );
+    let e = lower(&glib("Texture2D 6 /tmp/x.png")).unwrap_err();
+    assert!(e.to_string().contains("write the path in quotes, \"/tmp/x.png\""), "{e}");
+    // A comment that is a comment gets no such note.
+    let e = lower(&glib("Obj // the cow")).unwrap_err();
+    assert_eq!(e.note(), None, "{e}");
+}
+
+#[test]
 fn unreadable_file() {
     let dir = common::scratch("unreadable");
     let e = Scene::load(dir.join("none.glib"), &Overrides::new()).unwrap_err();
