@@ -96,6 +96,8 @@ pub(crate) struct Lowerer<'a> {
     camera_lines: HashMap<Op, usize>,
     /// Where shapes are drawn: the window, or a `RenderToTexture` unit.
     pub(crate) target: Option<u32>,
+    /// Texture units whose texture command failed (already reported).
+    pub(crate) failed_textures: std::collections::HashSet<u32>,
 }
 
 impl<'a> Lowerer<'a> {
@@ -131,6 +133,7 @@ impl<'a> Lowerer<'a> {
             uniform_programs,
             camera_lines: HashMap::new(),
             target: None,
+            failed_textures: Default::default(),
         }
     }
 
@@ -316,10 +319,20 @@ impl<'a> Lowerer<'a> {
                 let line = self.line(cmd.span);
                 self.scene.messages.push(format!("line {line}: LineWidth is ignored: lines are drawn one pixel wide"));
             }
-            Op::Texture2D => self.texture2d(cmd),
-            Op::Texture3D => self.texture_raw(cmd, TextureKind::D3),
-            Op::CubeMap => self.cube_map(cmd),
-            Op::Texture1D => self.texture_raw(cmd, TextureKind::D1),
+            Op::Texture2D | Op::Texture3D | Op::CubeMap | Op::Texture1D => {
+                let before = self.params.errors.len();
+                match cmd.op {
+                    Op::Texture2D => self.texture2d(cmd),
+                    Op::Texture3D => self.texture_raw(cmd, TextureKind::D3),
+                    Op::CubeMap => self.cube_map(cmd),
+                    _ => self.texture_raw(cmd, TextureKind::D1),
+                }
+                // A unit whose texture failed to load is not also "empty" later.
+                let unit = cmd.word(0).and_then(|w| w.text.parse::<u32>().ok());
+                if let (true, Some(unit)) = (self.params.errors.len() > before, unit) {
+                    self.failed_textures.insert(unit);
+                }
+            }
             Op::RenderToTexture => self.render_to_texture(cmd),
             Op::Clear => {
                 let clear = crate::scene::Clear { before: self.scene.objects.len(), target: self.target };

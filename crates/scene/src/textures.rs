@@ -68,7 +68,13 @@ fn read_image(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
     if width > MAX_TEXTURE_SIZE || height > MAX_TEXTURE_SIZE {
         return Err(format!("the image is {width}×{height} texels; textures are at most {MAX_TEXTURE_SIZE} on a side"));
     }
-    let image = open()?.decode().map_err(|e| e.to_string())?;
+    let image = open()?.decode().map_err(|e| match e {
+        // The decoders' words for a file cut short.
+        image::ImageError::IoError(io) if io.kind() == std::io::ErrorKind::UnexpectedEof => {
+            format!("the {width}×{height} image's texels end early: the file is cut short (truncated?)")
+        }
+        e => e.to_string(),
+    })?;
     let rgba = image.to_rgba8();
     Ok((rgba.width(), rgba.height(), rgba.into_raw()))
 }
@@ -368,6 +374,7 @@ impl Lowerer<'_> {
         };
         let problem = match self.scene.texture(unit).map(|t| t.kind) {
             Some(TextureKind::D2) => None,
+            None if self.failed_textures.contains(&unit) => None,
             None if unit == NOISE2_UNIT => None,
             None if unit == NOISE3_UNIT => Some("glman's 3D noise texture".to_string()),
             None => Some(format!("no texture yet: load one first with `Texture2D {unit} file`")),

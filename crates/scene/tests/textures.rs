@@ -176,6 +176,18 @@ fn bad_texture_lines_say_what_and_where() {
     let cut = fail(&dir, "Texture2D 5 cut.png");
     assert_eq!(cut.len(), 1);
     assert!(cut[0].starts_with(&format!("2:13: cannot load texture image {d}/cut.png: ")), "{cut:?}");
+    // A BMP cut short says so; a program texturing with its unit adds no
+    // second error that the unit is empty.
+    let bmp = dir.join("whole.bmp");
+    image::save_buffer(&bmp, &[9u8; 4 * 4 * 3], 4, 4, image::ColorType::Rgb8).unwrap();
+    let whole = fs::read(&bmp).unwrap();
+    fs::write(dir.join("cut.bmp"), &whole[..whole.len() - 20]).unwrap();
+    assert_eq!(
+        fail(&dir, "Texture2D 5 cut.bmp\nBuiltin phong\nProgram P uTexUnit 5\nTeapot"),
+        [format!(
+            "2:13: cannot load texture image {d}/cut.bmp: the 4×4 image's texels end early: the file is cut short (truncated?)"
+        )]
+    );
     assert_eq!(
         fail(&dir, "Texture2D 5 wide.png"),
         [format!(
