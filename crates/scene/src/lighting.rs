@@ -102,7 +102,17 @@ impl Lighting {
                     };
                     let values = params.vector(&name, &[], v, kind, true, false, lengths);
                     match key {
-                        "position" => light.position = transform * vec4_of(&values),
+                        "position" => {
+                            let written = vec4_of(&values);
+                            if written == Vec4::ZERO {
+                                let message = format!(
+                                    "{name}: a directional light (w = 0) shines from the direction x y z, \
+                                     and [0 0 0 0] has none"
+                                );
+                                params.fail(span, ErrorKind::Invalid(message));
+                            }
+                            light.position = transform * written;
+                        }
                         "ambient" => light.ambient = color_of(&values),
                         "diffuse" => light.diffuse = color_of(&values),
                         "specular" => light.specular = color_of(&values),
@@ -146,6 +156,15 @@ impl Lighting {
                 Value::Check(c) => enabled = params.check(&name, &[], c.value, c.word, c.boxed, false),
                 Value::Word(_) => {} // `space`, read above
             }
+        }
+        let a = light.attenuation;
+        let attenuation = ["attenuation", "constant", "linear", "quadratic"].iter().find_map(|k| cmd.prop(k));
+        if let (true, Some(prop)) = (a.constant == 0.0 && a.linear == 0.0 && a.quadratic == 0.0, attenuation) {
+            let message = format!(
+                "{base}: the attenuation factors are all 0, so 1 / (constant + linear·d + quadratic·d²) divides by \
+                 zero; OpenGL's default is constant 1"
+            );
+            params.fail(prop.value.span(), ErrorKind::Invalid(message));
         }
         self.lights.insert(index, (light, enabled));
         self.cached = None;

@@ -187,6 +187,20 @@ fn invalid_values_and_limits() {
 }
 
 #[test]
+fn a_light_with_no_direction_or_an_infinite_attenuation_is_an_error() {
+    assert_eq!(
+        error("Light 0 position [0 0 0 0]"),
+        "2:18: light0.position: a directional light (w = 0) shines from the direction x y z, and [0 0 0 0] has none"
+    );
+    let zero = "light0: the attenuation factors are all 0, so 1 / (constant + linear·d + quadratic·d²) divides by \
+                zero; OpenGL's default is constant 1";
+    assert_eq!(error("Light 0 position [0 0 1 1] attenuation [0 0 0]"), format!("2:40: {zero}"));
+    assert_eq!(error("Light 0 constant 0"), format!("2:18: {zero}"));
+    // A light at the eye's origin is positional and fine; so is constant 0 with a linear term.
+    assert!(lower(&glib("Light 0 position [0 0 0 1] constant 0 linear 1\nTeapot 2")).is_ok());
+}
+
+#[test]
 fn several_errors_at_once_in_file_order() {
     let all = errors(&glib("Teapott\nTranslate 1 2\nPopMatrix\nSphere\nProgram P uA <3 2 1>\nTexture2D 5 x.bmp\n"));
     assert_eq!(
