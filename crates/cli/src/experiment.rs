@@ -37,18 +37,17 @@ pub struct Args {
 enum Experiment {
     /// Exercise 1: Gouraud against Phong at a ladder of granularities.
     Granularity {
-        /// The scene: its built-in programs are shaded smooth, then Phong.
-        #[arg(default_value = "examples/granularity-teapot.glib")]
-        scene: PathBuf,
+        /// The scene: its built-in programs are shaded smooth, then Phong (default: examples/granularity-teapot.glib).
+        scene: Option<PathBuf>,
         /// The granularity parameter (default: the scene's first `*.granularity` or `*.slices`).
         #[arg(long)]
         parameter: Option<String>,
         /// Override other parameters for every render: NAME=VALUE.
         #[arg(long = "set", value_name = "NAME=VALUE")]
         set: Vec<String>,
-        /// The granularities to try, comma-separated.
-        #[arg(long, value_delimiter = ',', default_values_t = [1, 2, 4, 8, 16, 32, 64, 96, 128])]
-        ladder: Vec<u32>,
+        /// The granularities to try, separated by commas or spaces.
+        #[arg(long, value_parser = list::<u32>, default_value = "1,2,4,8,16,32,64,96,128")]
+        ladder: List<u32>,
         /// Image size as WxH.
         #[arg(long, value_parser = crate::parse_size, default_value = "256x256")]
         size: UVec2,
@@ -67,9 +66,9 @@ enum Experiment {
         /// Angle between the light and the viewer, in degrees (0: light at the eye).
         #[arg(long, default_value_t = 0.0)]
         light_angle: f32,
-        /// Reflection exponents to match, comma-separated.
-        #[arg(long, value_delimiter = ',', default_values_t = [2.0, 4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0])]
-        exponents: Vec<f32>,
+        /// Reflection exponents to match, separated by commas or spaces.
+        #[arg(long, value_parser = list::<f32>, default_value = "2,4,8,16,32,64,128,256")]
+        exponents: List<f32>,
         /// Output folder.
         #[arg(short, long, default_value = "experiments")]
         out: PathBuf,
@@ -81,10 +80,35 @@ pub fn run(args: Args) -> Result<()> {
     match args.experiment {
         Experiment::Granularity { scene, parameter, set, ladder, size, criterion, share, out } => {
             let criterion = Criterion { level: criterion, share };
-            granularity(&scene, parameter, &set, &ladder, size, criterion, &out)
+            let scene = match scene {
+                Some(scene) => scene,
+                None => {
+                    let default = PathBuf::from(DEFAULT_GRANULARITY_SCENE);
+                    if !default.is_file() {
+                        bail!(
+                            "give the scene: the default, {DEFAULT_GRANULARITY_SCENE}, is not here \
+                             (it is in shadelab's folder)"
+                        );
+                    }
+                    default
+                }
+            };
+            granularity(&scene, parameter, &set, &ladder.0, size, criterion, &out)
         }
-        Experiment::Shininess { light_angle, exponents, out } => shininess(light_angle, &exponents, &out),
+        Experiment::Shininess { light_angle, exponents, out } => shininess(light_angle, &exponents.0, &out),
     }
+}
+
+/// The scene `experiment granularity` runs when given none.
+const DEFAULT_GRANULARITY_SCENE: &str = "examples/granularity-teapot.glib";
+
+/// Numbers given as one argument, separated by commas or spaces.
+#[derive(Debug, Clone)]
+struct List<T>(Vec<T>);
+
+fn list<T: std::str::FromStr>(text: &str) -> Result<List<T>, String> {
+    let items = text.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty());
+    items.map(|t| t.parse().map_err(|_| format!("`{t}` is not a number"))).collect::<Result<_, _>>().map(List)
 }
 
 fn progress(len: usize, what: &str) -> ProgressBar {
@@ -141,7 +165,17 @@ fn granularity(
     }
     let probe = Scene::load(path, &Overrides::parse(set)?)?;
     let parameter = match parameter {
-        Some(name) => name,
+        Some(name) => {
+            match probe.parameters.iter().find(|p| p.name == name || p.aliases.contains(&name)) {
+                Some(p) if matches!(p.value, shadelab_scene::UniformValue::Int(_)) => {}
+                Some(_) => bail!(
+                    "--parameter {name} is not a granularity: it must be a whole-number parameter, \
+                     such as a shape's granularity or slices slider"
+                ),
+                None => bail!("{} has no parameter `{name}`", path.display()),
+            }
+            name
+        }
         None => probe
             .parameters
             .iter()
@@ -220,7 +254,7 @@ fn granularity(
     match strict {
         Some(g) => println!("no pixel at all differs by more than {level}/255 from granularity {g}"),
         None => println!(
-            "some pixels still differ by more than {level}/255 at every granularity tried: thin, curved parts (handle, spout, knob) hold the largest differences"
+            "some pixels still differ by more than {level}/255 at every granularity tried: the heat maps in the contact sheet show where (the most curved parts)"
         ),
     }
     println!("wrote {}/granularity.{{csv,svg,png}} (contact sheet rows: Gouraud | Phong | heat map)", out.display());

@@ -112,7 +112,7 @@ fn the_granularity_experiment_writes_its_csv_plot_and_sheet() {
         "granularity",
         "examples/granularity-teapot.glib",
         "--ladder",
-        "1,4,16",
+        "1, 4 16",
         "--size",
         "48x48",
         "-o",
@@ -137,6 +137,10 @@ fn the_granularity_experiment_writes_its_csv_plot_and_sheet() {
         .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
         .collect();
     assert!(leftovers.is_empty(), "temporary files left: {leftovers:?}");
+    // A parameter that is no granularity is refused before anything renders.
+    let run = shadelab(&["experiment", "granularity", "--parameter", "uKa", "-o", dir.to_str().unwrap()]);
+    assert!(!run.status.success());
+    assert!(String::from_utf8_lossy(&run.stderr).contains("--parameter uKa is not a granularity"));
 }
 
 #[test]
