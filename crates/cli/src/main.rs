@@ -167,6 +167,7 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Render { scene, output, common } => {
+            shadelab_raster::check_png_name(&output)?;
             let (scene, options) = prepare(&scene, &common)?;
             if gpu::resolve(&common)? == gpu::Resolved::Gpu {
                 return gpu::render(&scene, &options, &output, &common);

@@ -78,11 +78,12 @@ fn render_writes_a_png_and_honours_set() {
 fn render_reports_bad_input() {
     let out = std::env::temp_dir().join("shadelab-cli-never-written.png");
     let out = out.to_string_lossy();
-    let cases: [(&[&str], &str); 5] = [
+    let cases: [(&[&str], &str); 6] = [
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--set", "uNope=1"], "uNope"),
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--size", "0x10"], "1 to 8192"),
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--samples", "3"], "1, 4, 9 or 16"),
         (&["render", "crates/cli/tests/data/ovals.glib", "-o", &out, "--renderer", "cpu"], "Ovals"),
+        (&["render", "examples/phong-teapot.glib", "-o", "never-written.jpg"], "name the file .png, not .jpg"),
         (&["render", "no-such-scene.glib", "-o", &out], "no-such-scene.glib"),
     ];
     for (args, expected) in cases {

@@ -86,7 +86,11 @@ fn user_glsl_with_sliders_renders_and_follows_set() {
     assert!(b[0] == 0 && b[1] > 60 && b[2] == 0, "{b:?}");
     // The CPU renderer refuses the user's GLSL and says to use the GPU.
     let output = render(glib, &plain, &["--renderer", "cpu"]);
-    assert!(!output.status.success() && text(&output).contains("render it with `shadelab render --renderer gpu`"), "{}", text(&output));
+    assert!(
+        !output.status.success() && text(&output).contains("render it with `shadelab render --renderer gpu`"),
+        "{}",
+        text(&output)
+    );
 }
 
 #[test]

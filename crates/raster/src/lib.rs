@@ -32,7 +32,7 @@ pub use pipeline::{
     Weights, draw,
 };
 pub use render::{RenderError, RenderOptions, render, render_counted};
-pub use target::{Target, resolve_rgba8, write_atomic, write_png_atomic};
+pub use target::{Target, check_png_name, resolve_rgba8, write_atomic, write_png_atomic};
 
 pub use pipeline::to_rgba8;
 

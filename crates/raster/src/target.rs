@@ -139,8 +139,10 @@ pub fn resolve_rgba8(rgba: &[u8], width: u32, height: u32, factor: u32) -> Vec<u
 }
 
 /// Writes RGBA8 pixels as a PNG at `path` atomically (temporary file, then
-/// rename).
+/// rename). A name with another extension (`out.jpg`) is refused rather
+/// than given PNG bytes under a misleading name.
 pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Result<(), crate::RasterError> {
+    check_png_name(path)?;
     let mut png = Vec::new();
     image::write_buffer_with_format(
         &mut std::io::Cursor::new(&mut png),
@@ -152,6 +154,19 @@ pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Re
     )
     .map_err(|e| crate::RasterError::Write { path: path.to_path_buf(), source: std::io::Error::other(e) })?;
     write_atomic(path, &png)
+}
+
+/// Checks, before any work, that `path` may receive a PNG: its extension is
+/// `.png` (any case) or it has none (`/dev/stdout`).
+pub fn check_png_name(path: &Path) -> Result<(), crate::RasterError> {
+    match path.extension().filter(|e| !e.eq_ignore_ascii_case("png")) {
+        Some(extension) => {
+            let message =
+                format!("shadelab writes PNG images: name the file .png, not .{}", extension.to_string_lossy());
+            Err(crate::RasterError::Write { path: path.to_path_buf(), source: std::io::Error::other(message) })
+        }
+        None => Ok(()),
+    }
 }
 
 /// Writes `bytes` to `path` atomically: into a temporary file beside it,

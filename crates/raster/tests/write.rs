@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use shadelab_raster::write_atomic;
+use shadelab_raster::{write_atomic, write_png_atomic};
 
 fn scratch(name: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("raster-write").join(name);
@@ -60,4 +60,14 @@ fn a_folder_is_refused() {
     let error = write_atomic(&dir, b"x").unwrap_err().to_string();
     assert!(error.contains("it is a folder"), "{error}");
     assert!(dir.is_dir());
+}
+
+#[test]
+fn a_png_is_written_only_under_a_png_name() {
+    let dir = scratch("extension");
+    let error = write_png_atomic(&dir.join("out.jpg"), &[0; 4], 1, 1).unwrap_err().to_string();
+    assert!(error.contains("name the file .png, not .jpg"), "{error}");
+    assert!(!dir.join("out.jpg").exists());
+    write_png_atomic(&dir.join("out.PNG"), &[0; 4], 1, 1).unwrap();
+    assert!(image::open(dir.join("out.PNG")).is_ok());
 }
