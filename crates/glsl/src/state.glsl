@@ -35,6 +35,16 @@ struct ShadelabMaterial {       // gl_FrontMaterial / uFrontMaterial, gl_BackMat
     float _pad2;                //  76
 };                              //  80
 
+struct ShadelabLightProduct {   // gl_FrontLightProduct[i] / gl_BackLightProduct[i]
+    vec4  ambient;              //   0  material ambient x light ambient
+    vec4  diffuse;              //  16  material diffuse x light diffuse
+    vec4  specular;             //  32  material specular x light specular
+};                              //  48
+
+struct ShadelabLightModelProduct {  // gl_FrontLightModelProduct / gl_BackLightModelProduct
+    vec4  sceneColor;           //   0  emission + ambient x light model ambient; alpha: diffuse's
+};                              //  16
+
 layout(set = 0, binding = 0, std140) uniform ShadelabState {
     mat4 uModelViewMatrix;            //    0  gl_ModelViewMatrix
     mat4 uProjectionMatrix;           //   64  gl_ProjectionMatrix (OpenGL clip space)
@@ -53,4 +63,8 @@ layout(set = 0, binding = 0, std140) uniform ShadelabState {
     ShadelabMaterial uFrontMaterial;  //  368
     ShadelabMaterial uBackMaterial;   //  448
     ShadelabLight uLightSource[8];    //  528 .. 1552
+    ShadelabLightModelProduct uFrontLightModelProduct;  // 1552
+    ShadelabLightModelProduct uBackLightModelProduct;   // 1568
+    ShadelabLightProduct uFrontLightProduct[8];         // 1584 .. 1968
+    ShadelabLightProduct uBackLightProduct[8];          // 1968 .. 2352
 } shadelab_state;

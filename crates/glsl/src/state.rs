@@ -134,6 +134,40 @@ pub struct GpuMaterial {
     pub _pad: [f32; 3],
 }
 
+/// A light's products with a material, GLSL `ShadelabLightProduct`
+/// (`gl_FrontLightProduct[i]`, `gl_BackLightProduct[i]`), 48 bytes: each
+/// colour the componentwise product of the material's and the light's
+/// (GLSL 1.20 §7.5, as Mesa derives it).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
+pub struct GpuLightProduct {
+    /// `ambient` (0).
+    pub ambient: [f32; 4],
+    /// `diffuse` (16).
+    pub diffuse: [f32; 4],
+    /// `specular` (32).
+    pub specular: [f32; 4],
+}
+
+impl GpuLightProduct {
+    /// The products of `material` and `light`.
+    pub fn new(material: &Material, light: &Light) -> GpuLightProduct {
+        GpuLightProduct {
+            ambient: (material.ambient * light.ambient).to_array(),
+            diffuse: (material.diffuse * light.diffuse).to_array(),
+            specular: (material.specular * light.specular).to_array(),
+        }
+    }
+}
+
+/// `gl_FrontLightModelProduct.sceneColor`: the material's emission plus its
+/// ambient times the light model's, alpha the material's diffuse alpha (as
+/// Mesa derives it; GLSL 1.20 §7.5).
+pub fn scene_color(material: &Material, model: &LightModel) -> [f32; 4] {
+    let rgb = material.emission.xyz() + material.ambient.xyz() * model.ambient.xyz();
+    rgb.extend(material.diffuse.w).to_array()
+}
+
 /// The light-model part of the state (`uLightModelAmbient`, `uLocalViewer`,
 /// `uTwoSided`) as the block stores it; [`GpuState::new`] writes these.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -146,7 +180,7 @@ pub struct GpuLightModel {
     pub two_sided: i32,
 }
 
-/// The whole block, GLSL `ShadelabState` (set 0, binding 0), 1552 bytes.
+/// The whole block, GLSL `ShadelabState` (set 0, binding 0), 2352 bytes.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
 pub struct GpuState {
@@ -184,6 +218,14 @@ pub struct GpuState {
     pub back_material: GpuMaterial,
     /// `uLightSource[8]` (528..1552).
     pub lights: [GpuLight; MAX_LIGHTS],
+    /// `uFrontLightModelProduct` (1552): `gl_FrontLightModelProduct.sceneColor`.
+    pub front_scene_color: [f32; 4],
+    /// `uBackLightModelProduct` (1568).
+    pub back_scene_color: [f32; 4],
+    /// `uFrontLightProduct[8]` (1584..1968): `gl_FrontLightProduct[i]`.
+    pub front_light_products: [GpuLightProduct; MAX_LIGHTS],
+    /// `uBackLightProduct[8]` (1968..2352).
+    pub back_light_products: [GpuLightProduct; MAX_LIGHTS],
 }
 
 /// The surface block, GLSL `ShadelabSurface` (set 0, binding 2), 8224 bytes.
@@ -280,6 +322,13 @@ impl GpuState {
         for (slot, light) in gpu_lights.iter_mut().zip(lights) {
             *slot = GpuLight::from(light);
         }
+        let products = |material: &Material| {
+            let mut products = [GpuLightProduct::zeroed(); MAX_LIGHTS];
+            for (slot, light) in products.iter_mut().zip(lights) {
+                *slot = GpuLightProduct::new(material, light);
+            }
+            products
+        };
         let n = normal_matrix(model_view);
         let model_state = GpuLightModel::from(light_model);
         GpuState {
@@ -312,6 +361,10 @@ impl GpuState {
             front_material: GpuMaterial::from(&materials.front),
             back_material: GpuMaterial::from(&materials.back),
             lights: gpu_lights,
+            front_scene_color: scene_color(&materials.front, light_model),
+            back_scene_color: scene_color(&materials.back, light_model),
+            front_light_products: products(&materials.front),
+            back_light_products: products(&materials.back),
         }
     }
 
@@ -344,7 +397,8 @@ mod tests {
     fn sizes_are_the_std140_sizes() {
         assert_eq!(std::mem::size_of::<GpuLight>(), 128);
         assert_eq!(std::mem::size_of::<GpuMaterial>(), 80);
-        assert_eq!(std::mem::size_of::<GpuState>(), 1552);
+        assert_eq!(std::mem::size_of::<GpuLightProduct>(), 48);
+        assert_eq!(std::mem::size_of::<GpuState>(), 2352);
         assert_eq!(std::mem::size_of::<GpuSurface>(), 8224);
     }
 
@@ -372,5 +426,42 @@ mod tests {
         assert_eq!(s.lights[0].spot_cos_cutoff, -1.0);
         let h = s.lights[0].half_vector;
         assert_eq!(h, [0.0, 0.0, 1.0, 0.0]);
+    }
+
+    #[test]
+    fn light_and_light_model_products_are_componentwise() {
+        let material = Material {
+            emission: Vec4::new(0.1, 0.0, 0.0, 1.0),
+            ambient: Vec4::new(0.5, 0.5, 0.5, 1.0),
+            diffuse: Vec4::new(0.5, 0.25, 1.0, 0.75),
+            specular: Vec4::new(1.0, 1.0, 1.0, 1.0),
+            shininess: 10.0,
+        };
+        let light = Light {
+            ambient: Vec4::new(0.5, 0.5, 0.5, 1.0),
+            diffuse: Vec4::new(1.0, 0.5, 0.5, 1.0),
+            ..Light::gl_default(0)
+        };
+        let model = LightModel { ambient: Vec4::new(0.2, 0.4, 0.6, 1.0), ..LightModel::GL_DEFAULT };
+        let p = GpuLightProduct::new(&material, &light);
+        assert_eq!(p.ambient, [0.25, 0.25, 0.25, 1.0]);
+        assert_eq!(p.diffuse, [0.5, 0.125, 0.5, 0.75]);
+        assert_eq!(p.specular, [1.0; 4]);
+        // Emission + ambient × the model's, alpha from the diffuse.
+        assert_eq!(scene_color(&material, &model), [0.2, 0.2, 0.3, 0.75]);
+        let s = GpuState::new(
+            Mat4::IDENTITY,
+            Mat4::IDENTITY,
+            Mat4::IDENTITY,
+            Vec4::ONE,
+            Vec2::ONE,
+            &Materials { front: material, back: Material::default() },
+            &[light],
+            &model,
+            Rules::OPENGL,
+        );
+        assert_eq!(s.front_light_products[0], p);
+        assert_eq!(s.front_light_products[1], GpuLightProduct::zeroed());
+        assert_eq!(s.front_scene_color, [0.2, 0.2, 0.3, 0.75]);
     }
 }

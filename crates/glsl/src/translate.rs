@@ -49,8 +49,8 @@
 //!   OpenGL ignores it for triangles).
 //! - Refused with a message naming the construct: interface blocks, uniform
 //!   arrays, struct-typed uniforms, other samplers, and the compatibility
-//!   state shadelab has no data for (`gl_FrontLightProduct`, `gl_Fog`,
-//!   `gl_TextureMatrix`, clip planes, …; see `GL_UNSUPPORTED`).
+//!   state shadelab has no data for (`gl_Fog`, `gl_TextureMatrix`, clip
+//!   planes, …; see `GL_UNSUPPORTED`).
 //!
 //! Names a shader declares itself (globals, functions, structs, and locals or
 //! parameters declared with a built-in or struct type) are never renamed:
@@ -89,7 +89,7 @@ const FIRST_TEXTURE_BINDING: u32 = 8;
 
 /// The state block's members (the book's names), all reachable as
 /// `shadelab_state.NAME`.
-const STATE_MEMBERS: [&str; 17] = [
+const STATE_MEMBERS: [&str; 21] = [
     "uModelViewMatrix",
     "uProjectionMatrix",
     "uModelViewProjectionMatrix",
@@ -107,6 +107,10 @@ const STATE_MEMBERS: [&str; 17] = [
     "uFrontMaterial",
     "uBackMaterial",
     "uLightSource",
+    "uFrontLightModelProduct",
+    "uBackLightModelProduct",
+    "uFrontLightProduct",
+    "uBackLightProduct",
 ];
 
 /// The surface block's members, reachable as `shadelab_surface.NAME`.
@@ -130,7 +134,7 @@ const GLMAN_BUILTINS: [(&str, &str); 8] = [
 ];
 
 /// OpenGL's compatibility names of the state, and the member each denotes.
-const GL_STATE: [(&str, &str); 7] = [
+const GL_STATE: [(&str, &str); 11] = [
     ("gl_ModelViewMatrix", "uModelViewMatrix"),
     ("gl_ProjectionMatrix", "uProjectionMatrix"),
     ("gl_ModelViewProjectionMatrix", "uModelViewProjectionMatrix"),
@@ -138,6 +142,10 @@ const GL_STATE: [(&str, &str); 7] = [
     ("gl_LightSource", "uLightSource"),
     ("gl_FrontMaterial", "uFrontMaterial"),
     ("gl_BackMaterial", "uBackMaterial"),
+    ("gl_FrontLightModelProduct", "uFrontLightModelProduct"),
+    ("gl_BackLightModelProduct", "uBackLightModelProduct"),
+    ("gl_FrontLightProduct", "uFrontLightProduct"),
+    ("gl_BackLightProduct", "uBackLightProduct"),
 ];
 
 /// Derived compatibility matrices (OpenGL 2.1 §2.11.2 / GLSL 1.20 §7.5),
@@ -156,7 +164,7 @@ const GL_DERIVED: [(&str, &str, &str); 9] = [
 
 /// Compatibility built-ins the translator does not provide, with what to do
 /// instead: (name, whether it names a family by prefix, hint).
-const GL_UNSUPPORTED: [(&str, bool, &str); 20] = [
+const GL_UNSUPPORTED: [(&str, bool, &str); 16] = [
     ("gl_SecondaryColor", false, "pass a varying"),
     ("gl_FrontSecondaryColor", false, "pass a varying"),
     ("gl_BackSecondaryColor", false, "pass a varying"),
@@ -166,10 +174,6 @@ const GL_UNSUPPORTED: [(&str, bool, &str); 20] = [
     ("gl_Fog", false, "use uniforms for fog parameters"),
     ("gl_MultiTexCoord", true, "only aTexCoord0 / gl_MultiTexCoord0 is fed"),
     ("gl_TextureMatrix", true, "transform texture coordinates with a uniform matrix"),
-    ("gl_FrontLightProduct", false, "multiply uFrontMaterial and uLightSource[i] members"),
-    ("gl_BackLightProduct", false, "multiply uBackMaterial and uLightSource[i] members"),
-    ("gl_FrontLightModelProduct", false, "use uFrontMaterial.emission + uFrontMaterial.ambient * uLightModelAmbient"),
-    ("gl_BackLightModelProduct", false, "use uBackMaterial.emission + uBackMaterial.ambient * uLightModelAmbient"),
     ("gl_ClipVertex", false, "clip planes are not supported"),
     ("gl_ClipPlane", true, "clip planes are not supported"),
     ("gl_EyePlane", true, "texture-coordinate generation is not supported"),

@@ -31,7 +31,7 @@ const CASES: &[(&str, &str, u32, u32, &str)] = &[
     ("uniform-type-conflict", "frag", 2, 14, "uniform `uK` is `vec3` here but `float`"),
     ("unknown-attribute", "vert", 2, 9, "`aWobble` is not an attribute shadelab feeds"),
     ("unknown-variable", "frag", 6, 53, "unknown variable `vColour`"),
-    ("unsupported-builtin", "frag", 5, 20, "the compatibility built-in `gl_FrontLightProduct` is not supported"),
+    ("unsupported-builtin", "frag", 5, 20, "the compatibility built-in `gl_Fog` is not supported"),
     ("varying-type-mismatch", "frag", 2, 9, "varying `vNormal` is `vec4` here but `vec3` in the vertex shader"),
     ("varying-unlinked", "frag", 3, 9, "fragment input `vECpos` is not linked"),
     ("wrong-argument-type", "frag", 6, 0, ""),

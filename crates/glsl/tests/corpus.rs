@@ -71,6 +71,19 @@ fn chapter_flat_with_a_global_initialized_from_uniforms() {
 }
 
 #[test]
+fn compatibility_light_products() {
+    let p = check(
+        "compat-light-products",
+        &[],
+        0,
+        &[A::Vertex, A::Normal],
+        &[("vNormal", "vec3", false), ("vECpos", "vec3", false)],
+    );
+    assert!(p.fragment.glsl.contains("shadelab_state.uFrontLightProduct[0].diffuse"), "{}", p.fragment.glsl);
+    assert!(p.fragment.glsl.contains("shadelab_state.uBackLightModelProduct.sceneColor"));
+}
+
+#[test]
 fn chapter_fuzzy_spot() {
     check(
         "chapter-spot",
@@ -249,6 +262,7 @@ fn every_corpus_pair_is_tested() {
         "chapter-phong",
         "chapter-spot",
         "compat-120",
+        "compat-light-products",
         "course-ads-perfragment",
         "course-ads-pervertex",
         "driver-leniency",

@@ -5,7 +5,7 @@
 use std::mem::{offset_of, size_of};
 
 use naga::{Module, TypeInner};
-use shadelab_glsl::state::{self, GpuLight, GpuMaterial, GpuState};
+use shadelab_glsl::state::{self, GpuLight, GpuLightProduct, GpuMaterial, GpuState};
 
 fn compiled_state() -> Module {
     let text =
@@ -115,16 +115,32 @@ fn state_block_matches_gpu_state() {
             ("uFrontMaterial", offset_of!(GpuState, front_material)),
             ("uBackMaterial", offset_of!(GpuState, back_material)),
             ("uLightSource", offset_of!(GpuState, lights)),
+            ("uFrontLightModelProduct", offset_of!(GpuState, front_scene_color)),
+            ("uBackLightModelProduct", offset_of!(GpuState, back_scene_color)),
+            ("uFrontLightProduct", offset_of!(GpuState, front_light_products)),
+            ("uBackLightProduct", offset_of!(GpuState, back_light_products)),
         ],
     );
-    // The light array's stride is the Rust struct's size.
-    let (_, light_span) = layout(&module, "ShadelabLight");
-    let array = module.types.iter().find_map(|(_, ty)| match ty.inner {
-        TypeInner::Array { stride, .. } => Some(stride),
-        _ => None,
-    });
-    assert_eq!(array, Some(light_span));
-    assert_eq!(size_of::<GpuState>(), 1552);
+    check(
+        &module,
+        "ShadelabLightProduct",
+        size_of::<GpuLightProduct>(),
+        &[
+            ("ambient", offset_of!(GpuLightProduct, ambient)),
+            ("diffuse", offset_of!(GpuLightProduct, diffuse)),
+            ("specular", offset_of!(GpuLightProduct, specular)),
+        ],
+    );
+    check(&module, "ShadelabLightModelProduct", 16, &[("sceneColor", 0)]);
+    // The arrays' strides are the Rust structs' sizes.
+    let strides: Vec<u32> = (module.types.iter())
+        .filter_map(|(_, ty)| match ty.inner {
+            TypeInner::Array { stride, .. } => Some(stride),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(strides, [size_of::<GpuLight>() as u32, size_of::<GpuLightProduct>() as u32]);
+    assert_eq!(size_of::<GpuState>(), 2352);
 }
 
 #[test]

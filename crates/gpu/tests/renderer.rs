@@ -213,6 +213,27 @@ fn gl_light_source_is_indexed_by_the_light_number() {
 }
 
 #[test]
+fn gl_light_products_are_the_material_times_the_light() {
+    let Some(mut renderer) = common::renderer("gl_light_products_are_the_material_times_the_light") else { return };
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("light-products");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("p.vert"), "#version 120\nvoid main() { gl_Position = ftransform(); }\n").unwrap();
+    std::fs::write(
+        dir.join("p.frag"),
+        "#version 120\nvoid main() { gl_FragColor = vec4(gl_FrontLightProduct[1].diffuse.rg, \
+         gl_FrontLightModelProduct.sceneColor.b, 1.); }\n",
+    )
+    .unwrap();
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nLightModel ambient {0 0 .5}\n\
+                Light 1 diffuse {1 .5 1}\nMaterial diffuse {.8 .8 .8} ambient {1 1 1} emission {0 0 .25}\n\
+                Vertex p.vert\nFragment p.frag\nProgram P\nQuadXY 0 4\n";
+    std::fs::write(dir.join("p.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("p.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    // .8 × 1 = .8 (204), .8 × .5 = .4 (102); .25 + 1 × .5 = .75 (191).
+    assert_eq!(renderer.render(&scene, &small(8)).unwrap().pixel(4, 4), [204, 102, 191, 255]);
+}
+
+#[test]
 fn errors_are_clear() {
     let Some(mut renderer) = common::renderer("errors_are_clear") else { return };
     let scene = example("flat-teapot.glib");
