@@ -289,7 +289,11 @@ impl Lowerer<'_> {
                 match crate::lex::parse_number(&word.text) {
                     Some((v, _)) => numbers.push(v),
                     None => {
-                        let expected = "a number (a vertex is `[x y z]`)".to_string();
+                        let expected = if word.text == "<" {
+                            "a plain number (a Triangles vertex takes no sliders)".to_string()
+                        } else {
+                            "a number (a vertex is `[x y z]`)".to_string()
+                        };
                         self.params.fail(word.span, ErrorKind::Expected { expected, found: word.text.clone() });
                         return None;
                     }

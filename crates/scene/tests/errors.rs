@@ -151,6 +151,10 @@ fn listed_triangles_are_checked_vertex_by_vertex() {
     assert_eq!(error("Triangles 0 0 0"), format!("2:11: expected `[` starting a vertex ({usage}), found `0`"));
     assert_eq!(error("Triangles [0 x 0]"), "2:14: expected a number (a vertex is `[x y z]`), found `x`");
     assert_eq!(
+        error("Triangles [<0 1 2> 0 0]"),
+        "2:12: expected a plain number (a Triangles vertex takes no sliders), found `<`"
+    );
+    assert_eq!(
         error("Triangles [0 0 0] [1 0] [0 1 0]"),
         "2:19: a Triangles vertex is `[x y z]`, three numbers; this one has 2"
     );
