@@ -204,6 +204,9 @@ fn run(cli: Cli) -> Result<()> {
 fn prepare(path: &std::path::Path, common: &Common) -> Result<(Scene, RenderOptions)> {
     let overrides = Overrides::parse(&common.set)?;
     let scene = Scene::load(path, &overrides)?;
+    if scene.verbose {
+        eprint!("{}", scene.summary());
+    }
     match common.renderer {
         Renderer::Cpu => shadelab_raster::render::check(&scene)?,
         Renderer::Gpu | Renderer::Auto => {}

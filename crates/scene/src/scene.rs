@@ -123,6 +123,52 @@ impl Scene {
     pub fn triangle_count(&self) -> usize {
         self.objects.iter().map(|o| o.mesh.triangle_count()).sum()
     }
+
+    /// What the file made, a line per object, for GLIB's `Verbose`: each
+    /// object with its program, lights, triangles, texture and target.
+    pub fn summary(&self) -> String {
+        let count = |n: usize, one: &str| match (n, one) {
+            (1, _) => format!("1 {one}"),
+            (_, "pass") => format!("{n} passes"),
+            _ => format!("{n} {one}s"),
+        };
+        let size = self.window_size;
+        let mut out = format!(
+            "{}: {}×{} window, {}, {}, {}, {}\n",
+            self.path.display(),
+            size.x,
+            size.y,
+            count(self.programs.len(), "program"),
+            count(self.objects.len(), "object"),
+            count(self.triangle_count(), "triangle"),
+            count(self.passes().len(), "pass")
+        );
+        for object in &self.objects {
+            let program = match object.program.and_then(|p| self.programs.get(p)) {
+                None => "fixed-function OpenGL".to_string(),
+                Some(p) => match &p.source {
+                    ProgramSource::Builtin(b) => format!("program {} (built-in {})", p.name, b.shading.name()),
+                    ProgramSource::Glsl { vertex, fragment } => {
+                        format!("program {} ({} + {})", p.name, vertex.display(), fragment.display())
+                    }
+                },
+            };
+            out.push_str(&format!(
+                "  {}: {program}, {}, {}",
+                object.label,
+                count(object.lights.len(), "light"),
+                count(object.mesh.triangle_count(), "triangle")
+            ));
+            if let Some(unit) = object.texture {
+                out.push_str(&format!(", textured from unit {unit}"));
+            }
+            if let Some(unit) = object.target {
+                out.push_str(&format!(", drawn into texture unit {unit}"));
+            }
+            out.push('\n');
+        }
+        out
+    }
 }
 
 impl Default for Scene {

@@ -432,6 +432,20 @@ fn listed_triangles_are_a_shape() {
 }
 
 #[test]
+fn verbose_summarizes_what_the_file_made() {
+    let s = scene(&glib(
+        "Verbose\nTexture2D 5 8 8\nRenderToTexture 5\nTeapot 2\nRenderToTexture\n\
+         Builtin phong\nProgram P uTexUnit 5\nQuadXY 0 1 1 1\n",
+    ));
+    assert!(s.verbose);
+    let summary = s.summary();
+    let lines: Vec<&str> = summary.lines().collect();
+    assert!(lines[0].ends_with(": 600×600 window, 1 program, 2 objects, 258 triangles, 2 passes"), "{summary}");
+    assert_eq!(lines[1], "  Teapot (line 5): fixed-function OpenGL, 1 light, 256 triangles, drawn into texture unit 5");
+    assert_eq!(lines[2], "  QuadXY (line 9): program P (built-in phong), 1 light, 2 triangles, textured from unit 5");
+}
+
+#[test]
 fn course_files_lower() {
     let data = format!("{}/tests/data", env!("CARGO_MANIFEST_DIR"));
     let dir = common::project("course");
