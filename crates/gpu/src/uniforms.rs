@@ -103,9 +103,9 @@ pub fn undeclared(program: &shadelab_scene::Program, reflection: &Reflection) ->
     let mut names: Vec<&str> = reflection.uniforms.iter().map(|u| u.name.as_str()).collect();
     names.extend(reflection.samplers.iter().map(|s| s.name.as_str()));
     let names = if names.is_empty() { "none".to_string() } else { names.join(", ") };
-    let (it, them) = if unused.len() == 1 { ("a uniform", "it is") } else { ("uniforms", "they are") };
+    let (which, them) = if unused.len() == 1 { ("no uniform", "it is") } else { ("none of the uniforms", "they are") };
     Some(format!(
-        "line {}: Program {}: the shaders declare no {it} {}, so {them} not used (they declare: {names})",
+        "line {}: Program {}: the shaders declare {which} {}, so {them} not used (they declare: {names})",
         program.line,
         program.name,
         unused.join(", ")

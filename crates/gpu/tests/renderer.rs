@@ -171,7 +171,7 @@ fn a_uniform_the_shaders_do_not_declare_is_noted() {
     let prepared = renderer.prepare(&scene, &small(8)).unwrap();
     assert_eq!(
         prepared.notes(),
-        ["line 6: Program Typed: the shaders declare no uniforms `uKk`, `uQ`, so they are not used \
+        ["line 6: Program Typed: the shaders declare none of the uniforms `uKk`, `uQ`, so they are not used \
           (they declare: uN, uK, uFlag, uC)"]
     );
 }

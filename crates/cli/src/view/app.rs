@@ -169,6 +169,15 @@ impl Backend {
         }
     }
 
+    /// What the GPU noted of the scene's GLSL programs (uniforms their
+    /// `Program` lines set that the shaders do not declare).
+    fn notes(&self) -> &[String] {
+        match self {
+            Backend::Gpu { prepared, .. } => prepared[0].as_ref().map_or(&[][..], |(_, p)| p.notes()),
+            Backend::Cpu => &[],
+        }
+    }
+
     /// How many times the GPU prepared a scene (0 on the CPU).
     pub fn prepares(&self) -> u64 {
         match self {
@@ -621,6 +630,14 @@ impl Viewer {
         }
     }
 
+    /// What the user should know of the scene as loaded: its messages (a
+    /// uniform a built-in program does not use, …) and the GPU's notes on
+    /// the user's GLSL.
+    pub fn notes(&self) -> Vec<String> {
+        let scene = self.session.scene.messages.iter();
+        scene.chain(self.backend.notes()).cloned().collect()
+    }
+
     /// Explains pixel `pixel` of half `i`.
     pub fn explain(&mut self, i: usize, pixel: UVec2, size: UVec2) {
         let timer = self.timer_value();
@@ -649,6 +666,9 @@ impl Viewer {
         let name = self.session.path().file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
         let modified = if self.session.is_modified() { " (modified: Save writes the values back)" } else { "" };
         ui.heading(format!("{name}{modified}"));
+        for note in self.notes() {
+            ui.colored_label(Color32::YELLOW, format!("note: {note}"));
+        }
         ui.horizontal(|ui| {
             if ui.button("Save").on_hover_text("write the values into the GLIB file (Ctrl+S)").clicked() {
                 self.save();

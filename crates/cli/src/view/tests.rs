@@ -206,6 +206,34 @@ fn on_the_gpu_a_broken_shader_edit_shows_its_error_and_keeps_the_last_image() {
 }
 
 #[test]
+fn on_the_gpu_a_misspelt_uniform_is_noted_in_the_panel() {
+    let Some(backend) = gpu_backend("on_the_gpu_a_misspelt_uniform_is_noted_in_the_panel") else { return };
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    let dir = std::env::temp_dir().join(format!("shadelab-viewer-notes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for file in ["ovals.vert", "ovals.frag"] {
+        std::fs::copy(data.join(file), dir.join(file)).unwrap();
+    }
+    let glib = std::fs::read_to_string(data.join("ovals.glib")).unwrap();
+    let (head, tail) = glib.split_once("Program Ovals").expect("ovals.glib has its Program line");
+    std::fs::write(dir.join("ovals.glib"), format!("{head}Program Ovals  uColour {{1 0 0}}{tail}")).unwrap();
+    let harness = gpu_harness(&dir.join("ovals.glib"), backend);
+    let notes = harness.state().notes();
+    assert!(notes.iter().any(|n| n.contains("declare no uniform `uColour`")), "{notes:?}");
+    harness.get_by_label_contains("note: ");
+}
+
+#[test]
+fn a_builtin_programs_unused_uniform_is_noted_in_the_panel() {
+    let path = copy_example("phong-teapot.glib", "notes");
+    let glib = std::fs::read_to_string(&path).unwrap().replace("uKa ", "uKaa .1 uKa ");
+    std::fs::write(&path, glib).unwrap();
+    let harness = harness(&path);
+    assert!(harness.state().notes().iter().any(|n| n.contains("`uKaa`")), "{:?}", harness.state().notes());
+    harness.get_by_label_contains("note: ");
+}
+
+#[test]
 fn on_the_gpu_another_texture_unit_binds_the_other_texture() {
     let Some(backend) = gpu_backend("on_the_gpu_another_texture_unit_binds_the_other_texture") else { return };
     let dir = std::env::temp_dir().join(format!("shadelab-viewer-units-{}", std::process::id()));
