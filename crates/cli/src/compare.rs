@@ -193,21 +193,51 @@ fn load(side: &Side, options: &RenderOptions) -> Result<Image> {
 
 /// A | B | heat map, with a 4-pixel dark grey gutter between them.
 pub fn side_by_side(a: &Image, b: &Image) -> Image {
+    let heat = Image { rgba: heat_map(&a.rgba, &b.rgba), size: a.size };
+    join(&[a, b, &heat], Join::Across)
+}
+
+/// Which way [`join`] lays images out.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Join {
+    /// Left to right, top-aligned.
+    Across,
+    /// Top to bottom, left-aligned.
+    Down,
+}
+
+/// `images` laid out one after another with a 4-pixel dark grey gutter
+/// between them (and filling what a smaller image leaves).
+pub fn join(images: &[&Image], direction: Join) -> Image {
     const GUTTER: u32 = 4;
-    let heat = heat_map(&a.rgba, &b.rgba);
-    let (w, h) = (a.size.x, a.size.y);
-    let width = 3 * w + 2 * GUTTER;
-    let mut rgba = vec![0u8; (width * h * 4) as usize];
-    for px in rgba.chunks_exact_mut(4) {
-        px.copy_from_slice(&[40, 40, 40, 255]);
-    }
-    let row = (w * 4) as usize;
-    for (k, image) in [&a.rgba, &b.rgba, &heat].into_iter().enumerate() {
-        let x0 = (k as u32 * (w + GUTTER) * 4) as usize;
-        for y in 0..h as usize {
-            let start = y * (width as usize * 4) + x0;
-            rgba[start..start + row].copy_from_slice(&image[y * row..(y + 1) * row]);
+    const GREY: [u8; 4] = [40, 40, 40, 255];
+    let gutters = GUTTER * (images.len() as u32).saturating_sub(1);
+    let (along, across) = match direction {
+        Join::Across => (images.iter().map(|i| i.size.x).sum::<u32>(), images.iter().map(|i| i.size.y).max()),
+        Join::Down => (images.iter().map(|i| i.size.y).sum::<u32>(), images.iter().map(|i| i.size.x).max()),
+    };
+    let (along, across) = ((along + gutters).max(1), across.unwrap_or(1).max(1));
+    let size = match direction {
+        Join::Across => UVec2::new(along, across),
+        Join::Down => UVec2::new(across, along),
+    };
+    let mut rgba = GREY.repeat((size.x * size.y) as usize);
+    let mut offset = 0;
+    for image in images {
+        let (x0, y0) = match direction {
+            Join::Across => (offset, 0),
+            Join::Down => (0, offset),
+        };
+        let line = (image.size.x * 4) as usize;
+        for y in 0..image.size.y as usize {
+            let start = ((y0 as usize + y) * size.x as usize + x0 as usize) * 4;
+            rgba[start..start + line].copy_from_slice(&image.rgba[y * line..(y + 1) * line]);
         }
+        offset += GUTTER
+            + match direction {
+                Join::Across => image.size.x,
+                Join::Down => image.size.y,
+            };
     }
-    Image { rgba, size: UVec2::new(width, h) }
+    Image { rgba, size }
 }

@@ -23,7 +23,7 @@ use shadelab_light::terms;
 use shadelab_raster::{RenderOptions, render, write_atomic, write_png_atomic};
 use shadelab_scene::{Overrides, Scene, Shading};
 
-use crate::compare::{Image, side_by_side};
+use crate::compare::{Image, Join, join, side_by_side};
 use crate::look::Look;
 
 /// `shadelab experiment …`.
@@ -223,7 +223,7 @@ fn granularity(
         csv += &format!("{},{},{},{:.5},{:.3},{:.6}\n", r.granularity, r.triangles, r.max, r.mean, r.psnr, r.above);
     }
     let svg = granularity_plot(&rungs, criterion)?;
-    let contact = stack(&sheet);
+    let contact = join(&sheet.iter().collect::<Vec<_>>(), Join::Down);
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     write_atomic(&out.join("granularity.csv"), csv.as_bytes())?;
     write_atomic(&out.join("granularity.svg"), svg.as_bytes())?;
@@ -259,24 +259,6 @@ fn granularity(
     }
     println!("wrote {}/granularity.{{csv,svg,png}} (contact sheet rows: Gouraud | Phong | heat map)", out.display());
     Ok(())
-}
-
-/// The contact sheet: the rows stacked top to bottom with a gutter.
-fn stack(rows: &[Image]) -> Image {
-    const GUTTER: u32 = 4;
-    let width = rows.iter().map(|r| r.size.x).max().unwrap_or(1);
-    let height = rows.iter().map(|r| r.size.y + GUTTER).sum::<u32>().saturating_sub(GUTTER).max(1);
-    let mut rgba: Vec<u8> = [40, 40, 40, 255].repeat((width * height) as usize);
-    let mut y0 = 0;
-    for row in rows {
-        let line = (row.size.x * 4) as usize;
-        for y in 0..row.size.y as usize {
-            let start = (y0 as usize + y) * width as usize * 4;
-            rgba[start..start + line].copy_from_slice(&row.rgba[y * line..(y + 1) * line]);
-        }
-        y0 += row.size.y + GUTTER;
-    }
-    Image { rgba, size: UVec2::new(width, height) }
 }
 
 fn granularity_plot(rungs: &[Rung], criterion: Criterion) -> Result<String> {
