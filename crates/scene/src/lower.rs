@@ -283,8 +283,15 @@ impl<'a> Lowerer<'a> {
                 Some((m, _, _)) => self.model = m,
                 None => self.params.fail(cmd.name.span, ErrorKind::PopWithoutPush(cmd.name.text.clone())),
             },
-            Op::Vertex => self.vertex = Some(self.shader(cmd, "vertex", "vert")),
-            Op::Fragment => self.fragment = Some(self.shader(cmd, "fragment", "frag")),
+            // A shader line replaces a `Builtin` as what the next `Program` links.
+            Op::Vertex => {
+                self.vertex = Some(self.shader(cmd, "vertex", "vert"));
+                self.mode = Mode::Glsl;
+            }
+            Op::Fragment => {
+                self.fragment = Some(self.shader(cmd, "fragment", "frag"));
+                self.mode = Mode::Glsl;
+            }
             Op::Geometry
             | Op::TessControl
             | Op::TessEvaluation
@@ -396,7 +403,6 @@ impl<'a> Lowerer<'a> {
             tried.push(with);
         }
         self.params.fail(file.span, ErrorKind::ShaderNotFound { stage: stage.into(), tried });
-        self.mode = Mode::Glsl;
         Err(())
     }
 

@@ -227,6 +227,21 @@ fn builtin_programs_and_rules() {
 }
 
 #[test]
+fn shader_lines_after_a_builtin_make_the_next_program_the_users_glsl() {
+    let dir = common::project("builtin-then-glsl");
+    let text = glib("Builtin phong\nSphere\nVertex light\nFragment light\nProgram L uScale 2.\nTeapot\n");
+    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    assert!(matches!(s.programs[0].source, ProgramSource::Builtin(_)));
+    assert_eq!(s.objects[0].program, Some(0));
+    let glsl = s.objects[1].program.unwrap();
+    assert_eq!(
+        s.programs[glsl].source,
+        ProgramSource::Glsl { vertex: dir.join("light.vert"), fragment: dir.join("light.frag") }
+    );
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+}
+
+#[test]
 fn glsl_programs_resolve_their_files() {
     let dir = common::project("glsl");
     let text = glib("Vertex light\nFragment light.frag\nProgram Light uTexUnit 5 uScale 2. uOn <false>\nTeapot\n");
