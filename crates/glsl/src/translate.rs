@@ -46,7 +46,9 @@
 //!   matrices, `texture2D`/`texture3D`/`textureCube`(`Proj`/`Lod`), `sampler2D`,
 //!   `sampler3D` and `samplerCube` uniforms, `bool` uniforms (an int in the
 //!   block), precision statements and qualifiers, `gl_PointSize` (ignored, as
-//!   OpenGL ignores it for triangles).
+//!   OpenGL ignores it for triangles); `gl_FragCoord` in OpenGL's window
+//!   coordinates (origin at the bottom-left, y up, where wgpu's run down
+//!   from the top-left) and `dFdy` with OpenGL's sign.
 //! - Refused with a message naming the construct: interface blocks, uniform
 //!   arrays, struct-typed uniforms, other samplers, and the compatibility
 //!   state shadelab has no data for (`gl_Fog`, `gl_TextureMatrix`, clip
@@ -294,6 +296,8 @@ struct Scan<'a> {
     uses_surface: bool,
     /// Whether the stage writes `gl_PointSize`.
     uses_point_size: bool,
+    /// Whether the fragment stage reads `gl_FragCoord`.
+    uses_frag_coord: bool,
     /// Built-in varyings used: index into GL_VARYINGS, first use offset.
     gl_varyings: Vec<(usize, usize)>,
     /// Offset of the user's `main` name.
@@ -365,6 +369,7 @@ fn scan(source: &Source, stage: ShaderStage) -> Result<Scan<'_>, Error> {
         uses_frag_color: false,
         uses_surface: false,
         uses_point_size: false,
+        uses_frag_coord: false,
         gl_varyings: Vec::new(),
         main_at: None,
     };
@@ -1005,6 +1010,16 @@ fn rename(s: &mut Scan, shared: &Shared) -> Result<(), Error> {
                 s.uses_point_size = true;
                 s.edits.insert(i, Edit::Text("shadelab_PointSize".to_string()));
             }
+            // Window coordinates: OpenGL's origin is the bottom-left pixel and
+            // y runs up; wgpu's is the top-left and y runs down. gl_FragCoord
+            // reads OpenGL's, and a derivative along y has OpenGL's sign.
+            "gl_FragCoord" if s.stage != ShaderStage::Vertex => {
+                s.uses_frag_coord = true;
+                s.edits.insert(i, Edit::Text("shadelab_FragCoord()".to_string()));
+            }
+            "dFdy" | "dFdyFine" | "dFdyCoarse" if !shadowed && next_text == "(" => {
+                s.edits.insert(i, Edit::Text(format!("-{word}")));
+            }
             "gl_MaxLights" => {
                 s.edits.insert(i, Edit::Text(crate::state::MAX_LIGHTS.to_string()));
             }
@@ -1155,6 +1170,12 @@ fn emit(s: &Scan, shared: &Shared, link: &Link) -> Out {
     }
     if s.uses_point_size {
         out.generated("float shadelab_PointSize;\n");
+    }
+    if s.uses_frag_coord {
+        out.generated(&format!(
+            "vec4 shadelab_FragCoord() {{ return vec4(gl_FragCoord.x, {STATE}.uViewport.y - gl_FragCoord.y, \
+             gl_FragCoord.zw); }}\n"
+        ));
     }
     if s.uses_frag_color {
         out.generated(&format!("layout(location = 0) out vec4 {FRAG_COLOR};\n"));

@@ -234,6 +234,37 @@ fn gl_light_products_are_the_material_times_the_light() {
 }
 
 #[test]
+fn gl_frag_coord_and_dfdy_follow_opengls_window_coordinates() {
+    let Some(mut renderer) = common::renderer("gl_frag_coord_and_dfdy_follow_opengls_window_coordinates") else {
+        return;
+    };
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("frag-coord");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("c.vert"),
+        "#version 120\nvarying vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = ftransform(); }\n",
+    )
+    .unwrap();
+    // Red: the bottom 4 rows (y from the bottom, as in OpenGL); green: t
+    // grows upward, so dFdy(t) > 0; blue: gl_FragCoord.x in the left half.
+    std::fs::write(
+        dir.join("c.frag"),
+        "#version 120\nvarying vec2 vST;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.y < 4. ? 1. : 0., \
+         dFdy(vST.t) > 0. ? 1. : 0., gl_FragCoord.x < 8. ? 1. : 0., 1.); }\n",
+    )
+    .unwrap();
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nVertex c.vert\nFragment c.frag\nProgram C\n\
+                QuadXY 0 1\n";
+    std::fs::write(dir.join("c.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("c.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let image = renderer.render(&scene, &small(16)).unwrap();
+    assert_eq!(image.pixel(2, 15), [255, 255, 255, 255], "bottom-left");
+    assert_eq!(image.pixel(13, 14), [255, 255, 0, 255], "bottom-right");
+    assert_eq!(image.pixel(2, 1), [0, 255, 255, 255], "top-left");
+    assert_eq!(image.pixel(13, 5), [0, 255, 0, 255], "top-right");
+}
+
+#[test]
 fn errors_are_clear() {
     let Some(mut renderer) = common::renderer("errors_are_clear") else { return };
     let scene = example("flat-teapot.glib");
