@@ -147,7 +147,14 @@ fn report(vertex: &Path, fragment: &Path, r: &Reflection) -> String {
             r.uniform_block_size
         );
         for u in &r.uniforms {
-            let _ = writeln!(out, "  offset {:>4}  {:<6} {}", u.offset, u.ty.glsl(), u.name);
+            let initial = match &u.default {
+                Some(numbers) => {
+                    let numbers: Vec<String> = numbers.iter().map(f32::to_string).collect();
+                    format!("  (until the Program line sets it: {})", numbers.join(" "))
+                }
+                None => String::new(),
+            };
+            let _ = writeln!(out, "  offset {:>4}  {:<6} {}{initial}", u.offset, u.ty.glsl(), u.name);
         }
     }
     if r.varyings.is_empty() {

@@ -212,7 +212,7 @@ impl AttributeKind {
 }
 
 /// One member of the user block `ShadelabUniforms`.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct UniformField {
     /// The uniform's name as declared (what a GLIB slider binds to).
     pub name: String,
@@ -220,6 +220,10 @@ pub struct UniformField {
     pub ty: UniformType,
     /// Its std140 byte offset in the block, as naga lays it out.
     pub offset: u32,
+    /// The numbers of the shader's initializer (`uniform float uKa = 0.5;`):
+    /// the value when the GLIB `Program` line gives none, as OpenGL sets an
+    /// initialized uniform at link time.
+    pub default: Option<Vec<f32>>,
 }
 
 /// The types a loose uniform may have.

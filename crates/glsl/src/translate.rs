@@ -39,7 +39,8 @@
 //!   name, fragment outputs in order unless the user gave one).
 //! - Global variables initialized from uniforms (and `const` ones that are
 //!   not constant, which NVIDIA's driver accepts) are initialized at the start
-//!   of `main`; uniform initializers are dropped (GLIB gives the values).
+//!   of `main`; a uniform's initializer of numbers is reflected as its
+//!   default (the value until the GLIB `Program` line gives one).
 //! - `gl_FragColor` / `gl_FragData[0]`, `gl_FrontColor` → `gl_Color` and
 //!   `gl_TexCoord[0]` (as generated varyings), `gl_VertexID`/`gl_InstanceID`
 //!   (as ints), `ftransform()`, `gl_MaxLights`, the `…Inverse`/`…Transpose`
@@ -237,6 +238,8 @@ struct Loose {
     name: String,
     ty: UniformType,
     at: usize,
+    /// The numbers of its initializer (`uniform float uKa = 0.5;`).
+    default: Option<Vec<f32>>,
 }
 
 /// A texture uniform.
@@ -701,7 +704,7 @@ fn declaration(s: &mut Scan, code: &[usize], k: usize, semi: usize) -> Result<()
     let stage = s.stage;
     match storage {
         Some("uniform") => {
-            for (name_tok, array, init, _) in &parsed {
+            for (name_tok, array, init, declarator) in &parsed {
                 let name = s.text(*name_tok).to_string();
                 let at = s.tokens[*name_tok].start;
                 if let Some(&(_, builtin_ty)) = GLMAN_BUILTINS.iter().find(|(n, _)| *n == name) {
@@ -738,10 +741,21 @@ fn declaration(s: &mut Scan, code: &[usize], k: usize, semi: usize) -> Result<()
                         format!("uniform arrays (`{name}{array}`) are not supported: use separate uniforms or a vec4"),
                     ));
                 }
-                // A GLSL initializer (`uniform float uKa = 0.5;`) is dropped: the
-                // GLIB file gives uniforms their values.
-                let _ = init;
-                s.uniforms.push(Loose { name, ty: uty, at });
+                // A GLSL initializer (`uniform float uKa = 0.5;`) is the value
+                // until the GLIB file gives one, as OpenGL sets it at link time.
+                let default = match init {
+                    Some((eq, start)) => Some(initializer_numbers(s, &declarator[*start..]).ok_or_else(|| {
+                        s.err(
+                            *eq,
+                            format!(
+                                "shadelab reads the initializer of uniform `{name}` when it is numbers \
+                                 (`= 0.5`, `= vec3(1., .5, 0.)`); give the value on the GLIB Program line instead"
+                            ),
+                        )
+                    })?),
+                    None => None,
+                };
+                s.uniforms.push(Loose { name, ty: uty, at, default });
             }
             drop_tokens(s, code, k, semi);
         }
@@ -816,6 +830,31 @@ fn declaration(s: &mut Scan, code: &[usize], k: usize, semi: usize) -> Result<()
         }
     }
     Ok(())
+}
+
+/// The numbers of a constant initializer: `0.5`, `-2`, `true`, or a
+/// constructor of them, `vec3(1., .5, 0.)`; `None` for anything else.
+fn initializer_numbers(s: &Scan, tokens: &[usize]) -> Option<Vec<f32>> {
+    let texts: Vec<&str> = tokens.iter().filter(|&&t| s.tokens[t].significant()).map(|&t| s.text(t)).collect();
+    let items = match texts.as_slice() {
+        [ty, "(", inner @ .., ")"] if UniformType::from_glsl(ty).is_some() => inner,
+        all => all,
+    };
+    let mut numbers = Vec::new();
+    for item in items.split(|t| *t == ",") {
+        let value = match item {
+            ["true"] => 1.0,
+            ["false"] => 0.0,
+            [sign @ ("-" | "+"), number] => {
+                let v: f32 = number.trim_end_matches(['f', 'F']).parse().ok()?;
+                if *sign == "-" { -v } else { v }
+            }
+            [number] => number.trim_end_matches(['f', 'F']).parse().ok()?,
+            _ => return None,
+        };
+        numbers.push(value);
+    }
+    Some(numbers)
 }
 
 /// Whether an initializer names a uniform (a loose one declared so far, or
@@ -1597,7 +1636,12 @@ fn user_block_layout(module: &naga::Module, uniforms: &[Loose]) -> (Vec<UniformF
             let fields = uniforms
                 .iter()
                 .zip(members)
-                .map(|(u, m)| UniformField { name: u.name.clone(), ty: u.ty, offset: m.offset })
+                .map(|(u, m)| UniformField {
+                    name: u.name.clone(),
+                    ty: u.ty,
+                    offset: m.offset,
+                    default: u.default.clone(),
+                })
                 .collect();
             // std140 rounds a block's size up to a multiple of 16 (a vec4).
             return (fields, span.next_multiple_of(16));
@@ -1625,6 +1669,21 @@ mod tests {
 
     fn pair(vertex: &str, fragment: &str) -> Result<Program, Error> {
         translate(&Source::new("t.vert", vertex), &Source::new("t.frag", fragment))
+    }
+
+    #[test]
+    fn a_uniforms_initializer_of_numbers_is_its_default() {
+        let f = "#version 130\nuniform float uKa = 0.5;\nuniform vec3 uC = vec3(1., -.5, 2e-1);\n\
+                 uniform bool uOn = true;\nuniform float uK;\nin vec4 vC;\nout vec4 c;\n\
+                 void main() { c = vC * uKa + vec4(uC, 1.) * float(uOn) * uK; }\n";
+        let v = "#version 130\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+        let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+        let defaults: Vec<Option<Vec<f32>>> = p.reflection.uniforms.iter().map(|u| u.default.clone()).collect();
+        assert_eq!(defaults, [Some(vec![0.5]), Some(vec![1.0, -0.5, 0.2]), Some(vec![1.0]), None]);
+        // An initializer that is no list of numbers says what shadelab reads.
+        let f = f.replace("= 0.5", "= 0.5 * 2.");
+        let e = pair(v, &f).unwrap_err().to_string();
+        assert!(e.contains(":2:19: shadelab reads the initializer of uniform `uKa` when it is numbers"), "{e}");
     }
 
     #[test]

@@ -8,8 +8,9 @@
 //! stores bools as 4-byte ints); a colour `{r g b a}` feeds a `vec4` whole,
 //! a `vec3` its rgb; an array fills components in order; a matrix takes its
 //! numbers column by column (OpenGL's `glUniformMatrix*` with transpose
-//! false). A uniform the file does not set is 0, OpenGL's initial value of
-//! every uniform (OpenGL 2.1 §2.15.3). A value of the wrong shape is an
+//! false). A uniform the file does not set is its initializer in the shader
+//! (`uniform float uKa = 0.5;`), else 0, OpenGL's initial value of every
+//! uniform (OpenGL 2.1 §2.15.3). A value of the wrong shape is an
 //! error naming the uniform.
 
 use shadelab_glsl::{Reflection, UniformType};
@@ -113,14 +114,15 @@ pub fn undeclared(program: &shadelab_scene::Program, reflection: &Reflection) ->
 }
 
 /// The whole user block for `reflection`, with the values `lookup` finds by
-/// name (unset uniforms are 0).
+/// name (an unset uniform is its shader initializer, else 0).
 pub fn pack<'a>(
     reflection: &Reflection,
     lookup: impl Fn(&str) -> Option<&'a UniformValue>,
 ) -> Result<Vec<u8>, UniformMismatch> {
     let mut block = vec![0u8; reflection.uniform_block_size as usize];
     for field in &reflection.uniforms {
-        if let Some(value) = lookup(&field.name) {
+        let initializer = field.default.clone().map(UniformValue::Array);
+        if let Some(value) = lookup(&field.name).or(initializer.as_ref()) {
             let bytes = encode(&field.name, field.ty, value)?;
             let start = field.offset as usize;
             if let Some(slot) = block.get_mut(start..start + bytes.len()) {

@@ -265,6 +265,34 @@ fn gl_frag_coord_and_dfdy_follow_opengls_window_coordinates() {
 }
 
 #[test]
+fn a_uniform_the_program_line_leaves_unset_is_its_initializer() {
+    let Some(mut renderer) = common::renderer("a_uniform_the_program_line_leaves_unset_is_its_initializer") else {
+        return;
+    };
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("uniform-initializers");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("i.vert"), "#version 120\nvoid main() { gl_Position = ftransform(); }\n").unwrap();
+    std::fs::write(
+        dir.join("i.frag"),
+        "#version 130\nuniform float uKa = 0.5;\nuniform vec3 uC = vec3(0., 1., .25);\n\
+         void main() { gl_FragColor = vec4(uKa, uC.gb, 1.); }\n",
+    )
+    .unwrap();
+    let centre = |renderer: &mut Renderer, program: &str| {
+        let glib = format!(
+            "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nVertex i.vert\nFragment i.frag\n{program}\n\
+             QuadXY 0 4\n"
+        );
+        std::fs::write(dir.join("i.glib"), glib).unwrap();
+        let scene = Scene::load(dir.join("i.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+        renderer.render(&scene, &small(8)).unwrap().pixel(4, 4)
+    };
+    assert_eq!(centre(&mut renderer, "Program I"), [128, 255, 64, 255]);
+    // The Program line's value wins.
+    assert_eq!(centre(&mut renderer, "Program I  uKa 1.  uC {0 0 0}"), [255, 0, 0, 255]);
+}
+
+#[test]
 fn errors_are_clear() {
     let Some(mut renderer) = common::renderer("errors_are_clear") else { return };
     let scene = example("flat-teapot.glib");
