@@ -1416,6 +1416,17 @@ fn explain_parse(kind: &naga::front::glsl::ErrorKind) -> String {
         ErrorKind::UnknownField(name) => format!("unknown field `{name}`"),
         ErrorKind::VariableAlreadyDeclared(name) => format!("`{name}` is already declared"),
         ErrorKind::NotImplemented(what) => format!("not supported by naga's GLSL front end: {what}"),
+        ErrorKind::SemanticError(message) if message.starts_with("Unknown function '") => {
+            let name = message.trim_start_matches("Unknown function '").trim_end_matches('\'');
+            match BUILTIN_SIGNATURES.iter().find(|(n, _)| *n == name) {
+                Some((_, signature)) => {
+                    format!("no form of the built-in `{name}` takes these arguments: it is `{signature}`")
+                }
+                None => format!(
+                    "unknown function `{name}`, or no form of it takes these arguments (check their number and types)"
+                ),
+            }
+        }
         ErrorKind::InvalidToken(found, expected) => {
             use naga::front::glsl::ExpectedToken;
             let expected: Vec<String> = expected
@@ -1438,6 +1449,31 @@ fn explain_parse(kind: &naga::front::glsl::ErrorKind) -> String {
         other => other.to_string(),
     }
 }
+
+/// The GLSL built-in functions shaders call most, as a message shows them
+/// when a call matches none of their forms.
+const BUILTIN_SIGNATURES: &[(&str, &str)] = &[
+    ("reflect", "reflect(I, N), I and N of one vector type"),
+    ("refract", "refract(I, N, eta), I and N of one vector type, eta a float"),
+    ("dot", "dot(x, y), x and y of one type"),
+    ("cross", "cross(x, y), both vec3"),
+    ("normalize", "normalize(x)"),
+    ("length", "length(x)"),
+    ("distance", "distance(p0, p1)"),
+    ("max", "max(x, y), y of x's type or a float"),
+    ("min", "min(x, y), y of x's type or a float"),
+    ("clamp", "clamp(x, minVal, maxVal)"),
+    ("mix", "mix(x, y, a), x and y of one type"),
+    ("step", "step(edge, x)"),
+    ("smoothstep", "smoothstep(edge0, edge1, x)"),
+    ("pow", "pow(x, y), x and y of one type"),
+    ("mod", "mod(x, y)"),
+    (
+        "texture",
+        "texture(sampler, coordinate): a vec2 for a sampler2D, a vec3 for a sampler3D or samplerCube \
+                 (texture2D, texture3D and textureCube read as texture)",
+    ),
+];
 
 /// A GLSL token as a message names it: punctuation quoted, a name quoted,
 /// the others by kind.

@@ -34,7 +34,7 @@ const CASES: &[(&str, &str, u32, u32, &str)] = &[
     ("unsupported-builtin", "frag", 5, 20, "the compatibility built-in `gl_Fog` is not supported"),
     ("varying-type-mismatch", "frag", 2, 9, "varying `vNormal` is `vec4` here but `vec3` in the vertex shader"),
     ("varying-unlinked", "frag", 3, 9, "fragment input `vECpos` is not linked"),
-    ("wrong-argument-type", "frag", 6, 0, ""),
+    ("wrong-argument-type", "frag", 6, 15, "no form of the built-in `dot` takes these arguments: it is `dot(x, y)"),
 ];
 
 #[test]

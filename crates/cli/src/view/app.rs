@@ -596,8 +596,17 @@ impl Viewer {
             ui.painter().image(shown.texture.id(), Rect::from_min_size(min, half), uv, Color32::WHITE);
         }
         if let Some(error) = self.render_error.clone().or(self.session.error.clone()) {
-            let text = egui::RichText::new(error).monospace().color(Color32::from_rgb(255, 120, 100));
-            ui.put(rect.shrink(12.0), egui::Label::new(text).wrap());
+            // Left-aligned and unwrapped on a dark box, tabs as spaces on
+            // every line alike, so each caret stays under its column.
+            let text =
+                egui::RichText::new(error.replace('\t', "    ")).monospace().color(Color32::from_rgb(255, 120, 100));
+            ui.scope_builder(egui::UiBuilder::new().max_rect(rect.shrink(12.0)), |ui| {
+                egui::Frame::new().fill(Color32::from_black_alpha(220)).inner_margin(8.0).show(ui, |ui| {
+                    egui::ScrollArea::both().show(ui, |ui| {
+                        ui.add(egui::Label::new(text).extend());
+                    });
+                });
+            });
         }
         self.mouse(ui, &response, rect, half, size);
     }
