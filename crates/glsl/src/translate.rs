@@ -1059,6 +1059,22 @@ fn rename(s: &mut Scan, shared: &Shared) -> Result<(), Error> {
             "dFdy" | "dFdyFine" | "dFdyCoarse" if !shadowed && next_text == "(" => {
                 s.edits.insert(i, Edit::Text(format!("-{word}")));
             }
+            // naga takes no `const` on a parameter; it changes nothing there.
+            "const" if matches!(next_text.as_str(), "in" | "out" | "inout") => {
+                s.edits.insert(i, Edit::Drop);
+            }
+            w if sampler_kind(w).is_some()
+                && next.is_some_and(|j| s.tokens[j].kind == Kind::Ident)
+                && !matches!(prev_sig(s, i).as_deref(), Some("uniform" | "lowp" | "mediump" | "highp")) =>
+            {
+                return Err(s.err(
+                    i,
+                    format!(
+                        "a `{w}` can only be a uniform: shadelab splits each sampler uniform into a texture and a \
+                         sampler, so a function cannot take one as a parameter; read the uniform in the function"
+                    ),
+                ));
+            }
             "gl_MaxLights" => {
                 s.edits.insert(i, Edit::Text(crate::state::MAX_LIGHTS.to_string()));
             }
@@ -1705,6 +1721,15 @@ mod tests {
 
     fn pair(vertex: &str, fragment: &str) -> Result<Program, Error> {
         translate(&Source::new("t.vert", vertex), &Source::new("t.frag", fragment))
+    }
+
+    #[test]
+    fn const_on_a_parameter_is_dropped() {
+        let f = "#version 130\nin vec4 vC;\nout vec4 c;\nvec4 twice(const in vec4 x) { return 2. * x; }\n\
+                 void main() { c = twice(vC); }\n";
+        let v = "#version 130\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+        let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+        assert!(p.fragment.glsl.contains("vec4 twice( in vec4 x)"), "{}", p.fragment.glsl);
     }
 
     #[test]

@@ -24,6 +24,7 @@ const CASES: &[(&str, &str, u32, u32, &str)] = &[
         "expected `,` or `;`, found `fFragColor` (is a `;` missing at the end of the statement before it?)",
     ),
     ("no-main", "frag", 7, 1, "has no `void main()`"),
+    ("sampler-parameter", "frag", 5, 14, "a `sampler2D` can only be a uniform"),
     ("shadow-sampler", "frag", 2, 9, "`sampler2DShadow` uniforms are not supported"),
     ("type-error", "frag", 7, 18, "type mismatch"),
     ("unclosed-brace", "frag", 5, 1, "`{` is never closed"),
