@@ -346,9 +346,15 @@ impl Textures {
                 }
                 None => {
                     let how = if set { "" } else { " (not set on the Program line)" };
+                    let line = match kind {
+                        SamplerKind::D1 => format!("Texture1D {unit} file"),
+                        SamplerKind::D2 => format!("Texture2D {unit} file"),
+                        SamplerKind::D3 => format!("Texture3D {unit} file"),
+                        SamplerKind::Cube => format!("CubeMap {unit} +x -x +y -y +z -z"),
+                    };
                     return Err(format!(
                         "sampler `{name}` reads texture unit {unit}{how}, which has no texture: add a \
-                         `Texture2D {unit} file` line, or give the uniform the unit of one (`{name} 6`)"
+                         `{line}` line, or give the uniform the unit of one (`{name} 6`)"
                     ));
                 }
             },
