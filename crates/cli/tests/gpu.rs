@@ -87,7 +87,8 @@ fn user_glsl_with_sliders_renders_and_follows_set() {
     // The CPU renderer refuses the user's GLSL and says to use the GPU.
     let output = render(glib, &plain, &["--renderer", "cpu"]);
     assert!(
-        !output.status.success() && text(&output).contains("render it with `shadelab render --renderer gpu`"),
+        !output.status.success()
+            && text(&output).contains("the GPU renderer runs it: `shadelab render --renderer gpu`"),
         "{}",
         text(&output)
     );

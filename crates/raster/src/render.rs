@@ -37,7 +37,7 @@ impl Default for RenderOptions {
 pub enum RenderError {
     /// The scene uses the user's own GLSL, which only the GPU renderer runs.
     #[error(
-        "program `{program}` (line {line}) is the user's GLSL ({vertex} + {fragment}); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs only the built-in programs (flat, smooth, phong, anisotropic, spot, exact, fixedfunction); render it with `shadelab render --renderer gpu` or open it in `shadelab view`"
+        "program `{program}` (line {line}) is the user's GLSL ({vertex} + {fragment}); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs only the built-in programs (flat, smooth, phong, anisotropic, spot, exact, fixedfunction); the GPU renderer runs it: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
     )]
     NeedsGpu {
         /// The program's name.

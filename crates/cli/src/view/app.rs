@@ -554,7 +554,8 @@ impl Viewer {
         let Some(size) = self.shown().first().map(|s| s.size) else { return };
         self.screenshots += 1;
         let stem = self.session.path().file_stem().map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned());
-        let path = PathBuf::from(format!("{stem}-screenshot-{}.png", self.screenshots));
+        // Beside the scene, not wherever the viewer was started.
+        let path = self.session.path().with_file_name(format!("{stem}-screenshot-{}.png", self.screenshots));
         let (w, h) = (size.x, size.y);
         let mut rgba = Vec::with_capacity((w * h * 4) as usize * self.shown.len());
         for y in 0..h as usize {
@@ -775,7 +776,7 @@ const HELP: &[(&str, &str)] = &[
     ("S", "specular: half-angle, reflection, scene's"),
     ("E", "spot edges hard (OpenGL's cutoff) or as the scene says"),
     ("W", "wireframe"),
-    ("P", "perspective ↔ orthographic"),
+    ("P", "perspective / orthographic"),
     ("C", "compare mode: two halves, each with its own look"),
     ("D", "difference heat map in compare mode"),
     ("Ctrl+S", "save the values into the GLIB file"),

@@ -224,6 +224,17 @@ fn on_the_gpu_a_misspelt_uniform_is_noted_in_the_panel() {
 }
 
 #[test]
+fn a_screenshot_is_written_beside_the_scene() {
+    let path = copy_example("phong-teapot.glib", "screenshot");
+    let mut harness = harness(&path);
+    harness.state_mut().screenshot();
+    let shot = path.with_file_name("phong-teapot-screenshot-1.png");
+    assert_eq!(harness.state().status, format!("wrote {}", shot.display()));
+    let written = image::open(&shot).unwrap();
+    assert_eq!(written.width(), harness.state().shown()[0].size.x);
+}
+
+#[test]
 fn a_builtin_programs_unused_uniform_is_noted_in_the_panel() {
     let path = copy_example("phong-teapot.glib", "notes");
     let glib = std::fs::read_to_string(&path).unwrap().replace("uKa ", "uKaa .1 uKa ");
