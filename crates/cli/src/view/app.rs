@@ -576,7 +576,16 @@ impl Viewer {
         let halves = if self.compare.is_some() { 2.0 } else { 1.0 };
         let ppp = ui.ctx().pixels_per_point();
         let half = Vec2::new((available.x - 4.0 * (halves - 1.0)) / halves, available.y - 24.0).max(Vec2::splat(16.0));
-        let size = UVec2::new(((half.x * ppp) as u32).clamp(16, 4096), ((half.y * ppp) as u32).clamp(16, 4096));
+        // Each image keeps the scene's WindowSize shape, centred in its
+        // half: a half-width half must not crop what the window frames.
+        let window = self.session.scene.window_size.as_vec2().max(glam::Vec2::ONE);
+        let aspect = window.x / window.y;
+        let shape = if half.x / half.y > aspect {
+            Vec2::new(half.y * aspect, half.y)
+        } else {
+            Vec2::new(half.x, half.x / aspect)
+        };
+        let size = UVec2::new(((shape.x * ppp) as u32).clamp(16, 4096), ((shape.y * ppp) as u32).clamp(16, 4096));
         self.refresh(ui.ctx(), size);
         ui.horizontal(|ui| {
             let backend = self.backend();
@@ -591,10 +600,11 @@ impl Viewer {
             ui.label(&self.status);
         });
         let (rect, response) = ui.allocate_exact_size(Vec2::new(available.x, half.y), Sense::click_and_drag());
+        let margin = (half - shape) * 0.5;
         for (i, shown) in self.shown.iter().enumerate() {
-            let min = rect.min + Vec2::new(i as f32 * (half.x + 4.0), 0.0);
+            let min = rect.min + Vec2::new(i as f32 * (half.x + 4.0), 0.0) + margin;
             let uv = Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0));
-            ui.painter().image(shown.texture.id(), Rect::from_min_size(min, half), uv, Color32::WHITE);
+            ui.painter().image(shown.texture.id(), Rect::from_min_size(min, shape), uv, Color32::WHITE);
         }
         if let Some(error) = self.render_error.clone().or(self.session.error.clone()) {
             // Left-aligned and unwrapped on a dark box, tabs as spaces on
@@ -609,16 +619,19 @@ impl Viewer {
                 });
             });
         }
-        self.mouse(ui, &response, rect, half, size);
+        self.mouse(ui, &response, rect, (half, shape), size);
     }
 
-    fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response, rect: Rect, half: Vec2, size: UVec2) {
+    /// The mouse on the images: `half` is each half's cell, `shape` the
+    /// image centred in it, `size` its pixels.
+    fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response, rect: Rect, cell: (Vec2, Vec2), size: UVec2) {
+        let (half, shape) = cell;
         let delta = response.drag_delta();
         if response.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
             let turn = Quat::from_rotation_y(delta.x * 0.01) * Quat::from_rotation_x(delta.y * 0.01);
             self.view.rotation = (turn * self.view.rotation).normalize();
         } else if response.dragged() {
-            let scale = 2.0 / half.y.max(1.0);
+            let scale = 2.0 / shape.y.max(1.0);
             self.view.pan += glam::Vec2::new(delta.x * scale, -delta.y * scale) * 0.5;
         }
         if response.hovered() {
@@ -632,9 +645,10 @@ impl Viewer {
         {
             let offset = pos - rect.min;
             let i = if offset.x > half.x { 1 } else { 0 };
-            let x = offset.x - i as f32 * (half.x + 4.0);
-            if (0.0..half.x).contains(&x) && (0.0..half.y).contains(&offset.y) {
-                let pixel = UVec2::new((x / half.x * size.x as f32) as u32, (offset.y / half.y * size.y as f32) as u32);
+            let at = offset - Vec2::new(i as f32 * (half.x + 4.0), 0.0) - (half - shape) * 0.5;
+            if (0.0..shape.x).contains(&at.x) && (0.0..shape.y).contains(&at.y) {
+                let pixel =
+                    UVec2::new((at.x / shape.x * size.x as f32) as u32, (at.y / shape.y * size.y as f32) as u32);
                 self.explain(i, pixel.min(size - 1), size);
             }
         }
