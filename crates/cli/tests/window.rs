@@ -19,6 +19,11 @@ fn required() -> bool {
     std::env::var_os("SHADELAB_REQUIRE_WINDOW").is_some_and(|v| v == "1")
 }
 
+/// The share of the screen the teapot must cover: in the 1024×768 screen
+/// the square image of phong-teapot.glib is about 510 pixels wide and the
+/// teapot covers about 4.4%; a black, blank or unlit window has none.
+const TEAPOT_SHARE: f32 = 0.03;
+
 /// Share of pixels that look like the orange teapot.
 fn teapot_share(png: &Path) -> f32 {
     let Ok(image) = image::open(png) else { return 0.0 };
@@ -64,7 +69,7 @@ fn the_viewer_shows_the_lit_teapot_in_a_window_and_exits() {
             status = Some(exit);
             break;
         }
-        if best < 0.05 {
+        if best < TEAPOT_SHARE {
             let ok = Command::new("import")
                 .args(["-display", display.as_str(), "-window", "root", shot.to_str().unwrap()])
                 .status()
@@ -91,7 +96,7 @@ fn the_viewer_shows_the_lit_teapot_in_a_window_and_exits() {
     }
     assert!(status.success(), "the viewer did not exit cleanly ({status}):\n{stderr}");
     assert!(
-        best > 0.05,
+        best > TEAPOT_SHARE,
         "the window never showed the teapot (best orange share {best:.3}); last screenshot {}",
         shot.display()
     );
