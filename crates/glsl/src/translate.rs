@@ -52,8 +52,9 @@
 //!   from the top-left) and `dFdy` with OpenGL's sign.
 //! - Refused with a message naming the construct: interface blocks, uniform
 //!   arrays, struct-typed uniforms, other samplers, and the compatibility
-//!   state shadelab has no data for (`gl_Fog`, `gl_TextureMatrix`, clip
-//!   planes, …; see `GL_UNSUPPORTED`).
+//!   state shadelab has no data for (`gl_Fog`, clip planes, …; see
+//!   `GL_UNSUPPORTED`). `gl_TextureMatrix[i]` is the identity, as GLIB never
+//!   sets a texture matrix.
 //!
 //! Names a shader declares itself (globals, functions, structs, and locals or
 //! parameters declared with a built-in or struct type) are never renamed:
@@ -167,7 +168,7 @@ const GL_DERIVED: [(&str, &str, &str); 9] = [
 
 /// Compatibility built-ins the translator does not provide, with what to do
 /// instead: (name, whether it names a family by prefix, hint).
-const GL_UNSUPPORTED: [(&str, bool, &str); 16] = [
+const GL_UNSUPPORTED: [(&str, bool, &str); 15] = [
     ("gl_SecondaryColor", false, "pass a varying"),
     ("gl_FrontSecondaryColor", false, "pass a varying"),
     ("gl_BackSecondaryColor", false, "pass a varying"),
@@ -176,7 +177,6 @@ const GL_UNSUPPORTED: [(&str, bool, &str); 16] = [
     ("gl_FogFragCoord", false, "compute fog from the eye-space position"),
     ("gl_Fog", false, "use uniforms for fog parameters"),
     ("gl_MultiTexCoord", true, "only aTexCoord0 / gl_MultiTexCoord0 is fed"),
-    ("gl_TextureMatrix", true, "transform texture coordinates with a uniform matrix"),
     ("gl_ClipVertex", false, "clip planes are not supported"),
     ("gl_ClipPlane", true, "clip planes are not supported"),
     ("gl_EyePlane", true, "texture-coordinate generation is not supported"),
@@ -1075,6 +1075,20 @@ fn rename(s: &mut Scan, shared: &Shared) -> Result<(), Error> {
                     ),
                 ));
             }
+            // GLIB has no command for texture matrices, so each keeps
+            // OpenGL's initial value, the identity (and so do its inverse
+            // and transpose).
+            w if w.starts_with("gl_TextureMatrix") => {
+                let toks: Vec<usize> = (i + 1..n).filter(|&j| s.tokens[j].significant()).take(3).collect();
+                let texts: Vec<&str> = toks.iter().map(|&j| s.text(j)).collect();
+                if !matches!(texts.as_slice(), ["[", index, "]"] if index.parse::<u32>().is_ok()) {
+                    return Err(s.err(i, format!("`{w}` is read one unit at a time: `{w}[0]`")));
+                }
+                s.edits.insert(i, Edit::Text("mat4(1.)".to_string()));
+                for &j in &toks {
+                    s.edits.insert(j, Edit::Drop);
+                }
+            }
             "gl_MaxLights" => {
                 s.edits.insert(i, Edit::Text(crate::state::MAX_LIGHTS.to_string()));
             }
@@ -1721,6 +1735,18 @@ mod tests {
 
     fn pair(vertex: &str, fragment: &str) -> Result<Program, Error> {
         translate(&Source::new("t.vert", vertex), &Source::new("t.frag", fragment))
+    }
+
+    #[test]
+    fn a_texture_matrix_is_the_identity() {
+        let v = "#version 120\nvoid main() { gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0; \
+                 gl_Position = ftransform(); }\n";
+        let f = "#version 120\nvoid main() { gl_FragColor = gl_TexCoord[0]; }\n";
+        let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+        assert!(p.vertex.glsl.contains("= mat4(1.) * aTexCoord0"), "{}", p.vertex.glsl);
+        let bare = v.replace("gl_TextureMatrix[0]", "gl_TextureMatrix");
+        let e = pair(&bare, f).unwrap_err().to_string();
+        assert!(e.contains("`gl_TextureMatrix` is read one unit at a time: `gl_TextureMatrix[0]`"), "{e}");
     }
 
     #[test]
