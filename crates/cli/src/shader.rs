@@ -90,6 +90,10 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
 pub fn run(args: Args) -> Result<()> {
     match args.command {
         Command::Check { vertex, fragment: None, glsl } => check_scene(&vertex, glsl),
+        Command::Check { vertex, fragment: Some(_), .. } if vertex.extension().is_some_and(|e| e == "glib") => bail!(
+            "{}: a GLIB scene is checked alone (`shader check scene.glib`), without a shader after it",
+            vertex.display()
+        ),
         Command::Check { vertex, fragment: Some(fragment), glsl } => check_pair(&vertex, &fragment, glsl).map(drop),
         Command::Export { wgsl, vertex, fragment, output } => {
             if !wgsl {

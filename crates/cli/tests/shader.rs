@@ -78,6 +78,13 @@ fn check_hints_at_a_pair_given_the_wrong_way_round() {
 }
 
 #[test]
+fn check_takes_a_scene_alone() {
+    let out = shadelab(&["shader", "check", "examples/course/timer-pattern.glib", "shaders/phong.frag"]);
+    assert!(!out.status.success());
+    assert!(text(&out.stderr).contains("a GLIB scene is checked alone"), "{}", text(&out.stderr));
+}
+
+#[test]
 fn check_reports_a_missing_file() {
     let out = shadelab(&["shader", "check", "no/such.vert", "shaders/phong.frag"]);
     assert!(!out.status.success());

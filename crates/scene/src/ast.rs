@@ -55,6 +55,14 @@ impl Command {
         }
     }
 
+    /// The positional arguments that are words (all of a raw command's).
+    pub fn word_args(&self) -> impl Iterator<Item = &Word> {
+        self.args.iter().filter_map(|a| match a {
+            Value::Word(w) => Some(w),
+            _ => None,
+        })
+    }
+
     /// Positional argument `i` if it is a word (a name, a file, a choice).
     pub fn word(&self, i: usize) -> Option<&Word> {
         match self.args.get(i) {

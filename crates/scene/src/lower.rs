@@ -153,7 +153,11 @@ impl<'a> Lowerer<'a> {
     /// Positional argument `i` as a number (a slider is registered).
     pub(crate) fn num_arg(&mut self, cmd: &Command, base: &str, i: usize) -> Option<f32> {
         let scalar = cmd.scalar(i)?;
-        let arg = if cmd.op == Op::Scale && cmd.args.len() == 1 { "s" } else { spec_of(cmd.op).args[i].name };
+        let arg = match (cmd.op, cmd.args.len()) {
+            (Op::Scale, 1) => "s",
+            (Op::Cube, 1) => "size",
+            _ => spec_of(cmd.op).args[i].name,
+        };
         Some(self.params.scalar(&format!("{base}.{arg}"), &[], scalar, false, false))
     }
 
@@ -325,6 +329,13 @@ impl<'a> Lowerer<'a> {
                 self.num_arg(cmd, &base, 0);
                 let line = self.line(cmd.span);
                 self.scene.messages.push(format!("line {line}: LineWidth is ignored: lines are drawn one pixel wide"));
+            }
+            Op::Texture2D | Op::Texture3D | Op::CubeMap | Op::Texture1D | Op::RenderToTexture
+                if cmd.word_args().any(|w| w.text == "<") =>
+            {
+                let slider = cmd.word_args().find(|w| w.text == "<").expect("found above");
+                let message = format!("{} takes plain numbers and file names, not sliders", cmd.name.text);
+                self.params.fail(slider.span, ErrorKind::Invalid(message));
             }
             Op::Texture2D | Op::Texture3D | Op::CubeMap | Op::Texture1D => {
                 let before = self.params.errors.len();
@@ -517,12 +528,13 @@ impl<'a> Lowerer<'a> {
                 value = self.builtin_texture_unit(&value, u.value.span());
             } else if shading == Some(Shading::FixedFunction) {
                 self.scene.messages.push(format!(
-                    "line {line}: Program {name}: the fixed-function program uses no uniforms; `{short}` is ignored"
+                    "line {line}: Program {name}: the fixed-function program uses no uniform but {TEXTURE_UNIFORM}; \
+                     `{short}` is ignored"
                 ));
             } else if shading.is_some() {
                 if !BOOK_UNIFORMS.contains(&short.as_str()) {
                     self.scene.messages.push(format!(
-                        "line {line}: Program {name}: the built-in program does not use `{short}` (it uses {})",
+                        "line {line}: Program {name}: the built-in program does not use `{short}` (it uses {}, {TEXTURE_UNIFORM})",
                         BOOK_UNIFORMS.join(", ")
                     ));
                 } else if let UniformValue::Int(i) = value {

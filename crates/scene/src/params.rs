@@ -233,12 +233,16 @@ impl<'a> Params<'a> {
     pub fn finish(&mut self) {
         for error in &mut self.errors {
             let Some(at) = error.span() else { continue };
-            let by = self.replaced.iter().find(|(span, _)| span.start <= at.start && at.end <= span.end);
+            // The error's span and the replaced value's overlap: an error is
+            // at the value itself, or at the slider or vector holding it.
+            let by = self.replaced.iter().find(|(span, _)| span.start < at.end && at.start < span.end);
             if let Some((_, text)) = by {
                 error.set_by_override(text);
             }
         }
         let mut known: Vec<String> = self.list.iter().map(|p| p.name.clone()).collect();
+        // A uniform several programs set is known by its bare name too.
+        known.extend(self.list.iter().flat_map(|p| p.aliases.iter()).filter(|a| !a.contains('.')).cloned());
         // glman's built-in `Timer` can always be set (`--set Timer=0.5`).
         known.push(crate::scene::TIMER_UNIFORM.to_string());
         known.sort();

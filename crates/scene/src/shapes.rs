@@ -267,10 +267,7 @@ impl Lowerer<'_> {
         const USAGE: &str = "Triangles [x y z] [x y z] [x y z] …";
         let mut corners = Vec::new();
         let mut spans = Vec::new();
-        let mut words = cmd.args.iter().filter_map(|a| match a {
-            Value::Word(w) => Some(w),
-            _ => None,
-        });
+        let mut words = cmd.word_args();
         while let Some(open) = words.next() {
             if open.text != "[" {
                 let expected = format!("`[` starting a vertex (usage: `{USAGE}`)");

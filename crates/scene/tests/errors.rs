@@ -163,6 +163,7 @@ fn listed_triangles_are_checked_vertex_by_vertex() {
         "3:3: Triangles takes its vertices in threes, one triangle each; 5 vertices leave 2 over"
     );
     assert!(error("Triangles [0 0 0] [1 0 0] [0 1 0").contains("never closed"));
+    assert_eq!(error("Texture2D 6 <1 64 128> 64"), "2:13: Texture2D takes plain numbers and file names, not sliders");
 }
 
 #[test]
@@ -326,6 +327,9 @@ fn an_error_at_a_value_set_from_the_command_line_says_so() {
     // The file's own bad values, and values no override touched, say nothing of --set.
     let e = lower_set(&glib("Builtin phong\nProgram P\nTeapot <1 8.5 64>\n"), &[]).unwrap_err();
     assert_eq!(e.note(), None, "{e}");
+    // An error at the slider that holds the replaced value says so too.
+    let e = lower_set(&glib("Light 0 spotcutoff <1 20 90>\nTeapot 2\n"), &["light0.spotcutoff=200"]).unwrap_err();
+    assert_eq!(e.note(), Some("`light0.spotcutoff=200` was set in place of the file's value"), "{e}");
     let e = lower_set(&text, &["sphere1.slices=2.5"]).unwrap_err();
     assert!(e.to_string().contains("(`sphere1.slices=2.5` was set"), "{e}");
     assert_eq!(e.line(), 5);
