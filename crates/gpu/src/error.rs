@@ -116,7 +116,7 @@ pub enum GpuError {
     /// of the wrong shape, a sampler unit with no texture of its kind), at
     /// the uniform on that line (or the line, when it is not found).
     #[error(
-        "{}:{line}{}: program `{program}`: {message}",
+        "{}:{line}{}: program `{program}`: {message}{shown}",
         file.display(),
         column.map_or(String::new(), |c| format!(":{c}"))
     )]
@@ -131,6 +131,9 @@ pub enum GpuError {
         program: String,
         /// What is wrong.
         message: String,
+        /// The file's line with a caret under the uniform's value, as scene
+        /// errors show it (empty when the file cannot be read again).
+        shown: String,
     },
     /// An image could not be written.
     #[error(transparent)]
@@ -154,12 +157,25 @@ impl GpuError {
             .parameters
             .iter()
             .find(|p| (p.name == uniform || p.name == qualified) && p.position.line >= program.line);
+        let line = written.map_or(program.line, |p| p.position.line);
+        let shown = match (written, std::fs::read_to_string(&scene.path)) {
+            (Some(p), Ok(text)) => {
+                let number = line.to_string();
+                let source = text.lines().nth(line - 1).unwrap_or("");
+                let prefix: String =
+                    (source.chars().take(p.position.column - 1)).map(|c| if c == '\t' { '\t' } else { ' ' }).collect();
+                let width = p.span.end.saturating_sub(p.span.start).max(1);
+                format!("\n {number} | {source}\n {} | {prefix}{}", " ".repeat(number.len()), "^".repeat(width))
+            }
+            _ => String::new(),
+        };
         GpuError::ProgramLine {
             file: scene.path.clone(),
-            line: written.map_or(program.line, |p| p.position.line),
+            line,
             column: written.map(|p| p.position.column),
             program: program.name.clone(),
             message,
+            shown,
         }
     }
 

@@ -471,9 +471,9 @@ impl<P: Explain> Explain for Textured<'_, P> {
 impl<C: ColourVarying> Explain for PerVertex<'_, C> {
     fn explain(&self, site: &Site, (front, back): &(C, C)) -> Detail {
         let u = &self.uniforms;
-        let mut varyings = vec![("vColor (front)", front.colour().to_array().to_vec())];
+        let mut varyings = vec![("vColor", front.colour().to_array().to_vec())];
         if u.light_model.two_sided {
-            varyings.push(("vColor (back)", back.colour().to_array().to_vec()));
+            varyings.push(("vBackColor", back.colour().to_array().to_vec()));
         }
         let side = !u.light_model.two_sided || site.fragment.front_facing;
         Detail { varyings, evaluations: u.vertex_evaluations(site, site.vertices, C::FLAT, side), ..Detail::default() }
@@ -521,10 +521,10 @@ impl Explain for Exact<'_> {
         );
         Detail {
             varyings: vec![
-                ("vObject", object.0.to_array().to_vec()),
+                ("vMCposition", object.0.to_array().to_vec()),
                 ("vST", uv.0.to_array().to_vec()),
                 ("vPatch", vec![patch.0 as f32]),
-                ("vNormal (interpolated, not used)", interpolated.0.to_array().to_vec()),
+                ("vNormal", interpolated.0.to_array().to_vec()),
                 ("vECpos", position.0.to_array().to_vec()),
             ],
             evaluations: vec![evaluation],
