@@ -92,7 +92,8 @@ pub(crate) struct Lowerer<'a> {
     program_counts: HashMap<String, usize>,
     /// How many `Program` lines set each uniform name.
     uniform_programs: HashMap<String, usize>,
-    /// Where each camera command was last seen, for repeat messages.
+    /// Where each camera command (and `Background`) was last seen, for
+    /// repeat messages.
     camera_lines: HashMap<Op, usize>,
     /// Where shapes are drawn: the window, or a `RenderToTexture` unit.
     pub(crate) target: Option<u32>,
@@ -191,8 +192,9 @@ impl<'a> Lowerer<'a> {
         let line = self.line(cmd.span);
         let op = if cmd.op == Op::Ortho { Op::Perspective } else { cmd.op };
         if let Some(previous) = self.camera_lines.insert(op, line) {
+            let what = if op == Op::Background { "the background colour" } else { "the projection or view" };
             self.scene.messages.push(format!(
-                "{}: line {line}: {} replaces the projection or view given on line {previous}",
+                "{}: line {line}: {} replaces {what} given on line {previous}",
                 self.source.path().display(),
                 cmd.name.text
             ));
@@ -279,7 +281,13 @@ impl<'a> Lowerer<'a> {
                 let base = self.base(cmd.op);
                 let values: Vec<f32> = (0..cmd.args.len()).filter_map(|i| self.num_arg(cmd, &base, i)).collect();
                 let c = color_of(&values);
-                if cmd.op == Op::Color { self.color = c } else { self.scene.background = c }
+                if cmd.op == Op::Color {
+                    self.color = c;
+                } else {
+                    // One background for the whole scene (every pass's Clear too).
+                    self.note_repeat(cmd);
+                    self.scene.background = c;
+                }
             }
             Op::Translate | Op::Rotate | Op::Scale => self.transform(cmd),
             Op::PushMatrix => self.stack.push((self.model, cmd.name.span, cmd.name.text.clone())),

@@ -108,6 +108,10 @@ fn look_at_is_glu_look_at() {
     let s = scene(&glib("LookAt 0 0 9 0 0 0 0 1 0\nLookAt 0 0 4 0 0 0 0 1 0\nTeapot\n"));
     assert_eq!(s.camera.eye, Vec3::new(0.0, 0.0, 4.0));
     assert!(s.messages.iter().any(|m| m.contains("line 3: LookAt replaces")), "{:?}", s.messages);
+    let s = scene(&glib("Background 1 0 0\nTeapot 2\nBackground 0 0 1\n"));
+    assert_eq!(s.background, Vec4::new(0.0, 0.0, 1.0, 1.0));
+    let message = "line 4: Background replaces the background colour given on line 2";
+    assert!(s.messages.iter().any(|m| m.ends_with(message)), "{:?}", s.messages);
 }
 
 #[test]
