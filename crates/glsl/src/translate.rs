@@ -1057,7 +1057,8 @@ fn rename(s: &mut Scan, shared: &Shared) -> Result<(), Error> {
                 s.edits.insert(i, Edit::Text("shadelab_FragCoord()".to_string()));
             }
             "dFdy" | "dFdyFine" | "dFdyCoarse" if !shadowed && next_text == "(" => {
-                s.edits.insert(i, Edit::Text(format!("-{word}")));
+                // A unary minus, spaced so that `x-dFdy(y)` does not read `--`.
+                s.edits.insert(i, Edit::Text(format!(" -{word}")));
             }
             // naga takes no `const` on a parameter; it changes nothing there.
             "const" if matches!(next_text.as_str(), "in" | "out" | "inout") => {
@@ -1735,6 +1736,19 @@ mod tests {
 
     fn pair(vertex: &str, fragment: &str) -> Result<Program, Error> {
         translate(&Source::new("t.vert", vertex), &Source::new("t.frag", fragment))
+    }
+
+    #[test]
+    fn dfdy_is_negated_in_any_expression() {
+        let f = "#version 130\nin vec4 vC;\nout vec4 c;\n\
+                 void main() { c = vC-dFdy(vC) + 2./dFdy(vC) + dFdy(vC).xxxx; }\n";
+        let v = "#version 130\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+        let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            p.fragment.glsl.contains("c = vC- -dFdy(vC) + 2./ -dFdy(vC) +  -dFdy(vC).xxxx;"),
+            "{}",
+            p.fragment.glsl
+        );
     }
 
     #[test]
