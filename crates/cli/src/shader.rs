@@ -158,7 +158,7 @@ fn report(vertex: &Path, fragment: &Path, r: &Reflection) -> String {
                 }
                 None => String::new(),
             };
-            let _ = writeln!(out, "  offset {:>4}  {:<6} {}{initial}", u.offset, u.ty.glsl(), u.name);
+            let _ = writeln!(out, "  offset {:>4}  {:<6} {}{initial}", u.offset, u.ty.glsl(), declared_name(u));
         }
     }
     if r.varyings.is_empty() {
@@ -191,12 +191,20 @@ fn report(vertex: &Path, fragment: &Path, r: &Reflection) -> String {
     out
 }
 
+/// A uniform's name as declared: `uKa`, or `uWeights[5]` for an array.
+fn declared_name(u: &shadelab_glsl::UniformField) -> String {
+    match u.count {
+        Some(n) => format!("{}[{n}]", u.name),
+        None => u.name.clone(),
+    }
+}
+
 /// A WGSL comment listing what the exported shader expects.
 fn bindings_comment(r: &Reflection) -> String {
     let mut out = String::from("// group 0, binding 0: ShadelabState (shadelab_glsl::state::GpuState, std140)\n");
     if r.uniform_block_size > 0 {
         let fields: Vec<String> =
-            r.uniforms.iter().map(|u| format!("{} {} @{}", u.ty.glsl(), u.name, u.offset)).collect();
+            r.uniforms.iter().map(|u| format!("{} {} @{}", u.ty.glsl(), declared_name(u), u.offset)).collect();
         let _ = writeln!(
             out,
             "// group 0, binding 1: ShadelabUniforms, {} bytes: {}",

@@ -216,8 +216,10 @@ impl AttributeKind {
 pub struct UniformField {
     /// The uniform's name as declared (what a GLIB slider binds to).
     pub name: String,
-    /// Its type.
+    /// Its type (an array's element type).
     pub ty: UniformType,
+    /// An array's length (`uniform float uW[5];`); `None` for one value.
+    pub count: Option<u32>,
     /// Its std140 byte offset in the block, as naga lays it out.
     pub offset: u32,
     /// The numbers of the shader's initializer (`uniform float uKa = 0.5;`):
@@ -300,6 +302,12 @@ impl UniformType {
             UniformType::Mat3 => 48,
             UniformType::Mat4 => 64,
         }
+    }
+
+    /// The std140 stride of an array of this type: its size rounded up to
+    /// a vec4 (OpenGL 4.5 §7.6.2.2, rule 4).
+    pub fn array_stride(self) -> u32 {
+        self.size().next_multiple_of(16)
     }
 
     /// Number of scalar components (9 and 16 for the matrices).

@@ -50,8 +50,10 @@
 //!   OpenGL ignores it for triangles); `gl_FragCoord` in OpenGL's window
 //!   coordinates (origin at the bottom-left, y up, where wgpu's run down
 //!   from the top-left) and `dFdy` with OpenGL's sign.
-//! - Refused with a message naming the construct: interface blocks, uniform
-//!   arrays, struct-typed uniforms, other samplers, and the compatibility
+//! - Uniform arrays (`uniform float uW[5];`, any loose type but `bool`) are
+//!   members of the user block at std140's stride.
+//! - Refused with a message naming the construct: interface blocks, `bool`
+//!   uniform arrays, struct-typed uniforms, other samplers, and the compatibility
 //!   state shadelab has no data for (`gl_Fog`, clip planes, …; see
 //!   `GL_UNSUPPORTED`). `gl_TextureMatrix[i]` is the identity, as GLIB never
 //!   sets a texture matrix.
@@ -237,10 +239,26 @@ struct InOut {
 struct Loose {
     name: String,
     ty: UniformType,
+    /// The length of an array uniform (`uniform float uW[5];`).
+    count: Option<u32>,
     at: usize,
     /// The numbers of its initializer (`uniform float uKa = 0.5;`).
     default: Option<Vec<f32>>,
 }
+
+impl Loose {
+    /// Its type as declared: `float`, `vec3[4]`.
+    fn declared(&self) -> String {
+        match self.count {
+            Some(n) => format!("{}[{n}]", self.ty),
+            None => self.ty.to_string(),
+        }
+    }
+}
+
+/// The longest uniform array (std140 pads each element to 16 bytes, and a
+/// uniform block holds at least 16 KiB).
+const MAX_UNIFORM_ARRAY: u32 = 256;
 
 /// A texture uniform.
 #[derive(Debug, Clone)]
@@ -735,27 +753,50 @@ fn declaration(s: &mut Scan, code: &[usize], k: usize, semi: usize) -> Result<()
                         format!("uniform `{name}` has type `{ty}`, which a slider cannot feed (float, int, bool, vec2–4, ivec2–4, mat3, mat4)"),
                     ));
                 };
-                if !array.is_empty() || ty.contains('[') {
+                if ty.contains('[') {
                     return Err(s.err(
                         *name_tok,
-                        format!("uniform arrays (`{name}{array}`) are not supported: use separate uniforms or a vec4"),
+                        format!(
+                            "write the array's length after its name: `uniform {} {name}[…];`",
+                            ty.split('[').next().unwrap_or(&ty)
+                        ),
                     ));
                 }
+                let count = match array.trim_start_matches('[').trim_end_matches(']').trim() {
+                    "" if array.is_empty() => None,
+                    n => match n.parse::<u32>() {
+                        Ok(n @ 1..=MAX_UNIFORM_ARRAY) if uty != UniformType::Bool => Some(n),
+                        _ => {
+                            return Err(s.err(
+                                *name_tok,
+                                format!(
+                                    "uniform arrays (`{name}{array}`) need a length from 1 to {MAX_UNIFORM_ARRAY} \
+                                     written as a number, of a type other than bool"
+                                ),
+                            ));
+                        }
+                    },
+                };
                 // A GLSL initializer (`uniform float uKa = 0.5;`) is the value
                 // until the GLIB file gives one, as OpenGL sets it at link time.
                 let default = match init {
-                    Some((eq, start)) => Some(initializer_numbers(s, &declarator[*start..]).ok_or_else(|| {
-                        s.err(
-                            *eq,
-                            format!(
-                                "shadelab reads the initializer of uniform `{name}` when it is numbers \
+                    Some((eq, start)) if count.is_none() => {
+                        Some(initializer_numbers(s, &declarator[*start..]).ok_or_else(|| {
+                            s.err(
+                                *eq,
+                                format!(
+                                    "shadelab reads the initializer of uniform `{name}` when it is numbers \
                                  (`= 0.5`, `= vec3(1., .5, 0.)`); give the value on the GLIB Program line instead"
-                            ),
-                        )
-                    })?),
+                                ),
+                            )
+                        })?)
+                    }
+                    Some((eq, _)) => {
+                        return Err(s.err(*eq, format!("give the values of array `{name}` on the GLIB Program line")));
+                    }
                     None => None,
                 };
-                s.uniforms.push(Loose { name, ty: uty, at, default });
+                s.uniforms.push(Loose { name, ty: uty, count, at, default });
             }
             drop_tokens(s, code, k, semi);
         }
@@ -1216,6 +1257,8 @@ fn emit(s: &Scan, shared: &Shared, link: &Link) -> Out {
         for u in &shared.uniforms {
             if u.ty == UniformType::Bool {
                 out.generated(&format!("    int {}_shadelab_bool;\n", u.name));
+            } else if let Some(n) = u.count {
+                out.generated(&format!("    {} {}[{n}];\n", u.ty.glsl(), u.name));
             } else {
                 out.generated(&format!("    {} {};\n", u.ty.glsl(), u.name));
             }
@@ -1596,7 +1639,7 @@ pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, E
     let mut uniforms: Vec<Loose> = Vec::new();
     for (scan, u) in v.uniforms.iter().map(|u| (&v, u)).chain(f.uniforms.iter().map(|u| (&f, u))) {
         match uniforms.iter().find(|x| x.name == u.name) {
-            Some(prev) if prev.ty != u.ty => {
+            Some(prev) if prev.ty != u.ty || prev.count != u.count => {
                 let first = if v.uniforms.iter().any(|x| x.name == u.name && x.at == prev.at) { &v } else { &f };
                 let (line, col, _) = lex::line_col(&first.source.text, prev.at);
                 return Err(Error::at(
@@ -1605,8 +1648,8 @@ pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, E
                     format!(
                         "uniform `{}` is `{}` here but `{}` at {}:{line}:{col}",
                         u.name,
-                        u.ty,
-                        prev.ty,
+                        u.declared(),
+                        prev.declared(),
                         first.source.path.display()
                     ),
                 ));
@@ -1706,6 +1749,7 @@ fn user_block_layout(module: &naga::Module, uniforms: &[Loose]) -> (Vec<UniformF
                 .map(|(u, m)| UniformField {
                     name: u.name.clone(),
                     ty: u.ty,
+                    count: u.count,
                     offset: m.offset,
                     default: u.default.clone(),
                 })

@@ -28,7 +28,7 @@ const CASES: &[(&str, &str, u32, u32, &str)] = &[
     ("shadow-sampler", "frag", 2, 9, "`sampler2DShadow` uniforms are not supported"),
     ("type-error", "frag", 7, 18, "type mismatch"),
     ("unclosed-brace", "frag", 5, 1, "`{` is never closed"),
-    ("uniform-array", "vert", 2, 15, "uniform arrays"),
+    ("uniform-array", "vert", 2, 15, "uniform arrays (`uWeights[]`) need a length from 1 to 256"),
     ("uniform-type-conflict", "frag", 2, 14, "uniform `uK` is `vec3` here but `float`"),
     ("unknown-attribute", "vert", 2, 9, "`aWobble` is not an attribute shadelab feeds"),
     ("unknown-variable", "frag", 6, 53, "unknown variable `vColour`"),

@@ -696,7 +696,7 @@ impl Renderer {
         let Some(Some(block)) = prepared.user_blocks.get(program) else { return Ok(false) };
         let compiled = &self.programs[block.program];
         let Some(field) = compiled.reflection.uniform(name) else { return Ok(false) };
-        let bytes = uniforms::encode(name, field.ty, value)
+        let bytes = uniforms::encode_field(field, value)
             .map_err(|e| GpuError::Unsupported { program: compiled.name.clone(), message: e.to_string() })?;
         self.gpu.queue.write_buffer(&block.buffer, u64::from(field.offset), &bytes);
         Ok(true)

@@ -13,7 +13,7 @@
 //! uniform (OpenGL 2.1 §2.15.3). A value of the wrong shape is an
 //! error naming the uniform.
 
-use shadelab_glsl::{Reflection, UniformType};
+use shadelab_glsl::{Reflection, UniformField, UniformType};
 use shadelab_scene::UniformValue;
 
 /// Why a value does not fit its uniform.
@@ -90,6 +90,35 @@ pub fn encode(name: &str, ty: UniformType, value: &UniformValue) -> Result<Vec<u
     Ok(bytes)
 }
 
+/// The bytes of `field` holding `value`, from its offset: one value as
+/// [`encode`] makes it, or an array's elements at its std140 stride (the
+/// value's numbers in order, element after element; one number fills every
+/// element).
+pub fn encode_field(field: &UniformField, value: &UniformValue) -> Result<Vec<u8>, UniformMismatch> {
+    let Some(count) = field.count else { return encode(&field.name, field.ty, value) };
+    let n = numbers(value);
+    let per = field.ty.components();
+    let count = count as usize;
+    let elements: Vec<UniformValue> = match n.len() {
+        1 => vec![UniformValue::Float(n[0]); count],
+        len if len == per * count => n.chunks_exact(per).map(|c| UniformValue::Array(c.to_vec())).collect(),
+        _ => {
+            return Err(UniformMismatch {
+                name: field.name.clone(),
+                ty: field.ty,
+                given: format!("{} (an array of {count} takes {} numbers)", describe(value), per * count),
+            });
+        }
+    };
+    let stride = field.ty.array_stride() as usize;
+    let mut bytes = vec![0u8; stride * (count - 1) + field.ty.size() as usize];
+    for (k, element) in elements.iter().enumerate() {
+        let encoded = encode(&field.name, field.ty, element)?;
+        bytes[k * stride..k * stride + encoded.len()].copy_from_slice(&encoded);
+    }
+    Ok(bytes)
+}
+
 /// A note on the uniforms that `program`'s `Program` line sets and its
 /// shaders do not declare (a misspelt name sets nothing, which would
 /// otherwise go unseen), naming those they do declare; `None` when all are.
@@ -123,7 +152,7 @@ pub fn pack<'a>(
     for field in &reflection.uniforms {
         let initializer = field.default.clone().map(UniformValue::Array);
         if let Some(value) = lookup(&field.name).or(initializer.as_ref()) {
-            let bytes = encode(&field.name, field.ty, value)?;
+            let bytes = encode_field(field, value)?;
             let start = field.offset as usize;
             if let Some(slot) = block.get_mut(start..start + bytes.len()) {
                 slot.copy_from_slice(&bytes);
@@ -156,5 +185,21 @@ mod tests {
         assert_eq!(f32s(&bytes), [1.0, 2.0, 3.0, 0.0, 4.0, 5.0, 6.0, 0.0, 7.0, 8.0, 9.0, 0.0]);
         let error = encode("uC", UniformType::Vec2, &UniformValue::Array(vec![1.0, 2.0, 3.0])).unwrap_err();
         assert!(error.to_string().contains("`uC` is declared `vec2`"), "{error}");
+    }
+
+    #[test]
+    fn an_array_lays_its_elements_at_the_std140_stride() {
+        let field = |ty, count| UniformField { name: "u".into(), ty, count: Some(count), offset: 0, default: None };
+        // float[3]: each element padded to 16 bytes, the last not.
+        let bytes = encode_field(&field(UniformType::Float, 3), &UniformValue::Array(vec![1.0, 2.0, 3.0])).unwrap();
+        assert_eq!(f32s(&bytes), [1.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 3.0]);
+        let bytes =
+            encode_field(&field(UniformType::Vec3, 2), &UniformValue::Array(vec![1., 2., 3., 4., 5., 6.])).unwrap();
+        assert_eq!(f32s(&bytes), [1.0, 2.0, 3.0, 0.0, 4.0, 5.0, 6.0]);
+        // One number fills every element.
+        let bytes = encode_field(&field(UniformType::Float, 2), &UniformValue::Float(0.5)).unwrap();
+        assert_eq!(f32s(&bytes), [0.5, 0.0, 0.0, 0.0, 0.5]);
+        let error = encode_field(&field(UniformType::Vec2, 2), &UniformValue::Array(vec![1.0; 3])).unwrap_err();
+        assert!(error.to_string().contains("an array of 2 takes 4 numbers"), "{error}");
     }
 }

@@ -293,6 +293,42 @@ fn a_uniform_the_program_line_leaves_unset_is_its_initializer() {
 }
 
 #[test]
+fn uniform_arrays_take_their_numbers_in_order() {
+    let Some(mut renderer) = common::renderer("uniform_arrays_take_their_numbers_in_order") else { return };
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("uniform-arrays");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("a.vert"), "#version 120\nvoid main() { gl_Position = ftransform(); }\n").unwrap();
+    std::fs::write(
+        dir.join("a.frag"),
+        "#version 330 compatibility\nuniform float uW[3];\nuniform vec3 uC[2];\nuniform int uN[2];\n\
+         void main() { gl_FragColor = vec4(uW[0] + uW[2], uC[1].g, float(uN[1]) / 4., 1.); }\n",
+    )
+    .unwrap();
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nVertex a.vert\nFragment a.frag\n\
+                Program A  uW [.1 .2 .3]  uC [0 0 0  0 1 0]  uN [3 1]\nQuadXY 0 4\n";
+    std::fs::write(dir.join("a.glib"), glib).unwrap();
+    let load = |set: &[&str]| {
+        Scene::load(dir.join("a.glib"), &Overrides::parse(set).unwrap()).unwrap_or_else(|e| panic!("{}", e.render()))
+    };
+    // .1 + .3 = .4 (102), 1 (255), 1/4 (64).
+    let scene = load(&[]);
+    assert_eq!(renderer.render(&scene, &small(8)).unwrap().pixel(4, 4), [102, 255, 64, 255]);
+    // The whole array from --set, and a slider's write on a prepared scene.
+    let scene = load(&["uW=0.1,0.2,0.7"]);
+    let prepared = renderer.prepare(&scene, &small(8)).unwrap();
+    renderer.frame(&prepared, false).unwrap();
+    assert_eq!(renderer.read(&prepared).unwrap().pixel(4, 4), [204, 255, 64, 255]);
+    let value = shadelab_scene::UniformValue::Array(vec![0.0, 4.0]);
+    assert!(renderer.set_uniform(&prepared, 0, "uN", &value).unwrap());
+    renderer.frame(&prepared, false).unwrap();
+    assert_eq!(renderer.read(&prepared).unwrap().pixel(4, 4), [204, 255, 255, 255]);
+    // The wrong count is an error naming what the array takes.
+    std::fs::write(dir.join("a.glib"), glib.replace("uC [0 0 0  0 1 0]", "uC [1 2 3]")).unwrap();
+    let text = renderer.render(&load(&[]), &small(8)).unwrap_err().to_string();
+    assert!(text.contains("an array of 2 takes 6 numbers"), "{text}");
+}
+
+#[test]
 fn errors_are_clear() {
     let Some(mut renderer) = common::renderer("errors_are_clear") else { return };
     let scene = example("flat-teapot.glib");

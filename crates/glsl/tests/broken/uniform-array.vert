@@ -1,5 +1,5 @@
 #version 330 compatibility
-uniform float uWeights[4];
+uniform float uWeights[];
 out vec3 vNormal;
 void main()
 {
