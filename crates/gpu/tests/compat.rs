@@ -1,0 +1,140 @@
+//! The user's GLSL against OpenGL's compatibility semantics, on the GPU:
+//! `gl_LightSource[i]` by light number, the derived light products,
+//! window coordinates (`gl_FragCoord`, `dFdy`), uniform initializers and
+//! uniform arrays. Each test writes a shader pair, draws it on a quad that
+//! fills the window, and reads pixels.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use glam::UVec2;
+use shadelab_gpu::Renderer;
+use shadelab_raster::RenderOptions;
+use shadelab_scene::{Overrides, Scene, UniformValue};
+
+/// `gl_Position = ftransform()`, all most tests' vertex stage needs.
+const FTRANSFORM: &str = "#version 120\nvoid main() { gl_Position = ftransform(); }\n";
+
+/// A folder for test `name` holding `s.vert` and `s.frag`.
+fn shaders(name: &str, vertex: &str, fragment: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("compat").join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("s.vert"), vertex).unwrap();
+    std::fs::write(dir.join("s.frag"), fragment).unwrap();
+    dir
+}
+
+/// `s.glib` in `dir`: a camera on the unit square, `body`, the shader pair
+/// as `program` (a `Program` line), a quad filling the window; with `set`.
+fn scene(dir: &Path, body: &str, program: &str, set: &[&str]) -> Scene {
+    let glib = format!(
+        "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n{body}\n\
+         Vertex s.vert\nFragment s.frag\n{program}\nQuadXY 0 1\n"
+    );
+    std::fs::write(dir.join("s.glib"), glib).unwrap();
+    Scene::load(dir.join("s.glib"), &Overrides::parse(set).unwrap()).unwrap_or_else(|e| panic!("{}", e.render()))
+}
+
+fn options(size: u32) -> RenderOptions {
+    RenderOptions { size: Some(UVec2::splat(size)), samples: 1 }
+}
+
+/// The centre pixel of an 8×8 render.
+fn centre(renderer: &mut Renderer, scene: &Scene) -> [u8; 4] {
+    renderer.render(scene, &options(8)).unwrap().pixel(4, 4)
+}
+
+#[test]
+fn gl_light_source_is_indexed_by_the_light_number() {
+    let Some(mut renderer) = common::renderer("gl_light_source_is_indexed_by_the_light_number") else { return };
+    // Red from light 1's diffuse, green from light 0's, blue from light 2's.
+    let dir = shaders(
+        "indexed-lights",
+        FTRANSFORM,
+        "#version 330 compatibility\nvoid main() { gl_FragColor = vec4(gl_LightSource[1].diffuse.r, \
+         gl_LightSource[0].diffuse.g, gl_LightSource[2].diffuse.b, 1.); }\n",
+    );
+    let mut lit = |lights: &str| centre(&mut renderer, &scene(&dir, lights, "Program L", &[]));
+    // Light 1 is gl_LightSource[1] even with light 0 switched off.
+    assert_eq!(lit("Light 0 diffuse {0 1 0} enabled false\nLight 1 diffuse {1 0 0}"), [255, 0, 0, 255]);
+    assert_eq!(lit("Light 1 diffuse {1 1 1}"), [255, 0, 0, 255]);
+    assert_eq!(lit("Light 0 diffuse {1 1 1}\nLight 2 diffuse {1 1 1}"), [0, 255, 255, 255]);
+}
+
+#[test]
+fn gl_light_products_are_the_material_times_the_light() {
+    let Some(mut renderer) = common::renderer("gl_light_products_are_the_material_times_the_light") else { return };
+    let dir = shaders(
+        "light-products",
+        FTRANSFORM,
+        "#version 120\nvoid main() { gl_FragColor = vec4(gl_FrontLightProduct[1].diffuse.rg, \
+         gl_FrontLightModelProduct.sceneColor.b, 1.); }\n",
+    );
+    let state = "LightModel ambient {0 0 .5}\nLight 1 diffuse {1 .5 1}\n\
+                 Material diffuse {.8 .8 .8} ambient {1 1 1} emission {0 0 .25}";
+    // .8 × 1 = .8 (204), .8 × .5 = .4 (102); .25 + 1 × .5 = .75 (191).
+    assert_eq!(centre(&mut renderer, &scene(&dir, state, "Program P", &[])), [204, 102, 191, 255]);
+}
+
+#[test]
+fn gl_frag_coord_and_dfdy_follow_opengls_window_coordinates() {
+    let Some(mut renderer) = common::renderer("gl_frag_coord_and_dfdy_follow_opengls_window_coordinates") else {
+        return;
+    };
+    // Red: the bottom 4 rows (y from the bottom, as in OpenGL); green: t
+    // grows upward, so dFdy(t) > 0; blue: gl_FragCoord.x in the left half.
+    let dir = shaders(
+        "frag-coord",
+        "#version 120\nvarying vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = ftransform(); }\n",
+        "#version 120\nvarying vec2 vST;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.y < 4. ? 1. : 0., \
+         dFdy(vST.t) > 0. ? 1. : 0., gl_FragCoord.x < 8. ? 1. : 0., 1.); }\n",
+    );
+    let image = renderer.render(&scene(&dir, "", "Program C", &[]), &options(16)).unwrap();
+    assert_eq!(image.pixel(2, 15), [255, 255, 255, 255], "bottom-left");
+    assert_eq!(image.pixel(13, 14), [255, 255, 0, 255], "bottom-right");
+    assert_eq!(image.pixel(2, 1), [0, 255, 255, 255], "top-left");
+    assert_eq!(image.pixel(13, 5), [0, 255, 0, 255], "top-right");
+}
+
+#[test]
+fn a_uniform_the_program_line_leaves_unset_is_its_initializer() {
+    let Some(mut renderer) = common::renderer("a_uniform_the_program_line_leaves_unset_is_its_initializer") else {
+        return;
+    };
+    let dir = shaders(
+        "uniform-initializers",
+        FTRANSFORM,
+        "#version 130\nuniform float uKa = 0.5;\nuniform vec3 uC = vec3(0., 1., .25);\n\
+         void main() { gl_FragColor = vec4(uKa, uC.gb, 1.); }\n",
+    );
+    assert_eq!(centre(&mut renderer, &scene(&dir, "", "Program I", &[])), [128, 255, 64, 255]);
+    // The Program line's value wins.
+    assert_eq!(centre(&mut renderer, &scene(&dir, "", "Program I  uKa 1.  uC {0 0 0}", &[])), [255, 0, 0, 255]);
+}
+
+#[test]
+fn uniform_arrays_take_their_numbers_in_order() {
+    let Some(mut renderer) = common::renderer("uniform_arrays_take_their_numbers_in_order") else { return };
+    let dir = shaders(
+        "uniform-arrays",
+        FTRANSFORM,
+        "#version 330 compatibility\nuniform float uW[3];\nuniform vec3 uC[2];\nuniform int uN[2];\n\
+         void main() { gl_FragColor = vec4(uW[0] + uW[2], uC[1].g, float(uN[1]) / 4., 1.); }\n",
+    );
+    let program = "Program A  uW [.1 .2 .3]  uC [0 0 0  0 1 0]  uN [3 1]";
+    // .1 + .3 = .4 (102), 1 (255), 1/4 (64).
+    assert_eq!(centre(&mut renderer, &scene(&dir, "", program, &[])), [102, 255, 64, 255]);
+    // The whole array from --set, and a slider's write on a prepared scene.
+    let set = scene(&dir, "", program, &["uW=0.1,0.2,0.7"]);
+    let prepared = renderer.prepare(&set, &options(8)).unwrap();
+    renderer.frame(&prepared, false).unwrap();
+    assert_eq!(renderer.read(&prepared).unwrap().pixel(4, 4), [204, 255, 64, 255]);
+    assert!(renderer.set_uniform(&prepared, 0, "uN", &UniformValue::Array(vec![0.0, 4.0])).unwrap());
+    renderer.frame(&prepared, false).unwrap();
+    assert_eq!(renderer.read(&prepared).unwrap().pixel(4, 4), [204, 255, 255, 255]);
+    // The wrong count is an error naming what the array takes.
+    let wrong = scene(&dir, "", &program.replace("uC [0 0 0  0 1 0]", "uC [1 2 3]"), &[]);
+    let text = renderer.render(&wrong, &options(8)).unwrap_err().to_string();
+    assert!(text.contains("an array of 2 takes 6 numbers"), "{text}");
+}
