@@ -216,7 +216,17 @@ impl<'a> Params<'a> {
                     VectorKind::Array => format!("[{i}]"),
                 };
                 let component_aliases: Vec<String> = aliases.iter().map(|a| format!("{a}{suffix}")).collect();
-                values[i] = self.scalar(&format!("{name}{suffix}"), &component_aliases, item, true, uniform);
+                let v = self.scalar(&format!("{name}{suffix}"), &component_aliases, item, true, uniform);
+                // An override of the whole sets this slider too, unless one
+                // names the slider itself.
+                let whole_replaced = whole.is_some_and(|w| self.list[w].value != self.list[w].written);
+                if whole_replaced && v == item.value() {
+                    if let Some(component) = self.list.last_mut() {
+                        component.value = UniformValue::Float(values[i]);
+                    }
+                } else {
+                    values[i] = v;
+                }
             }
         }
         if let Some(index) = whole {

@@ -427,6 +427,21 @@ fn overrides_replace_values() {
 }
 
 #[test]
+fn an_override_of_a_whole_vector_sets_its_sliders_too() {
+    let text = glib(
+        "Light 0 position [0 0 1 0] diffuse {1 <0 .5 1> 0}\nBuiltin phong\nProgram P uC {1 <0 .5 1> 0}\nTeapot 2\n",
+    );
+    let s = lower_set(&text, &["light0.diffuse=0,0,1", "uC=0,0,1"]).unwrap();
+    assert_eq!(s.objects[0].lights[0].diffuse, Vec4::new(0.0, 0.0, 1.0, 1.0));
+    assert_eq!(s.programs[0].uniform("uC"), Some(&UniformValue::Color(Vec4::new(0.0, 0.0, 1.0, 1.0))));
+    let slider = s.parameters.iter().find(|p| p.name == "uC.g").unwrap();
+    assert_eq!(slider.value, UniformValue::Float(0.0));
+    // An override of the slider itself still wins over the file.
+    let s = lower_set(&text, &["uC.g=0.25"]).unwrap();
+    assert_eq!(s.programs[0].uniform("uC"), Some(&UniformValue::Color(Vec4::new(1.0, 0.25, 0.0, 1.0))));
+}
+
+#[test]
 fn identical_shapes_share_one_mesh() {
     let s = scene(&glib("Teapot\nTranslate 1 0 0\nTeapot\nTeapot 10\nSphere 1 20 20\nSphere 1. 20 20\n"));
     assert!(Arc::ptr_eq(&s.objects[0].mesh, &s.objects[1].mesh));
