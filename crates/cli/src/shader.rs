@@ -78,6 +78,11 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
         if let Some(note) = shadelab_gpu::uniforms::undeclared(program, &translated.reflection) {
             println!("note: {note}");
         }
+        // The Program line's values must fit what the shaders declare, as
+        // the GPU renderer packs them.
+        if let Err(e) = shadelab_gpu::uniforms::pack(&translated.reflection, |name| program.uniform(name)) {
+            bail!("{}:{}: program `{}`: {e}", path.display(), program.line, program.name);
+        }
         checked += 1;
     }
     if checked == 0 {

@@ -78,6 +78,24 @@ fn check_hints_at_a_pair_given_the_wrong_way_round() {
 }
 
 #[test]
+fn check_of_a_scene_refuses_program_values_the_shaders_cannot_take() {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("shader-check-values");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("s.vert"), "#version 120\nvoid main() { gl_Position = ftransform(); }\n").unwrap();
+    std::fs::write(dir.join("s.frag"), "#version 120\nuniform float uF;\nvoid main() { gl_FragColor = vec4(uF); }\n")
+        .unwrap();
+    std::fs::write(
+        dir.join("s.glib"),
+        "##OpenGL GLIB\nVertex s.vert\nFragment s.frag\nProgram P  uF {1 0 0}\nTeapot 2\n",
+    )
+    .unwrap();
+    let out = shadelab(&["shader", "check", dir.join("s.glib").to_str().unwrap()]);
+    assert!(!out.status.success());
+    let stderr = text(&out.stderr);
+    assert!(stderr.contains("s.glib:4: program `P`: uniform `uF` is declared `float`"), "{stderr}");
+}
+
+#[test]
 fn check_takes_a_scene_alone() {
     let out = shadelab(&["shader", "check", "examples/course/timer-pattern.glib", "shaders/phong.frag"]);
     assert!(!out.status.success());
