@@ -20,6 +20,9 @@ use crate::source::Span;
 
 /// Most triangles in one scene, all objects together.
 pub const MAX_TRIANGLES: u64 = 20_000_000;
+/// Most triangles one `Triangles` line may list: written out, each costs
+/// kilobytes while the file is read; a bigger mesh belongs in an OBJ file.
+pub const MAX_LISTED_TRIANGLES: u64 = 100_000;
 /// The teapot's granularity when none is given (GLUT's `glutSolidTeapot`).
 pub const DEFAULT_TEAPOT_GRANULARITY: u32 = 14;
 /// The wire teapot's granularity when none is given (GLUT's `glutWireTeapot`).
@@ -306,6 +309,12 @@ impl Lowerer<'_> {
             spans.push(span);
         }
         let left = corners.len() % 3;
+        let listed = corners.len() as u64 / 3;
+        if listed > MAX_LISTED_TRIANGLES {
+            let what = "a Triangles line's triangle count (use an Obj file for big meshes)".to_string();
+            self.params.fail(cmd.name.span, ErrorKind::Limit { what, value: listed, limit: MAX_LISTED_TRIANGLES });
+            return None;
+        }
         if corners.is_empty() {
             self.params.fail(
                 cmd.name.span,

@@ -164,6 +164,11 @@ fn listed_triangles_are_checked_vertex_by_vertex() {
     );
     assert!(error("Triangles [0 0 0] [1 0 0] [0 1 0").contains("never closed"));
     assert_eq!(error("Texture2D 6 <1 64 128> 64"), "2:13: Texture2D takes plain numbers and file names, not sliders");
+    let many = format!("Triangles {}", "[0 0 0] [1 0 0] [0 1 0] ".repeat(100_001));
+    assert_eq!(
+        error(&many),
+        "2:1: a Triangles line's triangle count (use an Obj file for big meshes) 100001 is over the limit of 100000"
+    );
 }
 
 #[test]
