@@ -781,14 +781,17 @@ fn declaration(s: &mut Scan, code: &[usize], k: usize, semi: usize) -> Result<()
                 // until the GLIB file gives one, as OpenGL sets it at link time.
                 let default = match init {
                     Some((eq, start)) if count.is_none() => {
-                        Some(initializer_numbers(s, &declarator[*start..]).ok_or_else(|| {
-                            s.err(
+                        let Some((numbers, constructed)) = initializer_numbers(s, &declarator[*start..]) else {
+                            return Err(s.err(
                                 *eq,
                                 format!(
                                     "shadelab reads the initializer of uniform `{name}` when it is numbers \
-                                 (`= 0.5`, `= vec3(1., .5, 0.)`); give the value on the GLIB Program line instead"
+                                     (`= 0.5`, `= vec3(1., .5, 0.)`); give the value on the GLIB Program line instead"
                                 ),
-                            )
+                            ));
+                        };
+                        Some(fill_initializer(uty, numbers, constructed).ok_or_else(|| {
+                            s.err(*eq, format!("uniform `{name}` is a {uty}, which its initializer does not make"))
                         })?)
                     }
                     Some((eq, _)) => {
@@ -873,13 +876,13 @@ fn declaration(s: &mut Scan, code: &[usize], k: usize, semi: usize) -> Result<()
     Ok(())
 }
 
-/// The numbers of a constant initializer: `0.5`, `-2`, `true`, or a
-/// constructor of them, `vec3(1., .5, 0.)`; `None` for anything else.
-fn initializer_numbers(s: &Scan, tokens: &[usize]) -> Option<Vec<f32>> {
+/// The numbers of a constant initializer, and whether a constructor made
+/// them: `0.5`, `-2`, `true`, or `vec3(1., .5, 0.)`; `None` for anything else.
+fn initializer_numbers(s: &Scan, tokens: &[usize]) -> Option<(Vec<f32>, bool)> {
     let texts: Vec<&str> = tokens.iter().filter(|&&t| s.tokens[t].significant()).map(|&t| s.text(t)).collect();
-    let items = match texts.as_slice() {
-        [ty, "(", inner @ .., ")"] if UniformType::from_glsl(ty).is_some() => inner,
-        all => all,
+    let (items, constructed) = match texts.as_slice() {
+        [ty, "(", inner @ .., ")"] if UniformType::from_glsl(ty).is_some() => (inner, true),
+        all => (all, false),
     };
     let mut numbers = Vec::new();
     for item in items.split(|t| *t == ",") {
@@ -895,7 +898,23 @@ fn initializer_numbers(s: &Scan, tokens: &[usize]) -> Option<Vec<f32>> {
         };
         numbers.push(value);
     }
-    Some(numbers)
+    Some((numbers, constructed))
+}
+
+/// An initializer's numbers as the uniform's components, as GLSL's
+/// constructors fill them: one number per component, or one in a
+/// constructor for every component of a vector (the diagonal of a matrix).
+fn fill_initializer(ty: UniformType, numbers: Vec<f32>, constructed: bool) -> Option<Vec<f32>> {
+    let components = ty.components();
+    match (numbers.as_slice(), constructed) {
+        (all, _) if all.len() == components => Some(numbers),
+        (&[x], true) if matches!(ty, UniformType::Mat3 | UniformType::Mat4) => {
+            let n = if ty == UniformType::Mat3 { 3 } else { 4 };
+            Some((0..n * n).map(|i| if i % (n + 1) == 0 { x } else { 0.0 }).collect())
+        }
+        (&[x], true) => Some(vec![x; components]),
+        _ => None,
+    }
 }
 
 /// Whether an initializer names a uniform (a loose one declared so far, or
@@ -1654,6 +1673,16 @@ pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, E
                     ),
                 ));
             }
+            Some(prev) if u.default.is_some() && prev.default.is_some() && prev.default != u.default => {
+                return Err(Error::at(
+                    scan.source,
+                    u.at,
+                    format!(
+                        "uniform `{}` has another initializer in the other shader; OpenGL cannot link that",
+                        u.name
+                    ),
+                ));
+            }
             Some(_) => {}
             None => uniforms.push(u.clone()),
         }
@@ -1825,6 +1854,20 @@ mod tests {
         let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
         let defaults: Vec<Option<Vec<f32>>> = p.reflection.uniforms.iter().map(|u| u.default.clone()).collect();
         assert_eq!(defaults, [Some(vec![0.5]), Some(vec![1.0, -0.5, 0.2]), Some(vec![1.0]), None]);
+        // One number in a constructor fills a vector, or a matrix's diagonal;
+        // numbers that make no value of the type are an error.
+        let m = fill_initializer(UniformType::Mat3, vec![2.0], true).unwrap();
+        assert_eq!(m, [2.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 2.0]);
+        assert_eq!(fill_initializer(UniformType::Vec3, vec![0.5], true), Some(vec![0.5; 3]));
+        assert_eq!(fill_initializer(UniformType::Vec3, vec![0.5], false), None);
+        let short = f.replace("vec3(1., -.5, 2e-1)", "vec3(1., .5)");
+        let e = pair(v, &short).unwrap_err().to_string();
+        assert!(e.contains("uniform `uC` is a vec3, which its initializer does not make"), "{e}");
+        // Two stages may not initialize one uniform differently.
+        let vk = "#version 130\nuniform float uK = .25;\nout vec4 vC;\nvoid main() { vC = vec4(uK); gl_Position = ftransform(); }\n";
+        let fk = "#version 130\nuniform float uK = .75;\nin vec4 vC;\nout vec4 c;\nvoid main() { c = vC * uK; }\n";
+        let e = pair(vk, fk).unwrap_err().to_string();
+        assert!(e.contains("uniform `uK` has another initializer in the other shader"), "{e}");
         // An initializer that is no list of numbers says what shadelab reads.
         let f = f.replace("= 0.5", "= 0.5 * 2.");
         let e = pair(v, &f).unwrap_err().to_string();
