@@ -58,7 +58,7 @@ layout(set = 0, binding = 0, std140) uniform ShadelabState {
     int  uTwoSided;                   //  344  1: two-sided lighting
     int  uSpecularRule;               //  348  0 reflection, 1 half-angle, 2 anisotropic T, 3 anisotropic N x T
     int  uAmbientRule;                //  352  0 OpenGL, 1 book
-    int  uWireframe;                  //  356  reserved
+    int  uSupersample;                //  356  target pixels per image pixel, per side (--samples)
     vec2 uViewport;                   //  360  target size in pixels
     ShadelabMaterial uFrontMaterial;  //  368
     ShadelabMaterial uBackMaterial;   //  448

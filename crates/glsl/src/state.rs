@@ -208,8 +208,11 @@ pub struct GpuState {
     pub specular_rule: i32,
     /// `uAmbientRule` (352), see [`ambient_rule`].
     pub ambient_rule: i32,
-    /// `uWireframe` (356), reserved.
-    pub wireframe: i32,
+    /// `uSupersample` (356): target pixels per image pixel along each side
+    /// (2 for `--samples 4`), which `gl_FragCoord` and the derivatives of the
+    /// user's GLSL divide out; 1 in a render-to-texture pass, and for the
+    /// built-in programs (drawn in target pixels, as the CPU draws them).
+    pub supersample: i32,
     /// `uViewport` (360): target size in pixels.
     pub viewport: [f32; 2],
     /// `uFrontMaterial` (368).
@@ -356,7 +359,7 @@ impl GpuState {
                 AmbientRule::OpenGl => ambient_rule::OPENGL,
                 AmbientRule::Book => ambient_rule::BOOK,
             },
-            wireframe: 0,
+            supersample: 1,
             viewport: viewport.to_array(),
             front_material: GpuMaterial::from(&materials.front),
             back_material: GpuMaterial::from(&materials.back),

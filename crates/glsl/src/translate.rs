@@ -108,7 +108,7 @@ const STATE_MEMBERS: [&str; 21] = [
     "uTwoSided",
     "uSpecularRule",
     "uAmbientRule",
-    "uWireframe",
+    "uSupersample",
     "uViewport",
     "uFrontMaterial",
     "uBackMaterial",
@@ -319,6 +319,8 @@ struct Scan<'a> {
     uses_point_size: bool,
     /// Whether the fragment stage reads `gl_FragCoord`.
     uses_frag_coord: bool,
+    /// The derivative functions it calls (`dFdx`, `dFdy`, `fwidth`).
+    uses_derivatives: std::collections::BTreeSet<&'static str>,
     /// Built-in varyings used: index into GL_VARYINGS, first use offset.
     gl_varyings: Vec<(usize, usize)>,
     /// Offset of the user's `main` name.
@@ -391,6 +393,7 @@ fn scan(source: &Source, stage: ShaderStage) -> Result<Scan<'_>, Error> {
         uses_surface: false,
         uses_point_size: false,
         uses_frag_coord: false,
+        uses_derivatives: Default::default(),
         gl_varyings: Vec::new(),
         main_at: None,
     };
@@ -1116,9 +1119,18 @@ fn rename(s: &mut Scan, shared: &Shared) -> Result<(), Error> {
                 s.uses_frag_coord = true;
                 s.edits.insert(i, Edit::Text("shadelab_FragCoord()".to_string()));
             }
-            "dFdy" | "dFdyFine" | "dFdyCoarse" if !shadowed && next_text == "(" => {
-                // A unary minus, spaced so that `x-dFdy(y)` does not read `--`.
-                s.edits.insert(i, Edit::Text(format!(" -{word}")));
+            "dFdx" | "dFdxFine" | "dFdxCoarse" | "dFdy" | "dFdyFine" | "dFdyCoarse" | "fwidth"
+                if !shadowed && next_text == "(" && s.stage != ShaderStage::Vertex =>
+            {
+                let function = if word == "fwidth" {
+                    "fwidth"
+                } else if word.starts_with("dFdx") {
+                    "dFdx"
+                } else {
+                    "dFdy"
+                };
+                s.uses_derivatives.insert(function);
+                s.edits.insert(i, Edit::Text(format!("shadelab_{function}")));
             }
             // naga takes no `const` on a parameter; it changes nothing there.
             "const" if matches!(next_text.as_str(), "in" | "out" | "inout") => {
@@ -1303,11 +1315,23 @@ fn emit(s: &Scan, shared: &Shared, link: &Link) -> Out {
     if s.uses_point_size {
         out.generated("float shadelab_PointSize;\n");
     }
+    // OpenGL's window coordinates from wgpu's: y up from the bottom, and in
+    // image pixels when --samples renders a larger target (gl_FragCoord is
+    // the image pixel's centre, as OpenGL's multisampling gives it).
     if s.uses_frag_coord {
         out.generated(&format!(
-            "vec4 shadelab_FragCoord() {{ return vec4(gl_FragCoord.x, {STATE}.uViewport.y - gl_FragCoord.y, \
-             gl_FragCoord.zw); }}\n"
+            "vec4 shadelab_FragCoord() {{ float s = float({STATE}.uSupersample); \
+             vec2 p = vec2(gl_FragCoord.x, {STATE}.uViewport.y - gl_FragCoord.y); \
+             return vec4(floor(p / s) + 0.5, gl_FragCoord.zw); }}\n"
         ));
+    }
+    for function in &s.uses_derivatives {
+        let sign = if *function == "dFdy" { "-" } else { "" };
+        for ty in ["float", "vec2", "vec3", "vec4"] {
+            out.generated(&format!(
+                "{ty} shadelab_{function}({ty} v) {{ return {sign}float({STATE}.uSupersample) * {function}(v); }}\n"
+            ));
+        }
     }
     if s.uses_frag_color {
         out.generated(&format!("layout(location = 0) out vec4 {FRAG_COLOR};\n"));
@@ -1818,10 +1842,12 @@ mod tests {
         let v = "#version 130\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
         let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
         assert!(
-            p.fragment.glsl.contains("c = vC- -dFdy(vC) + 2./ -dFdy(vC) +  -dFdy(vC).xxxx;"),
+            p.fragment.glsl.contains("c = vC-shadelab_dFdy(vC) + 2./shadelab_dFdy(vC) + shadelab_dFdy(vC).xxxx;"),
             "{}",
             p.fragment.glsl
         );
+        let negated = "vec4 shadelab_dFdy(vec4 v) { return -float(shadelab_state.uSupersample) * dFdy(v); }";
+        assert!(p.fragment.glsl.contains(negated), "{}", p.fragment.glsl);
     }
 
     #[test]

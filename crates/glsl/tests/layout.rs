@@ -110,7 +110,7 @@ fn state_block_matches_gpu_state() {
             ("uTwoSided", offset_of!(GpuState, two_sided)),
             ("uSpecularRule", offset_of!(GpuState, specular_rule)),
             ("uAmbientRule", offset_of!(GpuState, ambient_rule)),
-            ("uWireframe", offset_of!(GpuState, wireframe)),
+            ("uSupersample", offset_of!(GpuState, supersample)),
             ("uViewport", offset_of!(GpuState, viewport)),
             ("uFrontMaterial", offset_of!(GpuState, front_material)),
             ("uBackMaterial", offset_of!(GpuState, back_material)),

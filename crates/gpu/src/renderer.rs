@@ -111,6 +111,9 @@ struct Draw {
     /// Its pass's projection and viewport (the window's or a render target's).
     projection: glam::Mat4,
     viewport: UVec2,
+    /// Target pixels per image pixel along a side: the supersampling factor
+    /// in the window's pass, 1 in a render target's.
+    supersample: u32,
 }
 
 /// A run of draws into one target ([`shadelab_scene::Scene::passes`]).
@@ -564,6 +567,7 @@ impl Renderer {
             attributes,
             projection,
             viewport,
+            supersample: 1,
         }))
     }
 
@@ -608,7 +612,16 @@ impl Renderer {
             let projection = scene.camera.projection_matrix(viewport.x as f32 / viewport.y as f32);
             let first_draw = draws.len();
             for index in scene_pass.objects.clone() {
-                if let Some(draw) = self.prepare_draw(scene, index, rotation, projection, viewport, &mut user_blocks)? {
+                if let Some(mut draw) =
+                    self.prepare_draw(scene, index, rotation, projection, viewport, &mut user_blocks)?
+                {
+                    // The user's GLSL reads gl_FragCoord and derivatives in image
+                    // pixels; the built-ins (wireframe's line width) stay in
+                    // target pixels, as the CPU renderer draws them.
+                    let users = scene.objects[index]
+                        .program
+                        .is_some_and(|p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. }));
+                    draw.supersample = if scene_pass.target.is_none() && users { factor } else { 1 };
                     draws.push(draw);
                 }
             }
@@ -654,7 +667,7 @@ impl Renderer {
         for draw in &prepared.draws {
             let viewport = Vec2::new(draw.viewport.x as f32, draw.viewport.y as f32);
             let object = &scene.objects[draw.object];
-            let state = GpuState::new(
+            let mut state = GpuState::new(
                 scene.camera.view * object.model,
                 draw.projection,
                 object.model,
@@ -665,6 +678,7 @@ impl Renderer {
                 &object.light_model,
                 draw.rules,
             );
+            state.supersample = draw.supersample as i32;
             queue.write_buffer(&draw.state, 0, state.as_bytes());
             let constants = [object.color, Vec4::ZERO];
             queue.write_buffer(&draw.constants, 0, bytemuck::cast_slice(&constants));

@@ -90,11 +90,36 @@ fn gl_frag_coord_and_dfdy_follow_opengls_window_coordinates() {
         "#version 120\nvarying vec2 vST;\nvoid main() { gl_FragColor = vec4(gl_FragCoord.y < 4. ? 1. : 0., \
          dFdy(vST.t) > 0. ? 1. : 0., gl_FragCoord.x < 8. ? 1. : 0., 1.); }\n",
     );
-    let image = renderer.render(&scene(&dir, "", "Program C", &[]), &options(16)).unwrap();
-    assert_eq!(image.pixel(2, 15), [255, 255, 255, 255], "bottom-left");
-    assert_eq!(image.pixel(13, 14), [255, 255, 0, 255], "bottom-right");
-    assert_eq!(image.pixel(2, 1), [0, 255, 255, 255], "top-left");
-    assert_eq!(image.pixel(13, 5), [0, 255, 0, 255], "top-right");
+    // In image pixels with --samples too (the target is then larger), as
+    // OpenGL's multisampling keeps them.
+    for samples in [1, 4, 16] {
+        let options = RenderOptions { samples, ..options(16) };
+        let image = renderer.render(&scene(&dir, "", "Program C", &[]), &options).unwrap();
+        assert_eq!(image.pixel(2, 15), [255, 255, 255, 255], "bottom-left, {samples} samples");
+        assert_eq!(image.pixel(13, 12), [255, 255, 0, 255], "bottom-right, {samples} samples");
+        assert_eq!(image.pixel(2, 1), [0, 255, 255, 255], "top-left, {samples} samples");
+        assert_eq!(image.pixel(13, 5), [0, 255, 0, 255], "top-right, {samples} samples");
+    }
+}
+
+#[test]
+fn derivatives_are_per_image_pixel_whatever_the_samples() {
+    let Some(mut renderer) = common::renderer("derivatives_are_per_image_pixel_whatever_the_samples") else {
+        return;
+    };
+    // s runs 0 → 1 across the 16-pixel quad: dFdx(s) = 1/16 per image
+    // pixel, shown as 16 × it = 1 (white); dFdy(t) the same.
+    let dir = shaders(
+        "derivatives",
+        "#version 120\nvarying vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = ftransform(); }\n",
+        "#version 120\nvarying vec2 vST;\nvoid main() { gl_FragColor = vec4(16. * dFdx(vST.s), 16. * dFdy(vST.t), \
+         8. * fwidth(vST.s), 1.); }\n",
+    );
+    for samples in [1, 4] {
+        let options = RenderOptions { samples, ..options(16) };
+        let image = renderer.render(&scene(&dir, "", "Program D", &[]), &options).unwrap();
+        assert_eq!(image.pixel(8, 8), [255, 255, 128, 255], "{samples} samples");
+    }
 }
 
 #[test]

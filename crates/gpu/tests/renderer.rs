@@ -93,15 +93,23 @@ fn flat_shading_takes_the_provoking_vertex_the_scene_names() {
 #[test]
 fn supersampling_resolves_like_the_cpu_renderer() {
     let Some(mut renderer) = common::renderer("supersampling_resolves_like_the_cpu_renderer") else { return };
-    let scene = example("phong-teapot.glib");
-    let options = RenderOptions { size: Some(UVec2::new(96, 96)), samples: 4 };
-    let cpu = render(&scene, &options).unwrap();
-    let gpu = renderer.render(&scene, &options).unwrap();
-    assert_eq!((gpu.width(), gpu.height()), (96, 96));
-    let background = shadelab_raster::to_rgba8(scene.background);
-    let (a, _) = common::compare(&cpu, &gpu, 3, background);
-    // Supersampled edges are smooth, so most of them are compared too.
-    assert!(a.bad_share() < 0.005, "{a:?}");
+    // A lit teapot, and a wire one (whose line width the built-in
+    // wireframe program measures in target pixels on both renderers).
+    let wire = Scene::from_source(
+        &Source::new("wire.glib", "##OpenGL GLIB\nLookAt 0 0 4  0 0 0  0 1 0\nColor 1 .5 0\nWireTeapot 6\n"),
+        &Overrides::new(),
+    )
+    .unwrap();
+    for (name, scene) in [("phong-teapot", example("phong-teapot.glib")), ("wire", wire)] {
+        let options = RenderOptions { size: Some(UVec2::new(96, 96)), samples: 4 };
+        let cpu = render(&scene, &options).unwrap();
+        let gpu = renderer.render(&scene, &options).unwrap();
+        assert_eq!((gpu.width(), gpu.height()), (96, 96));
+        let background = shadelab_raster::to_rgba8(scene.background);
+        let (a, _) = common::compare(&cpu, &gpu, 3, background);
+        // Supersampled edges are smooth, so most of them are compared too.
+        assert!(a.bad_share() < 0.005, "{name}: {a:?}");
+    }
 }
 
 /// A user program with an int, a float, a bool and a vec3 uniform, whose
