@@ -811,6 +811,15 @@ fn declaration(s: &mut Scan, code: &[usize], k: usize, semi: usize) -> Result<()
             let mut decls = Vec::new();
             for (name_tok, array, init, _) in &parsed {
                 let name = s.text(*name_tok).to_string();
+                if name.starts_with("gl_") {
+                    return Err(s.err(
+                        *name_tok,
+                        format!(
+                            "redeclaring the built-in `{name}` is not supported: use it as it is \
+                             (gl_FragCoord has OpenGL's origin, the bottom-left pixel)"
+                        ),
+                    ));
+                }
                 let at = s.tokens[*name_tok].start;
                 if let Some((eq, _)) = init {
                     return Err(s.err(
@@ -1860,6 +1869,14 @@ mod tests {
         let bare = v.replace("gl_TextureMatrix[0]", "gl_TextureMatrix");
         let e = pair(&bare, f).unwrap_err().to_string();
         assert!(e.contains("`gl_TextureMatrix` is read one unit at a time: `gl_TextureMatrix[0]`"), "{e}");
+    }
+
+    #[test]
+    fn a_redeclared_built_in_is_refused_by_name() {
+        let f = "#version 330\nlayout(origin_upper_left) in vec4 gl_FragCoord;\nout vec4 c;\nvoid main() { c = gl_FragCoord; }\n";
+        let v = "#version 330 compatibility\nvoid main() { gl_Position = ftransform(); }\n";
+        let e = pair(v, f).unwrap_err().to_string();
+        assert!(e.contains(":2:35: redeclaring the built-in `gl_FragCoord` is not supported"), "{e}");
     }
 
     #[test]
