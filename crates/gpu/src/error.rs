@@ -158,6 +158,13 @@ impl GpuError {
             .iter()
             .find(|p| (p.name == uniform || p.name == qualified) && p.position.line >= program.line);
         let line = written.map_or(program.line, |p| p.position.line);
+        // The caret points at the file's value; say when another replaced it.
+        let message = match written {
+            Some(p) if p.value != p.written => {
+                format!("{message} (`{uniform}={}` was set in place of the file's value)", p.value)
+            }
+            _ => message,
+        };
         let shown = match (written, std::fs::read_to_string(&scene.path)) {
             (Some(p), Ok(text)) => {
                 let number = line.to_string();

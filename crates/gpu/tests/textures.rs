@@ -235,9 +235,11 @@ fn a_cube_map_gives_each_face_in_opengl_order() {
         let image = renderer.render(&scene, &options(8)).unwrap();
         assert_eq!(image.pixel(4, 4), want, "direction {dir}");
     }
-    // A cube sampler on an empty unit is told the command that fills it.
+    // A cube sampler on an empty unit is told the command that fills it,
+    // and that --set gave the unit.
     let text = renderer.render(&load("cube.glib", &["uCube=5"]), &options(8)).unwrap_err().to_string();
     assert!(text.contains("add a `CubeMap 5 +x -x +y -y +z -z` line"), "{text}");
+    assert!(text.contains("(`uCube=5` was set in place of the file's value)"), "{text}");
 }
 
 /// A render target read before its pass is empty in every frame, on the
