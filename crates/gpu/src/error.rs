@@ -115,11 +115,7 @@ pub enum GpuError {
     /// A uniform of a `Program` line that does not fit the program (a value
     /// of the wrong shape, a sampler unit with no texture of its kind), at
     /// the uniform on that line (or the line, when it is not found).
-    #[error(
-        "{}:{line}{}: program `{program}`: {message}{shown}",
-        file.display(),
-        column.map_or(String::new(), |c| format!(":{c}"))
-    )]
+    #[error("{shown}")]
     ProgramLine {
         /// The GLIB file.
         file: PathBuf,
@@ -131,8 +127,8 @@ pub enum GpuError {
         program: String,
         /// What is wrong.
         message: String,
-        /// The file's line with a caret under the uniform's value, as scene
-        /// errors show it (empty when the file cannot be read again).
+        /// All of it as scene errors show it: `file:line:col: program …`,
+        /// with the file's line and a caret under the uniform's value.
         shown: String,
     },
     /// An image could not be written.
@@ -150,35 +146,30 @@ pub enum GpuError {
 }
 
 impl GpuError {
-    /// A [`GpuError::ProgramLine`] about `uniform` of scene program `program`.
+    /// A [`GpuError::ProgramLine`] about `uniform` of scene program
+    /// `program`, shown by the scene's own error renderer.
     pub(crate) fn at_uniform(scene: &Scene, program: &Program, uniform: &str, message: String) -> GpuError {
         let qualified = format!("{}.{uniform}", program.name);
         let written = scene
             .parameters
             .iter()
             .find(|p| (p.name == uniform || p.name == qualified) && p.position.line >= program.line);
-        let line = written.map_or(program.line, |p| p.position.line);
-        // The caret points at the file's value; say when another replaced it.
-        let message = match written {
-            Some(p) if p.value != p.written => {
-                format!("{message} (`{uniform}={}` was set in place of the file's value)", p.value)
+        let headline = format!("program `{}`: {message}", program.name);
+        let shown = match written {
+            Some(p) => {
+                let source = shadelab_scene::Source::new(&scene.path, scene.text.clone());
+                let mut error =
+                    shadelab_scene::Error::at(&source, p.span, shadelab_scene::ErrorKind::Invalid(headline));
+                if let Some(note) = p.replaced_note() {
+                    error.set_note(note);
+                }
+                error.render().trim_end().to_string()
             }
-            _ => message,
-        };
-        let shown = match (written, std::fs::read_to_string(&scene.path)) {
-            (Some(p), Ok(text)) => {
-                let number = line.to_string();
-                let source = text.lines().nth(line - 1).unwrap_or("");
-                let prefix: String =
-                    (source.chars().take(p.position.column - 1)).map(|c| if c == '\t' { '\t' } else { ' ' }).collect();
-                let width = p.span.end.saturating_sub(p.span.start).max(1);
-                format!("\n {number} | {source}\n {} | {prefix}{}", " ".repeat(number.len()), "^".repeat(width))
-            }
-            _ => String::new(),
+            None => format!("{}:{}: {headline}", scene.path.display(), program.line),
         };
         GpuError::ProgramLine {
             file: scene.path.clone(),
-            line,
+            line: written.map_or(program.line, |p| p.position.line),
             column: written.map(|p| p.position.column),
             program: program.name.clone(),
             message,

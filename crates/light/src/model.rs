@@ -37,7 +37,13 @@ impl LightModel {
     /// model are lit with −N and the back material; everything else with N and
     /// the front material.
     pub fn orient<'a>(&self, normal: Vec3, front_facing: bool, materials: &'a Materials) -> (Vec3, &'a Material) {
-        if self.two_sided && !front_facing { (-normal, &materials.back) } else { (normal, &materials.front) }
+        if self.lights_back(front_facing) { (-normal, &materials.back) } else { (normal, &materials.front) }
+    }
+
+    /// Whether a face is lit as a back face (−N, the back material): only
+    /// a back face of a two-sided model.
+    pub fn lights_back(&self, front_facing: bool) -> bool {
+        self.two_sided && !front_facing
     }
 }
 

@@ -119,8 +119,7 @@ impl<'a> Uniforms<'a> {
         let (oriented, material) = self.light_model.orient(normal, front, self.materials);
         let lit = SurfacePoint { normal: oriented, ..point };
         let breakdown = breakdown(&lit, material, self.lights, self.light_model, self.rules);
-        // A back face is lit with the back material only under two-sided lighting.
-        Evaluation { stage, weight, point, front: front || !self.light_model.two_sided, breakdown }
+        Evaluation { stage, weight, point, front: !self.light_model.lights_back(front), breakdown }
     }
 
     /// The per-vertex evaluations behind an interpolated colour: each corner
@@ -475,7 +474,7 @@ impl<C: ColourVarying> Explain for PerVertex<'_, C> {
         if u.light_model.two_sided {
             varyings.push(("vBackColor", back.colour().to_array().to_vec()));
         }
-        let side = !u.light_model.two_sided || site.fragment.front_facing;
+        let side = !u.light_model.lights_back(site.fragment.front_facing);
         Detail { varyings, evaluations: u.vertex_evaluations(site, site.vertices, C::FLAT, side), ..Detail::default() }
     }
 }

@@ -292,11 +292,9 @@ impl Error {
         &mut self.0.kind
     }
 
-    /// Says that the value at the error's place was set by the override
-    /// `text` (a `--set` item, or a viewer's slider), not written in the
-    /// file: the caret points at the file's value, which it replaced.
-    pub(crate) fn set_by_override(&mut self, text: &str) {
-        self.0.note = Some(format!("`{text}` was set in place of the file's value"));
+    /// Says `note` after the message (see [`Error::note`]).
+    pub fn set_note(&mut self, note: String) {
+        self.0.note = Some(note);
     }
 
     /// What else the user should know: where the value at fault came from

@@ -117,7 +117,7 @@ impl<'a> Lowerer<'a> {
             source,
             base_dir,
             params: Params::new(source, overrides),
-            scene: Scene { path: source.path().to_path_buf(), ..Scene::default() },
+            scene: Scene { path: source.path().to_path_buf(), text: source.shared_text(), ..Scene::default() },
             view: Camera::default().view,
             model: Mat4::IDENTITY,
             stack: Vec::new(),

@@ -41,9 +41,6 @@ pub(crate) struct Params<'a> {
     source: &'a Source,
     pub list: Vec<Parameter>,
     overrides: Vec<(Override, bool)>,
-    /// The file's values that an override replaced: their span and the
-    /// `--set` item, so that an error about one can say where it came from.
-    replaced: Vec<(Span, String)>,
     pub errors: Vec<Error>,
 }
 
@@ -58,7 +55,6 @@ impl<'a> Params<'a> {
             source,
             list: Vec::new(),
             overrides: overrides.iter().map(|o| (o.clone(), false)).collect(),
-            replaced: Vec::new(),
             errors: Vec::new(),
         }
     }
@@ -90,10 +86,7 @@ impl<'a> Params<'a> {
     ) -> UniformValue {
         let value = match self.take_override(&name, &aliases, uniform) {
             Some(o) => match coerce(&o.value, &written, lengths) {
-                Ok(v) => {
-                    self.replaced.push((span, o.text.clone()));
-                    v
-                }
+                Ok(v) => v,
                 Err(message) => {
                     self.errors.push(Error::new(ErrorKind::BadOverride {
                         text: o.text.clone(),
@@ -243,11 +236,11 @@ impl<'a> Params<'a> {
     pub fn finish(&mut self) {
         for error in &mut self.errors {
             let Some(at) = error.span() else { continue };
-            // The error's span and the replaced value's overlap: an error is
-            // at the value itself, or at the slider or vector holding it.
-            let by = self.replaced.iter().find(|(span, _)| span.start < at.end && at.start < span.end);
-            if let Some((_, text)) = by {
-                error.set_by_override(text);
+            // The error's span and a replaced value's overlap: an error is at
+            // the value itself, or at the slider or vector holding it.
+            let replaced = self.list.iter().filter(|p| p.span.start < at.end && at.start < p.span.end);
+            if let Some(note) = replaced.filter_map(Parameter::replaced_note).next() {
+                error.set_note(note);
             }
         }
         let mut known: Vec<String> = self.list.iter().map(|p| p.name.clone()).collect();

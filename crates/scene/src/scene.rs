@@ -28,6 +28,9 @@ pub const DEFAULT_WINDOW_SIZE: UVec2 = UVec2::new(600, 600);
 pub struct Scene {
     /// The GLIB file it came from.
     pub path: PathBuf,
+    /// The text it was read from, for messages that point into it (a
+    /// renderer's error at a `Program` line's uniform).
+    pub text: Arc<str>,
     /// `WindowSize` (default 600 × 600).
     pub window_size: UVec2,
     /// `Background` (default opaque black).
@@ -176,6 +179,7 @@ impl Default for Scene {
     fn default() -> Self {
         Scene {
             path: PathBuf::new(),
+            text: Arc::from(""),
             window_size: DEFAULT_WINDOW_SIZE,
             background: Vec4::new(0.0, 0.0, 0.0, 1.0),
             camera: Camera::default(),
@@ -444,6 +448,16 @@ pub struct Parameter {
     pub span: Span,
     /// Where `span` starts.
     pub position: Position,
+}
+
+impl Parameter {
+    /// When an override (a `--set` item, a viewer's slider) replaced the
+    /// file's value, the note an error at the file's value adds: the caret
+    /// points at the file's text, the message speaks of this value.
+    pub fn replaced_note(&self) -> Option<String> {
+        (self.value != self.written)
+            .then(|| format!("`{}={}` was set in place of the file's value", self.name, self.value))
+    }
 }
 
 /// glman's built-in `uniform float Timer`: it ramps from 0 to 1 over
