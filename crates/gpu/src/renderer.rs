@@ -101,6 +101,8 @@ struct Draw {
     object: usize,
     /// The compiled program (an index into `Renderer::programs`).
     program: usize,
+    /// The scene program, when it is the user's GLSL (not a built-in).
+    user_program: Option<usize>,
     rules: Rules,
     pipeline: wgpu::RenderPipeline,
     bind_group: wgpu::BindGroup,
@@ -558,6 +560,7 @@ impl Renderer {
         Ok(Some(Draw {
             object: index,
             program,
+            user_program: object.program.filter(|_| is_user),
             rules,
             pipeline,
             bind_group,
@@ -618,10 +621,8 @@ impl Renderer {
                     // The user's GLSL reads gl_FragCoord and derivatives in image
                     // pixels; the built-ins (wireframe's line width) stay in
                     // target pixels, as the CPU renderer draws them.
-                    let users = scene.objects[index]
-                        .program
-                        .is_some_and(|p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. }));
-                    draw.supersample = if scene_pass.target.is_none() && users { factor } else { 1 };
+                    let window = scene_pass.target.is_none();
+                    draw.supersample = if window && draw.user_program.is_some() { factor } else { 1 };
                     draws.push(draw);
                 }
             }
@@ -635,9 +636,7 @@ impl Renderer {
         // One note per user program drawn.
         let mut drawn = std::collections::BTreeMap::new();
         for draw in &draws {
-            let object = &scene.objects[draw.object];
-            if let Some(p) = object.program.filter(|&p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. }))
-            {
+            if let Some(p) = draw.user_program {
                 drawn.insert(p, draw.program);
             }
         }
