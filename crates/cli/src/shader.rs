@@ -81,7 +81,7 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
         // The Program line's values must fit what the shaders declare, as
         // the GPU renderer packs them.
         if let Err(e) = shadelab_gpu::uniforms::pack(&translated.reflection, |name| program.uniform(name)) {
-            bail!("{}:{}: program `{}`: {e}", path.display(), program.line, program.name);
+            return Err(shadelab_gpu::GpuError::at_uniform(&scene, program, &e.name, e.to_string()).into());
         }
         checked += 1;
     }

@@ -92,7 +92,8 @@ fn check_of_a_scene_refuses_program_values_the_shaders_cannot_take() {
     let out = shadelab(&["shader", "check", dir.join("s.glib").to_str().unwrap()]);
     assert!(!out.status.success());
     let stderr = text(&out.stderr);
-    assert!(stderr.contains("s.glib:4: program `P`: uniform `uF` is declared `float`"), "{stderr}");
+    assert!(stderr.contains("s.glib:4:15: program `P`: uniform `uF` is declared `float`"), "{stderr}");
+    assert!(stderr.contains(" 4 | Program P  uF {1 0 0}"), "{stderr}");
 }
 
 #[test]

@@ -148,7 +148,7 @@ pub enum GpuError {
 impl GpuError {
     /// A [`GpuError::ProgramLine`] about `uniform` of scene program
     /// `program`, shown by the scene's own error renderer.
-    pub(crate) fn at_uniform(scene: &Scene, program: &Program, uniform: &str, message: String) -> GpuError {
+    pub fn at_uniform(scene: &Scene, program: &Program, uniform: &str, message: String) -> GpuError {
         let qualified = format!("{}.{uniform}", program.name);
         let written = scene
             .parameters
