@@ -38,33 +38,154 @@
 #![forbid(unsafe_code)]
 
 use std::fmt;
+use std::ops::Range;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 mod lex;
 pub mod state;
 mod translate;
 
-/// A shader file as the user wrote it.
+/// A shader file as the user wrote it, with the files it `#include`s
+/// spliced in.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Source {
     /// Where it came from (used in error messages).
     pub path: PathBuf,
-    /// Its text.
+    /// Its text, included files spliced in.
     pub text: String,
+    /// Which file each stretch of `text` comes from; empty when all of it
+    /// is `path`'s.
+    parts: Vec<Part>,
 }
 
+/// A stretch of a [`Source`]'s text and the file it was copied from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Part {
+    /// Byte range in the source's text.
+    range: Range<usize>,
+    /// The file, and its whole text (for error lines).
+    path: PathBuf,
+    file_text: Arc<str>,
+    /// Where the stretch starts in the file's text.
+    file_start: usize,
+}
+
+/// How deep `#include`s may nest (a file that includes itself stops here).
+const MAX_INCLUDE_DEPTH: usize = 16;
+
 impl Source {
-    /// A source from a path and its text.
+    /// A source from a path and its text, as it is (no `#include` spliced).
     pub fn new(path: impl Into<PathBuf>, text: impl Into<String>) -> Source {
-        Source { path: path.into(), text: text.into() }
+        Source { path: path.into(), text: text.into(), parts: Vec::new() }
     }
 
-    /// Reads a shader file.
+    /// Reads a shader file, splicing the files it `#include`s.
     pub fn read(path: impl AsRef<Path>) -> Result<Source, Error> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path)
             .map_err(|e| Error::without_location(path, format!("cannot read the shader: {e}")))?;
-        Ok(Source::new(path, text))
+        Source::with_includes(path, text)
+    }
+
+    /// A shader file's text with the files it `#include`s spliced in, read
+    /// beside it: each line `#include "NAME"` (the syntax of
+    /// `GL_ARB_shading_language_include`) is replaced by the text of the file
+    /// NAME, relative to the including file's folder. Errors in spliced text
+    /// name the included file and its line.
+    pub fn with_includes(path: impl Into<PathBuf>, text: impl Into<String>) -> Result<Source, Error> {
+        let read = |path: &Path| std::fs::read_to_string(path).map_err(|e| e.to_string());
+        splice(path.into(), text.into(), &read, 0)
+    }
+
+    /// The file, its text and the byte offset in it that byte `offset` of
+    /// [`Source::text`] was copied from.
+    pub fn locate(&self, offset: usize) -> (&Path, &str, usize) {
+        match self.parts.iter().find(|p| p.range.contains(&offset)).or(self.parts.last()) {
+            Some(part) => {
+                let at = part.file_start + offset.saturating_sub(part.range.start).min(part.range.len());
+                (&part.path, &part.file_text, at.min(part.file_text.len()))
+            }
+            None => (&self.path, &self.text, offset),
+        }
+    }
+
+    /// The file, 1-based line and column that byte `offset` came from.
+    pub fn place(&self, offset: usize) -> (&Path, u32, u32) {
+        let (path, text, at) = self.locate(offset);
+        let (line, column, _) = lex::line_col(text, at);
+        (path, line, column)
+    }
+}
+
+/// `text` (of the file `path`) with each `#include "NAME"` line replaced by
+/// NAME's spliced text, NAME read by `read` beside `path`.
+fn splice(
+    path: PathBuf,
+    text: String,
+    read: &dyn Fn(&Path) -> Result<String, String>,
+    depth: usize,
+) -> Result<Source, Error> {
+    let file = Source::new(&path, text);
+    if !file.text.lines().any(|line| include_name(line).is_some()) {
+        return Ok(file);
+    }
+    let file_text: Arc<str> = file.text.as_str().into();
+    let mut spliced = Source { path: path.clone(), text: String::new(), parts: Vec::new() };
+    let mut line_start = 0;
+    for line in file.text.split_inclusive('\n') {
+        let Some(name) = include_name(line) else {
+            spliced.push(line, &path, &file_text, line_start);
+            line_start += line.len();
+            continue;
+        };
+        let at = line_start + line.find('"').unwrap_or(0);
+        if depth >= MAX_INCLUDE_DEPTH {
+            let message = format!("`#include`s nest deeper than {MAX_INCLUDE_DEPTH} (does a file include itself?)");
+            return Err(Error::at(&file, at, message));
+        }
+        let included = path.parent().unwrap_or(Path::new("")).join(name);
+        let text = read(&included)
+            .map_err(|e| Error::at(&file, at, format!("cannot read the included `{}`: {e}", included.display())))?;
+        let child = splice(included, text, read, depth + 1)?;
+        spliced.append(child);
+        if !spliced.text.ends_with('\n') {
+            let newline = line.len() - 1;
+            spliced.push("\n", &path, &file_text, line_start + newline);
+        }
+        line_start += line.len();
+    }
+    Ok(spliced)
+}
+
+/// The NAME of a line `#include "NAME"`.
+fn include_name(line: &str) -> Option<&str> {
+    let rest = line.trim().strip_prefix('#')?.trim_start().strip_prefix("include")?.trim();
+    rest.strip_prefix('"')?.strip_suffix('"')
+}
+
+impl Source {
+    /// Appends `text`, copied from `file_start` of the file `path`.
+    fn push(&mut self, text: &str, path: &Path, file_text: &Arc<str>, file_start: usize) {
+        let start = self.text.len();
+        self.text.push_str(text);
+        let range = start..self.text.len();
+        self.parts.push(Part { range, path: path.to_path_buf(), file_text: file_text.clone(), file_start });
+    }
+
+    /// Appends a whole spliced source, keeping where its text came from.
+    fn append(&mut self, child: Source) {
+        let offset = self.text.len();
+        if child.parts.is_empty() {
+            let file_text: Arc<str> = child.text.as_str().into();
+            self.push(&child.text, &child.path, &file_text, 0);
+            return;
+        }
+        self.text.push_str(&child.text);
+        for mut part in child.parts {
+            part.range = part.range.start + offset..part.range.end + offset;
+            self.parts.push(part);
+        }
     }
 }
 
@@ -400,8 +521,9 @@ impl Error {
 
     /// Builds an error at byte `offset` of `source`.
     pub(crate) fn at(source: &Source, offset: usize, message: impl Into<String>) -> Error {
-        let (line, column, text) = lex::line_col(&source.text, offset);
-        Error { file: source.path.clone(), line, column, message: message.into(), source_line: text.to_string() }
+        let (path, file_text, at) = source.locate(offset);
+        let (line, column, text) = lex::line_col(file_text, at);
+        Error { file: path.to_path_buf(), line, column, message: message.into(), source_line: text.to_string() }
     }
 
     /// `file:line:col: message`, the line, and a caret.
@@ -440,23 +562,27 @@ pub fn builtin(name: &str) -> Result<Program, Error> {
     translate(&vert, &frag)
 }
 
-/// The sources of a built-in program, as they are in `shaders/`.
+/// The shared GLSL of the built-in programs, `shaders/lib/`, which they
+/// `#include`.
+const SHADER_LIBRARY: [(&str, &str); 2] = [
+    ("shaders/lib/ads.glsl", include_str!("../../../shaders/lib/ads.glsl")),
+    ("shaders/lib/normalize.glsl", include_str!("../../../shaders/lib/normalize.glsl")),
+];
+
+/// The sources of a built-in program, as in `shaders/` (embedded at build
+/// time) with the files of `shaders/lib/` they include spliced in: each
+/// source is self-contained, and an error in spliced text names its
+/// `shaders/lib/` file.
 pub fn builtin_source(name: &str) -> Result<(Source, Source), Error> {
     macro_rules! pair {
         ($name:literal) => {
             (
-                Source::new(
-                    concat!("shaders/", $name, ".vert"),
-                    include_str!(concat!("../../../shaders/", $name, ".vert")),
-                ),
-                Source::new(
-                    concat!("shaders/", $name, ".frag"),
-                    include_str!(concat!("../../../shaders/", $name, ".frag")),
-                ),
+                (concat!("shaders/", $name, ".vert"), include_str!(concat!("../../../shaders/", $name, ".vert"))),
+                (concat!("shaders/", $name, ".frag"), include_str!(concat!("../../../shaders/", $name, ".frag"))),
             )
         };
     }
-    Ok(match name {
+    let (vertex, fragment) = match name {
         "flat" => pair!("flat"),
         "smooth" => pair!("smooth"),
         "phong" => pair!("phong"),
@@ -471,5 +597,14 @@ pub fn builtin_source(name: &str) -> Result<(Source, Source), Error> {
                 format!("no built-in program `{name}` (there are: {})", BUILTINS.join(", ")),
             ));
         }
-    })
+    };
+    let library = |path: &Path| {
+        let wanted = path.to_string_lossy().replace('\\', "/");
+        SHADER_LIBRARY.iter().find(|(name, _)| *name == wanted).map(|(_, text)| text.to_string()).ok_or_else(|| {
+            let names: Vec<&str> = SHADER_LIBRARY.iter().map(|(name, _)| *name).collect();
+            format!("not in the built-in library ({})", names.join(", "))
+        })
+    };
+    let spliced = |(path, text): (&str, &str)| splice(path.into(), text.to_string(), &library, 0);
+    Ok((spliced(vertex)?, spliced(fragment)?))
 }

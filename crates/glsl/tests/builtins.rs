@@ -83,28 +83,97 @@ fn wireframe_interpolates_barycentrics_without_perspective() {
 }
 
 #[test]
-fn the_lighting_code_is_the_same_in_every_file() {
-    // One transcription of shadelab_light, copied: every copy must be identical.
-    let begin = "// ---- ADS lighting";
-    let end = "// ---- end of ADS lighting ----";
-    let mut copies = Vec::new();
+fn the_lighting_code_stands_once_and_every_lit_program_includes_it() {
+    // The library after its own `#include` of normalize.glsl.
+    let library = include_str!("../../../shaders/lib/ads.glsl");
+    let library = &library[library.find("// A = L_A * M_A").unwrap()..];
+    let mut lit = Vec::new();
     for name in BUILTINS {
         let (v, f) = builtin_source(name).unwrap();
         for s in [v, f] {
-            if let Some(a) = s.text.find(begin) {
-                let b = s.text.find(end).unwrap_or_else(|| panic!("{}: unterminated ADS block", s.path.display()));
-                copies.push((s.path.clone(), s.text[a..b].to_string()));
+            assert!(!s.text.contains("#include"), "{}: every include is spliced", s.path.display());
+            let copies = s.text.matches(library).count();
+            assert!(copies <= 1, "{}", s.path.display());
+            if copies == 1 {
+                lit.push(s.path.display().to_string());
             }
         }
     }
-    assert_eq!(
-        copies.len(),
-        8,
-        "lighting in flat/smooth/fixedfunction/wireframe .vert and phong/spot/anisotropic/exact .frag"
-    );
-    for (path, text) in &copies[1..] {
-        assert_eq!(text, &copies[0].1, "{} differs from {}", path.display(), copies[0].0.display());
+    let expected = [
+        "shaders/flat.vert",
+        "shaders/smooth.vert",
+        "shaders/phong.frag",
+        "shaders/anisotropic.frag",
+        "shaders/spot.frag",
+        "shaders/exact.frag",
+        "shaders/fixedfunction.vert",
+        "shaders/wireframe.vert",
+    ];
+    assert_eq!(lit, expected);
+}
+
+#[test]
+fn the_lighting_library_mirrors_shadelab_light_function_by_function() {
+    // Each term of crates/light has its GLSL twin of the same name in the
+    // library, and the library calls no term the Rust side lacks.
+    let rust = [include_str!("../../light/src/terms.rs"), include_str!("../../light/src/eval.rs")].concat();
+    let glsl = include_str!("../../../shaders/lib/ads.glsl");
+    let twins = [
+        ("ambient", "vec3 ambientTerm("),
+        ("lambert", "float lambert("),
+        ("diffuse", "vec3 diffuseTerm("),
+        ("reflection", "vec3 reflection("),
+        ("half_angle", "vec3 halfAngle("),
+        ("anisotropic_cosine", "float anisotropicCosine("),
+        ("specular_power", "float specularPower("),
+        ("specular", "vec3 specularTerm("),
+        ("attenuation", "float attenuation("),
+        ("spot_factor", "float spotFactor("),
+        ("light_terms", "vec3 lightTerms("),
+        ("shade", "vec4 ADSLightModel("),
+    ];
+    for (rust_fn, glsl_fn) in twins {
+        assert!(rust.contains(&format!("pub fn {rust_fn}(")), "crates/light has no `{rust_fn}`");
+        assert_eq!(glsl.matches(glsl_fn).count(), 1, "shaders/lib/ads.glsl defines `{glsl_fn}` once");
     }
+    let defined = glsl.lines().filter(|l| l.contains('(') && !l.starts_with([' ', '/', '{', '}', '#'])).count();
+    assert_eq!(defined, twins.len(), "every function of the library has its twin in the table");
+}
+
+#[test]
+fn a_builtin_read_from_disk_is_the_embedded_one() {
+    // `shader check shaders/phong.vert shaders/phong.frag` splices from disk
+    // what builtin_source splices from the embedded copies.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    for name in BUILTINS {
+        let (v, f) = builtin_source(name).unwrap();
+        for embedded in [v, f] {
+            let read = shadelab_glsl::Source::read(root.join(&embedded.path)).unwrap();
+            assert_eq!(read.text, embedded.text, "{}", embedded.path.display());
+        }
+    }
+}
+
+#[test]
+fn an_error_in_included_code_names_the_included_file() {
+    let dir = std::env::temp_dir().join(format!("shadelab-include-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("lib")).unwrap();
+    std::fs::write(dir.join("lib/tint.glsl"), "// a tint\nvec4 tint( vec4 c )\n{\n    return c * uTint\n}\n").unwrap();
+    let fragment = "#version 330\nin vec4 vC;\nout vec4 c;\nuniform vec4 uTint;\n#include \"lib/tint.glsl\"\n\
+                    void main() { c = tint(vC); }\n";
+    std::fs::write(dir.join("t.frag"), fragment).unwrap();
+    let vertex = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    std::fs::write(dir.join("t.vert"), vertex).unwrap();
+    let read = |name: &str| shadelab_glsl::Source::read(dir.join(name)).unwrap();
+    let e = shadelab_glsl::translate(&read("t.vert"), &read("t.frag")).unwrap_err();
+    assert_eq!(e.file, dir.join("lib/tint.glsl"), "{e}");
+    assert_eq!((e.line, e.source_line.as_str()), (5, "}"), "{e}");
+    // A missing include is an error at the include line of the including file.
+    std::fs::remove_file(dir.join("lib/tint.glsl")).unwrap();
+    let e = shadelab_glsl::Source::read(dir.join("t.frag")).unwrap_err();
+    assert_eq!((e.file.clone(), e.line, e.column), (dir.join("t.frag"), 5, 10), "{e}");
+    assert!(e.message.contains("cannot read the included"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

@@ -1,0 +1,105 @@
+//! Compiling and reflecting: a stage's [`MappedText`] in, naga's validated
+//! module out as a [`Stage`] (errors placed by [`super::diagnose`]); both
+//! stages and the link in, the [`Reflection`] out, read from naga's modules
+//! where naga knows best (attribute locations, std140 offsets, which blocks
+//! an entry point reads).
+
+use super::diagnose::{explain_parse, explain_validation, located};
+use super::emit::MappedText;
+use super::link::{Linkage, UserInterface};
+use super::scan::{LooseUniform, StageEdits};
+use crate::{Attribute, AttributeKind, Error, Reflection, Stage, UniformField};
+
+/// Compiles and validates one stage's generated text.
+pub(super) fn compile(s: &StageEdits, out: &MappedText) -> Result<Stage, Error> {
+    let mut frontend = naga::front::glsl::Frontend::default();
+    let options = naga::front::glsl::Options::from(s.stage);
+    let module = frontend.parse(&options, &out.text).map_err(|errors| {
+        let mut errors = errors.errors;
+        errors.sort_by_key(|e| e.meta.to_range().map_or(usize::MAX, |r| r.start));
+        match errors.first() {
+            Some(e) => located(s, out, e.meta.to_range().map(|r| r.start), explain_parse(&e.kind)),
+            None => Error::without_location(&s.source.path, "naga rejected the shader without saying why"),
+        }
+    })?;
+    let mut validator =
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default());
+    let info = validator.validate(&module).map_err(|e| {
+        // naga lists the enclosing function first and the offending
+        // expressions after it: the last span is the most precise.
+        let span = e.spans().filter_map(|(span, _)| span.to_range()).map(|r| r.start).last();
+        let mut message = e.as_inner().to_string();
+        let mut source = std::error::Error::source(e.as_inner());
+        while let Some(inner) = source {
+            message.push_str(": ");
+            message.push_str(&inner.to_string());
+            source = inner.source();
+        }
+        located(s, out, span, explain_validation(&message))
+    })?;
+    Ok(Stage { module, info, glsl: out.text.clone() })
+}
+
+/// What the runtime must feed the compiled pair.
+pub(super) fn reflect(vertex: &Stage, fragment: &Stage, interface: &UserInterface, linkage: Linkage) -> Reflection {
+    let (uniforms, uniform_block_size) = user_block_layout(&vertex.module, &interface.uniforms);
+    let reads = |binding| uses_binding(vertex, binding) || uses_binding(fragment, binding);
+    Reflection {
+        attributes: attributes(vertex),
+        uniforms,
+        uniform_block_size,
+        varyings: linkage.varyings,
+        uses_state: reads(crate::state::STATE_BINDING),
+        uses_surface: reads(crate::state::SURFACE_BINDING),
+        samplers: interface.samplers.clone(),
+    }
+}
+
+/// The vertex inputs of the entry point, by location.
+fn attributes(vertex: &Stage) -> Vec<Attribute> {
+    let mut attributes: Vec<Attribute> = Vec::new();
+    for arg in vertex.module.entry_points.iter().take(1).flat_map(|ep| &ep.function.arguments) {
+        if let Some(naga::Binding::Location { location, .. }) = arg.binding
+            && let Some(kind) = AttributeKind::ALL.into_iter().find(|k| k.location() == location)
+        {
+            attributes.push(Attribute { kind, location });
+        }
+    }
+    attributes.sort_by_key(|a| a.location);
+    attributes
+}
+
+/// The user block's members with naga's std140 offsets, and its size.
+fn user_block_layout(module: &naga::Module, uniforms: &[LooseUniform]) -> (Vec<UniformField>, u32) {
+    for (_, var) in module.global_variables.iter() {
+        if var.binding == Some(naga::ResourceBinding { group: 0, binding: crate::state::USER_BINDING })
+            && let naga::TypeInner::Struct { members, span } = &module.types[var.ty].inner
+        {
+            let fields = uniforms
+                .iter()
+                .zip(members)
+                .map(|(u, m)| UniformField {
+                    name: u.name.clone(),
+                    ty: u.ty,
+                    count: u.count,
+                    offset: m.offset,
+                    default: u.default.clone(),
+                })
+                .collect();
+            // std140 rounds a block's size up to a multiple of 16 (a vec4).
+            return (fields, span.next_multiple_of(16));
+        }
+    }
+    (Vec::new(), 0)
+}
+
+/// Whether the stage's entry point reads the global at `binding` of group 0.
+fn uses_binding(stage: &Stage, binding: u32) -> bool {
+    if stage.module.entry_points.is_empty() {
+        return false;
+    }
+    let info = stage.info.get_entry_point(0);
+    stage.module.global_variables.iter().any(|(handle, var)| {
+        var.binding == Some(naga::ResourceBinding { group: 0, binding }) && !info[handle].is_empty()
+    })
+}

@@ -1,0 +1,189 @@
+//! Linking, as OpenGL links a program: both stages' [`StageEdits`] in; out,
+//! the [`UserInterface`] they share (one user block, one binding pair per
+//! sampler) and the [`Linkage`] of vertex outputs to fragment inputs by
+//! name, with one location and one interpolation each.
+
+use std::collections::{HashMap, HashSet};
+
+use super::names::{FIRST_TEXTURE_BINDING, GL_VARYINGS};
+use super::scan::{Interpolation, LooseUniform, StageEdits, StageVariable};
+use crate::{Error, Sampler, UniformType, Varying};
+
+/// What both stages share after the scans: the user block and the samplers.
+pub(super) struct UserInterface {
+    /// The user block's members, vertex declarations first.
+    pub uniforms: Vec<LooseUniform>,
+    /// Each sampler uniform with its texture and sampler bindings.
+    pub samplers: Vec<Sampler>,
+    /// Every uniform and sampler name (they shadow shadelab's names).
+    pub names: HashSet<String>,
+    /// The `bool` uniforms (read as `(name_shadelab_bool != 0)`).
+    pub bool_uniforms: HashSet<String>,
+}
+
+impl UserInterface {
+    /// One user block and one set of samplers for both stages, vertex
+    /// declarations first; a name both declare must agree.
+    pub(super) fn merge(v: &StageEdits, f: &StageEdits) -> Result<UserInterface, Error> {
+        let uniforms = merge_uniforms(v, f)?;
+        let samplers = merge_samplers(v, f)?;
+        let names = uniforms.iter().map(|u| u.name.clone()).chain(samplers.iter().map(|t| t.name.clone())).collect();
+        let bool_uniforms = uniforms.iter().filter(|u| u.ty == UniformType::Bool).map(|u| u.name.clone()).collect();
+        Ok(UserInterface { uniforms, samplers, names, bool_uniforms })
+    }
+}
+
+fn merge_uniforms(v: &StageEdits, f: &StageEdits) -> Result<Vec<LooseUniform>, Error> {
+    let mut uniforms: Vec<LooseUniform> = Vec::new();
+    for (stage, u) in v.uniforms.iter().map(|u| (v, u)).chain(f.uniforms.iter().map(|u| (f, u))) {
+        match uniforms.iter().find(|x| x.name == u.name) {
+            Some(prev) if prev.ty != u.ty || prev.count != u.count => {
+                let first = if v.uniforms.iter().any(|x| x.name == u.name && x.at == prev.at) { v } else { f };
+                let (path, line, col) = first.source.place(prev.at);
+                let message = format!(
+                    "uniform `{}` is `{}` here but `{}` at {}:{line}:{col}",
+                    u.name,
+                    u.declared(),
+                    prev.declared(),
+                    path.display()
+                );
+                return Err(Error::at(stage.source, u.at, message));
+            }
+            Some(prev) if u.default.is_some() && prev.default.is_some() && prev.default != u.default => {
+                let message = format!(
+                    "uniform `{}` has another initializer in the other shader; OpenGL cannot link that",
+                    u.name
+                );
+                return Err(Error::at(stage.source, u.at, message));
+            }
+            Some(_) => {}
+            None => uniforms.push(u.clone()),
+        }
+    }
+    Ok(uniforms)
+}
+
+fn merge_samplers(v: &StageEdits, f: &StageEdits) -> Result<Vec<Sampler>, Error> {
+    let mut samplers: Vec<Sampler> = Vec::new();
+    for (stage, t) in v.samplers.iter().map(|t| (v, t)).chain(f.samplers.iter().map(|t| (f, t))) {
+        match samplers.iter().find(|x| x.name == t.name) {
+            Some(prev) if prev.kind != t.kind => {
+                let message = format!("sampler `{}` is declared with two different types", t.name);
+                return Err(Error::at(stage.source, t.at, message));
+            }
+            Some(_) => {}
+            None => {
+                let texture_binding = FIRST_TEXTURE_BINDING + 2 * samplers.len() as u32;
+                let sampler_binding = texture_binding + 1;
+                samplers.push(Sampler { name: t.name.clone(), kind: t.kind, texture_binding, sampler_binding });
+            }
+        }
+    }
+    Ok(samplers)
+}
+
+/// The link: each varying's location and interpolation.
+pub(super) struct Linkage {
+    pub varyings: Vec<Varying>,
+    pub interpolation: HashMap<String, Interpolation>,
+}
+
+/// The built-in varyings a stage uses, as the variables they become.
+fn builtin_varyings<'s>(s: &'s StageEdits) -> impl Iterator<Item = StageVariable> + 's {
+    s.gl_varyings.iter().map(|&(g, at)| StageVariable {
+        name: GL_VARYINGS[g].2.to_string(),
+        ty: "vec4".into(),
+        interpolation: Interpolation::Default,
+        at,
+        location: None,
+    })
+}
+
+/// Links the vertex outputs (in declaration order, then the built-in
+/// varyings) to the fragment inputs of the same name.
+pub(super) fn link(v: &StageEdits, f: &StageEdits) -> Result<Linkage, Error> {
+    if f.uses_frag_color
+        && let Some(out) = f.outputs.first()
+    {
+        let message = format!("`{}` and gl_FragColor/gl_FragData[0] would both be output 0: use one of them", out.name);
+        return Err(Error::at(f.source, out.at, message));
+    }
+    let outputs: Vec<StageVariable> = v.outputs.iter().cloned().chain(builtin_varyings(v)).collect();
+    let inputs: Vec<StageVariable> = f.inputs.iter().cloned().chain(builtin_varyings(f)).collect();
+    let mut linkage = Linkage { varyings: Vec::new(), interpolation: HashMap::new() };
+    for (location, out) in outputs.iter().enumerate() {
+        if outputs[..location].iter().any(|o| o.name == out.name) {
+            return Err(Error::at(v.source, out.at, format!("`{}` is declared twice", out.name)));
+        }
+        let input = inputs.iter().find(|i| i.name == out.name);
+        let mut mode = match input {
+            Some(input) => agreed_interpolation(v, f, out, input)?,
+            None => out.interpolation,
+        };
+        if is_integer(&out.ty) {
+            mode = Interpolation::Flat;
+        }
+        linkage.interpolation.insert(out.name.clone(), mode);
+        linkage.varyings.push(Varying {
+            name: out.name.clone(),
+            ty: out.ty.clone(),
+            location: location as u32,
+            flat: mode == Interpolation::Flat,
+            noperspective: mode == Interpolation::NoPerspective,
+            used_by_fragment: input.is_some(),
+        });
+    }
+    if let Some(input) = inputs.iter().find(|i| !outputs.iter().any(|o| o.name == i.name)) {
+        return Err(unlinked(v, f, input));
+    }
+    Ok(linkage)
+}
+
+/// The interpolation of a varying both stages declare: their types must
+/// match, and their qualifiers, where both give one.
+fn agreed_interpolation(
+    v: &StageEdits,
+    f: &StageEdits,
+    out: &StageVariable,
+    input: &StageVariable,
+) -> Result<Interpolation, Error> {
+    let mismatch = |here: &str, there: &str| {
+        let (path, line, col) = v.source.place(out.at);
+        let message = format!(
+            "varying `{}` is `{here}` here but `{there}` in the vertex shader ({}:{line}:{col})",
+            input.name,
+            path.display()
+        );
+        Error::at(f.source, input.at, message)
+    };
+    if input.ty != out.ty {
+        return Err(mismatch(&input.ty, &out.ty));
+    }
+    Ok(match (out.interpolation, input.interpolation) {
+        (a, Interpolation::Default) => a,
+        (Interpolation::Default, b) => b,
+        (a, b) if a == b => a,
+        (a, b) => return Err(mismatch(b.qualifier().trim(), a.qualifier().trim())),
+    })
+}
+
+/// A fragment input no vertex output feeds.
+fn unlinked(v: &StageEdits, f: &StageEdits, input: &StageVariable) -> Error {
+    let vertex = v.source.path.display();
+    let message = match GL_VARYINGS.iter().find(|g| g.2 == input.name) {
+        Some(g) => {
+            format!("fragment input `{}` is not linked: the vertex shader ({vertex}) never writes `{}`", g.1, g.0)
+        }
+        None => format!(
+            "fragment input `{}` is not linked: the vertex shader ({vertex}) has no output of that name",
+            input.name
+        ),
+    };
+    Error::at(f.source, input.at, message)
+}
+
+/// Whether a GLSL type is integer-valued (such varyings must be `flat`).
+fn is_integer(ty: &str) -> bool {
+    let base = ty.split('[').next().unwrap_or(ty);
+    matches!(base, "int" | "uint" | "bool") || base.starts_with("ivec") || base.starts_with("uvec")
+}

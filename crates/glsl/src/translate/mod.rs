@@ -1,0 +1,122 @@
+//! The translator: glman-style GLSL in, Vulkan-style GLSL 450 out, compiled
+//! and validated by naga, with the reflection read back from naga's modules.
+//!
+//! # Design
+//!
+//! naga's GLSL front end accepts only Vulkan GLSL 440–460: every uniform in a
+//! block with a binding, every stage input and output with a location, no
+//! compatibility built-ins, no `attribute`/`varying`, no `texture2D()` call.
+//! glman users write desktop GLSL of every version from 110 to 460. The gap
+//! is closed by a *token pass*, not by a GLSL parser of our own. The passes,
+//! one file each, in the order [`translate`] runs them:
+//!
+//! 1. [`crate::lex`] splits each file into tokens that cover every byte.
+//! 2. [`preprocess`] reads the directives: `#version` is checked, the
+//!    conditionals (`#if`, `#ifdef`, …) are evaluated as the driver's
+//!    preprocessor would, so that later passes see only the code that is
+//!    compiled, and object-like `#define`s are remembered (an array's length
+//!    may be one).
+//! 3. [`scan`] walks the top level (brace depth 0) and [`declare`] classifies
+//!    each declaration: loose `uniform`s (gathered into one std140 block,
+//!    `ShadelabUniforms`, binding 1, in declaration order, vertex stage
+//!    first), stage inputs and outputs (`in`/`out`/`attribute`/`varying`,
+//!    re-declared with locations), global variables with initializers (the
+//!    initialization is moved into `main`, as an OpenGL driver runs it before
+//!    `main`), function definitions (the user's `main` is renamed so that a
+//!    generated `main` can run the initializers before it and the depth
+//!    remap after it, whatever `return`s it has). The result is a
+//!    [`scan::StageEdits`]: what the stage declares, and the edits planned.
+//! 4. [`link`] merges both stages' uniforms and samplers into the
+//!    [`link::UserInterface`] they share.
+//! 5. [`rename`] rewrites names everywhere else, token by token: the
+//!    compatibility names and the book's names of the state
+//!    (`gl_ModelViewMatrix`, `uLightSource`, …) become members of the state
+//!    block instance `shadelab_state` ([`crate::state::GLSL`]); `gl_Vertex`
+//!    becomes the located input `aVertex`; `gl_FragColor` and
+//!    `gl_FragData[0]` the located output; `texture2D(` becomes `texture(`;
+//!    a `sampler2D` uniform becomes `sampler2D(texture, sampler)`;
+//!    `ftransform()` becomes `uModelViewProjectionMatrix * aVertex`.
+//! 6. [`link`] links vertex outputs and fragment inputs by name, as OpenGL
+//!    links them, and gives them the same locations.
+//! 7. [`emit`] writes each stage's Vulkan GLSL, every output byte mapped to
+//!    the user byte it came from; [`compile`] has naga parse and validate it
+//!    and reads the reflection back; [`diagnose`] words naga's errors for a
+//!    glman user and places them in the user's file.
+//!
+//! # Desktop GLSL handled as an OpenGL driver handles it
+//!
+//! - `#version` 100–460 with any profile (`core`, `compatibility`, `es`)
+//!   becomes `#version 450`; `#extension` lines are dropped; `#if`/`#ifdef`/
+//!   `#ifndef`/`#elif`/`#else`/`#endif` select the code as the user's
+//!   driver would (`__VERSION__` is the user's version).
+//! - `attribute` and `varying` are `in`/`out` by stage; un-located stage
+//!   inputs and outputs get locations (attributes fixed, varyings linked by
+//!   name, fragment outputs in order unless the user gave one).
+//! - Global variables initialized from uniforms (and `const` ones that are
+//!   not constant, which NVIDIA's driver accepts) are initialized at the start
+//!   of `main`; a uniform's initializer of numbers is reflected as its
+//!   default (the value until the GLIB `Program` line gives one).
+//! - `gl_FragColor` / `gl_FragData[0]`, `gl_FrontColor` → `gl_Color` and
+//!   `gl_TexCoord[0]` (as generated varyings), `gl_VertexID`/`gl_InstanceID`
+//!   (as ints), `ftransform()`, `gl_MaxLights`, the `…Inverse`/`…Transpose`
+//!   matrices, `texture2D`/`texture3D`/`textureCube`(`Proj`/`Lod`), `sampler2D`,
+//!   `sampler3D` and `samplerCube` uniforms, `bool` uniforms (an int in the
+//!   block), precision statements and qualifiers, `gl_PointSize` (ignored, as
+//!   OpenGL ignores it for triangles); `gl_FragCoord` in OpenGL's window
+//!   coordinates (origin at the bottom-left, y up, where wgpu's run down
+//!   from the top-left) and `dFdy` with OpenGL's sign.
+//! - Uniform arrays (`uniform float uW[5];`, any loose type but `bool`) are
+//!   members of the user block at std140's stride.
+//! - Refused with a message naming the construct: interface blocks, `bool`
+//!   uniform arrays, struct-typed uniforms, other samplers, and the compatibility
+//!   state shadelab has no data for (`gl_Fog`, clip planes, …; see
+//!   [`names::GL_UNSUPPORTED`]). `gl_TextureMatrix[i]` is the identity, as GLIB never
+//!   sets a texture matrix.
+//!
+//! Names a shader declares itself (globals, functions, structs, and locals or
+//! parameters declared with a built-in or struct type) are never renamed:
+//! a user's `uniform vec4 uColor;` or local `vec2 uViewport` wins over
+//! shadelab's state member of the same name. A local shadows only inside the
+//! function that declares it.
+//!
+//! Renaming tokens ourselves rather than by `#define`s in a prelude keeps
+//! naga's error spans on the user's own tokens. Every output byte remembers
+//! the user byte it came from ([`emit::MappedText`]), so a naga error at any
+//! output offset maps back to the user's file, line and column.
+//!
+//! Rejected: writing our own GLSL parser (a large grammar to get right, when
+//! naga's parser already reports errors well once the input is Vulkan GLSL);
+//! a prelude of `#define gl_ModelViewMatrix …` macros alone (naga's
+//! preprocessor expands them, but errors then point into the prelude, and
+//! `attribute`, `gl_FragData[0]` or global initializers cannot be macros).
+
+use naga::ShaderStage;
+
+use crate::{Error, Program, Source};
+
+mod compile;
+mod declare;
+mod diagnose;
+mod emit;
+mod link;
+mod names;
+mod preprocess;
+mod rename;
+mod scan;
+#[cfg(test)]
+mod tests;
+
+/// Translates a pair: scan both, merge what they share, rename, link, emit,
+/// compile, reflect.
+pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
+    let mut v = scan::scan(vertex, ShaderStage::Vertex)?;
+    let mut f = scan::scan(fragment, ShaderStage::Fragment)?;
+    let interface = link::UserInterface::merge(&v, &f)?;
+    rename::rename(&mut v, &interface)?;
+    rename::rename(&mut f, &interface)?;
+    let linkage = link::link(&v, &f)?;
+    let vertex_stage = compile::compile(&v, &emit::emit(&v, &interface, &linkage))?;
+    let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
+    let reflection = compile::reflect(&vertex_stage, &fragment_stage, &interface, linkage);
+    Ok(Program { vertex: vertex_stage, fragment: fragment_stage, reflection })
+}

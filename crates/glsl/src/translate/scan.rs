@@ -1,0 +1,391 @@
+//! The scan: one stage's tokens in, a [`StageEdits`] out — what the stage
+//! declares (inputs, outputs, uniforms, samplers, globals, each function's
+//! locals) and the edits planned for its tokens.
+//!
+//! It walks the top level (brace depth 0) statement by statement: function
+//! definitions are noted here (the user's `main` is renamed), declarations
+//! go to [`super::declare`]. Directives are read first by
+//! [`super::preprocess`], so code in an inactive `#if` arm is never seen.
+
+use std::collections::{BTreeSet, HashMap, HashSet};
+use std::ops::Range;
+
+use naga::ShaderStage;
+
+use super::names::{USER_MAIN, is_builtin_type};
+use super::{declare, preprocess};
+use crate::lex::{self, Kind, Token};
+use crate::{AttributeKind, Error, SamplerKind, Source, UniformType};
+
+/// Interpolation qualifier of a varying.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Interpolation {
+    Default,
+    Smooth,
+    Flat,
+    NoPerspective,
+}
+
+impl Interpolation {
+    /// The qualifier as written before a declaration (`"flat "`), or nothing.
+    pub(super) fn qualifier(self) -> &'static str {
+        match self {
+            Interpolation::Default => "",
+            Interpolation::Smooth => "smooth ",
+            Interpolation::Flat => "flat ",
+            Interpolation::NoPerspective => "noperspective ",
+        }
+    }
+}
+
+/// A stage input or output the user declared (or a built-in varying used).
+#[derive(Debug, Clone)]
+pub(super) struct StageVariable {
+    pub name: String,
+    /// Type text, with an array suffix if any.
+    pub ty: String,
+    pub interpolation: Interpolation,
+    /// Byte offset of the name in the user's file.
+    pub at: usize,
+    /// `layout(location = N)` the user wrote, if any.
+    pub location: Option<u32>,
+}
+
+/// A loose uniform: a member of the user block.
+#[derive(Debug, Clone)]
+pub(super) struct LooseUniform {
+    pub name: String,
+    pub ty: UniformType,
+    /// The length of an array uniform (`uniform float uW[5];`).
+    pub count: Option<u32>,
+    pub at: usize,
+    /// The numbers of its initializer (`uniform float uKa = 0.5;`).
+    pub default: Option<Vec<f32>>,
+}
+
+impl LooseUniform {
+    /// Its type as declared: `float`, `vec3[4]`.
+    pub(super) fn declared(&self) -> String {
+        match self.count {
+            Some(n) => format!("{}[{n}]", self.ty),
+            None => self.ty.to_string(),
+        }
+    }
+}
+
+/// A sampler uniform (`uniform sampler2D uTex;`).
+#[derive(Debug, Clone)]
+pub(super) struct SamplerUniform {
+    pub name: String,
+    pub kind: SamplerKind,
+    pub at: usize,
+}
+
+/// A global initializer moved into `main`: the variable's name and the
+/// token range of the initializer expression.
+#[derive(Debug, Clone)]
+pub(super) struct MovedInitializer {
+    pub name: String,
+    pub name_at: usize,
+    pub expr: Range<usize>,
+}
+
+/// A located declaration of stage inputs or outputs: the storage word and
+/// each declarator's (name, type, interpolation).
+#[derive(Debug, Clone)]
+pub(super) struct StageDeclaration {
+    pub storage: &'static str,
+    pub variables: Vec<(String, String, Interpolation)>,
+}
+
+/// What the passes do to one token (by index).
+#[derive(Debug, Clone)]
+pub(super) enum Edit {
+    /// Drop the token (newlines are kept so the text keeps its lines).
+    Drop,
+    /// Replace the token's text.
+    Text(String),
+    /// Replace by the located declaration of stage inputs or outputs
+    /// (located after linking).
+    Declare(StageDeclaration),
+}
+
+/// The names one function definition declares (parameters and locals), and
+/// the token indices its header and body span.
+#[derive(Debug, Clone)]
+pub(super) struct FunctionScope {
+    pub tokens: Range<usize>,
+    pub names: HashSet<String>,
+}
+
+/// One stage after the scan (and, once [`super::rename`] ran, after the
+/// renaming): what it declares and uses, and the edits to its tokens.
+pub(super) struct StageEdits<'a> {
+    pub source: &'a Source,
+    pub stage: ShaderStage,
+    pub tokens: Vec<Token>,
+    pub edits: HashMap<usize, Edit>,
+    /// The `#define`s in effect at the end of the file.
+    pub defines: preprocess::Defines,
+    pub inputs: Vec<StageVariable>,
+    pub outputs: Vec<StageVariable>,
+    pub uniforms: Vec<LooseUniform>,
+    pub samplers: Vec<SamplerUniform>,
+    pub initializers: Vec<MovedInitializer>,
+    /// Tokens of moved initializers (`= expr`): not emitted in place.
+    pub moved: HashSet<usize>,
+    /// Names declared at global scope (variables, functions, structs):
+    /// they shadow shadelab's own state names.
+    pub globals: HashSet<String>,
+    /// Each function's parameters and locals: they shadow shadelab's names
+    /// inside that function.
+    pub scopes: Vec<FunctionScope>,
+    /// Attributes used without a declaration (the translator declares them).
+    pub implicit_attributes: Vec<AttributeKind>,
+    /// Attributes the user declared.
+    pub declared_attributes: Vec<AttributeKind>,
+    pub uses_frag_color: bool,
+    /// Whether the stage names the surface block.
+    pub uses_surface: bool,
+    /// Whether the stage writes `gl_PointSize`.
+    pub uses_point_size: bool,
+    /// Whether the fragment stage reads `gl_FragCoord`.
+    pub uses_frag_coord: bool,
+    /// The derivative functions it calls (`dFdx`, `dFdy`, `fwidth`).
+    pub uses_derivatives: BTreeSet<&'static str>,
+    /// Built-in varyings used: index into `GL_VARYINGS`, first use offset.
+    pub gl_varyings: Vec<(usize, usize)>,
+    /// Offset of the user's `main` name.
+    pub main_at: Option<usize>,
+}
+
+impl StageEdits<'_> {
+    pub(super) fn text(&self, i: usize) -> &str {
+        self.tokens[i].text(&self.source.text)
+    }
+
+    pub(super) fn err(&self, i: usize, message: impl Into<String>) -> Error {
+        Error::at(self.source, self.tokens[i].start, message)
+    }
+
+    pub(super) fn stage_name(&self) -> &'static str {
+        match self.stage {
+            ShaderStage::Vertex => "vertex",
+            _ => "fragment",
+        }
+    }
+
+    /// Whether the shader declares `word` itself where token `i` stands: a
+    /// global, or a parameter or local of the function around it.
+    pub(super) fn declares(&self, word: &str, i: usize) -> bool {
+        self.globals.contains(word)
+            || self.scopes.iter().any(|scope| scope.tokens.contains(&i) && scope.names.contains(word))
+    }
+
+    /// The index of the next significant token after `i`.
+    pub(super) fn next_significant(&self, i: usize) -> Option<usize> {
+        (i + 1..self.tokens.len()).find(|&j| self.tokens[j].significant())
+    }
+
+    /// The text of the significant token before `i`.
+    pub(super) fn previous_text(&self, i: usize) -> Option<&str> {
+        (0..i).rev().find(|&j| self.tokens[j].significant()).map(|j| self.text(j))
+    }
+
+    /// The next `n` significant tokens after `i`.
+    pub(super) fn following(&self, i: usize, n: usize) -> Vec<usize> {
+        (i + 1..self.tokens.len()).filter(|&j| self.tokens[j].significant()).take(n).collect()
+    }
+
+    /// The source text of tokens, joined without spaces.
+    pub(super) fn joined(&self, tokens: &[usize]) -> String {
+        tokens.iter().map(|&i| self.text(i)).collect()
+    }
+
+    /// Drops every token from `code[from]` to `code[to]` inclusive, keeping newlines.
+    pub(super) fn drop_tokens(&mut self, code: &[usize], from: usize, to: usize) {
+        if from > to || from >= code.len() {
+            return;
+        }
+        for i in code[from]..=code[to] {
+            if self.tokens[i].kind != Kind::Newline && !self.edits.contains_key(&i) {
+                self.edits.insert(i, Edit::Drop);
+            }
+        }
+    }
+
+    /// Index (in `code`) of the token closing the bracket opened at `code[k]`.
+    pub(super) fn matching(&self, code: &[usize], k: usize) -> Result<usize, Error> {
+        let mut depth = 0i32;
+        for (m, &i) in code.iter().enumerate().skip(k) {
+            match self.text(i) {
+                "(" | "[" | "{" => depth += 1,
+                ")" | "]" | "}" => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return Ok(m);
+                    }
+                }
+                _ => {}
+            }
+        }
+        Err(self.err(code[k], format!("`{}` is never closed", self.text(code[k]))))
+    }
+}
+
+/// Scans one stage: reads its directives, classifies the top-level
+/// statements and plans the edits.
+pub(super) fn scan(source: &Source, stage: ShaderStage) -> Result<StageEdits<'_>, Error> {
+    let mut s = StageEdits {
+        source,
+        stage,
+        tokens: lex::tokenize(&source.text),
+        edits: HashMap::new(),
+        defines: HashMap::new(),
+        inputs: Vec::new(),
+        outputs: Vec::new(),
+        uniforms: Vec::new(),
+        samplers: Vec::new(),
+        initializers: Vec::new(),
+        moved: HashSet::new(),
+        globals: HashSet::new(),
+        scopes: Vec::new(),
+        implicit_attributes: Vec::new(),
+        declared_attributes: Vec::new(),
+        uses_frag_color: false,
+        uses_surface: false,
+        uses_point_size: false,
+        uses_frag_coord: false,
+        uses_derivatives: BTreeSet::new(),
+        gl_varyings: Vec::new(),
+        main_at: None,
+    };
+    preprocess::directives(&mut s)?;
+    refuse_reserved_names(&s)?;
+    // The significant code tokens that are compiled, by index into `s.tokens`.
+    let code: Vec<usize> = (0..s.tokens.len())
+        .filter(|&i| s.tokens[i].significant() && !s.tokens[i].directive && !s.edits.contains_key(&i))
+        .collect();
+    let mut bodies = Vec::new();
+    let mut k = 0;
+    while k < code.len() {
+        k = top_level(&mut s, &code, k, &mut bodies)?;
+    }
+    s.scopes = bodies.iter().map(|body| function_scope(&s, &code, body.clone())).collect();
+    if s.main_at.is_none() {
+        let last = s.tokens.iter().rev().find(|t| t.significant()).map_or(0, |t| t.start);
+        return Err(Error::at(source, last, format!("the {} shader has no `void main()`", s.stage_name())));
+    }
+    Ok(s)
+}
+
+/// Names starting `shadelab_` or `Shadelab` are the translator's.
+fn refuse_reserved_names(s: &StageEdits) -> Result<(), Error> {
+    let reserved = s.tokens.iter().enumerate().find(|(i, t)| {
+        t.kind == Kind::Ident && !s.edits.contains_key(i) && {
+            let word = t.text(&s.source.text);
+            word.starts_with("shadelab_") || word.starts_with("Shadelab")
+        }
+    });
+    match reserved {
+        Some((i, _)) => Err(s.err(
+            i,
+            format!("`{}`: names starting with `shadelab_` or `Shadelab` are reserved for the translator", s.text(i)),
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Handles the top-level statement starting at `code[k]`; returns the index
+/// after it. A function definition's span (in `code`) goes to `bodies`.
+fn top_level(s: &mut StageEdits, code: &[usize], k: usize, bodies: &mut Vec<Range<usize>>) -> Result<usize, Error> {
+    // Find the statement's end: a `;` at depth 0, or a function body.
+    let mut m = k;
+    let mut has_struct = false;
+    while m < code.len() {
+        match s.text(code[m]) {
+            ";" => break,
+            "struct" => has_struct = true,
+            "(" | "[" => m = s.matching(code, m)?,
+            "{" => {
+                let end = s.matching(code, m)?;
+                let words: Vec<&str> = code[k..m].iter().map(|&i| s.text(i)).collect();
+                if has_struct {
+                    // A struct definition: `struct S { … } [declarators];`
+                    if let Some(p) = words.iter().position(|w| *w == "struct")
+                        && let Some(name) = words.get(p + 1)
+                    {
+                        s.globals.insert(name.to_string());
+                    }
+                    m = end;
+                } else if words.last() != Some(&")") {
+                    // `uniform Name {`: a function header always ends with `)`.
+                    let storage = words.first().copied().unwrap_or("");
+                    return Err(s.err(
+                        code[k],
+                        format!(
+                            "interface blocks (`{storage} Name {{ … }}`) are not supported: declare loose uniforms, ins and outs"
+                        ),
+                    ));
+                } else {
+                    function(s, code, k, m)?;
+                    bodies.push(k..end + 1);
+                    return Ok(end + 1);
+                }
+            }
+            "}" => return Err(s.err(code[m], "unmatched `}`")),
+            _ => {}
+        }
+        m += 1;
+    }
+    if m >= code.len() {
+        let last = code[code.len() - 1];
+        return Err(Error::at(s.source, s.tokens[last].end, "expected `;` after this declaration"));
+    }
+    declare::declaration(s, code, k, m)?;
+    Ok(m + 1)
+}
+
+/// A function definition whose body opens at `code[brace]`: its name is a
+/// global, but for `main`, which is renamed.
+fn function(s: &mut StageEdits, code: &[usize], k: usize, brace: usize) -> Result<(), Error> {
+    // `type name ( params )`: the name is the token before the first `(`.
+    let Some(paren) = (k..brace).find(|&m| s.text(code[m]) == "(") else {
+        return Err(s.err(code[k], "expected a declaration or a function definition"));
+    };
+    if paren == k {
+        return Err(s.err(code[k], "expected a function name before `(`"));
+    }
+    let name_tok = code[paren - 1];
+    let name = s.text(name_tok).to_string();
+    if name == "main" {
+        s.main_at = Some(s.tokens[name_tok].start);
+        s.edits.insert(name_tok, Edit::Text(USER_MAIN.to_string()));
+    } else {
+        s.globals.insert(name);
+    }
+    Ok(())
+}
+
+/// The parameters and locals of the function definition `code[span]`:
+/// every `TYPE name` where TYPE is a built-in type or a struct of the
+/// shader, and the name is no member (`.name`) or call (`name(`).
+fn function_scope(s: &StageEdits, code: &[usize], span: Range<usize>) -> FunctionScope {
+    let Some(open) = span.clone().find(|&m| s.text(code[m]) == "(") else {
+        return FunctionScope { tokens: code[span.start]..code[span.end - 1] + 1, names: HashSet::new() };
+    };
+    let mut names = HashSet::new();
+    for m in open + 1..span.end {
+        let i = code[m];
+        if s.tokens[i].kind != Kind::Ident {
+            continue;
+        }
+        let ty = s.text(code[m - 1]);
+        let before = if m >= 2 { s.text(code[m - 2]) } else { "" };
+        let next = code.get(m + 1).map_or("", |&j| s.text(j));
+        if (is_builtin_type(ty) || s.globals.contains(ty)) && before != "." && next != "(" {
+            names.insert(s.text(i).to_string());
+        }
+    }
+    FunctionScope { tokens: code[span.start]..code[span.end - 1] + 1, names }
+}

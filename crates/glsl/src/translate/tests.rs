@@ -1,0 +1,216 @@
+//! Unit tests of the translator's passes, on small shader pairs.
+
+use super::declare::fill_initializer;
+use super::names::is_builtin_type;
+use super::translate;
+use crate::{Attribute, AttributeKind, Error, Program, Source, UniformType};
+
+const FRAG: &str = "#version 330\nin vec4 vC;\nout vec4 c;\nvoid main() { c = vC; }\n";
+
+fn pair(vertex: &str, fragment: &str) -> Result<Program, Error> {
+    translate(&Source::new("t.vert", vertex), &Source::new("t.frag", fragment))
+}
+
+#[test]
+fn dfdy_is_negated_in_any_expression() {
+    let f = "#version 130\nin vec4 vC;\nout vec4 c;\n\
+             void main() { c = vC-dFdy(vC) + 2./dFdy(vC) + dFdy(vC).xxxx; }\n";
+    let v = "#version 130\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        p.fragment.glsl.contains("c = vC-shadelab_dFdy(vC) + 2./shadelab_dFdy(vC) + shadelab_dFdy(vC).xxxx;"),
+        "{}",
+        p.fragment.glsl
+    );
+    let negated = "vec4 shadelab_dFdy(vec4 v) { return -float(shadelab_state.uSupersample) * dFdy(v); }";
+    assert!(p.fragment.glsl.contains(negated), "{}", p.fragment.glsl);
+}
+
+#[test]
+fn a_texture_matrix_is_the_identity() {
+    let v = "#version 120\nvoid main() { gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0; \
+             gl_Position = ftransform(); }\n";
+    let f = "#version 120\nvoid main() { gl_FragColor = gl_TexCoord[0]; }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.vertex.glsl.contains("= mat4(1.) * aTexCoord0"), "{}", p.vertex.glsl);
+    let bare = v.replace("gl_TextureMatrix[0]", "gl_TextureMatrix");
+    let e = pair(&bare, f).unwrap_err().to_string();
+    assert!(e.contains("`gl_TextureMatrix` is read one unit at a time: `gl_TextureMatrix[0]`"), "{e}");
+}
+
+#[test]
+fn a_redeclared_built_in_is_refused_by_name() {
+    let f = "#version 330\nlayout(origin_upper_left) in vec4 gl_FragCoord;\nout vec4 c;\nvoid main() { c = gl_FragCoord; }\n";
+    let v = "#version 330 compatibility\nvoid main() { gl_Position = ftransform(); }\n";
+    let e = pair(v, f).unwrap_err().to_string();
+    assert!(e.contains(":2:35: redeclaring the built-in `gl_FragCoord` is not supported"), "{e}");
+}
+
+#[test]
+fn const_on_a_parameter_is_dropped() {
+    let f = "#version 130\nin vec4 vC;\nout vec4 c;\nvec4 twice(const in vec4 x) { return 2. * x; }\n\
+             void main() { c = twice(vC); }\n";
+    let v = "#version 130\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.fragment.glsl.contains("vec4 twice( in vec4 x)"), "{}", p.fragment.glsl);
+}
+
+#[test]
+fn a_uniforms_initializer_of_numbers_is_its_default() {
+    let f = "#version 130\nuniform float uKa = 0.5;\nuniform vec3 uC = vec3(1., -.5, 2e-1);\n\
+             uniform bool uOn = true;\nuniform float uK;\nin vec4 vC;\nout vec4 c;\n\
+             void main() { c = vC * uKa + vec4(uC, 1.) * float(uOn) * uK; }\n";
+    let v = "#version 130\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let defaults: Vec<Option<Vec<f32>>> = p.reflection.uniforms.iter().map(|u| u.default.clone()).collect();
+    assert_eq!(defaults, [Some(vec![0.5]), Some(vec![1.0, -0.5, 0.2]), Some(vec![1.0]), None]);
+    // One number in a constructor fills a vector, or a matrix's diagonal;
+    // numbers that make no value of the type are an error.
+    let m = fill_initializer(UniformType::Mat3, vec![2.0], true).unwrap();
+    assert_eq!(m, [2.0, 0.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 2.0]);
+    assert_eq!(fill_initializer(UniformType::Vec3, vec![0.5], true), Some(vec![0.5; 3]));
+    assert_eq!(fill_initializer(UniformType::Vec3, vec![0.5], false), None);
+    let short = f.replace("vec3(1., -.5, 2e-1)", "vec3(1., .5)");
+    let e = pair(v, &short).unwrap_err().to_string();
+    assert!(e.contains("uniform `uC` is a vec3, which its initializer does not make"), "{e}");
+    // Two stages may not initialize one uniform differently.
+    let vk = "#version 130\nuniform float uK = .25;\nout vec4 vC;\nvoid main() { vC = vec4(uK); gl_Position = ftransform(); }\n";
+    let fk = "#version 130\nuniform float uK = .75;\nin vec4 vC;\nout vec4 c;\nvoid main() { c = vC * uK; }\n";
+    let e = pair(vk, fk).unwrap_err().to_string();
+    assert!(e.contains("uniform `uK` has another initializer in the other shader"), "{e}");
+    // An initializer that is no list of numbers says what shadelab reads.
+    let f = f.replace("= 0.5", "= 0.5 * 2.");
+    let e = pair(v, &f).unwrap_err().to_string();
+    assert!(e.contains(":2:19: shadelab reads the initializer of uniform `uKa` when it is numbers"), "{e}");
+}
+
+#[test]
+fn moved_initializers_keep_their_renames() {
+    let v = "#version 120\nvarying vec4 vC;\nvec4 A = gl_LightModel.ambient * gl_FrontMaterial.ambient;\n\
+             void main() { vC = A; gl_Position = ftransform(); }\n";
+    let p = pair(v, FRAG).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.vertex.glsl.contains(
+        "    A = shadelab_state.uLightModelAmbient * shadelab_state.uFrontMaterial.ambient;\n    shadelab_user_main();"
+    ));
+}
+
+#[test]
+fn generated_names_are_reserved() {
+    let v = "#version 330\nout vec4 vC;\nvoid shadelab_user_main() {}\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    let e = pair(v, FRAG).unwrap_err();
+    assert_eq!((e.line, e.column), (3, 6), "{e}");
+    assert!(e.message.contains("reserved"), "{e}");
+}
+
+#[test]
+fn a_varying_declared_twice_is_an_error() {
+    let v = "#version 330\nout vec4 vC;\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    let e = pair(v, FRAG).unwrap_err();
+    assert_eq!(e.line, 3, "{e}");
+    assert!(e.message.contains("declared twice"), "{e}");
+}
+
+#[test]
+fn defines_with_continuations_are_renamed_inside() {
+    let v = "#version 330\nout vec4 vC;\n#define POSITION \\\n    (gl_ModelViewProjectionMatrix * gl_Vertex)\n\
+             void main() { vC = vec4(1.); gl_Position = POSITION; }\n";
+    let p = pair(v, FRAG).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.vertex.glsl.contains("(shadelab_state.uModelViewProjectionMatrix * aVertex)"));
+    assert_eq!(p.reflection.attributes, [Attribute { kind: AttributeKind::Vertex, location: 0 }]);
+}
+
+#[test]
+fn integer_varyings_are_flat() {
+    let v = "#version 330\nout int vI;\nvoid main() { vI = 1; gl_Position = aVertex; }\n";
+    let f = "#version 330\nin int vI;\nout vec4 c;\nvoid main() { c = vec4(float(vI)); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.reflection.varyings[0].flat);
+    assert!(p.fragment.glsl.contains("layout(location = 0) flat in int vI;"));
+}
+
+#[test]
+fn builtin_types_are_recognized() {
+    for t in ["float", "vec3", "ivec2", "mat4", "mat3x4", "dvec4", "bvec2"] {
+        assert!(is_builtin_type(t), "{t}");
+    }
+    for t in ["vec5", "mat", "sampler2D", "uColor"] {
+        assert!(!is_builtin_type(t), "{t}");
+    }
+}
+
+#[test]
+fn a_local_shadows_a_state_name_only_in_its_own_function() {
+    // `uColor` is a local of `tint` only: in `main` it is still shadelab's state member.
+    let f = "#version 330\nin vec4 vC;\nout vec4 c;\n\
+             vec4 tint() { vec4 uColor = vec4(.5); return uColor; }\n\
+             void main() { c = vC * tint() * uColor; }\n";
+    let v = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.fragment.glsl.contains("vec4 tint() { vec4 uColor = vec4(.5); return uColor; }"), "{}", p.fragment.glsl);
+    assert!(p.fragment.glsl.contains("c = vC * tint() * shadelab_state.uColor;"), "{}", p.fragment.glsl);
+    // A parameter shadows inside its function too, and only there.
+    let f = f
+        .replace("vec4 tint() { vec4 uColor = vec4(.5); return uColor; }", "vec4 tint(vec4 uColor) { return uColor; }");
+    let f = f.replace("tint()", "tint(vC)");
+    let p = pair(v, &f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.fragment.glsl.contains("vec4 tint(vec4 uColor) { return uColor; }"), "{}", p.fragment.glsl);
+    assert!(p.fragment.glsl.contains("* shadelab_state.uColor;"), "{}", p.fragment.glsl);
+}
+
+#[test]
+fn only_the_arm_an_if_takes_is_compiled() {
+    // The `#else` arm declares a uniform and uses a name shadelab refuses:
+    // neither matters, as the driver never compiles it.
+    let f = "#version 330\nin vec4 vC;\nout vec4 c;\n#if 0\nuniform float uDead;\nvoid main() { c = gl_Fog.color; }\n\
+             #else\nuniform float uLive;\nvoid main() { c = vC * uLive; }\n#endif\n";
+    let v = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = p.reflection.uniforms.iter().map(|u| u.name.as_str()).collect();
+    assert_eq!(names, ["uLive"]);
+    assert!(!p.fragment.glsl.contains("gl_Fog") && !p.fragment.glsl.contains("#if"), "{}", p.fragment.glsl);
+    // Lines keep their numbers: an error after the conditional is on its own line.
+    let broken = f.replace("#endif\n", "#endif\nfloat x = ;\n");
+    let e = pair(v, &broken).unwrap_err();
+    assert_eq!(e.line, 11, "{e}");
+}
+
+#[test]
+fn ifdef_ifndef_elif_and_version_macros_select_as_a_driver_does() {
+    let v = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    let f = "#version 330 compatibility\nin vec4 vC;\nout vec4 c;\n#define FANCY\n\
+             #ifdef FANCY\nuniform float uA;\n#endif\n#ifndef FANCY\nuniform float uB;\n#endif\n\
+             #if __VERSION__ >= 400\nuniform float uC;\n#elif defined(GL_compatibility_profile) && __VERSION__ == 330\n\
+             uniform float uD;\n#else\nuniform float uE;\n#endif\n\
+             #undef FANCY\n#if defined FANCY || !defined(GL_ES)\nuniform float uF;\n#endif\n\
+             void main() { c = vC; }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = p.reflection.uniforms.iter().map(|u| u.name.as_str()).collect();
+    assert_eq!(names, ["uA", "uD", "uF"]);
+}
+
+#[test]
+fn a_defined_constant_is_an_array_length() {
+    let v = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    let f = "#version 330\n#define N 3\n#define TWICE (2 * N)\nin vec4 vC;\nout vec4 c;\n\
+             uniform float uW[N];\nuniform vec3 uP[TWICE];\n\
+             void main() { c = vC * uW[N - 1] + vec4(uP[0], 1.); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let counts: Vec<Option<u32>> = p.reflection.uniforms.iter().map(|u| u.count).collect();
+    assert_eq!(counts, [Some(3), Some(6)]);
+}
+
+#[test]
+fn broken_conditionals_are_errors_at_the_directive() {
+    let v = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+    let cases = [
+        ("#if 1\n", 4, "never closed by `#endif`"),
+        ("#endif\n", 4, "`#endif` without an `#if` before it"),
+        ("#if 1\n#else\n#elif 1\n#endif\n", 6, "`#elif` after `#else`"),
+        ("#if 1 +\n#endif\n", 4, "cannot evaluate this `#if` condition"),
+    ];
+    for (directives, line, message) in cases {
+        let f = format!("#version 330\nin vec4 vC;\nout vec4 c;\n{directives}void main() {{ c = vC; }}\n");
+        let e = pair(v, &f).unwrap_err();
+        assert!(e.line == line && e.message.contains(message), "{directives:?}: {e}");
+    }
+}
