@@ -54,92 +54,100 @@ const PUNCT2: [&str; 19] =
 /// Splits `source` into tokens. An unterminated block comment runs to the
 /// end of the text (naga then reports the missing code).
 pub(crate) fn tokenize(source: &str) -> Vec<Token> {
-    let bytes = source.as_bytes();
     let mut tokens = Vec::new();
-    let mut i = 0;
-    let mut line_start = true; // only spaces or comments since the last newline
-    let mut directive = false;
-    while i < bytes.len() {
-        let c = bytes[i];
-        let start = i;
-        let kind = if c == b'\n' || (c == b'\r' && bytes.get(i + 1) == Some(&b'\n')) {
-            i += if c == b'\r' { 2 } else { 1 };
-            Kind::Newline
-        } else if c == b'\\' && matches!(bytes.get(i + 1), Some(b'\n') | Some(b'\r')) {
-            // Line continuation: the directive goes on.
-            i += 1;
-            if bytes.get(i) == Some(&b'\r') {
-                i += 1;
-            }
-            if bytes.get(i) == Some(&b'\n') {
-                i += 1;
-            }
-            tokens.push(Token { kind: Kind::Newline, start, end: i, directive });
-            continue;
-        } else if c == b' ' || c == b'\t' || c == b'\r' || c == 0x0b || c == 0x0c {
-            while i < bytes.len() && matches!(bytes[i], b' ' | b'\t' | 0x0b | 0x0c)
-                || (i < bytes.len() && bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n'))
-            {
-                i += 1;
-            }
-            Kind::Space
-        } else if c == b'/' && bytes.get(i + 1) == Some(&b'/') {
-            while i < bytes.len() && bytes[i] != b'\n' && !(bytes[i] == b'\r' && bytes.get(i + 1) == Some(&b'\n')) {
-                i += 1;
-            }
-            Kind::Comment
-        } else if c == b'/' && bytes.get(i + 1) == Some(&b'*') {
-            i += 2;
-            while i < bytes.len() && !(bytes[i] == b'*' && bytes.get(i + 1) == Some(&b'/')) {
-                i += 1;
-            }
-            i = (i + 2).min(bytes.len());
-            Kind::Comment
-        } else if c.is_ascii_alphabetic() || c == b'_' {
-            while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
-                i += 1;
-            }
-            Kind::Ident
-        } else if c.is_ascii_digit() || (c == b'.' && bytes.get(i + 1).is_some_and(u8::is_ascii_digit)) {
-            while i < bytes.len() {
-                let b = bytes[i];
-                let exponent_sign =
-                    (b == b'+' || b == b'-') && matches!(bytes[i - 1], b'e' | b'E') && !is_hex(&bytes[start..i]);
-                if b.is_ascii_alphanumeric() || b == b'.' || exponent_sign {
-                    i += 1;
-                } else {
-                    break;
-                }
-            }
-            Kind::Number
-        } else if c == b'#' && line_start {
-            i += 1;
-            directive = true;
-            Kind::Hash
-        } else {
-            let rest = &source[i..];
-            let len = if PUNCT3.iter().any(|p| rest.starts_with(p)) {
-                3
-            } else if PUNCT2.iter().any(|p| rest.starts_with(p)) {
-                2
-            } else {
-                // One character, whole even if it is not ASCII.
-                rest.chars().next().map_or(1, char::len_utf8)
-            };
-            i += len;
-            Kind::Punct
-        };
-        tokens.push(Token { kind, start, end: i, directive: directive || kind == Kind::Hash });
+    let (mut i, mut line_start, mut directive) = (0, true, false);
+    while i < source.len() {
+        let (kind, end) = next_token(source, i, line_start);
+        directive |= kind == Kind::Hash;
+        tokens.push(Token { kind, start: i, end, directive });
+        // A backslash-newline continues the line (and its directive).
+        let continuation = source.as_bytes()[i] == b'\\';
         match kind {
-            Kind::Newline => {
+            Kind::Newline if !continuation => {
                 line_start = true;
                 directive = false;
             }
-            Kind::Space | Kind::Comment => {}
+            Kind::Newline | Kind::Space | Kind::Comment => {}
             _ => line_start = false,
         }
+        i = end;
     }
     tokens
+}
+
+/// The kind and the end of the token starting at byte `i`; `line_start`:
+/// only spaces or comments stand before it on its line.
+fn next_token(source: &str, i: usize, line_start: bool) -> (Kind, usize) {
+    let bytes = source.as_bytes();
+    let (c, next) = (bytes[i], bytes.get(i + 1).copied());
+    match c {
+        b'\n' => (Kind::Newline, i + 1),
+        b'\r' if next == Some(b'\n') => (Kind::Newline, i + 2),
+        b'\\' if matches!(next, Some(b'\n' | b'\r')) => {
+            let end = if next == Some(b'\r') && bytes.get(i + 2) == Some(&b'\n') { i + 3 } else { i + 2 };
+            (Kind::Newline, end)
+        }
+        b' ' | b'\t' | b'\r' | 0x0b | 0x0c => (Kind::Space, space_end(bytes, i)),
+        b'/' if next == Some(b'/') => (Kind::Comment, line_end(bytes, i)),
+        b'/' if next == Some(b'*') => {
+            let close = (i + 2..bytes.len()).find(|&k| bytes[k] == b'*' && bytes.get(k + 1) == Some(&b'/'));
+            (Kind::Comment, close.map_or(bytes.len(), |k| k + 2))
+        }
+        b'a'..=b'z' | b'A'..=b'Z' | b'_' => {
+            let end = (i..bytes.len()).find(|&k| !(bytes[k].is_ascii_alphanumeric() || bytes[k] == b'_'));
+            (Kind::Ident, end.unwrap_or(bytes.len()))
+        }
+        b'0'..=b'9' => (Kind::Number, number_end(bytes, i)),
+        b'.' if next.is_some_and(|n| n.is_ascii_digit()) => (Kind::Number, number_end(bytes, i)),
+        b'#' if line_start => (Kind::Hash, i + 1),
+        _ => (Kind::Punct, i + punct_len(&source[i..])),
+    }
+}
+
+/// The end of a run of spaces, tabs and lone carriage returns.
+fn space_end(bytes: &[u8], mut i: usize) -> usize {
+    while i < bytes.len()
+        && (matches!(bytes[i], b' ' | b'\t' | 0x0b | 0x0c) || (bytes[i] == b'\r' && bytes.get(i + 1) != Some(&b'\n')))
+    {
+        i += 1;
+    }
+    i
+}
+
+/// The end of the line (before its `\n` or `\r\n`).
+fn line_end(bytes: &[u8], mut i: usize) -> usize {
+    while i < bytes.len() && bytes[i] != b'\n' && !(bytes[i] == b'\r' && bytes.get(i + 1) == Some(&b'\n')) {
+        i += 1;
+    }
+    i
+}
+
+/// The end of a number literal: digits, letters (suffixes, hex, exponent),
+/// dots, and an exponent's sign.
+fn number_end(bytes: &[u8], start: usize) -> usize {
+    let mut i = start;
+    while i < bytes.len() {
+        let b = bytes[i];
+        let exponent_sign =
+            (b == b'+' || b == b'-') && matches!(bytes[i - 1], b'e' | b'E') && !is_hex(&bytes[start..i]);
+        if !(b.is_ascii_alphanumeric() || b == b'.' || exponent_sign) {
+            break;
+        }
+        i += 1;
+    }
+    i
+}
+
+/// The length of an operator or punctuation: multi-character operators
+/// whole, otherwise one character, whole even if it is not ASCII.
+fn punct_len(rest: &str) -> usize {
+    if PUNCT3.iter().any(|p| rest.starts_with(p)) {
+        3
+    } else if PUNCT2.iter().any(|p| rest.starts_with(p)) {
+        2
+    } else {
+        rest.chars().next().map_or(1, char::len_utf8)
+    }
 }
 
 fn is_hex(number: &[u8]) -> bool {
