@@ -25,7 +25,7 @@ use std::sync::Arc;
 use glam::{Mat3, Mat4, Vec3, Vec4};
 use shadelab_light::{Light, LightModel, Material, Materials, SpotEdge, Viewer};
 
-use crate::ast::{Command, Value};
+use crate::ast::{Command, Scalar, Value, Vector};
 use crate::diag::ErrorKind;
 use crate::params::{Params, VectorKind, color_of};
 use crate::scene::{Shading, Uniform};
@@ -87,72 +87,9 @@ impl Lighting {
         for prop in &cmd.props {
             let key = prop.key.text.as_str();
             let name = format!("{base}.{key}");
-            let span = prop.value.span();
             match &prop.value {
-                Value::Vector(v) => {
-                    let kind = if matches!(key, "ambient" | "diffuse" | "specular") {
-                        VectorKind::Color
-                    } else {
-                        VectorKind::Xyzw
-                    };
-                    let lengths: &[usize] = match key {
-                        "position" => &[3, 4],
-                        "spotdirection" | "attenuation" => &[3],
-                        _ => &[],
-                    };
-                    let values = params.vector(&name, &[], v, kind, true, false, lengths);
-                    match key {
-                        "position" => {
-                            let written = vec4_of(&values);
-                            if written == Vec4::ZERO {
-                                let message = format!(
-                                    "{name}: a directional light (w = 0) shines from the direction x y z, \
-                                     and [0 0 0 0] has none"
-                                );
-                                params.fail(span, ErrorKind::Invalid(message));
-                            }
-                            light.position = transform * written;
-                        }
-                        "ambient" => light.ambient = color_of(&values),
-                        "diffuse" => light.diffuse = color_of(&values),
-                        "specular" => light.specular = color_of(&values),
-                        "spotdirection" => {
-                            light.spot.direction = Mat3::from_mat4(transform) * vec4_of(&values).truncate();
-                        }
-                        _ => {
-                            let [c, l, q] = [0, 1, 2].map(|i| values.get(i).copied().unwrap_or(0.0));
-                            if c < 0.0 || l < 0.0 || q < 0.0 {
-                                params.fail(
-                                    span,
-                                    ErrorKind::Invalid(format!("{name}: attenuation factors must not be negative")),
-                                );
-                            }
-                            light.attenuation.constant = c;
-                            light.attenuation.linear = l;
-                            light.attenuation.quadratic = q;
-                        }
-                    }
-                }
-                Value::Scalar(s) => {
-                    let v = params.scalar(&name, &[], s, true, false);
-                    let (ok, rule) = match key {
-                        "spotcutoff" => ((0.0..=180.0).contains(&v), "between 0 and 180 (180: not a spot)"),
-                        _ => (v >= 0.0, "at least 0"),
-                    };
-                    if !ok {
-                        params.fail(span, ErrorKind::Invalid(format!("{name} must be {rule}, found {v}")));
-                    }
-                    match key {
-                        "spotexponent" => light.spot.exponent = v,
-                        "spotcutoff" => light.spot.cutoff = v,
-                        "spotwidth" => {
-                            light.spot.edge = if v > 0.0 { SpotEdge::Fuzzy { width: v } } else { SpotEdge::Hard }
-                        }
-                        "constant" => light.attenuation.constant = v,
-                        "linear" => light.attenuation.linear = v,
-                        _ => light.attenuation.quadratic = v,
-                    }
-                }
+                Value::Vector(v) => light_vector(&mut light, key, &name, v, transform, params),
+                Value::Scalar(s) => light_scalar(&mut light, key, &name, s, params),
                 Value::Check(c) => enabled = params.check(&name, &[], c.value, c.word, c.boxed, false),
                 Value::Word(_) => {} // `space`, read above
             }
@@ -475,5 +412,65 @@ impl Book {
         let light_model =
             LightModel { ambient: Vec4::W, viewer: Viewer::Local, two_sided: lighting.light_model.two_sided };
         Resolved { materials: Materials::both(material), lights: Arc::from([light]), light_model }
+    }
+}
+
+/// A vector property of `Light`: a colour, the position (in eye space
+/// through `transform`, as glLightfv stores it), the spot direction or the
+/// three attenuation factors.
+fn light_vector(light: &mut Light, key: &str, name: &str, v: &Vector, transform: Mat4, params: &mut Params) {
+    let kind = if matches!(key, "ambient" | "diffuse" | "specular") { VectorKind::Color } else { VectorKind::Xyzw };
+    let lengths: &[usize] = match key {
+        "position" => &[3, 4],
+        "spotdirection" | "attenuation" => &[3],
+        _ => &[],
+    };
+    let values = params.vector(name, &[], v, kind, true, false, lengths);
+    let span = v.span;
+    match key {
+        "position" => {
+            let written = vec4_of(&values);
+            if written == Vec4::ZERO {
+                let message = format!(
+                    "{name}: a directional light (w = 0) shines from the direction x y z, and [0 0 0 0] has none"
+                );
+                params.fail(span, ErrorKind::Invalid(message));
+            }
+            light.position = transform * written;
+        }
+        "ambient" => light.ambient = color_of(&values),
+        "diffuse" => light.diffuse = color_of(&values),
+        "specular" => light.specular = color_of(&values),
+        "spotdirection" => light.spot.direction = Mat3::from_mat4(transform) * vec4_of(&values).truncate(),
+        _ => {
+            let [c, l, q] = [0, 1, 2].map(|i| values.get(i).copied().unwrap_or(0.0));
+            if c < 0.0 || l < 0.0 || q < 0.0 {
+                params.fail(span, ErrorKind::Invalid(format!("{name}: attenuation factors must not be negative")));
+            }
+            light.attenuation.constant = c;
+            light.attenuation.linear = l;
+            light.attenuation.quadratic = q;
+        }
+    }
+}
+
+/// A number property of `Light`: the spot's exponent, cutoff or edge
+/// width, or one attenuation factor.
+fn light_scalar(light: &mut Light, key: &str, name: &str, s: &Scalar, params: &mut Params) {
+    let v = params.scalar(name, &[], s, true, false);
+    let (ok, rule) = match key {
+        "spotcutoff" => ((0.0..=180.0).contains(&v), "between 0 and 180 (180: not a spot)"),
+        _ => (v >= 0.0, "at least 0"),
+    };
+    if !ok {
+        params.fail(s.span(), ErrorKind::Invalid(format!("{name} must be {rule}, found {v}")));
+    }
+    match key {
+        "spotexponent" => light.spot.exponent = v,
+        "spotcutoff" => light.spot.cutoff = v,
+        "spotwidth" => light.spot.edge = if v > 0.0 { SpotEdge::Fuzzy { width: v } } else { SpotEdge::Hard },
+        "constant" => light.attenuation.constant = v,
+        "linear" => light.attenuation.linear = v,
+        _ => light.attenuation.quadratic = v,
     }
 }

@@ -477,34 +477,9 @@ impl<'a> Lowerer<'a> {
     fn program(&mut self, cmd: &Command) {
         let name = cmd.word(0).map_or(String::new(), |w| w.text.clone());
         let line = self.line(cmd.span);
-        let (source, reuse) = match self.mode {
-            Mode::Builtin(builtin, reuse) => (ProgramSource::Builtin(builtin), reuse),
-            _ => {
-                let missing = |stage: &str, command: &str| ErrorKind::ProgramIncomplete {
-                    program: name.clone(),
-                    stage: stage.into(),
-                    command: command.into(),
-                };
-                match (&self.vertex, &self.fragment) {
-                    (Some(Ok(vertex)), Some(Ok(fragment))) => {
-                        (ProgramSource::Glsl { vertex: vertex.clone(), fragment: fragment.clone() }, None)
-                    }
-                    (Some(Err(())), _) | (_, Some(Err(()))) => {
-                        self.current = None;
-                        return;
-                    }
-                    (None, _) => {
-                        self.params.fail(cmd.name.span, missing("vertex", "Vertex"));
-                        self.current = None;
-                        return;
-                    }
-                    (_, None) => {
-                        self.params.fail(cmd.name.span, missing("fragment", "Fragment"));
-                        self.current = None;
-                        return;
-                    }
-                }
-            }
+        let Some((source, reuse)) = self.program_source(cmd, &name) else {
+            self.current = None;
+            return;
         };
         let k = self.program_counts.entry(name.clone()).or_insert(0);
         *k += 1;
@@ -513,44 +488,8 @@ impl<'a> Lowerer<'a> {
             ProgramSource::Builtin(b) => Some(b.shading),
             ProgramSource::Glsl { .. } => None,
         };
-        let mut uniforms = Vec::new();
-        for u in &cmd.uniforms {
-            let short = u.name.text.clone();
-            let long = format!("{qualified}.{short}");
-            let shared = self.uniform_programs.get(&short).copied().unwrap_or(0) > 1;
-            let (pname, aliases) = if shared { (long, vec![short.clone()]) } else { (short.clone(), vec![long]) };
-            let mut value = match &u.value {
-                Value::Scalar(s) => self.params.scalar_value(&pname, &aliases, s, true, true),
-                Value::Check(c) => {
-                    UniformValue::Bool(self.params.check(&pname, &aliases, c.value, c.word, c.boxed, true))
-                }
-                Value::Vector(v) if v.delim == Some(crate::lex::Delim::Brace) => UniformValue::Color(color_of(
-                    &self.params.vector(&pname, &aliases, v, VectorKind::Color, true, true, &[]),
-                )),
-                Value::Vector(v) => {
-                    UniformValue::Array(self.params.vector(&pname, &aliases, v, VectorKind::Array, true, true, &[]))
-                }
-                Value::Word(_) => continue,
-            };
-            if shading.is_some() && short == TEXTURE_UNIFORM {
-                value = self.builtin_texture_unit(&value, u.value.span());
-            } else if shading == Some(Shading::FixedFunction) {
-                self.scene.messages.push(format!(
-                    "line {line}: Program {name}: the fixed-function program uses no uniform but {TEXTURE_UNIFORM}; \
-                     `{short}` is ignored"
-                ));
-            } else if shading.is_some() {
-                if !BOOK_UNIFORMS.contains(&short.as_str()) {
-                    self.scene.messages.push(format!(
-                        "line {line}: Program {name}: the built-in program does not use `{short}` (it uses {}, {TEXTURE_UNIFORM})",
-                        BOOK_UNIFORMS.join(", ")
-                    ));
-                } else if let UniformValue::Int(i) = value {
-                    value = UniformValue::Float(i as f32);
-                }
-            }
-            uniforms.push(Uniform { name: short, value });
-        }
+        let uniforms =
+            cmd.uniforms.iter().filter_map(|u| self.program_uniform(u, &name, &qualified, line, shading)).collect();
         let program = Program { name, source, uniforms, line };
         let index = match reuse {
             Some(index) if index < self.scene.programs.len() => {
@@ -566,6 +505,80 @@ impl<'a> Lowerer<'a> {
             *reuse = None;
         }
         self.current = Some(index);
+    }
+
+    /// What a `Program` line draws with: the built-in a `Builtin` chose (and
+    /// the program it replaces), or the `Vertex` and `Fragment` files before
+    /// it; `None` (the error noted) when a shader is missing or unreadable.
+    fn program_source(&mut self, cmd: &Command, name: &str) -> Option<(ProgramSource, Option<usize>)> {
+        if let Mode::Builtin(builtin, reuse) = self.mode {
+            return Some((ProgramSource::Builtin(builtin), reuse));
+        }
+        let missing = |stage: &str, command: &str| ErrorKind::ProgramIncomplete {
+            program: name.to_string(),
+            stage: stage.into(),
+            command: command.into(),
+        };
+        match (&self.vertex, &self.fragment) {
+            (Some(Ok(vertex)), Some(Ok(fragment))) => {
+                Some((ProgramSource::Glsl { vertex: vertex.clone(), fragment: fragment.clone() }, None))
+            }
+            (Some(Err(())), _) | (_, Some(Err(()))) => None,
+            (None, _) => {
+                self.params.fail(cmd.name.span, missing("vertex", "Vertex"));
+                None
+            }
+            (_, None) => {
+                self.params.fail(cmd.name.span, missing("fragment", "Fragment"));
+                None
+            }
+        }
+    }
+
+    /// One `name value` of a `Program` line as a uniform (its slider made,
+    /// under the program-qualified name when several programs share it);
+    /// on a built-in program, a note where the built-in does not use it.
+    fn program_uniform(
+        &mut self,
+        u: &crate::ast::UniformDecl,
+        program: &str,
+        qualified: &str,
+        line: usize,
+        shading: Option<Shading>,
+    ) -> Option<Uniform> {
+        let short = u.name.text.clone();
+        let long = format!("{qualified}.{short}");
+        let shared = self.uniform_programs.get(&short).copied().unwrap_or(0) > 1;
+        let (pname, aliases) = if shared { (long, vec![short.clone()]) } else { (short.clone(), vec![long]) };
+        let mut value = match &u.value {
+            Value::Scalar(s) => self.params.scalar_value(&pname, &aliases, s, true, true),
+            Value::Check(c) => UniformValue::Bool(self.params.check(&pname, &aliases, c.value, c.word, c.boxed, true)),
+            Value::Vector(v) if v.delim == Some(crate::lex::Delim::Brace) => UniformValue::Color(color_of(
+                &self.params.vector(&pname, &aliases, v, VectorKind::Color, true, true, &[]),
+            )),
+            Value::Vector(v) => {
+                UniformValue::Array(self.params.vector(&pname, &aliases, v, VectorKind::Array, true, true, &[]))
+            }
+            Value::Word(_) => return None,
+        };
+        if shading.is_some() && short == TEXTURE_UNIFORM {
+            value = self.builtin_texture_unit(&value, u.value.span());
+        } else if shading == Some(Shading::FixedFunction) {
+            self.scene.messages.push(format!(
+                "line {line}: Program {program}: the fixed-function program uses no uniform but {TEXTURE_UNIFORM}; \
+                 `{short}` is ignored"
+            ));
+        } else if shading.is_some() {
+            if !BOOK_UNIFORMS.contains(&short.as_str()) {
+                self.scene.messages.push(format!(
+                    "line {line}: Program {program}: the built-in program does not use `{short}` (it uses {}, {TEXTURE_UNIFORM})",
+                    BOOK_UNIFORMS.join(", ")
+                ));
+            } else if let UniformValue::Int(i) = value {
+                value = UniformValue::Float(i as f32);
+            }
+        }
+        Some(Uniform { name: short, value })
     }
 
     fn light(&mut self, cmd: &Command) {
