@@ -1,10 +1,7 @@
-//! The GPU side of the command line: `--renderer gpu|auto`, `--adapter`,
-//! `shadelab adapters`, and `shadelab bench --renderer gpu`.
-//!
-//! `--renderer auto` asks wgpu whether any adapter exists and uses the GPU
-//! if so, the CPU otherwise; either way it says on stderr which renderer drew.
-//! `--adapter` takes an index of `shadelab adapters` or part of an adapter's
-//! name.
+//! The GPU side of the command line: `shadelab render` and `shadelab bench`
+//! on the GPU renderer, and `shadelab adapters`. Which renderer `--renderer`
+//! and `--adapter` open is [`crate::renderer`]'s; this module draws with the
+//! GPU renderer once it is open.
 //!
 //! The GPU bench separates the two costs a frame has on the GPU path: CPU
 //! time per frame (rewriting every object's uniform blocks, as a frame after
@@ -17,56 +14,14 @@
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use anyhow::{Context, Result, bail};
-use shadelab_gpu::{AdapterChoice, GpuError, Renderer as GpuRenderer};
+use anyhow::{Context, Result};
+use shadelab_gpu::{GpuError, PreparedScene, Renderer};
 use shadelab_raster::RenderOptions;
 use shadelab_scene::{Scene, UniformValue};
 
-use crate::{Common, Renderer};
-
-/// The renderer that will draw, after `auto` is resolved.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Resolved {
-    /// The CPU reference renderer.
-    Cpu,
-    /// The GPU renderer.
-    Gpu,
-}
-
-/// Resolves `--renderer` (and checks `--adapter` goes with a GPU renderer).
-pub(crate) fn resolve(common: &Common) -> Result<Resolved> {
-    match common.renderer {
-        Renderer::Cpu => {
-            if common.adapter.is_some() {
-                bail!("--adapter chooses a GPU adapter; use it with --renderer gpu or auto");
-            }
-            Ok(Resolved::Cpu)
-        }
-        Renderer::Gpu => Ok(Resolved::Gpu),
-        Renderer::Auto => {
-            if shadelab_gpu::adapter_available() {
-                Ok(Resolved::Gpu)
-            } else {
-                eprintln!("note: --renderer auto: no GPU adapter found, using the CPU renderer");
-                Ok(Resolved::Cpu)
-            }
-        }
-    }
-}
-
-fn choice(common: &Common) -> AdapterChoice {
-    common.adapter.as_deref().map(AdapterChoice::parse).unwrap_or_default()
-}
-
-/// Opens the renderer `--adapter` chooses.
-fn open(common: &Common) -> Result<GpuRenderer> {
-    Ok(GpuRenderer::new(&choice(common))?)
-}
-
 /// `shadelab render --renderer gpu`: renders `scene` on the GPU and writes
 /// the PNG atomically.
-pub(crate) fn render(scene: &Scene, options: &RenderOptions, output: &Path, common: &Common) -> Result<()> {
-    let mut renderer = open(common)?;
+pub(crate) fn render(renderer: &mut Renderer, scene: &Scene, options: &RenderOptions, output: &Path) -> Result<()> {
     let prepared = renderer.prepare(scene, options)?;
     renderer.frame(&prepared, false)?;
     let image = renderer.read(&prepared)?;
@@ -119,26 +74,18 @@ fn some_uniform(scene: &Scene) -> Option<(usize, String, UniformValue)> {
 }
 
 /// `shadelab bench --renderer gpu`.
-pub(crate) fn bench(path: &Path, scene: &Scene, options: &RenderOptions, frames: u32, common: &Common) -> Result<()> {
-    let mut renderer = open(common)?;
+pub(crate) fn bench(
+    renderer: &mut Renderer,
+    path: &Path,
+    scene: &Scene,
+    options: &RenderOptions,
+    frames: u32,
+) -> Result<()> {
     let started = Instant::now();
     let prepared = renderer.prepare(scene, options).context("preparing the scene on the GPU")?;
     let upload = started.elapsed();
     renderer.frame(&prepared, true)?;
-    let timestamps = renderer.gpu().has_timestamps();
-    let (mut cpu, mut update, mut gpu, mut wall) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    for _ in 0..frames {
-        let start = Instant::now();
-        renderer.update(&prepared, scene)?;
-        let updated = start.elapsed();
-        let timing = renderer.frame(&prepared, timestamps)?;
-        update.push(updated);
-        cpu.push(updated + timing.encode);
-        wall.push(timing.encode + timing.wait);
-        if let Some(t) = timing.gpu {
-            gpu.push(t);
-        }
-    }
+    let FrameTimes { mut cpu, mut update, mut gpu, mut wall } = time_frames(renderer, &prepared, scene, frames)?;
     let slider = some_uniform(scene).map(|(program, name, value)| {
         let start = Instant::now();
         let declared = renderer.set_uniform(&prepared, program, &name, &value);
@@ -196,4 +143,36 @@ pub(crate) fn bench(path: &Path, scene: &Scene, options: &RenderOptions, frames:
         None => println!("slider      none in this scene"),
     }
     Ok(())
+}
+
+/// Each timed frame's costs.
+struct FrameTimes {
+    /// CPU time: the uniform updates plus encoding and submitting.
+    cpu: Vec<Duration>,
+    /// The uniform updates alone.
+    update: Vec<Duration>,
+    /// GPU time by timestamp queries (empty where the adapter has none).
+    gpu: Vec<Duration>,
+    /// Wall time: encoding and submitting, then waiting for the GPU to finish.
+    wall: Vec<Duration>,
+}
+
+/// Times `frames` frames of `prepared`, each rewriting every object's
+/// uniform blocks first, as a frame after a change would.
+fn time_frames(renderer: &mut Renderer, prepared: &PreparedScene, scene: &Scene, frames: u32) -> Result<FrameTimes> {
+    let timestamps = renderer.gpu().has_timestamps();
+    let mut times = FrameTimes { cpu: Vec::new(), update: Vec::new(), gpu: Vec::new(), wall: Vec::new() };
+    for _ in 0..frames {
+        let start = Instant::now();
+        renderer.update(prepared, scene)?;
+        let updated = start.elapsed();
+        let timing = renderer.frame(prepared, timestamps)?;
+        times.update.push(updated);
+        times.cpu.push(updated + timing.encode);
+        times.wall.push(timing.encode + timing.wait);
+        if let Some(t) = timing.gpu {
+            times.gpu.push(t);
+        }
+    }
+    Ok(times)
 }

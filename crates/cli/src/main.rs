@@ -9,17 +9,20 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 use glam::UVec2;
 use shadelab_raster::{RenderOptions, render_counted};
 use shadelab_scene::Overrides;
 use shadelab_scene::Scene;
+
+use renderer::{Backend, RendererChoice};
 
 mod compare;
 mod experiment;
 mod explain;
 mod gpu;
 mod look;
+mod renderer;
 mod shader;
 #[cfg(feature = "viewer")]
 mod view;
@@ -87,8 +90,8 @@ struct Common {
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
     /// Which renderer draws.
-    #[arg(long, value_enum, default_value_t = Renderer::Cpu)]
-    renderer: Renderer,
+    #[arg(long, value_enum, default_value_t = RendererChoice::Cpu)]
+    renderer: RendererChoice,
     /// The GPU adapter: an index or part of a name from `shadelab adapters` (default: the best).
     #[arg(long, value_name = "NAME|INDEX")]
     adapter: Option<String>,
@@ -98,16 +101,6 @@ struct Common {
     /// Worker threads (default: one per core).
     #[arg(long)]
     threads: Option<usize>,
-}
-
-#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum Renderer {
-    /// The CPU reference renderer.
-    Cpu,
-    /// The GPU renderer (wgpu: Vulkan, Metal, DX12 or OpenGL; Mesa's lavapipe without a GPU).
-    Gpu,
-    /// The GPU when an adapter exists, else the CPU (stderr says which).
-    Auto,
 }
 
 pub(crate) fn parse_size(text: &str) -> Result<UVec2, String> {
@@ -169,8 +162,8 @@ fn run(cli: Cli) -> Result<()> {
         Command::Render { scene, output, common } => {
             shadelab_raster::check_png_name(&output)?;
             let (scene, options) = prepare(&scene, &common)?;
-            if gpu::resolve(&common)? == gpu::Resolved::Gpu {
-                return gpu::render(&scene, &options, &output, &common);
+            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref())? {
+                return gpu::render(&mut renderer, &scene, &options, &output);
             }
             let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
             target.write_png(&output)?;
@@ -192,8 +185,8 @@ fn run(cli: Cli) -> Result<()> {
             if frames == 0 {
                 bail!("--frames must be at least 1");
             }
-            if gpu::resolve(&common)? == gpu::Resolved::Gpu {
-                return gpu::bench(&path, &scene, &options, frames, &common);
+            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref())? {
+                return gpu::bench(&mut renderer, &path, &scene, &options, frames);
             }
             with_threads(common.threads, || bench(&path, &scene, &options, frames))?
         }
@@ -208,8 +201,8 @@ fn prepare(path: &std::path::Path, common: &Common) -> Result<(Scene, RenderOpti
         eprint!("{}", scene.summary());
     }
     match common.renderer {
-        Renderer::Cpu => shadelab_raster::render::check(&scene)?,
-        Renderer::Gpu | Renderer::Auto => {}
+        RendererChoice::Cpu => shadelab_raster::render::check(&scene)?,
+        RendererChoice::Gpu | RendererChoice::Auto => {}
     }
     Ok((scene, RenderOptions { size: common.size, samples: common.samples }))
 }

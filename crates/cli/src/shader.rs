@@ -4,8 +4,10 @@
 //! (the same path the GPU renderer takes) and prints what the program reads
 //! — attributes, user uniforms with their std140 offsets, linked varyings,
 //! the built-in state — or the first error at the user's file:line:col.
-//! `export --wgsl` writes each translated stage as a WGSL file, with a header
-//! naming the bindings and locations the runtime must provide.
+//! `export --format wgsl` writes each translated stage as a WGSL file, with a
+//! header naming the bindings and locations the runtime must provide;
+//! `export --format glsl` writes a pair (a built-in program, most often) as
+//! self-contained GLSL, its `#include`s spliced in, for a user to start from.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -32,19 +34,35 @@ enum Command {
         #[arg(long)]
         glsl: bool,
     },
-    /// Write the translated pair as WGSL, one file per stage (NAME.vert.wgsl, NAME.frag.wgsl).
+    /// Write a pair as WGSL (the translation, NAME.vert.wgsl and NAME.frag.wgsl) or as GLSL (the
+    /// pair as written, each `#include` spliced in: a built-in program to start your own from).
     Export {
-        /// Write WGSL (the only format so far; required, so that later formats stay explicit).
-        #[arg(long)]
+        /// What to write.
+        #[arg(long, value_enum)]
+        format: Option<Format>,
+        /// The same as `--format wgsl`.
+        #[arg(long, conflicts_with = "format")]
         wgsl: bool,
-        /// The vertex shader (.vert).
-        vertex: PathBuf,
-        /// The fragment shader (.frag).
-        fragment: PathBuf,
+        /// A built-in program (flat, smooth, phong, anisotropic, spot, exact, fixedfunction,
+        /// wireframe), or a vertex shader (.vert) and a fragment shader (.frag).
+        #[arg(required = true, num_args = 1..=2, value_name = "NAME | VERT FRAG")]
+        shaders: Vec<PathBuf>,
         /// The folder to write into (default: the current one).
         #[arg(short = 'o', long = "output", value_name = "DIR", default_value = ".")]
         output: PathBuf,
+        /// Replace GLSL files that exist already (WGSL files are always replaced).
+        #[arg(long)]
+        force: bool,
     },
+}
+
+/// The formats `shader export` writes.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Format {
+    /// The translation, for one's own wgpu program.
+    Wgsl,
+    /// The glman-style GLSL itself, self-contained.
+    Glsl,
 }
 
 /// `shader check a.vert a.frag`: the report, and with `glsl` the
@@ -100,39 +118,87 @@ pub fn run(args: Args) -> Result<()> {
             vertex.display()
         ),
         Command::Check { vertex, fragment: Some(fragment), glsl } => check_pair(&vertex, &fragment, glsl).map(drop),
-        Command::Export { wgsl, vertex, fragment, output } => {
-            if !wgsl {
-                bail!("say which format to export: --wgsl");
-            }
-            let program = load(&vertex, &fragment)?;
+        Command::Export { format, wgsl, shaders, output, force } => {
+            let format = match (format, wgsl) {
+                (Some(format), _) => format,
+                (None, true) => Format::Wgsl,
+                (None, false) => bail!("say which format to export: --format wgsl (or --wgsl) or --format glsl"),
+            };
+            let (vertex, fragment) = export_sources(&shaders)?;
             std::fs::create_dir_all(&output).with_context(|| format!("cannot create {}", output.display()))?;
-            let header = bindings_comment(&program.reflection);
-            for (path, stage) in [(&vertex, &program.vertex), (&fragment, &program.fragment)] {
-                let name =
-                    path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "shader".into());
-                let target = output.join(format!("{name}.wgsl"));
-                let text = format!("// {} translated by shadelab\n{header}\n{}", path.display(), stage.wgsl()?);
-                shadelab_raster::write_atomic(&target, text.as_bytes())?;
-                eprintln!("wrote {}", target.display());
+            match format {
+                Format::Wgsl => export_wgsl(&vertex, &fragment, &output),
+                Format::Glsl => export_glsl(&vertex, &fragment, &output, force),
             }
-            Ok(())
         }
     }
 }
 
-/// Reads and translates a pair; the error, if any, is the translator's
-/// (file:line:col, the line, a caret).
-/// Translates the pair; when it fails and the files' extensions say they
-/// were given the wrong way round, the error says so.
+/// The pair `shader export` writes: a built-in program's (one name), or
+/// the two files given, each with its includes spliced in.
+fn export_sources(shaders: &[PathBuf]) -> Result<(Source, Source)> {
+    match shaders {
+        [name] => {
+            let name = name.to_string_lossy();
+            Ok(shadelab_glsl::builtin_source(&name).map_err(|e| {
+                anyhow::anyhow!("{}\nhint: give a built-in program's name, or a .vert and a .frag file", e.message)
+            })?)
+        }
+        [vertex, fragment] => Ok((Source::read(vertex)?, Source::read(fragment)?)),
+        _ => bail!("give a built-in program's name, or a vertex and a fragment shader"),
+    }
+}
+
+/// The file name a source is written under: its own.
+fn file_name(source: &Source) -> String {
+    source.path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_else(|| "shader".into())
+}
+
+/// `--format wgsl`: each translated stage as NAME.wgsl, with a header
+/// naming the bindings and locations the runtime must provide.
+fn export_wgsl(vertex: &Source, fragment: &Source, output: &Path) -> Result<()> {
+    let program = translate(vertex, fragment)?;
+    let header = bindings_comment(&program.reflection);
+    for (source, stage) in [(vertex, &program.vertex), (fragment, &program.fragment)] {
+        let target = output.join(format!("{}.wgsl", file_name(source)));
+        let text = format!("// {} translated by shadelab\n{header}\n{}", source.path.display(), stage.wgsl()?);
+        shadelab_raster::write_atomic(&target, text.as_bytes())?;
+        eprintln!("wrote {}", target.display());
+    }
+    Ok(())
+}
+
+/// `--format glsl`: the pair as written, includes spliced, once it
+/// translates; an existing file is replaced only with `force`.
+fn export_glsl(vertex: &Source, fragment: &Source, output: &Path, force: bool) -> Result<()> {
+    translate(vertex, fragment)?;
+    let targets = [vertex, fragment].map(|source| (output.join(file_name(source)), source));
+    if !force && let Some((existing, _)) = targets.iter().find(|(target, _)| target.exists()) {
+        bail!("{} exists already; pass --force to replace it", existing.display());
+    }
+    for (target, source) in &targets {
+        shadelab_raster::write_atomic(target, source.text.as_bytes())?;
+        eprintln!("wrote {}", target.display());
+    }
+    Ok(())
+}
+
+/// Reads and translates a pair.
 fn load(vertex: &Path, fragment: &Path) -> Result<Program> {
-    let v = Source::read(vertex)?;
-    let f = Source::read(fragment)?;
-    shadelab_glsl::translate(&v, &f).map_err(|error| {
+    translate(&Source::read(vertex)?, &Source::read(fragment)?)
+}
+
+/// Translates a pair; the error, if any, is the translator's
+/// (file:line:col, the line, a caret), and says so when the files'
+/// extensions tell they were given the wrong way round.
+fn translate(vertex: &Source, fragment: &Source) -> Result<Program> {
+    shadelab_glsl::translate(vertex, fragment).map_err(|error| {
         let stage = |path: &Path| path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
-        let swapped = matches!(stage(vertex).as_deref(), Some("frag" | "fs"))
-            && matches!(stage(fragment).as_deref(), Some("vert" | "vs"));
+        let swapped = matches!(stage(&vertex.path).as_deref(), Some("frag" | "fs"))
+            && matches!(stage(&fragment.path).as_deref(), Some("vert" | "vs"));
         if swapped {
-            anyhow::anyhow!("{error}\nhint: the vertex shader comes first: {} {}", fragment.display(), vertex.display())
+            let (v, f) = (vertex.path.display(), fragment.path.display());
+            anyhow::anyhow!("{error}\nhint: the vertex shader comes first: {f} {v}")
         } else {
             error.into()
         }

@@ -1,26 +1,29 @@
-//! The viewer's window: the image on the left, the scene's parameters on the
-//! right, the mouse and key controls, compare mode, live reload, save and
-//! screenshots. [`Viewer::show`] draws one frame into any `egui::Ui`, so
-//! the same code runs in the eframe window and in egui_kittest's harness.
+//! The viewer's state and its frame: the image on the left (the panel on
+//! the right is [`super::panel`]'s), the mouse on the image, the keys'
+//! actions, compare mode, live reload, save and screenshots.
+//! [`Viewer::show`] draws one frame into any `egui::Ui`, so the same code
+//! runs in the eframe window and in egui_kittest's harness.
 //!
 //! Frame pacing: the image is rendered again only when something it depends
-//! on changed (a value, the view, a setting, the window size, a reload);
-//! otherwise a frame only repaints the last image.
+//! on changed (a value, the view, a setting, the window size, a reload: a
+//! [`ShownKey`]); otherwise a frame only repaints the last image.
 
 use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, channel};
 
 use eframe::egui;
-use egui::{Color32, Key, Pos2, Rect, Sense, TextureHandle, TextureOptions, Vec2};
-use glam::{Mat4, Quat, UVec2, Vec3, Vec4};
-use shadelab_light::{Brush, Specular};
-use shadelab_raster::RenderOptions;
+use egui::{Color32, Pos2, Rect, Sense, TextureOptions, Vec2};
+use glam::{Mat4, Quat, UVec2, Vec3};
+use shadelab_light::Specular;
+use shadelab_scene::{Projection, Scene};
 
-use shadelab_scene::{Parameter, ProgramSource, Projection, Scene, Shading, UniformValue, Widget};
+/// What the viewer renders with: the CPU, or the GPU renderer opened.
+pub use crate::renderer::Backend;
 
-pub use crate::look::Look;
-
-use super::session::{Session, override_value};
+use super::backend::{RenderCache, Shown, ShownKey};
+use super::keys::{self, Action};
+use super::session::Session;
+use crate::look::Look;
 
 /// The mouse's view: a trackball rotation about the look-at point, a zoom
 /// and a pan, applied in eye space before the scene's own view (the lights,
@@ -71,143 +74,7 @@ impl ViewControls {
     }
 }
 
-/// What the viewer renders with.
-pub enum Backend {
-    /// The CPU reference renderer.
-    Cpu,
-    /// The GPU renderer, with each half's scene kept prepared: when only
-    /// values changed (a slider, the view) a frame rewrites the uniform
-    /// buffers and draws; only a change of meshes or programs prepares the
-    /// scene again (pipelines and meshes stay cached in the renderer).
-    Gpu {
-        /// The renderer.
-        renderer: Box<shadelab_gpu::Renderer>,
-        /// Per half: what it was prepared from, and the prepared scene.
-        prepared: Box<[Option<(Structure, shadelab_gpu::PreparedScene)>; 2]>,
-        /// Scenes prepared so far (a slider should prepare none).
-        prepares: u64,
-    },
-}
-
-/// What decides whether a prepared scene can be reused: the image size, the
-/// programs (and the texture units the user's GLSL samples), and each
-/// object's mesh (by identity), program, wireframe flag, texture and target
-/// — everything a prepared scene's bind groups and passes are made from.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Structure {
-    loads: u64,
-    size: UVec2,
-    /// Each program's source, and for the user's GLSL its integer uniforms
-    /// (a sampler's texture unit is one: another unit needs another bind group).
-    programs: Vec<(ProgramSource, Vec<i32>)>,
-    objects: Vec<ObjectStructure>,
-}
-
-/// An object's mesh (by address), program, wireframe flag, texture unit and
-/// target.
-type ObjectStructure = (usize, Option<usize>, bool, Option<u32>, Option<u32>);
-
-impl Structure {
-    fn of(scene: &Scene, size: UVec2, loads: u64) -> Structure {
-        let ints = |p: &shadelab_scene::Program| match p.source {
-            ProgramSource::Glsl { .. } => p
-                .uniforms
-                .iter()
-                .filter_map(|u| match u.value {
-                    UniformValue::Int(i) => Some(i),
-                    _ => None,
-                })
-                .collect(),
-            ProgramSource::Builtin(_) => Vec::new(),
-        };
-        Structure {
-            loads,
-            size,
-            programs: scene.programs.iter().map(|p| (p.source.clone(), ints(p))).collect(),
-            objects: scene
-                .objects
-                .iter()
-                .map(|o| (std::sync::Arc::as_ptr(&o.mesh) as usize, o.program, o.wireframe, o.texture, o.target))
-                .collect(),
-        }
-    }
-}
-
-impl Backend {
-    /// The GPU when an adapter opens (`None` and why otherwise).
-    pub fn gpu(choice: &shadelab_gpu::AdapterChoice) -> Result<Backend, String> {
-        let renderer = shadelab_gpu::Renderer::new(choice).map_err(|e| e.to_string())?;
-        Ok(Backend::Gpu { renderer: Box::new(renderer), prepared: Box::new([None, None]), prepares: 0 })
-    }
-
-    /// Renders `scene` as half `half` of the view.
-    /// Renders `scene` as half `half` of the view; `loads` counts the times
-    /// the files were read (a shader edit needs its program built again).
-    fn render(&mut self, half: usize, scene: &Scene, size: UVec2, loads: u64) -> Result<Vec<u8>, String> {
-        let options = RenderOptions { size: Some(size), samples: 1 };
-        match self {
-            Backend::Cpu => {
-                shadelab_raster::render(scene, &options).map(|t| t.rgba8().to_vec()).map_err(|e| e.to_string())
-            }
-            Backend::Gpu { renderer, prepared, prepares } => {
-                let structure = Structure::of(scene, size, loads);
-                let slot = &mut prepared[half.min(1)];
-                let reuse = slot.as_ref().is_some_and(|(s, _)| *s == structure);
-                if reuse {
-                    let (_, p) = slot.as_ref().expect("checked");
-                    renderer.update(p, scene).map_err(|e| e.to_string())?;
-                } else {
-                    *slot = None;
-                    *prepares += 1;
-                    let p = renderer.prepare(scene, &options).map_err(|e| e.to_string())?;
-                    *slot = Some((structure, p));
-                }
-                let (_, p) = slot.as_ref().expect("prepared");
-                renderer.frame(p, false).map_err(|e| e.to_string())?;
-                Ok(renderer.read(p).map_err(|e| e.to_string())?.rgba8().to_vec())
-            }
-        }
-    }
-
-    /// What the GPU noted of the scene's GLSL programs (uniforms their
-    /// `Program` lines set that the shaders do not declare).
-    fn notes(&self) -> &[String] {
-        match self {
-            Backend::Gpu { prepared, .. } => prepared[0].as_ref().map_or(&[][..], |(_, p)| p.notes()),
-            Backend::Cpu => &[],
-        }
-    }
-
-    /// How many times the GPU prepared a scene (0 on the CPU).
-    pub fn prepares(&self) -> u64 {
-        match self {
-            Backend::Cpu => 0,
-            Backend::Gpu { prepares, .. } => *prepares,
-        }
-    }
-
-    fn name(&self) -> String {
-        match self {
-            Backend::Cpu => "CPU renderer".into(),
-            Backend::Gpu { renderer, .. } => format!("GPU: {}", renderer.adapter().name),
-        }
-    }
-}
-
-/// What the shown images were rendered from: the scene's revision, the view,
-/// the looks, the difference flag, the size and `Timer`'s bits.
-type ShownKey = (u64, ViewControls, Look, Option<Look>, bool, UVec2, Option<u32>);
-
-/// One rendered half (or the whole) of the view.
-pub struct Shown {
-    /// Its pixels, RGBA8, top row first.
-    pub rgba: Vec<u8>,
-    /// Its size.
-    pub size: UVec2,
-    texture: TextureHandle,
-}
-
-/// The viewer.
+/// The viewer: the document, how it is looked at, and what is shown.
 pub struct Viewer {
     /// The document.
     pub session: Session,
@@ -221,7 +88,8 @@ pub struct Viewer {
     pub difference: bool,
     /// The help overlay.
     pub help: bool,
-    backend: Backend,
+    backend: RenderCache,
+    /// Shown once beside the status (e.g. why the CPU renderer draws).
     notice: Option<String>,
     shown: Vec<Shown>,
     /// What the shown images were rendered from.
@@ -278,7 +146,7 @@ impl Viewer {
             compare: None,
             difference: false,
             help: false,
-            backend,
+            backend: RenderCache::new(backend),
             notice,
             shown: Vec::new(),
             shown_key: None,
@@ -297,7 +165,7 @@ impl Viewer {
     }
 
     /// Whether a shader reads `Timer`: the files are read once per load.
-    fn timer_used(&mut self) -> bool {
+    pub(super) fn timer_used(&mut self) -> bool {
         let loads = self.session.loads;
         match self.timer_used {
             Some((at, used)) if at == loads => used,
@@ -391,8 +259,15 @@ impl Viewer {
     /// Renders again if anything changed; `size` is each half's size.
     fn refresh(&mut self, ctx: &egui::Context, size: UVec2) {
         let timer = self.timer_value();
-        let key =
-            (self.session.revision, self.view, self.look, self.compare, self.difference, size, timer.map(f32::to_bits));
+        let key = ShownKey {
+            revision: self.session.revision,
+            view: self.view,
+            look: self.look,
+            compare: self.compare,
+            difference: self.difference,
+            size,
+            timer_bits: timer.map(f32::to_bits),
+        };
         if self.shown_key == Some(key) {
             return;
         }
@@ -424,8 +299,8 @@ impl Viewer {
         self.shown_key = Some(key);
     }
 
-    /// What renders the images.
-    pub fn backend(&self) -> &Backend {
+    /// What renders the images, and what it keeps prepared.
+    pub fn backend(&self) -> &RenderCache {
         &self.backend
     }
 
@@ -445,7 +320,7 @@ impl Viewer {
         });
         egui::CentralPanel::default().show(ui, |ui| self.image(ui));
         if self.help {
-            self.help_window(&ctx);
+            self.help &= keys::help_window(&ctx);
         }
         if let Some(text) = self.explanation.clone() {
             let mut open = true;
@@ -470,57 +345,43 @@ impl Viewer {
         }
     }
 
+    /// Carries out the keys pressed this frame (none while a widget has
+    /// the keyboard).
     fn keys(&mut self, ctx: &egui::Context) {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
-        let pressed = |key| ctx.input(|i| i.key_pressed(key));
-        let command = ctx.input(|i| i.modifiers.command);
-        let shadings = [
-            (Key::Num0, None),
-            (Key::Num1, Some(Shading::Flat)),
-            (Key::Num2, Some(Shading::Smooth)),
-            (Key::Num3, Some(Shading::Phong)),
-            (Key::Num4, Some(Shading::Anisotropic)),
-            (Key::Num5, Some(Shading::Exact)),
-        ];
-        for (key, shading) in shadings {
-            if pressed(key) {
-                self.look.shading = shading;
+        for action in keys::pressed(ctx) {
+            self.act(action);
+        }
+    }
+
+    /// Carries out what a key does.
+    fn act(&mut self, action: Action) {
+        match action {
+            Action::ResetView => {
+                self.view = ViewControls { switched_projection: self.view.switched_projection, ..Default::default() }
             }
-        }
-        if command && pressed(Key::S) {
-            self.save();
-        } else if pressed(Key::S) {
-            self.look.specular = match self.look.specular {
-                None | Some(Specular::Anisotropic(_)) => Some(Specular::HalfAngle),
-                Some(Specular::HalfAngle) => Some(Specular::Reflection),
-                Some(Specular::Reflection) => None,
-            };
-        }
-        if pressed(Key::E) {
-            self.look.hard_spots = !self.look.hard_spots;
-        }
-        if pressed(Key::W) {
-            self.look.wireframe = !self.look.wireframe;
-        }
-        if pressed(Key::P) {
-            self.view.switched_projection = !self.view.switched_projection;
-        }
-        if pressed(Key::C) {
-            self.toggle_compare();
-        }
-        if pressed(Key::D) && self.compare.is_some() {
-            self.difference = !self.difference;
-        }
-        if pressed(Key::R) {
-            self.view = ViewControls { switched_projection: self.view.switched_projection, ..Default::default() };
-        }
-        if pressed(Key::H) || pressed(Key::F1) {
-            self.help = !self.help;
-        }
-        if pressed(Key::F12) {
-            self.screenshot();
+            Action::Shading(shading) => self.look.shading = shading,
+            Action::CycleSpecular => {
+                self.look.specular = match self.look.specular {
+                    None | Some(Specular::Anisotropic(_)) => Some(Specular::HalfAngle),
+                    Some(Specular::HalfAngle) => Some(Specular::Reflection),
+                    Some(Specular::Reflection) => None,
+                }
+            }
+            Action::ToggleHardSpots => self.look.hard_spots = !self.look.hard_spots,
+            Action::ToggleWireframe => self.look.wireframe = !self.look.wireframe,
+            Action::ToggleProjection => self.view.switched_projection = !self.view.switched_projection,
+            Action::ToggleCompare => self.toggle_compare(),
+            Action::ToggleDifference => {
+                if self.compare.is_some() {
+                    self.difference = !self.difference;
+                }
+            }
+            Action::Save => self.save(),
+            Action::Screenshot => self.screenshot(),
+            Action::ToggleHelp => self.help = !self.help,
         }
     }
 
@@ -571,6 +432,9 @@ impl Viewer {
         };
     }
 
+    /// The central panel: the status line, the image(s) (rendered again
+    /// when something changed), a render or load error over them, and the
+    /// mouse on them.
     fn image(&mut self, ui: &mut egui::Ui) {
         let available = ui.available_size();
         let halves = if self.compare.is_some() { 2.0 } else { 1.0 };
@@ -606,24 +470,14 @@ impl Viewer {
             let uv = Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0));
             ui.painter().image(shown.texture.id(), Rect::from_min_size(min, shape), uv, Color32::WHITE);
         }
-        if let Some(error) = self.render_error.clone().or(self.session.error.clone()) {
-            // Left-aligned and unwrapped on a dark box, tabs as spaces on
-            // every line alike, so each caret stays under its column.
-            let text =
-                egui::RichText::new(error.replace('\t', "    ")).monospace().color(Color32::from_rgb(255, 120, 100));
-            ui.scope_builder(egui::UiBuilder::new().max_rect(rect.shrink(12.0)), |ui| {
-                egui::Frame::new().fill(Color32::from_black_alpha(220)).inner_margin(8.0).show(ui, |ui| {
-                    egui::ScrollArea::both().show(ui, |ui| {
-                        ui.add(egui::Label::new(text).extend());
-                    });
-                });
-            });
+        if let Some(error) = self.render_error.as_ref().or(self.session.error.as_ref()) {
+            error_box(ui, rect, error);
         }
         self.mouse(ui, &response, rect, (half, shape), size);
     }
 
-    /// The mouse on the images: `half` is each half's cell, `shape` the
-    /// image centred in it, `size` its pixels.
+    /// The mouse on the images: `cell` is each half's cell and the shape of
+    /// the image centred in it, `size` the image's pixels.
     fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response, rect: Rect, cell: (Vec2, Vec2), size: UVec2) {
         let (half, shape) = cell;
         let delta = response.drag_delta();
@@ -671,257 +525,18 @@ impl Viewer {
             Err(e) => format!("cannot explain: {e}"),
         });
     }
-
-    fn help_window(&mut self, ctx: &egui::Context) {
-        let mut open = true;
-        egui::Window::new("keys and mouse").open(&mut open).show(ctx, |ui| {
-            egui::Grid::new("help").striped(true).show(ui, |ui| {
-                for (key, what) in HELP {
-                    ui.monospace(*key);
-                    ui.label(*what);
-                    ui.end_row();
-                }
-            });
-        });
-        self.help &= open;
-    }
-
-    fn panel(&mut self, ui: &mut egui::Ui) {
-        let name = self.session.path().file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-        let modified = if self.session.is_modified() { " (modified: Save writes the values back)" } else { "" };
-        ui.heading(format!("{name}{modified}"));
-        for note in self.notes() {
-            ui.colored_label(Color32::YELLOW, format!("note: {note}"));
-        }
-        ui.horizontal(|ui| {
-            if ui.button("Save").on_hover_text("write the values into the GLIB file (Ctrl+S)").clicked() {
-                self.save();
-            }
-            if ui.button("Reset values").clicked() {
-                self.session.reset_values();
-            }
-            if ui.button("Screenshot").on_hover_text("F12").clicked() {
-                self.screenshot();
-            }
-            if ui.button("Help").on_hover_text("H").clicked() {
-                self.help = !self.help;
-            }
-            if ui.button("Reset view").on_hover_text("R").clicked() {
-                self.view = ViewControls::default();
-            }
-        });
-        ui.horizontal_wrapped(|ui| {
-            ui.label("compare:");
-            for (name, left, right) in PRESETS {
-                if ui.button(*name).on_hover_text("the chapter's comparison, left | right").clicked() {
-                    self.look = Look { ..*left };
-                    self.compare = Some(Look { ..*right });
-                    self.difference = false;
-                }
-            }
-        });
-        ui.label(format!("left: {}", self.look.describe()));
-        if let Some(right) = self.compare {
-            ui.label(format!("right: {}", right.describe()));
-        }
-        if self.timer_used() {
-            ui.checkbox(&mut self.animate, format!("animate Timer (period {} s)", self.session.scene.timer.period));
-        }
-        ui.horizontal(|ui| {
-            let mut on = self.compare.is_some();
-            if ui.checkbox(&mut on, "compare").changed() {
-                self.toggle_compare();
-            }
-            if self.compare.is_some() {
-                ui.checkbox(&mut self.difference, "difference");
-            }
-        });
-        look_controls(ui, "left", &mut self.look);
-        if let Some(right) = &mut self.compare {
-            look_controls(ui, "right", right);
-        }
-        ui.separator();
-        let parameters = self.session.parameters().to_vec();
-        let mut groups: Vec<(String, Vec<&Parameter>)> = Vec::new();
-        for parameter in &parameters {
-            let group = group_of(&self.session.scene, parameter);
-            match groups.iter_mut().find(|(g, _)| *g == group) {
-                Some((_, members)) => members.push(parameter),
-                None => groups.push((group, vec![parameter])),
-            }
-        }
-        let mut changes = Vec::new();
-        for (group, members) in groups {
-            egui::CollapsingHeader::new(&group).default_open(true).show(ui, |ui| {
-                for parameter in members {
-                    if let Some(value) = parameter_widget(ui, parameter) {
-                        changes.push((parameter.name.clone(), value));
-                    }
-                }
-            });
-        }
-        for (name, value) in changes {
-            if let Err(message) = self.session.set(&name, override_value(&value)) {
-                self.status = message;
-            }
-        }
-    }
 }
 
-/// The chapter's comparisons, one click each: (button, left, right).
-const PRESETS: &[(&str, Look, Look)] = &[
-    ("flat | smooth", Look::shaded(Shading::Flat), Look::shaded(Shading::Smooth)),
-    ("smooth | Phong", Look::shaded(Shading::Smooth), Look::shaded(Shading::Phong)),
-    (
-        "reflection | half-angle",
-        Look { specular: Some(Specular::Reflection), ..Look::NONE },
-        Look { specular: Some(Specular::HalfAngle), ..Look::NONE },
-    ),
-    ("hard | fuzzy spot", Look { hard_spots: true, ..Look::NONE }, Look::NONE),
-];
-
-const HELP: &[(&str, &str)] = &[
-    ("drag", "rotate about the look-at point"),
-    ("shift-drag / right-drag", "pan"),
-    ("scroll", "zoom"),
-    ("click", "explain the pixel: the lighting term by term"),
-    ("R", "reset the view"),
-    ("0 1 2 3 4 5", "shading: scene's, flat, smooth, Phong, anisotropic, exact"),
-    ("S", "specular: half-angle, reflection, scene's"),
-    ("E", "spot edges hard (OpenGL's cutoff) or as the scene says"),
-    ("W", "wireframe"),
-    ("P", "perspective / orthographic"),
-    ("C", "compare mode: two halves, each with its own look"),
-    ("D", "difference heat map in compare mode"),
-    ("Ctrl+S", "save the values into the GLIB file"),
-    ("F12", "screenshot"),
-    ("H / F1", "this help"),
-];
-
-fn look_controls(ui: &mut egui::Ui, id: &str, look: &mut Look) {
-    ui.horizontal(|ui| {
-        ui.label(id);
-        egui::ComboBox::new(format!("{id}-shading"), "shading")
-            .selected_text(look.shading.map_or("scene's shading", Shading::name))
-            .show_ui(ui, |ui| {
-                ui.selectable_value(&mut look.shading, None, "scene's shading");
-                for shading in [Shading::Flat, Shading::Smooth, Shading::Phong, Shading::Anisotropic, Shading::Exact] {
-                    ui.selectable_value(&mut look.shading, Some(shading), shading.name());
-                }
+/// `error` over the image in `rect`: left-aligned and unwrapped on a dark
+/// box, tabs as spaces on every line alike, so each caret stays under its
+/// column.
+fn error_box(ui: &mut egui::Ui, rect: Rect, error: &str) {
+    let text = egui::RichText::new(error.replace('\t', "    ")).monospace().color(Color32::from_rgb(255, 120, 100));
+    ui.scope_builder(egui::UiBuilder::new().max_rect(rect.shrink(12.0)), |ui| {
+        egui::Frame::new().fill(Color32::from_black_alpha(220)).inner_margin(8.0).show(ui, |ui| {
+            egui::ScrollArea::both().show(ui, |ui| {
+                ui.add(egui::Label::new(text).extend());
             });
-        egui::ComboBox::new(format!("{id}-specular"), "specular")
-            .selected_text(match look.specular {
-                None => "scene's specular",
-                Some(Specular::Reflection) => "reflection",
-                Some(Specular::HalfAngle) => "half-angle",
-                Some(Specular::Anisotropic(_)) => "anisotropic",
-            })
-            .show_ui(ui, |ui| {
-                ui.selectable_value(&mut look.specular, None, "scene's specular");
-                ui.selectable_value(&mut look.specular, Some(Specular::Reflection), "reflection");
-                ui.selectable_value(&mut look.specular, Some(Specular::HalfAngle), "half-angle");
-                ui.selectable_value(&mut look.specular, Some(Specular::Anisotropic(Brush::Tangent)), "anisotropic");
-            });
+        });
     });
-    ui.horizontal(|ui| {
-        ui.checkbox(&mut look.hard_spots, format!("{id}: hard spot edges"));
-        ui.checkbox(&mut look.wireframe, format!("{id}: wireframe"));
-    });
-}
-
-/// Which panel group a parameter belongs to: its program, its light, its
-/// material, or the scene.
-fn group_of(scene: &Scene, parameter: &Parameter) -> String {
-    let name = parameter.name.as_str();
-    if let Some((head, _)) = name.split_once('.') {
-        if let Some(program) = scene.programs.iter().find(|p| p.name == head) {
-            return format!("program {}", program.name);
-        }
-        let head = head.split('#').next().unwrap_or(head);
-        for (prefix, group) in [("light", "light"), ("material", "material"), ("lightmodel", "light model")] {
-            if let Some(number) = head.strip_prefix(prefix)
-                && number.chars().all(|c| c.is_ascii_digit())
-            {
-                return format!("{group} {number}");
-            }
-        }
-        return "scene".into();
-    }
-    let base = name.split(['[', '.']).next().unwrap_or(name);
-    match scene.programs.iter().find(|p| p.uniforms.iter().any(|u| u.name == base)) {
-        Some(program) => format!("program {}", program.name),
-        None => "scene".into(),
-    }
-}
-
-/// The widget of one parameter; returns the new value when it changed.
-fn parameter_widget(ui: &mut egui::Ui, parameter: &Parameter) -> Option<UniformValue> {
-    let name = parameter.name.as_str();
-    let modified = parameter.value != parameter.written;
-    let label = if modified { format!("{name} *") } else { name.to_string() };
-    match (&parameter.widget, &parameter.value) {
-        (Widget::Slider { min, max }, UniformValue::Int(v)) => {
-            let mut v = *v;
-            let slider = egui::Slider::new(&mut v, (*min as i32)..=(*max as i32)).text(label);
-            ui.add(slider).changed().then_some(UniformValue::Int(v))
-        }
-        (Widget::Slider { min, max }, value) => {
-            let mut v = value.as_f32()?;
-            let slider = egui::Slider::new(&mut v, *min..=*max)
-                .text(label)
-                .max_decimals(4)
-                .clamping(egui::SliderClamping::Never);
-            ui.add(slider).changed().then_some(UniformValue::Float(v))
-        }
-        (_, UniformValue::Bool(b)) => {
-            let mut b = *b;
-            ui.checkbox(&mut b, label).changed().then_some(UniformValue::Bool(b))
-        }
-        (_, UniformValue::Color(c)) => {
-            let mut rgba = c.to_array();
-            let changed = ui
-                .horizontal(|ui| {
-                    let changed = ui.color_edit_button_rgba_unmultiplied(&mut rgba).changed();
-                    ui.label(format!("{label}  ({:.3} {:.3} {:.3} {:.3})", rgba[0], rgba[1], rgba[2], rgba[3]));
-                    changed
-                })
-                .inner;
-            changed.then_some(UniformValue::Color(Vec4::from_array(rgba)))
-        }
-        (_, UniformValue::Array(values)) => {
-            let mut values = values.clone();
-            let changed = ui
-                .horizontal(|ui| {
-                    let name = ui.label(label).id;
-                    let mut changed = false;
-                    for v in &mut values {
-                        changed |=
-                            ui.add(egui::DragValue::new(v).speed(0.01).max_decimals(4)).labelled_by(name).changed();
-                    }
-                    changed
-                })
-                .inner;
-            changed.then_some(UniformValue::Array(values))
-        }
-        (_, UniformValue::Float(v)) => {
-            let mut v = *v;
-            let changed = ui
-                .horizontal(|ui| {
-                    let name = ui.label(label).id;
-                    ui.add(egui::DragValue::new(&mut v).speed(0.01).max_decimals(4)).labelled_by(name).changed()
-                })
-                .inner;
-            changed.then_some(UniformValue::Float(v))
-        }
-        (_, UniformValue::Int(v)) => {
-            let mut v = *v;
-            let changed = ui
-                .horizontal(|ui| {
-                    let name = ui.label(label).id;
-                    ui.add(egui::DragValue::new(&mut v)).labelled_by(name).changed()
-                })
-                .inner;
-            changed.then_some(UniformValue::Int(v))
-        }
-    }
 }

@@ -4,7 +4,10 @@
 //! | module | owns |
 //! | --- | --- |
 //! | [`session`] | the GLIB file, the values changed, reload keeping the last good scene, saving back |
-//! | [`app`] | the window's contents: image, panel, mouse and keys, compare, screenshots |
+//! | [`app`] | the viewer's state and its frame: the image, the mouse, compare, screenshots |
+//! | [`backend`] | the render cache: what draws each half, the scenes kept prepared on the GPU, what the shown images were made from |
+//! | [`panel`] | the side panel's widgets: buttons, presets, looks, a widget per parameter |
+//! | [`keys`] | the key bindings, one table for the key handling and the help overlay |
 //!
 //! The window is eframe's, drawn by egui on wgpu. The image is rendered by
 //! the GPU renderer (its own device; a slider is a uniform-buffer write and a
@@ -12,6 +15,9 @@
 //! the CPU renderer, with a notice.
 
 pub mod app;
+pub mod backend;
+pub mod keys;
+pub mod panel;
 pub mod session;
 
 #[cfg(test)]
@@ -22,8 +28,10 @@ use std::path::PathBuf;
 use anyhow::{Result, anyhow};
 use eframe::egui;
 
-use app::{Backend, Viewer};
+use app::Viewer;
 use session::Session;
+
+use crate::renderer::{Backend, RendererChoice, adapter_choice};
 
 /// `shadelab view SCENE.glib`.
 #[derive(clap::Args)]
@@ -35,8 +43,8 @@ pub struct Args {
     set: Vec<String>,
     /// Which renderer draws the image: the GPU when an adapter opens (auto),
     /// the GPU or nothing, or the CPU reference renderer.
-    #[arg(long, value_enum, default_value_t = Draw::Auto)]
-    renderer: Draw,
+    #[arg(long, value_enum, default_value_t = RendererChoice::Auto)]
+    renderer: RendererChoice,
     /// The GPU adapter: an index or part of a name from `shadelab adapters`.
     #[arg(long, value_name = "NAME|INDEX")]
     adapter: Option<String>,
@@ -46,25 +54,16 @@ pub struct Args {
     exit_after_frames: Option<u64>,
 }
 
-/// The `--renderer` of the viewer.
-#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-enum Draw {
-    /// The GPU when an adapter opens, else the CPU (with a notice).
-    Auto,
-    /// The GPU renderer (wgpu).
-    Gpu,
-    /// The CPU reference renderer.
-    Cpu,
-}
-
 /// Opens the window and runs until it is closed.
 pub fn run(args: Args) -> Result<()> {
     let session = Session::open(&args.scene, &args.set)?;
-    let choice = args.adapter.as_deref().map_or_else(Default::default, shadelab_gpu::AdapterChoice::parse);
+    let adapter = adapter_choice(args.adapter.as_deref());
+    // `auto` falls back to the CPU when the GPU does not open (see
+    // `crate::renderer` for why the viewer differs from `render`).
     let (backend, notice) = match args.renderer {
-        Draw::Cpu => (Backend::Cpu, None),
-        Draw::Gpu => (Backend::gpu(&choice).map_err(|e| anyhow!("{e}"))?, None),
-        Draw::Auto => match Backend::gpu(&choice) {
+        RendererChoice::Cpu => (Backend::Cpu, None),
+        RendererChoice::Gpu => (Backend::gpu(&adapter).map_err(|e| anyhow!("{e}"))?, None),
+        RendererChoice::Auto => match Backend::gpu(&adapter) {
             Ok(backend) => (backend, None),
             Err(why) => (Backend::Cpu, Some(format!("no GPU renderer ({why}): the CPU renderer draws"))),
         },
