@@ -13,7 +13,7 @@ use clap::ValueEnum;
 use glam::UVec2;
 use shadelab_golden::{Comparison, compare, heat_map};
 use shadelab_light::{Brush, Specular};
-use shadelab_raster::{RenderOptions, render, write_png_atomic};
+use shadelab_raster::{RenderOptions, Target, render};
 use shadelab_scene::{Overrides, Scene, Shading};
 
 use crate::look::Look;
@@ -116,14 +116,6 @@ struct Side<'a> {
     specular: Option<SpecularArg>,
 }
 
-/// An RGBA8 image.
-pub struct Image {
-    /// The pixels, top row first.
-    pub rgba: Vec<u8>,
-    /// Its size.
-    pub size: UVec2,
-}
-
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<()> {
     shadelab_raster::check_png_name(&args.output)?;
@@ -136,24 +128,24 @@ pub fn run(args: Args) -> Result<()> {
     };
     let options = RenderOptions { size: args.size, samples: args.samples };
     let image_a = load(&a, &options)?;
-    let options = RenderOptions { size: Some(args.size.unwrap_or(image_a.size)), ..options };
+    let options = RenderOptions { size: Some(args.size.unwrap_or(dimensions(&image_a))), ..options };
     let image_b = load(&b, &options)?;
-    if image_a.size != image_b.size {
+    if dimensions(&image_a) != dimensions(&image_b) {
         bail!(
             "{} is {}×{} but {} is {}×{}; compare images of one size (--size applies to scenes)",
             a.path.display(),
-            image_a.size.x,
-            image_a.size.y,
+            image_a.width(),
+            image_a.height(),
             b.path.display(),
-            image_b.size.x,
-            image_b.size.y
+            image_b.width(),
+            image_b.height()
         );
     }
-    let comparison = compare(&image_a.rgba, &image_b.rgba, args.threshold);
+    let comparison = compare(image_a.rgba8(), image_b.rgba8(), args.threshold);
     let sheet = side_by_side(&image_a, &image_b);
-    write_png_atomic(&args.output, &sheet.rgba, sheet.size.x, sheet.size.y)?;
+    sheet.write_png(&args.output)?;
     print!("{}", report(&comparison, args.threshold));
-    eprintln!("wrote {} (A | B | heat map, {}×{})", args.output.display(), sheet.size.x, sheet.size.y);
+    eprintln!("wrote {} (A | B | heat map, {}×{})", args.output.display(), sheet.width(), sheet.height());
     Ok(())
 }
 
@@ -171,14 +163,19 @@ fn report(c: &Comparison, threshold: u8) -> String {
     )
 }
 
-fn load(side: &Side, options: &RenderOptions) -> Result<Image> {
+/// An image's width and height.
+fn dimensions(image: &Target) -> UVec2 {
+    UVec2::new(image.width(), image.height())
+}
+
+/// One side's image: the PNG as it is, or the scene rendered on the CPU.
+fn load(side: &Side, options: &RenderOptions) -> Result<Target> {
     if side.path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png")) {
         if !side.set.is_empty() || side.shading.is_some() || side.specular.is_some() {
             bail!("{} is an image: --set, --shading and --specular apply to scenes", side.path.display());
         }
         let image = image::open(side.path).with_context(|| format!("cannot read {}", side.path.display()))?.to_rgba8();
-        let size = UVec2::new(image.width(), image.height());
-        return Ok(Image { rgba: image.into_raw(), size });
+        return Ok(Target::from_rgba8(image.width(), image.height(), image.into_raw()));
     }
     let mut scene = Scene::load(side.path, &Overrides::parse(side.set)?)?;
     let look = Look {
@@ -187,13 +184,12 @@ fn load(side: &Side, options: &RenderOptions) -> Result<Image> {
         ..Look::NONE
     };
     look.apply(&mut scene);
-    let target = render(&scene, options)?;
-    Ok(Image { rgba: target.rgba8().to_vec(), size: UVec2::new(target.width(), target.height()) })
+    Ok(render(&scene, options)?)
 }
 
 /// A | B | heat map, with a 4-pixel dark grey gutter between them.
-pub fn side_by_side(a: &Image, b: &Image) -> Image {
-    let heat = Image { rgba: heat_map(&a.rgba, &b.rgba), size: a.size };
+pub fn side_by_side(a: &Target, b: &Target) -> Target {
+    let heat = Target::from_rgba8(a.width(), a.height(), heat_map(a.rgba8(), b.rgba8()));
     join(&[a, b, &heat], Join::Across)
 }
 
@@ -208,13 +204,13 @@ pub enum Join {
 
 /// `images` laid out one after another with a 4-pixel dark grey gutter
 /// between them (and filling what a smaller image leaves).
-pub fn join(images: &[&Image], direction: Join) -> Image {
+pub fn join(images: &[&Target], direction: Join) -> Target {
     const GUTTER: u32 = 4;
     const GREY: [u8; 4] = [40, 40, 40, 255];
     let gutters = GUTTER * (images.len() as u32).saturating_sub(1);
     let (along, across) = match direction {
-        Join::Across => (images.iter().map(|i| i.size.x).sum::<u32>(), images.iter().map(|i| i.size.y).max()),
-        Join::Down => (images.iter().map(|i| i.size.y).sum::<u32>(), images.iter().map(|i| i.size.x).max()),
+        Join::Across => (images.iter().map(|i| i.width()).sum::<u32>(), images.iter().map(|i| i.height()).max()),
+        Join::Down => (images.iter().map(|i| i.height()).sum::<u32>(), images.iter().map(|i| i.width()).max()),
     };
     let (along, across) = ((along + gutters).max(1), across.unwrap_or(1).max(1));
     let size = match direction {
@@ -228,16 +224,16 @@ pub fn join(images: &[&Image], direction: Join) -> Image {
             Join::Across => (offset, 0),
             Join::Down => (0, offset),
         };
-        let line = (image.size.x * 4) as usize;
-        for y in 0..image.size.y as usize {
+        let line = (image.width() * 4) as usize;
+        for y in 0..image.height() as usize {
             let start = ((y0 as usize + y) * size.x as usize + x0 as usize) * 4;
-            rgba[start..start + line].copy_from_slice(&image.rgba[y * line..(y + 1) * line]);
+            rgba[start..start + line].copy_from_slice(&image.rgba8()[y * line..(y + 1) * line]);
         }
         offset += GUTTER
             + match direction {
-                Join::Across => image.size.x,
-                Join::Down => image.size.y,
+                Join::Across => image.width(),
+                Join::Down => image.height(),
             };
     }
-    Image { rgba, size }
+    Target::from_rgba8(size.x, size.y, rgba)
 }

@@ -20,10 +20,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use shadelab_golden::compare;
 use shadelab_light::terms;
-use shadelab_raster::{RenderOptions, render, write_atomic, write_png_atomic};
+use shadelab_raster::{RenderOptions, Target, render, write_atomic};
 use shadelab_scene::{Overrides, Scene, Shading};
 
-use crate::compare::{Image, Join, join, side_by_side};
+use crate::compare::{Join, join, side_by_side};
 use crate::look::Look;
 
 /// `shadelab experiment …`.
@@ -191,7 +191,7 @@ fn granularity(
     let options = RenderOptions { size: Some(size), samples: 1 };
     let bar = progress(ladder.len(), "granularity");
     let mut rungs = Vec::new();
-    let mut sheet: Vec<Image> = Vec::new();
+    let mut sheet: Vec<Target> = Vec::new();
     for &g in ladder {
         let overrides = Overrides::parse([set, &[format!("{parameter}={g}")]].concat())?;
         let scene = Scene::load(path, &overrides)?;
@@ -207,10 +207,7 @@ fn granularity(
             psnr: c.psnr(),
             above: c.bad_fraction(),
         });
-        sheet.push(side_by_side(
-            &Image { rgba: gouraud.rgba8().to_vec(), size },
-            &Image { rgba: phong.rgba8().to_vec(), size },
-        ));
+        sheet.push(side_by_side(&gouraud, &phong));
         bar.inc(1);
     }
     bar.finish_and_clear();
@@ -227,7 +224,7 @@ fn granularity(
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     write_atomic(&out.join("granularity.csv"), csv.as_bytes())?;
     write_atomic(&out.join("granularity.svg"), svg.as_bytes())?;
-    write_png_atomic(&out.join("granularity.png"), &contact.rgba, contact.size.x, contact.size.y)?;
+    contact.write_png(&out.join("granularity.png"))?;
 
     println!("scene {} at {}×{}, varying {parameter}", path.display(), size.x, size.y);
     println!("granularity  triangles   max  mean     PSNR    >{level}/255");

@@ -5,7 +5,8 @@
 //! names none, a device that was lost or ran out of memory, a wgpu
 //! validation error (a bug in this crate or in a translated shader: the
 //! message says which object), a GLSL translation error (located in the
-//! user's file), or a wait for the GPU that timed out. Nothing waits forever:
+//! user's file), a prepared scene drawn or read after the render target
+//! changed size, or a wait for the GPU that timed out. Nothing waits forever:
 //! every wait on the device has a timeout (see [`crate::device`]).
 
 use shadelab_scene::{Program, Scene};
@@ -69,6 +70,10 @@ pub enum GpuError {
         /// The timeout.
         seconds: u64,
     },
+    /// A prepared scene was drawn or read back after another size was
+    /// prepared: the render target it was made for is gone.
+    #[error("the scene was prepared for another target size; prepare it again")]
+    StaleSize,
     /// Reading the rendered image back failed.
     #[error("cannot read the image back from the GPU: {0}")]
     Readback(String),

@@ -5,7 +5,8 @@
 //!
 //! [`Renderer`] owns an open device ([`Gpu`], chosen by [`AdapterChoice`]
 //! from [`adapters`]) and its caches. [`Renderer::render`] draws a
-//! `shadelab_scene::Scene` into an [`Image`] exactly as
+//! `shadelab_scene::Scene` into a [`shadelab_raster::Target`] (the one
+//! RGBA8 image type of both renderers) exactly as
 //! `shadelab_raster::render` draws it on the CPU: the same program per
 //! object (the built-in programs are the GLSL pairs in `shaders/`, the
 //! user's GLSL is translated by `shadelab_glsl`), the same state (the state
@@ -23,8 +24,7 @@
 //! | [`program`] | shader modules, bind group layouts, the pipeline cache |
 //! | [`uniforms`] | the user block: GLIB values converted by the declared GLSL type, glman's `Timer` |
 //! | [`textures`] | `Texture2D` images and glman's `Noise2`/`Noise3` with mipmaps; which unit a sampler reads |
-//! | [`renderer`] | drawing a scene, frame timing, readback |
-//! | `image` (private; [`Image`]) | the RGBA8 result and the supersampling resolve |
+//! | [`renderer`] | preparing a scene (programs, buffers, bind groups), encoding frames and timing them, reading the image back and resolving supersampling |
 //! | [`testing`] | how tests find an adapter or loudly skip |
 //!
 //! OpenGL conventions kept, and where: counter-clockwise front faces and
@@ -43,7 +43,6 @@
 
 pub mod device;
 mod error;
-mod image;
 mod mesh;
 pub mod program;
 pub mod renderer;
@@ -53,5 +52,4 @@ pub mod uniforms;
 
 pub use device::{AdapterChoice, AdapterSummary, Gpu, adapter_available, adapters};
 pub use error::GpuError;
-pub use image::Image;
 pub use renderer::{FrameTiming, PreparedScene, Renderer, supersampling_factor};

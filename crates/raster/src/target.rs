@@ -1,5 +1,10 @@
 //! The render target: an RGBA8 colour buffer and a float depth buffer, and
 //! writing it as PNG.
+//!
+//! [`Target`] is shadelab's one RGBA8 image type: the CPU renderer draws
+//! into it, the GPU renderer's readback and a loaded PNG fill one with
+//! [`Target::from_rgba8`], and comparing, resolving supersampling and
+//! writing PNGs read it the same way whichever renderer made it.
 
 use std::path::Path;
 
@@ -34,6 +39,20 @@ impl Target {
             || depth.par_extend(rayon::iter::repeat_n(1.0f32, n)),
         );
         Target { width, height, color, depth }
+    }
+
+    /// A target holding `rgba` (RGBA8, top row first), its depth cleared to
+    /// 1 as `glClear` leaves it: the picture of a renderer that hands back
+    /// colour only (the GPU renderer's readback) or of a PNG.
+    ///
+    /// # Panics
+    /// If either size is 0 or `rgba` does not hold `width × height` pixels.
+    pub fn from_rgba8(width: u32, height: u32, rgba: Vec<u8>) -> Target {
+        assert!(width > 0 && height > 0, "empty target");
+        let n = width as usize * height as usize;
+        assert_eq!(rgba.len(), n * 4, "pixel count");
+        let color = rgba.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]).collect();
+        Target { width, height, color, depth: vec![1.0; n] }
     }
 
     /// Clears colour to `background` and depth to 1 (`glClear`).
@@ -79,6 +98,9 @@ impl Target {
     /// # Panics
     /// If the size is not a multiple of `factor`.
     pub fn downsample(&self, factor: u32) -> Target {
+        if factor == 1 {
+            return self.clone();
+        }
         let rgba = resolve_rgba8(self.rgba8(), self.width, self.height, factor);
         let (w, h) = (self.width / factor, self.height / factor);
         let color = rgba.chunks_exact(4).map(|p| [p[0], p[1], p[2], p[3]]).collect();
@@ -221,4 +243,36 @@ fn link_target(path: &Path) -> std::io::Result<std::path::PathBuf> {
         }
     }
     Err(std::io::Error::other("too many levels of symbolic links"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn from_rgba8_keeps_the_pixels_and_clears_depth() {
+        let target = Target::from_rgba8(2, 1, vec![1, 2, 3, 4, 5, 6, 7, 8]);
+        assert_eq!((target.pixel(0, 0), target.pixel(1, 0)), ([1, 2, 3, 4], [5, 6, 7, 8]));
+        assert_eq!((target.depth(0, 0), target.depth(1, 0)), (1.0, 1.0));
+    }
+
+    #[test]
+    #[should_panic(expected = "pixel count")]
+    fn from_rgba8_refuses_a_wrong_length() {
+        Target::from_rgba8(2, 2, vec![0; 12]);
+    }
+
+    #[test]
+    fn downsample_resolves_rgba8_pixels() {
+        let mut rgba = Vec::new();
+        for i in 0..16u32 {
+            rgba.extend([(i * 17) as u8, (255 - i * 3) as u8, (i % 3) as u8 * 100, 255]);
+        }
+        let target = Target::from_rgba8(4, 4, rgba);
+        let small = target.downsample(2);
+        assert_eq!((small.width(), small.height()), (2, 2));
+        // Top-left block: pixels 0, 1, 4, 5 → red (0 + 17 + 68 + 85) / 4 = 42.5 → 43.
+        assert_eq!(small.pixel(0, 0)[0], 43);
+        assert_eq!(target.downsample(1), target);
+    }
 }

@@ -1,0 +1,220 @@
+//! Drawing a frame: takes a [`PreparedScene`], encodes its passes and
+//! draws, submits them and waits; gives a [`FrameTiming`], with the GPU
+//! time from timestamp queries where the adapter has them.
+//!
+//! Each pass draws its run of objects into the window, cleared to the
+//! background colour and depth 1 (`glClear`) at the frame's start, or into
+//! a `RenderToTexture` target (cleared to transparent black), and again at
+//! a `Clear`. After a pass into a target, its rows are copied turned into
+//! the texture samplers read, so that t = 0 is the rendered image's bottom
+//! as in OpenGL.
+
+use std::time::{Duration, Instant};
+
+use super::Renderer;
+use super::prepare::{Draw, PreparedPass, PreparedScene};
+use super::readback::Mapping;
+use crate::GpuError;
+use crate::program::{AttributeSource, constant_offset};
+
+/// How long a frame took.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameTiming {
+    /// CPU time to encode the frame's commands and submit them.
+    pub encode: Duration,
+    /// GPU time of the render pass, from timestamp queries (`None` when the
+    /// adapter has none).
+    pub gpu: Option<Duration>,
+    /// Wall time from submission until the GPU finished.
+    pub wait: Duration,
+}
+
+/// Timestamp queries around the frame's passes: index 0 at the first
+/// pass's start, 1 at the last pass's end.
+#[derive(Debug)]
+pub(super) struct Timer {
+    queries: wgpu::QuerySet,
+    resolve: wgpu::Buffer,
+    read: wgpu::Buffer,
+}
+
+impl Timer {
+    fn new(device: &wgpu::Device) -> Timer {
+        Timer {
+            queries: device.create_query_set(&wgpu::QuerySetDescriptor {
+                label: Some("frame timestamps"),
+                ty: wgpu::QueryType::Timestamp,
+                count: 2,
+            }),
+            resolve: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("timestamps"),
+                size: 16,
+                usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+                mapped_at_creation: false,
+            }),
+            read: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("timestamps read"),
+                size: 16,
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            }),
+        }
+    }
+}
+
+/// Where a pass draws and how it loads its attachments.
+struct Attachments<'a> {
+    color: &'a wgpu::TextureView,
+    depth: &'a wgpu::TextureView,
+    color_load: wgpu::LoadOp<wgpu::Color>,
+    depth_load: wgpu::LoadOp<f32>,
+}
+
+/// Sets `draw`'s pipeline, bind group and vertex buffers (a mesh's
+/// attribute or the object's constant) on `pass` and draws it.
+fn encode_draw(pass: &mut wgpu::RenderPass<'_>, draw: &Draw) {
+    pass.set_pipeline(&draw.pipeline);
+    pass.set_bind_group(0, &draw.bind_group, &[]);
+    for (slot, &(kind, source)) in draw.attributes.iter().enumerate() {
+        match source {
+            AttributeSource::Mesh => {
+                let buffer = draw.mesh.attribute(kind).expect("checked when prepared");
+                pass.set_vertex_buffer(slot as u32, buffer.slice(..));
+            }
+            AttributeSource::Constant => {
+                let offset = constant_offset(kind);
+                pass.set_vertex_buffer(slot as u32, draw.constants.slice(offset..offset + 16));
+            }
+        }
+    }
+    match &draw.mesh.indices {
+        Some((indices, count)) => {
+            pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..*count, 0, 0..1);
+        }
+        None => pass.draw(0..draw.mesh.vertex_count, 0..1),
+    }
+}
+
+impl Renderer {
+    /// Encodes and submits one frame of `prepared` and waits for it;
+    /// `time_gpu` adds timestamp queries around the pass where the adapter
+    /// has them.
+    pub fn frame(&mut self, prepared: &PreparedScene, time_gpu: bool) -> Result<FrameTiming, GpuError> {
+        let time_gpu = time_gpu && self.gpu.has_timestamps();
+        if time_gpu && self.timer.is_none() {
+            self.timer = Some(Timer::new(&self.gpu.device));
+        }
+        self.target_for(prepared)?;
+        let timer = self.timer.as_ref().filter(|_| time_gpu);
+        let start = Instant::now();
+        let mut encoder =
+            self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+        self.clear_sampled_targets(prepared, &mut encoder);
+        let mut started: Vec<Option<u32>> = Vec::new();
+        let last = prepared.passes.len().saturating_sub(1);
+        for (i, scene_pass) in prepared.passes.iter().enumerate() {
+            let first_use = !started.contains(&scene_pass.target);
+            started.push(scene_pass.target);
+            let attachments = self.attachments(prepared, scene_pass, first_use)?;
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("scene"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: attachments.color,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: attachments.color_load, store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: attachments.depth,
+                    depth_ops: Some(wgpu::Operations { load: attachments.depth_load, store: wgpu::StoreOp::Store }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: timer.map(|t| wgpu::RenderPassTimestampWrites {
+                    query_set: &t.queries,
+                    beginning_of_pass_write_index: (i == 0).then_some(0),
+                    end_of_pass_write_index: (i == last).then_some(1),
+                }),
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            for draw in &prepared.draws[scene_pass.draws.clone()] {
+                encode_draw(&mut pass, draw);
+            }
+            drop(pass);
+            if let Some(unit) = scene_pass.target {
+                // What later passes sample: the image with OpenGL's row order.
+                self.textures.target(unit).expect("found above").copy_turned(&mut encoder);
+            }
+        }
+        if let Some(t) = timer {
+            encoder.resolve_query_set(&t.queries, 0..2, &t.resolve, 0);
+            encoder.copy_buffer_to_buffer(&t.resolve, 0, &t.read, 0, 16);
+        }
+        let commands = encoder.finish();
+        let submission = self.gpu.scoped(|| "submitting a frame".to_string(), || self.gpu.queue.submit([commands]))?;
+        let encode = start.elapsed();
+        let mapping = timer.map(|t| Mapping::request(&t.read));
+        let waited = Instant::now();
+        self.gpu.wait(submission, "drawing a frame")?;
+        let wait = waited.elapsed();
+        let gpu = match mapping {
+            None => None,
+            Some(mapping) => Some(self.pass_time(mapping)?),
+        };
+        Ok(FrameTiming { encode, gpu, wait })
+    }
+
+    /// Clears each render target's sampled texture at the frame's start
+    /// (transparent black until a pass draws into it).
+    fn clear_sampled_targets(&self, prepared: &PreparedScene, encoder: &mut wgpu::CommandEncoder) {
+        let mut targets: Vec<u32> = prepared.passes.iter().filter_map(|p| p.target).collect();
+        targets.sort_unstable();
+        targets.dedup();
+        for unit in targets {
+            if let Some(t) = self.textures.target(unit) {
+                t.clear_sampled(encoder);
+            }
+        }
+    }
+
+    /// The attachments of `scene_pass`: cleared at a `Clear` (to the
+    /// background) and at a target's first pass of the frame (the window to
+    /// the background, a render target to transparent black), else loaded.
+    fn attachments<'a>(
+        &'a self,
+        prepared: &PreparedScene,
+        scene_pass: &PreparedPass,
+        first_use: bool,
+    ) -> Result<Attachments<'a>, GpuError> {
+        let (color, depth, initial) = match scene_pass.target {
+            None => {
+                let target = self.target_for(prepared)?;
+                (&target.color_view, &target.depth_view, prepared.clear)
+            }
+            Some(unit) => {
+                let t = self.textures.target(unit).ok_or_else(|| GpuError::Validation {
+                    during: "drawing a frame".to_string(),
+                    message: format!("the render target of texture unit {unit} is gone; prepare the scene again"),
+                })?;
+                (&t.color_view, &t.depth_view, wgpu::Color::TRANSPARENT)
+            }
+        };
+        let (color_load, depth_load) = if scene_pass.clear {
+            (wgpu::LoadOp::Clear(prepared.clear), wgpu::LoadOp::Clear(1.0))
+        } else if first_use {
+            (wgpu::LoadOp::Clear(initial), wgpu::LoadOp::Clear(1.0))
+        } else {
+            (wgpu::LoadOp::Load, wgpu::LoadOp::Load)
+        };
+        Ok(Attachments { color, depth, color_load, depth_load })
+    }
+
+    /// The GPU time between the two timestamps `mapping` reads: ticks
+    /// times the queue's timestamp period (nanoseconds per tick).
+    fn pass_time(&self, mapping: Mapping<'_>) -> Result<Duration, GpuError> {
+        let ticks: [u64; 2] = mapping.read(|bytes| bytemuck::pod_read_unaligned(&bytes[..16]))?;
+        let period = f64::from(self.gpu.queue.get_timestamp_period());
+        Ok(Duration::from_nanos((ticks[1].saturating_sub(ticks[0]) as f64 * period) as u64))
+    }
+}
