@@ -5,29 +5,21 @@
 //! Tolerance: the CPU renderer is deterministic; a channel may differ by 1
 //! (libm's `powf` rounding on another platform) in at most 0.5% of pixels.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::Path;
+use std::process::Output;
 
 use glam::UVec2;
 use shadelab_golden::{Tolerance, assert_golden};
 use shadelab_raster::{RenderOptions, render};
 use shadelab_scene::{Overrides, Scene};
+use shadelab_testkit::{examples, fit_long_side, scratch, workspace};
 
 const LONG_SIDE: u32 = 160;
 const TOLERANCE: Tolerance = Tolerance { max_channel_delta: 1, max_bad_fraction: 0.005 };
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn examples() -> Vec<PathBuf> {
-    shadelab_scene::glib_files(workspace().join("examples")).expect("examples/ exists")
-}
-
 /// The scene's window size scaled so its long side is `LONG_SIDE`.
 fn test_size(scene: &Scene) -> UVec2 {
-    let w = scene.window_size.as_vec2();
-    (w * (LONG_SIDE as f32 / w.max_element())).round().as_uvec2().max(UVec2::ONE)
+    fit_long_side(scene.window_size, LONG_SIDE)
 }
 
 #[test]
@@ -48,14 +40,13 @@ fn every_example_renders_and_matches_its_golden() {
     }
 }
 
-fn shadelab(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_shadelab")).args(args).current_dir(workspace()).output().unwrap()
+fn shadelab(args: &[&str]) -> Output {
+    shadelab_testkit::cli::run(env!("CARGO_BIN_EXE_shadelab"), args)
 }
 
 #[test]
 fn render_writes_a_png_and_honours_set() {
-    let dir = std::env::temp_dir().join(format!("shadelab-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch!("cli-examples", "render");
     let out = dir.join("teapot.png");
     let out_text = out.to_string_lossy().into_owned();
     let args = ["render", "examples/phong-teapot.glib", "-o", &out_text, "--size", "64x48"];

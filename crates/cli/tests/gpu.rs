@@ -6,19 +6,12 @@
 //! `SHADELAB_REQUIRE_GPU=1` (set by `.ci/run`), which makes that a failure.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+use shadelab_testkit::cli::text;
 
 fn shadelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shadelab"))
-        .args(args)
-        .current_dir(workspace())
-        .env("XDG_RUNTIME_DIR", std::env::var("XDG_RUNTIME_DIR").unwrap_or_else(|_| "/tmp".into()))
-        .output()
-        .unwrap()
+    shadelab_testkit::cli::run(env!("CARGO_BIN_EXE_shadelab"), args)
 }
 
 /// `shadelab render SCENE -o OUT` with more arguments.
@@ -27,13 +20,7 @@ fn render(scene: &str, out: &Path, more: &[&str]) -> Output {
 }
 
 fn out_dir() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("cli-gpu");
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn text(output: &Output) -> String {
-    format!("{}{}", String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr))
+    shadelab_testkit::tmp_dir!("cli-gpu")
 }
 
 fn pixel(path: &Path, x: u32, y: u32) -> [u8; 4] {

@@ -2,29 +2,21 @@
 //! is the rendered pixel, the JSON has the documented schema
 //! (docs/explain.md), and compare's numbers are the known ones.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 use serde_json::Value;
-
-fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+use shadelab_testkit::cli::ok;
+use shadelab_testkit::scratch;
 
 fn shadelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shadelab")).args(args).current_dir(workspace()).output().unwrap()
-}
-
-fn ok(output: Output) -> String {
-    assert!(output.status.success(), "failed: {}", String::from_utf8_lossy(&output.stderr));
-    String::from_utf8(output.stdout).unwrap()
+    shadelab_testkit::cli::run(env!("CARGO_BIN_EXE_shadelab"), args)
 }
 
 const SCENE: &str = "crates/raster/tests/data/explain.glib";
 
 #[test]
 fn explain_json_has_the_schema_and_the_rendered_colour() {
-    let dir = tempdir("explain");
+    let dir = scratch!("cli-insight", "explain");
     let png = dir.join("scene.png");
     ok(shadelab(&["render", SCENE, "-o", png.to_str().unwrap()]));
     let image = image::open(&png).unwrap().to_rgba8();
@@ -67,7 +59,7 @@ fn explain_text_shows_the_equation() {
 
 #[test]
 fn compare_of_a_scene_with_itself_is_zero_and_of_two_known_images_known() {
-    let dir = tempdir("compare");
+    let dir = scratch!("cli-insight", "compare");
     let out = dir.join("same.png");
     let same = ok(shadelab(&["compare", SCENE, SCENE, "-o", out.to_str().unwrap()]));
     assert!(same.contains("max difference   0 / 255"), "{same}");
@@ -91,22 +83,16 @@ fn compare_of_a_scene_with_itself_is_zero_and_of_two_known_images_known() {
 
 #[test]
 fn compare_shading_b_differs_from_a() {
-    let dir = tempdir("compare-shading");
+    let dir = scratch!("cli-insight", "compare-shading");
     let out = dir.join("flat-vs-phong.png");
     let text =
         ok(shadelab(&["compare", SCENE, "-o", out.to_str().unwrap(), "--shading-a", "flat", "--shading-b", "phong"]));
     assert!(!text.contains("max difference   0 / 255"), "{text}");
 }
 
-fn tempdir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("shadelab-test-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 #[test]
 fn the_granularity_experiment_writes_its_csv_plot_and_sheet() {
-    let dir = tempdir("granularity");
+    let dir = scratch!("cli-insight", "granularity");
     let text = ok(shadelab(&[
         "experiment",
         "granularity",
@@ -145,7 +131,7 @@ fn the_granularity_experiment_writes_its_csv_plot_and_sheet() {
 
 #[test]
 fn the_shininess_experiment_finds_about_four_times() {
-    let dir = tempdir("shininess");
+    let dir = scratch!("cli-insight", "shininess");
     let text = ok(shadelab(&["experiment", "shininess", "--exponents", "32,128", "-o", dir.to_str().unwrap()]));
     let csv = std::fs::read_to_string(dir.join("shininess.csv")).unwrap();
     for row in csv.lines().skip(1) {

@@ -1,15 +1,20 @@
 //! `shadelab shader check` and `shadelab shader export --wgsl`, run as a user runs them.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+use shadelab_testkit::scratch;
 
 fn shadelab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_shadelab")).args(args).current_dir(root()).output().expect("shadelab runs")
+    shadelab_testkit::cli::run(env!("CARGO_BIN_EXE_shadelab"), args)
 }
+
+/// `shader check` of the pair whose fragment shader reads a misspelt varying.
+const CHECK_UNKNOWN_VARIABLE: [&str; 4] = [
+    "shader",
+    "check",
+    "crates/glsl/tests/broken/unknown-variable.vert",
+    "crates/glsl/tests/broken/unknown-variable.frag",
+];
 
 fn text(bytes: &[u8]) -> String {
     String::from_utf8_lossy(bytes).into_owned()
@@ -48,12 +53,7 @@ fn check_accepts_the_builtin_programs() {
 
 #[test]
 fn check_reports_errors_at_the_users_line_and_column() {
-    let out = shadelab(&[
-        "shader",
-        "check",
-        "crates/glsl/tests/broken/unknown-variable.vert",
-        "crates/glsl/tests/broken/unknown-variable.frag",
-    ]);
+    let out = shadelab(&CHECK_UNKNOWN_VARIABLE);
     assert!(!out.status.success());
     let stderr = text(&out.stderr);
     assert!(stderr.contains("unknown-variable.frag:6:53: unknown variable `vColour`"), "{stderr}");
@@ -68,19 +68,13 @@ fn check_hints_at_a_pair_given_the_wrong_way_round() {
     let stderr = text(&out.stderr);
     assert!(stderr.contains("hint: the vertex shader comes first: shaders/phong.vert shaders/phong.frag"), "{stderr}");
     // A pair in the right order that fails gets no such hint.
-    let out = shadelab(&[
-        "shader",
-        "check",
-        "crates/glsl/tests/broken/unknown-variable.vert",
-        "crates/glsl/tests/broken/unknown-variable.frag",
-    ]);
+    let out = shadelab(&CHECK_UNKNOWN_VARIABLE);
     assert!(!text(&out.stderr).contains("hint:"), "{}", text(&out.stderr));
 }
 
 #[test]
 fn check_of_a_scene_refuses_program_values_the_shaders_cannot_take() {
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("shader-check-values");
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch!("cli-shader", "check-values");
     std::fs::write(dir.join("s.vert"), "#version 120\nvoid main() { gl_Position = ftransform(); }\n").unwrap();
     std::fs::write(dir.join("s.frag"), "#version 120\nuniform float uF;\nvoid main() { gl_FragColor = vec4(uF); }\n")
         .unwrap();
@@ -112,8 +106,8 @@ fn check_reports_a_missing_file() {
 
 #[test]
 fn export_writes_wgsl_for_both_stages() {
-    let dir = std::env::temp_dir().join(format!("shadelab-shader-export-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    // A folder that does not exist yet: export makes it.
+    let dir = scratch!("cli-shader", "export").join("wgsl");
     let out = shadelab(&[
         "shader",
         "export",

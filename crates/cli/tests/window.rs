@@ -49,7 +49,7 @@ fn the_viewer_shows_the_lit_teapot_in_a_window_and_exits() {
         .spawn()
         .expect("Xvfb starts");
     std::thread::sleep(Duration::from_millis(800));
-    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let workspace = shadelab_testkit::workspace();
     let mut viewer = Command::new(env!("CARGO_BIN_EXE_shadelab"))
         .args(["view", "examples/phong-teapot.glib", "--exit-after-frames", "400"])
         .current_dir(&workspace)

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{assert_well_formed, winding_disagreements};
+use common::{assert_well_formed, for_each_face_normal, winding_disagreements};
 use shadelab_geometry::{Mesh, Surface, Vec2, Vec3, limits, teapot};
 
 const GRANULARITIES: [u32; 4] = [1, 2, 5, 16];
@@ -115,20 +115,13 @@ fn winding_agrees_with_the_surface() {
     for n in GRANULARITIES {
         let m = teapot(n, true);
         let s = m.surface.unwrap();
-        let mut degenerate = 0;
-        for [a, b, c] in m.triangles() {
-            let p = |i: u32| m.positions[i as usize];
-            let g = (p(b) - p(a)).cross(p(c) - p(a));
-            if g.length_squared() < 1e-20 {
-                degenerate += 1;
-                continue;
-            }
+        let degenerate = for_each_face_normal(&m, |[a, b, c], g| {
             // The exact normal at the triangle's parametric centre.
             let uv = [a, b, c].map(|i| m.tex_coords[i as usize]);
             let centre = (uv[0] + uv[1] + uv[2]) / 3.0;
-            let exact = s.normal_at(p(a), centre, m.patches[a as usize]);
-            assert!(g.normalize().dot(exact) > 0.4, "N = {n}: triangle {a} {b} {c}");
-        }
+            let exact = s.normal_at(m.positions[a as usize], centre, m.patches[a as usize]);
+            assert!(g.dot(exact) > 0.4, "N = {n}: triangle {a} {b} {c}");
+        });
         // Degenerate triangles: one per quad along the apex and the bottom
         // centre; at N = 1 also the spout's lip, whose four corners are
         // collinear.

@@ -42,7 +42,7 @@ fn check(name: &str, scene: &Scene, renderer: &mut shadelab_gpu::Renderer, failu
     };
     let background = shadelab_raster::to_rgba8(scene.background);
     let (a, diff) = common::compare(&cpu, &gpu, THRESHOLD, background);
-    let dir = common::write_images(name, &(&cpu).into(), &gpu, &diff);
+    let dir = common::write_images(name, &cpu, &gpu, &diff);
     let line = format!(
         "{name:34} {}x{}: {:6} compared, {:4} beyond {THRESHOLD}/255 ({:.3}%), max {:3}, coverage mismatch {}; {:5} edge, {:4} beyond",
         size.x,
@@ -66,7 +66,7 @@ fn every_example_agrees_with_the_cpu_renderer() {
     let Some(mut renderer) = common::renderer("every_example_agrees_with_the_cpu_renderer") else { return };
     eprintln!("adapter: {}", renderer.adapter());
     let mut failures = Vec::new();
-    let examples = common::examples();
+    let examples = shadelab_testkit::examples();
     assert!(examples.len() >= 14, "examples are missing: {examples:?}");
     for path in examples {
         let scene = Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
@@ -113,7 +113,7 @@ fn every_builtin_program_agrees_with_the_cpu_renderer() {
     let mut failures = Vec::new();
     for builtin in shadelab_glsl::BUILTINS {
         let text = builtin_scene(builtin);
-        let path = common::workspace().join(format!("examples/builtin-{builtin}.glib"));
+        let path = shadelab_testkit::workspace().join(format!("examples/builtin-{builtin}.glib"));
         let scene = Scene::from_source(&Source::new(path, text.as_str()), &Overrides::new())
             .unwrap_or_else(|e| panic!("{builtin}: {}", e.render()));
         check(&format!("builtin-{builtin}"), &scene, &mut renderer, &mut failures);
@@ -152,7 +152,7 @@ fn corner_cases_agree_with_the_cpu_renderer() {
     let mut failures = Vec::new();
     for (name, body) in scenes {
         let text = format!("##OpenGL GLIB\nWindowSize 200 200\nBackground .1 .1 .12\n{body}\n");
-        let path = common::workspace().join(format!("examples/{name}.glib"));
+        let path = shadelab_testkit::workspace().join(format!("examples/{name}.glib"));
         let scene = Scene::from_source(&Source::new(path, text.as_str()), &Overrides::new())
             .unwrap_or_else(|e| panic!("{name}: {}", e.render()));
         check(name, &scene, &mut renderer, &mut failures);
@@ -186,7 +186,7 @@ fn textured_and_two_pass_scenes_agree_with_the_cpu_renderer() {
              Builtin flat\nProgram Screen  uTexUnit 5\nRotate 35 0 1 0\nQuadXY 0 1.3 8 8",
         ),
     ];
-    let data = common::workspace().join("crates/gpu/tests/data/textures");
+    let data = shadelab_testkit::workspace().join("crates/gpu/tests/data/textures");
     let mut failures = Vec::new();
     for (name, body) in scenes {
         let text = format!("##OpenGL GLIB\nWindowSize 240 200\nBackground .1 .1 .12\n{lights}{body}\n");

@@ -18,8 +18,7 @@ const FTRANSFORM: &str = "#version 120\nvoid main() { gl_Position = ftransform()
 
 /// A folder for test `name` holding `s.vert` and `s.frag`.
 fn shaders(name: &str, vertex: &str, fragment: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("compat").join(name);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = shadelab_testkit::scratch!("compat", name);
     std::fs::write(dir.join("s.vert"), vertex).unwrap();
     std::fs::write(dir.join("s.frag"), fragment).unwrap();
     dir

@@ -11,35 +11,35 @@ use std::collections::HashSet;
 use std::path::PathBuf;
 
 use glam::UVec2;
-use shadelab_gpu::{Image, Renderer};
-use shadelab_raster::RenderOptions;
+use shadelab_gpu::Renderer;
+use shadelab_raster::{RenderOptions, Target};
 use shadelab_scene::{Overrides, Scene};
 
 const SIZE: u32 = 160;
 
 fn course() -> PathBuf {
-    common::workspace().join("examples/course")
+    shadelab_testkit::workspace().join("examples/course")
 }
 
-fn render(renderer: &mut Renderer, name: &str, set: &[&str]) -> Image {
+fn render(renderer: &mut Renderer, name: &str, set: &[&str]) -> Target {
     let scene =
         Scene::load(course().join(name), &Overrides::parse(set).unwrap()).unwrap_or_else(|e| panic!("{}", e.render()));
     let options = RenderOptions { size: Some(UVec2::splat(SIZE)), samples: 1 };
     renderer.render(&scene, &options).unwrap_or_else(|e| panic!("{name} {set:?}: {e}"))
 }
 
-fn pixels(image: &Image) -> impl Iterator<Item = [u8; 4]> + '_ {
+fn pixels(image: &Target) -> impl Iterator<Item = [u8; 4]> + '_ {
     (0..image.height()).flat_map(move |y| (0..image.width()).map(move |x| image.pixel(x, y)))
 }
 
-fn differing(a: &Image, b: &Image) -> usize {
+fn differing(a: &Target, b: &Target) -> usize {
     pixels(a).zip(pixels(b)).filter(|(p, q)| p != q).count()
 }
 
 /// Mean |second difference| `|a − 2b + c|` (summed over r, g, b) along rows,
 /// over runs of three pixels on the object (not the black background), and
 /// how many there are. Smooth shading's gradients cancel; bumps do not.
-fn roughness(image: &Image) -> (f64, usize) {
+fn roughness(image: &Target) -> (f64, usize) {
     let (mut sum, mut count) = (0.0, 0);
     for y in 0..image.height() {
         for x in 1..image.width() - 1 {
@@ -56,7 +56,7 @@ fn roughness(image: &Image) -> (f64, usize) {
 #[test]
 fn every_course_scene_renders_on_the_gpu() {
     let Some(mut renderer) = common::renderer("every_course_scene_renders_on_the_gpu") else { return };
-    let scenes = shadelab_scene::glib_files(course()).unwrap();
+    let scenes = shadelab_testkit::course_examples();
     assert!(scenes.len() >= 5, "{scenes:?}");
     for path in scenes {
         let name = path.file_name().unwrap().to_string_lossy().to_string();
@@ -65,8 +65,7 @@ fn every_course_scene_renders_on_the_gpu() {
         let background = shadelab_raster::to_rgba8(scene.background);
         let drawn = pixels(&image).filter(|p| *p != background).count();
         assert!(drawn > (SIZE * SIZE / 20) as usize, "{name}: only {drawn} pixels drawn");
-        let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("course");
-        std::fs::create_dir_all(&dir).unwrap();
+        let dir = shadelab_testkit::tmp_dir!("course");
         image.write_png(&dir.join(format!("{}.png", path.file_stem().unwrap().to_string_lossy()))).unwrap();
     }
 }
@@ -89,7 +88,7 @@ fn the_noise3_bumped_sphere_is_bumpy() {
 }
 
 /// The centroid and extent (x, y, width, height) of the pixels `keep` picks.
-fn blob(image: &Image, keep: impl Fn([u8; 4]) -> bool) -> (f32, f32, u32, u32, usize) {
+fn blob(image: &Target, keep: impl Fn([u8; 4]) -> bool) -> (f32, f32, u32, u32, usize) {
     let (mut sx, mut sy, mut n) = (0.0, 0.0, 0);
     let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0, 0);
     for y in 0..image.height() {
@@ -137,7 +136,7 @@ fn the_timer_moves_the_stripes_and_loops() {
 }
 
 /// How many horizontally adjacent pairs of object pixels are exactly equal.
-fn equal_neighbours(image: &Image) -> usize {
+fn equal_neighbours(image: &Target) -> usize {
     let mut equal = 0;
     for y in 0..image.height() {
         for x in 1..image.width() {
@@ -165,8 +164,8 @@ fn the_two_pass_scene_post_processes_its_first_pass() {
     let Some(mut renderer) = common::renderer("the_two_pass_scene_post_processes_its_first_pass") else { return };
     let toon = render(&mut renderer, "two-pass-toon.glib", &[]);
     let plain = render(&mut renderer, "two-pass-toon.glib", &["uLevels=256", "uEdge=100"]);
-    let colours = |image: &Image| pixels(image).collect::<HashSet<_>>().len();
-    let black = |image: &Image| pixels(image).filter(|p| p[..3] == [0, 0, 0]).count();
+    let colours = |image: &Target| pixels(image).collect::<HashSet<_>>().len();
+    let black = |image: &Target| pixels(image).filter(|p| p[..3] == [0, 0, 0]).count();
     eprintln!("toon: {} colours, {} black; plain: {} colours", colours(&toon), black(&toon), colours(&plain));
     // The first pass's teapot reaches the window through the texture: orange.
     let teapot = blob(&plain, |p| p[0] > p[1].saturating_add(30) && p[1] > p[2]);

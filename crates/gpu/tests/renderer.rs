@@ -10,7 +10,7 @@ use shadelab_raster::{RenderOptions, render};
 use shadelab_scene::{Overrides, Scene, Source};
 
 fn example(name: &str) -> Scene {
-    let path = common::workspace().join("examples").join(name);
+    let path = shadelab_testkit::workspace().join("examples").join(name);
     Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()))
 }
 
@@ -41,7 +41,7 @@ fn rendering_the_same_scene_twice_builds_no_new_pipeline() {
 #[test]
 fn meshes_no_scene_holds_are_dropped() {
     let Some(mut renderer) = common::renderer("meshes_no_scene_holds_are_dropped") else { return };
-    let path = common::workspace().join("examples/granularity-teapot.glib");
+    let path = shadelab_testkit::workspace().join("examples/granularity-teapot.glib");
     for granularity in [2, 3, 4, 5] {
         let set = Overrides::parse([format!("teapot1.granularity={granularity}")]).unwrap();
         let scene = Scene::load(&path, &set).unwrap();
@@ -61,7 +61,7 @@ fn meshes_no_scene_holds_are_dropped() {
 
 /// The flat teapot with `ProvokingVertex first` prepended or not.
 fn flat_teapot(first: bool) -> Scene {
-    let path = common::workspace().join("examples/flat-teapot.glib");
+    let path = shadelab_testkit::workspace().join("examples/flat-teapot.glib");
     let mut text = std::fs::read_to_string(&path).unwrap();
     if first {
         text = text.replacen("WindowSize", "ProvokingVertex first\nWindowSize", 1);
@@ -148,8 +148,7 @@ QuadXY 0 4
 #[test]
 fn user_glsl_uniforms_convert_by_their_declared_type() {
     let Some(mut renderer) = common::renderer("user_glsl_uniforms_convert_by_their_declared_type") else { return };
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("typed-uniforms");
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = shadelab_testkit::scratch!("gpu-renderer", "typed-uniforms");
     let centre = |scene: &Scene, renderer: &mut Renderer| renderer.render(scene, &small(16)).unwrap().pixel(8, 8);
     let scene = user_scene(&dir, &[]);
     // round(.4·255) = 102, round(.5·255) = 128, round(.25·255) = 64.
@@ -171,8 +170,7 @@ fn user_glsl_uniforms_convert_by_their_declared_type() {
 #[test]
 fn a_uniform_the_shaders_do_not_declare_is_noted() {
     let Some(mut renderer) = common::renderer("a_uniform_the_shaders_do_not_declare_is_noted") else { return };
-    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("undeclared-uniforms");
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = shadelab_testkit::scratch!("gpu-renderer", "undeclared-uniforms");
     user_scene(&dir, &[]);
     let glib = std::fs::read_to_string(dir.join("typed.glib")).unwrap().replace("uK <0. .5 1.>", "uKk .5  uQ 1");
     std::fs::write(dir.join("typed.glib"), glib).unwrap();
@@ -199,6 +197,20 @@ fn errors_are_clear() {
     assert!(text.contains("no adapter matches `no such adapter anywhere`") && text.contains("0: "), "{text}");
     let error = Renderer::new(&AdapterChoice::Index(99)).unwrap_err();
     assert!(matches!(error, GpuError::AdapterNotFound { .. }), "{error}");
+}
+
+#[test]
+fn a_scene_prepared_for_another_size_is_refused_until_prepared_again() {
+    let test = "a_scene_prepared_for_another_size_is_refused_until_prepared_again";
+    let Some(mut renderer) = common::renderer(test) else { return };
+    let scene = example("flat-teapot.glib");
+    let stale = renderer.prepare(&scene, &small(16)).unwrap();
+    let current = renderer.prepare(&scene, &small(24)).unwrap();
+    // Drawing and reading name the same condition.
+    assert!(matches!(renderer.frame(&stale, false), Err(GpuError::StaleSize)));
+    assert!(matches!(renderer.read(&stale), Err(GpuError::StaleSize)));
+    renderer.frame(&current, false).unwrap();
+    assert_eq!(renderer.read(&current).unwrap().width(), 24);
 }
 
 #[test]

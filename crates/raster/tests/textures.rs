@@ -22,8 +22,7 @@ fn quadrant_texels() -> Vec<u8> {
 /// not meet another's reads) with `q.png`, `q.bmp` (24-bit) and `v.tex`, a
 /// raw 2×2×2 texture whose texel (x, y, z) is `(40x + 1, 40y + 2, 40z + 3, 255)`.
 fn data(test: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("raster-textures").join(test);
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = shadelab_testkit::scratch!("raster-textures", test);
     for name in ["q.png", "q.bmp"] {
         image::save_buffer(dir.join(name), &quadrant_texels(), 4, 4, image::ColorType::Rgb8).unwrap();
     }

@@ -7,10 +7,7 @@ use std::path::PathBuf;
 use shadelab_raster::{write_atomic, write_png_atomic};
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("raster-write").join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    shadelab_testkit::scratch!("raster-write", name)
 }
 
 #[test]

@@ -302,7 +302,7 @@ fn course_style_files_parse_and_keep_spans() {
 
 #[test]
 fn every_example_in_the_language_reference_parses() {
-    let doc = std::fs::read_to_string(format!("{}/../../docs/glib.md", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let doc = std::fs::read_to_string(shadelab_testkit::workspace().join("docs/glib.md")).unwrap();
     let mut examples = 0;
     for block in doc.split("```glib\n").skip(1) {
         let code = block.split("```").next().unwrap();

@@ -19,11 +19,9 @@ pub fn assert_well_formed(name: &str, mesh: &Mesh) {
     }
 }
 
-/// The share of non-degenerate triangles whose geometric normal (from the
-/// winding) disagrees with one of its vertex normals, and how many
-/// triangles were degenerate.
-pub fn winding_disagreements(mesh: &Mesh) -> (usize, usize) {
-    let mut bad = 0;
+/// Calls `each` with every non-degenerate triangle and its unit geometric
+/// normal (from the winding); returns how many triangles were degenerate.
+pub fn for_each_face_normal(mesh: &Mesh, mut each: impl FnMut([u32; 3], Vec3)) -> usize {
     let mut degenerate = 0;
     for [a, b, c] in mesh.triangles() {
         let p = |i: u32| mesh.positions[i as usize];
@@ -32,11 +30,21 @@ pub fn winding_disagreements(mesh: &Mesh) -> (usize, usize) {
             degenerate += 1;
             continue;
         }
-        let g = g.normalize();
-        if [a, b, c].iter().any(|&i| g.dot(mesh.normals[i as usize]) <= 0.0) {
+        each([a, b, c], g.normalize());
+    }
+    degenerate
+}
+
+/// The share of non-degenerate triangles whose geometric normal (from the
+/// winding) disagrees with one of its vertex normals, and how many
+/// triangles were degenerate.
+pub fn winding_disagreements(mesh: &Mesh) -> (usize, usize) {
+    let mut bad = 0;
+    let degenerate = for_each_face_normal(mesh, |corners, g| {
+        if corners.iter().any(|&i| g.dot(mesh.normals[i as usize]) <= 0.0) {
             bad += 1;
         }
-    }
+    });
     (bad, degenerate)
 }
 

@@ -4,11 +4,11 @@
 
 #![allow(dead_code)]
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::{Mutex, MutexGuard, OnceLock};
 
 use glam::UVec2;
-use shadelab_gpu::{Image, Renderer};
+use shadelab_gpu::Renderer;
 use shadelab_raster::Target;
 use shadelab_scene::Scene;
 
@@ -28,20 +28,9 @@ pub fn renderer(test: &str) -> Option<MutexGuard<'static, Renderer>> {
     }
 }
 
-/// The repository root.
-pub fn workspace() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// Every `examples/*.glib`, sorted.
-pub fn examples() -> Vec<PathBuf> {
-    shadelab_scene::glib_files(workspace().join("examples")).expect("examples/ exists")
-}
-
 /// The scene's window size scaled so its long side is [`LONG_SIDE`].
 pub fn test_size(scene: &Scene) -> UVec2 {
-    let w = scene.window_size.as_vec2();
-    (w * (LONG_SIDE as f32 / w.max_element())).round().as_uvec2().max(UVec2::ONE)
+    shadelab_testkit::fit_long_side(scene.window_size, LONG_SIDE)
 }
 
 /// How far apart two renders are.
@@ -83,7 +72,7 @@ fn delta(a: [u8; 4], b: [u8; 4]) -> u8 {
 /// spot edges: there one pixel's shift is a large difference that says
 /// nothing about the shading). Of the rest, a pixel is bad when a channel
 /// differs by more than `threshold`.
-pub fn compare(cpu: &Target, gpu: &Image, threshold: u8, background: [u8; 4]) -> (Agreement, Image) {
+pub fn compare(cpu: &Target, gpu: &Target, threshold: u8, background: [u8; 4]) -> (Agreement, Target) {
     assert_eq!((cpu.width(), cpu.height()), (gpu.width(), gpu.height()));
     let (w, h) = (cpu.width() as i32, cpu.height() as i32);
     let covered = |x: i32, y: i32| cpu.depth(x as u32, y as u32) < 1.0;
@@ -129,14 +118,13 @@ pub fn compare(cpu: &Target, gpu: &Image, threshold: u8, background: [u8; 4]) ->
             }
         }
     }
-    (agreement, Image::from_rgba8(w as u32, h as u32, diff))
+    (agreement, Target::from_rgba8(w as u32, h as u32, diff))
 }
 
 /// Writes `cpu`, `gpu` and `diff` PNGs under the test's temporary folder;
 /// returns the folder.
-pub fn write_images(name: &str, cpu: &Image, gpu: &Image, diff: &Image) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("agreement");
-    std::fs::create_dir_all(&dir).unwrap();
+pub fn write_images(name: &str, cpu: &Target, gpu: &Target, diff: &Target) -> PathBuf {
+    let dir = shadelab_testkit::tmp_dir!("agreement");
     cpu.write_png(&dir.join(format!("{name}.cpu.png"))).unwrap();
     gpu.write_png(&dir.join(format!("{name}.gpu.png"))).unwrap();
     diff.write_png(&dir.join(format!("{name}.diff.png"))).unwrap();

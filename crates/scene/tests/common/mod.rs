@@ -4,21 +4,13 @@
 #![allow(dead_code)]
 
 use std::fs;
-use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::path::PathBuf;
 
 use shadelab_scene::{Error, Overrides, Scene, Source};
 
-static NEXT: AtomicUsize = AtomicUsize::new(0);
-
 /// A fresh, empty scratch folder under Cargo's test temp dir.
 pub fn scratch(name: &str) -> PathBuf {
-    let n = NEXT.fetch_add(1, Ordering::Relaxed);
-    let dir =
-        Path::new(env!("CARGO_TARGET_TMPDIR")).join("scene-tests").join(format!("{name}-{}-{n}", std::process::id()));
-    let _ = fs::remove_dir_all(&dir);
-    fs::create_dir_all(&dir).unwrap();
-    dir
+    shadelab_testkit::scratch!("scene-tests", name)
 }
 
 /// A scratch folder holding `light.vert`, `light.frag`, `ovals.vert`,
