@@ -99,17 +99,7 @@ pub fn hair(params: &HairParams) -> Mesh {
         if params.cap_angle_degrees.is_nan() { 0.0 } else { params.cap_angle_degrees.clamp(0.0, 180.0).to_radians() };
     let cos_cap = cap.cos();
 
-    let vertices = count * 2 * (segments + 1);
-    let mut mesh = Mesh {
-        positions: Vec::with_capacity(vertices),
-        normals: Vec::with_capacity(vertices),
-        tangents: Some(Vec::with_capacity(vertices)),
-        tex_coords: Vec::with_capacity(vertices),
-        colors: None,
-        indices: Vec::with_capacity(count * segments * 6),
-        surface: None,
-        patches: Vec::new(),
-    };
+    let mut mesh = Mesh::with_capacity(count * 2 * (segments + 1), count * segments * 2);
     let mut rng = SplitMix64(params.seed);
     let mut points = Vec::with_capacity(segments + 1);
     let mut directions = Vec::with_capacity(segments + 1);
@@ -185,7 +175,6 @@ impl Strand {
 fn ribbon(mesh: &mut Mesh, points: &[Vec3], directions: &[Vec3], width: f32) {
     let last = points.len() - 1;
     let base = mesh.positions.len() as u32;
-    let tangents = mesh.tangents.as_mut().expect("hair meshes have tangents");
     for (k, &p) in points.iter().enumerate() {
         let (before, after) = (points[k.saturating_sub(1)], points[(k + 1).min(last)]);
         let t = (after - before).normalize_or(directions[k]);
@@ -195,18 +184,12 @@ fn ribbon(mesh: &mut Mesh, points: &[Vec3], directions: &[Vec3], width: f32) {
         let s = k as f32 / last as f32;
         let half = 0.5 * width * (1.0 - (1.0 - TIP_WIDTH) * s);
         for (across, offset) in [(0.0, -half), (1.0, half)] {
-            mesh.positions.push(p + side * offset);
-            mesh.normals.push(n);
-            tangents.push(t);
-            mesh.tex_coords.push(Vec2::new(across, s));
+            mesh.push_vertex(p + side * offset, n, t, Vec2::new(across, s));
         }
     }
-    for k in 0..last as u32 {
-        // Left/right at k and k + 1; across × along = side × T = N.
-        let (l0, r0) = (base + 2 * k, base + 2 * k + 1);
-        let (l1, r1) = (l0 + 2, r0 + 2);
-        mesh.indices.extend_from_slice(&[l0, r0, r1, l0, r1, l1]);
-    }
+    // A grid one quad wide: left and right at k, then at k + 1, wound
+    // counter-clockwise around across × along = side × T = N.
+    mesh.push_grid(base, 1, last as u32);
 }
 
 /// Sebastiano Vigna's splitmix64: tiny, fast, and the same everywhere.

@@ -1,11 +1,14 @@
-//! [`Mesh`], the indexed triangle list every generator returns, and its
-//! bounding box [`Aabb`].
+//! [`Mesh`], the indexed triangle list every generator returns, its
+//! bounding box [`Aabb`], and what the generators build meshes with: an
+//! empty mesh of the right capacity ([`Mesh::with_capacity`]), a vertex at a
+//! time, the triangles of a grid of quads, and the points of a circle.
 //!
 //! A mesh is a struct of arrays (one entry per vertex in each) rather than an
 //! array of vertex structs: renderers upload the arrays as separate vertex
 //! attributes (`aVertex`, `aNormal`, `aTexCoord0`, `aTangent`, `aColor`), and
 //! optional attributes cost nothing when absent.
 
+use std::f64::consts::TAU;
 use std::io::{self, Write};
 
 use glam::{Vec2, Vec3, Vec4};
@@ -81,6 +84,44 @@ const UNIT_TOLERANCE: f32 = 1e-3;
 const OBJ_CHUNK: usize = 1 << 16;
 
 impl Mesh {
+    /// An empty mesh with room for `vertices` vertices and `triangles`
+    /// triangles, as the generators start one: with tangents (empty), no
+    /// colours, no surface and no patch numbers.
+    pub fn with_capacity(vertices: usize, triangles: usize) -> Mesh {
+        Mesh {
+            positions: Vec::with_capacity(vertices),
+            normals: Vec::with_capacity(vertices),
+            tangents: Some(Vec::with_capacity(vertices)),
+            tex_coords: Vec::with_capacity(vertices),
+            colors: None,
+            indices: Vec::with_capacity(3 * triangles),
+            surface: None,
+            patches: Vec::new(),
+        }
+    }
+
+    /// Appends one vertex and returns its index; a mesh without tangents
+    /// drops `tangent`.
+    pub(crate) fn push_vertex(&mut self, position: Vec3, normal: Vec3, tangent: Vec3, uv: Vec2) -> u32 {
+        let index = self.positions.len() as u32;
+        self.positions.push(position);
+        self.normals.push(normal);
+        if let Some(t) = self.tangents.as_mut() {
+            t.push(tangent);
+        }
+        self.tex_coords.push(uv);
+        index
+    }
+
+    /// Appends the triangles of the `nx` × `ny` quads of [`grid_quads`],
+    /// each quad [a, b, c, d] as (a, b, c) and (a, c, d): counter-clockwise
+    /// around s × t, where s runs along a row and t from row to row.
+    pub(crate) fn push_grid(&mut self, base: u32, nx: u32, ny: u32) {
+        for (_, [a, b, c, d]) in grid_quads(base, nx, ny) {
+            self.indices.extend_from_slice(&[a, b, c, a, c, d]);
+        }
+    }
+
     /// Number of vertices.
     pub fn vertex_count(&self) -> usize {
         self.positions.len()
@@ -222,6 +263,36 @@ fn flush(buf: &mut String, w: &mut impl Write, force: bool) -> io::Result<()> {
         buf.clear();
     }
     Ok(())
+}
+
+/// The quads of a grid whose (nx + 1)(ny + 1) vertices start at index
+/// `base`, row after row of nx + 1: for each, row by row, its row j and its
+/// corners [a, b, c, d], a at column i of row j, b at column i + 1, c at
+/// column i + 1 of row j + 1 and d at column i of row j + 1.
+pub(crate) fn grid_quads(base: u32, nx: u32, ny: u32) -> impl Iterator<Item = (u32, [u32; 4])> {
+    let row = nx + 1;
+    (0..ny).flat_map(move |j| {
+        (0..nx).map(move |i| {
+            let a = base + j * row + i;
+            (j, [a, a + 1, a + row + 1, a + row])
+        })
+    })
+}
+
+/// (sin θ, cos θ) for θ = `angle(k)`, k = 0..=n, computed in `f64`; entry n
+/// is a copy of entry 0, so a ring of vertices closes without a crack.
+pub(crate) fn ring(n: u32, angle: impl Fn(u32) -> f64) -> Vec<(f32, f32)> {
+    (0..=n).map(|k| sin_cos(angle(if k == n { 0 } else { k }))).collect()
+}
+
+/// [`ring`] for θ = 2πk/n: n steps around a full turn from θ = 0.
+pub(crate) fn circle(n: u32) -> Vec<(f32, f32)> {
+    ring(n, |k| TAU * f64::from(k) / f64::from(n))
+}
+
+/// (sin a, cos a), computed in `f64` and rounded to `f32`.
+pub(crate) fn sin_cos(a: f64) -> (f32, f32) {
+    (a.sin() as f32, a.cos() as f32)
 }
 
 fn is_unit(v: Vec3) -> bool {

@@ -10,7 +10,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::limits::{MAX_SEGMENTS, MIN_SLICES};
-use crate::mesh::Mesh;
+use crate::mesh::{Mesh, circle, sin_cos};
 use crate::surface::Surface;
 
 /// The plane a [`quad`] lies in.
@@ -35,32 +35,6 @@ impl QuadPlane {
     }
 }
 
-/// An empty mesh with room for `vertices` vertices and `triangles` triangles.
-fn with_capacity(vertices: usize, triangles: usize, surface: Surface) -> Mesh {
-    Mesh {
-        positions: Vec::with_capacity(vertices),
-        normals: Vec::with_capacity(vertices),
-        tangents: Some(Vec::with_capacity(vertices)),
-        tex_coords: Vec::with_capacity(vertices),
-        colors: None,
-        indices: Vec::with_capacity(3 * triangles),
-        surface: Some(surface),
-        patches: Vec::new(),
-    }
-}
-
-/// Appends one vertex (the mesh's tangents must be present).
-fn push(mesh: &mut Mesh, position: Vec3, normal: Vec3, tangent: Vec3, uv: Vec2) -> u32 {
-    let index = mesh.positions.len() as u32;
-    mesh.positions.push(position);
-    mesh.normals.push(normal);
-    if let Some(t) = mesh.tangents.as_mut() {
-        t.push(tangent);
-    }
-    mesh.tex_coords.push(uv);
-    index
-}
-
 /// Appends an (nx + 1) × (ny + 1) grid spanning `origin + a s + b t` for
 /// a ∈ [0, `extent_s`], b ∈ [0, `extent_t`], with texture coordinates 0–1,
 /// wound counter-clockwise around `s × t`.
@@ -71,17 +45,10 @@ fn grid(mesh: &mut Mesh, origin: Vec3, s: Vec3, t: Vec3, extent: Vec2, nx: u32, 
         for i in 0..=nx {
             let uv = Vec2::new(i as f32 / nx as f32, j as f32 / ny as f32);
             let p = origin + s * (uv.x * extent.x) + t * (uv.y * extent.y);
-            push(mesh, p, normal, s, uv);
+            mesh.push_vertex(p, normal, s, uv);
         }
     }
-    let row = nx + 1;
-    for j in 0..ny {
-        for i in 0..nx {
-            let a = base + j * row + i;
-            let (b, c, d) = (a + 1, a + row + 1, a + row);
-            mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
-        }
-    }
+    mesh.push_grid(base, nx, ny);
 }
 
 /// A box `size_x` × `size_y` × `size_z` centred at the origin, with flat
@@ -90,7 +57,7 @@ fn grid(mesh: &mut Mesh, origin: Vec3, s: Vec3, t: Vec3, extent: Vec2, nx: u32, 
 /// [`Surface::Cuboid`].
 pub fn cube(size_x: f32, size_y: f32, size_z: f32) -> Mesh {
     let half = Vec3::new(size_x, size_y, size_z).abs() * 0.5;
-    let mut mesh = with_capacity(24, 12, Surface::Cuboid { half_extents: half });
+    let mut mesh = Mesh { surface: Some(Surface::Cuboid { half_extents: half }), ..Mesh::with_capacity(24, 12) };
     // (normal, s, t) per face, s × t = normal; each face as seen from outside.
     let faces = [
         (Vec3::X, Vec3::NEG_Z, Vec3::Y),
@@ -120,21 +87,23 @@ pub fn quad(plane: QuadPlane, offset: f32, half_size: f32, nx: u32, ny: u32) -> 
     let ny = ny.clamp(1, MAX_SEGMENTS);
     let (normal, s, t) = plane.frame();
     let vertices = (nx as usize + 1) * (ny as usize + 1);
-    let mut mesh = with_capacity(vertices, 2 * nx as usize * ny as usize, Surface::Plane { normal });
+    let triangles = 2 * nx as usize * ny as usize;
+    let mut mesh = Mesh { surface: Some(Surface::Plane { normal }), ..Mesh::with_capacity(vertices, triangles) };
     let origin = normal * offset - (s + t) * half;
     grid(&mut mesh, origin, s, t, Vec2::splat(2.0 * half), nx, ny);
     mesh
 }
 
-/// (sin θ, cos θ) for θ = 2πk/n, k = 0..=n, the last a copy of the first.
-fn circle(n: u32) -> Vec<(f32, f32)> {
-    (0..=n)
-        .map(|k| {
-            let k = if k == n { 0 } else { k };
-            let a = std::f64::consts::TAU * f64::from(k) / f64::from(n);
-            (a.sin() as f32, a.cos() as f32)
-        })
-        .collect()
+/// Appends a ring of a round side's vertices at height `z`: at each
+/// (sin θ, cos θ) of `ring` the point at `radius` from the Z axis, with
+/// normal `normal(sin θ, cos θ)`, the tangent around the axis and texture
+/// coordinates (θ / 2π, `t`).
+fn side_ring(mesh: &mut Mesh, radius: f32, z: f32, ring: &[(f32, f32)], t: f32, normal: impl Fn(f32, f32) -> Vec3) {
+    let slices = ring.len() - 1;
+    for (i, &(sin, cos)) in ring.iter().enumerate() {
+        let uv = Vec2::new(i as f32 / slices as f32, t);
+        mesh.push_vertex(Vec3::new(radius * cos, radius * sin, z), normal(sin, cos), Vec3::new(-sin, cos, 0.0), uv);
+    }
 }
 
 /// Appends a disk of `radius` at height `z` facing +Z (`up`) or −Z, as a fan
@@ -143,11 +112,11 @@ fn circle(n: u32) -> Vec<(f32, f32)> {
 /// square) and tangents along +X.
 fn fan(mesh: &mut Mesh, radius: f32, z: f32, ring: &[(f32, f32)], up: bool) {
     let normal = if up { Vec3::Z } else { Vec3::NEG_Z };
-    let centre = push(mesh, Vec3::new(0.0, 0.0, z), normal, Vec3::X, Vec2::splat(0.5));
+    let centre = mesh.push_vertex(Vec3::new(0.0, 0.0, z), normal, Vec3::X, Vec2::splat(0.5));
     let slices = ring.len() - 1;
     for &(sin, cos) in &ring[..slices] {
         let uv = Vec2::new(0.5 + 0.5 * cos, 0.5 + 0.5 * sin);
-        push(mesh, Vec3::new(radius * cos, radius * sin, z), normal, Vec3::X, uv);
+        mesh.push_vertex(Vec3::new(radius * cos, radius * sin, z), normal, Vec3::X, uv);
     }
     for i in 0..slices as u32 {
         let a = centre + 1 + i;
@@ -166,7 +135,8 @@ fn fan(mesh: &mut Mesh, radius: f32, z: f32, ring: &[(f32, f32)], up: bool) {
 /// [`Surface::Plane`].
 pub fn disk(radius: f32, slices: u32) -> Mesh {
     let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
-    let mut mesh = with_capacity(slices as usize + 1, slices as usize, Surface::Plane { normal: Vec3::Z });
+    let plane = Surface::Plane { normal: Vec3::Z };
+    let mut mesh = Mesh { surface: Some(plane), ..Mesh::with_capacity(slices as usize + 1, slices as usize) };
     fan(&mut mesh, radius.abs(), 0.0, &circle(slices), true);
     mesh
 }
@@ -180,18 +150,14 @@ pub fn disk(radius: f32, slices: u32) -> Mesh {
 /// `None`.
 pub fn triangles(corners: &[Vec3]) -> Mesh {
     let count = corners.len() / 3;
-    let mut mesh = Mesh { surface: None, ..with_capacity(3 * count, count, Surface::Plane { normal: Vec3::Z }) };
-    for (i, corner) in corners.chunks_exact(3).enumerate() {
+    let mut mesh = Mesh::with_capacity(3 * count, count);
+    for corner in corners.chunks_exact(3) {
         let (a, b, c) = (corner[0], corner[1], corner[2]);
         let normal = (b - a).cross(c - a).try_normalize().unwrap_or(Vec3::Z);
         let edge = (b - a).reject_from_normalized(normal);
         let tangent = edge.try_normalize().unwrap_or_else(|| normal.any_orthonormal_vector());
-        mesh.positions.extend([a, b, c]);
-        mesh.normals.extend([normal; 3]);
-        mesh.tangents.as_mut().expect("with_capacity makes tangents").extend([tangent; 3]);
-        mesh.tex_coords.extend([Vec2::ZERO; 3]);
-        let first = 3 * i as u32;
-        mesh.indices.extend([first, first + 1, first + 2]);
+        let vertices = [a, b, c].map(|p| mesh.push_vertex(p, normal, tangent, Vec2::ZERO));
+        mesh.indices.extend(vertices);
     }
     mesh
 }
@@ -209,24 +175,14 @@ pub fn cylinder(radius: f32, length: f32, slices: u32) -> Mesh {
     let (radius, length) = (radius.abs(), length.abs());
     let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
     let ring = circle(slices);
-    let mut mesh = with_capacity(4 * slices as usize + 4, 4 * slices as usize, Surface::Cylinder { radius, length });
-    for (v, z) in [(0.0, 0.0), (1.0, length)] {
-        for (i, &(sin, cos)) in ring.iter().enumerate() {
-            push(
-                &mut mesh,
-                Vec3::new(radius * cos, radius * sin, z),
-                Vec3::new(cos, sin, 0.0),
-                Vec3::new(-sin, cos, 0.0),
-                Vec2::new(i as f32 / slices as f32, v),
-            );
-        }
+    let surface = Surface::Cylinder { radius, length };
+    let mut mesh = Mesh { surface: Some(surface), ..Mesh::with_capacity(4 * slices as usize + 4, 4 * slices as usize) };
+    for (t, z) in [(0.0, 0.0), (1.0, length)] {
+        side_ring(&mut mesh, radius, z, &ring, t, |sin, cos| Vec3::new(cos, sin, 0.0));
     }
-    let row = slices + 1;
-    for i in 0..slices {
-        // ∂P/∂θ × ∂P/∂z points outward: (a, b, c) is counter-clockwise.
-        let (a, b, c, d) = (i, i + 1, i + 1 + row, i + row);
-        mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
-    }
+    // ∂P/∂θ × ∂P/∂z points outward: the side's row of quads is wound
+    // counter-clockwise seen from outside.
+    mesh.push_grid(0, slices, 1);
     fan(&mut mesh, radius, 0.0, &ring, false);
     fan(&mut mesh, radius, length, &ring, true);
     mesh
@@ -246,24 +202,15 @@ pub fn cone(radius: f32, height: f32, slices: u32) -> Mesh {
     let (radius, height) = (radius.abs(), height.abs());
     let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
     let ring = circle(slices);
-    let mut mesh = with_capacity(3 * slices as usize + 2, 2 * slices as usize, Surface::Cone { radius, height });
+    let surface = Surface::Cone { radius, height };
+    let mut mesh = Mesh { surface: Some(surface), ..Mesh::with_capacity(3 * slices as usize + 2, 2 * slices as usize) };
     let side_normal =
         |sin: f32, cos: f32| Vec3::new(height * cos, height * sin, radius).normalize_or(Vec3::new(cos, sin, 0.0));
-    for (i, &(sin, cos)) in ring.iter().enumerate() {
-        push(
-            &mut mesh,
-            Vec3::new(radius * cos, radius * sin, 0.0),
-            side_normal(sin, cos),
-            Vec3::new(-sin, cos, 0.0),
-            Vec2::new(i as f32 / slices as f32, 0.0),
-        );
-    }
+    side_ring(&mut mesh, radius, 0.0, &ring, 0.0, side_normal);
     let apex = mesh.positions.len() as u32;
     for i in 0..slices {
-        let a = std::f64::consts::TAU * (f64::from(i) + 0.5) / f64::from(slices);
-        let (sin, cos) = (a.sin() as f32, a.cos() as f32);
-        push(
-            &mut mesh,
+        let (sin, cos) = sin_cos(std::f64::consts::TAU * (f64::from(i) + 0.5) / f64::from(slices));
+        mesh.push_vertex(
             Vec3::new(0.0, 0.0, height),
             side_normal(sin, cos),
             Vec3::new(-sin, cos, 0.0),

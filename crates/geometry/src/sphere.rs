@@ -14,7 +14,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::limits::{MAX_SEGMENTS, MIN_SLICES, MIN_STACKS};
-use crate::mesh::Mesh;
+use crate::mesh::{Mesh, grid_quads, ring, sin_cos};
 use crate::surface::Surface;
 
 /// Which unit tangent field a [`sphere`] carries in [`Mesh::tangents`].
@@ -47,61 +47,38 @@ pub fn sphere(radius: f32, slices: u32, stacks: u32, tangent: SphereTangent) -> 
     let rows = stacks as usize + 1;
 
     // (sin λ, cos λ) per column, the seam column copying the first.
-    let longitude: Vec<(f32, f32)> = (0..columns)
-        .map(|i| {
-            let i = if i == slices as usize { 0 } else { i };
-            let l = std::f64::consts::PI * (2.0 * i as f64 / f64::from(slices) - 1.0);
-            (l.sin() as f32, l.cos() as f32)
-        })
-        .collect();
+    let longitude = ring(slices, |i| std::f64::consts::PI * (2.0 * f64::from(i) / f64::from(slices) - 1.0));
     // (sin φ, cos φ) per row, exact at the poles.
-    let latitude: Vec<(f32, f32)> = (0..rows)
+    let latitude: Vec<(f32, f32)> = (0..=stacks)
         .map(|j| match j {
             0 => (-1.0, 0.0),
-            j if j == stacks as usize => (1.0, 0.0),
-            j => {
-                let p = std::f64::consts::PI * (j as f64 / f64::from(stacks) - 0.5);
-                (p.sin() as f32, p.cos() as f32)
-            }
+            j if j == stacks => (1.0, 0.0),
+            j => sin_cos(std::f64::consts::PI * (f64::from(j) / f64::from(stacks) - 0.5)),
         })
         .collect();
 
     let count = columns * rows;
-    let mut mesh = Mesh {
-        positions: Vec::with_capacity(count),
-        normals: Vec::with_capacity(count),
-        tangents: Some(Vec::with_capacity(count)),
-        tex_coords: Vec::with_capacity(count),
-        colors: None,
-        indices: Vec::with_capacity(6 * slices as usize * (stacks as usize - 1)),
-        surface: Some(Surface::Sphere { radius }),
-        patches: Vec::new(),
-    };
-    let tangents = mesh.tangents.as_mut().expect("just set");
+    let triangles = 2 * slices as usize * (stacks as usize - 1);
+    let mut mesh = Mesh { surface: Some(Surface::Sphere { radius }), ..Mesh::with_capacity(count, triangles) };
     for (j, &(sin_p, cos_p)) in latitude.iter().enumerate() {
         for (i, &(sin_l, cos_l)) in longitude.iter().enumerate() {
             let normal = Vec3::new(cos_p * sin_l, sin_p, cos_p * cos_l);
-            mesh.positions.push(normal * radius);
-            mesh.normals.push(normal);
-            tangents.push(match tangent {
+            let tangent = match tangent {
                 SphereTangent::AroundAxis => Vec3::new(cos_l, 0.0, -sin_l),
                 SphereTangent::TowardPoles => Vec3::new(-sin_p * sin_l, cos_p, -sin_p * cos_l),
-            });
-            mesh.tex_coords.push(Vec2::new(i as f32 / slices as f32, j as f32 / stacks as f32));
+            };
+            let uv = Vec2::new(i as f32 / slices as f32, j as f32 / stacks as f32);
+            mesh.push_vertex(normal * radius, normal, tangent, uv);
         }
     }
-    let columns = columns as u32;
-    for j in 0..stacks {
-        for i in 0..slices {
-            let a = j * columns + i;
-            let (b, c, d) = (a + 1, a + columns + 1, a + columns);
-            // ∂P/∂λ × ∂P/∂φ points outward, so (a, b, c) runs counter-clockwise.
-            if j != 0 {
-                mesh.indices.extend_from_slice(&[a, b, c]);
-            }
-            if j != stacks - 1 {
-                mesh.indices.extend_from_slice(&[a, c, d]);
-            }
+    // ∂P/∂λ × ∂P/∂φ points outward, so (a, b, c) runs counter-clockwise; each
+    // pole quad keeps only its triangle off the pole.
+    for (j, [a, b, c, d]) in grid_quads(0, slices, stacks) {
+        if j != 0 {
+            mesh.indices.extend_from_slice(&[a, b, c]);
+        }
+        if j != stacks - 1 {
+            mesh.indices.extend_from_slice(&[a, c, d]);
         }
     }
     mesh

@@ -76,17 +76,12 @@ pub fn teapot(granularity: u32, with_bottom: bool) -> Mesh {
     let vertices = count * per_patch;
     let samples: Vec<(f32, Basis)> = (0..=n).map(|k| (k as f32 / n as f32, Basis::sample(k, n))).collect();
 
+    let triangles = 2 * count * (n as usize).pow(2);
     let mut mesh = Mesh {
-        positions: Vec::with_capacity(vertices),
-        normals: Vec::with_capacity(vertices),
-        tangents: Some(Vec::with_capacity(vertices)),
-        tex_coords: Vec::with_capacity(vertices),
-        colors: None,
-        indices: Vec::with_capacity(count * 6 * (n as usize).pow(2)),
         surface: Some(Surface::Teapot { with_bottom }),
         patches: Vec::with_capacity(vertices),
+        ..Mesh::with_capacity(vertices, triangles)
     };
-    let tangents = mesh.tangents.as_mut().expect("just set");
     for (number, patch) in patches().iter().enumerate().take(count) {
         let base = (number * per_patch) as u32;
         let rows: Vec<Rows> = samples.iter().map(|(u, bu)| patch.along(*u, bu)).collect();
@@ -94,23 +89,17 @@ pub fn teapot(granularity: u32, with_bottom: bool) -> Mesh {
             for (rows, (u, _)) in rows.iter().zip(&samples) {
                 let d = patch.across(rows, bv);
                 let normal = patch.normal(&d, *u, *v);
-                mesh.positions.push(to_y_up_point(d.p));
-                mesh.normals.push(to_y_up_direction(normal));
-                tangents.push(to_y_up_direction(patch.tangent(&d, normal, *v)));
-                mesh.tex_coords.push(Vec2::new(*u, *v));
+                let tangent = to_y_up_direction(patch.tangent(&d, normal, *v));
+                mesh.push_vertex(to_y_up_point(d.p), to_y_up_direction(normal), tangent, Vec2::new(*u, *v));
                 mesh.patches.push(number as u32);
             }
         }
-        let side = side as u32;
-        for j in 0..n {
-            for i in 0..n {
-                let a = base + j * side + i;
-                let (b, c, d) = (a + 1, a + side + 1, a + side);
-                if patch.flipped {
-                    mesh.indices.extend_from_slice(&[a, c, b, a, d, c]);
-                } else {
-                    mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
-                }
+        let first = mesh.indices.len();
+        mesh.push_grid(base, n, n);
+        if patch.flipped {
+            // (a, b, c) and (a, c, d) become (a, c, b) and (a, d, c).
+            for triangle in mesh.indices[first..].chunks_exact_mut(3) {
+                triangle.swap(1, 2);
             }
         }
     }

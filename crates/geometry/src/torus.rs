@@ -11,7 +11,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::limits::{MAX_SEGMENTS, MIN_SLICES};
-use crate::mesh::Mesh;
+use crate::mesh::{Mesh, circle};
 use crate::surface::Surface;
 
 /// A torus with ring radius `major` (centre to the middle of the tube) and
@@ -27,48 +27,22 @@ pub fn torus(major: f32, minor: f32, slices: u32, rings: u32) -> Mesh {
     let (major, minor) = (major.abs(), minor.abs());
     let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
     let rings = rings.clamp(MIN_SLICES, MAX_SEGMENTS);
-    let circle = |n: u32| -> Vec<(f32, f32)> {
-        (0..=n)
-            .map(|k| {
-                let k = if k == n { 0 } else { k };
-                let a = std::f64::consts::TAU * f64::from(k) / f64::from(n);
-                (a.sin() as f32, a.cos() as f32)
-            })
-            .collect()
-    };
     let around_axis = circle(rings);
     let around_tube = circle(slices);
 
     let count = around_axis.len() * around_tube.len();
-    let mut mesh = Mesh {
-        positions: Vec::with_capacity(count),
-        normals: Vec::with_capacity(count),
-        tangents: Some(Vec::with_capacity(count)),
-        tex_coords: Vec::with_capacity(count),
-        colors: None,
-        indices: Vec::with_capacity(6 * rings as usize * slices as usize),
-        surface: Some(Surface::Torus { major, minor }),
-        patches: Vec::new(),
-    };
-    let tangents = mesh.tangents.as_mut().expect("just set");
+    let triangles = 2 * rings as usize * slices as usize;
+    let mut mesh = Mesh { surface: Some(Surface::Torus { major, minor }), ..Mesh::with_capacity(count, triangles) };
     for (j, &(sin_p, cos_p)) in around_tube.iter().enumerate() {
         for (i, &(sin_t, cos_t)) in around_axis.iter().enumerate() {
             let normal = Vec3::new(cos_p * cos_t, cos_p * sin_t, sin_p);
             let rho = major + minor * cos_p;
-            mesh.positions.push(Vec3::new(rho * cos_t, rho * sin_t, minor * sin_p));
-            mesh.normals.push(normal);
-            tangents.push(Vec3::new(-sin_t, cos_t, 0.0));
-            mesh.tex_coords.push(Vec2::new(i as f32 / rings as f32, j as f32 / slices as f32));
+            let position = Vec3::new(rho * cos_t, rho * sin_t, minor * sin_p);
+            let uv = Vec2::new(i as f32 / rings as f32, j as f32 / slices as f32);
+            mesh.push_vertex(position, normal, Vec3::new(-sin_t, cos_t, 0.0), uv);
         }
     }
-    let columns = rings + 1;
-    for j in 0..slices {
-        for i in 0..rings {
-            let a = j * columns + i;
-            let (b, c, d) = (a + 1, a + columns + 1, a + columns);
-            // ∂P/∂θ × ∂P/∂φ = ρ r N points outward: (a, b, c) is counter-clockwise.
-            mesh.indices.extend_from_slice(&[a, b, c, a, c, d]);
-        }
-    }
+    // ∂P/∂θ × ∂P/∂φ = ρ r N points outward: (a, b, c) is counter-clockwise.
+    mesh.push_grid(0, rings, slices);
     mesh
 }

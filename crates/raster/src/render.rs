@@ -125,17 +125,22 @@ pub(crate) fn checked_size(scene: &Scene, options: &RenderOptions) -> Result<(UV
 pub(crate) trait Pass {
     /// The target drawn into (its size is the viewport).
     fn target(&mut self) -> &mut Target;
-    /// Draws `indices` of object `object` with `program`.
+    /// Draws `indices` of scene object number `_object` with `program`; by
+    /// default into [`Pass::target`] and nothing more, as the plain render
+    /// draws.
     fn draw<P: Explain>(
         &mut self,
-        object: usize,
+        _object: usize,
         state: &DrawState,
         program: &P,
         vertices: u32,
         indices: &[u32],
-    ) -> DrawStats;
+    ) -> DrawStats {
+        draw(self.target(), state, program, vertices, indices)
+    }
 }
 
+/// The plain render: each draw goes into the target as it is.
 struct Render<'a> {
     target: &'a mut Target,
 }
@@ -143,16 +148,6 @@ struct Render<'a> {
 impl Pass for Render<'_> {
     fn target(&mut self) -> &mut Target {
         self.target
-    }
-    fn draw<P: Explain>(
-        &mut self,
-        _: usize,
-        state: &DrawState,
-        program: &P,
-        vertices: u32,
-        indices: &[u32],
-    ) -> DrawStats {
-        draw(self.target, state, program, vertices, indices)
     }
 }
 

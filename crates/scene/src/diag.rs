@@ -217,39 +217,10 @@ struct Inner {
     related: Vec<Error>,
 }
 
-impl Error {
-    /// An error at `span` of `source`.
-    pub fn at(source: &Source, span: Span, kind: ErrorKind) -> Error {
-        let text = source.shared_text();
-        Error(Box::new(Inner {
-            kind,
-            file: Some(source.path().to_path_buf()),
-            position: Some(source.position(span.start)),
-            span: Some(span),
-            source: Some(NamedSource::new(source.path().display().to_string(), text.clone())),
-            source_text: Some(text),
-            note: None,
-            related: Vec::new(),
-        }))
-    }
-
-    /// An error about a whole file (it cannot be read, …).
-    pub fn in_file(path: &Path, kind: ErrorKind) -> Error {
-        Error(Box::new(Inner {
-            kind,
-            file: Some(path.to_path_buf()),
-            position: None,
-            span: None,
-            source: None,
-            source_text: None,
-            note: None,
-            related: Vec::new(),
-        }))
-    }
-
-    /// An error with no file (a bad `--set` item).
-    pub fn new(kind: ErrorKind) -> Error {
-        Error(Box::new(Inner {
+impl Inner {
+    /// An error of `kind` with no file, place, note or related errors.
+    fn bare(kind: ErrorKind) -> Inner {
+        Inner {
             kind,
             file: None,
             position: None,
@@ -258,7 +229,32 @@ impl Error {
             source_text: None,
             note: None,
             related: Vec::new(),
+        }
+    }
+}
+
+impl Error {
+    /// An error at `span` of `source`.
+    pub fn at(source: &Source, span: Span, kind: ErrorKind) -> Error {
+        let text = source.shared_text();
+        Error(Box::new(Inner {
+            file: Some(source.path().to_path_buf()),
+            position: Some(source.position(span.start)),
+            span: Some(span),
+            source: Some(NamedSource::new(source.path().display().to_string(), text.clone())),
+            source_text: Some(text),
+            ..Inner::bare(kind)
         }))
+    }
+
+    /// An error about a whole file (it cannot be read, …).
+    pub fn in_file(path: &Path, kind: ErrorKind) -> Error {
+        Error(Box::new(Inner { file: Some(path.to_path_buf()), ..Inner::bare(kind) }))
+    }
+
+    /// An error with no file (a bad `--set` item).
+    pub fn new(kind: ErrorKind) -> Error {
+        Error(Box::new(Inner::bare(kind)))
     }
 
     /// Joins several errors into one: the first in file order leads, the
