@@ -1,5 +1,5 @@
 // ---- ADS lighting: shadelab_light, line for line ----
-// The one copy: each built-in program that lights splices it in where it includes lib/ads.glsl.
+// One copy, shaders/lib/ads.glsl, spliced into each built-in program that lights.
 // Symbols (the chapter's Figure 6.1), all unit vectors in eye coordinates:
 //   N normal, L point -> light, E point -> eye, R = 2(N.L)N - L, H = normalize(L + E),
 //   T tangent (brush direction), SH shininess.

@@ -163,20 +163,31 @@ fn granularity(
     if ladder.is_empty() || ladder.contains(&0) {
         bail!("--ladder needs granularities of 1 or more");
     }
+    let parameter = granularity_parameter(path, parameter, set)?;
+    let (rungs, sheet) = climb(path, &parameter, set, ladder, size, criterion)?;
+    let level = criterion.level;
+    let mut csv = format!("granularity,triangles,max_difference,mean_difference,psnr_db,share_above_{level}\n");
+    for r in &rungs {
+        csv += &format!("{},{},{},{:.5},{:.3},{:.6}\n", r.granularity, r.triangles, r.max, r.mean, r.psnr, r.above);
+    }
+    let svg = granularity_plot(&rungs, criterion)?;
+    let contact = join(&sheet.iter().collect::<Vec<_>>(), Join::Down);
+    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
+    write_atomic(&out.join("granularity.csv"), csv.as_bytes())?;
+    write_atomic(&out.join("granularity.svg"), svg.as_bytes())?;
+    contact.write_png(&out.join("granularity.png"))?;
+    println!("scene {} at {}×{}, varying {parameter}", path.display(), size.x, size.y);
+    report_granularity(&rungs, criterion);
+    println!("wrote {}/granularity.{{csv,svg,png}} (contact sheet rows: Gouraud | Phong | heat map)", out.display());
+    Ok(())
+}
+
+/// The whole-number parameter the ladder varies: the one named, or the
+/// scene's first granularity or slices slider.
+fn granularity_parameter(path: &Path, parameter: Option<String>, set: &[String]) -> Result<String> {
     let probe = Scene::load(path, &Overrides::parse(set)?)?;
-    let parameter = match parameter {
-        Some(name) => {
-            match probe.parameters.iter().find(|p| p.name == name || p.aliases.contains(&name)) {
-                Some(p) if matches!(p.value, shadelab_scene::UniformValue::Int(_)) => {}
-                Some(_) => bail!(
-                    "--parameter {name} is not a granularity: it must be a whole-number parameter, \
-                     such as a shape's granularity or slices slider"
-                ),
-                None => bail!("{} has no parameter `{name}`", path.display()),
-            }
-            name
-        }
-        None => probe
+    let Some(name) = parameter else {
+        return probe
             .parameters
             .iter()
             .map(|p| p.name.clone())
@@ -186,8 +197,28 @@ fn granularity(
                     "{} has no granularity slider (e.g. `Teapot <1 8 64>`); name one with --parameter",
                     path.display()
                 )
-            })?,
+            });
     };
+    match probe.parameters.iter().find(|p| p.name == name || p.aliases.contains(&name)) {
+        Some(p) if matches!(p.value, shadelab_scene::UniformValue::Int(_)) => Ok(name),
+        Some(_) => bail!(
+            "--parameter {name} is not a granularity: it must be a whole-number parameter, \
+             such as a shape's granularity or slices slider"
+        ),
+        None => bail!("{} has no parameter `{name}`", path.display()),
+    }
+}
+
+/// Renders Gouraud and Phong at each granularity of the ladder: the rungs,
+/// and each rung's Gouraud | Phong | heat map row of the contact sheet.
+fn climb(
+    path: &Path,
+    parameter: &str,
+    set: &[String],
+    ladder: &[u32],
+    size: UVec2,
+    criterion: Criterion,
+) -> Result<(Vec<Rung>, Vec<Target>)> {
     let options = RenderOptions { size: Some(size), samples: 1 };
     let bar = progress(ladder.len(), "granularity");
     let mut rungs = Vec::new();
@@ -211,24 +242,15 @@ fn granularity(
         bar.inc(1);
     }
     bar.finish_and_clear();
-    let answer = rungs.iter().find(|r| r.above <= criterion.share).map(|r| r.granularity);
-    let strict = rungs.iter().find(|r| r.max <= criterion.level).map(|r| r.granularity);
+    Ok((rungs, sheet))
+}
 
+/// The table of rungs and the answer: from which granularity Gouraud is
+/// indistinguishable from Phong, and from which no pixel differs at all.
+fn report_granularity(rungs: &[Rung], criterion: Criterion) {
     let level = criterion.level;
-    let mut csv = format!("granularity,triangles,max_difference,mean_difference,psnr_db,share_above_{level}\n");
-    for r in &rungs {
-        csv += &format!("{},{},{},{:.5},{:.3},{:.6}\n", r.granularity, r.triangles, r.max, r.mean, r.psnr, r.above);
-    }
-    let svg = granularity_plot(&rungs, criterion)?;
-    let contact = join(&sheet.iter().collect::<Vec<_>>(), Join::Down);
-    std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
-    write_atomic(&out.join("granularity.csv"), csv.as_bytes())?;
-    write_atomic(&out.join("granularity.svg"), svg.as_bytes())?;
-    contact.write_png(&out.join("granularity.png"))?;
-
-    println!("scene {} at {}×{}, varying {parameter}", path.display(), size.x, size.y);
     println!("granularity  triangles   max  mean     PSNR    >{level}/255");
-    for r in &rungs {
+    for r in rungs {
         println!(
             "{:>11}  {:>9}  {:>4}  {:.3}  {:>7.2}  {:>6.2}%",
             r.granularity,
@@ -240,7 +262,7 @@ fn granularity(
         );
     }
     let share = 100.0 * criterion.share;
-    match answer {
+    match rungs.iter().find(|r| r.above <= criterion.share).map(|r| r.granularity) {
         Some(g) => println!(
             "Gouraud is indistinguishable from Phong from granularity {g}: at most {share}% of pixels differ by more than {level}/255"
         ),
@@ -248,14 +270,12 @@ fn granularity(
             "Gouraud never became indistinguishable from Phong on this ladder (more than {share}% of pixels differ by more than {level}/255); try finer granularities"
         ),
     }
-    match strict {
+    match rungs.iter().find(|r| r.max <= criterion.level).map(|r| r.granularity) {
         Some(g) => println!("no pixel at all differs by more than {level}/255 from granularity {g}"),
         None => println!(
             "some pixels still differ by more than {level}/255 at every granularity tried: the heat maps in the contact sheet show where (the most curved parts)"
         ),
     }
-    println!("wrote {}/granularity.{{csv,svg,png}} (contact sheet rows: Gouraud | Phong | heat map)", out.display());
-    Ok(())
 }
 
 fn granularity_plot(rungs: &[Rung], criterion: Criterion) -> Result<String> {

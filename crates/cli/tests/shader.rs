@@ -144,3 +144,36 @@ fn check_of_a_glib_scene_checks_each_of_its_programs() {
     assert!(!out.status.success());
     assert!(text(&out.stderr).contains("give a vertex and a fragment shader"), "{}", text(&out.stderr));
 }
+
+#[test]
+fn export_glsl_writes_a_builtin_self_contained_and_keeps_what_exists() {
+    let dir = scratch!("cli-shader", "export-glsl").join("mine");
+    let export = |extra: &[&str]| {
+        shadelab(&[&["shader", "export", "--format", "glsl", "phong", "-o", dir.to_str().unwrap()], extra].concat())
+    };
+    let out = export(&[]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    let frag = std::fs::read_to_string(dir.join("phong.frag")).expect("fragment shader written");
+    assert!(!frag.contains("#include") && frag.contains("vec4 ADSLightModel("), "the library is spliced in:\n{frag}");
+    // The copy checks as a user's own pair.
+    let (v, f) = (dir.join("phong.vert"), dir.join("phong.frag"));
+    let out = shadelab(&["shader", "check", v.to_str().unwrap(), f.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", text(&out.stderr));
+    // A second export does not replace the user's edits, unless told to.
+    std::fs::write(&f, "// my edits\n").unwrap();
+    let out = export(&[]);
+    assert!(!out.status.success());
+    assert!(
+        text(&out.stderr).contains("phong.vert exists already; pass --force to replace it"),
+        "{}",
+        text(&out.stderr)
+    );
+    assert_eq!(std::fs::read_to_string(&f).unwrap(), "// my edits\n");
+    assert!(export(&["--force"]).status.success());
+    assert_eq!(std::fs::read_to_string(&f).unwrap(), frag);
+    // No format, or a name that is no built-in, says what to give.
+    let out = shadelab(&["shader", "export", "phong"]);
+    assert!(text(&out.stderr).contains("say which format to export"), "{}", text(&out.stderr));
+    let out = shadelab(&["shader", "export", "--format", "wgsl", "toon"]);
+    assert!(text(&out.stderr).contains("no built-in program `toon`"), "{}", text(&out.stderr));
+}

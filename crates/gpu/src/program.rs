@@ -110,71 +110,8 @@ fn bindings(module: &naga::Module) -> Vec<(u32, naga::AddressSpace)> {
 impl CompiledProgram {
     /// Makes the shader modules and layouts of `program`.
     pub fn new(gpu: &Gpu, name: &str, program: &Program) -> Result<CompiledProgram, GpuError> {
-        let mut used: Vec<(u32, naga::AddressSpace)> = bindings(&program.vertex.module);
-        used.extend(bindings(&program.fragment.module));
-        used.sort_by_key(|b| b.0);
-        used.dedup_by_key(|b| b.0);
-        let mut uses_surface = false;
-        let samplers = &program.reflection.samplers;
-        let is_texture =
-            |binding: u32| samplers.iter().any(|s| s.texture_binding == binding || s.sampler_binding == binding);
-        for &(binding, space) in &used {
-            let known = (matches!(space, naga::AddressSpace::Uniform) && binding <= 2)
-                || (matches!(space, naga::AddressSpace::Handle) && is_texture(binding));
-            if !known {
-                return Err(GpuError::Unsupported {
-                    program: name.to_string(),
-                    message: format!(
-                        "binding {binding} ({space:?}) is not one the GPU renderer feeds (0 state, 1 user uniforms, \
-                         2 surface, 8 and up textures)"
-                    ),
-                });
-            }
-            uses_surface |= binding == 2;
-        }
-        let uniform = |binding: u32| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        let mut entries = vec![uniform(0)];
-        if program.reflection.uniform_block_size > 0 {
-            entries.push(uniform(1));
-        }
-        if uses_surface {
-            entries.push(uniform(2));
-        }
-        // Each sampler uniform: a filterable float texture of its dimension
-        // and a filtering sampler (the translator's split of `sampler2D`).
-        for sampler in samplers {
-            let view_dimension = match sampler.kind {
-                SamplerKind::D1 => wgpu::TextureViewDimension::D1,
-                SamplerKind::D2 => wgpu::TextureViewDimension::D2,
-                SamplerKind::D3 => wgpu::TextureViewDimension::D3,
-                SamplerKind::Cube => wgpu::TextureViewDimension::Cube,
-            };
-            entries.push(wgpu::BindGroupLayoutEntry {
-                binding: sampler.texture_binding,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Texture {
-                    sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                    view_dimension,
-                    multisampled: false,
-                },
-                count: None,
-            });
-            entries.push(wgpu::BindGroupLayoutEntry {
-                binding: sampler.sampler_binding,
-                visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                count: None,
-            });
-        }
+        let uses_surface = checked_bindings(name, program)?;
+        let entries = layout_entries(program, uses_surface);
         gpu.scoped(
             || format!("the shaders of program `{name}`"),
             || {
@@ -207,6 +144,70 @@ impl CompiledProgram {
             },
         )
     }
+}
+
+/// Checks that every binding of group 0 the stages declare is one the
+/// renderer feeds; returns whether the surface block (binding 2) is one.
+fn checked_bindings(name: &str, program: &Program) -> Result<bool, GpuError> {
+    let mut used: Vec<(u32, naga::AddressSpace)> = bindings(&program.vertex.module);
+    used.extend(bindings(&program.fragment.module));
+    used.sort_by_key(|b| b.0);
+    used.dedup_by_key(|b| b.0);
+    let samplers = &program.reflection.samplers;
+    let is_texture =
+        |binding: u32| samplers.iter().any(|s| s.texture_binding == binding || s.sampler_binding == binding);
+    for &(binding, space) in &used {
+        let known = (matches!(space, naga::AddressSpace::Uniform) && binding <= 2)
+            || (matches!(space, naga::AddressSpace::Handle) && is_texture(binding));
+        if !known {
+            return Err(GpuError::Unsupported {
+                program: name.to_string(),
+                message: format!(
+                    "binding {binding} ({space:?}) is not one the GPU renderer feeds (0 state, 1 user uniforms, \
+                     2 surface, 8 and up textures)"
+                ),
+            });
+        }
+    }
+    Ok(used.iter().any(|&(binding, _)| binding == 2))
+}
+
+/// The bind group layout: the state block, the user block and the surface
+/// block where the program has them, and each sampler uniform as a
+/// filterable float texture of its dimension and a filtering sampler (the
+/// translator's split of `sampler2D`).
+fn layout_entries(program: &Program, uses_surface: bool) -> Vec<wgpu::BindGroupLayoutEntry> {
+    let entry = |binding: u32, ty: wgpu::BindingType| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty,
+        count: None,
+    };
+    let uniform = |binding: u32| {
+        let ty = wgpu::BufferBindingType::Uniform;
+        entry(binding, wgpu::BindingType::Buffer { ty, has_dynamic_offset: false, min_binding_size: None })
+    };
+    let mut entries = vec![uniform(0)];
+    if program.reflection.uniform_block_size > 0 {
+        entries.push(uniform(1));
+    }
+    if uses_surface {
+        entries.push(uniform(2));
+    }
+    for sampler in &program.reflection.samplers {
+        let view_dimension = match sampler.kind {
+            SamplerKind::D1 => wgpu::TextureViewDimension::D1,
+            SamplerKind::D2 => wgpu::TextureViewDimension::D2,
+            SamplerKind::D3 => wgpu::TextureViewDimension::D3,
+            SamplerKind::Cube => wgpu::TextureViewDimension::Cube,
+        };
+        let sample_type = wgpu::TextureSampleType::Float { filterable: true };
+        let texture = wgpu::BindingType::Texture { sample_type, view_dimension, multisampled: false };
+        entries.push(entry(sampler.texture_binding, texture));
+        let filtering = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering);
+        entries.push(entry(sampler.sampler_binding, filtering));
+    }
+    entries
 }
 
 /// The pipeline cache.

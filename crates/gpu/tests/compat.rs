@@ -162,3 +162,16 @@ fn uniform_arrays_take_their_numbers_in_order() {
     let text = renderer.render(&wrong, &options(8)).unwrap_err().to_string();
     assert!(text.contains("an array of 2 takes 6 numbers"), "{text}");
 }
+
+#[test]
+fn a_user_shader_includes_a_file_from_beside_it() {
+    let Some(mut renderer) = common::renderer("a_user_shader_includes_a_file_from_beside_it") else { return };
+    let dir = shaders(
+        "include",
+        FTRANSFORM,
+        "#version 120\n#include \"lib/red.glsl\"\nvoid main() { gl_FragColor = red(); }\n",
+    );
+    std::fs::create_dir_all(dir.join("lib")).unwrap();
+    std::fs::write(dir.join("lib/red.glsl"), "vec4 red() { return vec4(1., 0., 0., 1.); }\n").unwrap();
+    assert_eq!(centre(&mut renderer, &scene(&dir, "", "Program Red", &[])), [255, 0, 0, 255]);
+}

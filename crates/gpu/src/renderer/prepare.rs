@@ -379,9 +379,10 @@ impl Renderer {
         }
         let program = match &key {
             ProgramKey::Builtin(builtin) => shadelab_glsl::builtin(builtin)?,
+            // The user's files, each `#include` spliced from beside it.
             ProgramKey::Glsl { vertex, fragment, vertex_text, fragment_text } => shadelab_glsl::translate(
-                &Source::new(vertex.clone(), vertex_text.clone()),
-                &Source::new(fragment.clone(), fragment_text.clone()),
+                &Source::with_includes(vertex.clone(), vertex_text.clone())?,
+                &Source::with_includes(fragment.clone(), fragment_text.clone())?,
             )?,
         };
         let compiled = CompiledProgram::new(&self.gpu, name, &program)?;
