@@ -341,159 +341,203 @@ fn keyword_name(keyword: &str) -> &'static str {
     }
 }
 
+/// What the first pass learns of a file: how many of each element, and
+/// which attributes every vertex and face corner has.
+#[derive(Default)]
+struct Census {
+    total: Counts,
+    /// Vertices written `v x y z r g b`.
+    colored: usize,
+    triangles: usize,
+    /// Whether every face corner has a texture coordinate index, a normal index.
+    all_vt: bool,
+    all_vn: bool,
+}
+
 impl Scan {
+    /// Checks the file in a first pass (every element line, every face's
+    /// syntax, the counts), then resolves indices and writes the clean text.
     fn run(name: &str, text: &str) -> Result<Scan, GeometryError> {
         let sc = Scanner { name, text };
-        let too_many = |line: &Line<'_>, what, limit| sc.error(line, 0, ObjErrorKind::TooMany { what, limit });
-
-        // Pass 1: check every element line and every face's syntax; count.
-        let mut total = Counts::default();
-        let mut colored = 0usize;
-        let mut triangles = 0usize;
-        let (mut all_vt, mut all_vn) = (true, true);
+        let mut census = Census { all_vt: true, all_vn: true, ..Census::default() };
         for line in sc.lines() {
-            let trimmed = line.text.trim_end();
-            if trimmed.ends_with('\\') {
-                let at = trimmed.len() - 1;
-                return Err(sc.error(&line, at, ObjErrorKind::LineContinuation));
-            }
-            let (keyword_at, keyword) = line.keyword();
-            let arity = |keyword, expected| {
-                sc.error(&line, keyword_at, ObjErrorKind::WrongArity { keyword, expected, found: line.args().count() })
-            };
-            // Parses the line's numbers, if there are `allowed` many of them.
-            let numbers = |allowed: &[usize], expected| {
-                let count = line.args().take(7).count();
-                if !allowed.contains(&count) {
-                    return Err(arity(keyword_name(keyword), expected));
-                }
-                let mut values = [0.0f32; 6];
-                for (k, token) in line.args().enumerate() {
-                    values[k] = sc.number(&line, token)?;
-                }
-                Ok((values, count))
-            };
-            match keyword {
-                "v" => {
-                    let expected = "3 coordinates, optionally followed by w or by r g b";
-                    let (n, count) = numbers(&[3, 4, 6], expected)?;
-                    let arg = |k: usize| line.args().nth(k).unwrap_or_default();
-                    if count == 4 {
-                        let w = n[3];
-                        if w == 0.0 {
-                            return Err(sc.error(&line, arg(3).0, ObjErrorKind::ZeroW));
-                        }
-                        if let Some(k) = (0..3).find(|&k| !(n[k] / w).is_finite()) {
-                            let token = format!("{} / {}", arg(k).1, arg(3).1);
-                            let kind = ObjErrorKind::NotFinite { token };
-                            return Err(sc.error(&line, arg(k).0, kind));
-                        }
-                    }
-                    if count == 6 {
-                        colored += 1;
-                    }
-                    total.v += 1;
-                    if total.v > MAX_OBJ_ELEMENTS {
-                        return Err(too_many(&line, "vertices", MAX_OBJ_ELEMENTS));
-                    }
-                }
-                "vt" => {
-                    numbers(&[1, 2, 3], "1 to 3 numbers (u [v [w]])")?;
-                    total.vt += 1;
-                    if total.vt > MAX_OBJ_ELEMENTS {
-                        return Err(too_many(&line, "texture coordinates", MAX_OBJ_ELEMENTS));
-                    }
-                }
-                "vn" => {
-                    numbers(&[3], "3 numbers")?;
-                    total.vn += 1;
-                    if total.vn > MAX_OBJ_ELEMENTS {
-                        return Err(too_many(&line, "normals", MAX_OBJ_ELEMENTS));
-                    }
-                }
-                "f" => {
-                    let corners = line.args().count();
-                    if corners < 3 {
-                        let kind = ObjErrorKind::TooFewCorners { found: corners };
-                        return Err(sc.error(&line, keyword_at, kind));
-                    }
-                    triangles += corners - 2;
-                    if triangles > MAX_OBJ_TRIANGLES {
-                        return Err(too_many(&line, "triangles", MAX_OBJ_TRIANGLES));
-                    }
-                    for token in line.args() {
-                        let c = sc.corner(&line, token)?;
-                        all_vt &= c.vt.is_some();
-                        all_vn &= c.vn.is_some();
-                    }
-                }
-                _ => {}
-            }
+            sc.count(&line, &mut census)?;
         }
-        if triangles == 0 {
+        if census.triangles == 0 {
             return Err(GeometryError::ObjFile { file: name.to_string(), kind: ObjErrorKind::NoFaces });
         }
-        let has_colors = total.v > 0 && colored == total.v;
-
-        // Pass 2: resolve indices and write the clean text.
+        let has_colors = census.total.v > 0 && census.colored == census.total.v;
         let mut out = String::with_capacity(text.len().min(1 << 20));
         let mut so_far = Counts::default();
         for line in sc.lines() {
-            let mut write = |keyword: &str, tokens: &mut dyn Iterator<Item = &str>| {
-                out.push_str(keyword);
-                for t in tokens {
-                    out.push(' ');
-                    out.push_str(t);
+            sc.rewrite(&line, &census, has_colors, &mut so_far, &mut out)?;
+        }
+        Ok(Scan { text: out, has_tex_coords: census.all_vt, has_normals: census.all_vn, has_colors })
+    }
+}
+
+impl<'a> Scanner<'a> {
+    /// Pass 1 on one line: its syntax checked, its element counted.
+    fn count(&self, line: &Line<'a>, census: &mut Census) -> Result<(), GeometryError> {
+        let too_many = |what, limit| self.error(line, 0, ObjErrorKind::TooMany { what, limit });
+        let trimmed = line.text.trim_end();
+        if trimmed.ends_with('\\') {
+            return Err(self.error(line, trimmed.len() - 1, ObjErrorKind::LineContinuation));
+        }
+        let (keyword_at, keyword) = line.keyword();
+        match keyword {
+            "v" => {
+                if self.vertex(line)? == 6 {
+                    census.colored += 1;
                 }
-                out.push('\n');
-            };
-            let args = || line.args().map(|t| t.1);
-            match line.keyword().1 {
-                "v" => {
-                    let count = args().count();
-                    let keep = if count == 6 && !has_colors { 3 } else { count };
-                    write("v", &mut args().take(keep));
-                    so_far.v += 1;
+                census.total.v += 1;
+                if census.total.v > MAX_OBJ_ELEMENTS {
+                    return Err(too_many("vertices", MAX_OBJ_ELEMENTS));
                 }
-                "vt" => {
-                    let mut uv = args().chain(std::iter::once("0")).take(2);
-                    write("vt", &mut uv);
-                    so_far.vt += 1;
+            }
+            "vt" => {
+                self.numbers(line, &[1, 2, 3], "1 to 3 numbers (u [v [w]])")?;
+                census.total.vt += 1;
+                if census.total.vt > MAX_OBJ_ELEMENTS {
+                    return Err(too_many("texture coordinates", MAX_OBJ_ELEMENTS));
                 }
-                "vn" => {
-                    write("vn", &mut args());
-                    so_far.vn += 1;
+            }
+            "vn" => {
+                self.numbers(line, &[3], "3 numbers")?;
+                census.total.vn += 1;
+                if census.total.vn > MAX_OBJ_ELEMENTS {
+                    return Err(too_many("normals", MAX_OBJ_ELEMENTS));
                 }
-                "f" => {
-                    out.push('f');
-                    for token in line.args() {
-                        let c = sc.corner(&line, token)?;
-                        sc.check_index(&line, c.v, ElementKind::Vertex, &so_far, &total)?;
-                        out.push(' ');
-                        out.push_str(c.v.1);
-                        if all_vt || all_vn {
-                            out.push('/');
-                        }
-                        // Present indices are checked even where they are dropped.
-                        if let Some(vt) = c.vt {
-                            sc.check_index(&line, vt, ElementKind::TexCoord, &so_far, &total)?;
-                            if all_vt {
-                                out.push_str(vt.1);
-                            }
-                        }
-                        if let Some(vn) = c.vn {
-                            sc.check_index(&line, vn, ElementKind::Normal, &so_far, &total)?;
-                            if all_vn {
-                                out.push('/');
-                                out.push_str(vn.1);
-                            }
-                        }
-                    }
-                    out.push('\n');
+            }
+            "f" => {
+                let corners = line.args().count();
+                if corners < 3 {
+                    return Err(self.error(line, keyword_at, ObjErrorKind::TooFewCorners { found: corners }));
                 }
-                _ => {}
+                census.triangles += corners - 2;
+                if census.triangles > MAX_OBJ_TRIANGLES {
+                    return Err(too_many("triangles", MAX_OBJ_TRIANGLES));
+                }
+                for token in line.args() {
+                    let c = self.corner(line, token)?;
+                    census.all_vt &= c.vt.is_some();
+                    census.all_vn &= c.vn.is_some();
+                }
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// The line's numbers, if there are `allowed` many of them, and how many.
+    fn numbers(
+        &self,
+        line: &Line<'a>,
+        allowed: &[usize],
+        expected: &'static str,
+    ) -> Result<([f32; 6], usize), GeometryError> {
+        let count = line.args().take(7).count();
+        if !allowed.contains(&count) {
+            let (keyword_at, keyword) = line.keyword();
+            let kind =
+                ObjErrorKind::WrongArity { keyword: keyword_name(keyword), expected, found: line.args().count() };
+            return Err(self.error(line, keyword_at, kind));
+        }
+        let mut values = [0.0f32; 6];
+        for (k, token) in line.args().enumerate() {
+            values[k] = self.number(line, token)?;
+        }
+        Ok((values, count))
+    }
+
+    /// A `v` line: 3 coordinates, 4 with a w that divides them to finite
+    /// numbers, or 6 with a colour; returns how many numbers it has.
+    fn vertex(&self, line: &Line<'a>) -> Result<usize, GeometryError> {
+        let expected = "3 coordinates, optionally followed by w or by r g b";
+        let (n, count) = self.numbers(line, &[3, 4, 6], expected)?;
+        if count == 4 {
+            let arg = |k: usize| line.args().nth(k).unwrap_or_default();
+            let w = n[3];
+            if w == 0.0 {
+                return Err(self.error(line, arg(3).0, ObjErrorKind::ZeroW));
+            }
+            if let Some(k) = (0..3).find(|&k| !(n[k] / w).is_finite()) {
+                let token = format!("{} / {}", arg(k).1, arg(3).1);
+                return Err(self.error(line, arg(k).0, ObjErrorKind::NotFinite { token }));
             }
         }
-        Ok(Scan { text: out, has_tex_coords: all_vt, has_normals: all_vn, has_colors })
+        Ok(count)
+    }
+
+    /// Pass 2 on one line: the element written as tobj reads it, a face's
+    /// indices resolved and checked.
+    fn rewrite(
+        &self,
+        line: &Line<'a>,
+        census: &Census,
+        has_colors: bool,
+        so_far: &mut Counts,
+        out: &mut String,
+    ) -> Result<(), GeometryError> {
+        let mut write = |keyword: &str, tokens: &mut dyn Iterator<Item = &str>| {
+            out.push_str(keyword);
+            for t in tokens {
+                out.push(' ');
+                out.push_str(t);
+            }
+            out.push('\n');
+        };
+        let args = || line.args().map(|t| t.1);
+        match line.keyword().1 {
+            "v" => {
+                let count = args().count();
+                let keep = if count == 6 && !has_colors { 3 } else { count };
+                write("v", &mut args().take(keep));
+                so_far.v += 1;
+            }
+            "vt" => {
+                write("vt", &mut args().chain(std::iter::once("0")).take(2));
+                so_far.vt += 1;
+            }
+            "vn" => {
+                write("vn", &mut args());
+                so_far.vn += 1;
+            }
+            "f" => self.face(line, census, so_far, out)?,
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// A face with its indices checked; a texture coordinate or normal
+    /// index is kept only where every corner of the file has one (and
+    /// checked even where it is dropped).
+    fn face(&self, line: &Line<'a>, census: &Census, so_far: &Counts, out: &mut String) -> Result<(), GeometryError> {
+        let (all_vt, all_vn) = (census.all_vt, census.all_vn);
+        out.push('f');
+        for token in line.args() {
+            let c = self.corner(line, token)?;
+            self.check_index(line, c.v, ElementKind::Vertex, so_far, &census.total)?;
+            out.push(' ');
+            out.push_str(c.v.1);
+            if all_vt || all_vn {
+                out.push('/');
+            }
+            if let Some(vt) = c.vt {
+                self.check_index(line, vt, ElementKind::TexCoord, so_far, &census.total)?;
+                if all_vt {
+                    out.push_str(vt.1);
+                }
+            }
+            if let Some(vn) = c.vn {
+                self.check_index(line, vn, ElementKind::Normal, so_far, &census.total)?;
+                if all_vn {
+                    out.push('/');
+                    out.push_str(vn.1);
+                }
+            }
+        }
+        out.push('\n');
+        Ok(())
     }
 }
