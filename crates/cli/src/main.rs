@@ -89,8 +89,8 @@ struct Common {
     /// Override a uniform, slider or lighting parameter: NAME=VALUE (a number, r,g,b or r,g,b,a, or true/false).
     #[arg(long = "set", value_name = "NAME=VALUE")]
     set: Vec<String>,
-    /// Which renderer draws.
-    #[arg(long, value_enum, default_value_t = RendererChoice::Cpu)]
+    /// Which renderer draws (auto: the CPU reference renderer for built-in programs, the GPU for the user's GLSL).
+    #[arg(long, value_enum, default_value_t = RendererChoice::Auto)]
     renderer: RendererChoice,
     /// The GPU adapter: an index or part of a name from `shadelab adapters` (default: the best).
     #[arg(long, value_name = "NAME|INDEX")]
@@ -162,7 +162,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Render { scene, output, common } => {
             shadelab_raster::check_png_name(&output)?;
             let (scene, options) = prepare(&scene, &common)?;
-            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref())? {
+            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref(), &scene)? {
                 return gpu::render(&mut renderer, &scene, &options, &output);
             }
             let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
@@ -185,7 +185,7 @@ fn run(cli: Cli) -> Result<()> {
             if frames == 0 {
                 bail!("--frames must be at least 1");
             }
-            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref())? {
+            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref(), &scene)? {
                 return gpu::bench(&mut renderer, &path, &scene, &options, frames);
             }
             with_threads(common.threads, || bench(&path, &scene, &options, frames))?
@@ -199,10 +199,6 @@ fn prepare(path: &std::path::Path, common: &Common) -> Result<(Scene, RenderOpti
     let scene = Scene::load(path, &overrides)?;
     if scene.verbose {
         eprint!("{}", scene.summary());
-    }
-    match common.renderer {
-        RendererChoice::Cpu => shadelab_raster::render::check(&scene)?,
-        RendererChoice::Gpu | RendererChoice::Auto => {}
     }
     Ok((scene, RenderOptions { size: common.size, samples: common.samples }))
 }

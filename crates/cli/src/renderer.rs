@@ -2,14 +2,17 @@
 //! and [`Backend`], the renderer it opened (the CPU, or the GPU with its
 //! device). `render`, `bench` and the viewer share both.
 //!
-//! They resolve `auto` differently. `render` and `bench` ask whether any
-//! adapter exists ([`Backend::open`]): a GPU that exists but does not open is
-//! an error, since a script asked for it. The viewer tries to open one and
-//! falls back to the CPU with a notice in the window (`view::run`), since a
-//! window with the CPU's image beats no window.
+//! They resolve `auto` differently. `render` and `bench` ([`Backend::open`])
+//! take the CPU reference renderer for a scene it draws (only built-in
+//! programs: the bit-exact image) and the GPU for a scene with the user's
+//! GLSL, as a glman user's first `shadelab render course.glib` expects; a
+//! GPU that is needed and exists but does not open is an error. The viewer
+//! tries to open a GPU first and falls back to the CPU with a notice in the
+//! window (`view::run`), since a window with the CPU's image beats no window.
 
 use anyhow::{Result, bail};
 use shadelab_gpu::{AdapterChoice, GpuError};
+use shadelab_scene::Scene;
 
 /// `--renderer`: the renderer the user asked for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -18,7 +21,8 @@ pub enum RendererChoice {
     Cpu,
     /// The GPU renderer (wgpu: Vulkan, Metal, DX12 or OpenGL; Mesa's lavapipe without a GPU).
     Gpu,
-    /// The GPU when an adapter opens, else the CPU (stderr, or the viewer's window, says which).
+    /// render and bench: the CPU for scenes of built-in programs, the GPU for the user's GLSL;
+    /// view: the GPU when an adapter opens, else the CPU (stderr, or the viewer's window, says which).
     Auto,
 }
 
@@ -41,26 +45,29 @@ impl Backend {
         Ok(Backend::Gpu(Box::new(shadelab_gpu::Renderer::new(adapter)?)))
     }
 
-    /// The renderer of `render` and `bench`: `auto` takes the GPU when any
-    /// adapter exists and notes on stderr when it does not; `--adapter` goes
-    /// only with a GPU renderer.
-    pub fn open(choice: RendererChoice, adapter: Option<&str>) -> Result<Backend> {
+    /// The renderer of `render` and `bench` for `scene`: `auto` takes the
+    /// CPU when it draws the scene and the GPU when the scene has the user's
+    /// GLSL; `--adapter` goes only with a GPU renderer.
+    pub fn open(choice: RendererChoice, adapter: Option<&str>, scene: &Scene) -> Result<Backend> {
         match choice {
             RendererChoice::Cpu => {
                 if adapter.is_some() {
                     bail!("--adapter chooses a GPU adapter; use it with --renderer gpu or auto");
                 }
+                shadelab_raster::render::check(scene)?;
                 Ok(Backend::Cpu)
             }
             RendererChoice::Gpu => Ok(Backend::gpu(&adapter_choice(adapter))?),
-            RendererChoice::Auto => {
-                if shadelab_gpu::adapter_available() {
-                    Ok(Backend::gpu(&adapter_choice(adapter))?)
-                } else {
-                    eprintln!("note: --renderer auto: no GPU adapter found, using the CPU renderer");
-                    Ok(Backend::Cpu)
+            RendererChoice::Auto => match shadelab_raster::render::check(scene) {
+                Ok(()) if adapter.is_none() => Ok(Backend::Cpu),
+                Ok(()) => Ok(Backend::gpu(&adapter_choice(adapter))?),
+                Err(needs_gpu) if !shadelab_gpu::adapter_available() => {
+                    bail!(
+                        "{needs_gpu}\nno GPU adapter was found (without a GPU, Mesa's lavapipe is one: apt-get install mesa-vulkan-drivers)"
+                    )
                 }
-            }
+                Err(_) => Ok(Backend::gpu(&adapter_choice(adapter))?),
+            },
         }
     }
 }

@@ -44,14 +44,19 @@ fn render_gpu_writes_the_cpu_renderers_image() {
 }
 
 #[test]
-fn auto_says_which_renderer_it_used() {
+fn auto_draws_built_ins_on_the_cpu_and_the_users_glsl_on_the_gpu() {
+    // `auto` is the default: built-in programs get the bit-exact CPU image.
     let path = out_dir().join("auto.png");
-    let output = render("examples/flat-teapot.glib", &path, &["--size", "64x64", "--renderer", "auto"]);
+    let output = render("examples/flat-teapot.glib", &path, &["--size", "64x64"]);
     assert!(output.status.success(), "{}", text(&output));
-    let said = text(&output);
-    assert!(said.contains("GPU renderer") || said.contains("CPU renderer"), "{said}");
+    assert!(text(&output).contains("CPU renderer)"), "{}", text(&output));
+    // A scene with the user's GLSL goes to the GPU, and says so.
+    let output = render("crates/cli/tests/data/ovals.glib", &path, &["--size", "64x64"]);
     if shadelab_gpu::adapter_available() {
-        assert!(said.contains("GPU renderer on"), "{said}");
+        assert!(output.status.success(), "{}", text(&output));
+        assert!(text(&output).contains("GPU renderer on"), "{}", text(&output));
+    } else {
+        assert!(text(&output).contains("no GPU adapter was found"), "{}", text(&output));
     }
 }
 
@@ -96,7 +101,10 @@ fn adapters_are_listed_and_chosen() {
     let output = render("examples/flat-teapot.glib", &path, &["--renderer", "gpu", "--adapter", "no-such-gpu"]);
     assert!(!output.status.success());
     assert!(text(&output).contains("no adapter matches `no-such-gpu`; the adapters are:"), "{}", text(&output));
-    let output = render("examples/flat-teapot.glib", &path, &["--adapter", "0"]);
+    // With `auto`, the default, an adapter asked for is used; the CPU takes none.
+    let output = render("examples/flat-teapot.glib", &path, &["--size", "32x32", "--adapter", "0"]);
+    assert!(output.status.success() && text(&output).contains("GPU renderer on"), "{}", text(&output));
+    let output = render("examples/flat-teapot.glib", &path, &["--renderer", "cpu", "--adapter", "0"]);
     assert!(!output.status.success() && text(&output).contains("--adapter chooses a GPU adapter"), "{}", text(&output));
 }
 

@@ -88,6 +88,8 @@ fn next_token(source: &str, i: usize, line_start: bool) -> (Kind, usize) {
             (Kind::Newline, end)
         }
         b' ' | b'\t' | b'\r' | 0x0b | 0x0c => (Kind::Space, space_end(bytes, i)),
+        // A byte-order mark at the start is no token of the shader's.
+        0xef if i == 0 && source.starts_with('\u{feff}') => (Kind::Space, 3),
         b'/' if next == Some(b'/') => (Kind::Comment, line_end(bytes, i)),
         b'/' if next == Some(b'*') => {
             let close = (i + 2..bytes.len()).find(|&k| bytes[k] == b'*' && bytes.get(k + 1) == Some(&b'/'));

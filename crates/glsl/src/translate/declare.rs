@@ -77,7 +77,7 @@ pub(super) fn declaration(s: &mut StageEdits, code: &[usize], k: usize, semi: us
             s.edits.insert(code[k], Edit::Declare(StageDeclaration { storage, variables }));
             s.drop_tokens(code, k + 1, semi);
         }
-        storage => globals(s, &declarators, statement, qualifiers.end, storage == Some("const"))?,
+        storage => globals(s, &declarators, &ty, statement, qualifiers.end, storage == Some("const"))?,
     }
     Ok(())
 }
@@ -329,6 +329,7 @@ fn stage_variables(
 fn globals(
     s: &mut StageEdits,
     declarators: &[Declarator],
+    ty: &str,
     statement: &[usize],
     qualifiers_end: usize,
     mut is_const: bool,
@@ -352,6 +353,13 @@ fn globals(
             return Err(s.err(eq, "expected an initializer after `=`"));
         };
         let expr_end = *d.tokens.last().unwrap_or(&expr_start);
+        if s.text(expr_start) == "{" {
+            // An initializer list becomes the constructor it means: an
+            // assignment in `main` cannot take a list.
+            let close = d.tokens[s.matching(d.tokens, first)?];
+            s.edits.insert(expr_start, Edit::Text(format!("{ty}{}(", d.array)));
+            s.edits.insert(close, Edit::Text(")".into()));
+        }
         let name_at = s.tokens[d.name].start;
         s.initializers.push(MovedInitializer { name, name_at, expr: expr_start..expr_end + 1 });
         s.moved.extend(eq..=expr_end);

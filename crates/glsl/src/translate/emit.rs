@@ -158,7 +158,9 @@ fn located_declaration(
     let storage = declaration.storage;
     let attribute = s.stage == ShaderStage::Vertex && storage == "in";
     let fragment_output = s.stage != ShaderStage::Vertex && storage == "out";
-    for (k, (name, ty, interpolation)) in declaration.variables.iter().enumerate() {
+    // `(name, type, interpolation)` of each declarator that is emitted.
+    let emitted: Vec<_> = declaration.variables.iter().filter(|(name, _, _)| !s.unused.contains(name)).collect();
+    for (k, (name, ty, interpolation)) in emitted.iter().enumerate() {
         let (location, interpolation) = if attribute {
             (AttributeKind::from_name(name).map_or(0, |a| a.location()), Interpolation::Default)
         } else if fragment_output {
@@ -169,9 +171,14 @@ fn located_declaration(
             let location = linkage.varyings.iter().find(|v| &v.name == name).map_or(0, |v| v.location);
             (location, linkage.interpolation.get(name).copied().unwrap_or(*interpolation))
         };
-        let text = format!("layout(location = {location}) {}{storage} {ty} {name};", interpolation.qualifier());
+        let qualifier = interpolation.qualifier();
+        let text = if s.written_inputs.contains(name) {
+            format!("layout(location = {location}) {qualifier}{storage} {ty} shadelab_in_{name}; {ty} {name};")
+        } else {
+            format!("layout(location = {location}) {qualifier}{storage} {ty} {name};")
+        };
         out.replaced(&text, at);
-        if k + 1 < declaration.variables.len() {
+        if k + 1 < emitted.len() {
             out.replaced(" ", at);
         }
     }
@@ -182,6 +189,9 @@ fn located_declaration(
 fn entry_point(out: &mut MappedText, s: &StageEdits) {
     let src = &s.source.text;
     out.generated("\n// ---- generated entry point ----\nvoid main() {\n");
+    for name in s.inputs.iter().map(|i| &i.name).filter(|name| s.written_inputs.contains(*name)) {
+        out.generated(&format!("    {name} = shadelab_in_{name};\n"));
+    }
     for init in &s.initializers {
         out.generated("    ");
         out.replaced(&init.name, init.name_at);

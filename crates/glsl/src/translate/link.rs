@@ -99,6 +99,62 @@ fn builtin_varyings<'s>(s: &'s StageEdits) -> impl Iterator<Item = StageVariable
     })
 }
 
+/// What OpenGL's linker lets pass that a located pipeline would not, made
+/// explicit in the fragment stage: an input no vertex output feeds and the
+/// shader never reads, and a user output beside `gl_FragColor` it never
+/// writes, are left out (GLSL 4.60 §4.3.4: only statically used inputs
+/// must be linked; §7.1.7: a shader may not statically assign both); an
+/// input the shader writes to is read into a global of its name.
+pub(super) fn settle(v: &StageEdits, f: &mut StageEdits) {
+    let fed = |name: &str| v.outputs.iter().any(|o| o.name == name);
+    let unlinked_unread: Vec<String> =
+        f.inputs.iter().filter(|i| !fed(&i.name) && !f.mentions(&i.name)).map(|i| i.name.clone()).collect();
+    let unwritten: Vec<String> = match f.uses_frag_color {
+        true => f.outputs.iter().filter(|o| !f.mentions(&o.name)).map(|o| o.name.clone()).collect(),
+        false => Vec::new(),
+    };
+    f.inputs.retain(|i| !unlinked_unread.contains(&i.name));
+    f.outputs.retain(|o| !unwritten.contains(&o.name));
+    f.unused.extend(unlinked_unread.into_iter().chain(unwritten));
+    let written: Vec<String> = f.inputs.iter().filter(|i| writes(f, &i.name)).map(|i| i.name.clone()).collect();
+    f.written_inputs.extend(written);
+}
+
+/// Whether the stage assigns to `name` (or a component or element of it),
+/// or increments or decrements it.
+fn writes(s: &StageEdits, name: &str) -> bool {
+    const ASSIGNMENTS: [&str; 13] = ["=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "^=", "|=", "++", "--"];
+    (0..s.tokens.len()).any(|i| {
+        if s.tokens[i].kind != crate::lex::Kind::Ident || s.edits.contains_key(&i) || s.text(i) != name {
+            return false;
+        }
+        if matches!(s.previous_text(i), Some("++" | "--")) {
+            return true;
+        }
+        // Past `.member` and `[index]` selections to the operator.
+        let mut j = s.next_significant(i);
+        while let Some(k) = j {
+            match s.text(k) {
+                "." => j = s.next_significant(k).and_then(|m| s.next_significant(m)),
+                "[" => {
+                    let mut depth = 0;
+                    let close = (k..s.tokens.len()).find(|&m| {
+                        match s.text(m) {
+                            "[" => depth += 1,
+                            "]" => depth -= 1,
+                            _ => {}
+                        }
+                        depth == 0
+                    });
+                    j = close.and_then(|m| s.next_significant(m));
+                }
+                op => return ASSIGNMENTS.contains(&op),
+            }
+        }
+        false
+    })
+}
+
 /// Links the vertex outputs (in declaration order, then the built-in
 /// varyings) to the fragment inputs of the same name.
 pub(super) fn link(v: &StageEdits, f: &StageEdits) -> Result<Linkage, Error> {

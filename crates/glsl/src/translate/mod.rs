@@ -114,6 +114,7 @@ pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, E
     let interface = link::UserInterface::merge(&v, &f)?;
     rename::rename(&mut v, &interface)?;
     rename::rename(&mut f, &interface)?;
+    link::settle(&v, &mut f);
     let linkage = link::link(&v, &f)?;
     let vertex_stage = compile::compile(&v, &emit::emit(&v, &interface, &linkage))?;
     let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;

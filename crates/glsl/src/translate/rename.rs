@@ -220,6 +220,11 @@ fn output_or_function(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result
             s.edits.insert(i, text("int(gl_InstanceIndex)"));
         }
         "ftransform" if !fragment => return ftransform(s, i),
+        "texture" | "texture1D" | "texture2D" | "texture3D" | "textureCube"
+            if !fragment && !n.shadowed && n.next == "(" =>
+        {
+            return vertex_texture(s, i);
+        }
         w if w.starts_with("gl_TextureMatrix") => return texture_matrix(s, i),
         w if !n.shadowed && n.next == "(" && TEXTURE_FUNCTIONS.iter().any(|(old, _)| *old == w) => {
             let new = TEXTURE_FUNCTIONS.iter().find(|(old, _)| *old == w).map_or("texture", |(_, new)| new);
@@ -241,6 +246,28 @@ fn ftransform(s: &mut StageEdits, i: usize) -> Result<Renamed, Error> {
     for j in call {
         s.edits.insert(j, Edit::Drop);
     }
+    Ok(Renamed::After(i))
+}
+
+/// A texture lookup in a vertex shader (displacement mapping): OpenGL
+/// samples the base level there, as no derivatives exist (GLSL 4.60
+/// §8.9.1), so it becomes `textureLod(…, 0.)`, which every backend takes.
+fn vertex_texture(s: &mut StageEdits, i: usize) -> Result<Renamed, Error> {
+    let open = s.next_significant(i).unwrap_or(i);
+    let mut depth = 0;
+    let close = (open..s.tokens.len()).filter(|&j| s.tokens[j].significant()).find(|&j| {
+        match s.text(j) {
+            "(" => depth += 1,
+            ")" => depth -= 1,
+            _ => {}
+        }
+        depth == 0
+    });
+    let Some(close) = close else {
+        return Err(s.err(open, "`(` is never closed"));
+    };
+    s.edits.insert(i, Edit::Text("textureLod".to_string()));
+    s.edits.insert(close, Edit::Text(", 0.)".to_string()));
     Ok(Renamed::After(i))
 }
 

@@ -157,6 +157,13 @@ pub(super) struct StageEdits<'a> {
     pub gl_varyings: Vec<(usize, usize)>,
     /// Offset of the user's `main` name.
     pub main_at: Option<usize>,
+    /// Inputs and outputs declared but not emitted: a fragment input no
+    /// vertex output feeds and nothing reads, a user output beside
+    /// `gl_FragColor` that nothing writes (OpenGL links both).
+    pub unused: HashSet<String>,
+    /// Fragment inputs the shader writes to (NVIDIA's driver accepts it):
+    /// each is read into a global of its name before the user's `main`.
+    pub written_inputs: HashSet<String>,
 }
 
 impl StageEdits<'_> {
@@ -180,6 +187,17 @@ impl StageEdits<'_> {
     pub(super) fn declares(&self, word: &str, i: usize) -> bool {
         self.globals.contains(word)
             || self.scopes.iter().any(|scope| scope.tokens.contains(&i) && scope.names.contains(word))
+    }
+
+    /// Whether a name token `name` stands anywhere outside its declaration
+    /// (whose tokens are all edited) and outside member selections.
+    pub(super) fn mentions(&self, name: &str) -> bool {
+        (0..self.tokens.len()).any(|i| {
+            self.tokens[i].kind == Kind::Ident
+                && !self.edits.contains_key(&i)
+                && self.text(i) == name
+                && self.previous_text(i) != Some(".")
+        })
     }
 
     /// The index of the next significant token after `i`.
@@ -259,7 +277,13 @@ pub(super) fn scan(source: &Source, stage: ShaderStage) -> Result<StageEdits<'_>
         uses_derivatives: BTreeSet::new(),
         gl_varyings: Vec::new(),
         main_at: None,
+        unused: HashSet::new(),
+        written_inputs: HashSet::new(),
     };
+    // A byte-order mark (editors on Windows write one) is no GLSL.
+    if source.text.starts_with('\u{feff}') {
+        s.edits.insert(0, Edit::Drop);
+    }
     preprocess::directives(&mut s)?;
     refuse_reserved_names(&s)?;
     // The significant code tokens that are compiled, by index into `s.tokens`.
@@ -300,11 +324,20 @@ fn refuse_reserved_names(s: &StageEdits) -> Result<(), Error> {
 /// after it. A function definition's span (in `code`) goes to `bodies`.
 fn top_level(s: &mut StageEdits, code: &[usize], k: usize, bodies: &mut Vec<Range<usize>>) -> Result<usize, Error> {
     // Find the statement's end: a `;` at depth 0, or a function body.
+    if s.text(code[k]) == ";" {
+        // A stray `;` at file scope (`};` after a function): drivers accept it.
+        s.edits.insert(code[k], Edit::Drop);
+        return Ok(k + 1);
+    }
     let mut m = k;
     let mut has_struct = false;
+    let mut has_initializer = false;
     while m < code.len() {
         match s.text(code[m]) {
             ";" => break,
+            "=" => has_initializer = true,
+            // A C-style initializer list (`vec4 Red = { 1., 0., 0., 1. };`, GLSL 4.20).
+            "{" if has_initializer => m = s.matching(code, m)?,
             "struct" => has_struct = true,
             "(" | "[" => m = s.matching(code, m)?,
             "{" => {

@@ -214,3 +214,64 @@ fn broken_conditionals_are_errors_at_the_directive() {
         assert!(e.line == line && e.message.contains(message), "{directives:?}: {e}");
     }
 }
+
+const VERTEX: &str = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
+
+#[test]
+fn a_byte_order_mark_and_a_stray_semicolon_are_accepted_as_drivers_accept_them() {
+    let f = "\u{feff}#version 330\nin vec4 vC;\nout vec4 c;\nvec4 twice(vec4 x) { return 2. * x; };\n\
+             void main() { c = twice(vC); }\n";
+    let p = pair(VERTEX, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(!p.fragment.glsl.contains('\u{feff}'));
+    assert!(p.fragment.glsl.contains("vec4 twice(vec4 x) { return 2. * x; }\n"), "{}", p.fragment.glsl);
+}
+
+#[test]
+fn c_style_initializer_lists_are_values() {
+    // A global one moves into main as the constructor it means; a const one stays.
+    let f = "#version 420\nin vec4 vC;\nout vec4 c;\nvec4 Red = { 1., 0., 0., 1. };\n\
+             const float W[2] = { .25, .75 };\nvoid main() { c = vC * Red * W[1]; }\n";
+    let p = pair(VERTEX, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.fragment.glsl.contains("    Red = vec4( 1., 0., 0., 1. );"), "{}", p.fragment.glsl);
+    assert!(p.fragment.glsl.contains("const float W[2] = { .25, .75 };"), "{}", p.fragment.glsl);
+}
+
+#[test]
+fn an_unread_unlinked_input_and_an_unwritten_output_beside_gl_fragcolor_link() {
+    // GLSL links only statically used inputs, and forbids assigning both
+    // gl_FragColor and a user output, not declaring both.
+    let f = "#version 330 compatibility\nin vec4 vC;\nin vec3 vNeverWritten;\nout vec4 fFragColor;\n\
+             void main() { gl_FragColor = vC; }\n";
+    let p = pair(VERTEX, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(!p.fragment.glsl.contains("vNeverWritten") && !p.fragment.glsl.contains("fFragColor"));
+    // Read or written, each is an error as before.
+    let e = pair(VERTEX, &f.replace("= vC;", "= vC + vec4(vNeverWritten, 0.);")).unwrap_err();
+    assert!(e.message.contains("fragment input `vNeverWritten` is not linked"), "{e}");
+    let e = pair(VERTEX, &f.replace("= vC;", "= vC; fFragColor = vC;")).unwrap_err();
+    assert!(e.message.contains("would both be output 0"), "{e}");
+}
+
+#[test]
+fn a_fragment_shader_may_write_its_inputs() {
+    let v = "#version 330\nout vec4 vC;\nout vec2 vST;\nvoid main() { vC = vec4(1.); vST = vec2(.5); gl_Position = aVertex; }\n";
+    let f = "#version 330\nin vec4 vC;\nin vec2 vST;\nout vec4 c;\n\
+             void main() { vST.s *= 2.; vC[1] = 0.; c = vC * vST.s; }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let glsl = &p.fragment.glsl;
+    assert!(glsl.contains("layout(location = 0) in vec4 shadelab_in_vC; vec4 vC;"), "{glsl}");
+    assert!(glsl.contains("layout(location = 1) in vec2 shadelab_in_vST; vec2 vST;"), "{glsl}");
+    assert!(glsl.contains("    vC = shadelab_in_vC;\n    vST = shadelab_in_vST;\n    shadelab_user_main();"), "{glsl}");
+}
+
+#[test]
+fn a_vertex_shader_samples_a_texture_at_its_base_level() {
+    // Displacement mapping: OpenGL has no derivatives in a vertex shader and samples level 0.
+    let v = "#version 120\nuniform sampler2D uHeight;\nvarying vec4 vC;\n\
+             void main() { vec4 h = texture2D(uHeight, gl_MultiTexCoord0.st * (1. + 0.)); vC = h; \
+             gl_Position = ftransform() + vec4(0., h.r, 0., 0.); }\n";
+    let f = "#version 120\nvarying vec4 vC;\nvoid main() { gl_FragColor = vC; }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let expected =
+        "textureLod(sampler2D(uHeight_shadelab_texture, uHeight_shadelab_sampler), aTexCoord0.st * (1. + 0.), 0.)";
+    assert!(p.vertex.glsl.contains(expected), "{}", p.vertex.glsl);
+}

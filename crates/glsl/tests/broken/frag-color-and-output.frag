@@ -4,4 +4,5 @@ out vec4 fFragColor;
 void main()
 {
     gl_FragColor = vec4( vNormal, 1. );
+    fFragColor = vec4( 1. );
 }
