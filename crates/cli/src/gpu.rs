@@ -26,9 +26,7 @@ pub(crate) fn render(renderer: &mut Renderer, scene: &Scene, options: &RenderOpt
     renderer.frame(&prepared, false)?;
     let image = renderer.read(&prepared)?;
     image.write_png(output)?;
-    for message in scene.messages.iter().chain(prepared.notes()) {
-        eprintln!("note: {message}");
-    }
+    crate::print_notes(scene, prepared.notes());
     eprintln!(
         "wrote {} ({}×{}, GPU renderer on {}, {})",
         output.display(),

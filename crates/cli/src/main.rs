@@ -167,9 +167,7 @@ fn run(cli: Cli) -> Result<()> {
             }
             let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
             target.write_png(&output)?;
-            for message in &scene.messages {
-                eprintln!("note: {message}");
-            }
+            print_notes(&scene, &[]);
             eprintln!("wrote {} ({}×{}, CPU renderer)", output.display(), target.width(), target.height());
             Ok(())
         }
@@ -190,6 +188,17 @@ fn run(cli: Cli) -> Result<()> {
             }
             with_threads(common.threads, || bench(&path, &scene, &options, frames))?
         }
+    }
+}
+
+/// What the scene's reading assumed (warnings), its messages, and the
+/// renderer's `notes`, on stderr.
+pub(crate) fn print_notes(scene: &Scene, notes: &[String]) {
+    for warning in &scene.warnings {
+        eprintln!("warning: {warning}");
+    }
+    for message in scene.messages.iter().chain(notes) {
+        eprintln!("note: {message}");
     }
 }
 

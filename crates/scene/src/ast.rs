@@ -22,6 +22,8 @@ pub struct Glib {
     pub header: Span,
     /// The commands in file order.
     pub commands: Vec<Command>,
+    /// What was read leniently, as glman reads it, and where.
+    pub warnings: Vec<(Span, String)>,
 }
 
 /// One command (one logical line).

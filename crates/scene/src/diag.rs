@@ -109,9 +109,6 @@ pub enum ErrorKind {
     /// `PopMatrix` with nothing pushed.
     #[error("{0} without a matching PushMatrix")]
     PopWithoutPush(String),
-    /// `PushMatrix` never popped by the end of the file.
-    #[error("{0} is never popped: add a PopMatrix")]
-    PushNeverPopped(String),
     /// A shader file that does not exist.
     #[error("{stage} shader not found: {}", tried_list(tried))]
     ShaderNotFound {

@@ -254,6 +254,20 @@ pub fn parse_number(text: &str) -> Option<(f32, bool)> {
     value.is_finite().then_some((value, integer))
 }
 
+/// A number as C's `atof` reads it, which glman uses: the longest prefix
+/// [`parse_number`] takes, when what follows is only stray dots and digits
+/// (`0.9.` is 0.9, `1..` is 1, `1.2.3` is 1.2). Returns the number and the
+/// stray text; `None` when the whole word is a number or none is a prefix.
+/// Letters after a number (`2x`) stay an error: a typo more often than not.
+pub fn parse_number_prefix(text: &str) -> Option<((f32, bool), &str)> {
+    let unsigned = text.strip_prefix(['+', '-']).unwrap_or(text);
+    let dots_and_digits = !unsigned.is_empty() && unsigned.bytes().all(|b| b == b'.' || b.is_ascii_digit());
+    if parse_number(text).is_some() || !dots_and_digits {
+        return None;
+    }
+    (1..text.len()).rev().find_map(|end| parse_number(&text[..end]).map(|number| (number, &text[end..])))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

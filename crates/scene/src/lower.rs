@@ -53,6 +53,9 @@ pub(crate) fn load(path: &Path, overrides: &Overrides) -> Result<Scene, Error> {
 pub(crate) fn lower_source(source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
     let glib = parse(source)?;
     let mut lowerer = Lowerer::new(source, overrides, &glib);
+    for (span, warning) in &glib.warnings {
+        lowerer.params.warn(*span, warning);
+    }
     lowerer.run(&glib);
     lowerer.finish()
 }
@@ -172,7 +175,7 @@ impl<'a> Lowerer<'a> {
             self.command(cmd);
         }
         for (_, span, name) in std::mem::take(&mut self.stack) {
-            self.params.fail(span, ErrorKind::PushNeverPopped(name));
+            self.params.warn(span, format!("{name} is never popped; glman draws the file as it is"));
         }
     }
 
@@ -182,6 +185,7 @@ impl<'a> Lowerer<'a> {
         let mut parameters = std::mem::take(&mut self.params.list);
         parameters.sort_by_key(|p| p.span.start);
         self.scene.parameters = parameters;
+        self.scene.warnings = std::mem::take(&mut self.params.warnings);
         match Error::combine(std::mem::take(&mut self.params.errors)) {
             Some(error) => Err(error),
             None => Ok(self.scene),

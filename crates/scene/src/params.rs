@@ -42,6 +42,9 @@ pub(crate) struct Params<'a> {
     pub list: Vec<Parameter>,
     overrides: Vec<(Override, bool)>,
     pub errors: Vec<Error>,
+    /// What glman reads leniently and shadelab read the same way, each
+    /// `file:line:col: what was assumed`.
+    pub warnings: Vec<String>,
 }
 
 fn matches(o: &Override, name: &str, aliases: &[String], uniform: bool) -> bool {
@@ -56,6 +59,7 @@ impl<'a> Params<'a> {
             list: Vec::new(),
             overrides: overrides.iter().map(|o| (o.clone(), false)).collect(),
             errors: Vec::new(),
+            warnings: Vec::new(),
         }
     }
 
@@ -118,6 +122,13 @@ impl<'a> Params<'a> {
     /// Records an error about the override typed as `text`.
     pub fn fail_override(&mut self, text: &str, message: &str) {
         self.errors.push(Error::new(ErrorKind::BadOverride { text: text.to_string(), message: message.to_string() }));
+    }
+
+    /// Records a warning at `span` of the file: what glman accepts and
+    /// shadelab read as glman does.
+    pub fn warn(&mut self, span: Span, message: impl std::fmt::Display) {
+        let at = self.source.position(span.start);
+        self.warnings.push(format!("{}:{}:{}: {message}", self.source.path().display(), at.line, at.column));
     }
 
     /// Records an error at `span` of the file.

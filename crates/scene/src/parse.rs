@@ -5,7 +5,7 @@
 //! recorded, and parsing goes on with the next line, so one run reports
 //! every bad line of a file. Within a line the first problem is reported.
 
-use crate::ast::{Check, Command, Glib, Num, Prop, Scalar, Slider, UniformDecl, Value, Vector, Word};
+use crate::ast::{Check, Command, Glib, Num, Op, Prop, Scalar, Slider, UniformDecl, Value, Vector, Word};
 use crate::commands::{self, ArgKind, KeySpec, Spec, ValueKind};
 use crate::diag::{Error, ErrorKind, suggest};
 use crate::lex::{self, Delim, Line, Token, TokenKind, parse_number};
@@ -32,8 +32,24 @@ pub fn parse(source: &Source) -> Result<Glib, Error> {
     }
     match Error::combine(errors) {
         Some(error) => Err(error),
-        None => Ok(Glib { header, commands }),
+        None => Ok(Glib { header, commands, warnings: stray_characters(source, &lines) }),
     }
+}
+
+/// A warning for each number written with stray characters after it,
+/// which glman reads as C's `atof` does (`0.9.` is 0.9).
+fn stray_characters(source: &Source, lines: &[lex::Line]) -> Vec<(Span, String)> {
+    let words = lines.iter().flat_map(|l| &l.tokens).filter(|t| t.kind == TokenKind::Word);
+    words
+        .filter_map(|t| {
+            let text = source.slice(t.span);
+            let ((value, _), stray) = lex::parse_number_prefix(text)?;
+            Some((
+                t.span,
+                format!("`{text}` reads as {value}, as glman's atof reads it: the stray `{stray}` is ignored"),
+            ))
+        })
+        .collect()
 }
 
 /// Whether the start of `text` holds control characters that no text file
@@ -117,7 +133,9 @@ impl<'a> Parser<'a> {
         if token.kind != TokenKind::Word {
             return None;
         }
-        parse_number(self.text(token)).map(|(value, integer)| Num { value, integer, span: token.span })
+        let text = self.text(token);
+        let (value, integer) = parse_number(text).or_else(|| lex::parse_number_prefix(text).map(|(n, _)| n))?;
+        Some(Num { value, integer, span: token.span })
     }
 
     fn starts_scalar(&self, token: Token) -> bool {
@@ -149,7 +167,13 @@ impl<'a> Parser<'a> {
 
     fn positional(&mut self, spec: &'static Spec, name: &Word) -> Result<Vec<Value>, Error> {
         let mut args = Vec::new();
-        for arg in spec.args {
+        // glman reads a colour in brackets or braces as well as bare:
+        // `Color [1 0 0]`, `Background {1. 1. 1.}`.
+        let grouped = self.peek().is_some_and(|t| matches!(t.kind, TokenKind::Open(Delim::Bracket | Delim::Brace)));
+        if grouped && matches!(spec.op, Op::Background | Op::Color) {
+            args.extend(self.group()?.items.into_iter().map(Value::Scalar));
+        }
+        for arg in spec.args.iter().skip(args.len()) {
             let Some(token) = self.peek() else { break };
             let is_key = token.kind == TokenKind::Word && spec.key(self.text(token)).is_some();
             match arg.kind {

@@ -48,6 +48,9 @@ pub struct Scene {
     pub parameters: Vec<Parameter>,
     /// `MessageBox` texts and notes about things parsed but ignored.
     pub messages: Vec<String>,
+    /// What the file writes that glman accepts and shadelab read as glman
+    /// does, each `file:line:col: what was assumed` (printed as warnings).
+    pub warnings: Vec<String>,
     /// Whether the file asked for `Verbose` output.
     pub verbose: bool,
     /// glman's `Timer` uniform: its period (`Timer seconds`) and the value
@@ -188,6 +191,7 @@ impl Default for Scene {
             provoking: ProvokingVertex::Last,
             parameters: Vec::new(),
             messages: Vec::new(),
+            warnings: Vec::new(),
             verbose: false,
             timer: Timer::default(),
             textures: Vec::new(),

@@ -40,7 +40,6 @@ fn missing_and_extra_arguments() {
 #[test]
 fn bad_numbers_and_values() {
     assert_eq!(error("Translate 1 2x 3"), "2:13: expected a number (`ty`), found `2x`");
-    assert_eq!(error("Rotate 1.2.3 0 1 0"), "2:8: expected a number (`angle`), found `1.2.3`");
     assert_eq!(error("Color 1 nan 0"), "2:9: expected a number (`g`), found `nan`");
     assert_eq!(error("Program P uA <0 x 1>"), "2:17: expected a number, found `x`");
     assert_eq!(
@@ -97,7 +96,6 @@ fn header_is_required() {
 fn unbalanced_matrix_stack() {
     assert_eq!(error("Teapot\nPopMatrix"), "3:1: PopMatrix without a matching PushMatrix");
     assert_eq!(error("TransformEnd"), "2:1: TransformEnd without a matching PushMatrix");
-    assert_eq!(error("PushMatrix\nPushMatrix\nPopMatrix\nTeapot"), "2:1: PushMatrix is never popped: add a PopMatrix");
 }
 
 #[test]

@@ -1,0 +1,56 @@
+//! What glman reads leniently, read the same way, each with a warning that
+//! names the file, line and column and what was assumed.
+
+mod common;
+
+use common::{glib, scene};
+use glam::Vec4;
+use shadelab_scene::Widget;
+
+/// The warnings without the file name: `line:col: message`.
+fn warnings(s: &shadelab_scene::Scene) -> Vec<String> {
+    s.warnings.iter().map(|w| w.splitn(2, ".glib:").nth(1).unwrap_or(w).to_string()).collect()
+}
+
+#[test]
+fn numbers_read_as_atof_reads_them() {
+    let s = scene(&glib("Translate 0.9. 1.. 1.2.3\nSphere <0.05. 1. 2.>\n"));
+    let t = s.objects[0].model.w_axis;
+    assert_eq!((t.x, t.y, t.z), (0.9, 1.0, 1.2));
+    let slider = s.parameters.iter().find_map(|p| match p.widget {
+        Widget::Slider { min, max } => Some((min, max)),
+        _ => None,
+    });
+    assert_eq!(slider, Some((0.05, 2.0)));
+    assert_eq!(
+        warnings(&s),
+        [
+            "2:11: `0.9.` reads as 0.9, as glman's atof reads it: the stray `.` is ignored",
+            "2:16: `1..` reads as 1, as glman's atof reads it: the stray `.` is ignored",
+            "2:20: `1.2.3` reads as 1.2, as glman's atof reads it: the stray `.3` is ignored",
+            "3:9: `0.05.` reads as 0.05, as glman's atof reads it: the stray `.` is ignored",
+        ]
+    );
+    // A letter after a number is still refused: more often a typo than a number.
+    assert!(common::lower(&glib("Translate 1 2x 3\nSphere\n")).is_err());
+    // Commas separate numbers inside sliders and colours.
+    let s = scene(&glib("Color {1, .5, 0}\nSphere <-10, -5, 10> 8 8\n"));
+    assert_eq!(s.objects[0].color, Vec4::new(1.0, 0.5, 0.0, 1.0));
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+}
+
+#[test]
+fn colours_in_brackets_or_braces_or_bare() {
+    for written in ["[1 0 0]", "{1 0 0}", "1 0 0", "[1. 0. 0. 1.]"] {
+        let s = scene(&glib(&format!("Background {written}\nColor {written}\nSphere\n")));
+        assert_eq!(s.background, Vec4::new(1.0, 0.0, 0.0, 1.0), "{written}");
+        assert_eq!(s.objects[0].color, Vec4::new(1.0, 0.0, 0.0, 1.0), "{written}");
+    }
+}
+
+#[test]
+fn a_push_never_popped_is_a_warning_and_the_file_draws() {
+    let s = scene(&glib("PushMatrix\nPushMatrix\nTranslate 1 0 0\nPopMatrix\nTeapot\n"));
+    assert_eq!(s.objects.len(), 1);
+    assert_eq!(warnings(&s), ["2:1: PushMatrix is never popped; glman draws the file as it is"]);
+}
