@@ -282,9 +282,9 @@ pub(crate) const COMMANDS: &[Spec] = &[
         ..spec(Op::Cone, "Cone", "Cone radius height [slices]", &[num("radius"), num("height"), num("slices")])
     },
     Spec { ..spec(Op::DiskXY, "DiskXY", "DiskXY [radius [slices]]", &[num("radius"), num("slices")]) },
-    Spec { counts: &[2, 4], ..spec(Op::QuadXY, "QuadXY", "QuadXY z size [nx ny]", QUAD) },
-    Spec { counts: &[2, 4], ..spec(Op::QuadXZ, "QuadXZ", "QuadXZ y size [nx ny]", QUAD) },
-    Spec { counts: &[2, 4], ..spec(Op::QuadYZ, "QuadYZ", "QuadYZ x size [nx ny]", QUAD) },
+    Spec { ..spec(Op::QuadXY, "QuadXY", "QuadXY [z [size [nx [ny]]]]", QUAD) },
+    Spec { ..spec(Op::QuadXZ, "QuadXZ", "QuadXZ [y [size [nx [ny]]]]", QUAD) },
+    Spec { ..spec(Op::QuadYZ, "QuadYZ", "QuadYZ [x [size [nx [ny]]]]", QUAD) },
     Spec {
         counts: &[1],
         keys: &[key("crease", &["creaseangle"], ValueKind::Scalar)],

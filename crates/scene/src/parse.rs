@@ -22,17 +22,19 @@ pub fn parse(source: &Source) -> Result<Glib, Error> {
     }
     let (lines, lex_errors) = lex::lex(source);
     errors.extend(lex_errors);
+    let mut warnings = stray_characters(source, &lines);
     let mut commands = Vec::new();
     for line in lines.iter().filter(|l| !l.broken) {
-        let mut parser = Parser { source, tokens: &line.tokens, pos: 0, line };
+        let mut parser = Parser { source, tokens: &line.tokens, pos: 0, line, warnings: Vec::new() };
         match parser.command() {
             Ok(command) => commands.push(command),
             Err(error) => errors.push(error),
         }
+        warnings.append(&mut parser.warnings);
     }
     match Error::combine(errors) {
         Some(error) => Err(error),
-        None => Ok(Glib { header, commands, warnings: stray_characters(source, &lines) }),
+        None => Ok(Glib { header, commands, warnings }),
     }
 }
 
@@ -58,16 +60,36 @@ fn looks_binary(text: &str) -> bool {
     text.chars().take(1024).any(|c| c.is_control() && !matches!(c, '\t' | '\n' | '\r' | '\x0c'))
 }
 
+/// The `##OpenGL GLIB` line: the first line that is not blank, with any
+/// words after it (`##OpenGL GLIB 8`), as glman takes it.
 fn check_header(source: &Source, errors: &mut Vec<Error>) -> Span {
-    let first = source.line_text(1);
-    let span = Span::new(0, first.len());
+    let mut start = 0;
+    for line in source.text().split_inclusive('\n') {
+        if !line.trim_start_matches('\u{feff}').trim().is_empty() {
+            break;
+        }
+        start += line.len();
+    }
+    let first = source.text()[start..].lines().next().unwrap_or("");
+    let span = Span::new(start, start + first.len());
     let text = first.trim_start_matches('\u{feff}').trim();
     let words: Vec<String> = text.trim_start_matches('#').split_whitespace().map(str::to_ascii_lowercase).collect();
-    if !text.starts_with('#') || words != ["opengl", "glib"] {
+    if !text.starts_with('#') || !words.starts_with(&["opengl".to_string(), "glib".to_string()]) {
         let shown: String = text.chars().take(40).collect();
         errors.push(Error::at(source, span, ErrorKind::MissingHeader(shown)));
     }
     span
+}
+
+/// The count `spec` allows that a line of `given` arguments (one at least:
+/// a bare command missing all its numbers is an error) reaches by adding
+/// numbers only: the smallest above `given` whose arguments after `given`
+/// are all numbers.
+fn zero_padded(spec: &Spec, given: usize) -> Option<usize> {
+    (given + 1..=spec.args.len())
+        .filter(|_| given > 0)
+        .take_while(|&n| spec.args[n - 1].kind == ArgKind::Num)
+        .find(|&n| spec.allows(n))
 }
 
 fn is_identifier(text: &str) -> bool {
@@ -94,6 +116,8 @@ struct Parser<'a> {
     tokens: &'a [Token],
     pos: usize,
     line: &'a Line,
+    /// What the line writes that glman reads leniently, and how it was read.
+    warnings: Vec<(Span, String)>,
 }
 
 impl<'a> Parser<'a> {
@@ -223,6 +247,18 @@ impl<'a> Parser<'a> {
                 }
             }
         }
+        if !spec.allows(args.len())
+            && let Some(count) = zero_padded(spec, args.len())
+        {
+            // `Translate 1 2`: glman's sscanf leaves the missing numbers 0.
+            let missing: Vec<String> = spec.args[args.len()..count].iter().map(|a| argument_name(a.name)).collect();
+            let message =
+                format!("{}: no {}; read as 0, as glman reads a missing number", spec.name, missing.join(", "));
+            self.warnings.push((name.span, message));
+            let end = self.line.span().end;
+            let zero = Num { value: 0.0, integer: true, span: Span::new(end, end) };
+            args.resize(count, Value::Scalar(Scalar::Num(zero)));
+        }
         if !spec.allows(args.len()) {
             let missing = spec.args.get(args.len()).map_or("an argument", |a| a.name);
             return Err(self.error(
@@ -258,7 +294,18 @@ impl<'a> Parser<'a> {
                 found: text.to_string(),
                 usage: spec.usage.to_string(),
             };
-            if spec.keys.is_empty() || token.kind != TokenKind::Word || parse_number(text).is_some() {
+            if spec.keys.is_empty() && !matches!(spec.args.last().map(|a| a.kind), Some(ArgKind::Raw | ArgKind::Rest)) {
+                // glman reads what a command takes and ignores the rest of the line.
+                let rest = Span::new(token.span.start, self.line.span().end);
+                let ignored = self.source.slice(rest).to_string();
+                self.warnings.push((
+                    rest,
+                    format!("{}: `{ignored}` after its arguments is ignored, as glman ignores it", spec.name),
+                ));
+                self.pos = self.tokens.len();
+                return Ok(());
+            }
+            if token.kind != TokenKind::Word || parse_number(text).is_some() {
                 return Err(self.error(token.span, unexpected()));
             }
             let Some(key) = spec.key(text) else {
@@ -400,6 +447,11 @@ impl<'a> Parser<'a> {
             found: self.source.slice(span).into(),
         };
         match items.as_slice() {
+            // glman's check boxes are `<true>`/`<false>`, and `<1>`/`<0>` too.
+            [word] if matches!(self.text(*word), "0" | "1") => {
+                let value = self.text(*word) == "1";
+                Ok(Value::Check(Check { value, boxed: true, word: word.span, span }))
+            }
             [word] if self.number(*word).is_none() => match truth(self.text(*word)) {
                 Some(value) => Ok(Value::Check(Check { value, boxed: true, word: word.span, span })),
                 None => Err(self.error(span, form())),

@@ -201,17 +201,30 @@ impl Lowerer<'_> {
                 radius: self.size_arg(cmd, base, 0, 1.0),
                 slices: self.count_arg(cmd, base, 1, 64, segments)?,
             },
-            Op::QuadXY | Op::QuadXZ | Op::QuadYZ => ShapeKey::Quad {
-                plane: match cmd.op {
-                    Op::QuadXY => 0,
-                    Op::QuadXZ => 1,
-                    _ => 2,
-                },
-                offset: self.size_arg(cmd, base, 0, 0.0),
-                size: self.size_arg(cmd, base, 1, 1.0),
-                nx: self.count_arg(cmd, base, 2, 16, (1, limits::MAX_SEGMENTS))?,
-                ny: self.count_arg(cmd, base, 3, 16, (1, limits::MAX_SEGMENTS))?,
-            },
+            // Every argument is optional, as glman has them: a bare `QuadXY`
+            // fills `Ortho -1 1 -1 1`; with one count, the other is the same
+            // (glman's cube-map template writes `QuadYZ -5. 5. 10`).
+            Op::QuadXY | Op::QuadXZ | Op::QuadYZ => {
+                let nx = self.count_arg(cmd, base, 2, 16, (1, limits::MAX_SEGMENTS))?;
+                if cmd.args.len() == 3 {
+                    let message = format!(
+                        "{} with one count: ny reads as nx, {nx} (inferred from glman's course files)",
+                        cmd.name.text
+                    );
+                    self.params.warn(cmd.name.span, message);
+                }
+                ShapeKey::Quad {
+                    plane: match cmd.op {
+                        Op::QuadXY => 0,
+                        Op::QuadXZ => 1,
+                        _ => 2,
+                    },
+                    offset: self.size_arg(cmd, base, 0, 0.0),
+                    size: self.size_arg(cmd, base, 1, 1.0),
+                    nx,
+                    ny: self.count_arg(cmd, base, 3, nx, (1, limits::MAX_SEGMENTS))?,
+                }
+            }
             Op::Obj => {
                 let file = cmd.word(0)?;
                 let crease = match cmd.prop("crease").map(|p| &p.value) {

@@ -22,14 +22,11 @@ fn unknown_commands_name_the_nearest_one() {
 }
 
 #[test]
-fn missing_and_extra_arguments() {
-    assert_eq!(error("Translate 1 2"), "2:1: Translate: missing `tz` (usage: `Translate tx ty tz`)");
-    assert_eq!(error("Scale 1 2"), "2:1: Scale: missing `sz` (usage: `Scale s  or  Scale sx sy sz`)");
-    assert_eq!(error("LookAt 0 0 3 0 0 0"), "2:1: LookAt: missing `ux` (usage: `LookAt ex ey ez  cx cy cz  ux uy uz`)");
-    assert_eq!(error("Cylinder 1"), "2:1: Cylinder: missing `length` (usage: `Cylinder radius length [slices]`)");
+fn missing_arguments() {
+    // Missing numbers and extra words are warnings (tests/leniency.rs); a
+    // missing file, name or value is an error.
     assert_eq!(error("Vertex"), "2:1: Vertex: missing `file` (usage: `Vertex file[.vert]`)");
     assert_eq!(error("Program"), "2:1: Program: missing a program name (usage: `Program Name [uName value ...]`)");
-    assert_eq!(error("Translate 1 2 3 4"), "2:17: Translate: unexpected argument `4` (usage: `Translate tx ty tz`)");
     assert_eq!(
         error("Program P uA"),
         "2:11: Program: missing the value of `uA` (usage: `Program Name [uName value ...]`)"
@@ -210,12 +207,12 @@ fn a_light_with_no_direction_or_an_infinite_attenuation_is_an_error() {
 
 #[test]
 fn several_errors_at_once_in_file_order() {
-    let all = errors(&glib("Teapott\nTranslate 1 2\nPopMatrix\nSphere\nProgram P uA <3 2 1>\nTexture2D 5 x.bmp\n"));
+    let all = errors(&glib("Teapott\nVertex\nPopMatrix\nSphere\nProgram P uA <3 2 1>\nTexture2D 5 x.bmp\n"));
     assert_eq!(
         all,
         [
             "2:1: unknown command `Teapott`; did you mean `Teapot`?",
-            "3:1: Translate: missing `tz` (usage: `Translate tx ty tz`)",
+            "3:1: Vertex: missing `file` (usage: `Vertex file[.vert]`)",
             "6:14: slider minimum 3 is greater than its maximum 1",
         ]
     );

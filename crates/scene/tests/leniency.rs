@@ -5,7 +5,7 @@ mod common;
 
 use common::{glib, scene};
 use glam::Vec4;
-use shadelab_scene::Widget;
+use shadelab_scene::{UniformValue, Widget};
 
 /// The warnings without the file name: `line:col: message`.
 fn warnings(s: &shadelab_scene::Scene) -> Vec<String> {
@@ -53,4 +53,32 @@ fn a_push_never_popped_is_a_warning_and_the_file_draws() {
     let s = scene(&glib("PushMatrix\nPushMatrix\nTranslate 1 0 0\nPopMatrix\nTeapot\n"));
     assert_eq!(s.objects.len(), 1);
     assert_eq!(warnings(&s), ["2:1: PushMatrix is never popped; glman draws the file as it is"]);
+}
+
+#[test]
+fn missing_numbers_read_as_zero_and_extra_words_are_ignored() {
+    let s = scene(&glib("Translate 1 2\nScale 1 2 3 4 extra\nCylinder 1\nSphere\n"));
+    let t = s.objects[1].model.w_axis;
+    assert_eq!((t.x, t.y, t.z), (1.0, 2.0, 0.0));
+    assert_eq!(
+        warnings(&s),
+        [
+            "2:1: Translate: no `tz`; read as 0, as glman reads a missing number",
+            "3:13: Scale: `4 extra` after its arguments is ignored, as glman ignores it",
+            "4:1: Cylinder: no `length`; read as 0, as glman reads a missing number",
+        ]
+    );
+    // What is no number stays an error: a missing file, or a word where a number goes.
+    assert!(common::lower(&glib("Vertex\n")).is_err());
+}
+
+#[test]
+fn quads_take_any_of_their_arguments_and_check_boxes_take_0_and_1() {
+    let s = scene(&glib("Ortho -1 1 -1 1\nQuadXY\nQuadYZ -5. 5. 10\nQuadXZ 0. 1 2 3\n"));
+    let triangles: Vec<usize> = s.objects.iter().map(|o| o.mesh.indices.len() / 3).collect();
+    assert_eq!(triangles, [2 * 16 * 16, 2 * 10 * 10, 2 * 2 * 3]);
+    assert_eq!(warnings(&s), ["4:1: QuadYZ with one count: ny reads as nx, 10 (inferred from glman's course files)"]);
+    let s = scene(&glib("Vertex light.vert\nFragment light.frag\nProgram P uOn <1> uOff <0>\n"));
+    let values: Vec<&UniformValue> = s.programs[0].uniforms.iter().map(|u| &u.value).collect();
+    assert_eq!(values, [&UniformValue::Bool(true), &UniformValue::Bool(false)]);
 }

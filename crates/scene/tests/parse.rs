@@ -261,7 +261,17 @@ fn comments_continuations_crlf_and_case() {
 
 #[test]
 fn header_forms() {
-    for header in ["##OpenGL GLIB", "## OpenGL GLIB", "##opengl glib", "\u{feff}##OpenGL GLIB  ", "##OpenGL   GLIB\r"] {
+    let headers = [
+        "##OpenGL GLIB",
+        "## OpenGL GLIB",
+        "##opengl glib",
+        "\u{feff}##OpenGL GLIB  ",
+        "##OpenGL   GLIB\r",
+        // glman takes a version after it, and blank lines before it.
+        "##OpenGL GLIB 8",
+        "\n  \n##OpenGL GLIB",
+    ];
+    for header in headers {
         assert!(parse(&Source::new("t.glib", format!("{header}\nTeapot\n"))).is_ok(), "{header:?}");
     }
     assert!(parse(&Source::new("t.glib", "##OpenGL GLIB")).unwrap().commands.is_empty());
