@@ -408,18 +408,43 @@ impl<'a> Lowerer<'a> {
         self.model *= m;
     }
 
+    /// The file `written` names, beside the scene. Where no file has that
+    /// name but one in the same folder has it but for case, that one, with
+    /// a warning: glman runs on Windows, whose file names ignore case.
+    pub(crate) fn file_path(&mut self, span: Span, written: &str) -> PathBuf {
+        let path = self.base_dir.join(written);
+        if path.exists() {
+            return path;
+        }
+        let (Some(folder), Some(name)) = (path.parent(), path.file_name().and_then(|n| n.to_str())) else {
+            return path;
+        };
+        let entries = std::fs::read_dir(if folder.as_os_str().is_empty() { Path::new(".") } else { folder });
+        let same_but_case = entries.into_iter().flatten().flatten().find_map(|entry| {
+            let found = entry.file_name().into_string().ok()?;
+            found.eq_ignore_ascii_case(name).then_some(found)
+        });
+        match same_but_case {
+            Some(found) => {
+                let message =
+                    format!("no file `{name}`; `{found}` beside it differs only in case, as Windows finds it: used it");
+                self.params.warn(span, message);
+                folder.join(found)
+            }
+            None => path,
+        }
+    }
+
     /// Finds a shader file: as written, then with the stage's extension.
     fn shader(&mut self, cmd: &Command, stage: &str, extension: &str) -> Result<PathBuf, ()> {
         let Some(file) = cmd.word(0) else { return Err(()) };
-        let given = self.base_dir.join(&file.text);
+        let given = self.file_path(file.span, &file.text);
         let mut tried = vec![given.clone()];
         if given.is_file() {
             return Ok(given);
         }
         if Path::new(&file.text).extension().is_none_or(|e| e != extension) {
-            let mut with = given.into_os_string();
-            with.push(format!(".{extension}"));
-            let with = PathBuf::from(with);
+            let with = self.file_path(file.span, &format!("{}.{extension}", file.text));
             if with.is_file() {
                 return Ok(with);
             }

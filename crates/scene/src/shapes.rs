@@ -231,7 +231,7 @@ impl Lowerer<'_> {
                     Some(Value::Scalar(s)) => Some(self.params.scalar(&format!("{base}.crease"), &[], s, false, false)),
                     _ => None,
                 };
-                let path = self.base_dir.join(&file.text);
+                let path = self.file_path(file.span, &file.text);
                 if !path.is_file() {
                     let message = format!("{}: no such file", path.display());
                     self.params.fail(file.span, ErrorKind::Obj { path, message });

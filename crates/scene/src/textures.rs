@@ -203,7 +203,7 @@ impl Lowerer<'_> {
             return self.params.fail(span, kind);
         }
         let unit = self.texture_unit(&unit_text, unit_span);
-        let path = self.base_dir.join(&file);
+        let path = self.file_path(file_span, &file);
         let read = std::fs::read(&path).map_err(|e| e.to_string()).and_then(|b| {
             if kind == TextureKind::D1 { read_raw::<1>(&b).map(|([s], t)| ([s, 1, 1], t)) } else { read_raw::<3>(&b) }
         });
@@ -240,7 +240,7 @@ impl Lowerer<'_> {
         let mut ok = true;
         for (i, face) in FACES.iter().enumerate() {
             let (file, span) = raw_arg(cmd, i + 1).unwrap_or_default();
-            let path = self.base_dir.join(&file);
+            let path = self.file_path(span, &file);
             let (w, h, texels) = match read_image(&path) {
                 Ok(image) => image,
                 Err(message) => {
@@ -305,7 +305,7 @@ impl Lowerer<'_> {
             Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba: None, path: None, line }
         } else {
             let (file, file_span) = raw_arg(cmd, 1).unwrap_or_default();
-            let path = self.base_dir.join(&file);
+            let path = self.file_path(file_span, &file);
             let (width, height, rgba) = match read_image(&path) {
                 Ok(image) => image,
                 Err(message) => {

@@ -82,3 +82,22 @@ fn quads_take_any_of_their_arguments_and_check_boxes_take_0_and_1() {
     let values: Vec<&UniformValue> = s.programs[0].uniforms.iter().map(|u| &u.value).collect();
     assert_eq!(values, [&UniformValue::Bool(true), &UniformValue::Bool(false)]);
 }
+
+#[test]
+fn a_file_is_found_as_windows_finds_it_whatever_its_case() {
+    // The project folder holds light.vert, light.frag and tri.obj.
+    let s = scene(&glib("Vertex LIGHT.vert\nFragment Light\nProgram P\nObj Tri.OBJ\n"));
+    let shadelab_scene::ProgramSource::Glsl { vertex, fragment } = &s.programs[0].source else { panic!() };
+    assert!(vertex.ends_with("light.vert") && fragment.ends_with("light.frag"), "{vertex:?} {fragment:?}");
+    assert_eq!(s.objects.len(), 1);
+    assert_eq!(
+        warnings(&s),
+        [
+            "2:8: no file `LIGHT.vert`; `light.vert` beside it differs only in case, as Windows finds it: used it",
+            "3:10: no file `Light.frag`; `light.frag` beside it differs only in case, as Windows finds it: used it",
+            "5:5: no file `Tri.OBJ`; `tri.obj` beside it differs only in case, as Windows finds it: used it",
+        ]
+    );
+    // No file of that name in any case is the error it was.
+    assert!(common::lower(&glib("Obj cow.obj\n")).is_err());
+}
