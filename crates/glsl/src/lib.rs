@@ -482,7 +482,7 @@ pub struct Sampler {
 }
 
 /// The sampler types the translator understands.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum SamplerKind {
     /// `sampler1D`.
     D1,

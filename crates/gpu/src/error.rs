@@ -118,7 +118,7 @@ pub enum GpuError {
         message: String,
     },
     /// A uniform of a `Program` line that does not fit the program (a value
-    /// of the wrong shape, a sampler unit with no texture of its kind), at
+    /// of the wrong shape, a sampler on a unit holding another kind of texture), at
     /// the uniform on that line (or the line, when it is not found).
     #[error("{shown}")]
     ProgramLine {
@@ -154,11 +154,7 @@ impl GpuError {
     /// A [`GpuError::ProgramLine`] about `uniform` of scene program
     /// `program`, shown by the scene's own error renderer.
     pub fn at_uniform(scene: &Scene, program: &Program, uniform: &str, message: String) -> GpuError {
-        let qualified = format!("{}.{uniform}", program.name);
-        let written = scene
-            .parameters
-            .iter()
-            .find(|p| (p.name == uniform || p.name == qualified) && p.position.line >= program.line);
+        let written = written_value(scene, program, uniform);
         let headline = format!("program `{}`: {message}", program.name);
         let shown = match written {
             Some(p) => {
@@ -191,4 +187,22 @@ impl GpuError {
             wgpu::Error::Internal { description, .. } => GpuError::Validation { during, message: description },
         }
     }
+}
+
+/// The parameter of `uniform`'s value on `program`'s line, if the line gives one.
+fn written_value<'s>(scene: &'s Scene, program: &Program, uniform: &str) -> Option<&'s shadelab_scene::Parameter> {
+    let qualified = format!("{}.{uniform}", program.name);
+    scene.parameters.iter().find(|p| (p.name == uniform || p.name == qualified) && p.position.line >= program.line)
+}
+
+/// A note about `uniform` of `program`, placed as [`GpuError::at_uniform`]
+/// places an error: `file:line[:column]: program `P`: note`.
+pub(crate) fn uniform_note(scene: &Scene, program: &Program, uniform: &str, note: &str) -> String {
+    let written = written_value(scene, program, uniform);
+    let place = match written {
+        Some(p) => format!("{}:{}:{}", scene.path.display(), p.position.line, p.position.column),
+        None => format!("{}:{}", scene.path.display(), program.line),
+    };
+    let replaced = written.and_then(|p| p.replaced_note()).map(|n| format!(" ({n})")).unwrap_or_default();
+    format!("{place}: program `{}`: {note}{replaced}", program.name)
 }

@@ -34,10 +34,8 @@
 //! translated vertex shader (`shadelab_glsl`); no sRGB anywhere
 //! ([`program::COLOR_FORMAT`]).
 //!
-//! Not yet: 1D, 3D-file and cube-map textures (the scene refuses their
-//! commands; a `samplerCube` finds no texture); more than
-//! [`MAX_LIGHTS`](shadelab_glsl::state::MAX_LIGHTS) lights on one object is
-//! an error (the CPU renderer draws them all).
+//! Not yet: more than [`MAX_LIGHTS`](shadelab_glsl::state::MAX_LIGHTS)
+//! lights on one object is an error (the CPU renderer draws them all).
 
 #![forbid(unsafe_code)]
 

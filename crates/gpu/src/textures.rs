@@ -59,6 +59,9 @@ enum Key {
     Noise3(u32),
     /// The 1×1 white texture.
     White,
+    /// A 1×1 black texture of this kind: what a sampler reads from a unit
+    /// with no texture, as OpenGL's incomplete texture samples (0, 0, 0, 1).
+    Black(SamplerKind),
 }
 
 /// An upload: the image texels it holds alive (so their address stays its
@@ -72,6 +75,9 @@ pub(crate) struct Textures {
     targets: HashMap<u32, RenderTexture>,
     sampler: Option<wgpu::Sampler>,
     uploads: u64,
+    /// Notes for the user since the last [`Textures::take_notes`]: samplers
+    /// that read a unit with no texture.
+    notes: Vec<String>,
 }
 
 /// The textures of a `RenderToTexture unit`: the target drawn into (with
@@ -271,7 +277,12 @@ impl Textures {
             )));
         }
         let set = program.uniform(&sampler.name).is_some();
-        self.view_of_unit(gpu, scene, unit, sampler.kind, &sampler.name, set).map_err(fail)
+        let notes = self.notes.len();
+        let view = self.view_of_unit(gpu, scene, unit, sampler.kind, &sampler.name, set).map_err(fail)?;
+        for note in &mut self.notes[notes..] {
+            *note = crate::error::uniform_note(scene, program, &sampler.name, note);
+        }
+        Ok(view)
     }
 
     /// The view of a 1×1 white texture: what a built-in program's
@@ -280,6 +291,11 @@ impl Textures {
     pub fn white(&mut self, gpu: &Gpu) -> Result<wgpu::TextureView, GpuError> {
         let white = |_: &Key| (Sampled::new(TextureKind::D2, 1, 1, 1, &[255; 4]), None);
         self.upload(gpu, Key::White, SamplerKind::D2, "a white texel".to_string(), white)
+    }
+
+    /// The notes since the last call (a sampler reading an empty unit).
+    pub fn take_notes(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.notes)
     }
 
     /// Makes one render target per `RenderToTexture` unit of `scene` (at
@@ -352,10 +368,12 @@ impl Textures {
                         SamplerKind::D3 => format!("Texture3D {unit} file"),
                         SamplerKind::Cube => format!("CubeMap {unit} +x -x +y -y +z -z"),
                     };
-                    return Err(format!(
-                        "sampler `{name}` reads texture unit {unit}{how}, which has no texture: add a \
-                         `{line}` line, or give the uniform the unit of one (`{name} 6`)"
+                    self.notes.push(format!(
+                        "sampler `{name}` reads texture unit {unit}{how}, which has no texture: it samples black \
+                         (0, 0, 0, 1), as OpenGL's incomplete texture does; add a `{line}` line, or give the \
+                         uniform the unit of one (`{name} 6`)"
                     ));
+                    (Key::Black(kind), kind)
                 }
             },
         };
@@ -372,6 +390,15 @@ impl Textures {
         let make = |key: &Key| match key {
             Key::Noise2(n) => (Sampled::new(TextureKind::D2, *n, *n, 1, &noise::noise2(*n).rgba), None),
             Key::Noise3(n) => (Sampled::new(TextureKind::D3, *n, *n, *n, &noise::noise3(*n).rgba), None),
+            Key::Black(kind) => {
+                let (texture, faces) = match kind {
+                    SamplerKind::D1 => (TextureKind::D1, 1),
+                    SamplerKind::D2 => (TextureKind::D2, 1),
+                    SamplerKind::D3 => (TextureKind::D3, 1),
+                    SamplerKind::Cube => (TextureKind::Cube, 6),
+                };
+                (Sampled::new(texture, 1, 1, 1, &[0, 0, 0, 255].repeat(faces)), None)
+            }
             // The file's image, or its empty texture.
             _ => {
                 let t = scene.texture(unit).expect("found above");

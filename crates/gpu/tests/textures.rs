@@ -10,7 +10,7 @@ mod common;
 use std::path::PathBuf;
 
 use glam::UVec2;
-use shadelab_gpu::{GpuError, Renderer};
+use shadelab_gpu::Renderer;
 use shadelab_raster::RenderOptions;
 use shadelab_scene::{Overrides, Scene, Source, noise};
 
@@ -152,31 +152,34 @@ fn noise3_and_noise2_are_glmans_units_3_and_2_texel_for_texel() {
 }
 
 #[test]
-fn a_sampler_without_a_texture_is_an_error_at_the_program_line() {
-    let Some(mut renderer) = common::renderer("a_sampler_without_a_texture_is_an_error_at_the_program_line") else {
+fn a_sampler_without_a_texture_samples_black_with_a_note_at_the_program_line() {
+    let Some(mut renderer) =
+        common::renderer("a_sampler_without_a_texture_samples_black_with_a_note_at_the_program_line")
+    else {
         return;
     };
     let line = |scene: &Scene| scene.programs.last().unwrap().line;
-    // Not set on the Program line: unit 0, which has no texture.
+    // Not set on the Program line: unit 0, which has no texture; OpenGL's
+    // incomplete texture samples (0, 0, 0, 1), so the textured colour is black.
     let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured\nQuadXY 0 1 1 1\n");
-    let error = renderer.render(&scene, &options(16)).unwrap_err();
-    assert!(matches!(error, GpuError::ProgramLine { .. }), "{error}");
-    let text = error.to_string();
+    let prepared = renderer.prepare(&scene, &options(16)).unwrap();
+    renderer.frame(&prepared, false).unwrap();
+    let image = renderer.read(&prepared).unwrap();
+    assert_eq!(&image.pixel(8, 8)[..3], &[0, 0, 0]);
     let want = format!(
         "{}:{}: program `Textured`: sampler `uTexUnit` reads texture unit 0 (not set on the Program line), \
-         which has no texture",
+         which has no texture: it samples black",
         scene.path.display(),
         line(&scene)
     );
-    assert!(text.starts_with(&want), "{text}\nwanted: {want}");
-    // Set there: the error is at the value, line and column.
+    assert!(prepared.notes().iter().any(|n| n.starts_with(&want)), "{:?}\nwanted: {want}", prepared.notes());
+    // Set there: the note is at the value, line and column.
     let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit 9\nQuadXY 0 1 1 1\n");
-    let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
-    assert!(text.starts_with(&format!("{}:{}:27: ", scene.path.display(), line(&scene))), "{text}");
-    assert!(
-        text.contains("sampler `uTexUnit` reads texture unit 9, which has no texture: add a `Texture2D 9"),
-        "{text}"
-    );
+    let prepared = renderer.prepare(&scene, &options(16)).unwrap();
+    let place = format!("{}:{}:27: ", scene.path.display(), line(&scene));
+    let note =
+        prepared.notes().iter().find(|n| n.starts_with(&place)).unwrap_or_else(|| panic!("{:?}", prepared.notes()));
+    assert!(note.contains("add a `Texture2D 9"), "{note}");
     // A 2D sampler on glman's 3D noise unit.
     let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit 3\nQuadXY 0 1 1 1\n");
     let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
@@ -235,9 +238,13 @@ fn a_cube_map_gives_each_face_in_opengl_order() {
         let image = renderer.render(&scene, &options(8)).unwrap();
         assert_eq!(image.pixel(4, 4), want, "direction {dir}");
     }
-    // A cube sampler on an empty unit is told the command that fills it,
-    // and that --set gave the unit.
-    let text = renderer.render(&load("cube.glib", &["uCube=5"]), &options(8)).unwrap_err().to_string();
+    // A cube sampler on an empty unit samples black and is told the command
+    // that fills it, and that --set gave the unit.
+    let scene = load("cube.glib", &["uCube=5"]);
+    let prepared = renderer.prepare(&scene, &options(8)).unwrap();
+    renderer.frame(&prepared, false).unwrap();
+    assert_eq!(renderer.read(&prepared).unwrap().pixel(4, 4), [0, 0, 0, 255]);
+    let text = prepared.notes().join("\n");
     assert!(text.contains("add a `CubeMap 5 +x -x +y -y +z -z` line"), "{text}");
     assert!(text.contains("(`uCube=5` was set in place of the file's value)"), "{text}");
 }

@@ -273,11 +273,13 @@ impl Renderer {
         // (The viewer's granularity slider makes a new mesh per step.)
         self.meshes.retain(|_, (mesh, _)| Arc::strong_count(mesh) > 1);
         self.textures.trim();
+        self.textures.take_notes(); // a failed prepare may have left some
         self.textures.prepare_targets(&self.gpu, scene)?;
         let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();
         let (draws, passes) = self.prepare_passes(scene, size, factor, &mut user_blocks)?;
         let background = shadelab_raster::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
-        let notes = self.undeclared_notes(scene, &draws);
+        let mut notes = self.undeclared_notes(scene, &draws);
+        notes.extend(self.textures.take_notes());
         let prepared = PreparedScene {
             size,
             factor,
