@@ -20,6 +20,9 @@ pub(super) fn explain_parse(kind: &naga::front::glsl::ErrorKind) -> String {
         ErrorKind::UnknownField(name) => format!("unknown field `{name}`"),
         ErrorKind::VariableAlreadyDeclared(name) => format!("`{name}` is already declared"),
         ErrorKind::NotImplemented(what) => format!("not supported by naga's GLSL front end: {what}"),
+        ErrorKind::SemanticError(message) if message.ends_with("cannot be in the left hand side") => {
+            "this cannot be assigned to: the left of `=`, and an `out` or `inout` argument, must be a variable".into()
+        }
         ErrorKind::SemanticError(message) if message.starts_with("Unknown function '") => {
             let name = message.trim_start_matches("Unknown function '").trim_end_matches('\'');
             match BUILTIN_SIGNATURES.iter().find(|(n, _)| *n == name) {
@@ -111,24 +114,128 @@ fn token_text(token: &naga::front::glsl::TokenValue) -> String {
     format!("`{punctuation}`")
 }
 
-/// A naga validation message, with the plain words for the common cases
-/// first (naga's own text, which names IR handles, follows).
+/// A naga validation message in a GLSL user's words: the common cases
+/// said plainly, the rest with naga's IR handles (`[45]`, `Some([2])`) and
+/// IR type dumps turned into GLSL, never naga's own framing.
 pub(super) fn explain_validation(message: &str) -> String {
-    let plain = if message.contains("doesn't match the type stored in") {
-        Some(
-            "type mismatch: the value assigned has a different type than the variable (GLSL does not convert vectors implicitly)",
-        )
-    } else if message.contains("Argument") && message.contains("type") {
-        Some("an argument has the wrong type for this function")
-    } else if message.contains("NonHostShareable") || message.contains("host-shareable") {
-        Some("this type cannot be stored in a uniform block")
+    let (function, detail) = split_function(message);
+    let variable = quoted_after(detail, "Local variable ");
+    let plain = if detail.contains("doesn't match the type stored in") {
+        "type mismatch: the value assigned has a different type than the variable (GLSL does not convert vectors implicitly)".to_string()
+    } else if detail.contains("The `return` expression") {
+        "the value returned is not of the function's return type (GLSL converts an int to a float, but no other type)"
+            .to_string()
+    } else if detail.contains("Initializer doesn't match the variable type") {
+        let name = variable.map_or(String::new(), |v| format!(" of `{v}`"));
+        format!("the initial value{name} is not of its type (write the conversion, e.g. `int(1.5)`)")
+    } else if detail.contains("Accessing with index") {
+        "an index must be an int: write `int(…)` around it".to_string()
+    } else if let Some(operation) = operation_types(detail) {
+        operation
+    } else if detail.contains("Argument") && detail.contains("type") {
+        "an argument has the wrong type for this function".to_string()
+    } else if detail.contains("NonHostShareable") || detail.contains("host-shareable") {
+        "this type cannot be stored in a uniform block".to_string()
     } else {
-        None
+        format!("this is not valid GLSL: {}", without_handles(detail))
     };
-    match plain {
-        Some(plain) => format!("{plain} (naga: {message})"),
-        None => format!("naga validation: {message}"),
+    match function {
+        Some(name) => format!("{plain} (in `{name}`)"),
+        None => plain,
     }
+}
+
+/// `Function [0] 'f' is invalid: rest` as the function's name (the user's
+/// `main` for the renamed one) and the rest.
+fn split_function(message: &str) -> (Option<String>, &str) {
+    let Some(rest) = message.strip_prefix("Function ") else { return (None, message) };
+    let name = quoted_after(rest, "");
+    let detail = rest.split_once("is invalid: ").map_or(rest, |(_, d)| d);
+    (name.map(|n| if n == super::names::USER_MAIN { "main".into() } else { n }), detail)
+}
+
+/// The text between the first pair of `'` after `prefix`.
+fn quoted_after(text: &str, prefix: &str) -> Option<String> {
+    let after = &text[text.find(prefix)? + prefix.len()..];
+    let (_, rest) = after.split_once('\'')?;
+    Some(rest.split_once('\'')?.0.to_string())
+}
+
+/// `Operation Multiply can't work with [45] (of type …) and [51] (of type …)`
+/// as `` `*` cannot combine a vec4 and a mat3 ``.
+fn operation_types(detail: &str) -> Option<String> {
+    let operation = detail.split("Operation ").nth(1)?.split_whitespace().next()?;
+    let symbol = match operation {
+        "Add" => "+",
+        "Subtract" => "-",
+        "Multiply" => "*",
+        "Divide" => "/",
+        "Modulo" => "%",
+        "Equal" => "==",
+        "NotEqual" => "!=",
+        "Less" => "<",
+        "LessEqual" => "<=",
+        "Greater" => ">",
+        "GreaterEqual" => ">=",
+        "LogicalAnd" => "&&",
+        "LogicalOr" => "||",
+        other => other,
+    };
+    let types: Vec<String> = detail.split("(of type ").skip(1).map(glsl_type).collect();
+    match types.as_slice() {
+        [a, b] => Some(format!("`{symbol}` cannot combine a {a} and a {b}")),
+        _ => None,
+    }
+}
+
+/// The GLSL name of naga's `Vector { size: Quad, scalar: Scalar { kind: Float, … } }`.
+fn glsl_type(dump: &str) -> String {
+    let kind = |prefix_float: &'static str| match () {
+        _ if dump.contains("Sint") => ("int", "ivec"),
+        _ if dump.contains("Uint") => ("uint", "uvec"),
+        _ if dump.contains("Bool") => ("bool", "bvec"),
+        _ => ("float", prefix_float),
+    };
+    let size = |key: &str| {
+        let word = dump.split(key).nth(1)?.split([',', ' ', '}']).find(|w| !w.is_empty())?;
+        Some(match word {
+            "Bi" => 2,
+            "Tri" => 3,
+            _ => 4,
+        })
+    };
+    if dump.starts_with("Matrix") {
+        let (c, r) = (size("columns: ").unwrap_or(4), size("rows: ").unwrap_or(4));
+        return if c == r { format!("mat{c}") } else { format!("mat{c}x{r}") };
+    }
+    let (scalar, vector) = kind("vec");
+    match dump.starts_with("Vector").then(|| size("size: ")).flatten() {
+        Some(n) => format!("{vector}{n}"),
+        None => scalar.to_string(),
+    }
+}
+
+/// naga's text without its IR handles (`[45]`, `Some([2])`).
+fn without_handles(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(open) = rest.find('[') {
+        let close = rest[open..].find(']').map(|c| open + c);
+        let inside = close.map(|c| &rest[open + 1..c]);
+        if let (Some(close), Some(inside)) = (close, inside)
+            && !inside.is_empty()
+            && inside.bytes().all(|b| b.is_ascii_digit())
+        {
+            let before = rest[..open].strip_suffix("Some(").unwrap_or(&rest[..open]);
+            out.push_str(before.trim_end());
+            rest = rest[close + 1..].strip_prefix(')').unwrap_or(&rest[close + 1..]);
+            continue;
+        }
+        out.push_str(&rest[..=open]);
+        rest = &rest[open + 1..];
+    }
+    out.push_str(rest);
+    out.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 /// An error at output byte `at`, mapped back to the user's file: a byte of

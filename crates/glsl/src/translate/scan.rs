@@ -296,6 +296,9 @@ pub(super) fn scan(source: &Source, stage: ShaderStage) -> Result<StageEdits<'_>
         k = top_level(&mut s, &code, k, &mut bodies)?;
     }
     s.scopes = bodies.iter().map(|body| function_scope(&s, &code, body.clone())).collect();
+    for body in &bodies {
+        convert_float_returns(&mut s, &code, body.clone());
+    }
     if s.main_at.is_none() {
         let last = s.tokens.iter().rev().find(|t| t.significant()).map_or(0, |t| t.start);
         return Err(Error::at(source, last, format!("the {} shader has no `void main()`", s.stage_name())));
@@ -398,6 +401,37 @@ fn function(s: &mut StageEdits, code: &[usize], k: usize, brace: usize) -> Resul
         s.globals.insert(name);
     }
     Ok(())
+}
+
+/// In a function that returns `float`, each `return expr;` becomes
+/// `return float(expr);`: GLSL 1.20 converts an int there implicitly
+/// (`return 0;`, GLSL 4.60 §4.1.10), naga does not.
+fn convert_float_returns(s: &mut StageEdits, code: &[usize], span: Range<usize>) {
+    let Some(open) = span.clone().find(|&m| s.text(code[m]) == "(") else { return };
+    if open < 2 || s.text(code[open - 2]) != "float" {
+        return;
+    }
+    let mut m = open;
+    while m < span.end {
+        if s.text(code[m]) == "return" && code.get(m + 1).is_some_and(|&i| s.text(i) != ";") {
+            let mut depth = 0i32;
+            let end = (m + 1..span.end).find(|&e| {
+                match s.text(code[e]) {
+                    "(" | "[" => depth += 1,
+                    ")" | "]" => depth -= 1,
+                    ";" if depth == 0 => return true,
+                    _ => {}
+                }
+                false
+            });
+            if let Some(end) = end {
+                s.edits.insert(code[m], Edit::Text("return float(".into()));
+                s.edits.insert(code[end], Edit::Text(");".into()));
+                m = end;
+            }
+        }
+        m += 1;
+    }
 }
 
 /// The parameters and locals of the function definition `code[span]`:

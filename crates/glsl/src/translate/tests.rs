@@ -275,3 +275,47 @@ fn a_vertex_shader_samples_a_texture_at_its_base_level() {
         "textureLod(sampler2D(uHeight_shadelab_texture, uHeight_shadelab_sampler), aTexCoord0.st * (1. + 0.), 0.)";
     assert!(p.vertex.glsl.contains(expected), "{}", p.vertex.glsl);
 }
+
+#[test]
+fn an_int_returned_from_a_float_function_converts() {
+    let f = "#version 120\nvarying vec4 vC;\nfloat f(float x) { if (x < 0.) return 0; return (x > 1.) ? 1 : x; }\n\
+             void main() { gl_FragColor = vC * f(.5); }\n";
+    let v = "#version 120\nvarying vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.fragment.glsl.contains("return float( 0); return float( (x > 1.) ? 1 : x);"), "{}", p.fragment.glsl);
+}
+
+#[test]
+fn naga_validation_errors_are_said_in_glsl_terms() {
+    let v = "#version 120\nvarying vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+    let cases = [
+        (
+            "vec3 f() { return 1.; } void main() { gl_FragColor = vec4(f(), 1.); }",
+            "the value returned is not of the function's return type",
+            "(in `f`)",
+        ),
+        (
+            "void main() { vec3 a = vC; gl_FragColor = vec4(a, 1.); }",
+            "type mismatch: the value assigned has a different type",
+            "(in `main`)",
+        ),
+        (
+            "void main() { int i = 1.5; gl_FragColor = vC * float(i); }",
+            "the initial value of `i` is not of its type",
+            "(in `main`)",
+        ),
+        (
+            "void main() { float a[2]; a[0] = 1.; gl_FragColor = vC * a[vC.x]; }",
+            "an index must be an int",
+            "(in `main`)",
+        ),
+        ("void main() { gl_FragColor = vC * mat3(1.); }", "`*` cannot combine a vec4 and a mat3", "(in `main`)"),
+        ("void f(out float x) { x = 1.; } void main() { f(2.); gl_FragColor = vC; }", "this cannot be assigned to", ""),
+    ];
+    for (body, wording, context) in cases {
+        let f = format!("#version 120\nvarying vec4 vC;\n{body}\n");
+        let e = pair(v, &f).unwrap_err();
+        assert!(e.line == 3 && e.message.contains(wording) && e.message.contains(context), "{body}: {e}");
+        assert!(!e.message.contains("naga") && !e.message.contains('['), "{body}: {e}");
+    }
+}
