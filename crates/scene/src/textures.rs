@@ -55,6 +55,16 @@ fn raw_arg(cmd: &Command, i: usize) -> Option<(String, Span)> {
 }
 
 /// Reads an image file as RGBA8, or says why not.
+/// glman's 2D `.tex` format: int32 width, int32 height, then the RGBA
+/// texels (bytes or float32, by the file's size), s fastest, row 0 at
+/// t = 0 — returned top row first, as [`read_image`] returns an image.
+fn read_tex(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
+    let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
+    let ([width, height], rgba) = read_raw::<2>(&bytes)?;
+    let row = width as usize * 4;
+    Ok((width, height, rgba.chunks_exact(row).rev().flatten().copied().collect()))
+}
+
 fn read_image(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
     let open = || image::ImageReader::open(path).and_then(|r| r.with_guessed_format()).map_err(|e| e.to_string());
     let reader = open()?;
@@ -90,10 +100,10 @@ pub const MAX_TEXTURE3D_TEXELS: u64 = 256 * 256 * 256;
 pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], Vec<u8>), String> {
     let header: Vec<i32> =
         bytes.chunks_exact(4).take(N).map(|c| i32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
-    let what = if N == 1 {
-        "a raw 1D texture starts with its 32-bit size"
-    } else {
-        "a raw 3D texture starts with three 32-bit sizes"
+    let what = match N {
+        1 => "a raw 1D texture starts with its 32-bit size",
+        2 => "a raw 2D texture (.tex) starts with two 32-bit sizes",
+        _ => "a raw 3D texture starts with three 32-bit sizes",
     };
     if header.len() < N {
         return Err(format!("{what}; the file has {} bytes", bytes.len()));
@@ -105,8 +115,11 @@ pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], Vec<u8>), Str
     }
     let sizes: [u32; N] = std::array::from_fn(|i| header[i] as u32);
     let texels: u64 = sizes.iter().map(|&n| u64::from(n)).product();
-    let (limit, side) =
-        if N == 1 { (u64::from(MAX_TEXTURE_SIZE), MAX_TEXTURE_SIZE) } else { (MAX_TEXTURE3D_TEXELS, 2048) };
+    let (limit, side) = match N {
+        1 => (u64::from(MAX_TEXTURE_SIZE), MAX_TEXTURE_SIZE),
+        2 => (u64::from(MAX_TEXTURE_SIZE) * u64::from(MAX_TEXTURE_SIZE), MAX_TEXTURE_SIZE),
+        _ => (MAX_TEXTURE3D_TEXELS, 2048),
+    };
     if texels > limit || sizes.iter().any(|&n| n > side) {
         return Err(format!("{shown} texels is over the limit of {limit} texels ({side} a side)"));
     }
@@ -306,7 +319,8 @@ impl Lowerer<'_> {
         } else {
             let (file, file_span) = raw_arg(cmd, 1).unwrap_or_default();
             let path = self.file_path(file_span, &file);
-            let (width, height, rgba) = match read_image(&path) {
+            let raw = file.to_ascii_lowercase().ends_with(".tex");
+            let (width, height, rgba) = match if raw { read_tex(&path) } else { read_image(&path) } {
                 Ok(image) => image,
                 Err(message) => {
                     self.params.fail(file_span, ErrorKind::Texture { path, message });

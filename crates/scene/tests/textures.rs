@@ -352,6 +352,24 @@ fn raw3d(sizes: [i32; 3], texels: &[u8]) -> Vec<u8> {
 }
 
 #[test]
+fn a_tex_file_is_glmans_raw_2d_texture() {
+    // int32 width, int32 height, then RGBA float32 texels, s fastest, the
+    // file's first row at t = 0: the bottom row of the image.
+    let dir = project("tex-2d");
+    let mut file: Vec<u8> = [2i32, 2].iter().flat_map(|s| s.to_le_bytes()).collect();
+    file.extend((0..16).flat_map(|i| (i as f32 / 15.0).to_le_bytes()));
+    fs::write(dir.join("Flow.tex"), file).unwrap();
+    let t = ok(&dir, "Texture2D 5 Flow.tex").texture(5).cloned().unwrap();
+    assert_eq!((t.kind, t.width, t.height), (shadelab_scene::TextureKind::D2, 2, 2));
+    // The images' convention: row 0 of `rgba` is the top, t = 1.
+    assert_eq!((t.texel_at(0, 1, 0).unwrap() * 255.0).to_array().map(f32::round), [0.0, 17.0, 34.0, 51.0]);
+    assert_eq!((t.texel_at(1, 0, 0).unwrap() * 255.0).to_array().map(f32::round), [204.0, 221.0, 238.0, 255.0]);
+    fs::write(dir.join("cut.tex"), [2, 0, 0, 0, 2, 0, 0, 0, 1]).unwrap();
+    let e = fail(&dir, "Texture2D 5 cut.tex");
+    assert!(e[0].contains("a 2×2 texture needs 16 bytes of texels"), "{e:?}");
+}
+
+#[test]
 fn a_raw_3d_texture_loads_as_bytes_or_floats() {
     let dir = project("tex-3d");
     let d = dir.display();
