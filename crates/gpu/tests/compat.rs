@@ -175,3 +175,18 @@ fn a_user_shader_includes_a_file_from_beside_it() {
     std::fs::write(dir.join("lib/red.glsl"), "vec4 red() { return vec4(1., 0., 0., 1.); }\n").unwrap();
     assert_eq!(centre(&mut renderer, &scene(&dir, "", "Program Red", &[])), [255, 0, 0, 255]);
 }
+
+#[test]
+fn matrix_varyings_and_written_inputs_reach_the_fragment_shader() {
+    let Some(mut renderer) = common::renderer("matrix_varyings_and_written_inputs_reach_the_fragment_shader") else {
+        return;
+    };
+    let dir = shaders(
+        "matrix-varying",
+        "#version 120\nvarying mat3 vM;\nvarying vec2 vST;\n\
+         void main() { vM = mat3(vec3(0.), vec3(1., 0., 0.), vec3(0.)); vST = vec2(.25); gl_Position = ftransform(); }\n",
+        "#version 120\nvarying mat3 vM;\nvarying vec2 vST;\n\
+         void main() { vST.t *= 4.; gl_FragColor = vec4(vM[1].r, vST.t, 0., 1.); }\n",
+    );
+    assert_eq!(centre(&mut renderer, &scene(&dir, "", "Program M", &[])), [255, 255, 0, 255]);
+}

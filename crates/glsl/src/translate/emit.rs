@@ -10,7 +10,7 @@
 
 use naga::ShaderStage;
 
-use super::link::{Linkage, UserInterface};
+use super::link::{Linkage, UserInterface, matrix_shape};
 use super::names::{FRAG_COLOR, GL_VARYINGS, STATE, USER_MAIN, sampler_types};
 use super::scan::{Edit, Interpolation, StageDeclaration, StageEdits};
 use crate::lex::Kind;
@@ -172,7 +172,17 @@ fn located_declaration(
             (location, linkage.interpolation.get(name).copied().unwrap_or(*interpolation))
         };
         let qualifier = interpolation.qualifier();
-        let text = if s.written_inputs.contains(name) {
+        let matrix = if attribute || fragment_output { None } else { matrix_shape(ty) };
+        let text = if let Some((columns, rows)) = matrix {
+            // Declared as the matrix the user's code reads or writes, and
+            // carried as its columns (entry_point copies them).
+            let mut text = format!("{ty} {name};");
+            for c in 0..columns {
+                let at = location + c;
+                text += &format!(" layout(location = {at}) {qualifier}{storage} vec{rows} shadelab_{name}_{c};");
+            }
+            text
+        } else if s.written_inputs.contains(name) {
             format!("layout(location = {location}) {qualifier}{storage} {ty} shadelab_in_{name}; {ty} {name};")
         } else {
             format!("layout(location = {location}) {qualifier}{storage} {ty} {name};")
@@ -192,6 +202,12 @@ fn entry_point(out: &mut MappedText, s: &StageEdits) {
     for name in s.inputs.iter().map(|i| &i.name).filter(|name| s.written_inputs.contains(*name)) {
         out.generated(&format!("    {name} = shadelab_in_{name};\n"));
     }
+    for input in &s.inputs {
+        if let Some((columns, _)) = matrix_shape(&input.ty) {
+            let parts: Vec<String> = (0..columns).map(|c| format!("shadelab_{}_{c}", input.name)).collect();
+            out.generated(&format!("    {} = {}({});\n", input.name, input.ty, parts.join(", ")));
+        }
+    }
     for init in &s.initializers {
         out.generated("    ");
         out.replaced(&init.name, init.name_at);
@@ -210,6 +226,11 @@ fn entry_point(out: &mut MappedText, s: &StageEdits) {
     out.generated("    ");
     out.replaced(USER_MAIN, s.main_at.unwrap_or(0));
     out.generated("();\n");
+    for output in s.outputs.iter().filter(|_| s.stage == ShaderStage::Vertex) {
+        for c in 0..matrix_shape(&output.ty).map_or(0, |(columns, _)| columns) {
+            out.generated(&format!("    shadelab_{0}_{c} = {0}[{c}];\n", output.name));
+        }
+    }
     if s.stage == ShaderStage::Vertex {
         // OpenGL's clip depth [-w, w] to wgpu's [0, w]: z' = (z + w) / 2.
         out.generated("    gl_Position.z = 0.5 * (gl_Position.z + gl_Position.w);\n");

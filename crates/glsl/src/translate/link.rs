@@ -116,7 +116,10 @@ pub(super) fn settle(v: &StageEdits, f: &mut StageEdits) {
     f.inputs.retain(|i| !unlinked_unread.contains(&i.name));
     f.outputs.retain(|o| !unwritten.contains(&o.name));
     f.unused.extend(unlinked_unread.into_iter().chain(unwritten));
-    let written: Vec<String> = f.inputs.iter().filter(|i| writes(f, &i.name)).map(|i| i.name.clone()).collect();
+    let written: Vec<String> = (f.inputs.iter())
+        .filter(|i| matrix_shape(&i.ty).is_none() && writes(f, &i.name))
+        .map(|i| i.name.clone())
+        .collect();
     f.written_inputs.extend(written);
 }
 
@@ -167,8 +170,9 @@ pub(super) fn link(v: &StageEdits, f: &StageEdits) -> Result<Linkage, Error> {
     let outputs: Vec<StageVariable> = v.outputs.iter().cloned().chain(builtin_varyings(v)).collect();
     let inputs: Vec<StageVariable> = f.inputs.iter().cloned().chain(builtin_varyings(f)).collect();
     let mut linkage = Linkage { varyings: Vec::new(), interpolation: HashMap::new() };
-    for (location, out) in outputs.iter().enumerate() {
-        if outputs[..location].iter().any(|o| o.name == out.name) {
+    let mut location = 0;
+    for (k, out) in outputs.iter().enumerate() {
+        if outputs[..k].iter().any(|o| o.name == out.name) {
             return Err(Error::at(v.source, out.at, format!("`{}` is declared twice", out.name)));
         }
         let input = inputs.iter().find(|i| i.name == out.name);
@@ -183,11 +187,13 @@ pub(super) fn link(v: &StageEdits, f: &StageEdits) -> Result<Linkage, Error> {
         linkage.varyings.push(Varying {
             name: out.name.clone(),
             ty: out.ty.clone(),
-            location: location as u32,
+            location,
             flat: mode == Interpolation::Flat,
             noperspective: mode == Interpolation::NoPerspective,
             used_by_fragment: input.is_some(),
         });
+        // A matrix travels as its columns, one location each.
+        location += matrix_shape(&out.ty).map_or(1, |(columns, _)| columns);
     }
     if let Some(input) = inputs.iter().find(|i| !outputs.iter().any(|o| o.name == i.name)) {
         return Err(unlinked(v, f, input));
@@ -242,4 +248,15 @@ fn unlinked(v: &StageEdits, f: &StageEdits, input: &StageVariable) -> Error {
 fn is_integer(ty: &str) -> bool {
     let base = ty.split('[').next().unwrap_or(ty);
     matches!(base, "int" | "uint" | "bool") || base.starts_with("ivec") || base.starts_with("uvec")
+}
+
+/// The columns and rows of a matrix type (`mat3`, `mat2x4`), which no
+/// stage interface carries whole (WGSL allows only scalars and vectors).
+pub(super) fn matrix_shape(ty: &str) -> Option<(u32, u32)> {
+    let shape = ty.strip_prefix("mat")?;
+    let digit = |s: &str| s.parse::<u32>().ok().filter(|n| (2..=4).contains(n));
+    match shape.split_once('x') {
+        Some((c, r)) => Some((digit(c)?, digit(r)?)),
+        None => digit(shape).map(|n| (n, n)),
+    }
 }

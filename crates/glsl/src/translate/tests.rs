@@ -319,3 +319,17 @@ fn naga_validation_errors_are_said_in_glsl_terms() {
         assert!(!e.message.contains("naga") && !e.message.contains('['), "{body}: {e}");
     }
 }
+
+#[test]
+fn a_matrix_varying_travels_as_its_columns() {
+    let v = "#version 120\nvarying vec4 vC;\nvarying mat3 vM;\n\
+             void main() { vC = vec4(1.); vM = mat3(2.); gl_Position = ftransform(); }\n";
+    let f = "#version 120\nvarying mat3 vM;\nvarying vec4 vC;\nvoid main() { gl_FragColor = vC * vec4(vM[1], 1.); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let (vs, fs) = (&p.vertex.glsl, &p.fragment.glsl);
+    assert!(vs.contains("mat3 vM; layout(location = 1) out vec3 shadelab_vM_0; layout(location = 2) out vec3 shadelab_vM_1; layout(location = 3) out vec3 shadelab_vM_2;"), "{vs}");
+    assert!(vs.contains("    shadelab_vM_2 = vM[2];\n"), "{vs}");
+    assert!(fs.contains("    vM = mat3(shadelab_vM_0, shadelab_vM_1, shadelab_vM_2);\n"), "{fs}");
+    let locations: Vec<(&str, u32)> = p.reflection.varyings.iter().map(|v| (v.name.as_str(), v.location)).collect();
+    assert_eq!(locations, [("vC", 0), ("vM", 1)]);
+}
