@@ -298,6 +298,7 @@ pub(super) fn scan(source: &Source, stage: ShaderStage) -> Result<StageEdits<'_>
     s.scopes = bodies.iter().map(|body| function_scope(&s, &code, body.clone())).collect();
     for body in &bodies {
         convert_float_returns(&mut s, &code, body.clone());
+        inline_local_constants(&mut s, &code, body.clone());
     }
     if s.main_at.is_none() {
         let last = s.tokens.iter().rev().find(|t| t.significant()).map_or(0, |t| t.start);
@@ -431,6 +432,32 @@ fn convert_float_returns(s: &mut StageEdits, code: &[usize], span: Range<usize>)
             }
         }
         m += 1;
+    }
+}
+
+/// A local `const int N = 4;` stands for its number wherever the function
+/// uses it after its declaration: drivers take it as an array length
+/// (`float a[N];`, GLSL 4.60 §4.3.3), naga takes only a global one.
+fn inline_local_constants(s: &mut StageEdits, code: &[usize], span: Range<usize>) {
+    let texts =
+        |m: usize, n: usize| -> Vec<&str> { code[m..(m + n).min(span.end)].iter().map(|&i| s.text(i)).collect() };
+    let mut constants: Vec<(usize, String, String)> = Vec::new();
+    for m in span.clone() {
+        if let ["const", "int", name, "=", number, ";"] = texts(m, 6).as_slice()
+            && s.tokens[code[m + 4]].kind == Kind::Number
+            && number.bytes().all(|b| b.is_ascii_digit())
+        {
+            constants.push((m + 5, name.to_string(), number.to_string()));
+        }
+    }
+    for (after, name, number) in constants {
+        for m in after..span.end {
+            let i = code[m];
+            let member = m > 0 && s.text(code[m - 1]) == ".";
+            if s.tokens[i].kind == Kind::Ident && !member && !s.edits.contains_key(&i) && s.text(i) == name {
+                s.edits.insert(i, Edit::Text(number.clone()));
+            }
+        }
     }
 }
 

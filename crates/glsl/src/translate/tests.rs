@@ -333,3 +333,12 @@ fn a_matrix_varying_travels_as_its_columns() {
     let locations: Vec<(&str, u32)> = p.reflection.varyings.iter().map(|v| (v.name.as_str(), v.location)).collect();
     assert_eq!(locations, [("vC", 0), ("vM", 1)]);
 }
+
+#[test]
+fn a_local_int_constant_is_an_array_length() {
+    let v = "#version 120\nvarying vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = ftransform(); }\n";
+    let f = "#version 120\nvarying vec4 vC;\nvoid main() { const int N = 3; float w[N]; \
+             for (int i = 0; i < N; i++) w[i] = .25; gl_FragColor = vC * w[N - 1]; }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.fragment.glsl.contains("const int N = 3; float w[3];"), "{}", p.fragment.glsl);
+}
