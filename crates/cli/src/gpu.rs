@@ -20,11 +20,18 @@ use shadelab_raster::RenderOptions;
 use shadelab_scene::{Scene, UniformValue};
 
 /// `shadelab render --renderer gpu`: renders `scene` on the GPU and writes
-/// the PNG atomically.
-pub(crate) fn render(renderer: &mut Renderer, scene: &Scene, options: &RenderOptions, output: &Path) -> Result<()> {
+/// the PNG atomically, opaque unless `alpha`.
+pub(crate) fn render(
+    renderer: &mut Renderer,
+    scene: &Scene,
+    options: &RenderOptions,
+    output: &Path,
+    alpha: bool,
+) -> Result<()> {
     let prepared = renderer.prepare(scene, options)?;
     renderer.frame(&prepared, false)?;
     let image = renderer.read(&prepared)?;
+    let image = if alpha { image } else { image.opaque() };
     image.write_png(output)?;
     crate::print_notes(scene, prepared.notes());
     eprintln!(

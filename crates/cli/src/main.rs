@@ -53,6 +53,9 @@ enum Command {
         /// The PNG to write (atomically).
         #[arg(short, long)]
         output: PathBuf,
+        /// Keep the fragments' alpha in the PNG (default: opaque, as glman's window shows the image).
+        #[arg(long)]
+        alpha: bool,
         #[command(flatten)]
         common: Common,
     },
@@ -159,13 +162,14 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Render { scene, output, common } => {
+        Command::Render { scene, output, alpha, common } => {
             shadelab_raster::check_png_name(&output)?;
             let (scene, options) = prepare(&scene, &common)?;
             if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref(), &scene)? {
-                return gpu::render(&mut renderer, &scene, &options, &output);
+                return gpu::render(&mut renderer, &scene, &options, &output, alpha);
             }
             let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
+            let target = if alpha { target } else { target.opaque() };
             target.write_png(&output)?;
             print_notes(&scene, &[]);
             eprintln!("wrote {} ({}×{}, CPU renderer)", output.display(), target.width(), target.height());

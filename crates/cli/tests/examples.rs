@@ -115,3 +115,20 @@ fn big_triangles_lose_their_pool_of_light_to_gouraud() {
     let phong = luma(127, 50);
     assert!(phong > 4 * gouraud, "Phong {phong}, Gouraud {gouraud}");
 }
+
+#[test]
+fn render_writes_opaque_pixels_unless_alpha_is_asked_for() {
+    // A transparent background: glman's window shows it opaque, and so does the PNG.
+    let dir = scratch!("cli-examples", "alpha");
+    std::fs::write(dir.join("clear.glib"), "##OpenGL GLIB\nBackground 0 0 0 0\nSphere .5\n").unwrap();
+    let (scene, out) = (dir.join("clear.glib"), dir.join("clear.png"));
+    let render = |extra: &[&str]| {
+        let args =
+            [&["render", scene.to_str().unwrap(), "-o", out.to_str().unwrap(), "--size", "16x16"], extra].concat();
+        let run = shadelab(&args);
+        assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+        image::open(&out).unwrap().to_rgba8().get_pixel(0, 0).0
+    };
+    assert_eq!(render(&[]), [0, 0, 0, 255]);
+    assert_eq!(render(&["--alpha"]), [0, 0, 0, 0]);
+}

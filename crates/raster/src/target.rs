@@ -117,6 +117,14 @@ impl Target {
         Target { width: w, height: h, color, depth }
     }
 
+    /// Every pixel's alpha set to 1 (255): the image as a window shows it
+    /// (glman's window, like any default framebuffer on screen, shows no
+    /// transparency).
+    pub fn opaque(mut self) -> Target {
+        self.color.iter_mut().for_each(|c| c[3] = 255);
+        self
+    }
+
     /// Writes the colour buffer as a PNG, atomically: into a temporary file
     /// beside `path`, then renamed over it, so a crash never leaves a
     /// half-written image.
