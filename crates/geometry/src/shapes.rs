@@ -141,6 +141,41 @@ pub fn disk(radius: f32, slices: u32) -> Mesh {
     mesh
 }
 
+/// A disk of `radius` at height `z` facing +Z, cut into `rings` rings of
+/// `slices` (glman's four-number `DiskXY z radius slices rings`; its meaning
+/// is inferred from the course's lens demo): ring k of `rings` at radius
+/// k/rings · radius, outermost first, then the centre, fanned to the
+/// innermost ring; planar texture coordinates as [`disk`]'s. With one ring at
+/// z = 0 it is [`disk`] itself. `slices` is clamped to 3..=[`MAX_SEGMENTS`],
+/// `rings` to 1..=[`MAX_SEGMENTS`].
+pub fn disk_rings(z: f32, radius: f32, slices: u32, rings: u32) -> Mesh {
+    if rings <= 1 && z == 0.0 {
+        return disk(radius, slices);
+    }
+    let slices = slices.clamp(MIN_SLICES, MAX_SEGMENTS);
+    let rings = rings.clamp(1, MAX_SEGMENTS);
+    let radius = radius.abs();
+    let plane = Surface::Plane { normal: Vec3::Z };
+    let vertices = (slices as usize + 1) * rings as usize + 1;
+    let mut mesh =
+        Mesh { surface: Some(plane), ..Mesh::with_capacity(vertices, (2 * rings as usize - 1) * slices as usize) };
+    for k in (1..=rings).rev() {
+        let f = k as f32 / rings as f32;
+        for &(sin, cos) in &circle(slices) {
+            let uv = Vec2::new(0.5 + 0.5 * f * cos, 0.5 + 0.5 * f * sin);
+            mesh.push_vertex(Vec3::new(f * radius * cos, f * radius * sin, z), Vec3::Z, Vec3::X, uv);
+        }
+    }
+    // Rows run inward, so the grid's quads turn counter-clockwise seen from +Z.
+    mesh.push_grid(0, slices, rings - 1);
+    let inner = (slices + 1) * (rings - 1);
+    let centre = mesh.push_vertex(Vec3::new(0.0, 0.0, z), Vec3::Z, Vec3::X, Vec2::splat(0.5));
+    for i in 0..slices {
+        mesh.indices.extend_from_slice(&[centre, inner + i, inner + i + 1]);
+    }
+    mesh
+}
+
 /// Triangles given corner by corner, three corners each (glman's
 /// `Triangles [x y z] …`; a remainder of one or two corners is ignored), with
 /// flat faces: each triangle has its own three vertices, all with its face

@@ -281,7 +281,14 @@ pub(crate) const COMMANDS: &[Spec] = &[
         counts: &[2, 3],
         ..spec(Op::Cone, "Cone", "Cone radius height [slices]", &[num("radius"), num("height"), num("slices")])
     },
-    Spec { ..spec(Op::DiskXY, "DiskXY", "DiskXY [radius [slices]]", &[num("radius"), num("slices")]) },
+    Spec {
+        ..spec(
+            Op::DiskXY,
+            "DiskXY",
+            "DiskXY [radius [slices]]  or  DiskXY z radius slices [rings]",
+            &[num("z"), num("radius"), num("slices"), num("rings")],
+        )
+    },
     Spec { ..spec(Op::QuadXY, "QuadXY", "QuadXY [z [size [nx [ny]]]]", QUAD) },
     Spec { ..spec(Op::QuadXZ, "QuadXZ", "QuadXZ [y [size [nx [ny]]]]", QUAD) },
     Spec { ..spec(Op::QuadYZ, "QuadYZ", "QuadYZ [x [size [nx [ny]]]]", QUAD) },

@@ -60,6 +60,17 @@ pub(crate) fn lower_source(source: &Source, overrides: &Overrides) -> Result<Sce
     lowerer.finish()
 }
 
+/// The name of positional argument `i` as the line's form has it (`Scale s`
+/// or `Scale sx sy sz`; `DiskXY radius slices` or `DiskXY z radius …`).
+pub(crate) fn arg_name(cmd: &Command, i: usize) -> &'static str {
+    match (cmd.op, cmd.args.len()) {
+        (Op::Scale, 1) => "s",
+        (Op::Cube, 1) => "size",
+        (Op::DiskXY, 1 | 2) => ["radius", "slices"][i],
+        _ => spec_of(cmd.op).args[i].name,
+    }
+}
+
 /// Where the next `Program` gets its shaders.
 #[derive(Debug, Clone, Copy)]
 enum Mode {
@@ -157,12 +168,7 @@ impl<'a> Lowerer<'a> {
     /// Positional argument `i` as a number (a slider is registered).
     pub(crate) fn num_arg(&mut self, cmd: &Command, base: &str, i: usize) -> Option<f32> {
         let scalar = cmd.scalar(i)?;
-        let arg = match (cmd.op, cmd.args.len()) {
-            (Op::Scale, 1) => "s",
-            (Op::Cube, 1) => "size",
-            _ => spec_of(cmd.op).args[i].name,
-        };
-        Some(self.params.scalar(&format!("{base}.{arg}"), &[], scalar, false, false))
+        Some(self.params.scalar(&format!("{base}.{}", arg_name(cmd, i)), &[], scalar, false, false))
     }
 
     fn run(&mut self, glib: &Glib) {

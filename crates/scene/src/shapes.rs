@@ -37,7 +37,7 @@ pub(crate) enum ShapeKey {
     Cube { size: [u32; 3] },
     Cylinder { radius: u32, length: u32, slices: u32 },
     Cone { radius: u32, height: u32, slices: u32 },
-    Disk { radius: u32, slices: u32 },
+    Disk { z: u32, radius: u32, slices: u32, rings: u32 },
     Quad { plane: u8, offset: u32, size: u32, nx: u32, ny: u32 },
     Obj { path: PathBuf, crease: Option<u32> },
     Hair { count: u32, length: u32, curl: u32, width: u32, segments: u32, seed: u64, cap: u32, radius: u32 },
@@ -59,7 +59,7 @@ impl ShapeKey {
             ShapeKey::Torus { slices, rings, .. } => 2 * n(slices) * n(rings),
             ShapeKey::Cube { .. } => 12,
             ShapeKey::Cylinder { slices, .. } | ShapeKey::Cone { slices, .. } => 4 * n(slices),
-            ShapeKey::Disk { slices, .. } => n(slices),
+            ShapeKey::Disk { slices, rings, .. } => n(slices) * (2 * n(rings)).saturating_sub(1),
             ShapeKey::Quad { nx, ny, .. } => 2 * n(nx) * n(ny),
             ShapeKey::Obj { .. } => 0,
             ShapeKey::Hair { count, segments, .. } => 2 * n(count) * n(segments),
@@ -78,7 +78,7 @@ impl ShapeKey {
             ShapeKey::Cube { size } => geometry::cube(f(size[0]), f(size[1]), f(size[2])),
             ShapeKey::Cylinder { radius, length, slices } => geometry::cylinder(f(*radius), f(*length), *slices),
             ShapeKey::Cone { radius, height, slices } => geometry::cone(f(*radius), f(*height), *slices),
-            ShapeKey::Disk { radius, slices } => geometry::disk(f(*radius), *slices),
+            ShapeKey::Disk { z, radius, slices, rings } => geometry::disk_rings(f(*z), f(*radius), *slices, *rings),
             ShapeKey::Quad { plane, offset, size, nx, ny } => {
                 let plane = [QuadPlane::XY, QuadPlane::XZ, QuadPlane::YZ][usize::from(*plane).min(2)];
                 geometry::quad(plane, f(*offset), f(*size), *nx, *ny)
@@ -122,8 +122,7 @@ impl Lowerer<'_> {
     /// Positional argument `i` as a count in `min..=max`; `None` (after an
     /// error) when it is not.
     fn count_arg(&mut self, cmd: &Command, base: &str, i: usize, default: u32, (min, max): (u32, u32)) -> Option<u32> {
-        let what =
-            format!("{} {}", crate::commands::spec_of(cmd.op).name, crate::commands::spec_of(cmd.op).args[i].name);
+        let what = format!("{} {}", crate::commands::spec_of(cmd.op).name, crate::lower::arg_name(cmd, i));
         match (self.num_arg(cmd, base, i), cmd.scalar(i).map(|s| s.value_span())) {
             (Some(v), Some(span)) => self.check_count(&what, v, span, min, max),
             _ => Some(default),
@@ -197,10 +196,25 @@ impl Lowerer<'_> {
                 height: self.size_arg(cmd, base, 1, 1.0),
                 slices: self.count_arg(cmd, base, 2, 64, segments)?,
             },
-            Op::DiskXY => ShapeKey::Disk {
+            // shadelab's `DiskXY [radius [slices]]`, or glman's four numbers,
+            // read as `QuadXY` orders its own (inferred: warned).
+            Op::DiskXY if cmd.args.len() <= 2 => ShapeKey::Disk {
+                z: 0f32.to_bits(),
                 radius: self.size_arg(cmd, base, 0, 1.0),
                 slices: self.count_arg(cmd, base, 1, 64, segments)?,
+                rings: 1,
             },
+            Op::DiskXY => {
+                let message = "DiskXY z radius slices rings: the four numbers read as z, radius, slices and rings \
+                               (inferred from glman's course files)";
+                self.params.warn(cmd.name.span, message);
+                ShapeKey::Disk {
+                    z: self.size_arg(cmd, base, 0, 0.0),
+                    radius: self.size_arg(cmd, base, 1, 1.0),
+                    slices: self.count_arg(cmd, base, 2, 64, segments)?,
+                    rings: self.count_arg(cmd, base, 3, 1, (1, limits::MAX_SEGMENTS))?,
+                }
+            }
             // Every argument is optional, as glman has them: a bare `QuadXY`
             // fills `Ortho -1 1 -1 1`; with one count, the other is the same
             // (glman's cube-map template writes `QuadYZ -5. 5. 10`).

@@ -101,3 +101,21 @@ fn a_file_is_found_as_windows_finds_it_whatever_its_case() {
     // No file of that name in any case is the error it was.
     assert!(common::lower(&glib("Obj cow.obj\n")).is_err());
 }
+
+#[test]
+fn diskxy_takes_glmans_four_numbers() {
+    let s = scene(&glib("DiskXY -2. 5. 120 10\nDiskXY 2 32\n"));
+    let lens = &s.objects[0].mesh;
+    assert_eq!(lens.triangle_count(), 120 * (2 * 10 - 1));
+    assert!(lens.positions.iter().all(|p| p.z == -2.0));
+    let widest = lens.positions.iter().map(|p| p.truncate().length()).fold(0.0, f32::max);
+    assert!((widest - 5.0).abs() < 1e-5, "{widest}");
+    // shadelab's own form stays radius and slices.
+    assert_eq!(s.objects[1].mesh.triangle_count(), 32);
+    assert_eq!(
+        warnings(&s),
+        [
+            "2:1: DiskXY z radius slices rings: the four numbers read as z, radius, slices and rings (inferred from glman's course files)"
+        ]
+    );
+}
