@@ -184,6 +184,17 @@ pub enum Op {
     MessageBox,
     /// `Gstap`.
     Gstap,
+    /// `PointSize s` (also `Pointsize`): `glPointSize`.
+    PointSize,
+    /// `PointSizeMode n`: whether a vertex shader's `gl_PointSize` sizes points.
+    PointSizeMode,
+    /// `Clamp`: texture wrapping for the textures after it (inferred).
+    Clamp,
+    /// `Flat`, `Smooth`: `glShadeModel`.
+    ShadeModel,
+    /// `GeometryInput type`, `GeometryOutput type`: an old-style geometry
+    /// shader's primitive types.
+    GeometryPrimitive,
     /// `Light i [position [x y z w]] [ambient {r g b}] [diffuse ...] ...`.
     Light,
     /// `Material [front|back|both] [emission {r g b}] [ambient ...] [diffuse ...] [specular ...] [shininess s]`.

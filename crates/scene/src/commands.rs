@@ -326,6 +326,15 @@ pub(crate) const COMMANDS: &[Spec] = &[
     spec(Op::Verbose, "Verbose", "Verbose", &[]),
     spec(Op::MessageBox, "MessageBox", "MessageBox text", &[ArgSpec { name: "text", kind: ArgKind::Rest }]),
     spec(Op::Gstap, "Gstap", "Gstap", &[]),
+    Spec { counts: &[1], ..spec(Op::PointSize, "PointSize", "PointSize s", &[num("s")]) },
+    Spec { counts: &[1], ..spec(Op::PointSizeMode, "PointSizeMode", "PointSizeMode n", &[num("n")]) },
+    spec(Op::Clamp, "Clamp", "Clamp", &[]),
+    Spec { aliases: &["Smooth"], ..spec(Op::ShadeModel, "Flat", "Flat  or  Smooth", &[]) },
+    Spec {
+        aliases: &["GeometryOutput"],
+        counts: &[1],
+        ..spec(Op::GeometryPrimitive, "GeometryInput", "GeometryInput type  or  GeometryOutput type", &[word("type")])
+    },
     Spec {
         counts: &[1],
         keys: LIGHT_KEYS,

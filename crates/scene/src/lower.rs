@@ -342,6 +342,9 @@ impl<'a> Lowerer<'a> {
             Op::Verbose => self.scene.verbose = true,
             Op::MessageBox => self.scene.messages.push(cmd.word(0).map_or(String::new(), |w| w.text.clone())),
             Op::Gstap => {} // the book's names are always available
+            Op::PointSize | Op::PointSizeMode | Op::Clamp | Op::ShadeModel | Op::GeometryPrimitive => {
+                self.state_only(cmd)
+            }
             Op::LineWidth => {
                 let base = self.base(cmd.op);
                 self.num_arg(cmd, &base, 0);
@@ -439,6 +442,27 @@ impl<'a> Lowerer<'a> {
             }
             None => path,
         }
+    }
+
+    /// glman's commands that set OpenGL state shadelab has no use for yet:
+    /// read (their numbers may be sliders), and a note says what they do.
+    fn state_only(&mut self, cmd: &Command) {
+        if cmd.op == Op::PointSize || cmd.op == Op::PointSizeMode {
+            let base = self.base(cmd.op);
+            self.num_arg(cmd, &base, 0);
+        }
+        let what = match cmd.op {
+            Op::PointSize | Op::PointSizeMode => "sizes points; shadelab draws no point primitives yet",
+            Op::Clamp => {
+                "clamps texture coordinates of the textures after it (inferred); not applied yet: textures repeat"
+            }
+            Op::ShadeModel => {
+                "is glShadeModel; a program shades flat or smooth by its `flat` varyings (`Builtin flat` for the fixed-function look)"
+            }
+            _ => "names a geometry shader's primitive type; shadelab does not run geometry shaders yet",
+        };
+        let line = self.line(cmd.span);
+        self.scene.messages.push(format!("line {line}: {} {what}", cmd.name.text));
     }
 
     /// Finds a shader file: as written, then with the stage's extension.

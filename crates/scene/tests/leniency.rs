@@ -119,3 +119,20 @@ fn diskxy_takes_glmans_four_numbers() {
         ]
     );
 }
+
+#[test]
+fn glmans_state_commands_are_accepted_with_a_note() {
+    let s = scene(&glib(
+        "Pointsize 2.\nPointSizeMode 1\nClamp\nFlat\nSmooth\nGeometryInput gl_triangles\nGeometryOutput gl_triangle_strip\nSphere\n",
+    ));
+    assert_eq!(s.objects.len(), 1);
+    let notes = s.messages.join("\n");
+    for said in [
+        "line 2: Pointsize sizes points",
+        "line 4: Clamp clamps",
+        "line 5: Flat is glShadeModel",
+        "line 8: GeometryOutput names",
+    ] {
+        assert!(notes.contains(said), "{said}:\n{notes}");
+    }
+}
