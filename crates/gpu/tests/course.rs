@@ -175,3 +175,19 @@ fn the_two_pass_scene_post_processes_its_first_pass() {
     assert!(colours(&toon) * 4 < colours(&plain), "toon {} vs plain {}", colours(&toon), colours(&plain));
     assert!(black(&toon) > 100 && black(&plain) == 0, "outlines: toon {}, plain {}", black(&toon), black(&plain));
 }
+
+#[test]
+fn the_noise3_displaced_sphere_loses_its_round_silhouette() {
+    let Some(mut renderer) = common::renderer("the_noise3_displaced_sphere_loses_its_round_silhouette") else {
+        return;
+    };
+    // The vertex shader samples Noise3 (texture3D in a vertex shader).
+    let displaced = render(&mut renderer, "noise-displaced-sphere.glib", &[]);
+    let round = render(&mut renderer, "noise-displaced-sphere.glib", &["uDisplace=0"]);
+    let drawn = |image: &Target| pixels(image).filter(|p| p[..3] != [0, 0, 0]).count();
+    assert!(drawn(&round) > 2000, "the sphere is drawn");
+    // The geometry moved: the silhouettes differ, not just the shading.
+    let outline = |image: &Target| -> Vec<bool> { pixels(image).map(|p| p[..3] != [0, 0, 0]).collect() };
+    let moved = outline(&displaced).iter().zip(outline(&round)).filter(|(a, b)| **a != *b).count();
+    assert!(moved > 300, "only {moved} pixels changed coverage");
+}
