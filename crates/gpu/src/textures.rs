@@ -344,17 +344,15 @@ impl Textures {
             }
             return Ok(target.sampled_view.clone());
         }
+        // A user texture of the sampler's kind on glman's noise units takes
+        // the noise's place (OpenGL binds one texture per unit and target).
+        let users = scene.texture(unit).is_some_and(|t| sampler_kind_of(t.kind) == kind);
         let (key, dims) = match unit {
-            NOISE2_UNIT => (Key::Noise2(scene.noise.noise2), SamplerKind::D2),
-            NOISE3_UNIT => (Key::Noise3(scene.noise.noise3), SamplerKind::D3),
+            NOISE2_UNIT if !users => (Key::Noise2(scene.noise.noise2), SamplerKind::D2),
+            NOISE3_UNIT if !users => (Key::Noise3(scene.noise.noise3), SamplerKind::D3),
             _ => match scene.texture(unit) {
                 Some(t) => {
-                    let dims = match t.kind {
-                        TextureKind::D1 => SamplerKind::D1,
-                        TextureKind::D2 => SamplerKind::D2,
-                        TextureKind::D3 => SamplerKind::D3,
-                        TextureKind::Cube => SamplerKind::Cube,
-                    };
+                    let dims = sampler_kind_of(t.kind);
                     match &t.rgba {
                         Some(rgba) => (Key::Image(rgba.as_ptr() as usize), dims),
                         None => (Key::Empty(t.width, t.height), dims),
@@ -475,5 +473,15 @@ impl Textures {
         self.uploads += 1;
         self.cache.insert(key, (held, view.clone()));
         Ok(view)
+    }
+}
+
+/// The sampler type that reads a texture of `kind`.
+fn sampler_kind_of(kind: TextureKind) -> SamplerKind {
+    match kind {
+        TextureKind::D1 => SamplerKind::D1,
+        TextureKind::D2 => SamplerKind::D2,
+        TextureKind::D3 => SamplerKind::D3,
+        TextureKind::Cube => SamplerKind::Cube,
     }
 }

@@ -62,6 +62,9 @@ fn a_png_and_a_bmp_texture_show_their_texels_the_right_way_up() {
     // The same texels from the 24-bit BMP on unit 7, chosen by `--set`.
     let bmp = load("textured.glib", &["uTexUnit=7"]);
     assert_eq!(quadrants(&mut renderer, &bmp, 66), [RED, GREEN, BLUE, WHITE]);
+    // On glman's Noise2 unit, the user's 2D texture takes the noise's place.
+    let on_noise = textured_with("Texture2D 2 checker.png\nProgram Textured uTexUnit 2\nQuadXY 0 1 1 1\n");
+    assert_eq!(quadrants(&mut renderer, &on_noise, 66), [RED, GREEN, BLUE, WHITE]);
     // Between two texel centres linear filtering blends them: the middle of
     // the top edge's row is half red, half green.
     let image = renderer.render(&png, &options(66)).unwrap();

@@ -180,10 +180,14 @@ impl Lowerer<'_> {
     fn texture_unit(&mut self, text: &str, span: Span) -> Option<u32> {
         let unit = self.raw_count("texture unit", text, span, 0, MAX_TEXTURE_UNIT)?;
         if unit == NOISE2_UNIT || unit == NOISE3_UNIT {
-            let noise = if unit == NOISE2_UNIT { "Noise2" } else { "Noise3" };
-            let message = format!("texture unit {unit} is glman's {noise} noise texture; use another unit (0–15)");
-            self.params.fail(span, ErrorKind::Invalid(message));
-            return None;
+            // OpenGL binds a texture per unit and target: the user's replaces
+            // glman's noise only for samplers of its own kind.
+            let (noise, kind) = if unit == NOISE2_UNIT { ("Noise2", "sampler2D") } else { ("Noise3", "sampler3D") };
+            let line = self.line(span);
+            self.scene.messages.push(format!(
+                "line {line}: texture unit {unit} holds glman's {noise}; this texture takes its place for \
+                 samplers of its own kind (a {kind} of another kind still reads {noise})"
+            ));
         }
         Some(unit)
     }

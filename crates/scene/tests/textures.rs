@@ -196,13 +196,14 @@ fn bad_texture_lines_say_what_and_where() {
     );
     assert_eq!(fail(&dir, "Texture2D 16 ok.png"), ["2:11: texture unit 16 is over the limit of 15"]);
     assert_eq!(fail(&dir, "Texture2D 1.5 ok.png"), ["2:11: texture unit must be a whole number, found 1.5"]);
-    assert_eq!(
-        fail(&dir, "Texture2D 3 ok.png"),
-        ["2:11: texture unit 3 is glman's Noise3 noise texture; use another unit (0–15)"]
-    );
-    assert_eq!(
-        fail(&dir, "Texture2D 2 ok.png"),
-        ["2:11: texture unit 2 is glman's Noise2 noise texture; use another unit (0–15)"]
+    // glman's noise units take a user's texture, which replaces the noise
+    // for samplers of its kind (a note says so).
+    let on_noise = ok(&dir, "Texture2D 2 ok.png");
+    assert!(on_noise.texture(2).is_some());
+    assert!(
+        on_noise.messages.iter().any(|m| m.contains("texture unit 2 holds glman's Noise2")),
+        "{:?}",
+        on_noise.messages
     );
     assert_eq!(fail(&dir, "Texture2D x ok.png"), ["2:11: expected a number (texture unit), found `x`"]);
     assert_eq!(
@@ -414,10 +415,6 @@ fn a_raw_3d_texture_loads_as_bytes_or_floats() {
         fail(&dir, "Texture3D 5 none.tex"),
         [format!("2:13: cannot load texture image {d}/none.tex: No such file or directory (os error 2)")]
     );
-    assert_eq!(
-        fail(&dir, "Texture3D 3 b.tex"),
-        ["2:11: texture unit 3 is glman's Noise3 noise texture; use another unit (0–15)"]
-    );
     assert_eq!(fail(&dir, "Texture3D 5"), ["2:1: Texture3D: missing `file` (usage: `Texture3D unit file`)"]);
     assert_eq!(
         fail(&dir, "Texture3D 5 b.tex x"),
@@ -533,7 +530,7 @@ fn render_to_texture_needs_an_empty_texture_on_its_unit() {
     assert!(image[0].ends_with("i.png (line 2); render into an empty texture made by `Texture2D 5 w h`"), "{image:?}");
     assert_eq!(
         fail(&dir, "RenderToTexture 3"),
-        ["2:17: texture unit 3 is glman's Noise3 noise texture; use another unit (0–15)"]
+        ["2:17: texture unit 3 has no texture: create the target first with `Texture2D 3 w h`"]
     );
     assert_eq!(fail(&dir, "Texture2D 5 8 8\nRenderToTexture 5 6").len(), 1);
 }
