@@ -245,6 +245,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
         ..spec(Op::WireTeapot, "WireTeapot", "WireTeapot [granularity] [bottom true|false]", &[num("granularity")])
     },
     Spec {
+        aliases: &["WireSphere"],
         counts: &[0, 1, 3],
         keys: &[key("tangent", &[], ValueKind::Choice(&["around", "poles"]))],
         ..spec(
@@ -255,6 +256,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
         )
     },
     Spec {
+        aliases: &["WireTorus"],
         counts: &[0, 2, 4],
         ..spec(
             Op::Torus,
@@ -264,11 +266,12 @@ pub(crate) const COMMANDS: &[Spec] = &[
         )
     },
     Spec {
-        aliases: &["Box"],
+        aliases: &["Box", "WireBox", "WireCube"],
         counts: &[0, 1, 3],
         ..spec(Op::Cube, "Cube", "Cube [size]  or  Cube sx sy sz", &[num("sx"), num("sy"), num("sz")])
     },
     Spec {
+        aliases: &["WireCylinder"],
         counts: &[2, 3],
         ..spec(
             Op::Cylinder,
@@ -278,6 +281,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
         )
     },
     Spec {
+        aliases: &["WireCone"],
         counts: &[2, 3],
         ..spec(Op::Cone, "Cone", "Cone radius height [slices]", &[num("radius"), num("height"), num("slices")])
     },

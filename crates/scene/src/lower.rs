@@ -676,7 +676,8 @@ impl<'a> Lowerer<'a> {
             materials: resolved.materials,
             lights: resolved.lights,
             light_model: resolved.light_model,
-            wireframe: cmd.op == Op::WireTeapot,
+            // `WireTeapot`, and glman's `WireSphere`, `WireTorus`, `WireCone`, … (aliases).
+            wireframe: cmd.op == Op::WireTeapot || cmd.name.text.to_ascii_lowercase().starts_with("wire"),
             label: format!("{} (line {line})", spec_of(cmd.op).name),
             texture,
             target: self.target,

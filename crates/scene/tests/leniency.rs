@@ -136,3 +136,10 @@ fn glmans_state_commands_are_accepted_with_a_note() {
         assert!(notes.contains(said), "{said}:\n{notes}");
     }
 }
+
+#[test]
+fn glmans_wire_shapes_draw_as_lines() {
+    let s = scene(&glib("WireSphere 1 16 8\nWireTorus\nWireCone 1 2\nWireBox\nWireCylinder 1 2\nSphere\n"));
+    let wire: Vec<bool> = s.objects.iter().map(|o| o.wireframe).collect();
+    assert_eq!(wire, [true, true, true, true, true, false]);
+}
