@@ -9,7 +9,7 @@ use shadelab_scene::{UniformValue, Widget};
 
 /// The warnings without the file name: `line:col: message`.
 fn warnings(s: &shadelab_scene::Scene) -> Vec<String> {
-    s.warnings.iter().map(|w| w.splitn(2, ".glib:").nth(1).unwrap_or(w).to_string()).collect()
+    s.warnings.iter().map(|w| w.split_once(".glib:").map_or(w.as_str(), |(_, rest)| rest).to_string()).collect()
 }
 
 #[test]
