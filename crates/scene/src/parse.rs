@@ -247,18 +247,7 @@ impl<'a> Parser<'a> {
                 }
             }
         }
-        if !spec.allows(args.len())
-            && let Some(count) = zero_padded(spec, args.len())
-        {
-            // `Translate 1 2`: glman's sscanf leaves the missing numbers 0.
-            let missing: Vec<String> = spec.args[args.len()..count].iter().map(|a| argument_name(a.name)).collect();
-            let message =
-                format!("{}: no {}; read as 0, as glman reads a missing number", spec.name, missing.join(", "));
-            self.warnings.push((name.span, message));
-            let end = self.line.span().end;
-            let zero = Num { value: 0.0, integer: true, span: Span::new(end, end) };
-            args.resize(count, Value::Scalar(Scalar::Num(zero)));
-        }
+        self.pad_missing_numbers(spec, name, &mut args);
         if !spec.allows(args.len()) {
             let missing = spec.args.get(args.len()).map_or("an argument", |a| a.name);
             return Err(self.error(
@@ -271,6 +260,22 @@ impl<'a> Parser<'a> {
             ));
         }
         Ok(args)
+    }
+
+    /// `Translate 1 2`: glman's `sscanf` leaves the missing numbers 0, so
+    /// a line short of numbers only (after one at least) gets zeros, with a
+    /// warning.
+    fn pad_missing_numbers(&mut self, spec: &Spec, name: &Word, args: &mut Vec<Value>) {
+        if spec.allows(args.len()) {
+            return;
+        }
+        let Some(count) = zero_padded(spec, args.len()) else { return };
+        let missing: Vec<String> = spec.args[args.len()..count].iter().map(|a| argument_name(a.name)).collect();
+        let message = format!("{}: no {}; read as 0, as glman reads a missing number", spec.name, missing.join(", "));
+        self.warnings.push((name.span, message));
+        let end = self.line.span().end;
+        let zero = Num { value: 0.0, integer: true, span: Span::new(end, end) };
+        args.resize(count, Value::Scalar(Scalar::Num(zero)));
     }
 
     fn unknown_word(&self, token: Token, what: &str, choices: &[&str]) -> Error {

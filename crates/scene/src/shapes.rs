@@ -119,6 +119,52 @@ impl Lowerer<'_> {
         self.num_arg(cmd, base, i).unwrap_or(default).to_bits()
     }
 
+    /// `DiskXY`: shadelab's `DiskXY [radius [slices]]`, or glman's three or
+    /// four numbers, read as `QuadXY` orders its own (inferred: warned).
+    fn disk_key(&mut self, cmd: &Command, base: &str, segments: (u32, u32)) -> Option<ShapeKey> {
+        if cmd.args.len() <= 2 {
+            return Some(ShapeKey::Disk {
+                z: 0f32.to_bits(),
+                radius: self.size_arg(cmd, base, 0, 1.0),
+                slices: self.count_arg(cmd, base, 1, 64, segments)?,
+                rings: 1,
+            });
+        }
+        let message = "DiskXY z radius slices rings: the four numbers read as z, radius, slices and rings \
+                       (inferred from glman's course files)";
+        self.params.warn(cmd.name.span, message);
+        Some(ShapeKey::Disk {
+            z: self.size_arg(cmd, base, 0, 0.0),
+            radius: self.size_arg(cmd, base, 1, 1.0),
+            slices: self.count_arg(cmd, base, 2, 64, segments)?,
+            rings: self.count_arg(cmd, base, 3, 1, (1, limits::MAX_SEGMENTS))?,
+        })
+    }
+
+    /// `QuadXY`, `QuadXZ`, `QuadYZ`: every argument optional, as glman has
+    /// them (a bare `QuadXY` fills `Ortho -1 1 -1 1`); with one count, the
+    /// other is the same (glman's cube-map template writes `QuadYZ -5. 5. 10`).
+    fn quad_key(&mut self, cmd: &Command, base: &str) -> Option<ShapeKey> {
+        let nx = self.count_arg(cmd, base, 2, 16, (1, limits::MAX_SEGMENTS))?;
+        if cmd.args.len() == 3 {
+            let message =
+                format!("{} with one count: ny reads as nx, {nx} (inferred from glman's course files)", cmd.name.text);
+            self.params.warn(cmd.name.span, message);
+        }
+        let plane = match cmd.op {
+            Op::QuadXY => 0,
+            Op::QuadXZ => 1,
+            _ => 2,
+        };
+        Some(ShapeKey::Quad {
+            plane,
+            offset: self.size_arg(cmd, base, 0, 0.0),
+            size: self.size_arg(cmd, base, 1, 1.0),
+            nx,
+            ny: self.count_arg(cmd, base, 3, nx, (1, limits::MAX_SEGMENTS))?,
+        })
+    }
+
     /// Positional argument `i` as a count in `min..=max`; `None` (after an
     /// error) when it is not.
     fn count_arg(&mut self, cmd: &Command, base: &str, i: usize, default: u32, (min, max): (u32, u32)) -> Option<u32> {
@@ -196,49 +242,8 @@ impl Lowerer<'_> {
                 height: self.size_arg(cmd, base, 1, 1.0),
                 slices: self.count_arg(cmd, base, 2, 64, segments)?,
             },
-            // shadelab's `DiskXY [radius [slices]]`, or glman's four numbers,
-            // read as `QuadXY` orders its own (inferred: warned).
-            Op::DiskXY if cmd.args.len() <= 2 => ShapeKey::Disk {
-                z: 0f32.to_bits(),
-                radius: self.size_arg(cmd, base, 0, 1.0),
-                slices: self.count_arg(cmd, base, 1, 64, segments)?,
-                rings: 1,
-            },
-            Op::DiskXY => {
-                let message = "DiskXY z radius slices rings: the four numbers read as z, radius, slices and rings \
-                               (inferred from glman's course files)";
-                self.params.warn(cmd.name.span, message);
-                ShapeKey::Disk {
-                    z: self.size_arg(cmd, base, 0, 0.0),
-                    radius: self.size_arg(cmd, base, 1, 1.0),
-                    slices: self.count_arg(cmd, base, 2, 64, segments)?,
-                    rings: self.count_arg(cmd, base, 3, 1, (1, limits::MAX_SEGMENTS))?,
-                }
-            }
-            // Every argument is optional, as glman has them: a bare `QuadXY`
-            // fills `Ortho -1 1 -1 1`; with one count, the other is the same
-            // (glman's cube-map template writes `QuadYZ -5. 5. 10`).
-            Op::QuadXY | Op::QuadXZ | Op::QuadYZ => {
-                let nx = self.count_arg(cmd, base, 2, 16, (1, limits::MAX_SEGMENTS))?;
-                if cmd.args.len() == 3 {
-                    let message = format!(
-                        "{} with one count: ny reads as nx, {nx} (inferred from glman's course files)",
-                        cmd.name.text
-                    );
-                    self.params.warn(cmd.name.span, message);
-                }
-                ShapeKey::Quad {
-                    plane: match cmd.op {
-                        Op::QuadXY => 0,
-                        Op::QuadXZ => 1,
-                        _ => 2,
-                    },
-                    offset: self.size_arg(cmd, base, 0, 0.0),
-                    size: self.size_arg(cmd, base, 1, 1.0),
-                    nx,
-                    ny: self.count_arg(cmd, base, 3, nx, (1, limits::MAX_SEGMENTS))?,
-                }
-            }
+            Op::DiskXY => self.disk_key(cmd, base, segments)?,
+            Op::QuadXY | Op::QuadXZ | Op::QuadYZ => self.quad_key(cmd, base)?,
             Op::Obj => {
                 let file = cmd.word(0)?;
                 let crease = match cmd.prop("crease").map(|p| &p.value) {
