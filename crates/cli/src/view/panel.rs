@@ -30,7 +30,9 @@ impl Viewer {
         let modified = if self.session.is_modified() { " (modified: Save writes the values back)" } else { "" };
         ui.heading(format!("{name}{modified}"));
         for note in self.notes() {
-            ui.colored_label(Color32::YELLOW, format!("note: {note}"));
+            // Warnings come labelled (`App::notes`); the rest are notes.
+            let shown = if note.starts_with("warning: ") { note } else { format!("note: {note}") };
+            ui.colored_label(Color32::YELLOW, shown);
         }
     }
 
