@@ -53,8 +53,32 @@ pub(super) fn explain_parse(kind: &naga::front::glsl::ErrorKind) -> String {
                 if missing_semicolon { " (is a `;` missing at the end of the statement before it?)" } else { "" };
             format!("expected {}, found {}{hint}", expected.join(" or "), token_text(found))
         }
-        other => other.to_string(),
+        other => without_dumps(&other.to_string()),
     }
+}
+
+/// naga's text with its dumps of its own expressions (`HirExpr { … }`,
+/// `Span { … }`) said as "this expression", and its IR handles dropped.
+fn without_dumps(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = ["HirExpr {", "Span {"].iter().filter_map(|d| rest.find(d)).min() {
+        out.push_str(&rest[..at]);
+        let mut depth = 0;
+        let end = rest[at..].char_indices().find_map(|(k, c)| {
+            match c {
+                '{' => depth += 1,
+                '}' if depth == 1 => return Some(at + k + 1),
+                '}' => depth -= 1,
+                _ => {}
+            }
+            None
+        });
+        out.push_str("this expression");
+        rest = end.map_or("", |e| &rest[e..]);
+    }
+    out.push_str(rest);
+    without_handles(&out)
 }
 
 /// The GLSL built-in functions shaders call most, as a message shows them

@@ -342,3 +342,11 @@ fn a_local_int_constant_is_an_array_length() {
     let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
     assert!(p.fragment.glsl.contains("const int N = 3; float w[3];"), "{}", p.fragment.glsl);
 }
+
+#[test]
+fn naga_dumps_of_its_expressions_never_reach_the_user() {
+    let dumped = super::diagnose::explain_parse(&naga::front::glsl::ErrorKind::SemanticError(
+        "HirExpr { kind: Literal(F32(2.0)), meta: Span { start: 4115, end: 4117 } } cannot be used here [12]".into(),
+    ));
+    assert_eq!(dumped, "this expression cannot be used here");
+}
