@@ -22,7 +22,7 @@ pub fn parse(source: &Source) -> Result<Glib, Error> {
     }
     let (lines, lex_errors) = lex::lex(source);
     errors.extend(lex_errors);
-    let mut warnings = stray_characters(source, &lines);
+    let mut warnings = Vec::new();
     let mut commands = Vec::new();
     for line in lines.iter().filter(|l| !l.broken) {
         let mut parser = Parser { source, tokens: &line.tokens, pos: 0, line, warnings: Vec::new() };
@@ -36,22 +36,6 @@ pub fn parse(source: &Source) -> Result<Glib, Error> {
         Some(error) => Err(error),
         None => Ok(Glib { header, commands, warnings }),
     }
-}
-
-/// A warning for each number written with stray characters after it,
-/// which glman reads as C's `atof` does (`0.9.` is 0.9).
-fn stray_characters(source: &Source, lines: &[lex::Line]) -> Vec<(Span, String)> {
-    let words = lines.iter().flat_map(|l| &l.tokens).filter(|t| t.kind == TokenKind::Word);
-    words
-        .filter_map(|t| {
-            let text = source.slice(t.span);
-            let ((value, _), stray) = lex::parse_number_prefix(text)?;
-            Some((
-                t.span,
-                format!("`{text}` reads as {value}, as glman's atof reads it: the stray `{stray}` is ignored"),
-            ))
-        })
-        .collect()
 }
 
 /// Whether the start of `text` holds control characters that no text file
@@ -160,6 +144,19 @@ impl<'a> Parser<'a> {
         let text = self.text(token);
         let (value, integer) = parse_number(text).or_else(|| lex::parse_number_prefix(text).map(|(n, _)| n))?;
         Some(Num { value, integer, span: token.span })
+    }
+
+    /// [`Parser::number`] for a number the line is read as: one written
+    /// with stray characters after it is noted as a warning.
+    fn take_number(&mut self, token: Token) -> Option<Num> {
+        let num = self.number(token)?;
+        let text = self.text(token);
+        if let Some(((value, _), stray)) = lex::parse_number_prefix(text) {
+            let message =
+                format!("`{text}` reads as {value}, as glman's atof reads it: the stray `{stray}` is ignored");
+            self.warnings.push((token.span, message));
+        }
+        Some(num)
     }
 
     fn starts_scalar(&self, token: Token) -> bool {
@@ -415,7 +412,7 @@ impl<'a> Parser<'a> {
         let Some(token) = self.peek() else {
             return Err(self.error(self.line.span(), ErrorKind::Invalid("a number is missing".into())));
         };
-        if let Some(num) = self.number(token) {
+        if let Some(num) = self.take_number(token) {
             self.bump();
             return Ok(Scalar::Num(num));
         }
@@ -464,7 +461,7 @@ impl<'a> Parser<'a> {
             [min, current, max] => {
                 let mut nums = [Num { value: 0.0, integer: true, span }; 3];
                 for (slot, token) in nums.iter_mut().zip([min, current, max]) {
-                    *slot = self.number(*token).ok_or_else(|| self.expected(*token, "a number"))?;
+                    *slot = self.take_number(*token).ok_or_else(|| self.expected(*token, "a number"))?;
                 }
                 let [min, current, max] = nums;
                 if min.value > max.value {
@@ -518,7 +515,7 @@ impl<'a> Parser<'a> {
         let Some(token) = self.peek() else { return Err(self.missing_value(spec, &name.text, name_token)) };
         let forms = "a number, <min current max>, <true|false>, [a b c] or {r g b [a]}";
         match token.kind {
-            TokenKind::Word => match self.number(token) {
+            TokenKind::Word => match self.take_number(token) {
                 Some(num) => {
                     self.bump();
                     Ok(Value::Scalar(Scalar::Num(num)))
