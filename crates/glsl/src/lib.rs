@@ -110,6 +110,29 @@ impl Source {
         }
     }
 
+    /// Appends `text`, copied from `file_start` of the file `path`.
+    fn push(&mut self, text: &str, path: &Path, file_text: &Arc<str>, file_start: usize) {
+        let start = self.text.len();
+        self.text.push_str(text);
+        let range = start..self.text.len();
+        self.parts.push(Part { range, path: path.to_path_buf(), file_text: file_text.clone(), file_start });
+    }
+
+    /// Appends a whole spliced source, keeping where its text came from.
+    fn append(&mut self, child: Source) {
+        let offset = self.text.len();
+        if child.parts.is_empty() {
+            let file_text: Arc<str> = child.text.as_str().into();
+            self.push(&child.text, &child.path, &file_text, 0);
+            return;
+        }
+        self.text.push_str(&child.text);
+        for mut part in child.parts {
+            part.range = part.range.start + offset..part.range.end + offset;
+            self.parts.push(part);
+        }
+    }
+
     /// The file, 1-based line and column that byte `offset` came from.
     pub fn place(&self, offset: usize) -> (&Path, u32, u32) {
         let (path, text, at) = self.locate(offset);
@@ -162,31 +185,6 @@ fn splice(
 fn include_name(line: &str) -> Option<&str> {
     let rest = line.trim().strip_prefix('#')?.trim_start().strip_prefix("include")?.trim();
     rest.strip_prefix('"')?.strip_suffix('"')
-}
-
-impl Source {
-    /// Appends `text`, copied from `file_start` of the file `path`.
-    fn push(&mut self, text: &str, path: &Path, file_text: &Arc<str>, file_start: usize) {
-        let start = self.text.len();
-        self.text.push_str(text);
-        let range = start..self.text.len();
-        self.parts.push(Part { range, path: path.to_path_buf(), file_text: file_text.clone(), file_start });
-    }
-
-    /// Appends a whole spliced source, keeping where its text came from.
-    fn append(&mut self, child: Source) {
-        let offset = self.text.len();
-        if child.parts.is_empty() {
-            let file_text: Arc<str> = child.text.as_str().into();
-            self.push(&child.text, &child.path, &file_text, 0);
-            return;
-        }
-        self.text.push_str(&child.text);
-        for mut part in child.parts {
-            part.range = part.range.start + offset..part.range.end + offset;
-            self.parts.push(part);
-        }
-    }
 }
 
 /// A translated, validated vertex + fragment pair.

@@ -139,18 +139,7 @@ fn writes(s: &StageEdits, name: &str) -> bool {
         while let Some(k) = j {
             match s.text(k) {
                 "." => j = s.next_significant(k).and_then(|m| s.next_significant(m)),
-                "[" => {
-                    let mut depth = 0;
-                    let close = (k..s.tokens.len()).find(|&m| {
-                        match s.text(m) {
-                            "[" => depth += 1,
-                            "]" => depth -= 1,
-                            _ => {}
-                        }
-                        depth == 0
-                    });
-                    j = close.and_then(|m| s.next_significant(m));
-                }
+                "[" => j = s.closing(k).and_then(|m| s.next_significant(m)),
                 op => return ASSIGNMENTS.contains(&op),
             }
         }

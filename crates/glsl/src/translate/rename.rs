@@ -254,16 +254,7 @@ fn ftransform(s: &mut StageEdits, i: usize) -> Result<Renamed, Error> {
 /// §8.9.1), so it becomes `textureLod(…, 0.)`, which every backend takes.
 fn vertex_texture(s: &mut StageEdits, i: usize) -> Result<Renamed, Error> {
     let open = s.next_significant(i).unwrap_or(i);
-    let mut depth = 0;
-    let close = (open..s.tokens.len()).filter(|&j| s.tokens[j].significant()).find(|&j| {
-        match s.text(j) {
-            "(" => depth += 1,
-            ")" => depth -= 1,
-            _ => {}
-        }
-        depth == 0
-    });
-    let Some(close) = close else {
+    let Some(close) = s.closing(open) else {
         return Err(s.err(open, "`(` is never closed"));
     };
     s.edits.insert(i, Edit::Text("textureLod".to_string()));

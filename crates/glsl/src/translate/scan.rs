@@ -210,6 +210,20 @@ impl StageEdits<'_> {
         (0..i).rev().find(|&j| self.tokens[j].significant()).map(|j| self.text(j))
     }
 
+    /// The significant token closing the bracket that token `open` opens
+    /// (`(`, `[` or `{`), brackets inside it balanced.
+    pub(super) fn closing(&self, open: usize) -> Option<usize> {
+        let mut depth = 0i32;
+        (open..self.tokens.len()).filter(|&j| self.tokens[j].significant()).find(|&j| {
+            match self.text(j) {
+                "(" | "[" | "{" => depth += 1,
+                ")" | "]" | "}" => depth -= 1,
+                _ => {}
+            }
+            depth == 0
+        })
+    }
+
     /// The next `n` significant tokens after `i`.
     pub(super) fn following(&self, i: usize, n: usize) -> Vec<usize> {
         (i + 1..self.tokens.len()).filter(|&j| self.tokens[j].significant()).take(n).collect()
