@@ -277,10 +277,9 @@ impl Textures {
             )));
         }
         let set = program.uniform(&sampler.name).is_some();
-        let notes = self.notes.len();
-        let view = self.view_of_unit(gpu, scene, unit, sampler.kind, &sampler.name, set).map_err(fail)?;
-        for note in &mut self.notes[notes..] {
-            *note = crate::error::uniform_note(scene, program, &sampler.name, note);
+        let (view, note) = self.view_of_unit(gpu, scene, unit, sampler.kind, &sampler.name, set).map_err(fail)?;
+        if let Some(note) = note {
+            self.notes.push(crate::error::uniform_note(scene, program, &sampler.name, &note));
         }
         Ok(view)
     }
@@ -327,7 +326,8 @@ impl Textures {
     }
 
     /// The view of the texture on `unit`, which a sampler of `kind`
-    /// reads; `set` says whether the `Program` line names the unit.
+    /// reads, and a note when the unit has no texture (the view is then
+    /// black); `set` says whether the `Program` line names the unit.
     pub fn view_of_unit(
         &mut self,
         gpu: &Gpu,
@@ -336,17 +336,19 @@ impl Textures {
         kind: SamplerKind,
         name: &str,
         set: bool,
-    ) -> Result<wgpu::TextureView, String> {
+    ) -> Result<(wgpu::TextureView, Option<String>), String> {
         let want = kind_name(kind);
         if let Some(target) = self.targets.get(&unit) {
             if kind != SamplerKind::D2 {
                 return Err(format!("`{want} {name}` reads texture unit {unit}, which holds a 2D render target"));
             }
-            return Ok(target.sampled_view.clone());
+            return Ok((target.sampled_view.clone(), None));
         }
         // A user texture of the sampler's kind on glman's noise units takes
         // the noise's place (OpenGL binds one texture per unit and target).
         let users = scene.texture(unit).is_some_and(|t| sampler_kind_of(t.kind) == kind);
+        // What to tell the user of a unit with no texture.
+        let mut note = None;
         let (key, dims) = match unit {
             NOISE2_UNIT if !users => (Key::Noise2(scene.noise.noise2), SamplerKind::D2),
             NOISE3_UNIT if !users => (Key::Noise3(scene.noise.noise3), SamplerKind::D3),
@@ -366,7 +368,7 @@ impl Textures {
                         SamplerKind::D3 => format!("Texture3D {unit} file"),
                         SamplerKind::Cube => format!("CubeMap {unit} +x -x +y -y +z -z"),
                     };
-                    self.notes.push(format!(
+                    note = Some(format!(
                         "sampler `{name}` reads texture unit {unit}{how}, which has no texture: it samples black \
                          (0, 0, 0, 1), as OpenGL's incomplete texture does; add a `{line}` line, or give the \
                          uniform the unit of one (`{name} 6`)"
@@ -403,7 +405,8 @@ impl Textures {
                 (Sampled::from_scene(t), t.rgba.clone())
             }
         };
-        self.upload(gpu, key, dims, format!("texture unit {unit}"), make).map_err(|e| e.to_string())
+        let view = self.upload(gpu, key, dims, format!("texture unit {unit}"), make).map_err(|e| e.to_string())?;
+        Ok((view, note))
     }
 
     /// The view cached under `key`, or the texels `make` lays out (and the

@@ -548,6 +548,7 @@ impl Renderer {
                     Some(unit) => self
                         .textures
                         .view_of_unit(&self.gpu, scene, unit, sampler.kind, &sampler.name, true)
+                        .map(|(view, _)| view) // lowering checks a built-in's unit has a texture
                         .map_err(|message| GpuError::Unsupported { program: name.to_string(), message })?,
                     None => self.textures.white(&self.gpu)?,
                 },
