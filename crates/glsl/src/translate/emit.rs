@@ -226,12 +226,12 @@ fn entry_point(out: &mut MappedText, s: &StageEdits) {
     out.generated("    ");
     out.replaced(USER_MAIN, s.main_at.unwrap_or(0));
     out.generated("();\n");
-    for output in s.outputs.iter().filter(|_| s.stage == ShaderStage::Vertex) {
-        for c in 0..matrix_shape(&output.ty).map_or(0, |(columns, _)| columns) {
-            out.generated(&format!("    shadelab_{0}_{c} = {0}[{c}];\n", output.name));
-        }
-    }
     if s.stage == ShaderStage::Vertex {
+        for output in &s.outputs {
+            for c in 0..matrix_shape(&output.ty).map_or(0, |(columns, _)| columns) {
+                out.generated(&format!("    shadelab_{0}_{c} = {0}[{c}];\n", output.name));
+            }
+        }
         // OpenGL's clip depth [-w, w] to wgpu's [0, w]: z' = (z + w) / 2.
         out.generated("    gl_Position.z = 0.5 * (gl_Position.z + gl_Position.w);\n");
     }
