@@ -36,7 +36,7 @@ use glam::UVec2;
 use shadelab_glsl::{Sampler, SamplerKind};
 use shadelab_raster::texture::{Filter, Sampled, SamplerState, Wrap};
 use shadelab_scene::noise::{self, NOISE2_UNIFORM, NOISE2_UNIT, NOISE3_UNIFORM, NOISE3_UNIT};
-use shadelab_scene::{Program, Scene, TextureKind, UniformValue};
+use shadelab_scene::{Object, Program, Scene, TextureKind, UniformValue};
 
 use crate::GpuError;
 use crate::device::Gpu;
@@ -72,7 +72,7 @@ type Upload = (Option<Arc<[u8]>>, wgpu::TextureView);
 #[derive(Debug, Default)]
 pub(crate) struct Textures {
     cache: HashMap<Key, Upload>,
-    targets: HashMap<u32, RenderTexture>,
+    targets: HashMap<usize, RenderTexture>,
     sampler: Option<wgpu::Sampler>,
     uploads: u64,
     /// Notes for the user since the last [`Textures::take_notes`]: samplers
@@ -257,19 +257,20 @@ impl Textures {
         self.sampler.get_or_insert_with(|| gpu.device.create_sampler(&descriptor(&SamplerState::GLMAN))).clone()
     }
 
-    /// The view `sampler` of scene program `program` reads, drawn into
-    /// `target` (a sampler may not read the texture its draw writes).
+    /// The view `sampler` of scene program `program` reads when it draws
+    /// `object` (a sampler may not read the texture its draw writes).
     pub fn view_for(
         &mut self,
         gpu: &Gpu,
         scene: &Scene,
+        object: &Object,
         program: &Program,
         sampler: &Sampler,
-        target: Option<u32>,
     ) -> Result<wgpu::TextureView, GpuError> {
         let fail = |message: String| GpuError::at_uniform(scene, program, &sampler.name, message);
         let unit = unit_of(program, sampler).map_err(fail)?;
-        if target == Some(unit) {
+        let reads = scene.bound(object, unit, texture_kind_of(sampler.kind)).map(|(i, _)| i);
+        if object.target.is_some() && object.target == reads {
             return Err(fail(format!(
                 "sampler `{}` reads texture unit {unit}, which this shape is drawn into (RenderToTexture {unit}): \
                  a texture cannot be read while it is drawn into",
@@ -277,7 +278,7 @@ impl Textures {
             )));
         }
         let set = program.uniform(&sampler.name).is_some();
-        let (view, note) = self.view_of_unit(gpu, scene, unit, sampler.kind, &sampler.name, set).map_err(fail)?;
+        let (view, note) = self.view_of_unit(gpu, scene, object, unit, sampler, set).map_err(fail)?;
         if let Some(note) = note {
             self.notes.push(crate::error::uniform_note(scene, program, &sampler.name, &note));
         }
@@ -297,115 +298,81 @@ impl Textures {
         std::mem::take(&mut self.notes)
     }
 
-    /// Makes one render target per `RenderToTexture` unit of `scene` (at
-    /// its `Texture2D unit w h` size), keeping those of the same size, and
-    /// returns nothing; [`Textures::target`] finds them.
+    /// Makes one render target per `RenderToTexture` texture of `scene`
+    /// (at its `Texture2D unit w h` size), keeping those of the same size,
+    /// and returns nothing; [`Textures::target`] finds them.
     pub fn prepare_targets(&mut self, gpu: &Gpu, scene: &Scene) -> Result<(), GpuError> {
-        let units = scene.render_targets();
-        self.targets.retain(|unit, t| {
-            units.contains(unit) && scene.texture(*unit).is_some_and(|s| (s.width, s.height) == (t.size.x, t.size.y))
-        });
-        for unit in units {
-            if self.targets.contains_key(&unit) {
+        let indices = scene.render_targets();
+        let size_of = |i: usize| UVec2::new(scene.textures[i].width, scene.textures[i].height);
+        self.targets.retain(|i, t| indices.contains(i) && size_of(*i) == t.size);
+        for index in indices {
+            if self.targets.contains_key(&index) {
                 continue;
             }
-            let texture = scene.texture(unit).expect("lowering checks RenderToTexture units");
-            let size = UVec2::new(texture.width, texture.height);
+            let unit = scene.textures[index].unit;
             let target = gpu.scoped(
                 || format!("creating the render target of texture unit {unit}"),
-                || RenderTexture::new(gpu, unit, size),
+                || RenderTexture::new(gpu, unit, size_of(index)),
             )?;
-            self.targets.insert(unit, target);
+            self.targets.insert(index, target);
         }
         Ok(())
     }
 
-    /// The render target of `RenderToTexture unit` (after [`Textures::prepare_targets`]).
-    pub fn target(&self, unit: u32) -> Option<&RenderTexture> {
-        self.targets.get(&unit)
+    /// The render target of a `RenderToTexture` texture, by its index in
+    /// `Scene::textures` (after [`Textures::prepare_targets`]).
+    pub fn target(&self, index: usize) -> Option<&RenderTexture> {
+        self.targets.get(&index)
     }
 
-    /// The view of the texture on `unit`, which a sampler of `kind`
-    /// reads, and a note when the unit has no texture (the view is then
-    /// black); `set` says whether the `Program` line names the unit.
+    /// The view of the texture `sampler` finds on `unit` when it draws
+    /// `object`, and a note when the unit holds no texture of the
+    /// sampler's kind (the view is then black, as OpenGL samples a target
+    /// with no texture); `set` says whether the `Program` line names the
+    /// unit.
     pub fn view_of_unit(
         &mut self,
         gpu: &Gpu,
         scene: &Scene,
+        object: &Object,
         unit: u32,
-        kind: SamplerKind,
-        name: &str,
+        sampler: &Sampler,
         set: bool,
     ) -> Result<(wgpu::TextureView, Option<String>), String> {
-        let want = kind_name(kind);
-        if let Some(target) = self.targets.get(&unit) {
-            if kind != SamplerKind::D2 {
-                return Err(format!("`{want} {name}` reads texture unit {unit}, which holds a 2D render target"));
-            }
+        let kind = sampler.kind;
+        let bound = scene.bound(object, unit, texture_kind_of(kind));
+        if let Some(target) = bound.and_then(|(i, _)| self.targets.get(&i)) {
             return Ok((target.sampled_view.clone(), None));
         }
-        // A user texture of the sampler's kind on glman's noise units takes
-        // the noise's place (OpenGL binds one texture per unit and target).
-        let users = scene.texture(unit).is_some_and(|t| sampler_kind_of(t.kind) == kind);
-        // What to tell the user of a unit with no texture.
         let mut note = None;
-        let (key, dims) = match unit {
-            NOISE2_UNIT if !users => (Key::Noise2(scene.noise.noise2), SamplerKind::D2),
-            NOISE3_UNIT if !users => (Key::Noise3(scene.noise.noise3), SamplerKind::D3),
-            _ => match scene.texture(unit) {
-                Some(t) => {
-                    let dims = sampler_kind_of(t.kind);
-                    match &t.rgba {
-                        Some(rgba) => (Key::Image(rgba.as_ptr() as usize), dims),
-                        None => (Key::Empty(t.width, t.height), dims),
-                    }
-                }
-                None => {
-                    let how = if set { "" } else { " (not set on the Program line)" };
-                    let line = match kind {
-                        SamplerKind::D1 => format!("Texture1D {unit} file"),
-                        SamplerKind::D2 => format!("Texture2D {unit} file"),
-                        SamplerKind::D3 => format!("Texture3D {unit} file"),
-                        SamplerKind::Cube => format!("CubeMap {unit} +x -x +y -y +z -z"),
-                    };
-                    note = Some(format!(
-                        "sampler `{name}` reads texture unit {unit}{how}, which has no texture: it samples black \
-                         (0, 0, 0, 1), as OpenGL's incomplete texture does; add a `{line}` line, or give the \
-                         uniform the unit of one (`{name} 6`)"
-                    ));
-                    (Key::Black(kind), kind)
-                }
+        let key = match bound {
+            Some((_, t)) => match &t.rgba {
+                Some(rgba) => Key::Image(rgba.as_ptr() as usize),
+                None => Key::Empty(t.width, t.height),
             },
+            // glman's noise, where no texture of the file takes its place.
+            None if unit == NOISE2_UNIT && kind == SamplerKind::D2 => Key::Noise2(scene.noise.noise2),
+            None if unit == NOISE3_UNIT && kind == SamplerKind::D3 => Key::Noise3(scene.noise.noise3),
+            None => {
+                note = Some(empty_unit_note(scene, object, unit, sampler, set));
+                Key::Black(kind)
+            }
         };
-        if dims != kind {
-            let has = match dims {
-                SamplerKind::D1 => "a 1D texture",
-                SamplerKind::D2 => "a 2D texture",
-                SamplerKind::D3 => "a 3D texture",
-                SamplerKind::Cube => "a cube map",
-            };
-            return Err(format!("`{want} {name}` reads texture unit {unit}, which holds {has}"));
-        }
         // Laid out and mipmapped as the CPU renderer samples it (shadelab_raster::texture).
         let make = |key: &Key| match key {
             Key::Noise2(n) => (Sampled::new(TextureKind::D2, *n, *n, 1, &noise::noise2(*n).rgba), None),
             Key::Noise3(n) => (Sampled::new(TextureKind::D3, *n, *n, *n, &noise::noise3(*n).rgba), None),
             Key::Black(kind) => {
-                let (texture, faces) = match kind {
-                    SamplerKind::D1 => (TextureKind::D1, 1),
-                    SamplerKind::D2 => (TextureKind::D2, 1),
-                    SamplerKind::D3 => (TextureKind::D3, 1),
-                    SamplerKind::Cube => (TextureKind::Cube, 6),
-                };
-                (Sampled::new(texture, 1, 1, 1, &[0, 0, 0, 255].repeat(faces)), None)
+                let faces = if *kind == SamplerKind::Cube { 6 } else { 1 };
+                (Sampled::new(texture_kind_of(*kind), 1, 1, 1, &[0, 0, 0, 255].repeat(faces)), None)
             }
             // The file's image, or its empty texture.
             _ => {
-                let t = scene.texture(unit).expect("found above");
+                let (_, t) = bound.expect("found above");
                 (Sampled::from_scene(t), t.rgba.clone())
             }
         };
-        let view = self.upload(gpu, key, dims, format!("texture unit {unit}"), make).map_err(|e| e.to_string())?;
+        let view = self.upload(gpu, key, kind, format!("texture unit {unit}"), make).map_err(|e| e.to_string())?;
         Ok((view, note))
     }
 
@@ -479,12 +446,54 @@ impl Textures {
     }
 }
 
-/// The sampler type that reads a texture of `kind`.
-fn sampler_kind_of(kind: TextureKind) -> SamplerKind {
+/// The kind of texture a sampler of `kind` reads.
+fn texture_kind_of(kind: SamplerKind) -> TextureKind {
     match kind {
-        TextureKind::D1 => SamplerKind::D1,
-        TextureKind::D2 => SamplerKind::D2,
-        TextureKind::D3 => SamplerKind::D3,
-        TextureKind::Cube => SamplerKind::Cube,
+        SamplerKind::D1 => TextureKind::D1,
+        SamplerKind::D2 => TextureKind::D2,
+        SamplerKind::D3 => TextureKind::D3,
+        SamplerKind::Cube => TextureKind::Cube,
     }
+}
+
+/// What a texture of `kind` is called in a note: "a 2D texture", ….
+fn texture_name(kind: TextureKind) -> &'static str {
+    match kind {
+        TextureKind::D1 => "a 1D texture",
+        TextureKind::D2 => "a 2D texture",
+        TextureKind::D3 => "a 3D texture",
+        TextureKind::Cube => "a cube map",
+    }
+}
+
+/// The note for `sampler`, which finds no texture of its kind on `unit`
+/// when it draws `object`: it samples black, as OpenGL samples a target
+/// with no texture bound (the unit may hold a texture of another kind,
+/// which the sampler cannot read); `set` says whether the `Program` line
+/// names the unit.
+fn empty_unit_note(scene: &Scene, object: &Object, unit: u32, sampler: &Sampler, set: bool) -> String {
+    let name = &sampler.name;
+    let how = if set { "" } else { " (not set on the Program line)" };
+    let other = scene.bound_on_unit(object, unit).next().map(|t| t.kind).or(match unit {
+        NOISE2_UNIT => Some(TextureKind::D2),
+        NOISE3_UNIT => Some(TextureKind::D3),
+        _ => None,
+    });
+    let want = texture_name(texture_kind_of(sampler.kind));
+    let holds = match other {
+        Some(kind) => format!("which holds {} but not {want}", texture_name(kind)),
+        None => "which has no texture".to_string(),
+    };
+    let line = match sampler.kind {
+        SamplerKind::D1 => format!("Texture1D {unit} file"),
+        SamplerKind::D2 => format!("Texture2D {unit} file"),
+        SamplerKind::D3 => format!("Texture3D {unit} file"),
+        SamplerKind::Cube => format!("CubeMap {unit} +x -x +y -y +z -z"),
+    };
+    format!(
+        "`{} {name}` reads texture unit {unit}{how}, {holds}: it samples black (0, 0, 0, 1), as OpenGL's \
+         incomplete texture does; add a `{line}` line before the shape, or give the uniform the unit of one \
+         (`{name} 6`)",
+        kind_name(sampler.kind)
+    )
 }

@@ -3,7 +3,8 @@
 //! their comments say: every one renders, a Noise3-bumped sphere is bumpy,
 //! an OBJ's texture is the right way up, the Timer moves a pattern and
 //! loops, a `uFlat` check box switches flat and smooth shading, and a
-//! two-pass `RenderToTexture` scene post-processes its first pass.
+//! two-pass `RenderToTexture` scene post-processes its first pass, and a
+//! skybox room gives each wall its own image on one unit.
 
 mod common;
 
@@ -190,4 +191,33 @@ fn the_noise3_displaced_sphere_loses_its_round_silhouette() {
     let outline = |image: &Target| -> Vec<bool> { pixels(image).map(|p| p[..3] != [0, 0, 0]).collect() };
     let moved = outline(&displaced).iter().zip(outline(&round)).filter(|(a, b)| **a != *b).count();
     assert!(moved > 300, "only {moved} pixels changed coverage");
+}
+
+#[test]
+fn the_skybox_room_gives_each_wall_its_image_and_the_teapot_the_cube_map() {
+    let Some(mut renderer) = common::renderer("the_skybox_room_gives_each_wall_its_image_and_the_teapot_the_cube_map")
+    else {
+        return;
+    };
+    // One sampler on unit 6 throughout; each wall's `Texture2D 6 …` stood before it.
+    let room = render(&mut renderer, "skybox-room.glib", &[]);
+    let at = |x: f32, y: f32| room.pixel((x * SIZE as f32) as u32, (y * SIZE as f32) as u32);
+    let [back, left, right, ceiling] = [at(0.5, 0.2), at(0.04, 0.35), at(0.96, 0.35), at(0.5, 0.03)];
+    eprintln!("back {back:?} left {left:?} right {right:?} ceiling {ceiling:?}");
+    assert!(back[2] > back[0] + 60 && back[2] > back[1] + 40, "the back wall is blue: {back:?}");
+    assert!(left[1] > left[0] + 60 && left[2] > left[0] + 60, "the left wall is cyan: {left:?}");
+    assert!(right[0] > right[1] + 60 && right[0] > right[2] + 60, "the right wall is red: {right:?}");
+    assert!(ceiling[2] > ceiling[0] + 30 && ceiling[0] > 150, "the ceiling is pale sky: {ceiling:?}");
+    // The floor's checkerboard: grey squares, dark and light.
+    let floor: Vec<[u8; 4]> = (0..SIZE).map(|x| room.pixel(x, SIZE - 3)).collect();
+    assert!(floor.iter().all(|p| p[0].abs_diff(p[1]) < 8 && p[1].abs_diff(p[2]) < 8), "a grey floor");
+    assert!(floor.iter().any(|p| p[0] < 100) && floor.iter().any(|p| p[0] > 170), "a checkerboard floor");
+    // The mirror teapot reflects the room behind the eye (the yellow +z
+    // wall), read from the cube map on the same unit 6 as the walls' images.
+    let teapot = at(0.5, 0.53);
+    eprintln!("teapot {teapot:?}");
+    assert!(teapot[0] > teapot[2] + 60 && teapot[1] > teapot[2] + 60, "the teapot mirrors yellow: {teapot:?}");
+    let plain = render(&mut renderer, "skybox-room.glib", &["uMirror=0"]);
+    let grey = plain.pixel(SIZE / 2, (0.53 * SIZE as f32) as u32);
+    assert!(grey[0] == grey[1] && grey[1] == grey[2], "uMirror 0 is plain grey: {grey:?}");
 }

@@ -170,7 +170,7 @@ fn a_sampler_without_a_texture_samples_black_with_a_note_at_the_program_line() {
     let image = renderer.read(&prepared).unwrap();
     assert_eq!(&image.pixel(8, 8)[..3], &[0, 0, 0]);
     let want = format!(
-        "{}:{}: program `Textured`: sampler `uTexUnit` reads texture unit 0 (not set on the Program line), \
+        "{}:{}: program `Textured`: `sampler2D uTexUnit` reads texture unit 0 (not set on the Program line), \
          which has no texture: it samples black",
         scene.path.display(),
         line(&scene)
@@ -183,10 +183,13 @@ fn a_sampler_without_a_texture_samples_black_with_a_note_at_the_program_line() {
     let note =
         prepared.notes().iter().find(|n| n.starts_with(&place)).unwrap_or_else(|| panic!("{:?}", prepared.notes()));
     assert!(note.contains("add a `Texture2D 9"), "{note}");
-    // A 2D sampler on glman's 3D noise unit.
+    // A 2D sampler on glman's 3D noise unit finds no 2D texture there.
     let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit 3\nQuadXY 0 1 1 1\n");
-    let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
-    assert!(text.contains("`sampler2D uTexUnit` reads texture unit 3, which holds a 3D texture"), "{text}");
+    assert_black_with_note(
+        &mut renderer,
+        &scene,
+        "reads texture unit 3, which holds a 3D texture but not a 2D texture",
+    );
     let scene = textured_with("Vertex textured\nFragment textured\nProgram Textured uTexUnit <true>\nQuadXY 0 1 1 1\n");
     let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
     assert!(text.contains("sampler uniform `uTexUnit` takes a texture unit"), "{text}");
@@ -207,11 +210,23 @@ fn a_raw_3d_texture_samples_to_its_texels() {
     let between = load("volume.glib", &["uSlice=0.5"]);
     let [top_left, ..] = quadrants(&mut renderer, &between, 66);
     assert!(top_left[0].abs_diff(128) <= 2 && top_left[1].abs_diff(128) <= 2 && top_left[2].abs_diff(128) <= 2);
-    // A 2D sampler on it is an error.
+    // A 2D sampler on it finds the unit's 2D target empty.
     let scene =
         textured_with("Texture3D 5 volume.tex\nVertex textured\nFragment textured\nProgram T uTexUnit 5\nQuadXY 0 1\n");
-    let text = renderer.render(&scene, &options(16)).unwrap_err().to_string();
-    assert!(text.contains("`sampler2D uTexUnit` reads texture unit 5, which holds a 3D texture"), "{text}");
+    assert_black_with_note(
+        &mut renderer,
+        &scene,
+        "reads texture unit 5, which holds a 3D texture but not a 2D texture",
+    );
+}
+
+/// Asserts `scene` draws its quad black, with a note that has `words`.
+fn assert_black_with_note(renderer: &mut Renderer, scene: &Scene, words: &str) {
+    let prepared = renderer.prepare(scene, &options(16)).unwrap();
+    renderer.frame(&prepared, false).unwrap();
+    let image = renderer.read(&prepared).unwrap();
+    assert_eq!(&image.pixel(8, 8)[..3], &[0, 0, 0]);
+    assert!(prepared.notes().iter().any(|n| n.contains(words)), "{:?}\nwanted: {words}", prepared.notes());
 }
 
 #[test]

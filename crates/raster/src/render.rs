@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use glam::{Mat4, UVec2, Vec4};
 use shadelab_light::Rules;
-use shadelab_scene::{ProgramSource, ProvokingVertex, Scene, Shading, TextureKind, noise};
+use shadelab_scene::{Object, ProgramSource, ProvokingVertex, Scene, Shading, TextureKind, noise};
 
 use crate::Target;
 use crate::explain::Explain;
@@ -179,9 +179,9 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
                     stats += draw_object(scene, n, projection, &state, &mut textures, pass);
                 }
             }
-            Some(unit) => {
-                let mut target = textures.targets.remove(&unit).unwrap_or_else(|| {
-                    let texture = scene.texture(unit).expect("lowering checks RenderToTexture units");
+            Some(index) => {
+                let mut target = textures.targets.remove(&index).unwrap_or_else(|| {
+                    let texture = &scene.textures[index];
                     Target::new(texture.width, texture.height, Vec4::ZERO)
                 });
                 if scene_pass.clear {
@@ -192,8 +192,8 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
                 for n in scene_pass.objects {
                     stats += draw_object(scene, n, projection, &state, &mut textures, &mut into);
                 }
-                textures.sampled.insert(unit, Sampled::from_target(&target));
-                textures.targets.insert(unit, target);
+                textures.sampled.insert(Some(index), Sampled::from_target(&target));
+                textures.targets.insert(index, target);
             }
         }
     }
@@ -201,28 +201,29 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
 }
 
 /// The textures of a scene as the CPU samples them, made when first
-/// sampled, and the render targets' images so far.
+/// sampled, by their index in [`Scene::textures`] (`None`: glman's
+/// `Noise2`), and the render targets' images so far.
 #[derive(Default)]
 struct SceneTextures {
-    sampled: HashMap<u32, Sampled>,
-    targets: HashMap<u32, Target>,
+    sampled: HashMap<Option<usize>, Sampled>,
+    targets: HashMap<usize, Target>,
 }
 
 impl SceneTextures {
-    /// The texture on `unit`: glman's `Noise2` on unit 2, a render target's
-    /// image (transparent black before its first pass), or the file's.
-    fn get(&mut self, scene: &Scene, unit: u32) -> &Sampled {
-        self.sampled.entry(unit).or_insert_with(|| {
-            if scene.render_targets().contains(&unit) {
-                let texture = scene.texture(unit).expect("lowering checks RenderToTexture units");
-                return Sampled::from_target(&Target::new(texture.width, texture.height, Vec4::ZERO));
+    /// The 2D texture `object` finds on `unit`: the file's, a render
+    /// target's image (transparent black before its first pass), or glman's
+    /// `Noise2` on unit 2 (lowering checks the unit holds one of them).
+    fn get(&mut self, scene: &Scene, object: &Object, unit: u32) -> &Sampled {
+        let index = scene.bound(object, unit, TextureKind::D2).map(|(i, _)| i);
+        self.sampled.entry(index).or_insert_with(|| match index {
+            Some(i) if scene.render_targets().contains(&i) => {
+                let texture = &scene.textures[i];
+                Sampled::from_target(&Target::new(texture.width, texture.height, Vec4::ZERO))
             }
-            match scene.texture(unit) {
-                Some(texture) => Sampled::from_scene(texture),
-                None => {
-                    let n = scene.noise.noise2;
-                    Sampled::new(TextureKind::D2, n, n, 1, &noise::noise2(n).rgba)
-                }
+            Some(i) => Sampled::from_scene(&scene.textures[i]),
+            None => {
+                let n = scene.noise.noise2;
+                Sampled::new(TextureKind::D2, n, n, 1, &noise::noise2(n).rgba)
             }
         })
     }
@@ -250,7 +251,7 @@ fn draw_object(
         rules,
     );
     let mesh = &object.mesh;
-    let texture = object.texture.map(|unit| (unit, textures.get(scene, unit)));
+    let texture = object.texture.map(|unit| (unit, textures.get(scene, object, unit)));
     let vertices = mesh.positions.len() as u32;
     let indices = &mesh.indices;
     if object.wireframe {

@@ -130,3 +130,25 @@ fn a_first_pass_textures_the_second() {
     let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
     assert_eq!(image.pixel(32, 32), [0, 0, 0, 0]);
 }
+
+#[test]
+fn each_shape_is_textured_with_what_its_unit_held_when_it_was_drawn() {
+    let dir = data("per-shape");
+    image::save_buffer(dir.join("white.png"), &[255; 3], 1, 1, image::ColorType::Rgb8).unwrap();
+    // The skybox idiom: one program on unit 6, a new image before each quad.
+    let body = format!(
+        "WindowSize 64 64\n{UNLIT_QUAD}Builtin phong\nProgram Unlit  uTexUnit 6\nTexture2D 6 q.png\n\
+         Translate -.5 0 0\nQuadXY 0 .5\nTexture2D 6 white.png\nTranslate 1 0 0\nQuadXY 0 .5"
+    );
+    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    assert_eq!(image.pixel(8, 24), [255, 0, 0, 255], "the left quad keeps the PNG (its top-left quadrant)");
+    assert_eq!(image.pixel(52, 28), [255, 255, 255, 255], "the right quad has the white image");
+    // A render target's unit loaded with an image later: the shapes after
+    // it read the image, not the target.
+    let body = format!(
+        "WindowSize 64 64\nBackground 0 0 0\nTexture2D 5 32 32\n{UNLIT_QUAD}RenderToTexture 5\nClear\n\
+         RenderToTexture\nTexture2D 5 white.png\nBuiltin phong\nProgram Reads  uTexUnit 5\nQuadXY 0 1"
+    );
+    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    assert_eq!(image.pixel(32, 32), [255, 255, 255, 255]);
+}

@@ -17,6 +17,7 @@
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use glam::{Mat4, UVec2, Vec3, Vec4};
 use shadelab_light::{AmbientRule, Brush, Rules, Specular};
@@ -109,8 +110,12 @@ pub(crate) struct Lowerer<'a> {
     /// Where each camera command (and `Background`) was last seen, for
     /// repeat messages.
     camera_lines: HashMap<Op, usize>,
-    /// Where shapes are drawn: the window, or a `RenderToTexture` unit.
-    pub(crate) target: Option<u32>,
+    /// Where shapes are drawn: the window, or a `RenderToTexture`
+    /// texture (its index in `scene.textures`).
+    pub(crate) target: Option<usize>,
+    /// What the texture units hold now, for the next shape
+    /// ([`Object::textures`]).
+    pub(crate) bindings: Arc<[usize]>,
     /// Texture units whose texture command failed (already reported).
     pub(crate) failed_textures: std::collections::HashSet<u32>,
 }
@@ -148,6 +153,7 @@ impl<'a> Lowerer<'a> {
             uniform_programs,
             camera_lines: HashMap::new(),
             target: None,
+            bindings: Arc::from([]),
             failed_textures: Default::default(),
         }
     }
@@ -680,6 +686,7 @@ impl<'a> Lowerer<'a> {
             wireframe: cmd.op == Op::WireTeapot || cmd.name.text.to_ascii_lowercase().starts_with("wire"),
             label: format!("{} (line {line})", spec_of(cmd.op).name),
             texture,
+            textures: self.bindings.clone(),
             target: self.target,
         });
         if let Mode::Builtin(_, reuse) = &mut self.mode

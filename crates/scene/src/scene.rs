@@ -56,8 +56,8 @@ pub struct Scene {
     /// glman's `Timer` uniform: its period (`Timer seconds`) and the value
     /// a still image uses (`--set Timer=…`).
     pub timer: Timer,
-    /// The textures the file loads (`Texture2D …`), one per unit, in file
-    /// order.
+    /// Every texture the file loads (`Texture2D …`), in file order; a
+    /// shape's [`Object::textures`] say which of them its units hold.
     pub textures: Vec<Texture>,
     /// The sizes of glman's built-in noise textures (`Noise2D n`, `Noise3D n`).
     pub noise: NoiseSizes,
@@ -87,9 +87,22 @@ impl Scene {
         self.parameters.iter().find(|p| p.name == name || p.aliases.iter().any(|a| a == name))
     }
 
-    /// The texture bound to texture unit `unit`, if the file loads one.
+    /// The last texture the file loads onto texture unit `unit`, of any
+    /// kind (what a shape after every texture command would see there).
     pub fn texture(&self, unit: u32) -> Option<&Texture> {
-        self.textures.iter().find(|t| t.unit == unit)
+        self.textures.iter().rev().find(|t| t.unit == unit)
+    }
+
+    /// The texture `object` finds on `unit` for a sampler of `kind`, and
+    /// its index in [`Scene::textures`]: OpenGL binds one texture per unit
+    /// and target, and a texture command binds it for the shapes after it.
+    pub fn bound(&self, object: &Object, unit: u32, kind: TextureKind) -> Option<(usize, &Texture)> {
+        object.textures.iter().map(|&i| (i, &self.textures[i])).find(|(_, t)| t.unit == unit && t.kind == kind)
+    }
+
+    /// Every texture `object` finds on `unit`, one per kind.
+    pub fn bound_on_unit<'s>(&'s self, object: &'s Object, unit: u32) -> impl Iterator<Item = &'s Texture> {
+        object.textures.iter().map(|&i| &self.textures[i]).filter(move |t| t.unit == unit)
     }
 
     /// The passes a frame draws, in order: runs of objects with one target
@@ -116,9 +129,10 @@ impl Scene {
         passes
     }
 
-    /// The texture units drawn into (`RenderToTexture unit`), each once.
-    pub fn render_targets(&self) -> Vec<u32> {
-        let mut units: Vec<u32> =
+    /// The textures drawn into (`RenderToTexture unit`), each once, by
+    /// their index in [`Scene::textures`].
+    pub fn render_targets(&self) -> Vec<usize> {
+        let mut units: Vec<usize> =
             self.objects.iter().filter_map(|o| o.target).chain(self.clears.iter().filter_map(|c| c.target)).collect();
         units.sort_unstable();
         units.dedup();
@@ -168,8 +182,8 @@ impl Scene {
             if let Some(unit) = object.texture {
                 out.push_str(&format!(", textured from unit {unit}"));
             }
-            if let Some(unit) = object.target {
-                out.push_str(&format!(", drawn into texture unit {unit}"));
+            if let Some(target) = object.target {
+                out.push_str(&format!(", drawn into texture unit {}", self.textures[target].unit));
             }
             out.push('\n');
         }
@@ -241,9 +255,16 @@ pub struct Object {
     /// for an untextured built-in and for the user's GLSL, whose samplers
     /// say what they read.
     pub texture: Option<u32>,
-    /// Where it is drawn: the window (`None`), or the texture on this unit
-    /// (after `RenderToTexture unit`, until a `RenderToTexture` without one).
-    pub target: Option<u32>,
+    /// The textures its units hold when it is drawn, indices into
+    /// [`Scene::textures`], at most one per unit and kind: each texture
+    /// command binds its texture for the shapes after it, replacing the one
+    /// of its unit and kind (OpenGL's `glBindTexture`, one binding per unit
+    /// and target). Shapes with the same bindings share the list.
+    pub textures: Arc<[usize]>,
+    /// Where it is drawn: the window (`None`), or this texture of
+    /// [`Scene::textures`] (after `RenderToTexture unit`, the unit's empty
+    /// 2D texture then, until a `RenderToTexture` without one).
+    pub target: Option<usize>,
 }
 
 /// A `Clear` command: it clears `target` (the window, or a render
@@ -252,15 +273,16 @@ pub struct Object {
 pub struct Clear {
     /// How many objects come before it.
     pub before: usize,
-    /// What it clears: the window or a `RenderToTexture` unit.
-    pub target: Option<u32>,
+    /// What it clears: the window or a `RenderToTexture` texture (its
+    /// index in [`Scene::textures`]).
+    pub target: Option<usize>,
 }
 
 /// A run of objects drawn into one target ([`Scene::passes`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Pass {
-    /// The window (`None`) or the texture on this unit.
-    pub target: Option<u32>,
+    /// The window (`None`) or this texture of [`Scene::textures`].
+    pub target: Option<usize>,
     /// Whether it begins with a `Clear`.
     pub clear: bool,
     /// Its objects, indices into [`Scene::objects`].

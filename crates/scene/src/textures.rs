@@ -18,9 +18,17 @@
 //!
 //! Units: OpenGL 3.x guarantees 16 texture image units
 //! (`GL_MAX_TEXTURE_IMAGE_UNITS` ≥ 16), so units 0–15; units 2 and 3 are
-//! glman's noise textures (Graphics Shaders, p. 106) and refused. A second
-//! texture on a unit replaces the first, as a second `glBindTexture` on a
-//! unit would (with a message).
+//! glman's noise textures (Graphics Shaders, p. 106); a user's texture
+//! there takes the noise's place for samplers of its own kind (with a
+//! message).
+//!
+//! Bindings are OpenGL's: a unit holds one texture per target (1D, 2D, 3D,
+//! cube map), and a texture command binds its texture where it stands, for
+//! the shapes after it. A second `Texture2D` on a unit replaces the unit's
+//! 2D texture for the shapes that follow and leaves its cube map alone, so
+//! the course's skybox idiom (`Texture2D 6 posx.bmp` before one wall,
+//! `Texture2D 6 negx.bmp` before the next) gives each wall its image. Each
+//! [`crate::Object`] keeps the bindings it was drawn with.
 
 use std::path::Path;
 use std::sync::Arc;
@@ -54,7 +62,16 @@ fn raw_arg(cmd: &Command, i: usize) -> Option<(String, Span)> {
     }
 }
 
-/// Reads an image file as RGBA8, or says why not.
+/// What a kind of texture is called in messages: "1D", "2D", "3D", "cube map".
+fn kind_name(kind: TextureKind) -> &'static str {
+    match kind {
+        TextureKind::D1 => "1D",
+        TextureKind::D2 => "2D",
+        TextureKind::D3 => "3D",
+        TextureKind::Cube => "cube map",
+    }
+}
+
 /// glman's 2D `.tex` format: int32 width, int32 height, then the RGBA
 /// texels (bytes or float32, by the file's size), s fastest, row 0 at
 /// t = 0 — returned top row first, as [`read_image`] returns an image.
@@ -65,6 +82,7 @@ fn read_tex(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
     Ok((width, height, rgba.chunks_exact(row).rev().flatten().copied().collect()))
 }
 
+/// Reads an image file as RGBA8, or says why not.
 fn read_image(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
     let open = || image::ImageReader::open(path).and_then(|r| r.with_guessed_format()).map_err(|e| e.to_string());
     let reader = open()?;
@@ -192,15 +210,33 @@ impl Lowerer<'_> {
         Some(unit)
     }
 
-    /// Binds `texture` to its unit, replacing (with a message) what was there.
+    /// The texture of `kind` the next shape finds on `unit`, and its index
+    /// in `scene.textures`.
+    pub(crate) fn bound_now(&self, unit: u32, kind: TextureKind) -> Option<(usize, &Texture)> {
+        let textures = &self.scene.textures;
+        self.bindings.iter().map(|&i| (i, &textures[i])).find(|(_, t)| t.unit == unit && t.kind == kind)
+    }
+
+    /// Binds `texture` to its unit for the shapes after it, in place of the
+    /// unit's texture of its kind (OpenGL's `glBindTexture`: one binding per
+    /// unit and target; the shapes before keep theirs), with a message when
+    /// no shape used the one it replaces.
     fn bind_texture(&mut self, texture: Texture) {
-        let (line, unit) = (texture.line, texture.unit);
-        if let Some(old) = self.scene.textures.iter().position(|t| t.unit == unit) {
-            let was = self.scene.textures.remove(old).line;
-            let message =
-                format!("line {line}: texture unit {unit} is loaded again; the one of line {was} is replaced");
+        let (line, unit, kind) = (texture.line, texture.unit, texture.kind);
+        if let Some((old, replaced)) = self.bound_now(unit, kind)
+            && !self.scene.objects.iter().any(|o| o.textures.contains(&old))
+        {
+            let message = format!(
+                "line {line}: texture unit {unit} is loaded again before any shape was drawn with line {}'s {} \
+                 texture; this one takes its place",
+                replaced.line,
+                kind_name(kind)
+            );
             self.scene.messages.push(message);
         }
+        let textures = &self.scene.textures;
+        let kept = self.bindings.iter().copied().filter(|&i| (textures[i].unit, textures[i].kind) != (unit, kind));
+        self.bindings = kept.chain([textures.len()]).collect();
         self.scene.textures.push(texture);
     }
 
@@ -377,7 +413,8 @@ impl Lowerer<'_> {
     }
 
     /// The unit a built-in program's `uTexUnit` names, checked: a whole
-    /// number for a unit that holds a 2D texture (or glman's `Noise2`).
+    /// number from 0 to 15 (each shape drawn with the program checks that
+    /// the unit holds a 2D texture then, [`Lowerer::builtin_texture`]).
     /// Returns the value as an integer, or as given after an error.
     pub(crate) fn builtin_texture_unit(&mut self, value: &UniformValue, span: Span) -> UniformValue {
         let unit = match value.as_f32() {
@@ -390,33 +427,12 @@ impl Lowerer<'_> {
                 return value.clone();
             }
         };
-        let problem = match self.scene.texture(unit).map(|t| t.kind) {
-            Some(TextureKind::D2) => None,
-            None if self.failed_textures.contains(&unit) => None,
-            None if unit == NOISE2_UNIT => None,
-            None if unit == NOISE3_UNIT => Some("glman's 3D noise texture".to_string()),
-            None => Some(format!("no texture yet: load one first with `Texture2D {unit} file`")),
-            Some(kind) => Some(format!(
-                "a {} texture",
-                match kind {
-                    TextureKind::D1 => "1D",
-                    TextureKind::D3 => "3D",
-                    _ => "cube map",
-                }
-            )),
-        };
-        if let Some(problem) = problem {
-            let message = format!(
-                "a built-in program textures with a 2D texture at the shape's texture coordinates, \
-                 and texture unit {unit} holds {problem}"
-            );
-            self.params.fail(span, ErrorKind::Invalid(message));
-        }
         UniformValue::Int(unit as i32)
     }
 
     /// The texture unit the current built-in program textures a shape
-    /// with, or `None`; an error when the shape is drawn into that unit.
+    /// with, or `None`; an error when the unit holds no 2D texture (nor
+    /// glman's `Noise2`) or the shape is drawn into it.
     pub(crate) fn builtin_texture(&mut self, cmd: &Command) -> Option<u32> {
         let program = self.scene.programs.get(self.current?)?;
         if !matches!(program.source, ProgramSource::Builtin(_)) {
@@ -426,7 +442,17 @@ impl Lowerer<'_> {
             UniformValue::Int(u) => *u as u32,
             _ => return None,
         };
-        if self.target == Some(unit) {
+        let reads = self.bound_now(unit, TextureKind::D2).map(|(i, _)| i);
+        if let Some(problem) = self.builtin_texture_problem(unit, reads.is_some()) {
+            let message = format!(
+                "this shape's program `{}` is a built-in, which textures with a 2D texture at the shape's texture \
+                 coordinates, and texture unit {unit} (`{TEXTURE_UNIFORM} {unit}` on line {}) holds {problem}",
+                program.name, program.line
+            );
+            self.params.fail(cmd.name.span, ErrorKind::Invalid(message));
+            return None;
+        }
+        if self.target.is_some() && self.target == reads {
             let message = format!(
                 "this shape is drawn into texture unit {unit} (RenderToTexture {unit}) and its program `{}` \
                  textures with that unit: a texture cannot be read while it is drawn into",
@@ -436,6 +462,19 @@ impl Lowerer<'_> {
             return None;
         }
         Some(unit)
+    }
+
+    /// Why a built-in program cannot texture the next shape from `unit`
+    /// (`has_2d`: whether a 2D texture is bound there), or `None`.
+    fn builtin_texture_problem(&self, unit: u32, has_2d: bool) -> Option<String> {
+        let other = self.bindings.iter().map(|&i| &self.scene.textures[i]).find(|t| t.unit == unit);
+        match other {
+            _ if has_2d || self.failed_textures.contains(&unit) => None,
+            None if unit == NOISE2_UNIT => None,
+            None if unit == NOISE3_UNIT => Some("glman's 3D noise texture".to_string()),
+            None => Some(format!("no 2D texture: load one first with `Texture2D {unit} file`")),
+            Some(t) => Some(format!("a {} texture (line {}) and no 2D one", kind_name(t.kind), t.line)),
+        }
     }
 
     /// `RenderToTexture unit`: the shapes that follow are drawn into the
@@ -453,20 +492,20 @@ impl Lowerer<'_> {
             return self.params.fail(span, kind);
         }
         let Some(unit) = self.texture_unit(&text, span) else { return };
-        let problem = match self.scene.texture(unit) {
-            None => {
-                Some(format!("texture unit {unit} has no texture: create the target first with `Texture2D {unit} w h`"))
-            }
-            Some(t) if t.kind != TextureKind::D2 || t.rgba.is_some() => Some(format!(
+        let problem = match self.bound_now(unit, TextureKind::D2) {
+            None => Err(format!(
+                "texture unit {unit} has no 2D texture: create the target first with `Texture2D {unit} w h`"
+            )),
+            Some((_, t)) if t.rgba.is_some() => Err(format!(
                 "texture unit {unit} holds {} (line {}); render into an empty texture made by `Texture2D {unit} w h`",
                 t.path.as_ref().map_or("a texture".to_string(), |p| format!("the image {}", p.display())),
                 t.line
             )),
-            Some(_) => None,
+            Some((index, _)) => Ok(index),
         };
         match problem {
-            Some(message) => self.params.fail(span, ErrorKind::Invalid(message)),
-            None => self.target = Some(unit),
+            Err(message) => self.params.fail(span, ErrorKind::Invalid(message)),
+            Ok(index) => self.target = Some(index),
         }
     }
 }

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use common::{glib, messages, project};
 use shadelab_scene::noise::{self, NoiseTexture};
-use shadelab_scene::{DEFAULT_TIMER_PERIOD, Error, Overrides, Scene, Source, Timer};
+use shadelab_scene::{DEFAULT_TIMER_PERIOD, Error, Overrides, Scene, Source, TextureKind, Timer};
 
 /// Lowers `body` (after the header) as `t.glib` in `dir`, with `--set` items.
 fn lower_in(dir: &Path, body: &str, set: &[&str]) -> Result<Scene, Error> {
@@ -141,12 +141,31 @@ fn an_empty_texture_has_its_size_and_no_file() {
 }
 
 #[test]
-fn loading_a_unit_twice_replaces_the_first_with_a_message() {
+fn loading_a_unit_twice_replaces_the_first_for_the_shapes_after_it() {
     let dir = project("tex-twice");
-    let scene = ok(&dir, "Texture2D 6 4 4\nTexture2D 6 8 8\n");
-    assert_eq!(scene.textures.len(), 1);
+    let scene = ok(&dir, "Texture2D 6 4 4\nQuadXY\nTexture2D 6 8 8\nQuadXY\n");
+    assert_eq!(scene.textures.len(), 2);
     assert_eq!(scene.texture(6).unwrap().width, 8);
-    assert!(scene.messages.iter().any(|m| m.contains("texture unit 6 is loaded again")), "{:?}", scene.messages);
+    let widths: Vec<u32> =
+        scene.objects.iter().map(|o| scene.bound(o, 6, TextureKind::D2).map(|(_, t)| t.width).unwrap()).collect();
+    assert_eq!(widths, [4, 8]);
+    // The skybox idiom is no mistake; a texture no shape used is told.
+    assert!(!scene.messages.iter().any(|m| m.contains("loaded again")), "{:?}", scene.messages);
+    let unused = ok(&dir, "Texture2D 6 4 4\nTexture2D 6 8 8\nQuadXY\n");
+    let want = "line 3: texture unit 6 is loaded again before any shape was drawn with line 2's 2D texture";
+    assert!(unused.messages.iter().any(|m| m.starts_with(want)), "{:?}", unused.messages);
+}
+
+#[test]
+fn a_unit_holds_a_texture_of_each_kind_at_once() {
+    let dir = project("tex-kinds");
+    fs::write(dir.join("a.bmp"), bmp24(&[vec![[255, 0, 0]; 2], vec![[255, 0, 0]; 2]])).unwrap();
+    let faces = "a.bmp a.bmp a.bmp a.bmp a.bmp a.bmp";
+    let scene = ok(&dir, &format!("Texture2D 6 4 4\nCubeMap 6 {faces}\nQuadXY\n"));
+    let quad = &scene.objects[0];
+    let kinds: Vec<_> = scene.bound_on_unit(quad, 6).map(|t| t.kind).collect();
+    assert_eq!(kinds, [TextureKind::D2, TextureKind::Cube]);
+    assert!(!scene.messages.iter().any(|m| m.contains("loaded again")), "{:?}", scene.messages);
 }
 
 #[test]
@@ -361,7 +380,7 @@ fn a_tex_file_is_glmans_raw_2d_texture() {
     file.extend((0..16).flat_map(|i| (i as f32 / 15.0).to_le_bytes()));
     fs::write(dir.join("Flow.tex"), file).unwrap();
     let t = ok(&dir, "Texture2D 5 Flow.tex").texture(5).cloned().unwrap();
-    assert_eq!((t.kind, t.width, t.height), (shadelab_scene::TextureKind::D2, 2, 2));
+    assert_eq!((t.kind, t.width, t.height), (TextureKind::D2, 2, 2));
     // The images' convention: row 0 of `rgba` is the top, t = 1.
     assert_eq!((t.texel_at(0, 1, 0).unwrap() * 255.0).to_array().map(f32::round), [0.0, 17.0, 34.0, 51.0]);
     assert_eq!((t.texel_at(1, 0, 0).unwrap() * 255.0).to_array().map(f32::round), [204.0, 221.0, 238.0, 255.0]);
@@ -379,7 +398,7 @@ fn a_raw_3d_texture_loads_as_bytes_or_floats() {
     fs::write(dir.join("b.tex"), raw3d([2, 1, 2], &bytes)).unwrap();
     let scene = ok(&dir, "Texture3D 5 b.tex");
     let t = scene.texture(5).unwrap();
-    assert_eq!((t.kind, t.width, t.height, t.depth), (shadelab_scene::TextureKind::D3, 2, 1, 2));
+    assert_eq!((t.kind, t.width, t.height, t.depth), (TextureKind::D3, 2, 1, 2));
     assert_eq!((t.texel_at(1, 0, 1).unwrap() * 255.0).to_array(), [192.0, 208.0, 224.0, 240.0]);
     // The same sizes with 32-bit floats.
     let floats: Vec<u8> = (0..16).flat_map(|i| (i as f32 / 15.0).to_le_bytes()).collect();
@@ -434,7 +453,7 @@ fn a_cube_map_loads_six_square_faces_of_one_size() {
     png(&dir.join("wide.png"), 4, 2, |_, _| [0, 0, 0, 255]);
     let scene = ok(&dir, "CubeMap 4 px.png nx.png py.png ny.png pz.png nz.png");
     let t = scene.texture(4).unwrap();
-    assert_eq!((t.kind, t.width, t.height, t.depth), (shadelab_scene::TextureKind::Cube, 2, 2, 6));
+    assert_eq!((t.kind, t.width, t.height, t.depth), (TextureKind::Cube, 2, 2, 6));
     for face in 0..6 {
         assert_eq!(t.texel_at(1, 1, face).unwrap().x * 255.0, face as f32 * 40.0, "face {face} in OpenGL's order");
     }
@@ -468,7 +487,7 @@ fn a_raw_1d_texture_loads_and_bad_ones_are_named() {
     fs::write(dir.join("ramp.tex"), &file).unwrap();
     let scene = ok(&dir, "Texture1D 4 ramp.tex");
     let t = scene.texture(4).unwrap();
-    assert_eq!((t.kind, t.width, t.height, t.depth), (shadelab_scene::TextureKind::D1, 3, 1, 1));
+    assert_eq!((t.kind, t.width, t.height, t.depth), (TextureKind::D1, 3, 1, 1));
     assert_eq!((t.texel_at(1, 0, 0).unwrap() * 255.0).to_array(), [0.0, 255.0, 0.0, 255.0]);
     fs::write(dir.join("cut.tex"), &file[..10]).unwrap();
     assert_eq!(
@@ -501,11 +520,13 @@ fn render_to_texture_and_clear_make_passes() {
         "Texture2D 5 64 32\nSphere\nRenderToTexture 5\nClear\nTeapot\nCube\nRenderToTexture\nClear\nTorus\n\
          RenderToTexture 5\nSphere",
     );
+    // Targets are textures of the scene, here its one.
     let targets: Vec<_> = scene.objects.iter().map(|o| o.target).collect();
-    assert_eq!(targets, [None, Some(5), Some(5), None, Some(5)]);
+    assert_eq!(targets, [None, Some(0), Some(0), None, Some(0)]);
+    assert_eq!(scene.textures[0].unit, 5);
     let passes: Vec<_> = scene.passes().into_iter().map(|p| (p.target, p.clear, p.objects)).collect();
-    assert_eq!(passes, [(None, false, 0..1), (Some(5), true, 1..3), (None, true, 3..4), (Some(5), false, 4..5)],);
-    assert_eq!(scene.render_targets(), [5]);
+    assert_eq!(passes, [(None, false, 0..1), (Some(0), true, 1..3), (None, true, 3..4), (Some(0), false, 4..5)],);
+    assert_eq!(scene.render_targets(), [0]);
     // A file without them draws everything into the window in one pass.
     let plain = ok(&dir, "Sphere\nTeapot");
     let passes: Vec<_> = plain.passes().into_iter().map(|p| (p.target, p.clear, p.objects)).collect();
@@ -513,7 +534,7 @@ fn render_to_texture_and_clear_make_passes() {
     // A Clear with nothing after it still clears.
     let cleared = ok(&dir, "Texture2D 5 8 8\nRenderToTexture 5\nClear");
     let passes: Vec<_> = cleared.passes().into_iter().map(|p| (p.target, p.clear, p.objects)).collect();
-    assert_eq!(passes, [(Some(5), true, 0..0)]);
+    assert_eq!(passes, [(Some(0), true, 0..0)]);
 }
 
 #[test]
@@ -522,7 +543,7 @@ fn render_to_texture_needs_an_empty_texture_on_its_unit() {
     png(&dir.join("i.png"), 2, 2, |_, _| [9, 9, 9, 255]);
     assert_eq!(
         fail(&dir, "RenderToTexture 5"),
-        ["2:17: texture unit 5 has no texture: create the target first with `Texture2D 5 w h`"]
+        ["2:17: texture unit 5 has no 2D texture: create the target first with `Texture2D 5 w h`"]
     );
     let image = fail(&dir, "Texture2D 5 i.png\nRenderToTexture 5");
     assert_eq!(image.len(), 1);
@@ -530,7 +551,7 @@ fn render_to_texture_needs_an_empty_texture_on_its_unit() {
     assert!(image[0].ends_with("i.png (line 2); render into an empty texture made by `Texture2D 5 w h`"), "{image:?}");
     assert_eq!(
         fail(&dir, "RenderToTexture 3"),
-        ["2:17: texture unit 3 has no texture: create the target first with `Texture2D 3 w h`"]
+        ["2:17: texture unit 3 has no 2D texture: create the target first with `Texture2D 3 w h`"]
     );
     assert_eq!(fail(&dir, "Texture2D 5 8 8\nRenderToTexture 5 6").len(), 1);
 }
@@ -547,14 +568,18 @@ fn a_built_in_program_textures_with_utexunit() {
     let noise = ok(&dir, "Builtin fixedfunction\nProgram F  uTexUnit 2\nSphere");
     assert_eq!(noise.objects[0].texture, Some(2));
     assert!(noise.messages.is_empty(), "{:?}", noise.messages);
+    // The unit is checked at each shape, as OpenGL samples at the draw.
     let missing = fail(&dir, "Builtin phong\nProgram P  uTexUnit 6\nSphere");
     assert_eq!(
         missing,
-        ["3:21: a built-in program textures with a 2D texture at the shape's texture coordinates, and texture \
-          unit 6 holds no texture yet: load one first with `Texture2D 6 file`"]
+        ["4:1: this shape's program `P` is a built-in, which textures with a 2D texture at the shape's texture \
+          coordinates, and texture unit 6 (`uTexUnit 6` on line 3) holds no 2D texture: load one first with \
+          `Texture2D 6 file`"]
     );
+    let later = ok(&dir, "Builtin phong\nProgram P  uTexUnit 5\nTexture2D 5 i.png\nSphere");
+    assert_eq!(later.objects[0].texture, Some(5));
     let three_d = fail(&dir, "Builtin phong\nProgram P  uTexUnit 3\nSphere");
-    assert!(three_d[0].ends_with("texture unit 3 holds glman's 3D noise texture"), "{three_d:?}");
+    assert!(three_d[0].ends_with("holds glman's 3D noise texture"), "{three_d:?}");
     let fraction = fail(&dir, "Texture2D 5 i.png\nBuiltin phong\nProgram P  uTexUnit 5.5\nSphere");
     assert!(
         fraction[0].starts_with("4:21: `uTexUnit` names a texture unit, a whole number from 0 to 15"),

@@ -55,7 +55,7 @@ pub struct Structure {
 }
 
 /// What of one object a prepared scene is made from.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 struct ObjectStructure {
     /// The mesh, by identity (the address of its shared data).
     mesh: usize,
@@ -65,8 +65,10 @@ struct ObjectStructure {
     wireframe: bool,
     /// The texture unit a built-in program textures it with.
     texture: Option<u32>,
-    /// Where it is drawn: the window (`None`) or the texture on this unit.
-    target: Option<u32>,
+    /// The textures its units hold, indices into the scene's.
+    textures: Arc<[usize]>,
+    /// Where it is drawn: the window (`None`) or this texture of the scene's.
+    target: Option<usize>,
 }
 
 impl Structure {
@@ -88,6 +90,7 @@ impl ObjectStructure {
             program: object.program,
             wireframe: object.wireframe,
             texture: object.texture,
+            textures: object.textures.clone(),
             target: object.target,
         }
     }

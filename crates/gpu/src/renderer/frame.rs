@@ -111,7 +111,7 @@ impl Renderer {
         let mut encoder =
             self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
         self.clear_sampled_targets(prepared, &mut encoder);
-        let mut started: Vec<Option<u32>> = Vec::new();
+        let mut started: Vec<Option<usize>> = Vec::new();
         let last = prepared.passes.len().saturating_sub(1);
         for (i, scene_pass) in prepared.passes.iter().enumerate() {
             let first_use = !started.contains(&scene_pass.target);
@@ -142,9 +142,9 @@ impl Renderer {
                 encode_draw(&mut pass, draw);
             }
             drop(pass);
-            if let Some(unit) = scene_pass.target {
+            if let Some(index) = scene_pass.target {
                 // What later passes sample: the image with OpenGL's row order.
-                self.textures.target(unit).expect("found above").copy_turned(&mut encoder);
+                self.textures.target(index).expect("found above").copy_turned(&mut encoder);
             }
         }
         if let Some(t) = timer {
@@ -168,11 +168,11 @@ impl Renderer {
     /// Clears each render target's sampled texture at the frame's start
     /// (transparent black until a pass draws into it).
     fn clear_sampled_targets(&self, prepared: &PreparedScene, encoder: &mut wgpu::CommandEncoder) {
-        let mut targets: Vec<u32> = prepared.passes.iter().filter_map(|p| p.target).collect();
+        let mut targets: Vec<usize> = prepared.passes.iter().filter_map(|p| p.target).collect();
         targets.sort_unstable();
         targets.dedup();
-        for unit in targets {
-            if let Some(t) = self.textures.target(unit) {
+        for index in targets {
+            if let Some(t) = self.textures.target(index) {
                 t.clear_sampled(encoder);
             }
         }
@@ -192,10 +192,10 @@ impl Renderer {
                 let target = self.target_for(prepared)?;
                 (&target.color_view, &target.depth_view, prepared.clear)
             }
-            Some(unit) => {
-                let t = self.textures.target(unit).ok_or_else(|| GpuError::Validation {
+            Some(index) => {
+                let t = self.textures.target(index).ok_or_else(|| GpuError::Validation {
                     during: "drawing a frame".to_string(),
-                    message: format!("the render target of texture unit {unit} is gone; prepare the scene again"),
+                    message: format!("a render target is gone (texture {index}); prepare the scene again"),
                 })?;
                 (&t.color_view, &t.depth_view, wgpu::Color::TRANSPARENT)
             }

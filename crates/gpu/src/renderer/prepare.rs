@@ -60,8 +60,8 @@ pub(super) struct Draw {
 /// A run of draws into one target ([`shadelab_scene::Scene::passes`]).
 #[derive(Debug)]
 pub(super) struct PreparedPass {
-    /// The window, or a `RenderToTexture` unit.
-    pub(super) target: Option<u32>,
+    /// The window, or a `RenderToTexture` texture (its index in `Scene::textures`).
+    pub(super) target: Option<usize>,
     /// Whether it begins with `Clear`.
     pub(super) clear: bool,
     /// Its draws, indices into `PreparedScene::draws`.
@@ -543,11 +543,11 @@ impl Renderer {
         let mut views = Vec::new();
         for sampler in &self.programs[program].reflection.samplers {
             let view = match user_program {
-                Some(p) => self.textures.view_for(&self.gpu, scene, &scene.programs[p], sampler, object.target)?,
+                Some(p) => self.textures.view_for(&self.gpu, scene, object, &scene.programs[p], sampler)?,
                 None => match object.texture {
                     Some(unit) => self
                         .textures
-                        .view_of_unit(&self.gpu, scene, unit, sampler.kind, &sampler.name, true)
+                        .view_of_unit(&self.gpu, scene, object, unit, sampler, true)
                         .map(|(view, _)| view) // lowering checks a built-in's unit has a texture
                         .map_err(|message| GpuError::Unsupported { program: name.to_string(), message })?,
                     None => self.textures.white(&self.gpu)?,
