@@ -120,7 +120,7 @@ fn big_triangles_lose_their_pool_of_light_to_gouraud() {
 fn render_writes_opaque_pixels_unless_alpha_is_asked_for() {
     // A transparent background: glman's window shows it opaque, and so does the PNG.
     let dir = scratch!("cli-examples", "alpha");
-    std::fs::write(dir.join("clear.glib"), "##OpenGL GLIB\nBackground 0 0 0 0\nSphere .5\n").unwrap();
+    std::fs::write(dir.join("clear.glib"), "##OpenGL GLIB\nBackground 0 0 0 0\nTranslate 0 0 -3\nSphere .5\n").unwrap();
     let (scene, out) = (dir.join("clear.glib"), dir.join("clear.png"));
     let render = |extra: &[&str]| {
         let args =

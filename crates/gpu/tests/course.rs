@@ -37,15 +37,21 @@ fn differing(a: &Target, b: &Target) -> usize {
     pixels(a).zip(pixels(b)).filter(|(p, q)| p != q).count()
 }
 
+/// Whether `p` is glman's default background, RGB8 (18, 27, 33), which the
+/// course files (they have no `Background`) clear to.
+fn background(p: &[u8; 4]) -> bool {
+    p[..3] == [18, 27, 33]
+}
+
 /// Mean |second difference| `|a − 2b + c|` (summed over r, g, b) along rows,
-/// over runs of three pixels on the object (not the black background), and
+/// over runs of three pixels on the object (not the background), and
 /// how many there are. Smooth shading's gradients cancel; bumps do not.
 fn roughness(image: &Target) -> (f64, usize) {
     let (mut sum, mut count) = (0.0, 0);
     for y in 0..image.height() {
         for x in 1..image.width() - 1 {
             let [a, b, c] = [image.pixel(x - 1, y), image.pixel(x, y), image.pixel(x + 1, y)];
-            if [a, b, c].iter().all(|p| p[..3] != [0, 0, 0]) {
+            if [a, b, c].iter().all(|p| !background(p)) {
                 sum += (0..3).map(|k| (f64::from(a[k]) - 2.0 * f64::from(b[k]) + f64::from(c[k])).abs()).sum::<f64>();
                 count += 1;
             }
@@ -142,7 +148,7 @@ fn equal_neighbours(image: &Target) -> usize {
     for y in 0..image.height() {
         for x in 1..image.width() {
             let (a, b) = (image.pixel(x - 1, y), image.pixel(x, y));
-            equal += usize::from(a == b && a[..3] != [0, 0, 0]);
+            equal += usize::from(a == b && !background(&a));
         }
     }
     equal
@@ -185,10 +191,10 @@ fn the_noise3_displaced_sphere_loses_its_round_silhouette() {
     // The vertex shader samples Noise3 (texture3D in a vertex shader).
     let displaced = render(&mut renderer, "noise-displaced-sphere.glib", &[]);
     let round = render(&mut renderer, "noise-displaced-sphere.glib", &["uDisplace=0"]);
-    let drawn = |image: &Target| pixels(image).filter(|p| p[..3] != [0, 0, 0]).count();
+    let drawn = |image: &Target| pixels(image).filter(|p| !background(p)).count();
     assert!(drawn(&round) > 2000, "the sphere is drawn");
     // The geometry moved: the silhouettes differ, not just the shading.
-    let outline = |image: &Target| -> Vec<bool> { pixels(image).map(|p| p[..3] != [0, 0, 0]).collect() };
+    let outline = |image: &Target| -> Vec<bool> { pixels(image).map(|p| !background(&p)).collect() };
     let moved = outline(&displaced).iter().zip(outline(&round)).filter(|(a, b)| **a != *b).count();
     assert!(moved > 300, "only {moved} pixels changed coverage");
 }

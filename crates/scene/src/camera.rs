@@ -19,8 +19,9 @@ pub const DEFAULT_FOVY: f32 = 50.0;
 pub const DEFAULT_NEAR: f32 = 0.1;
 /// Far plane when `Perspective`/`Ortho` give none (shadelab's choice).
 pub const DEFAULT_FAR: f32 = 1000.0;
-/// Eye of the view when a file has no `LookAt`.
-pub const DEFAULT_EYE: Vec3 = Vec3::new(0.0, 0.0, 3.0);
+/// Eye of the view when a file has no `LookAt`: glman's, the origin,
+/// looking down −Z with +Y up (OpenGL's initial modelview, the identity).
+pub const DEFAULT_EYE: Vec3 = Vec3::ZERO;
 
 /// How the camera projects: OpenGL's two classic projections.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,9 +77,10 @@ pub struct Camera {
 }
 
 impl Default for Camera {
-    /// `LookAt 0 0 3  0 0 0  0 1 0` and `Perspective 50`.
+    /// glman's: the eye at the origin looking down −Z (`LookAt 0 0 0  0 0 -1
+    ///  0 1 0`, the identity view) and `Perspective 50`.
     fn default() -> Self {
-        let (eye, center, up) = (DEFAULT_EYE, Vec3::ZERO, Vec3::Y);
+        let (eye, center, up) = (DEFAULT_EYE, Vec3::NEG_Z, Vec3::Y);
         Camera { projection: Projection::default(), view: look_at(eye, center, up), eye, center, up }
     }
 }

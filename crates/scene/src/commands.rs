@@ -272,18 +272,18 @@ pub(crate) const COMMANDS: &[Spec] = &[
     },
     Spec {
         aliases: &["WireCylinder"],
-        counts: &[2, 3],
+        counts: &[0, 2, 3],
         ..spec(
             Op::Cylinder,
             "Cylinder",
-            "Cylinder radius length [slices]",
+            "Cylinder [radius length [slices]]",
             &[num("radius"), num("length"), num("slices")],
         )
     },
     Spec {
         aliases: &["WireCone"],
-        counts: &[2, 3],
-        ..spec(Op::Cone, "Cone", "Cone radius height [slices]", &[num("radius"), num("height"), num("slices")])
+        counts: &[0, 2, 3],
+        ..spec(Op::Cone, "Cone", "Cone [radius height [slices]]", &[num("radius"), num("height"), num("slices")])
     },
     Spec {
         ..spec(

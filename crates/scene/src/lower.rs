@@ -72,6 +72,16 @@ pub(crate) fn arg_name(cmd: &Command, i: usize) -> &'static str {
     }
 }
 
+/// Whether `object`'s bounding box, placed by its model matrix, holds the
+/// origin: the default eye would be inside it.
+fn surrounds_origin(object: &Object) -> bool {
+    let positions = &object.mesh.positions;
+    let (lo, hi) = positions.iter().fold((Vec3::INFINITY, Vec3::NEG_INFINITY), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+    // The origin in the object's own coordinates, against the box there.
+    let origin = object.model.inverse().transform_point3(Vec3::ZERO);
+    !positions.is_empty() && origin.cmpge(lo).all() && origin.cmple(hi).all()
+}
+
 /// Where the next `Program` gets its shaders.
 #[derive(Debug, Clone, Copy)]
 enum Mode {
@@ -193,6 +203,15 @@ impl<'a> Lowerer<'a> {
 
     fn finish(mut self) -> Result<Scene, Error> {
         self.timer_override();
+        if !self.camera_lines.contains_key(&Op::LookAt)
+            && let Some(around) = self.scene.objects.iter().find(|o| surrounds_origin(o))
+        {
+            self.scene.messages.push(format!(
+                "no LookAt: the eye is at the origin looking down -Z, as glman's, and {} is around it \
+                 (`Translate 0 0 -3` before it, or `LookAt 0 0 3  0 0 0  0 1 0`, steps back from it)",
+                around.label
+            ));
+        }
         self.params.finish();
         let mut parameters = std::mem::take(&mut self.params.list);
         parameters.sort_by_key(|p| p.span.start);

@@ -13,18 +13,26 @@
 //! the texture tiles seamlessly under `GL_REPEAT`.
 //!
 //! - Octave k (k = 0…3, channel r g b a) has `4·2^k` lattice cells across
-//!   the texture (Rost's base frequency 4) and amplitude `0.5 / 2^k`; the
-//!   channel is `0.5 + amplitude · noise`, clamped to [0, 1] and stored as
-//!   8-bit unsigned (glman's `GL_RGBA8`).
-//! - Texel i samples the lattice at `(i + 0.37)·cells / size`: an offset
-//!   that keeps texels off lattice points (where gradient noise is 0) for
-//!   every power-of-two ratio of cells to size.
+//!   the texture (Rost's base frequency 4); the channel is
+//!   `127/255 + amplitude_k · noise`, clamped to [0, 1] and stored as 8-bit
+//!   unsigned (glman's `GL_RGBA8`).
+//! - The amplitudes match glman's own texture statistically: measured from
+//!   the noise files glman caches beside GLIB files (131 identical copies of
+//!   its 64³ texture), each channel of glman's is centred on byte 127 and
+//!   has the standard deviation [`AMPLITUDE_3D`] and [`AMPLITUDE_2D`] name;
+//!   the amplitudes here give the same deviations (within 1 %) and about
+//!   the same range (3D r: 0.28…0.69 here, 0.29…0.67 in glman's). The
+//!   manual's nominal table (amplitude 0.5, halving) is twice as noisy as
+//!   what glman makes, and shaders tuned in glman are tuned to its texture.
+//! - Texel i samples the lattice at `i·cells / size`, without an offset, as
+//!   glman's does: every lattice point's texel is exactly 127, where
+//!   gradient noise is 0.
 //! - Gradients come from a fixed integer hash of the wrapped lattice point
 //!   and the octave, so every run (and the CPU and GPU renderers) sees the
 //!   same texture.
 //!
-//! glman's own default sizes are not documented; shadelab's are
-//! [`DEFAULT_NOISE3_SIZE`] and [`DEFAULT_NOISE2_SIZE`], and `Noise3D n` /
+//! glman makes both at 64 by default (64³ and 64², its cache files show):
+//! [`DEFAULT_NOISE3_SIZE`] and [`DEFAULT_NOISE2_SIZE`]; `Noise3D n` /
 //! `Noise2D n` change them.
 //!
 //! This lives in `shadelab-scene`, not in a renderer: the noise is scene
@@ -38,7 +46,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 /// `Noise3`'s size per side when the file has no `Noise3D` (64³ texels, 1 MiB).
 pub const DEFAULT_NOISE3_SIZE: u32 = 64;
 /// `Noise2`'s size per side when the file has no `Noise2D`.
-pub const DEFAULT_NOISE2_SIZE: u32 = 256;
+pub const DEFAULT_NOISE2_SIZE: u32 = 64;
 /// The largest `Noise3D n` (256³ texels, 64 MiB).
 pub const MAX_NOISE3_SIZE: u32 = 256;
 /// The largest `Noise2D n`.
@@ -55,6 +63,14 @@ pub const NOISE3_UNIFORM: &str = "Noise3";
 pub const OCTAVES: usize = 4;
 /// Lattice cells across the texture in octave 0.
 pub const BASE_CELLS: u32 = 4;
+/// Every channel's centre, glman's byte 127 (its value at the lattice points).
+pub const CENTRE: f32 = 127.0 / 255.0;
+/// Each octave's (channel's) amplitude in `Noise3`: the gradient noise
+/// scaled so that each channel's standard deviation is glman's (its cached
+/// 64³ texture: 0.066, 0.032, 0.017, 0.008).
+pub const AMPLITUDE_3D: [f32; OCTAVES] = [0.2427, 0.1170, 0.0629, 0.0301];
+/// The same for `Noise2` (glman's 64²: 0.074, 0.024, 0.014, 0.007).
+pub const AMPLITUDE_2D: [f32; OCTAVES] = [0.2398, 0.0753, 0.0449, 0.0228];
 
 /// A generated noise texture: `size` texels per side, `dimensions` sides
 /// (2 or 3), RGBA8, x fastest, then y, then z.
@@ -113,21 +129,22 @@ fn generate(dimensions: u32, size: u32) -> NoiseTexture {
     let n = size as usize;
     let depth = if dimensions == 2 { 1 } else { n };
     let mut rgba = vec![0u8; n * n * depth * 4];
-    let coordinate = |i: usize, cells: u32| (i as f32 + 0.37) * cells as f32 / size as f32;
+    let coordinate = |i: usize, cells: u32| i as f32 * cells as f32 / size as f32;
+    let amplitudes = if dimensions == 2 { AMPLITUDE_2D } else { AMPLITUDE_3D };
     for z in 0..depth {
         for y in 0..n {
             for x in 0..n {
                 let texel = 4 * ((z * n + y) * n + x);
                 for octave in 0..OCTAVES {
                     let cells = BASE_CELLS << octave;
-                    let amplitude = 0.5 / (1u32 << octave) as f32;
+                    let amplitude = amplitudes[octave];
                     let (px, py) = (coordinate(x, cells), coordinate(y, cells));
                     let value = if dimensions == 2 {
                         gradient_noise2(px, py, cells, octave as u32)
                     } else {
                         gradient_noise3(px, py, coordinate(z, cells), cells, octave as u32)
                     };
-                    let v = (0.5 + amplitude * value).clamp(0.0, 1.0);
+                    let v = (CENTRE + amplitude * value).clamp(0.0, 1.0);
                     rgba[texel + octave] = (v * 255.0).round() as u8;
                 }
             }

@@ -23,6 +23,11 @@ use crate::source::{Position, Source, Span};
 /// glman's window size when a file has no `WindowSize` (the book's default).
 pub const DEFAULT_WINDOW_SIZE: UVec2 = UVec2::new(600, 600);
 
+/// The window's clear colour when a file has no `Background`: recent
+/// glman's dark blue-grey, RGB8 (18, 27, 33), measured from its
+/// screenshots (older versions cleared to black).
+pub const DEFAULT_BACKGROUND: Vec4 = Vec4::new(18.0 / 255.0, 27.0 / 255.0, 33.0 / 255.0, 1.0);
+
 /// A GLIB scene, lowered and ready to render.
 #[derive(Debug, Clone)]
 pub struct Scene {
@@ -33,7 +38,7 @@ pub struct Scene {
     pub text: Arc<str>,
     /// `WindowSize` (default 600 × 600).
     pub window_size: UVec2,
-    /// `Background` (default opaque black).
+    /// `Background` (default [`DEFAULT_BACKGROUND`], glman's).
     pub background: Vec4,
     /// `LookAt` and `Perspective`/`Ortho`.
     pub camera: Camera,
@@ -198,7 +203,7 @@ impl Default for Scene {
             path: PathBuf::new(),
             text: Arc::from(""),
             window_size: DEFAULT_WINDOW_SIZE,
-            background: Vec4::new(0.0, 0.0, 0.0, 1.0),
+            background: DEFAULT_BACKGROUND,
             camera: Camera::default(),
             objects: Vec::new(),
             programs: Vec::new(),

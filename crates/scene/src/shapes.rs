@@ -214,15 +214,17 @@ impl Lowerer<'_> {
             }
             Op::Sphere => ShapeKey::Sphere {
                 radius: self.size_arg(cmd, base, 0, 1.0),
-                slices: self.count_arg(cmd, base, 1, 64, segments)?,
-                stacks: self.count_arg(cmd, base, 2, 32, (limits::MIN_STACKS, limits::MAX_SEGMENTS))?,
+                // glman's defaults: radius 1, 60 slices, 60 stacks.
+                slices: self.count_arg(cmd, base, 1, 60, segments)?,
+                stacks: self.count_arg(cmd, base, 2, 60, (limits::MIN_STACKS, limits::MAX_SEGMENTS))?,
                 poles: matches!(cmd.prop("tangent").map(|p| &p.value), Some(Value::Word(w)) if w.text == "poles"),
             },
             Op::Torus => ShapeKey::Torus {
+                // glman's defaults (its manual): 1.0 0.5 20 40.
                 major: self.size_arg(cmd, base, 0, 1.0),
-                minor: self.size_arg(cmd, base, 1, 0.25),
-                slices: self.count_arg(cmd, base, 2, 32, segments)?,
-                rings: self.count_arg(cmd, base, 3, 64, segments)?,
+                minor: self.size_arg(cmd, base, 1, 0.5),
+                slices: self.count_arg(cmd, base, 2, 20, segments)?,
+                rings: self.count_arg(cmd, base, 3, 40, segments)?,
             },
             Op::Cube => {
                 let s = self.num_arg(cmd, base, 0).unwrap_or(2.0);

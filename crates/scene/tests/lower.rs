@@ -53,9 +53,19 @@ fn perspective_is_glu_perspective() {
 fn defaults_are_glmans() {
     let s = scene(&glib("Teapot\n"));
     assert_eq!(s.window_size, UVec2::new(600, 600));
-    assert_eq!(s.background, Vec4::new(0.0, 0.0, 0.0, 1.0));
+    // Recent glman's dark blue-grey, RGB8 (18, 27, 33).
+    assert_eq!(s.background, Vec4::new(18.0, 27.0, 33.0, 255.0) / 255.0);
     assert_eq!(s.camera.projection, Projection::Perspective { fovy_degrees: 50.0, near: 0.1, far: 1000.0 });
-    assert!(close(s.camera.view, glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, Vec3::Y)));
+    // The eye at the origin looking down −Z: the identity view. The teapot
+    // is around it, and a note says so.
+    assert_eq!(s.camera.view, glam::Mat4::IDENTITY);
+    assert_eq!(
+        s.messages,
+        ["no LookAt: the eye is at the origin looking down -Z, as glman's, and Teapot (line 2) is around it \
+          (`Translate 0 0 -3` before it, or `LookAt 0 0 3  0 0 0  0 1 0`, steps back from it)"]
+    );
+    let moved = scene(&glib("Translate 0 0 -3\nTeapot\n"));
+    assert!(moved.messages.is_empty(), "{:?}", moved.messages);
     assert_eq!(s.provoking, ProvokingVertex::Last);
     let o = &s.objects[0];
     assert_eq!(o.label, "Teapot (line 2)");
@@ -233,7 +243,9 @@ fn builtin_programs_and_rules() {
 #[test]
 fn shader_lines_after_a_builtin_make_the_next_program_the_users_glsl() {
     let dir = common::project("builtin-then-glsl");
-    let text = glib("Builtin phong\nSphere\nVertex light\nFragment light\nProgram L uScale 2.\nTeapot\n");
+    let text = glib(
+        "LookAt 0 0 3  0 0 0  0 1 0\nBuiltin phong\nSphere\nVertex light\nFragment light\nProgram L uScale 2.\nTeapot\n",
+    );
     let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
     assert!(matches!(s.programs[0].source, ProgramSource::Builtin(_)));
     assert_eq!(s.objects[0].program, Some(0));

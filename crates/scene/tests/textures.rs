@@ -316,43 +316,46 @@ fn stats(t: &NoiseTexture) -> [(f64, f64, f64, f64); 4] {
     out
 }
 
-fn check_octaves(t: &NoiseTexture) {
+/// Checks `t` against glman's own noise texture of its kind, as measured
+/// from the files glman caches (`glman_std`: each channel's standard
+/// deviation there): centred on byte 127, each channel twice the frequency
+/// of the one before, tileable, exactly 127 at the lattice points.
+fn check_octaves(t: &NoiseTexture, glman_std: [f64; 4]) {
     let s = stats(t);
     for (c, &(mean, std, inner, wrap)) in s.iter().enumerate() {
-        assert!((mean - 0.5).abs() < 0.02, "channel {c}: mean {mean}");
+        assert!((mean - 127.0 / 255.0).abs() < 0.005, "channel {c}: mean {mean}");
         // Tileable: the step across the wrap is an ordinary neighbour step
         // (a non-periodic noise jumps by about √2·σ there).
         assert!(wrap < 1.3 * inner + 0.004, "channel {c}: wrap step {wrap} vs inner step {inner}");
-        assert!(std > 0.0, "channel {c}");
+        assert!((std / glman_std[c] - 1.0).abs() < 0.1, "channel {c}: std {std}, glman's {}", glman_std[c]);
+        // Texel 0 is a lattice point of every octave: gradient noise is 0.
+        assert_eq!(t.rgba[c], 127, "channel {c} at texel 0");
     }
     for c in 1..4 {
-        // Half the amplitude of the octave before…
-        let amplitude = s[c].1 / s[c - 1].1;
-        assert!((0.4..0.6).contains(&amplitude), "channel {c}: std ratio {amplitude} ({s:?})");
-        // …and twice the frequency: the neighbour step relative to the
-        // amplitude doubles (near the texel size it saturates a little).
+        // Twice the frequency: the neighbour step relative to the amplitude
+        // doubles (near the texel size it saturates a little).
         let frequency = (s[c].2 / s[c].1) / (s[c - 1].2 / s[c - 1].1);
-        let low = if c == 3 { 1.4 } else { 1.7 };
+        let low = if c == 3 { 1.3 } else { 1.7 };
         assert!((low..2.3).contains(&frequency), "channel {c}: frequency ratio {frequency} ({s:?})");
     }
-    // Channel 0 spans most of [0, 1] and stays inside it.
-    let (lo, hi) =
-        (0..t.rgba.len() / 4).fold((255u8, 0u8), |(lo, hi), i| (lo.min(t.rgba[4 * i]), hi.max(t.rgba[4 * i])));
-    assert!(lo < 64 && hi > 192, "channel 0 range {lo}..{hi}");
 }
 
 #[test]
-fn noise3_has_four_octaves_centred_on_half_and_tiles() {
+fn noise3_matches_glmans_statistics_and_tiles() {
     let t = noise::noise3(64);
     assert_eq!((t.size, t.dimensions, t.rgba.len()), (64, 3, 64 * 64 * 64 * 4));
-    check_octaves(&t);
+    check_octaves(&t, [0.066, 0.032, 0.017, 0.008]);
+    // glman's channel r spans 0.29…0.67.
+    let r: Vec<u8> = t.rgba.iter().step_by(4).copied().collect();
+    let (lo, hi) = (*r.iter().min().unwrap(), *r.iter().max().unwrap());
+    assert!((60..=85).contains(&lo) && (160..=185).contains(&hi), "channel r spans {lo}..{hi}");
 }
 
 #[test]
-fn noise2_has_four_octaves_centred_on_half_and_tiles() {
-    let t = noise::noise2(256);
-    assert_eq!((t.size, t.dimensions, t.rgba.len()), (256, 2, 256 * 256 * 4));
-    check_octaves(&t);
+fn noise2_matches_glmans_statistics_and_tiles() {
+    let t = noise::noise2(noise::DEFAULT_NOISE2_SIZE);
+    assert_eq!((t.size, t.dimensions, t.rgba.len()), (64, 2, 64 * 64 * 4));
+    check_octaves(&t, [0.074, 0.024, 0.014, 0.007]);
 }
 
 #[test]
@@ -560,12 +563,14 @@ fn render_to_texture_needs_an_empty_texture_on_its_unit() {
 fn a_built_in_program_textures_with_utexunit() {
     let dir = project("builtin-texture");
     png(&dir.join("i.png"), 2, 2, |_, _| [9, 9, 9, 255]);
-    let scene = ok(&dir, "Texture2D 5 i.png\nBuiltin phong\nProgram P  uTexUnit 5\nSphere\nBuiltin smooth\nTeapot");
+    let body =
+        "Texture2D 5 i.png\nBuiltin phong\nProgram P  uTexUnit 5\nTranslate 0 0 -3\nSphere\nBuiltin smooth\nTeapot";
+    let scene = ok(&dir, body);
     let textures: Vec<_> = scene.objects.iter().map(|o| o.texture).collect();
     assert_eq!(textures, [Some(5), None]);
     assert!(scene.messages.is_empty(), "{:?}", scene.messages);
     // glman's Noise2 on unit 2 is a 2D texture too; fixed function textures.
-    let noise = ok(&dir, "Builtin fixedfunction\nProgram F  uTexUnit 2\nSphere");
+    let noise = ok(&dir, "Builtin fixedfunction\nProgram F  uTexUnit 2\nTranslate 0 0 -3\nSphere");
     assert_eq!(noise.objects[0].texture, Some(2));
     assert!(noise.messages.is_empty(), "{:?}", noise.messages);
     // The unit is checked at each shape, as OpenGL samples at the draw.
