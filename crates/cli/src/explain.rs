@@ -124,7 +124,16 @@ pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
         let _ = writeln!(w, "colour = lit colour × texel (GL_MODULATE) = {}", v4(lit * t.texel));
     }
     let _ = writeln!(w, "colour = {} (as the fragment stage returned it)", v4(x.color));
-    let _ = writeln!(w, "pixel  = {:?} (RGBA8, each channel round(255 × c))", x.rgba8);
+    if x.color.w < 1.0 {
+        let _ = writeln!(
+            w,
+            "pixel  = {:?} (RGBA8: alpha {:.4} < 1 blends the colour over what was drawn there before, \
+             a·colour + (1 − a)·before, glman's blending)",
+            x.rgba8, x.color.w
+        );
+    } else {
+        let _ = writeln!(w, "pixel  = {:?} (RGBA8, each channel round(255 × c))", x.rgba8);
+    }
     out
 }
 

@@ -72,10 +72,11 @@ fn user_glsl_with_sliders_renders_and_follows_set() {
     let output = render(glib, &set, &["--size", "96x96", "--renderer", "gpu", "--set", "uColor=0,1,0,1"]);
     assert!(output.status.success(), "{}", text(&output));
     // ovals.frag: gl_FragColor = uColor * vST.s, so the sphere's centre is
-    // orange, and green once uColor is.
+    // orange, and green once uColor is (alpha s, blended over glman's
+    // dark background).
     let (a, b) = (pixel(&plain, 48, 48), pixel(&set, 48, 48));
-    assert!(a[0] > 60 && a[1] > 20 && a[1] < a[0] && a[2] == 0, "{a:?}");
-    assert!(b[0] == 0 && b[1] > 60 && b[2] == 0, "{b:?}");
+    assert!(a[0] > 60 && a[1] > 20 && a[1] < a[0] && a[2] < 20, "{a:?}");
+    assert!(b[1] > 60 && b[1] > 3 * b[0] && b[1] > 3 * b[2], "{b:?}");
     // The CPU renderer refuses the user's GLSL and says to use the GPU.
     let output = render(glib, &plain, &["--renderer", "cpu"]);
     assert!(

@@ -11,8 +11,9 @@
 //! ([`PipelineKey`]); everything else about it is fixed by the GLIB model
 //! and the same for every draw — triangle lists, counter-clockwise front
 //! faces (`glFrontFace(GL_CCW)`), no culling (OpenGL's default), depth test
-//! `GL_LESS` with writes into `Depth32Float`, no blending, one `Rgba8Unorm`
-//! target (never `…Srgb`: OpenGL and glman write shader output as it is).
+//! `GL_LESS` with writes into `Depth32Float`, glman's blending ([`BLEND`]),
+//! one `Rgba8Unorm` target (never `…Srgb`: OpenGL and glman write shader
+//! output as it is).
 //! Pipelines are cached by key and never rebuilt per frame;
 //! [`Pipelines::built`] counts how many were ever built, so a test can see
 //! that drawing a scene again builds none.
@@ -32,6 +33,21 @@ use shadelab_glsl::{AttributeKind, Program, Reflection, SamplerKind};
 use crate::GpuError;
 use crate::device::Gpu;
 use crate::mesh;
+
+/// glman's blending, on for every draw: `glBlendFunc(GL_SRC_ALPHA,
+/// GL_ONE_MINUS_SRC_ALPHA)`, the same factors for colour and alpha (OpenGL
+/// 2.1 §4.1.8: `glBlendFunc` sets both), so a fragment of alpha a leaves
+/// `a·src + (1 − a)·dst` in every channel, alpha included. (Inferred from
+/// the course demos, which draw with alpha < 1 and rely on it showing; an
+/// opaque fragment, a = 1, writes its colour as it is.)
+pub const BLEND: wgpu::BlendState = {
+    let component = wgpu::BlendComponent {
+        src_factor: wgpu::BlendFactor::SrcAlpha,
+        dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+        operation: wgpu::BlendOperation::Add,
+    };
+    wgpu::BlendState { color: component, alpha: component }
+};
 
 /// The colour target's format: 8-bit unsigned normalized, no sRGB encoding.
 pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -290,7 +306,7 @@ impl Pipelines {
                         compilation_options: Default::default(),
                         targets: &[Some(wgpu::ColorTargetState {
                             format: COLOR_FORMAT,
-                            blend: None,
+                            blend: Some(BLEND),
                             write_mask: wgpu::ColorWrites::ALL,
                         })],
                     }),

@@ -148,6 +148,14 @@ fn corner_cases_agree_with_the_cpu_renderer() {
              Light 0 position [0 0 3 1]  diffuse {1 1 1}  specular {1 1 1}  spotdirection [.3 .2 -1]  spotcutoff 25  spotexponent 0  attenuation [0 .3 0]\n\
              Material diffuse {.9 .9 .9}  specular {.5 .5 .5}  shininess 60\nBuiltin phong  specular halfangle  ambient opengl\nQuadXY 0 4 8 8",
         ),
+        (
+            // glman's blending: a translucent teapot over an opaque sphere,
+            // and a translucent quad in front of both (drawn last).
+            "translucent-over-opaque",
+            "Perspective 50\nLookAt 0 0 4  0 0 0  0 1 0\nBuiltin phong\nMaterial diffuse {.2 .4 .9}\n\
+             Translate 0 0 -1.5\nSphere 1.2 48 24\nMaterial diffuse {.9 .5 .1 .4}\nTranslate 0 0 1.5\nTeapot\n\
+             Builtin smooth\nMaterial diffuse {1 1 1 .25}\nTranslate 0 0 1\nQuadXY 0 .6",
+        ),
     ];
     let mut failures = Vec::new();
     for (name, body) in scenes {

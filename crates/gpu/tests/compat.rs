@@ -1,7 +1,7 @@
 //! The user's GLSL against OpenGL's compatibility semantics, on the GPU:
 //! `gl_LightSource[i]` by light number, the derived light products,
 //! window coordinates (`gl_FragCoord`, `dFdy`), uniform initializers and
-//! uniform arrays. Each test writes a shader pair, draws it on a quad that
+//! uniform arrays, and glman's blending. Each test writes a shader pair, draws it on a quad that
 //! fills the window, and reads pixels.
 
 mod common;
@@ -189,4 +189,26 @@ fn matrix_varyings_and_written_inputs_reach_the_fragment_shader() {
          void main() { vST.t *= 4.; gl_FragColor = vec4(vM[1].r, vST.t, 0., 1.); }\n",
     );
     assert_eq!(centre(&mut renderer, &scene(&dir, "", "Program M", &[])), [255, 255, 0, 255]);
+}
+
+#[test]
+fn fragments_blend_over_what_is_drawn_as_glman_blends_them() {
+    let Some(mut renderer) = common::renderer("fragments_blend_over_what_is_drawn_as_glman_blends_them") else {
+        return;
+    };
+    // glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) in every channel:
+    // red at alpha .5 over white is (1, .5, .5), alpha .5·.5 + 1·.5 = .75.
+    let dir = shaders(
+        "blending",
+        FTRANSFORM,
+        "#version 330 compatibility\nuniform float uAlpha;\nvoid main() { gl_FragColor = vec4(1., 0., 0., uAlpha); }\n",
+    );
+    let mut over_white = |alpha: &str| {
+        centre(&mut renderer, &scene(&dir, "Background 1 1 1", &format!("Program B  uAlpha {alpha}"), &[]))
+    };
+    let half = over_white(".5");
+    assert!(half[0] == 255 && half[1].abs_diff(128) <= 1 && half[2].abs_diff(128) <= 1, "{half:?}");
+    assert!(half[3].abs_diff(191) <= 1, "{half:?}");
+    assert_eq!(over_white("1."), [255, 0, 0, 255], "an opaque fragment writes its colour");
+    assert_eq!(over_white("0."), [255, 255, 255, 255], "a transparent one leaves the background");
 }

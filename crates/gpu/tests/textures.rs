@@ -127,16 +127,20 @@ fn noise3_and_noise2_are_glmans_units_3_and_2_texel_for_texel() {
         return;
     };
     for two in [false, true] {
-        let scene = load("noise.glib", &[if two { "uTwo=true" } else { "uTwo=false" }]);
+        let set = |alpha: bool| [format!("uTwo={two}"), format!("uAlpha={alpha}")];
+        let scene = load("noise.glib", &set(false).each_ref().map(String::as_str));
         assert_eq!((scene.noise.noise3, scene.noise.noise2), (32, 32));
-        let image = renderer.render(&scene, &options(32)).unwrap();
+        let rgb = renderer.render(&scene, &options(32)).unwrap();
+        let alpha =
+            renderer.render(&load("noise.glib", &set(true).each_ref().map(String::as_str)), &options(32)).unwrap();
         let texture = if two { noise::noise2(32) } else { noise::noise3(32) };
         let mut sums = [0.0f64; 4];
         for y in 0..32 {
             for x in 0..32 {
                 // Pixel row y is t = 1 − (y + ½)/32: texel row 31 − y; slice 5.
                 let want: Vec<u8> = (0..4).map(|c| (texture.get(x, 31 - y, 5, c) * 255.0).round() as u8).collect();
-                let got = image.pixel(x, y);
+                let [r, g, b, _] = rgb.pixel(x, y);
+                let got = [r, g, b, alpha.pixel(x, y)[0]];
                 for c in 0..4 {
                     assert!(
                         got[c].abs_diff(want[c]) <= 1,
@@ -149,7 +153,7 @@ fn noise3_and_noise2_are_glmans_units_3_and_2_texel_for_texel() {
         }
         for (c, sum) in sums.iter().enumerate() {
             let mean = sum / 1024.0;
-            assert!((mean - 0.5).abs() < 0.06, "channel {c}: mean {mean}");
+            assert!((mean - 127.0 / 255.0).abs() < 0.06, "channel {c}: mean {mean}");
         }
     }
 }
@@ -280,12 +284,13 @@ fn a_render_target_read_before_its_pass_is_empty_every_frame() {
                 Builtin phong\nProgram Early  uTexUnit 5\nQuadXY 0 1\nRenderToTexture 5\nClear\nRenderToTexture\n";
     let scene = Scene::from_source(&Source::new(data().join("early.glib"), text), &Overrides::new())
         .unwrap_or_else(|e| panic!("{}", e.render()));
+    // Transparent black, which blends to nothing over the white background.
     let cpu = shadelab_raster::render(&scene, &options(8)).unwrap();
-    assert_eq!(cpu.pixel(4, 4), [0, 0, 0, 0], "the CPU reads the target empty");
+    assert_eq!(cpu.pixel(4, 4), [255; 4], "the CPU reads the target empty");
     let prepared = renderer.prepare(&scene, &options(8)).unwrap();
     for frame in 0..3 {
         renderer.frame(&prepared, false).unwrap();
         let image = renderer.read(&prepared).unwrap();
-        assert_eq!(image.pixel(4, 4), [0, 0, 0, 0], "frame {frame}");
+        assert_eq!(image.pixel(4, 4), [255; 4], "frame {frame}");
     }
 }

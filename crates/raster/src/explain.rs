@@ -20,9 +20,9 @@ use glam::{UVec2, Vec2, Vec3, Vec4};
 use shadelab_light::{Breakdown, Rules, SurfacePoint};
 use shadelab_scene::{Scene, Shading};
 
+use crate::Target;
 use crate::pipeline::{DrawState, DrawStats, Fragment, Program, Provoking, Weights, draw};
 use crate::render::{Pass, RenderError, RenderOptions, check, checked_size, draw_scene, object_program};
-use crate::{Target, to_rgba8};
 
 /// Where a fragment lies in its triangle, for [`Explain::explain`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -120,7 +120,9 @@ pub struct Explanation {
     pub detail: Detail,
     /// The colour the fragment stage returned.
     pub color: Vec4,
-    /// That colour as the image stores it.
+    /// The pixel as the image stores it: that colour in 8 bits, blended
+    /// over what was drawn there before when its alpha is below 1
+    /// (glman's blending, [`crate::blend`]).
     pub rgba8: [u8; 4],
 }
 
@@ -158,7 +160,7 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
         front_facing: found.site.fragment.front_facing,
         detail: found.detail,
         color: found.color,
-        rgba8: to_rgba8(found.color),
+        rgba8: probe.target.pixel(pixel.x, pixel.y),
     }))
 }
 

@@ -34,7 +34,7 @@ pub use pipeline::{
 pub use render::{RenderError, RenderOptions, render, render_counted};
 pub use target::{Target, check_png_name, resolve_rgba8, write_atomic, write_png_atomic};
 
-pub use pipeline::to_rgba8;
+pub use pipeline::{blend, to_rgba8};
 
 /// What can go wrong when rendering to a file.
 #[derive(Debug, thiserror::Error)]

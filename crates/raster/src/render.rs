@@ -165,6 +165,7 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
             ProvokingVertex::First => Provoking::First,
         },
         depth: DepthTest::Less,
+        blend: false,
     };
     let mut textures = SceneTextures::default();
     let mut stats = DrawStats::default();
@@ -252,6 +253,7 @@ fn draw_object(
     );
     let mesh = &object.mesh;
     let texture = object.texture.map(|unit| (unit, textures.get(scene, object, unit)));
+    let state = &DrawState { blend: may_be_translucent(object, texture.map(|(_, t)| t)), ..*state };
     let vertices = mesh.positions.len() as u32;
     let indices = &mesh.indices;
     if object.wireframe {
@@ -276,6 +278,18 @@ fn draw_object(
         }
         Shading::Exact => draw_textured(pass, n, state, Exact { uniforms }, texture, tex_coords, vertices, indices),
     }
+}
+
+/// Whether a built-in program may give `object` a fragment alpha below 1:
+/// its lit colour's alpha is the material's diffuse alpha, times the
+/// texel's under `GL_MODULATE`. Only such draws need blending's in-order
+/// shading (an opaque fragment blends to itself).
+fn may_be_translucent(object: &Object, texture: Option<&Sampled>) -> bool {
+    let materials = &object.materials;
+    let texels = texture.map(|t| t.layers.iter().flat_map(|chain| chain[0].3.chunks_exact(4)));
+    materials.front.diffuse.w < 1.0
+        || materials.back.diffuse.w < 1.0
+        || texels.is_some_and(|mut t| t.any(|texel| texel[3] < 255))
 }
 
 /// Draws `program`, or `program` textured with `texture` (its unit and

@@ -1,5 +1,5 @@
 //! The pipeline's rules: coverage, clipping, culling, interpolation, depth,
-//! and thread-count independence.
+//! blending, and thread-count independence.
 
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use shadelab_raster::*;
@@ -298,4 +298,26 @@ fn supersampling_resolves_to_the_average() {
     assert_eq!(small.pixel(0, 1), [255, 255, 255, 255]);
     assert_eq!(small.pixel(0, 0), [64, 64, 64, 64]);
     assert_eq!(small.pixel(1, 0), [0, 0, 0, 0]);
+}
+
+#[test]
+fn blending_is_src_alpha_one_minus_src_alpha_in_every_channel_and_in_order() {
+    // One triangle over the whole target, depth test off, drawn as a red
+    // at alpha .5, then as a blue at alpha .25, over white.
+    let positions = [ndc(-3.0, -3.0), ndc(3.0, -3.0), ndc(0.0, 3.0)];
+    let red = Direct { positions: &positions, varyings: &[(); 3], color: |_, _| Vec4::new(1.0, 0.0, 0.0, 0.5) };
+    let blue = Direct { positions: &positions, varyings: &[(); 3], color: |_, _| Vec4::new(0.0, 0.0, 1.0, 0.25) };
+    let state = DrawState { depth: DepthTest::Off, blend: true, ..DrawState::default() };
+    let mut target = Target::new(4, 4, Vec4::ONE);
+    draw(&mut target, &state, &red, 3, &[0, 1, 2]);
+    // (1, .5, .5, .75) exactly: 0.5·255 = 127.5 rounds up.
+    assert_eq!(target.pixel(1, 1), [255, 128, 128, 191]);
+    draw(&mut target, &state, &blue, 3, &[0, 1, 2]);
+    // .25·(0, 0, 1, .25) + .75·(255, 128, 128, 191)/255.
+    let want = |s: f32, d: u8| ((0.25 * s + 0.75 * f32::from(d) / 255.0) * 255.0).round() as u8;
+    assert_eq!(target.pixel(1, 1), [want(0.0, 255), want(0.0, 128), want(1.0, 128), want(0.25, 191)]);
+    // Without blending the last fragment's colour is written as it is.
+    let mut plain = Target::new(4, 4, Vec4::ONE);
+    draw(&mut plain, &DrawState { blend: false, ..state }, &red, 3, &[0, 1, 2]);
+    assert_eq!(plain.pixel(1, 1), [255, 0, 0, 128]);
 }

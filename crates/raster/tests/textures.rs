@@ -122,13 +122,14 @@ fn a_first_pass_textures_the_second() {
         let c = QUADRANTS[i];
         assert_eq!(image.pixel(x, y), [c[0], c[1], c[2], 255], "pixel {x},{y}");
     }
-    // Without the first pass, unit 5 is transparent black.
+    // Without the first pass, unit 5 is transparent black: its alpha 0
+    // blends the quad away, and the background shows.
     let body = format!(
         "WindowSize 64 64\nBackground .5 .5 .5\nTexture2D 5 32 32\n{UNLIT_QUAD}\
          Builtin phong\nProgram Second  uTexUnit 5\nQuadXY 0 1"
     );
     let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
-    assert_eq!(image.pixel(32, 32), [0, 0, 0, 0]);
+    assert_eq!(image.pixel(32, 32), [128, 128, 128, 255]);
 }
 
 #[test]

@@ -51,7 +51,7 @@ mod varying;
 use glam::Vec4;
 use rayon::prelude::*;
 
-pub use raster::{BAND_ROWS, Fragment, to_rgba8};
+pub use raster::{BAND_ROWS, Fragment, blend, to_rgba8};
 pub use varying::{Derivatives, Flat, Interpolate, NoPerspective, Smooth, Varyings, Weights};
 
 use crate::Target;
@@ -117,6 +117,13 @@ pub struct DrawState {
     pub provoking: Provoking,
     /// The depth test.
     pub depth: DepthTest,
+    /// glman's blending, `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)`
+    /// for colour and alpha ([`blend`]); every fragment that passes the
+    /// depth test is shaded and blended in order. Off, only the nearest
+    /// fragment is shaded and written, which is the same image when every
+    /// fragment is opaque (a = 1 blends to the source exactly), so a
+    /// renderer turns it on for the draws that may be translucent.
+    pub blend: bool,
 }
 
 /// What a draw did, for benchmarks.

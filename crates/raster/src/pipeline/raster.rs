@@ -307,7 +307,7 @@ fn draw_band<P: Program>(
         DepthTest::Off => true,
     };
     let mut fragments = 0;
-    if P::MAY_DISCARD {
+    if P::MAY_DISCARD || state.blend {
         for &i in bin {
             let t = &triangles[i as usize];
             cover(t, &rows, |x, y, w| {
@@ -316,7 +316,7 @@ fn draw_band<P: Program>(
                 if test(z, depth[i]) {
                     fragments += 1;
                     if let Some(c) = shade(program, t, x, y, height, b, z) {
-                        color[i] = to_rgba8(c);
+                        color[i] = if state.blend { blend(c, color[i]) } else { to_rgba8(c) };
                         if state.depth == DepthTest::Less {
                             depth[i] = z;
                         }
@@ -391,4 +391,14 @@ pub(super) fn rasterize<P: Program>(
 pub fn to_rgba8(c: Vec4) -> [u8; 4] {
     let q = |v: f32| if v > 0.0 { (v.min(1.0) * 255.0 + 0.5) as u8 } else { 0 };
     [q(c.x), q(c.y), q(c.z), q(c.w)]
+}
+
+/// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` of fragment colour
+/// `src` (clamped to [0, 1], as OpenGL clamps it for a fixed-point buffer)
+/// over the stored `dst`, in every channel alpha included (OpenGL 2.1
+/// §4.1.8: `a·src + (1 − a)·dst`), rounded to the nearest 8-bit value.
+pub fn blend(src: Vec4, dst: [u8; 4]) -> [u8; 4] {
+    let src = src.clamp(Vec4::ZERO, Vec4::ONE);
+    let dst = Vec4::from_array(dst.map(f32::from)) / 255.0;
+    to_rgba8(src * src.w + dst * (1.0 - src.w))
 }
