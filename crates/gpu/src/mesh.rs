@@ -19,6 +19,13 @@
 //! its mesh is de-indexed: three vertices per triangle, each with every
 //! attribute copied and `aBarycentric` (location 5) set to (1,0,0), (0,1,0)
 //! or (0,0,1), drawn without an index buffer.
+//!
+//! A wire shape drawn with the user's program is drawn as OpenGL draws a
+//! line primitive through the user's shaders (`GL_LINES`): the mesh
+//! indexed as it is, with an index buffer of line pairs, each edge of its
+//! triangles once ([`Layout::Edges`]). A line's provoking vertex is its
+//! second in OpenGL (§2.14.7) and its first in wgpu; a pair is swapped when
+//! the conventions differ.
 
 use glam::Vec3;
 use shadelab_geometry::Mesh;
@@ -37,6 +44,12 @@ pub(crate) enum Layout {
     },
     /// De-indexed corners with barycentric coordinates (wireframe).
     Corners,
+    /// Indexed line pairs, each triangle edge once, swapped when `rotation`
+    /// is not [`Rotation::None`] (a wire shape with the user's program).
+    Edges {
+        /// The triangles' rotation, which says whether to swap.
+        rotation: Rotation,
+    },
 }
 
 /// How each index triple `(a, b, c)` is rotated (see the module docs).
@@ -81,6 +94,10 @@ pub(crate) struct MeshBuffers {
     patches: Option<wgpu::Buffer>,
     /// The index buffer and its length; `None` for [`Layout::Corners`].
     pub indices: Option<(wgpu::Buffer, u32)>,
+    /// Whether the indices are line pairs ([`Layout::Edges`]), not triangles.
+    pub lines: bool,
+    /// The mesh's triangles (drawn as their edges for [`Layout::Edges`]).
+    triangles: u32,
     /// Vertices in the buffers.
     pub vertex_count: u32,
     /// Bytes uploaded, for reports.
@@ -105,9 +122,14 @@ impl MeshBuffers {
             bytes += data.len() as u64;
             buffer(device, label, data, usage)
         };
+        let triangles = valid.len() as u32;
         match layout {
-            Layout::Indexed { rotation } => {
-                let indices: Vec<u32> = valid.iter().flat_map(|&t| rotation.apply(t)).collect();
+            Layout::Indexed { .. } | Layout::Edges { .. } => {
+                let (indices, lines) = match layout {
+                    Layout::Edges { rotation } => (edges(&valid, rotation != Rotation::None), true),
+                    Layout::Indexed { rotation } => (valid.iter().flat_map(|&t| rotation.apply(t)).collect(), false),
+                    Layout::Corners => unreachable!("matched above"),
+                };
                 let count = indices.len() as u32;
                 MeshBuffers {
                     positions: up("aVertex", bytemuck::cast_slice(&mesh.positions), vertex),
@@ -127,6 +149,8 @@ impl MeshBuffers {
                     barycentric: None,
                     patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
                     indices: Some((up("indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX), count)),
+                    lines,
+                    triangles,
                     vertex_count: n as u32,
                     bytes,
                 }
@@ -158,6 +182,8 @@ impl MeshBuffers {
                         up("aPatch", bytemuck::cast_slice(&p), vertex)
                     }),
                     indices: None,
+                    lines: false,
+                    triangles,
                     vertex_count: corners.len() as u32,
                     bytes,
                 }
@@ -179,13 +205,25 @@ impl MeshBuffers {
         }
     }
 
-    /// Triangles drawn.
+    /// The mesh's triangles (drawn whole, or as their edges).
     pub fn triangle_count(&self) -> u32 {
-        match &self.indices {
-            Some((_, n)) => n / 3,
-            None => self.vertex_count / 3,
+        self.triangles
+    }
+}
+
+/// Each edge of `triangles` once, as index pairs in the order first met,
+/// each pair swapped when `swap` (see the module docs).
+fn edges(triangles: &[[u32; 3]], swap: bool) -> Vec<u32> {
+    let mut seen = std::collections::HashSet::new();
+    let mut pairs = Vec::new();
+    for &[a, b, c] in triangles {
+        for (p, q) in [(a, b), (b, c), (c, a)] {
+            if p != q && seen.insert((p.min(q), p.max(q))) {
+                pairs.extend(if swap { [q, p] } else { [p, q] });
+            }
         }
     }
+    pairs
 }
 
 /// The mesh's normals, or zeros when it has none (a malformed mesh).

@@ -9,7 +9,8 @@
 //! compiles anew). A pipeline is one program with one vertex layout: which
 //! attributes come from the mesh and which are constants
 //! ([`PipelineKey`]); everything else about it is fixed by the GLIB model
-//! and the same for every draw — triangle lists, counter-clockwise front
+//! and the same for every draw — triangle lists (line lists for a wire
+//! shape drawn with the user's GLSL), counter-clockwise front
 //! faces (`glFrontFace(GL_CCW)`), no culling (OpenGL's default), depth test
 //! `GL_LESS` with writes into `Depth32Float`, glman's blending ([`BLEND`]),
 //! one `Rgba8Unorm` target (never `…Srgb`: OpenGL and glman write shader
@@ -106,6 +107,8 @@ pub struct PipelineKey {
     pub program: usize,
     /// The attributes the program reads, by location, and where each comes from.
     pub attributes: Vec<(AttributeKind, AttributeSource)>,
+    /// Line pairs (`GL_LINES`, a wire shape with the user's program), not triangles.
+    pub lines: bool,
 }
 
 /// Offset of each constant attribute in a draw's constants buffer: the
@@ -284,7 +287,11 @@ impl Pipelines {
                         buffers: &buffers,
                     },
                     primitive: wgpu::PrimitiveState {
-                        topology: wgpu::PrimitiveTopology::TriangleList,
+                        topology: if key.lines {
+                            wgpu::PrimitiveTopology::LineList
+                        } else {
+                            wgpu::PrimitiveTopology::TriangleList
+                        },
                         strip_index_format: None,
                         front_face: wgpu::FrontFace::Ccw,
                         cull_mode: None,

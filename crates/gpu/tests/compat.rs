@@ -212,3 +212,35 @@ fn fragments_blend_over_what_is_drawn_as_glman_blends_them() {
     assert_eq!(over_white("1."), [255, 0, 0, 255], "an opaque fragment writes its colour");
     assert_eq!(over_white("0."), [255, 255, 255, 255], "a transparent one leaves the background");
 }
+
+#[test]
+fn a_wire_shape_is_drawn_as_lines_through_the_users_program() {
+    let Some(mut renderer) = common::renderer("a_wire_shape_is_drawn_as_lines_through_the_users_program") else {
+        return;
+    };
+    // The fragment shader colours by the eye-space x the vertex shader
+    // passes: red on the left, green on the right, only on the lines.
+    let dir = shaders(
+        "wire-lines",
+        "#version 330 compatibility\nout float vX;\nvoid main() { vX = (gl_ModelViewMatrix * gl_Vertex).x; \
+         gl_Position = ftransform(); }\n",
+        "#version 330 compatibility\nin float vX;\nvoid main() { gl_FragColor = vX < 0. ? vec4(1., 0., 0., 1.) \
+         : vec4(0., 1., 0., 1.); }\n",
+    );
+    let glib = "##OpenGL GLIB\nBackground 0 0 0\nLookAt 0 0 3  0 0 0  0 1 0\nVertex s.vert\nFragment s.frag\n\
+                Program Wire\nWireSphere 1 16 8\n";
+    std::fs::write(dir.join("s.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    const N: u32 = 160;
+    let image = renderer.render(&scene, &options(N)).unwrap();
+    let pixels: Vec<(u32, [u8; 4])> =
+        (0..N * N).map(|i| (i % N, image.pixel(i % N, i / N))).filter(|(_, p)| p[..3] != [0, 0, 0]).collect();
+    // Only the user's two colours, and lines, not a filled disk.
+    assert!(pixels.iter().all(|(_, p)| *p == [255, 0, 0, 255] || *p == [0, 255, 0, 255]), "{:?}", &pixels[..9]);
+    // The sphere's outline: radius ≈ N/2 / (3 tan 25°) pixels.
+    let disk = std::f32::consts::PI * (N as f32 * 0.5 / (25f32.to_radians().tan() * 3.0)).powi(2);
+    assert!(pixels.len() > 200 && (pixels.len() as f32) < 0.5 * disk, "{} pixels of a {disk} disk", pixels.len());
+    let red_left = pixels.iter().filter(|(_, p)| p[0] == 255).all(|(x, _)| *x <= N / 2 + 1);
+    let green_right = pixels.iter().filter(|(_, p)| p[1] == 255).all(|(x, _)| *x >= N / 2 - 2);
+    assert!(red_left && green_right, "red left, green right");
+}

@@ -138,7 +138,9 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
         Some(ProgramSource::Builtin(b)) if b.shading != Shading::FixedFunction => b.rules,
         _ => Rules::OPENGL,
     };
-    if object.wireframe {
+    // A wire shape with the user's GLSL is drawn as lines through it.
+    let user = matches!(source.map(|p| &p.source), Some(ProgramSource::Glsl { .. }));
+    if object.wireframe && !user {
         return Ok((ProgramKey::Builtin("wireframe"), builtin_rules, "wireframe".to_string()));
     }
     match source {
@@ -472,15 +474,22 @@ impl Renderer {
         let (key, rules, name) = program_of(scene, object)?;
         let is_user = matches!(key, ProgramKey::Glsl { .. });
         let program = self.program(key, &name)?;
-        let layout = if object.wireframe { Layout::Corners } else { Layout::Indexed { rotation } };
+        let layout = match (object.wireframe, is_user) {
+            (true, true) => Layout::Edges { rotation },
+            (true, false) => Layout::Corners,
+            (false, _) => Layout::Indexed { rotation },
+        };
         let mesh = self.mesh(&object.mesh, layout)?;
         if mesh.triangle_count() == 0 {
             return Ok(None);
         }
         let compiled = &self.programs[program];
         let attributes = attribute_sources(compiled, &mesh, &name)?;
-        let pipeline =
-            self.pipelines.get(&self.gpu, compiled, &PipelineKey { program, attributes: attributes.clone() })?;
+        let pipeline = self.pipelines.get(
+            &self.gpu,
+            compiled,
+            &PipelineKey { program, attributes: attributes.clone(), lines: mesh.lines },
+        )?;
         let user_buffer = self.user_buffer(object, is_user, program, user_blocks);
         let user_program = object.program.filter(|_| is_user);
         let textures = self.sampler_bindings(scene, object, user_program, program, &name)?;
