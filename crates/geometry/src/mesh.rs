@@ -44,6 +44,13 @@ pub struct Mesh {
     /// Per-vertex Bézier patch number (0–31) for the teapot, empty otherwise;
     /// with `tex_coords` it lets [`Surface::normal_at`] evaluate the patch.
     pub patches: Vec<u32>,
+    /// The third texture coordinate p (`gl_MultiTexCoord0.p`) per vertex,
+    /// for the shapes made for 3D textures (glman's `QuadBox`,
+    /// `PointCloud`); empty otherwise (p = 0).
+    pub tex_p: Vec<f32>,
+    /// Vertices drawn as points (`GL_POINTS`, glman's `PointCloud`), one
+    /// index each; a mesh of points has no triangles.
+    pub points: Vec<u32>,
 }
 
 /// An axis-aligned bounding box.
@@ -97,6 +104,8 @@ impl Mesh {
             indices: Vec::with_capacity(3 * triangles),
             surface: None,
             patches: Vec::new(),
+            tex_p: Vec::new(),
+            points: Vec::new(),
         }
     }
 
@@ -164,6 +173,12 @@ impl Mesh {
         }
         if !self.patches.is_empty() {
             check_len("patch numbers", self.patches.len())?;
+        }
+        if !self.tex_p.is_empty() {
+            check_len("p texture coordinates", self.tex_p.len())?;
+        }
+        if let Some(i) = self.points.iter().find(|&&i| i as usize >= n) {
+            return fail(format!("point {i} out of range ({n} vertices)"));
         }
         if !self.indices.chunks_exact(3).remainder().is_empty() {
             return fail(format!("{} indices is not a whole number of triangles", self.indices.len()));
@@ -313,6 +328,8 @@ mod tests {
             indices: vec![0, 1, 2],
             surface: None,
             patches: Vec::new(),
+            tex_p: Vec::new(),
+            points: Vec::new(),
         }
     }
 

@@ -258,3 +258,77 @@ pub fn cone(radius: f32, height: f32, slices: u32) -> Mesh {
     fan(&mut mesh, radius, 0.0, &ring, false);
     mesh
 }
+
+/// glman's `QuadBox n`: `n` squares parallel to XY filling the cube
+/// −1…1, from z = −1 (drawn first, the farthest from glman's default eye)
+/// to z = 1, each with 3D texture coordinates (s, t, p) = ((x, y, z) + 1) / 2
+/// for slicing a volume texture (`sampler3D`) — the course's volume
+/// rendering, which blends the slices back to front. One slice sits at
+/// z = 0. Normals +Z, tangents +X; `surface` is `None`.
+pub fn quad_box(n: u32) -> Mesh {
+    let n = n.clamp(1, MAX_SEGMENTS);
+    let mut mesh = Mesh::with_capacity(4 * n as usize, 2 * n as usize);
+    for k in 0..n {
+        let z = if n == 1 { 0.0 } else { -1.0 + 2.0 * k as f32 / (n - 1) as f32 };
+        let base = mesh.positions.len() as u32;
+        for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            mesh.push_vertex(Vec3::new(x, y, z), Vec3::Z, Vec3::X, Vec2::new((x + 1.0) / 2.0, (y + 1.0) / 2.0));
+            mesh.tex_p.push((z + 1.0) / 2.0);
+        }
+        mesh.indices.extend([base, base + 1, base + 2, base, base + 2, base + 3]);
+    }
+    mesh
+}
+
+/// glman's `PointCloud nx ny nz`: an `nx × ny × nz` lattice of points
+/// filling the cube −1…1 (each count at least 1; one point on an axis sits
+/// at 0), x fastest, then y, then z from −1 to 1, each point with 3D
+/// texture coordinates (s, t, p) = ((x, y, z) + 1) / 2, normal +Z and
+/// tangent +X, drawn as points ([`Mesh::points`]).
+pub fn point_cloud(nx: u32, ny: u32, nz: u32) -> Mesh {
+    let at = |i: u32, n: u32| if n <= 1 { 0.0 } else { -1.0 + 2.0 * i as f32 / (n - 1) as f32 };
+    let (nx, ny, nz) = (nx.max(1), ny.max(1), nz.max(1));
+    let count = nx as usize * ny as usize * nz as usize;
+    let mut mesh = Mesh::with_capacity(count, 0);
+    for k in 0..nz {
+        for j in 0..ny {
+            for i in 0..nx {
+                let p = Vec3::new(at(i, nx), at(j, ny), at(k, nz));
+                let index = mesh.push_vertex(p, Vec3::Z, Vec3::X, Vec2::new((p.x + 1.0) / 2.0, (p.y + 1.0) / 2.0));
+                mesh.tex_p.push((p.z + 1.0) / 2.0);
+                mesh.points.push(index);
+            }
+        }
+    }
+    mesh
+}
+
+#[cfg(test)]
+mod volume_tests {
+    use super::*;
+
+    #[test]
+    fn a_quad_box_stacks_its_slices_back_to_front_with_p_from_0_to_1() {
+        let mesh = quad_box(5);
+        mesh.validate().unwrap();
+        assert_eq!((mesh.positions.len(), mesh.triangle_count()), (20, 10));
+        let z: Vec<f32> = mesh.positions.iter().step_by(4).map(|p| p.z).collect();
+        assert_eq!(z, [-1.0, -0.5, 0.0, 0.5, 1.0]);
+        let p: Vec<f32> = mesh.tex_p.iter().step_by(4).copied().collect();
+        assert_eq!(p, [0.0, 0.25, 0.5, 0.75, 1.0]);
+        assert_eq!(&mesh.tex_coords[..4], &[Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y]);
+        assert_eq!(quad_box(1).positions[0].z, 0.0);
+    }
+
+    #[test]
+    fn a_point_cloud_is_a_lattice_of_points_with_3d_texture_coordinates() {
+        let mesh = point_cloud(3, 2, 2);
+        mesh.validate().unwrap();
+        assert_eq!((mesh.points.len(), mesh.triangle_count()), (12, 0));
+        assert_eq!(mesh.positions[0], Vec3::splat(-1.0));
+        assert_eq!(mesh.positions[1], Vec3::new(0.0, -1.0, -1.0));
+        assert_eq!(mesh.positions[11], Vec3::ONE);
+        assert_eq!((mesh.tex_coords[11], mesh.tex_p[11]), (Vec2::ONE, 1.0));
+        assert_eq!(point_cloud(1, 1, 1).positions, [Vec3::ZERO]);
+    }
+}

@@ -34,6 +34,17 @@ use wgpu::util::DeviceExt;
 use shadelab_glsl::AttributeKind;
 use shadelab_scene::ProvokingVertex;
 
+/// What the index buffer's indices make.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Primitive {
+    /// Triples (or de-indexed corners): `GL_TRIANGLES`.
+    Triangles,
+    /// Pairs, a wire shape with the user's program: `GL_LINES`.
+    Lines,
+    /// One vertex each, the mesh's points (`PointCloud`): `GL_POINTS`.
+    Points,
+}
+
 /// How a mesh is laid out in its buffers.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub(crate) enum Layout {
@@ -94,8 +105,8 @@ pub(crate) struct MeshBuffers {
     patches: Option<wgpu::Buffer>,
     /// The index buffer and its length; `None` for [`Layout::Corners`].
     pub indices: Option<(wgpu::Buffer, u32)>,
-    /// Whether the indices are line pairs ([`Layout::Edges`]), not triangles.
-    pub lines: bool,
+    /// What the indices make.
+    pub primitive: Primitive,
     /// The mesh's triangles (drawn as their edges for [`Layout::Edges`]).
     triangles: u32,
     /// Vertices in the buffers.
@@ -125,9 +136,12 @@ impl MeshBuffers {
         let triangles = valid.len() as u32;
         match layout {
             Layout::Indexed { .. } | Layout::Edges { .. } => {
-                let (indices, lines) = match layout {
-                    Layout::Edges { rotation } => (edges(&valid, rotation != Rotation::None), true),
-                    Layout::Indexed { rotation } => (valid.iter().flat_map(|&t| rotation.apply(t)).collect(), false),
+                let (indices, primitive) = match layout {
+                    _ if !mesh.points.is_empty() => (mesh.points.clone(), Primitive::Points),
+                    Layout::Edges { rotation } => (edges(&valid, rotation != Rotation::None), Primitive::Lines),
+                    Layout::Indexed { rotation } => {
+                        (valid.iter().flat_map(|&t| rotation.apply(t)).collect(), Primitive::Triangles)
+                    }
                     Layout::Corners => unreachable!("matched above"),
                 };
                 let count = indices.len() as u32;
@@ -135,7 +149,7 @@ impl MeshBuffers {
                     positions: up("aVertex", bytemuck::cast_slice(&mesh.positions), vertex),
                     normals: up("aNormal", bytemuck::cast_slice(&normals_or_zero(mesh)), vertex),
                     tex_coords: has(mesh.tex_coords.len())
-                        .then(|| up("aTexCoord0", bytemuck::cast_slice(&mesh.tex_coords), vertex)),
+                        .then(|| up("aTexCoord0", bytemuck::cast_slice(&tex_stp(mesh)), vertex)),
                     tangents: mesh
                         .tangents
                         .as_ref()
@@ -149,7 +163,7 @@ impl MeshBuffers {
                     barycentric: None,
                     patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
                     indices: Some((up("indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX), count)),
-                    lines,
+                    primitive,
                     triangles,
                     vertex_count: n as u32,
                     bytes,
@@ -162,8 +176,7 @@ impl MeshBuffers {
                 let bary: Vec<Vec3> = (0..corners.len()).map(|k| Vec3::AXES[k % 3]).collect();
                 let positions = gather(&mesh.positions);
                 let normals = gather(&normals);
-                let tex: Option<Vec<glam::Vec2>> =
-                    has(mesh.tex_coords.len()).then(|| corners.iter().map(|&i| mesh.tex_coords[i as usize]).collect());
+                let tex: Option<Vec<Vec3>> = has(mesh.tex_coords.len()).then(|| gather(&tex_stp(mesh)));
                 let tangents = mesh.tangents.as_ref().filter(|t| has(t.len())).map(|t| gather(t));
                 let colors: Option<Vec<glam::Vec4>> = mesh
                     .colors
@@ -182,7 +195,7 @@ impl MeshBuffers {
                         up("aPatch", bytemuck::cast_slice(&p), vertex)
                     }),
                     indices: None,
-                    lines: false,
+                    primitive: Primitive::Triangles,
                     triangles,
                     vertex_count: corners.len() as u32,
                     bytes,
@@ -209,6 +222,21 @@ impl MeshBuffers {
     pub fn triangle_count(&self) -> u32 {
         self.triangles
     }
+
+    /// Whether a draw of it draws nothing: no triangles, lines or points.
+    pub fn is_empty(&self) -> bool {
+        match &self.indices {
+            Some((_, n)) => *n == 0,
+            None => self.vertex_count == 0,
+        }
+    }
+}
+
+/// The texture coordinates as `aTexCoord0` is uploaded: (s, t, p), p from
+/// [`Mesh::tex_p`] or 0 (OpenGL's default for a missing component; q is 1).
+fn tex_stp(mesh: &Mesh) -> Vec<Vec3> {
+    let p = |i: usize| mesh.tex_p.get(i).copied().unwrap_or(0.0);
+    mesh.tex_coords.iter().enumerate().map(|(i, st)| st.extend(p(i))).collect()
 }
 
 /// Each edge of `triangles` once, as index pairs in the order first met,
@@ -244,7 +272,7 @@ pub(crate) fn format(kind: AttributeKind) -> wgpu::VertexFormat {
             wgpu::VertexFormat::Float32x3
         }
         AttributeKind::Color => wgpu::VertexFormat::Float32x4,
-        AttributeKind::TexCoord0 => wgpu::VertexFormat::Float32x2,
+        AttributeKind::TexCoord0 => wgpu::VertexFormat::Float32x3,
         AttributeKind::Patch => wgpu::VertexFormat::Uint32,
     }
 }

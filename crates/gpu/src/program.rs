@@ -33,7 +33,7 @@ use shadelab_glsl::{AttributeKind, Program, Reflection, SamplerKind};
 
 use crate::GpuError;
 use crate::device::Gpu;
-use crate::mesh;
+use crate::mesh::{self, Primitive};
 
 /// glman's blending, on for every draw: `glBlendFunc(GL_SRC_ALPHA,
 /// GL_ONE_MINUS_SRC_ALPHA)`, the same factors for colour and alpha (OpenGL
@@ -107,8 +107,9 @@ pub struct PipelineKey {
     pub program: usize,
     /// The attributes the program reads, by location, and where each comes from.
     pub attributes: Vec<(AttributeKind, AttributeSource)>,
-    /// Line pairs (`GL_LINES`, a wire shape with the user's program), not triangles.
-    pub lines: bool,
+    /// What the draw's indices make: triangles, lines (a wire shape with
+    /// the user's program) or points (`PointCloud`).
+    pub primitive: Primitive,
 }
 
 /// Offset of each constant attribute in a draw's constants buffer: the
@@ -287,10 +288,10 @@ impl Pipelines {
                         buffers: &buffers,
                     },
                     primitive: wgpu::PrimitiveState {
-                        topology: if key.lines {
-                            wgpu::PrimitiveTopology::LineList
-                        } else {
-                            wgpu::PrimitiveTopology::TriangleList
+                        topology: match key.primitive {
+                            Primitive::Triangles => wgpu::PrimitiveTopology::TriangleList,
+                            Primitive::Lines => wgpu::PrimitiveTopology::LineList,
+                            Primitive::Points => wgpu::PrimitiveTopology::PointList,
                         },
                         strip_index_format: None,
                         front_face: wgpu::FrontFace::Ccw,

@@ -244,3 +244,58 @@ fn a_wire_shape_is_drawn_as_lines_through_the_users_program() {
     let green_right = pixels.iter().filter(|(_, p)| p[1] == 255).all(|(x, _)| *x >= N / 2 - 2);
     assert!(red_left && green_right, "red left, green right");
 }
+
+/// The pixels of `image` that are not black.
+fn lit(image: &shadelab_raster::Target) -> Vec<[u8; 4]> {
+    let (w, h) = (image.width(), image.height());
+    (0..w * h).map(|i| image.pixel(i % w, i / w)).filter(|p| p[..3] != [0, 0, 0]).collect()
+}
+
+#[test]
+fn a_point_cloud_draws_one_point_per_lattice_vertex_with_3d_texture_coordinates() {
+    let Some(mut renderer) =
+        common::renderer("a_point_cloud_draws_one_point_per_lattice_vertex_with_3d_texture_coordinates")
+    else {
+        return;
+    };
+    let dir = shaders(
+        "point-cloud",
+        "#version 330 compatibility\nout vec3 vSTP;\nvoid main() { vSTP = gl_MultiTexCoord0.stp; \
+         gl_Position = ftransform(); }\n",
+        "#version 330 compatibility\nin vec3 vSTP;\nvoid main() { gl_FragColor = vec4(vSTP, 1.); }\n",
+    );
+    let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1.53 1.47 -1.53 1.47\nLookAt 0 0 3  0 0 0  0 1 0\n\
+                Vertex s.vert\nFragment s.frag\nProgram Points\nPointCloud 4 4 1\n";
+    std::fs::write(dir.join("s.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let mut points = lit(&renderer.render(&scene, &options(60)).unwrap());
+    points.sort_unstable();
+    // Sixteen one-pixel points, s and t from 0 to 1 in thirds, p = ½.
+    let third = |k: u8| (f32::from(k) / 3.0 * 255.0).round() as u8;
+    let mut want: Vec<[u8; 4]> = (0..16).map(|i| [third(i % 4), third(i / 4), 128, 255]).collect();
+    want.sort_unstable();
+    assert_eq!(points.len(), 16, "{points:?}");
+    for (got, want) in points.iter().zip(&want) {
+        assert!(got.iter().zip(want).all(|(a, b)| a.abs_diff(*b) <= 1), "{points:?}\nwanted {want:?}");
+    }
+}
+
+#[test]
+fn a_quad_box_slices_a_3d_texture_back_to_front() {
+    let Some(mut renderer) = common::renderer("a_quad_box_slices_a_3d_texture_back_to_front") else { return };
+    // Each slice shows its p as blue, at alpha .5: blended back to front,
+    // the nearest slice (p = 1) counts most.
+    let dir = shaders(
+        "quad-box",
+        "#version 330 compatibility\nout vec3 vSTP;\nvoid main() { vSTP = gl_MultiTexCoord0.stp; \
+         gl_Position = ftransform(); }\n",
+        "#version 330 compatibility\nin vec3 vSTP;\nvoid main() { gl_FragColor = vec4(0., 0., vSTP.p, .5); }\n",
+    );
+    let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n\
+                Vertex s.vert\nFragment s.frag\nProgram Slices\nQuadBox 3\n";
+    std::fs::write(dir.join("s.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let centre = renderer.render(&scene, &options(8)).unwrap().pixel(4, 4);
+    // p = 0, .5, 1 over black: ((0·.5)·.5 + .5·.5)·.5 + 1·.5 = .625.
+    assert!(centre[2].abs_diff(159) <= 1 && centre[..2] == [0, 0], "{centre:?}");
+}

@@ -35,6 +35,14 @@ impl Default for RenderOptions {
 /// Why a scene cannot be rendered on the CPU.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum RenderError {
+    /// The scene draws points (`PointCloud`), which only the GPU renderer draws.
+    #[error(
+        "{shape} draws points, which the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) does not draw; the GPU renderer does: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
+    )]
+    NeedsGpuForPoints {
+        /// The shape and its line (`"PointCloud (line 4)"`).
+        shape: String,
+    },
     /// The scene uses the user's own GLSL, which only the GPU renderer runs.
     #[error(
         "program `{program}` (line {line}) is the user's GLSL ({vertex} + {fragment}); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs only the built-in programs (flat, smooth, phong, anisotropic, spot, exact, fixedfunction); the GPU renderer runs it: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
@@ -83,6 +91,9 @@ pub fn check(scene: &Scene) -> Result<(), RenderError> {
                 vertex: vertex.display().to_string(),
                 fragment: fragment.display().to_string(),
             });
+        }
+        if !object.mesh.points.is_empty() {
+            return Err(RenderError::NeedsGpuForPoints { shape: object.label.clone() });
         }
     }
     Ok(())

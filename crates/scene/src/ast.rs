@@ -148,6 +148,10 @@ pub enum Op {
     Hair,
     /// `Triangles [x y z] ...`.
     Triangles,
+    /// `QuadBox [n]`: glman's stack of slices for volume rendering.
+    QuadBox,
+    /// `PointCloud [nx ny nz]`: glman's lattice of points.
+    PointCloud,
     /// `LinesAdjacency [x y z] ...`.
     LinesAdjacency,
     /// `glBegin type`.

@@ -293,6 +293,11 @@ pub(crate) const COMMANDS: &[Spec] = &[
             &[num("z"), num("radius"), num("slices"), num("rings")],
         )
     },
+    Spec { counts: &[0, 1], ..spec(Op::QuadBox, "QuadBox", "QuadBox [n]", &[num("n")]) },
+    Spec {
+        counts: &[0, 3],
+        ..spec(Op::PointCloud, "PointCloud", "PointCloud [nx ny nz]", &[num("nx"), num("ny"), num("nz")])
+    },
     Spec { ..spec(Op::QuadXY, "QuadXY", "QuadXY [z [size [nx [ny]]]]", QUAD) },
     Spec { ..spec(Op::QuadXZ, "QuadXZ", "QuadXZ [y [size [nx [ny]]]]", QUAD) },
     Spec { ..spec(Op::QuadYZ, "QuadYZ", "QuadYZ [x [size [nx [ny]]]]", QUAD) },

@@ -417,6 +417,8 @@ impl<'a> Lowerer<'a> {
             | Op::QuadYZ
             | Op::Obj
             | Op::Triangles
+            | Op::QuadBox
+            | Op::PointCloud
             | Op::Hair => self.shape(cmd),
             Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt => {}
         }
@@ -477,7 +479,9 @@ impl<'a> Lowerer<'a> {
             self.num_arg(cmd, &base, 0);
         }
         let what = match cmd.op {
-            Op::PointSize | Op::PointSizeMode => "sizes points; shadelab draws no point primitives yet",
+            Op::PointSize | Op::PointSizeMode => {
+                "sizes points; wgpu draws every point one pixel wide (WebGPU has no point size), so points stay 1 pixel"
+            }
             Op::Clamp => {
                 "clamps texture coordinates of the textures after it (inferred); not applied yet: textures repeat"
             }

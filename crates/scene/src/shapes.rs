@@ -42,6 +42,8 @@ pub(crate) enum ShapeKey {
     Obj { path: PathBuf, crease: Option<u32> },
     Hair { count: u32, length: u32, curl: u32, width: u32, segments: u32, seed: u64, cap: u32, radius: u32 },
     Triangles { corners: Vec<[u32; 3]> },
+    QuadBox { n: u32 },
+    PointCloud { n: [u32; 3] },
 }
 
 fn f(bits: u32) -> f32 {
@@ -64,6 +66,9 @@ impl ShapeKey {
             ShapeKey::Obj { .. } => 0,
             ShapeKey::Hair { count, segments, .. } => 2 * n(count) * n(segments),
             ShapeKey::Triangles { ref corners } => corners.len() as u64 / 3,
+            ShapeKey::QuadBox { n: slices } => 2 * n(slices),
+            // A point costs about what a triangle does.
+            ShapeKey::PointCloud { n: [x, y, z] } => n(x) * n(y) * n(z),
         }
     }
 
@@ -100,6 +105,8 @@ impl ShapeKey {
                 let corners: Vec<Vec3> = corners.iter().map(|c| Vec3::from_array(c.map(f))).collect();
                 geometry::triangles(&corners)
             }
+            ShapeKey::QuadBox { n } => geometry::quad_box(*n),
+            ShapeKey::PointCloud { n: [x, y, z] } => geometry::point_cloud(*x, *y, *z),
         })
     }
 }
@@ -138,6 +145,22 @@ impl Lowerer<'_> {
             radius: self.size_arg(cmd, base, 1, 1.0),
             slices: self.count_arg(cmd, base, 2, 64, segments)?,
             rings: self.count_arg(cmd, base, 3, 1, (1, limits::MAX_SEGMENTS))?,
+        })
+    }
+
+    /// glman's shapes for volume data: `QuadBox [n]` (default 10 slices) and
+    /// `PointCloud [nx ny nz]` (default 10 10 10), each count 1 to 1024.
+    fn volume_key(&mut self, cmd: &Command, base: &str) -> Option<ShapeKey> {
+        let counts = (1, limits::MAX_SEGMENTS);
+        Some(match cmd.op {
+            Op::QuadBox => ShapeKey::QuadBox { n: self.count_arg(cmd, base, 0, 10, counts)? },
+            _ => ShapeKey::PointCloud {
+                n: [
+                    self.count_arg(cmd, base, 0, 10, counts)?,
+                    self.count_arg(cmd, base, 1, 10, counts)?,
+                    self.count_arg(cmd, base, 2, 10, counts)?,
+                ],
+            },
         })
     }
 
@@ -245,6 +268,7 @@ impl Lowerer<'_> {
                 slices: self.count_arg(cmd, base, 2, 64, segments)?,
             },
             Op::DiskXY => self.disk_key(cmd, base, segments)?,
+            Op::QuadBox | Op::PointCloud => self.volume_key(cmd, base)?,
             Op::QuadXY | Op::QuadXZ | Op::QuadYZ => self.quad_key(cmd, base)?,
             Op::Obj => {
                 let file = cmd.word(0)?;

@@ -143,3 +143,20 @@ fn glmans_wire_shapes_draw_as_lines() {
     let wire: Vec<bool> = s.objects.iter().map(|o| o.wireframe).collect();
     assert_eq!(wire, [true, true, true, true, true, false]);
 }
+
+#[test]
+fn glmans_volume_shapes_quadbox_and_pointcloud() {
+    let s = scene(&glib("QuadBox\nQuadBox 50\nPointCloud\nPointCloud 2 3 4\nSphere\nCylinder\nTorus\n"));
+    let meshes: Vec<_> = s.objects.iter().map(|o| &o.mesh).collect();
+    // glman's defaults: 10 slices, a 10³ lattice.
+    assert_eq!((meshes[0].triangle_count(), meshes[1].triangle_count()), (20, 100));
+    assert_eq!((meshes[2].points.len(), meshes[3].points.len()), (1000, 24));
+    assert!(meshes[1].tex_p.first() == Some(&0.0) && meshes[1].tex_p.last() == Some(&1.0));
+    // And glman's other defaults: Sphere 1 60 60, Cylinder 1 1, Torus 1 .5 20 40.
+    assert_eq!(meshes[4].triangle_count(), 2 * 60 * (60 - 1));
+    assert_eq!(meshes[5].bounds().max.z, 1.0);
+    assert_eq!(meshes[6].bounds().max.x, 1.5);
+    assert!(s.warnings.is_empty(), "{:?}", s.warnings);
+    assert!(common::lower(&glib("QuadBox 0\n")).is_err());
+    assert!(common::lower(&glib("PointCloud 10 10\n")).is_err());
+}

@@ -480,7 +480,7 @@ impl Renderer {
             (false, _) => Layout::Indexed { rotation },
         };
         let mesh = self.mesh(&object.mesh, layout)?;
-        if mesh.triangle_count() == 0 {
+        if mesh.is_empty() {
             return Ok(None);
         }
         let compiled = &self.programs[program];
@@ -488,7 +488,7 @@ impl Renderer {
         let pipeline = self.pipelines.get(
             &self.gpu,
             compiled,
-            &PipelineKey { program, attributes: attributes.clone(), lines: mesh.lines },
+            &PipelineKey { program, attributes: attributes.clone(), primitive: mesh.primitive },
         )?;
         let user_buffer = self.user_buffer(object, is_user, program, user_blocks);
         let user_program = object.program.filter(|_| is_user);
