@@ -51,7 +51,7 @@ pub use glam::{Vec2, Vec3, Vec4};
 pub use hair::{HairParams, hair};
 pub use mesh::{Aabb, Mesh};
 pub use obj::{ObjOptions, load_obj, parse_obj, parse_obj_bytes};
-pub use shapes::{QuadPlane, cone, cube, cylinder, disk, disk_rings, point_cloud, quad, quad_box, triangles};
+pub use shapes::{QuadPlane, cone, cube, cylinder, disk, disk_rings, point_cloud, quad, quad_box, triangles, x_arrow};
 pub use sphere::{SphereTangent, sphere};
 pub use surface::Surface;
 pub use teapot::{TEAPOT_PATCH_COUNT, TeapotPatch, teapot, teapot_patches};

@@ -332,3 +332,45 @@ mod volume_tests {
         assert_eq!(point_cloud(1, 1, 1).positions, [Vec3::ZERO]);
     }
 }
+
+/// glman's `Xarrow n`: an arrow along +X from x = 0 to 1, as glman's
+/// manual places it — a shaft of radius 0.02 to x = 0.8 and a head of
+/// radius 0.06 from there to the tip — `slices` around its axis (glman's
+/// `n`; its shape beyond the extent is *inferred*). The shaft is
+/// [`cylinder`]'s and the head [`cone`]'s, turned from +Z to +X; `surface`
+/// is `None`.
+pub fn x_arrow(slices: u32) -> Mesh {
+    const SHAFT: (f32, f32) = (0.02, 0.8);
+    const HEAD_RADIUS: f32 = 0.06;
+    let mut arrow = cylinder(SHAFT.0, SHAFT.1, slices);
+    arrow.surface = None;
+    let head = cone(HEAD_RADIUS, 1.0 - SHAFT.1, slices);
+    let base = arrow.positions.len() as u32;
+    arrow.positions.extend(head.positions.iter().map(|p| *p + Vec3::Z * SHAFT.1));
+    arrow.normals.extend(&head.normals);
+    if let (Some(t), Some(h)) = (arrow.tangents.as_mut(), &head.tangents) {
+        t.extend(h);
+    }
+    arrow.tex_coords.extend(&head.tex_coords);
+    arrow.indices.extend(head.indices.iter().map(|i| i + base));
+    // Turn +Z to +X: a quarter turn about +Y, (x, y, z) → (z, y, −x).
+    let turn = |v: &mut Vec3| *v = Vec3::new(v.z, v.y, -v.x);
+    arrow.positions.iter_mut().chain(arrow.normals.iter_mut()).for_each(turn);
+    arrow.tangents.iter_mut().flatten().for_each(turn);
+    arrow
+}
+
+#[cfg(test)]
+mod arrow_tests {
+    use super::*;
+
+    #[test]
+    fn the_x_arrow_runs_from_0_to_1_along_x() {
+        let arrow = x_arrow(16);
+        arrow.validate().unwrap();
+        let b = arrow.bounds();
+        assert!((b.min.x - 0.0).abs() < 1e-6 && (b.max.x - 1.0).abs() < 1e-6, "{b:?}");
+        assert!((b.max.y - 0.06).abs() < 1e-6 && (b.max.z - 0.06).abs() < 1e-6, "{b:?}");
+        assert_eq!(arrow.triangle_count(), 4 * 16 + 2 * 16);
+    }
+}

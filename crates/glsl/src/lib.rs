@@ -271,11 +271,15 @@ pub enum AttributeKind {
     /// Location 6: `aPatch` (uint, shadelab): the Bézier patch a vertex lies
     /// on (`Mesh::patches`), for exact shading of the teapot.
     Patch,
+    /// Location 7: `Tangent` (vec3, glman's): the sphere's tangent toward
+    /// its north pole (+Y), as glman feeds its `Sphere`; on other shapes
+    /// the same rule, the surface direction most nearly +Y.
+    PoleTangent,
 }
 
 impl AttributeKind {
     /// Every kind, by location.
-    pub const ALL: [AttributeKind; 7] = [
+    pub const ALL: [AttributeKind; 8] = [
         AttributeKind::Vertex,
         AttributeKind::Normal,
         AttributeKind::Color,
@@ -283,6 +287,7 @@ impl AttributeKind {
         AttributeKind::Tangent,
         AttributeKind::Barycentric,
         AttributeKind::Patch,
+        AttributeKind::PoleTangent,
     ];
 
     /// The fixed shader location.
@@ -300,6 +305,7 @@ impl AttributeKind {
             AttributeKind::Tangent => "aTangent",
             AttributeKind::Barycentric => "aBarycentric",
             AttributeKind::Patch => "aPatch",
+            AttributeKind::PoleTangent => "Tangent",
         }
     }
 
@@ -310,7 +316,9 @@ impl AttributeKind {
             AttributeKind::Normal => Some("gl_Normal"),
             AttributeKind::Color => Some("gl_Color"),
             AttributeKind::TexCoord0 => Some("gl_MultiTexCoord0"),
-            AttributeKind::Tangent | AttributeKind::Barycentric | AttributeKind::Patch => None,
+            AttributeKind::Tangent | AttributeKind::Barycentric | AttributeKind::Patch | AttributeKind::PoleTangent => {
+                None
+            }
         }
     }
 
@@ -319,7 +327,10 @@ impl AttributeKind {
     pub fn glsl_type(self) -> &'static str {
         match self {
             AttributeKind::Vertex | AttributeKind::Color | AttributeKind::TexCoord0 => "vec4",
-            AttributeKind::Normal | AttributeKind::Tangent | AttributeKind::Barycentric => "vec3",
+            AttributeKind::Normal
+            | AttributeKind::Tangent
+            | AttributeKind::Barycentric
+            | AttributeKind::PoleTangent => "vec3",
             AttributeKind::Patch => "uint",
         }
     }

@@ -103,6 +103,8 @@ pub(crate) struct MeshBuffers {
     colors: Option<wgpu::Buffer>,
     barycentric: Option<wgpu::Buffer>,
     patches: Option<wgpu::Buffer>,
+    /// glman's `Tangent` ([`pole_tangents`]).
+    pole_tangents: wgpu::Buffer,
     /// The index buffer and its length; `None` for [`Layout::Corners`].
     pub indices: Option<(wgpu::Buffer, u32)>,
     /// What the indices make.
@@ -162,6 +164,7 @@ impl MeshBuffers {
                         .map(|c| up("aColor", bytemuck::cast_slice(c), vertex)),
                     barycentric: None,
                     patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
+                    pole_tangents: up("Tangent", bytemuck::cast_slice(&pole_tangents(mesh)), vertex),
                     indices: Some((up("indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX), count)),
                     primitive,
                     triangles,
@@ -190,6 +193,7 @@ impl MeshBuffers {
                     tangents: tangents.map(|t| up("aTangent", bytemuck::cast_slice(&t), vertex)),
                     colors: colors.map(|c| up("aColor", bytemuck::cast_slice(&c), vertex)),
                     barycentric: Some(up("aBarycentric", bytemuck::cast_slice(&bary), vertex)),
+                    pole_tangents: up("Tangent", bytemuck::cast_slice(&gather(&pole_tangents(mesh))), vertex),
                     patches: has(mesh.patches.len()).then(|| {
                         let p: Vec<u32> = corners.iter().map(|&i| mesh.patches[i as usize]).collect();
                         up("aPatch", bytemuck::cast_slice(&p), vertex)
@@ -215,6 +219,7 @@ impl MeshBuffers {
             AttributeKind::Tangent => self.tangents.as_ref(),
             AttributeKind::Barycentric => self.barycentric.as_ref(),
             AttributeKind::Patch => self.patches.as_ref(),
+            AttributeKind::PoleTangent => Some(&self.pole_tangents),
         }
     }
 
@@ -230,6 +235,21 @@ impl MeshBuffers {
             None => self.vertex_count == 0,
         }
     }
+}
+
+/// glman's `Tangent` attribute: on its sphere the tangent toward the north
+/// pole (+Y); here, on every mesh, the direction in the surface most nearly
+/// +Y, `normalize(Y − (Y·N) N)`, which on the sphere is exactly that
+/// (∂P/∂φ). Where the normal is ±Y (the poles, a flat floor) the mesh's own
+/// tangent, or +X.
+fn pole_tangents(mesh: &Mesh) -> Vec<Vec3> {
+    let normals = normals_or_zero(mesh);
+    let fallback = |i: usize| mesh.tangents.as_ref().and_then(|t| t.get(i).copied()).unwrap_or(Vec3::X);
+    normals
+        .iter()
+        .enumerate()
+        .map(|(i, n)| (Vec3::Y - Vec3::Y.dot(*n) * *n).try_normalize().unwrap_or_else(|| fallback(i)))
+        .collect()
 }
 
 /// The texture coordinates as `aTexCoord0` is uploaded: (s, t, p), p from
@@ -268,9 +288,11 @@ fn normals_or_zero(mesh: &Mesh) -> Vec<Vec3> {
 /// e.g. `aVertex.w = 1`, as Vulkan fills them).
 pub(crate) fn format(kind: AttributeKind) -> wgpu::VertexFormat {
     match kind {
-        AttributeKind::Vertex | AttributeKind::Normal | AttributeKind::Tangent | AttributeKind::Barycentric => {
-            wgpu::VertexFormat::Float32x3
-        }
+        AttributeKind::Vertex
+        | AttributeKind::Normal
+        | AttributeKind::Tangent
+        | AttributeKind::Barycentric
+        | AttributeKind::PoleTangent => wgpu::VertexFormat::Float32x3,
         AttributeKind::Color => wgpu::VertexFormat::Float32x4,
         AttributeKind::TexCoord0 => wgpu::VertexFormat::Float32x3,
         AttributeKind::Patch => wgpu::VertexFormat::Uint32,

@@ -299,3 +299,29 @@ fn a_quad_box_slices_a_3d_texture_back_to_front() {
     // p = 0, .5, 1 over black: ((0·.5)·.5 + .5·.5)·.5 + 1·.5 = .625.
     assert!(centre[2].abs_diff(159) <= 1 && centre[..2] == [0, 0], "{centre:?}");
 }
+
+#[test]
+fn glmans_tangent_attribute_points_toward_the_spheres_north_pole() {
+    let Some(mut renderer) = common::renderer("glmans_tangent_attribute_points_toward_the_spheres_north_pole") else {
+        return;
+    };
+    // glman's sphere feeds `attribute vec3 Tangent`, toward +Y; the colour
+    // shows it: (0, 1, 0) at the front, where it is exactly +Y.
+    let dir = shaders(
+        "glman-tangent",
+        "#version 120\nattribute vec3 Tangent;\nvarying vec3 vT;\nvoid main() { vT = Tangent; \
+         gl_Position = ftransform(); }\n",
+        "#version 120\nvarying vec3 vT;\nvoid main() { vec3 Tangent = vT; gl_FragColor = vec4(abs(Tangent), 1.); }\n",
+    );
+    let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n\
+                Vertex s.vert\nFragment s.frag\nProgram T\nSphere 1 64 64\n";
+    std::fs::write(dir.join("s.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let image = renderer.render(&scene, &options(33)).unwrap();
+    let front = image.pixel(16, 16);
+    assert!(front[0] < 8 && front[1] > 250 && front[2] < 8, "{front:?}");
+    // Halfway up, the tangent leans toward -z as well: y and z of a unit vector.
+    let [_, g, b, _] = image.pixel(16, 5);
+    let (y, z) = (f32::from(g) / 255.0, f32::from(b) / 255.0);
+    assert!((y * y + z * z - 1.0).abs() < 0.05 && z > 0.3, "{g} {b}");
+}

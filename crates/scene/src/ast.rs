@@ -152,6 +152,10 @@ pub enum Op {
     QuadBox,
     /// `PointCloud [nx ny nz]`: glman's lattice of points.
     PointCloud,
+    /// `Xarrow [n]`: glman's arrow along X.
+    Xarrow,
+    /// `ObjPatch file.obj`: an OBJ's triangles as tessellation patches (refused).
+    ObjPatch,
     /// `LinesAdjacency [x y z] ...`.
     LinesAdjacency,
     /// `glBegin type`.

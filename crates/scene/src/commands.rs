@@ -294,6 +294,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
         )
     },
     Spec { counts: &[0, 1], ..spec(Op::QuadBox, "QuadBox", "QuadBox [n]", &[num("n")]) },
+    Spec { counts: &[0, 1], ..spec(Op::Xarrow, "Xarrow", "Xarrow [n]", &[num("n")]) },
     Spec {
         counts: &[0, 3],
         ..spec(Op::PointCloud, "PointCloud", "PointCloud [nx ny nz]", &[num("nx"), num("ny"), num("nz")])
@@ -307,6 +308,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
         ..spec(Op::Obj, "Obj", "Obj file.obj [crease degrees]", FILE)
     },
     Spec { counts: &[1], ..spec(Op::ObjAdj, "ObjAdj", "ObjAdj file.obj", FILE) },
+    Spec { counts: &[1], ..spec(Op::ObjPatch, "ObjPatch", "ObjPatch file.obj", FILE) },
     Spec {
         keys: HAIR_KEYS,
         ..spec(

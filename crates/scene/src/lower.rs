@@ -343,6 +343,7 @@ impl<'a> Lowerer<'a> {
             | Op::TessControl
             | Op::TessEvaluation
             | Op::ObjAdj
+            | Op::ObjPatch
             | Op::LinesAdjacency
             | Op::GlBegin
             | Op::NumPatchVertices => {
@@ -419,6 +420,7 @@ impl<'a> Lowerer<'a> {
             | Op::Triangles
             | Op::QuadBox
             | Op::PointCloud
+            | Op::Xarrow
             | Op::Hair => self.shape(cmd),
             Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt => {}
         }

@@ -43,6 +43,7 @@ pub(crate) enum ShapeKey {
     Hair { count: u32, length: u32, curl: u32, width: u32, segments: u32, seed: u64, cap: u32, radius: u32 },
     Triangles { corners: Vec<[u32; 3]> },
     QuadBox { n: u32 },
+    Xarrow { slices: u32 },
     PointCloud { n: [u32; 3] },
 }
 
@@ -67,6 +68,7 @@ impl ShapeKey {
             ShapeKey::Hair { count, segments, .. } => 2 * n(count) * n(segments),
             ShapeKey::Triangles { ref corners } => corners.len() as u64 / 3,
             ShapeKey::QuadBox { n: slices } => 2 * n(slices),
+            ShapeKey::Xarrow { slices } => 6 * n(slices),
             // A point costs about what a triangle does.
             ShapeKey::PointCloud { n: [x, y, z] } => n(x) * n(y) * n(z),
         }
@@ -106,6 +108,7 @@ impl ShapeKey {
                 geometry::triangles(&corners)
             }
             ShapeKey::QuadBox { n } => geometry::quad_box(*n),
+            ShapeKey::Xarrow { slices } => geometry::x_arrow(*slices),
             ShapeKey::PointCloud { n: [x, y, z] } => geometry::point_cloud(*x, *y, *z),
         })
     }
@@ -269,6 +272,13 @@ impl Lowerer<'_> {
             },
             Op::DiskXY => self.disk_key(cmd, base, segments)?,
             Op::QuadBox | Op::PointCloud => self.volume_key(cmd, base)?,
+            Op::Xarrow => {
+                self.params.warn(
+                    cmd.name.span,
+                    "Xarrow: an arrow along +X from 0 to 1, as glman's manual has it; its shaft and head are inferred",
+                );
+                ShapeKey::Xarrow { slices: self.count_arg(cmd, base, 0, 100, segments)? }
+            }
             Op::QuadXY | Op::QuadXZ | Op::QuadYZ => self.quad_key(cmd, base)?,
             Op::Obj => {
                 let file = cmd.word(0)?;

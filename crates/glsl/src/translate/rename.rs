@@ -63,9 +63,14 @@ pub(super) fn rename(s: &mut StageEdits, interface: &UserInterface) -> Result<()
 }
 
 /// Attributes: the `gl_` names become the book's; a vertex shader's use
-/// declares them; a fragment shader cannot read one.
+/// declares them; a fragment shader cannot read one. glman's `Tangent` is
+/// an attribute only where the shader declares it so (`attribute vec3
+/// Tangent;`): elsewhere the word is the user's own name.
 fn attribute(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed, Error> {
     let Some(kind) = AttributeKind::from_name(&n.word) else { return Ok(Renamed::No) };
+    if kind == AttributeKind::PoleTangent {
+        return Ok(Renamed::No);
+    }
     if s.stage == ShaderStage::Vertex {
         note_attribute(s, kind);
         if n.word.starts_with("gl_") {
