@@ -40,6 +40,14 @@ pub enum GeometryError {
         #[source]
         source: std::io::Error,
     },
+    /// A shapefile is malformed.
+    #[error("{file}: {reason}")]
+    Shapefile {
+        /// The file name, as given to [`crate::load_shp`].
+        file: String,
+        /// What is wrong, and at which byte.
+        reason: String,
+    },
     /// [`crate::Mesh::validate`] found an inconsistency.
     #[error("invalid mesh: {reason}")]
     InvalidMesh {

@@ -1,6 +1,7 @@
 //! Meshes for the lighting lab: the Utah teapot from its Bézier patches, the
-//! sphere, torus, cube, quads, cylinder, cone, disk, hair and OBJ files, with
-//! normals and tangents that are exact wherever the shape has them.
+//! sphere, torus, cube, quads, cylinder, cone, disk, hair, OBJ files and ESRI
+//! shapefiles, with normals and tangents that are exact wherever the shape
+//! has them.
 //!
 //! # Brief overview
 //!
@@ -40,6 +41,7 @@ mod mesh;
 mod normals;
 mod obj;
 mod shapes;
+mod shp;
 mod sphere;
 mod surface;
 mod teapot;
@@ -52,6 +54,7 @@ pub use hair::{HairParams, hair};
 pub use mesh::{Aabb, Mesh};
 pub use obj::{ObjOptions, load_obj, parse_obj, parse_obj_bytes};
 pub use shapes::{QuadPlane, cone, cube, cylinder, disk, disk_rings, point_cloud, quad, quad_box, triangles, x_arrow};
+pub use shp::{MAX_SHP_POINTS, load_shp, parse_shp};
 pub use sphere::{SphereTangent, sphere};
 pub use surface::Surface;
 pub use teapot::{TEAPOT_PATCH_COUNT, TeapotPatch, teapot, teapot_patches};

@@ -51,6 +51,8 @@ pub struct Mesh {
     /// Vertices drawn as points (`GL_POINTS`, glman's `PointCloud`), one
     /// index each; a mesh of points has no triangles.
     pub points: Vec<u32>,
+    /// Line segments (`GL_LINES`, glman's `Shp` outlines), two indices each.
+    pub lines: Vec<u32>,
 }
 
 /// An axis-aligned bounding box.
@@ -106,6 +108,7 @@ impl Mesh {
             patches: Vec::new(),
             tex_p: Vec::new(),
             points: Vec::new(),
+            lines: Vec::new(),
         }
     }
 
@@ -177,8 +180,11 @@ impl Mesh {
         if !self.tex_p.is_empty() {
             check_len("p texture coordinates", self.tex_p.len())?;
         }
-        if let Some(i) = self.points.iter().find(|&&i| i as usize >= n) {
-            return fail(format!("point {i} out of range ({n} vertices)"));
+        if let Some(i) = self.points.iter().chain(&self.lines).find(|&&i| i as usize >= n) {
+            return fail(format!("point or line index {i} out of range ({n} vertices)"));
+        }
+        if self.lines.len() % 2 != 0 {
+            return fail(format!("{} line indices is not a whole number of segments", self.lines.len()));
         }
         if !self.indices.chunks_exact(3).remainder().is_empty() {
             return fail(format!("{} indices is not a whole number of triangles", self.indices.len()));
@@ -330,6 +336,7 @@ mod tests {
             patches: Vec::new(),
             tex_p: Vec::new(),
             points: Vec::new(),
+            lines: Vec::new(),
         }
     }
 

@@ -139,6 +139,14 @@ impl MeshBuffers {
         match layout {
             Layout::Indexed { .. } | Layout::Edges { .. } => {
                 let (indices, primitive) = match layout {
+                    // A shape of lines (`Shp`) or points (`PointCloud`); a
+                    // shapefile with both draws its lines.
+                    Layout::Indexed { rotation } if !mesh.lines.is_empty() => {
+                        let swap = rotation != Rotation::None;
+                        let pairs =
+                            mesh.lines.chunks_exact(2).flat_map(|l| if swap { [l[1], l[0]] } else { [l[0], l[1]] });
+                        (pairs.collect(), Primitive::Lines)
+                    }
                     _ if !mesh.points.is_empty() => (mesh.points.clone(), Primitive::Points),
                     Layout::Edges { rotation } => (edges(&valid, rotation != Rotation::None), Primitive::Lines),
                     Layout::Indexed { rotation } => {

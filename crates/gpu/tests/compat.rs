@@ -325,3 +325,46 @@ fn glmans_tangent_attribute_points_toward_the_spheres_north_pole() {
     let (y, z) = (f32::from(g) / 255.0, f32::from(b) / 255.0);
     assert!((y * y + z * z - 1.0).abs() < 0.05 && z > 0.3, "{g} {b}");
 }
+
+#[test]
+fn a_shapefile_draws_its_outlines_as_lines_at_its_own_coordinates() {
+    let Some(mut renderer) = common::renderer("a_shapefile_draws_its_outlines_as_lines_at_its_own_coordinates") else {
+        return;
+    };
+    // A polygon record (type 5): a 10-foot square at state-plane coordinates,
+    // which the course's shader recentres and scales with uniforms.
+    let dir = shaders(
+        "shapefile",
+        "#version 330 compatibility\nuniform float uX0, uY0, uScale;\nvoid main() { \
+         gl_Position = gl_ModelViewProjectionMatrix * vec4((gl_Vertex.xy - vec2(uX0, uY0)) * uScale, 0., 1.); }\n",
+        "#version 330 compatibility\nvoid main() { gl_FragColor = vec4(1.); }\n",
+    );
+    let square = [(0.0, 0.0), (10.0, 0.0), (10.0, 10.0), (0.0, 10.0), (0.0, 0.0)];
+    let mut content = 5i32.to_le_bytes().to_vec();
+    content.extend([0u8; 32]);
+    content.extend(1i32.to_le_bytes().iter().chain(&5i32.to_le_bytes()).chain(&0i32.to_le_bytes()));
+    for (x, y) in square {
+        content.extend((1_270_000.0f64 + x).to_le_bytes().iter().chain(&(250_000.0f64 + y).to_le_bytes()));
+    }
+    let mut shp = vec![0u8; 100];
+    shp[..4].copy_from_slice(&9994i32.to_be_bytes());
+    shp.extend(1i32.to_be_bytes().iter().chain(&(content.len() as i32 / 2).to_be_bytes()));
+    shp.extend(content);
+    std::fs::write(dir.join("Roads.shp"), shp).unwrap();
+    let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n\
+                Vertex s.vert\nFragment s.frag\nProgram Map  uX0 1270005.  uY0 250005.  uScale .1\nShp roads.shp\n";
+    std::fs::write(dir.join("s.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    assert!(
+        scene.warnings.iter().any(|w| w.contains("roads.shp")),
+        "the file found in another case: {:?}",
+        scene.warnings
+    );
+    let image = renderer.render(&scene, &options(40)).unwrap();
+    // The outline of a 20-pixel square around the centre; its inside empty.
+    let drawn = lit(&image).len();
+    assert!((70..=90).contains(&drawn), "{drawn} pixels");
+    assert_eq!(image.pixel(20, 20), [0, 0, 0, 255]);
+    let on_edge = (0..40).filter(|&y| image.pixel(10, y)[0] == 255 || image.pixel(9, y)[0] == 255).count();
+    assert!((18..=22).contains(&on_edge), "the left edge covers {on_edge} rows");
+}

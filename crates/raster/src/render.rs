@@ -35,13 +35,16 @@ impl Default for RenderOptions {
 /// Why a scene cannot be rendered on the CPU.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum RenderError {
-    /// The scene draws points (`PointCloud`), which only the GPU renderer draws.
+    /// The scene draws points (`PointCloud`) or lines (`Shp`), which only
+    /// the GPU renderer draws.
     #[error(
-        "{shape} draws points, which the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) does not draw; the GPU renderer does: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
+        "{shape} draws {what}, which the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) does not draw; the GPU renderer does: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
     )]
-    NeedsGpuForPoints {
+    NeedsGpuFor {
         /// The shape and its line (`"PointCloud (line 4)"`).
         shape: String,
+        /// "points" or "lines".
+        what: &'static str,
     },
     /// The scene uses the user's own GLSL, which only the GPU renderer runs.
     #[error(
@@ -92,8 +95,9 @@ pub fn check(scene: &Scene) -> Result<(), RenderError> {
                 fragment: fragment.display().to_string(),
             });
         }
-        if !object.mesh.points.is_empty() {
-            return Err(RenderError::NeedsGpuForPoints { shape: object.label.clone() });
+        let what = if !object.mesh.lines.is_empty() { "lines" } else { "points" };
+        if !object.mesh.points.is_empty() || !object.mesh.lines.is_empty() {
+            return Err(RenderError::NeedsGpuFor { shape: object.label.clone(), what });
         }
     }
     Ok(())

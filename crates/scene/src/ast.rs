@@ -154,6 +154,8 @@ pub enum Op {
     PointCloud,
     /// `Xarrow [n]`: glman's arrow along X.
     Xarrow,
+    /// `Shp file.shp`: an ESRI shapefile's outlines as lines.
+    Shp,
     /// `ObjPatch file.obj`: an OBJ's triangles as tessellation patches (refused).
     ObjPatch,
     /// `LinesAdjacency [x y z] ...`.

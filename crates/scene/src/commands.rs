@@ -309,6 +309,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
     },
     Spec { counts: &[1], ..spec(Op::ObjAdj, "ObjAdj", "ObjAdj file.obj", FILE) },
     Spec { counts: &[1], ..spec(Op::ObjPatch, "ObjPatch", "ObjPatch file.obj", FILE) },
+    Spec { counts: &[1], ..spec(Op::Shp, "Shp", "Shp file.shp", FILE) },
     Spec {
         keys: HAIR_KEYS,
         ..spec(

@@ -136,6 +136,14 @@ pub enum ErrorKind {
         /// line and column when a line is at fault).
         message: String,
     },
+    /// A shapefile (`Shp`) that could not be loaded.
+    #[error("cannot load shapefile: {message}")]
+    Shapefile {
+        /// The resolved path.
+        path: PathBuf,
+        /// What the reader said, starting with the file's name.
+        message: String,
+    },
     /// An image a `Texture2D` line names that could not be loaded.
     #[error("cannot load texture image {}: {message}", path.display())]
     Texture {

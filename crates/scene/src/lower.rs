@@ -421,6 +421,7 @@ impl<'a> Lowerer<'a> {
             | Op::QuadBox
             | Op::PointCloud
             | Op::Xarrow
+            | Op::Shp
             | Op::Hair => self.shape(cmd),
             Op::WindowSize | Op::Perspective | Op::Ortho | Op::LookAt => {}
         }

@@ -44,6 +44,7 @@ pub(crate) enum ShapeKey {
     Triangles { corners: Vec<[u32; 3]> },
     QuadBox { n: u32 },
     Xarrow { slices: u32 },
+    Shp { path: PathBuf },
     PointCloud { n: [u32; 3] },
 }
 
@@ -69,6 +70,7 @@ impl ShapeKey {
             ShapeKey::Triangles { ref corners } => corners.len() as u64 / 3,
             ShapeKey::QuadBox { n: slices } => 2 * n(slices),
             ShapeKey::Xarrow { slices } => 6 * n(slices),
+            ShapeKey::Shp { .. } => 0,
             // A point costs about what a triangle does.
             ShapeKey::PointCloud { n: [x, y, z] } => n(x) * n(y) * n(z),
         }
@@ -109,6 +111,7 @@ impl ShapeKey {
             }
             ShapeKey::QuadBox { n } => geometry::quad_box(*n),
             ShapeKey::Xarrow { slices } => geometry::x_arrow(*slices),
+            ShapeKey::Shp { path } => geometry::load_shp(path)?,
             ShapeKey::PointCloud { n: [x, y, z] } => geometry::point_cloud(*x, *y, *z),
         })
     }
@@ -294,6 +297,13 @@ impl Lowerer<'_> {
                 }
                 ShapeKey::Obj { path, crease: crease.map(f32::to_bits) }
             }
+            Op::Shp => {
+                let file = cmd.word(0)?;
+                let message = "Shp: the shapefile's outlines drawn as lines at its own coordinates, z = 0 (inferred \
+                               from glman's course files)";
+                self.params.warn(cmd.name.span, message);
+                ShapeKey::Shp { path: self.file_path(file.span, &file.text) }
+            }
             Op::Hair => {
                 let d = HairParams::default();
                 let seed = self.count_arg(cmd, base, 3, 1, (0, u32::MAX))?;
@@ -426,11 +436,13 @@ impl Lowerer<'_> {
                     Ok(mesh) => Arc::new(mesh),
                     Err(error) => {
                         let span = cmd.word(0).map_or(cmd.name.span, |w| w.span);
-                        let path = match &key {
-                            ShapeKey::Obj { path, .. } => path.clone(),
-                            _ => PathBuf::new(),
+                        let message = error.to_string();
+                        let kind = match &key {
+                            ShapeKey::Shp { path } => ErrorKind::Shapefile { path: path.clone(), message },
+                            ShapeKey::Obj { path, .. } => ErrorKind::Obj { path: path.clone(), message },
+                            _ => ErrorKind::Obj { path: PathBuf::new(), message },
                         };
-                        self.params.fail(span, ErrorKind::Obj { path, message: error.to_string() });
+                        self.params.fail(span, kind);
                         return None;
                     }
                 };
