@@ -183,7 +183,7 @@ impl Mesh {
         if let Some(i) = self.points.iter().chain(&self.lines).find(|&&i| i as usize >= n) {
             return fail(format!("point or line index {i} out of range ({n} vertices)"));
         }
-        if self.lines.len() % 2 != 0 {
+        if !self.lines.len().is_multiple_of(2) {
             return fail(format!("{} line indices is not a whole number of segments", self.lines.len()));
         }
         if !self.indices.chunks_exact(3).remainder().is_empty() {
