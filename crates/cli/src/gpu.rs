@@ -33,7 +33,7 @@ pub(crate) fn render(
     let image = renderer.read(&prepared)?;
     let image = if alpha { image } else { image.opaque() };
     image.write_png(output)?;
-    crate::print_notes(scene, prepared.notes());
+    crate::print_notes(scene, prepared.warnings(), prepared.notes());
     eprintln!(
         "wrote {} ({}×{}, GPU renderer on {}, {})",
         output.display(),

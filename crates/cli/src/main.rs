@@ -171,7 +171,7 @@ fn run(cli: Cli) -> Result<()> {
             let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
             let target = if alpha { target } else { target.opaque() };
             target.write_png(&output)?;
-            print_notes(&scene, &[]);
+            print_notes(&scene, &[], &[]);
             eprintln!("wrote {} ({}×{}, CPU renderer)", output.display(), target.width(), target.height());
             Ok(())
         }
@@ -195,10 +195,10 @@ fn run(cli: Cli) -> Result<()> {
     }
 }
 
-/// What the scene's reading assumed (warnings), its messages, and the
-/// renderer's `notes`, on stderr.
-pub(crate) fn print_notes(scene: &Scene, notes: &[String]) {
-    for warning in &scene.warnings {
+/// What the scene's reading and the GLSL translator assumed (warnings), the
+/// scene's messages, and the renderer's `notes`, on stderr.
+pub(crate) fn print_notes(scene: &Scene, glsl_warnings: &[String], notes: &[String]) {
+    for warning in scene.warnings.iter().chain(glsl_warnings) {
         eprintln!("warning: {warning}");
     }
     for message in scene.messages.iter().chain(notes) {

@@ -156,3 +156,24 @@ fn render_gpu_takes_the_timer_from_set_and_shows_a_texture() {
     assert_eq!(pixel(&textured, 16, 16), [255, 0, 0, 255]);
     assert_eq!(pixel(&textured, 49, 49), [255, 255, 255, 255]);
 }
+
+#[test]
+fn render_prints_where_the_glsl_was_read_as_the_drivers_read_it() {
+    if !shadelab_gpu::testing::adapter_or_skip("render_prints_where_the_glsl_was_read_as_the_drivers_read_it") {
+        return;
+    }
+    let dir = out_dir();
+    std::fs::write(dir.join("lenient.vert"), "#version 120\nvoid main() { gl_Position = ftransform(); }\n").unwrap();
+    std::fs::write(
+        dir.join("lenient.frag"),
+        "#version 120\nfloat zero() { return 0; }\nvoid main() { gl_FragColor = vec4(zero()); }\n",
+    )
+    .unwrap();
+    let glib =
+        "##OpenGL GLIB\nLookAt 0 0 3  0 0 0  0 1 0\nVertex lenient.vert\nFragment lenient.frag\nProgram L\nSphere\n";
+    std::fs::write(dir.join("lenient.glib"), glib).unwrap();
+    let output = render(dir.join("lenient.glib").to_str().unwrap(), &dir.join("lenient.png"), &["--size", "16x16"]);
+    assert!(output.status.success(), "{}", text(&output));
+    let want = format!("warning: {}:2:23: `return 0;` in a float function", dir.join("lenient.frag").display());
+    assert!(text(&output).contains(&want), "{}\nwanted: {want}", text(&output));
+}

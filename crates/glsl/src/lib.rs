@@ -196,6 +196,10 @@ pub struct Program {
     pub fragment: Stage,
     /// What the runtime must feed.
     pub reflection: Reflection,
+    /// Where the shaders were read more leniently than GLSL's rules, as the
+    /// drivers glman runs on read them (`return 0;` in a float function, an
+    /// input assigned to): each at its place in the user's file.
+    pub warnings: Vec<Error>,
 }
 
 /// One translated stage.
@@ -207,6 +211,8 @@ pub struct Stage {
     pub info: naga::valid::ModuleInfo,
     /// The generated Vulkan-style GLSL the module was compiled from.
     pub glsl: String,
+    /// Where the stage first uses double precision ([`Reflection::needs_f64`]).
+    pub needs_f64: Option<Error>,
 }
 
 impl Stage {
@@ -235,6 +241,9 @@ pub struct Reflection {
     pub uses_surface: bool,
     /// The texture uniforms, each a texture and a sampler binding.
     pub samplers: Vec<Sampler>,
+    /// Where the program first uses double precision, as the error a
+    /// renderer reports when its device lacks `SHADER_F64`.
+    pub needs_f64: Option<Error>,
 }
 
 impl Reflection {
@@ -383,6 +392,8 @@ pub enum UniformType {
     Mat3,
     /// `mat4`.
     Mat4,
+    /// `double` (GLSL 4.00; needs the adapter's `SHADER_F64`): 8 bytes.
+    Double,
 }
 
 impl UniformType {
@@ -400,6 +411,7 @@ impl UniformType {
             "ivec4" => UniformType::IVec4,
             "mat3" | "mat3x3" => UniformType::Mat3,
             "mat4" | "mat4x4" => UniformType::Mat4,
+            "double" => UniformType::Double,
             _ => return None,
         })
     }
@@ -418,6 +430,7 @@ impl UniformType {
             UniformType::IVec4 => "ivec4",
             UniformType::Mat3 => "mat3",
             UniformType::Mat4 => "mat4",
+            UniformType::Double => "double",
         }
     }
 
@@ -426,7 +439,7 @@ impl UniformType {
     pub fn size(self) -> u32 {
         match self {
             UniformType::Float | UniformType::Int | UniformType::Bool => 4,
-            UniformType::Vec2 | UniformType::IVec2 => 8,
+            UniformType::Vec2 | UniformType::IVec2 | UniformType::Double => 8,
             UniformType::Vec3 | UniformType::IVec3 => 12,
             UniformType::Vec4 | UniformType::IVec4 => 16,
             UniformType::Mat3 => 48,
@@ -443,7 +456,7 @@ impl UniformType {
     /// Number of scalar components (9 and 16 for the matrices).
     pub fn components(self) -> usize {
         match self {
-            UniformType::Float | UniformType::Int | UniformType::Bool => 1,
+            UniformType::Float | UniformType::Int | UniformType::Bool | UniformType::Double => 1,
             UniformType::Vec2 | UniformType::IVec2 => 2,
             UniformType::Vec3 | UniformType::IVec3 => 3,
             UniformType::Vec4 | UniformType::IVec4 => 4,

@@ -217,6 +217,8 @@ impl Gpu {
         if info.timestamps {
             required_features |= wgpu::Features::TIMESTAMP_QUERY;
         }
+        // The user's `double`s run where the adapter has them (GLSL 4.00).
+        required_features |= adapter.features() & wgpu::Features::SHADER_F64;
         // The adapter's own limits: always grantable, and the largest
         // textures it has (supersampled targets are large).
         let descriptor = wgpu::DeviceDescriptor {

@@ -82,6 +82,8 @@ pub struct CompiledProgram {
     pub reflection: Reflection,
     /// Whether it declares the surface block (binding 2).
     pub uses_surface: bool,
+    /// The translator's warnings, `file:line:col: message` each.
+    pub warnings: Vec<String>,
     vertex: wgpu::ShaderModule,
     fragment: wgpu::ShaderModule,
     /// The layout of its bind group 0.
@@ -130,6 +132,11 @@ fn bindings(module: &naga::Module) -> Vec<(u32, naga::AddressSpace)> {
 impl CompiledProgram {
     /// Makes the shader modules and layouts of `program`.
     pub fn new(gpu: &Gpu, name: &str, program: &Program) -> Result<CompiledProgram, GpuError> {
+        if let Some(error) = &program.reflection.needs_f64
+            && !gpu.device.features().contains(wgpu::Features::SHADER_F64)
+        {
+            return Err(GpuError::Shader(error.clone()));
+        }
         let uses_surface = checked_bindings(name, program)?;
         let entries = layout_entries(program, uses_surface);
         gpu.scoped(
@@ -156,6 +163,7 @@ impl CompiledProgram {
                     name: name.to_string(),
                     reflection: program.reflection.clone(),
                     uses_surface,
+                    warnings: program.warnings.iter().map(|w| w.to_string()).collect(),
                     vertex,
                     fragment,
                     bind_group_layout,

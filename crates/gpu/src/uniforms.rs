@@ -78,6 +78,7 @@ pub fn encode(name: &str, ty: UniformType, value: &UniformValue) -> Result<Vec<u
             }
         }
         UniformType::Bool => bytes.extend(i32::from(n[0] != 0.0).to_le_bytes()),
+        UniformType::Double => bytes.extend(f64::from(n[0]).to_le_bytes()),
         UniformType::Mat3 => {
             for column in n.chunks_exact(3) {
                 for v in column {

@@ -368,3 +368,27 @@ fn a_shapefile_draws_its_outlines_as_lines_at_its_own_coordinates() {
     let on_edge = (0..40).filter(|&y| image.pixel(10, y)[0] == 255 || image.pixel(9, y)[0] == 255).count();
     assert!((18..=22).contains(&on_edge), "the left edge covers {on_edge} rows");
 }
+
+#[test]
+fn double_precision_runs_where_the_adapter_has_it_and_is_refused_clearly_elsewhere() {
+    let Some(mut renderer) =
+        common::renderer("double_precision_runs_where_the_adapter_has_it_and_is_refused_clearly_elsewhere")
+    else {
+        return;
+    };
+    let dir = shaders(
+        "doubles",
+        FTRANSFORM,
+        "#version 400 compatibility\nuniform double uHalf;\nvoid main() {\n  double d = uHalf * 2.0lf - 0.25LF;\n  \
+         gl_FragColor = vec4(float(d), 0., 0., 1.);\n}\n",
+    );
+    let scene = scene(&dir, "", "Program D  uHalf <0. .375 1.>", &[]);
+    match renderer.render(&scene, &options(8)) {
+        // .375 · 2 − .25 = .5
+        Ok(image) => assert_eq!(image.pixel(4, 4), [128, 0, 0, 255]),
+        Err(e) => {
+            let text = e.to_string();
+            assert!(text.contains("s.frag:2:9") && text.contains("SHADER_F64"), "{text}");
+        }
+    }
+}

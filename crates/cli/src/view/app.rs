@@ -510,10 +510,10 @@ impl Viewer {
 
     /// What the user should know of the scene as loaded: its warnings (what
     /// glman reads leniently), its messages (a uniform a built-in program
-    /// does not use, …) and the GPU's notes on the user's GLSL.
+    /// does not use, …) and the GPU's warnings and notes on the user's GLSL.
     pub fn notes(&self) -> Vec<String> {
         let scene = &self.session.scene;
-        let warnings = scene.warnings.iter().map(|w| format!("warning: {w}"));
+        let warnings = scene.warnings.iter().chain(self.backend.warnings()).map(|w| format!("warning: {w}"));
         warnings.chain(scene.messages.iter().chain(self.backend.notes()).cloned()).collect()
     }
 

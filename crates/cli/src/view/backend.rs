@@ -152,6 +152,11 @@ impl RenderCache {
         self.prepared[0].as_ref().map_or(&[][..], |p| p.scene.notes())
     }
 
+    /// Where the GPU's translator read the scene's GLSL leniently.
+    pub fn warnings(&self) -> &[String] {
+        self.prepared[0].as_ref().map_or(&[][..], |p| p.scene.warnings())
+    }
+
     /// How many times the GPU prepared a scene (0 on the CPU).
     pub fn prepares(&self) -> u64 {
         self.prepares

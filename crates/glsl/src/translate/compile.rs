@@ -22,8 +22,10 @@ pub(super) fn compile(s: &StageEdits, out: &MappedText) -> Result<Stage, Error> 
             None => Error::without_location(&s.source.path, "naga rejected the shader without saying why"),
         }
     })?;
+    // Double precision validates here; a renderer whose device lacks
+    // SHADER_F64 refuses the program with `Stage::needs_f64`.
     let mut validator =
-        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::default());
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::FLOAT64);
     let info = validator.validate(&module).map_err(|e| {
         // naga lists the enclosing function first and the offending
         // expressions after it: the last span is the most precise.
@@ -37,7 +39,39 @@ pub(super) fn compile(s: &StageEdits, out: &MappedText) -> Result<Stage, Error> 
         }
         located(s, out, span, explain_validation(&message))
     })?;
-    Ok(Stage { module, info, glsl: out.text.clone() })
+    let needs_f64 = uses_f64(&module).then(|| first_double(s));
+    Ok(Stage { module, info, glsl: out.text.clone(), needs_f64 })
+}
+
+/// Whether `module` has a double-precision type.
+fn uses_f64(module: &naga::Module) -> bool {
+    let f64 = |s: &naga::Scalar| s.kind == naga::ScalarKind::Float && s.width == 8;
+    module.types.iter().any(|(_, ty)| match &ty.inner {
+        naga::TypeInner::Scalar(s) | naga::TypeInner::Vector { scalar: s, .. } => f64(s),
+        naga::TypeInner::Matrix { scalar, .. } => f64(scalar),
+        _ => false,
+    })
+}
+
+/// The error for a device without double precision, at the stage's first
+/// `double`, `dvec…`, `dmat…` or `lf` literal.
+fn first_double(s: &StageEdits) -> Error {
+    let is_double = |i: usize| {
+        let word = s.text(i);
+        let literal = word.ends_with("lf") || word.ends_with("LF");
+        match s.tokens[i].kind {
+            crate::lex::Kind::Ident => word == "double" || word.starts_with("dvec") || word.starts_with("dmat"),
+            crate::lex::Kind::Number => literal,
+            _ => false,
+        }
+    };
+    let at = (0..s.tokens.len()).find(|&i| is_double(i));
+    let message = "double precision (`double`, `dvec2`–`dvec4`, `dmat…`, `1.0lf`) needs the GPU feature \
+                   SHADER_F64 (Vulkan's shaderFloat64), which this adapter does not have";
+    match at {
+        Some(i) => s.err(i, message),
+        None => Error::without_location(&s.source.path, message),
+    }
 }
 
 /// What the runtime must feed the compiled pair.
@@ -52,6 +86,9 @@ pub(super) fn reflect(vertex: &Stage, fragment: &Stage, interface: &UserInterfac
         uses_state: reads(crate::state::STATE_BINDING),
         uses_surface: reads(crate::state::SURFACE_BINDING),
         samplers: interface.samplers.clone(),
+        // The stage that writes a `double` names it (the other may only
+        // share the user block that holds one).
+        needs_f64: [&vertex.needs_f64, &fragment.needs_f64].into_iter().flatten().min_by_key(|e| e.line == 0).cloned(),
     }
 }
 

@@ -216,7 +216,7 @@ fn uniform(s: &mut StageEdits, d: &Declarator, ty: &str, type_token: usize) -> R
     let Some(uniform_type) = UniformType::from_glsl(ty) else {
         return Err(s.err(
             type_token,
-            format!("uniform `{name}` has type `{ty}`, which a slider cannot feed (float, int, bool, vec2–4, ivec2–4, mat3, mat4)"),
+            format!("uniform `{name}` has type `{ty}`, which a slider cannot feed (float, int, bool, vec2–4, ivec2–4, mat3, mat4, double)"),
         ));
     };
     if ty.contains('[') {

@@ -78,7 +78,24 @@ fn without_dumps(text: &str) -> String {
         rest = end.map_or("", |e| &rest[e..]);
     }
     out.push_str(rest);
-    without_handles(&out)
+    without_handles(&literal_values(&out))
+}
+
+/// naga's dumps of literals (`Literal(F64(0.5))`, with a space before it
+/// inside quotes) said as their values (`0.5`).
+fn literal_values(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut rest = text;
+    while let Some(at) = rest.find("Literal(") {
+        let inner = &rest[at + "Literal(".len()..];
+        let value = inner.find('(').zip(inner.find("))")).filter(|(open, close)| open < close);
+        let Some((open, close)) = value else { break };
+        out.push_str(rest[..at].strip_suffix(' ').unwrap_or(&rest[..at]));
+        out.push_str(&inner[open + 1..close]);
+        rest = &inner[close + 2..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The GLSL built-in functions shaders call most, as a message shows them

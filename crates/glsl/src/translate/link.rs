@@ -116,18 +116,25 @@ pub(super) fn settle(v: &StageEdits, f: &mut StageEdits) {
     f.inputs.retain(|i| !unlinked_unread.contains(&i.name));
     f.outputs.retain(|o| !unwritten.contains(&o.name));
     f.unused.extend(unlinked_unread.into_iter().chain(unwritten));
-    let written: Vec<String> = (f.inputs.iter())
-        .filter(|i| matrix_shape(&i.ty).is_none() && writes(f, &i.name))
-        .map(|i| i.name.clone())
+    let written: Vec<(String, usize)> = (f.inputs.iter())
+        .filter(|i| matrix_shape(&i.ty).is_none())
+        .filter_map(|i| first_write(f, &i.name).map(|at| (i.name.clone(), at)))
         .collect();
-    f.written_inputs.extend(written);
+    for (name, at) in written {
+        let message = format!(
+            "`{name}` is an input of the fragment shader, which GLSL does not let a shader assign; it reads as a \
+             variable that starts with the input's value, as NVIDIA's driver does"
+        );
+        f.warnings.push(f.err(at, message));
+        f.written_inputs.insert(name);
+    }
 }
 
-/// Whether the stage assigns to `name` (or a component or element of it),
-/// or increments or decrements it.
-fn writes(s: &StageEdits, name: &str) -> bool {
+/// The first token where the stage assigns to `name` (or a component or
+/// element of it), or increments or decrements it.
+fn first_write(s: &StageEdits, name: &str) -> Option<usize> {
     const ASSIGNMENTS: [&str; 13] = ["=", "+=", "-=", "*=", "/=", "%=", "<<=", ">>=", "&=", "^=", "|=", "++", "--"];
-    (0..s.tokens.len()).any(|i| {
+    (0..s.tokens.len()).find(|&i| {
         if s.tokens[i].kind != crate::lex::Kind::Ident || s.edits.contains_key(&i) || s.text(i) != name {
             return false;
         }

@@ -119,5 +119,6 @@ pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, E
     let vertex_stage = compile::compile(&v, &emit::emit(&v, &interface, &linkage))?;
     let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
     let reflection = compile::reflect(&vertex_stage, &fragment_stage, &interface, linkage);
-    Ok(Program { vertex: vertex_stage, fragment: fragment_stage, reflection })
+    let warnings = v.warnings.into_iter().chain(f.warnings).collect();
+    Ok(Program { vertex: vertex_stage, fragment: fragment_stage, reflection, warnings })
 }

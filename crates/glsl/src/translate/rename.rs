@@ -41,6 +41,7 @@ struct Name {
 pub(super) fn rename(s: &mut StageEdits, interface: &UserInterface) -> Result<(), Error> {
     let mut i = 0;
     while i < s.tokens.len() {
+        double_literal(s, i);
         if s.tokens[i].kind != Kind::Ident || s.edits.contains_key(&i) || s.previous_text(i) == Some(".") {
             i += 1; // not a name, already edited, or a member name
             continue;
@@ -60,6 +61,20 @@ pub(super) fn rename(s: &mut StageEdits, interface: &UserInterface) -> Result<()
         i = after + 1;
     }
     Ok(())
+}
+
+/// GLSL 4.00's double literal, `2.0lf` (or `LF`), which naga's reader does
+/// not take: written `double(2.0)`.
+fn double_literal(s: &mut StageEdits, i: usize) {
+    if s.tokens[i].kind != Kind::Number {
+        return;
+    }
+    let text = s.text(i);
+    let value = text.strip_suffix("lf").or_else(|| text.strip_suffix("LF"));
+    if let Some(value) = value.filter(|v| !v.starts_with("0x") && !v.starts_with("0X")) {
+        let double = format!("double({value})");
+        s.edits.insert(i, Edit::Text(double));
+    }
 }
 
 /// Attributes: the `gl_` names become the book's; a vertex shader's use

@@ -164,6 +164,9 @@ pub(super) struct StageEdits<'a> {
     /// Fragment inputs the shader writes to (NVIDIA's driver accepts it):
     /// each is read into a global of its name before the user's `main`.
     pub written_inputs: HashSet<String>,
+    /// What was read more leniently than GLSL's rules, as the drivers glman
+    /// runs on read it ([`crate::Program::warnings`]).
+    pub warnings: Vec<Error>,
 }
 
 impl StageEdits<'_> {
@@ -293,6 +296,7 @@ pub(super) fn scan(source: &Source, stage: ShaderStage) -> Result<StageEdits<'_>
         main_at: None,
         unused: HashSet::new(),
         written_inputs: HashSet::new(),
+        warnings: Vec::new(),
     };
     // A byte-order mark (editors on Windows write one) is no GLSL.
     if source.text.starts_with('\u{feff}') {
@@ -440,6 +444,14 @@ fn convert_float_returns(s: &mut StageEdits, code: &[usize], span: Range<usize>)
                 false
             });
             if let Some(end) = end {
+                let value = s.text(code[m + 1]);
+                if end == m + 2 && value.bytes().all(|b| b.is_ascii_digit()) {
+                    let message = format!(
+                        "`return {value};` in a float function: the int reads as a float, as NVIDIA's and AMD's \
+                         drivers read it (GLSL asks for `{value}.`)"
+                    );
+                    s.warnings.push(s.err(code[m + 1], message));
+                }
                 s.edits.insert(code[m], Edit::Text("return float(".into()));
                 s.edits.insert(code[end], Edit::Text(");".into()));
                 m = end;

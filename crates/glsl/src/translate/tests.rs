@@ -349,4 +349,50 @@ fn naga_dumps_of_its_expressions_never_reach_the_user() {
         "HirExpr { kind: Literal(F32(2.0)), meta: Span { start: 4115, end: 4117 } } cannot be used here [12]".into(),
     ));
     assert_eq!(dumped, "this expression cannot be used here");
+    let literal = super::diagnose::explain_parse(&naga::front::glsl::ErrorKind::SemanticError(
+        "Cannot cast scalar components of expression ` Literal(F64(0.5))` to type `f32`".into(),
+    ));
+    assert_eq!(literal, "Cannot cast scalar components of expression `0.5` to type `f32`");
+}
+
+#[test]
+fn double_precision_translates_and_says_where_it_is_first_used() {
+    let v = "#version 400 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = ftransform(); }\n";
+    let f = "#version 400 compatibility\nin vec2 vST;\nuniform double uScale;\nvoid main() {\n\
+             dvec2 c = dvec2(vST) * 2.0lf - 1.0LF;\n  gl_FragColor = vec4(float(length(c) * uScale), 0., 0., 1.);\n}\n";
+    let program = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let uniform = program.reflection.uniform("uScale").unwrap();
+    assert_eq!(uniform.ty, crate::UniformType::Double);
+    let at = program.reflection.needs_f64.as_ref().unwrap();
+    assert_eq!((at.line, at.column), (3, 9), "{at}");
+    assert!(at.message.contains("needs the GPU feature SHADER_F64"), "{at}");
+    // A `2.0lf` literal alone is double precision too; single precision is not.
+    let literal = "#version 400\nuniform float uX;\nvoid main() { gl_FragColor = vec4(float(uX * 2.0lf)); }\n";
+    let at = pair(v, literal).unwrap().reflection.needs_f64.unwrap();
+    assert_eq!((at.line, at.column), (3, 46));
+    assert!(
+        pair(v, "#version 120\nvoid main() { gl_FragColor = vec4(1.); }\n").unwrap().reflection.needs_f64.is_none()
+    );
+}
+
+#[test]
+fn what_the_drivers_accept_and_glsl_does_not_is_a_warning_at_its_place() {
+    let v =
+        "#version 120\nvarying vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = ftransform(); }\n";
+    let f = "#version 120\nvarying vec2 vST;\nfloat half(float x) { if (x < 0.) return 0; return x / 2.; }\n\
+             void main() { vST.s *= 2.; gl_FragColor = vec4(half(vST.s)); }\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    let said: Vec<(u32, u32, &str)> = p.warnings.iter().map(|w| (w.line, w.column, w.message.as_str())).collect();
+    assert_eq!(said.len(), 2, "{said:?}");
+    assert_eq!((said[0].0, said[0].1), (3, 42), "{said:?}");
+    assert!(said[0].2.starts_with("`return 0;` in a float function: the int reads as a float"), "{said:?}");
+    assert_eq!((said[1].0, said[1].1), (4, 15), "{said:?}");
+    assert!(said[1].2.starts_with("`vST` is an input of the fragment shader"), "{said:?}");
+    // Plain GLSL has none.
+    assert!(
+        pair(v, "#version 120\nvarying vec2 vST;\nvoid main() { gl_FragColor = vec4(vST, 0., 1.); }\n")
+            .unwrap()
+            .warnings
+            .is_empty()
+    );
 }

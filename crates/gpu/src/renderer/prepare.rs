@@ -94,6 +94,7 @@ pub struct PreparedScene {
     user_blocks: Vec<Option<UserBlock>>,
     triangles: u64,
     notes: Vec<String>,
+    warnings: Vec<String>,
 }
 
 impl PreparedScene {
@@ -116,6 +117,12 @@ impl PreparedScene {
     /// `Program` lines set that the shaders do not declare.
     pub fn notes(&self) -> &[String] {
         &self.notes
+    }
+
+    /// Where the scene's GLSL was read more leniently than GLSL's rules, as
+    /// the drivers glman runs on read it (`file:line:col: message`).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// Draw calls per frame.
@@ -282,6 +289,7 @@ impl Renderer {
         let background = shadelab_raster::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
         let mut notes = self.undeclared_notes(scene, &draws);
         notes.extend(self.textures.take_notes());
+        let warnings = self.translation_warnings(&draws);
         let prepared = PreparedScene {
             size,
             factor,
@@ -291,6 +299,7 @@ impl Renderer {
             draws,
             user_blocks,
             notes,
+            warnings,
         };
         self.ensure_target(size)?;
         self.update(&prepared, scene)?;
@@ -374,6 +383,14 @@ impl Renderer {
         (drawn.into_iter())
             .filter_map(|(p, compiled)| uniforms::undeclared(&scene.programs[p], &self.programs[compiled].reflection))
             .collect()
+    }
+
+    /// The translator's warnings of the user programs `draws` draw with,
+    /// each program once.
+    fn translation_warnings(&self, draws: &[Draw]) -> Vec<String> {
+        let drawn: std::collections::BTreeSet<usize> =
+            draws.iter().filter(|d| d.user_program.is_some()).map(|d| d.program).collect();
+        drawn.into_iter().flat_map(|p| self.programs[p].warnings.iter().cloned()).collect()
     }
 
     /// The compiled program for `key`, compiling it on first use.
