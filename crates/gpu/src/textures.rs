@@ -42,8 +42,8 @@ use crate::GpuError;
 use crate::device::Gpu;
 use crate::program::{COLOR_FORMAT, DEPTH_FORMAT};
 
-/// The format of every texture: 8-bit RGBA, no sRGB decoding (glman's
-/// `GL_RGBA8`; OpenGL samples it as stored).
+/// The format of every texture but a raw one of floats: 8-bit RGBA, no sRGB
+/// decoding (glman's `GL_RGBA8`; OpenGL samples it as stored).
 pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// What a cached upload is.
@@ -51,6 +51,8 @@ pub const TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 enum Key {
     /// An image's texels, by address (the Arc is kept alive in the cache).
     Image(usize),
+    /// A raw texture's float texels, by address, for the user's GLSL.
+    Floats(usize),
     /// An empty texture of this size.
     Empty(u32, u32),
     /// `Noise2` of this size.
@@ -64,9 +66,52 @@ enum Key {
     Black(SamplerKind),
 }
 
-/// An upload: the image texels it holds alive (so their address stays its
-/// key), and its view.
-type Upload = (Option<Arc<[u8]>>, wgpu::TextureView);
+/// The scene's texels an upload holds alive, so their address stays its key.
+#[derive(Debug, Clone)]
+enum Held {
+    Bytes(Arc<[u8]>),
+    Floats(Arc<[f32]>),
+}
+
+impl Held {
+    /// Whether a scene still holds them (the cache is not the only owner).
+    fn in_use(&self) -> bool {
+        match self {
+            Held::Bytes(a) => Arc::strong_count(a) > 1,
+            Held::Floats(a) => Arc::strong_count(a) > 1,
+        }
+    }
+}
+
+/// An upload: the texels it holds alive, and its view.
+type Upload = (Option<Held>, wgpu::TextureView);
+
+/// The texels of an upload, laid out for sampling: bytes (`Rgba8Unorm`),
+/// or a raw texture's floats, unclamped, as half floats (`Rgba16Float`,
+/// which every WebGPU device filters; 11 bits of precision, to 65504).
+enum Texels {
+    Bytes(Sampled),
+    Floats(Sampled<f32>),
+}
+
+impl Texels {
+    /// The texture format, the bytes per texel, and every layer's levels as bytes.
+    fn encoded(self) -> (wgpu::TextureFormat, u32, Vec<Vec<shadelab_raster::texture::MipLevel>>) {
+        match self {
+            Texels::Bytes(sampled) => (TEXTURE_FORMAT, 4, sampled.layers),
+            Texels::Floats(sampled) => {
+                let half = |(w, h, d, texels): (u32, u32, u32, Vec<f32>)| {
+                    (w, h, d, texels.iter().flat_map(|v| half::f16::from_f32(*v).to_le_bytes()).collect())
+                };
+                let layers = sampled.layers.into_iter().map(|chain| chain.into_iter().map(half).collect()).collect();
+                (FLOAT_TEXTURE_FORMAT, 8, layers)
+            }
+        }
+    }
+}
+
+/// The format of a raw texture of floats that the user's GLSL samples.
+pub const FLOAT_TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
 /// Uploaded textures and the shared sampler.
 #[derive(Debug, Default)]
@@ -248,7 +293,7 @@ impl Textures {
 
     /// Drops uploads of images no scene holds any more.
     pub fn trim(&mut self) {
-        self.cache.retain(|_, (held, _)| held.as_ref().is_none_or(|a| Arc::strong_count(a) > 1));
+        self.cache.retain(|_, (held, _)| held.as_ref().is_none_or(Held::in_use));
     }
 
     /// The shared sampler: glman's state ([`SamplerState::GLMAN`]), the one
@@ -278,7 +323,7 @@ impl Textures {
             )));
         }
         let set = program.uniform(&sampler.name).is_some();
-        let (view, note) = self.view_of_unit(gpu, scene, object, unit, sampler, set).map_err(fail)?;
+        let (view, note) = self.view_of_unit(gpu, scene, object, unit, sampler, set, true).map_err(fail)?;
         if let Some(note) = note {
             self.notes.push(crate::error::uniform_note(scene, program, &sampler.name, &note));
         }
@@ -289,7 +334,7 @@ impl Textures {
     /// `uTexUnit` samples when its `Program` line names no texture, so
     /// `GL_MODULATE` leaves the colour as it is.
     pub fn white(&mut self, gpu: &Gpu) -> Result<wgpu::TextureView, GpuError> {
-        let white = |_: &Key| (Sampled::new(TextureKind::D2, 1, 1, 1, &[255; 4]), None);
+        let white = |_: &Key| (Texels::Bytes(Sampled::new(TextureKind::D2, 1, 1, 1, &[255; 4])), None);
         self.upload(gpu, Key::White, SamplerKind::D2, "a white texel".to_string(), white)
     }
 
@@ -329,7 +374,10 @@ impl Textures {
     /// `object`, and a note when the unit holds no texture of the
     /// sampler's kind (the view is then black, as OpenGL samples a target
     /// with no texture); `set` says whether the `Program` line names the
-    /// unit.
+    /// unit. With `floats` (the user's GLSL) a raw texture of floats is
+    /// sampled unclamped; a built-in program samples its bytes, as the CPU
+    /// renderer does.
+    #[allow(clippy::too_many_arguments)]
     pub fn view_of_unit(
         &mut self,
         gpu: &Gpu,
@@ -338,6 +386,7 @@ impl Textures {
         unit: u32,
         sampler: &Sampler,
         set: bool,
+        floats: bool,
     ) -> Result<(wgpu::TextureView, Option<String>), String> {
         let kind = sampler.kind;
         let bound = scene.bound(object, unit, texture_kind_of(kind));
@@ -346,9 +395,10 @@ impl Textures {
         }
         let mut note = None;
         let key = match bound {
-            Some((_, t)) => match &t.rgba {
-                Some(rgba) => Key::Image(rgba.as_ptr() as usize),
-                None => Key::Empty(t.width, t.height),
+            Some((_, t)) => match (&t.floats, &t.rgba) {
+                (Some(f), _) if floats => Key::Floats(f.as_ptr() as usize),
+                (_, Some(rgba)) => Key::Image(rgba.as_ptr() as usize),
+                (_, None) => Key::Empty(t.width, t.height),
             },
             // glman's noise, where no texture of the file takes its place.
             None if unit == NOISE2_UNIT && kind == SamplerKind::D2 => Key::Noise2(scene.noise.noise2),
@@ -360,16 +410,22 @@ impl Textures {
         };
         // Laid out and mipmapped as the CPU renderer samples it (shadelab_raster::texture).
         let make = |key: &Key| match key {
-            Key::Noise2(n) => (Sampled::new(TextureKind::D2, *n, *n, 1, &noise::noise2(*n).rgba), None),
-            Key::Noise3(n) => (Sampled::new(TextureKind::D3, *n, *n, *n, &noise::noise3(*n).rgba), None),
+            Key::Noise2(n) => (Texels::Bytes(Sampled::new(TextureKind::D2, *n, *n, 1, &noise::noise2(*n).rgba)), None),
+            Key::Noise3(n) => (Texels::Bytes(Sampled::new(TextureKind::D3, *n, *n, *n, &noise::noise3(*n).rgba)), None),
             Key::Black(kind) => {
                 let faces = if *kind == SamplerKind::Cube { 6 } else { 1 };
-                (Sampled::new(texture_kind_of(*kind), 1, 1, 1, &[0, 0, 0, 255].repeat(faces)), None)
+                let black = Sampled::new(texture_kind_of(*kind), 1, 1, 1, &[0, 0, 0, 255].repeat(faces));
+                (Texels::Bytes(black), None)
+            }
+            Key::Floats(_) => {
+                let (_, t) = bound.expect("found above");
+                let floats = Sampled::floats_of(t).expect("a texture of floats");
+                (Texels::Floats(floats), t.floats.clone().map(Held::Floats))
             }
             // The file's image, or its empty texture.
             _ => {
                 let (_, t) = bound.expect("found above");
-                (Sampled::from_scene(t), t.rgba.clone())
+                (Texels::Bytes(Sampled::from_scene(t)), t.rgba.clone().map(Held::Bytes))
             }
         };
         let view = self.upload(gpu, key, kind, format!("texture unit {unit}"), make).map_err(|e| e.to_string())?;
@@ -386,13 +442,14 @@ impl Textures {
         key: Key,
         dims: SamplerKind,
         label: String,
-        make: impl FnOnce(&Key) -> (Sampled, Option<Arc<[u8]>>),
+        make: impl FnOnce(&Key) -> (Texels, Option<Held>),
     ) -> Result<wgpu::TextureView, GpuError> {
         if let Some((_, view)) = self.cache.get(&key) {
             return Ok(view.clone());
         }
-        let (sampled, held) = make(&key);
-        let (width, height, depth) = sampled.size();
+        let (texels, held) = make(&key);
+        let (format, texel_bytes, levels) = texels.encoded();
+        let (width, height, depth, _) = levels[0][0];
         let depth = if dims == SamplerKind::Cube { 6 } else { depth };
         let dimension = match dims {
             SamplerKind::D1 => wgpu::TextureDimension::D1,
@@ -400,7 +457,6 @@ impl Textures {
             SamplerKind::D2 | SamplerKind::Cube => wgpu::TextureDimension::D2,
         };
         let cube = dims == SamplerKind::Cube;
-        let levels = &sampled.layers;
         let level_count = levels[0].len() as u32;
         let view = gpu.scoped(
             || format!("uploading {label}"),
@@ -411,7 +467,7 @@ impl Textures {
                     mip_level_count: level_count,
                     sample_count: 1,
                     dimension,
-                    format: TEXTURE_FORMAT,
+                    format,
                     usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
                     view_formats: &[],
                 });
@@ -427,7 +483,7 @@ impl Textures {
                             texels,
                             wgpu::TexelCopyBufferLayout {
                                 offset: 0,
-                                bytes_per_row: Some(4 * w),
+                                bytes_per_row: Some(texel_bytes * w),
                                 rows_per_image: Some(*h),
                             },
                             wgpu::Extent3d { width: *w, height: *h, depth_or_array_layers: *d },

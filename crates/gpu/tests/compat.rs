@@ -392,3 +392,31 @@ fn double_precision_runs_where_the_adapter_has_it_and_is_refused_clearly_elsewhe
         }
     }
 }
+
+#[test]
+fn a_raw_float_texture_keeps_its_values_unclamped_for_the_users_glsl() {
+    let Some(mut renderer) = common::renderer("a_raw_float_texture_keeps_its_values_unclamped_for_the_users_glsl")
+    else {
+        return;
+    };
+    // A 1×1 `.tex` of floats (a temperature of 169 and a signed vector),
+    // and a 1×1×1 raw 3D one; the shader scales them back into view.
+    let dir = shaders(
+        "float-texture",
+        "#version 330 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; \
+         gl_Position = ftransform(); }\n",
+        "#version 330 compatibility\nuniform sampler2D uData;\nuniform sampler3D uVolume;\nin vec2 vST;\n\
+         void main() { vec4 t = texture(uData, vST); float v = texture(uVolume, vec3(vST, .5)).r;\n\
+         gl_FragColor = vec4(t.r / 200., t.g < 0. ? 1. : 0., v / 4., 1.); }\n",
+    );
+    let floats = |sizes: &[i32], texel: [f32; 4]| -> Vec<u8> {
+        sizes.iter().flat_map(|s| s.to_le_bytes()).chain(texel.iter().flat_map(|v| v.to_le_bytes())).collect()
+    };
+    std::fs::write(dir.join("data.tex"), floats(&[1, 1], [169.0, -0.5, 0.0, 1.0])).unwrap();
+    std::fs::write(dir.join("volume.tex"), floats(&[1, 1, 1], [3.0, 0.0, 0.0, 1.0])).unwrap();
+    let body = "Texture2D 5 data.tex\nTexture3D 6 volume.tex";
+    let image = renderer.render(&scene(&dir, body, "Program F  uData 5  uVolume 6", &[]), &options(8)).unwrap();
+    // 169 / 200 = .845; the negative component is seen; 3 / 4 = .75.
+    let [r, g, b, _] = image.pixel(4, 4);
+    assert!(r.abs_diff(215) <= 1 && g == 255 && b.abs_diff(191) <= 1, "{:?}", image.pixel(4, 4));
+}

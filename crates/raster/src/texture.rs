@@ -70,13 +70,41 @@ impl SamplerState {
         SamplerState { mag: Filter::Linear, min: Filter::Linear, mipmap: Some(Filter::Linear), wrap: Wrap::Repeat };
 }
 
-/// One mip level: width, height, depth and its RGBA8 texels (x fastest).
-pub type MipLevel = (u32, u32, u32, Vec<u8>);
+/// One mip level: width, height, depth and its RGBA texels (x fastest),
+/// bytes (RGBA8) or, for a raw texture of floats, `f32`.
+pub type MipLevel<T = u8> = (u32, u32, u32, Vec<T>);
 
-/// The mip chain of an RGBA8 image `w × h × d`: level 0 as given, then
+/// A texel component: a byte (RGBA8) or a float (a raw float texture).
+pub trait Texel: Copy + Default {
+    /// The mean of components summing to `sum` over `count` texels: a byte
+    /// rounds to nearest, a float is as it is.
+    fn mean(sum: f64, count: u32) -> Self;
+    /// The component as a number.
+    fn value(self) -> f64;
+}
+
+impl Texel for u8 {
+    fn mean(sum: f64, count: u32) -> u8 {
+        ((sum as u32 + count / 2) / count) as u8
+    }
+    fn value(self) -> f64 {
+        f64::from(self)
+    }
+}
+
+impl Texel for f32 {
+    fn mean(sum: f64, count: u32) -> f32 {
+        (sum / f64::from(count)) as f32
+    }
+    fn value(self) -> f64 {
+        f64::from(self)
+    }
+}
+
+/// The mip chain of an RGBA image `w × h × d`: level 0 as given, then
 /// each level the average of 2×2×2 blocks of the one before (a side of 1
-/// stays 1), rounding to nearest, down to 1×1×1.
-pub fn mip_chain(width: u32, height: u32, depth: u32, rgba: &[u8]) -> Vec<MipLevel> {
+/// stays 1; bytes round to nearest), down to 1×1×1.
+pub fn mip_chain<T: Texel>(width: u32, height: u32, depth: u32, rgba: &[T]) -> Vec<MipLevel<T>> {
     let mut levels = vec![(width, height, depth, rgba.to_vec())];
     loop {
         let (w, h, d, ref src) = *levels.last().expect("level 0");
@@ -84,15 +112,15 @@ pub fn mip_chain(width: u32, height: u32, depth: u32, rgba: &[u8]) -> Vec<MipLev
             break;
         }
         let (nw, nh, nd) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
-        let mut dst = vec![0u8; (nw * nh * nd * 4) as usize];
-        let at = |x: u32, y: u32, z: u32, c: usize| u32::from(src[(((z * h + y) * w + x) * 4) as usize + c]);
+        let mut dst = vec![T::default(); (nw * nh * nd * 4) as usize];
+        let at = |x: u32, y: u32, z: u32, c: usize| src[(((z * h + y) * w + x) * 4) as usize + c].value();
         let span = |n: u32, i: u32| if n > 1 { 2 * i..2 * i + 2 } else { 0..1 };
         for z in 0..nd {
             for y in 0..nh {
                 for x in 0..nw {
                     let count = span(w, x).len() * span(h, y).len() * span(d, z).len();
                     for c in 0..4 {
-                        let mut sum = 0;
+                        let mut sum = 0.0;
                         for sz in span(d, z) {
                             for sy in span(h, y) {
                                 for sx in span(w, x) {
@@ -100,8 +128,7 @@ pub fn mip_chain(width: u32, height: u32, depth: u32, rgba: &[u8]) -> Vec<MipLev
                                 }
                             }
                         }
-                        let count = count as u32;
-                        dst[(((z * nh + y) * nw + x) * 4) as usize + c] = ((sum + count / 2) / count) as u8;
+                        dst[(((z * nh + y) * nw + x) * 4) as usize + c] = T::mean(sum, count as u32);
                     }
                 }
             }
@@ -112,19 +139,20 @@ pub fn mip_chain(width: u32, height: u32, depth: u32, rgba: &[u8]) -> Vec<MipLev
 }
 
 /// A texture ready to sample: its kind and, per layer (six for a cube map,
-/// else one), the mip chain.
+/// else one), the mip chain, of bytes (RGBA8, what the CPU samples) or of
+/// a raw texture's floats (what the GPU uploads for the user's GLSL).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Sampled {
+pub struct Sampled<T = u8> {
     /// What samples it.
     pub kind: TextureKind,
     /// Per layer, levels 0 … n.
-    pub layers: Vec<Vec<MipLevel>>,
+    pub layers: Vec<Vec<MipLevel<T>>>,
 }
 
-impl Sampled {
+impl<T: Texel> Sampled<T> {
     /// The texels laid out for sampling (module docs): `width × height ×
-    /// depth` RGBA8 (six faces for a cube map), already bottom row first.
-    pub fn new(kind: TextureKind, width: u32, height: u32, depth: u32, rgba: &[u8]) -> Sampled {
+    /// depth` RGBA (six faces for a cube map), already bottom row first.
+    pub fn new(kind: TextureKind, width: u32, height: u32, depth: u32, rgba: &[T]) -> Sampled<T> {
         let layers = match kind {
             TextureKind::D1 => vec![vec![(width, 1, 1, rgba.to_vec())]],
             TextureKind::Cube => {
@@ -135,6 +163,29 @@ impl Sampled {
         Sampled { kind, layers }
     }
 
+    /// Level 0's width, height and depth.
+    pub fn size(&self) -> (u32, u32, u32) {
+        let (w, h, d, _) = &self.layers[0][0];
+        (*w, *h, *d)
+    }
+}
+
+impl Sampled<f32> {
+    /// A scene texture's float texels, unclamped, laid out for sampling as
+    /// [`Sampled::from_scene`] lays out its bytes; `None` for a texture of
+    /// bytes.
+    pub fn floats_of(texture: &Texture) -> Option<Sampled<f32>> {
+        let floats = texture.floats.as_ref()?;
+        let (w, h, d) = (texture.width, texture.height, texture.depth);
+        let texels = match texture.kind {
+            TextureKind::D2 | TextureKind::Cube => bottom_up(floats, w, h),
+            TextureKind::D1 | TextureKind::D3 => floats.to_vec(),
+        };
+        Some(Sampled::new(texture.kind, w, h, d, &texels))
+    }
+}
+
+impl Sampled {
     /// A scene's texture, laid out for sampling (2D rows and cube faces
     /// turned bottom row first; an empty texture all zeros).
     pub fn from_scene(texture: &Texture) -> Sampled {
@@ -155,12 +206,6 @@ impl Sampled {
         let (w, h) = (target.width(), target.height());
         let levels = vec![(w, h, 1, bottom_up(target.rgba8(), w, h))];
         Sampled { kind: TextureKind::D2, layers: vec![levels] }
-    }
-
-    /// Level 0's width, height and depth.
-    pub fn size(&self) -> (u32, u32, u32) {
-        let (w, h, d, _) = &self.layers[0][0];
-        (*w, *h, *d)
     }
 
     /// The level of detail λ for coordinate derivatives `dx`, `dy` (per
@@ -228,7 +273,7 @@ impl Sampled {
 }
 
 /// RGBA8 rows `w × h` (per slice), reordered bottom row first.
-fn bottom_up(rgba: &[u8], w: u32, h: u32) -> Vec<u8> {
+fn bottom_up<T: Copy>(rgba: &[T], w: u32, h: u32) -> Vec<T> {
     let row = w as usize * 4;
     rgba.chunks_exact(row * h as usize).flat_map(|f| f.chunks_exact(row).rev().flatten().copied()).collect()
 }

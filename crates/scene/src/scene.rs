@@ -562,6 +562,9 @@ pub struct Texture {
     /// stores them (glman hands them to `glTexImage3D` as they are, so row
     /// 0 is t = 0 and slice 0 is p = 0).
     pub rgba: Option<Arc<[u8]>>,
+    /// A raw `.tex` file's float texels as they are, unclamped, laid out as
+    /// `rgba` (which holds them clamped to bytes); `None` for bytes.
+    pub floats: Option<Arc<[f32]>>,
     /// The file it was read from (`None` for an empty texture and for a cube
     /// map, which has six).
     pub path: Option<PathBuf>,

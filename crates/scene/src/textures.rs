@@ -75,11 +75,24 @@ fn kind_name(kind: TextureKind) -> &'static str {
 /// glman's 2D `.tex` format: int32 width, int32 height, then the RGBA
 /// texels (bytes or float32, by the file's size), s fastest, row 0 at
 /// t = 0 — returned top row first, as [`read_image`] returns an image.
-fn read_tex(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
+fn read_tex(path: &Path) -> Result<(u32, u32, RawTexels), String> {
     let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
-    let ([width, height], rgba) = read_raw::<2>(&bytes)?;
+    let ([width, height], texels) = read_raw::<2>(&bytes)?;
     let row = width as usize * 4;
-    Ok((width, height, rgba.chunks_exact(row).rev().flatten().copied().collect()))
+    let top_first = |t: &[u8]| t.chunks_exact(row).rev().flatten().copied().collect();
+    let floats = texels.floats.map(|f| f.chunks_exact(row).rev().flatten().copied().collect());
+    Ok((width, height, RawTexels { rgba: top_first(&texels.rgba), floats }))
+}
+
+/// A raw texture's texels: RGBA bytes, and when the file holds floats, the
+/// floats as they are (unclamped: course data sets hold temperatures and
+/// signed vectors) beside the bytes they clamp to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RawTexels {
+    /// RGBA8, x fastest.
+    pub rgba: Vec<u8>,
+    /// The file's RGBA float32 values, laid out as `rgba`.
+    pub floats: Option<Vec<f32>>,
 }
 
 /// Reads an image file as RGBA8, or says why not.
@@ -113,9 +126,10 @@ pub const MAX_TEXTURE3D_TEXELS: u64 = 256 * 256 * 256;
 /// glman's raw texture file (Graphics Shaders, p. 106): `N` 32-bit
 /// little-endian integers, the sizes (s; or s, t and p for 3D), then the
 /// texels, s fastest, then t, then p, four components each: bytes (0–255),
-/// or 32-bit floats in [0, 1] — told apart by the file's length, which must
-/// be exactly one of the two. Returns the sizes and RGBA8 texels.
-pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], Vec<u8>), String> {
+/// or 32-bit floats — told apart by the file's length, which must
+/// be exactly one of the two. Returns the sizes and the texels: floats are
+/// kept as they are, and clamped to [0, 1] for the bytes.
+pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], RawTexels), String> {
     let header: Vec<i32> =
         bytes.chunks_exact(4).take(N).map(|c| i32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
     let what = match N {
@@ -144,16 +158,15 @@ pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], Vec<u8>), Str
     let data = &bytes[4 * N..];
     let as_bytes = texels * 4;
     if data.len() as u64 == as_bytes {
-        Ok((sizes, data.to_vec()))
+        Ok((sizes, RawTexels { rgba: data.to_vec(), floats: None }))
     } else if data.len() as u64 == as_bytes * 4 {
-        let rgba = data
+        let floats: Vec<f32> = data
             .chunks_exact(4)
-            .map(|c| {
-                let v = f32::from_le_bytes([c[0], c[1], c[2], c[3]]);
-                if v.is_finite() { (v.clamp(0.0, 1.0) * 255.0).round() as u8 } else { 0 }
-            })
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .map(|v| if v.is_finite() { v } else { 0.0 })
             .collect();
-        Ok((sizes, rgba))
+        let rgba = floats.iter().map(|v| (v.clamp(0.0, 1.0) * 255.0).round() as u8).collect();
+        Ok((sizes, RawTexels { rgba, floats: Some(floats) }))
     } else {
         Err(format!(
             "a {shown} texture needs {as_bytes} bytes of texels (RGBA bytes) or {} (RGBA floats) after the \
@@ -166,7 +179,7 @@ pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], Vec<u8>), Str
 }
 
 /// [`read_raw`] for glman's raw 3D texture.
-pub fn read_raw3d(bytes: &[u8]) -> Result<([u32; 3], Vec<u8>), String> {
+pub fn read_raw3d(bytes: &[u8]) -> Result<([u32; 3], RawTexels), String> {
     read_raw::<3>(bytes)
 }
 
@@ -260,14 +273,14 @@ impl Lowerer<'_> {
         let read = std::fs::read(&path).map_err(|e| e.to_string()).and_then(|b| {
             if kind == TextureKind::D1 { read_raw::<1>(&b).map(|([s], t)| ([s, 1, 1], t)) } else { read_raw::<3>(&b) }
         });
-        let ([width, height, depth], rgba) = match read {
+        let ([width, height, depth], texels) = match read {
             Ok(texture) => texture,
             Err(message) => return self.params.fail(file_span, ErrorKind::Texture { path, message }),
         };
         let Some(unit) = unit else { return };
         let line = self.line(cmd.span);
-        let rgba = Some(Arc::from(rgba));
-        self.bind_texture(Texture { unit, kind, width, height, depth, rgba, path: Some(path), line });
+        let (rgba, floats) = (Some(Arc::from(texels.rgba)), texels.floats.map(Arc::from));
+        self.bind_texture(Texture { unit, kind, width, height, depth, rgba, floats, path: Some(path), line });
     }
 
     /// `CubeMap unit +x -x +y -y +z -z`: six square images of one size, the
@@ -327,6 +340,7 @@ impl Lowerer<'_> {
             height: n,
             depth: 6,
             rgba,
+            floats: None,
             path: None,
             line,
         });
@@ -355,12 +369,16 @@ impl Lowerer<'_> {
             let width = self.raw_count("texture width", &w, w_span, 1, MAX_TEXTURE_SIZE);
             let height = self.raw_count("texture height", &h, h_span, 1, MAX_TEXTURE_SIZE);
             let (Some(unit), Some(width), Some(height)) = (unit, width, height) else { return };
-            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba: None, path: None, line }
+            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba: None, floats: None, path: None, line }
         } else {
             let (file, file_span) = raw_arg(cmd, 1).unwrap_or_default();
             let path = self.file_path(file_span, &file);
             let raw = file.to_ascii_lowercase().ends_with(".tex");
-            let (width, height, rgba) = match if raw { read_tex(&path) } else { read_image(&path) } {
+            let read = match raw {
+                true => read_tex(&path),
+                false => read_image(&path).map(|(w, h, rgba)| (w, h, RawTexels { rgba, floats: None })),
+            };
+            let (width, height, texels) = match read {
                 Ok(image) => image,
                 Err(message) => {
                     self.params.fail(file_span, ErrorKind::Texture { path, message });
@@ -368,8 +386,8 @@ impl Lowerer<'_> {
                 }
             };
             let Some(unit) = unit else { return };
-            let rgba = Some(Arc::from(rgba));
-            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba, path: Some(path), line }
+            let (rgba, floats) = (Some(Arc::from(texels.rgba)), texels.floats.map(Arc::from));
+            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba, floats, path: Some(path), line }
         };
         self.bind_texture(texture);
     }

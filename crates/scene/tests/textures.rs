@@ -387,6 +387,16 @@ fn a_tex_file_is_glmans_raw_2d_texture() {
     // The images' convention: row 0 of `rgba` is the top, t = 1.
     assert_eq!((t.texel_at(0, 1, 0).unwrap() * 255.0).to_array().map(f32::round), [0.0, 17.0, 34.0, 51.0]);
     assert_eq!((t.texel_at(1, 0, 0).unwrap() * 255.0).to_array().map(f32::round), [204.0, 221.0, 238.0, 255.0]);
+    // The floats stay as the file has them (laid out as the bytes), beyond
+    // 0…1 too: course data sets hold temperatures and signed vectors.
+    let floats = t.floats.as_deref().unwrap();
+    assert_eq!(floats[..4], [8.0 / 15.0, 9.0 / 15.0, 10.0 / 15.0, 11.0 / 15.0]);
+    let mut hot: Vec<u8> = [1i32, 1].iter().flat_map(|s| s.to_le_bytes()).collect();
+    hot.extend([169.0f32, -0.5, 0.25, 1.0].iter().flat_map(|v| v.to_le_bytes()));
+    fs::write(dir.join("hot.tex"), hot).unwrap();
+    let t = ok(&dir, "Texture2D 5 hot.tex").texture(5).cloned().unwrap();
+    assert_eq!(t.floats.as_deref(), Some(&[169.0, -0.5, 0.25, 1.0][..]));
+    assert_eq!(t.rgba.as_deref(), Some(&[255, 0, 64, 255][..]));
     fs::write(dir.join("cut.tex"), [2, 0, 0, 0, 2, 0, 0, 0, 1]).unwrap();
     let e = fail(&dir, "Texture2D 5 cut.tex");
     assert!(e[0].contains("a 2×2 texture needs 16 bytes of texels"), "{e:?}");

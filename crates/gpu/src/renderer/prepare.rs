@@ -573,7 +573,7 @@ impl Renderer {
                 None => match object.texture {
                     Some(unit) => self
                         .textures
-                        .view_of_unit(&self.gpu, scene, object, unit, sampler, true)
+                        .view_of_unit(&self.gpu, scene, object, unit, sampler, true, false)
                         .map(|(view, _)| view) // lowering checks a built-in's unit has a texture
                         .map_err(|message| GpuError::Unsupported { program: name.to_string(), message })?,
                     None => self.textures.white(&self.gpu)?,
