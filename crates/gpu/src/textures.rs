@@ -118,7 +118,8 @@ pub const FLOAT_TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba1
 pub(crate) struct Textures {
     cache: HashMap<Key, Upload>,
     targets: HashMap<usize, RenderTexture>,
-    sampler: Option<wgpu::Sampler>,
+    /// glman's sampler, and the one clamped to the edge (after `Clamp`).
+    samplers: [Option<wgpu::Sampler>; 2],
     uploads: u64,
     /// Notes for the user since the last [`Textures::take_notes`]: samplers
     /// that read a unit with no texture.
@@ -296,14 +297,34 @@ impl Textures {
         self.cache.retain(|_, (held, _)| held.as_ref().is_none_or(Held::in_use));
     }
 
-    /// The shared sampler: glman's state ([`SamplerState::GLMAN`]), the one
-    /// the CPU renderer samples with.
-    pub fn sampler(&mut self, gpu: &Gpu) -> wgpu::Sampler {
-        self.sampler.get_or_insert_with(|| gpu.device.create_sampler(&descriptor(&SamplerState::GLMAN))).clone()
+    /// A shared sampler: glman's state ([`SamplerState::GLMAN`]), the one
+    /// the CPU renderer samples with, or with `clamp` (a texture loaded
+    /// after `Clamp`) the same clamped to the edge.
+    pub fn sampler(&mut self, gpu: &Gpu, clamp: bool) -> wgpu::Sampler {
+        let state = match clamp {
+            true => SamplerState { wrap: Wrap::ClampToEdge, ..SamplerState::GLMAN },
+            false => SamplerState::GLMAN,
+        };
+        let slot = &mut self.samplers[usize::from(clamp)];
+        slot.get_or_insert_with(|| gpu.device.create_sampler(&descriptor(&state))).clone()
+    }
+
+    /// The sampler for what `sampler` finds on `unit` when it draws `object`.
+    pub fn sampler_for(
+        &mut self,
+        gpu: &Gpu,
+        scene: &Scene,
+        object: &Object,
+        unit: u32,
+        sampler: &Sampler,
+    ) -> wgpu::Sampler {
+        let clamp = scene.bound(object, unit, texture_kind_of(sampler.kind)).is_some_and(|(_, t)| t.clamp);
+        self.sampler(gpu, clamp)
     }
 
     /// The view `sampler` of scene program `program` reads when it draws
-    /// `object` (a sampler may not read the texture its draw writes).
+    /// `object` (a sampler may not read the texture its draw writes), and
+    /// the sampler it reads it with.
     pub fn view_for(
         &mut self,
         gpu: &Gpu,
@@ -311,7 +332,7 @@ impl Textures {
         object: &Object,
         program: &Program,
         sampler: &Sampler,
-    ) -> Result<wgpu::TextureView, GpuError> {
+    ) -> Result<(wgpu::TextureView, wgpu::Sampler), GpuError> {
         let fail = |message: String| GpuError::at_uniform(scene, program, &sampler.name, message);
         let unit = unit_of(program, sampler).map_err(fail)?;
         let reads = scene.bound(object, unit, texture_kind_of(sampler.kind)).map(|(i, _)| i);
@@ -327,7 +348,7 @@ impl Textures {
         if let Some(note) = note {
             self.notes.push(crate::error::uniform_note(scene, program, &sampler.name, &note));
         }
-        Ok(view)
+        Ok((view, self.sampler_for(gpu, scene, object, unit, sampler)))
     }
 
     /// The view of a 1×1 white texture: what a built-in program's

@@ -149,6 +149,11 @@ fn corner_cases_agree_with_the_cpu_renderer() {
              Material diffuse {.9 .9 .9}  specular {.5 .5 .5}  shininess 60\nBuiltin phong  specular halfangle  ambient opengl\nQuadXY 0 4 8 8",
         ),
         (
+            // glman's `Flat`: glShadeModel(GL_FLAT) on the fixed function.
+            "flat-shade-model",
+            "Perspective 50\nLookAt 0 0 3  0 0 0  0 1 0\nFlat\nSphere 1 16 8\nSmooth\nTranslate .8 .8 1\nSphere .3 16 8",
+        ),
+        (
             // glman's blending: a translucent teapot over an opaque sphere,
             // and a translucent quad in front of both (drawn last).
             "translucent-over-opaque",

@@ -420,3 +420,24 @@ fn a_raw_float_texture_keeps_its_values_unclamped_for_the_users_glsl() {
     let [r, g, b, _] = image.pixel(4, 4);
     assert!(r.abs_diff(215) <= 1 && g == 255 && b.abs_diff(191) <= 1, "{:?}", image.pixel(4, 4));
 }
+
+#[test]
+fn clamp_makes_the_textures_after_it_clamp_to_their_edge() {
+    let Some(mut renderer) = common::renderer("clamp_makes_the_textures_after_it_clamp_to_their_edge") else {
+        return;
+    };
+    // A 2×1 image, red then blue, sampled at s = 1.25: repeating, that is
+    // s = .25, the red texel's centre; clamped, the blue edge texel.
+    let dir = shaders(
+        "clamp",
+        FTRANSFORM,
+        "#version 330 compatibility\nuniform sampler2D uT;\nvoid main() { gl_FragColor = texture(uT, vec2(1.25, .5)); }\n",
+    );
+    let tex: Vec<u8> = [2i32, 1].iter().flat_map(|n| n.to_le_bytes()).chain([255, 0, 0, 255, 0, 0, 255, 255]).collect();
+    std::fs::write(dir.join("rb.tex"), tex).unwrap();
+    let mut at = |body: &str| centre(&mut renderer, &scene(&dir, body, "Program C  uT 5", &[]));
+    assert_eq!(at("Texture2D 5 rb.tex"), [255, 0, 0, 255]);
+    assert_eq!(at("Clamp\nTexture2D 5 rb.tex"), [0, 0, 255, 255]);
+    // Clamp acts on the textures loaded after it only.
+    assert_eq!(at("Texture2D 5 rb.tex\nClamp"), [255, 0, 0, 255]);
+}

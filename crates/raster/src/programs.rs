@@ -402,7 +402,8 @@ impl Program for Wireframe<'_> {
 /// `GL_MODULATE` (OpenGL 2.1 §3.13, Table 3.22: C = C_f·C_t, A = A_f·A_t):
 /// the program's colour times the texel of a 2D texture at the mesh's
 /// texture coordinate (`gl_MultiTexCoord0`; (0, 0) on a mesh without
-/// them), sampled as glman samples ([`SamplerState::GLMAN`]) with the
+/// them), sampled as glman samples ([`SamplerState::GLMAN`], or clamped to
+/// the edge for a texture loaded after `Clamp`) with the
 /// level of detail from the coordinate's screen-space derivatives.
 #[derive(Debug, Clone, Copy)]
 pub struct Textured<'a, P> {
@@ -410,6 +411,8 @@ pub struct Textured<'a, P> {
     pub program: P,
     /// The texture.
     pub texture: &'a Sampled,
+    /// How it is sampled: glman's state, clamped to the edge after `Clamp`.
+    pub state: SamplerState,
     /// Its texture unit (for `explain`).
     pub unit: u32,
     /// The mesh's texture coordinates, by mesh vertex.
@@ -432,7 +435,7 @@ pub struct TextureLookup {
 impl<P: Explain> Textured<'_, P> {
     fn lookup(&self, st: &Derivatives<glam::Vec2>) -> TextureLookup {
         let lod = self.texture.lod(st.dx.extend(0.0), st.dy.extend(0.0));
-        let texel = self.texture.sample(&SamplerState::GLMAN, st.value.extend(0.0), lod);
+        let texel = self.texture.sample(&self.state, st.value.extend(0.0), lod);
         TextureLookup { unit: self.unit, st: st.value, lod, texel }
     }
 }

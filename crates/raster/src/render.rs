@@ -10,7 +10,7 @@ use crate::Target;
 use crate::explain::Explain;
 use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
 use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Textured, Uniforms, Wireframe};
-use crate::texture::Sampled;
+use crate::texture::{Sampled, SamplerState, Wrap};
 
 /// The largest image, per side, before supersampling.
 pub const MAX_SIZE: u32 = 8192;
@@ -267,8 +267,9 @@ fn draw_object(
         rules,
     );
     let mesh = &object.mesh;
-    let texture = object.texture.map(|unit| (unit, textures.get(scene, object, unit)));
-    let state = &DrawState { blend: may_be_translucent(object, texture.map(|(_, t)| t)), ..*state };
+    let texture =
+        object.texture.map(|unit| (unit, sampler_state(scene, object, unit), textures.get(scene, object, unit)));
+    let state = &DrawState { blend: may_be_translucent(object, texture.map(|(_, _, t)| t)), ..*state };
     let vertices = mesh.positions.len() as u32;
     let indices = &mesh.indices;
     if object.wireframe {
@@ -307,35 +308,47 @@ fn may_be_translucent(object: &Object, texture: Option<&Sampled>) -> bool {
         || texels.is_some_and(|mut t| t.any(|texel| texel[3] < 255))
 }
 
-/// Draws `program`, or `program` textured with `texture` (its unit and
-/// texels) at `tex_coords`.
+/// How a built-in program samples the 2D texture `object` finds on `unit`:
+/// glman's state, clamped to the edge for a texture loaded after `Clamp`.
+fn sampler_state(scene: &Scene, object: &Object, unit: u32) -> SamplerState {
+    match scene.bound(object, unit, TextureKind::D2) {
+        Some((_, t)) if t.clamp => SamplerState { wrap: Wrap::ClampToEdge, ..SamplerState::GLMAN },
+        _ => SamplerState::GLMAN,
+    }
+}
+
+/// Draws `program`, or `program` textured with `texture` (its unit,
+/// sampler state and texels) at `tex_coords`.
 #[allow(clippy::too_many_arguments)]
 fn draw_textured<P: Explain>(
     pass: &mut impl Pass,
     n: usize,
     state: &DrawState,
     program: P,
-    texture: Option<(u32, &Sampled)>,
+    texture: Option<(u32, SamplerState, &Sampled)>,
     tex_coords: &[glam::Vec2],
     vertices: u32,
     indices: &[u32],
 ) -> DrawStats {
     match texture {
         None => pass.draw(n, state, &program, vertices, indices),
-        Some((unit, texture)) => {
-            let textured = Textured { program, texture, unit, tex_coords };
+        Some((unit, sampling, texture)) => {
+            let textured = Textured { program, texture, state: sampling, unit, tex_coords };
             pass.draw(n, state, &textured, vertices, indices)
         }
     }
 }
 
 /// The shading and the rules object `n` is drawn with: its built-in program,
-/// or fixed-function OpenGL (per vertex, OpenGL's rules) when it names none.
+/// or fixed-function OpenGL (per vertex, OpenGL's rules; flat after `Flat`) when it names none.
 pub fn object_program(scene: &Scene, n: usize) -> (Shading, Rules) {
-    match scene.objects[n].program.map(|p| &scene.programs[p].source) {
+    let object = &scene.objects[n];
+    match object.program.map(|p| &scene.programs[p].source) {
         Some(ProgramSource::Builtin(builtin)) if builtin.shading != Shading::FixedFunction => {
             (builtin.shading, builtin.rules)
         }
+        // glShadeModel(GL_FLAT): the fixed function, flat.
+        None if object.shade_flat => (Shading::Flat, Rules::OPENGL),
         _ => (FIXED_FUNCTION, Rules::OPENGL),
     }
 }

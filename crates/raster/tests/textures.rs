@@ -153,3 +153,20 @@ fn each_shape_is_textured_with_what_its_unit_held_when_it_was_drawn() {
     let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
     assert_eq!(image.pixel(32, 32), [255, 255, 255, 255]);
 }
+
+#[test]
+fn a_texture_loaded_after_clamp_does_not_wrap_at_its_edges() {
+    let dir = data("clamp");
+    image::save_buffer(dir.join("rb.png"), &[255, 0, 0, 0, 0, 255], 2, 1, image::ColorType::Rgb8).unwrap();
+    // Magnified 32 times: at the left edge, repeat blends in the blue
+    // texel from the far side; clamp-to-edge keeps the red one.
+    let body = |clamp: &str| {
+        format!(
+            "WindowSize 64 64\n{clamp}Texture2D 6 rb.png\n{UNLIT_QUAD}Builtin phong\nProgram P  uTexUnit 6\nQuadXY 0 1"
+        )
+    };
+    let repeat = render(&scene(&dir, &body("")), &RenderOptions::default()).unwrap().pixel(0, 32);
+    let clamped = render(&scene(&dir, &body("Clamp\n")), &RenderOptions::default()).unwrap().pixel(0, 32);
+    assert!(repeat[2] > 100 && repeat[0] > 100, "repeat blends red and blue: {repeat:?}");
+    assert_eq!(clamped, [255, 0, 0, 255]);
+}

@@ -126,6 +126,10 @@ pub(crate) struct Lowerer<'a> {
     /// What the texture units hold now, for the next shape
     /// ([`Object::textures`]).
     pub(crate) bindings: Arc<[usize]>,
+    /// `Flat` (`glShadeModel(GL_FLAT)`) until `Smooth`.
+    pub(crate) shade_flat: bool,
+    /// Whether the textures loaded from here on clamp (after `Clamp`).
+    pub(crate) clamp_textures: bool,
     /// Texture units whose texture command failed (already reported).
     pub(crate) failed_textures: std::collections::HashSet<u32>,
 }
@@ -164,6 +168,8 @@ impl<'a> Lowerer<'a> {
             camera_lines: HashMap::new(),
             target: None,
             bindings: Arc::from([]),
+            clamp_textures: false,
+            shade_flat: false,
             failed_textures: Default::default(),
         }
     }
@@ -368,9 +374,19 @@ impl<'a> Lowerer<'a> {
             Op::Verbose => self.scene.verbose = true,
             Op::MessageBox => self.scene.messages.push(cmd.word(0).map_or(String::new(), |w| w.text.clone())),
             Op::Gstap => {} // the book's names are always available
-            Op::PointSize | Op::PointSizeMode | Op::Clamp | Op::ShadeModel | Op::GeometryPrimitive => {
-                self.state_only(cmd)
+            Op::Clamp => {
+                self.clamp_textures = true;
+                self.params.warn(
+                    cmd.name.span,
+                    "Clamp: the textures loaded after it clamp their coordinates to the edge texels \
+                     (GL_CLAMP_TO_EDGE) instead of repeating (inferred from glman's course files)",
+                );
             }
+            Op::ShadeModel => {
+                self.shade_flat = cmd.name.text.eq_ignore_ascii_case("flat");
+                self.state_only(cmd);
+            }
+            Op::PointSize | Op::PointSizeMode | Op::GeometryPrimitive => self.state_only(cmd),
             Op::LineWidth => {
                 let base = self.base(cmd.op);
                 self.num_arg(cmd, &base, 0);
@@ -485,11 +501,8 @@ impl<'a> Lowerer<'a> {
             Op::PointSize | Op::PointSizeMode => {
                 "sizes points; wgpu draws every point one pixel wide (WebGPU has no point size), so points stay 1 pixel"
             }
-            Op::Clamp => {
-                "clamps texture coordinates of the textures after it (inferred); not applied yet: textures repeat"
-            }
             Op::ShadeModel => {
-                "is glShadeModel; a program shades flat or smooth by its `flat` varyings (`Builtin flat` for the fixed-function look)"
+                "is glShadeModel: it shades the shapes drawn with no program (OpenGL's fixed function); a program shades flat or smooth by its own `flat` varyings"
             }
             _ => "names a geometry shader's primitive type; shadelab does not run geometry shaders yet",
         };
@@ -713,6 +726,7 @@ impl<'a> Lowerer<'a> {
             label: format!("{} (line {line})", spec_of(cmd.op).name),
             texture,
             textures: self.bindings.clone(),
+            shade_flat: self.shade_flat,
             target: self.target,
         });
         if let Mode::Builtin(_, reuse) = &mut self.mode

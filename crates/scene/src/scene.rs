@@ -266,6 +266,10 @@ pub struct Object {
     /// of its unit and kind (OpenGL's `glBindTexture`, one binding per unit
     /// and target). Shapes with the same bindings share the list.
     pub textures: Arc<[usize]>,
+    /// `glShadeModel(GL_FLAT)` (glman's `Flat`, until `Smooth`): drawn with
+    /// OpenGL's fixed function (no program), each triangle takes the colour
+    /// of its provoking vertex. A program shades by its own varyings.
+    pub shade_flat: bool,
     /// Where it is drawn: the window (`None`), or this texture of
     /// [`Scene::textures`] (after `RenderToTexture unit`, the unit's empty
     /// 2D texture then, until a `RenderToTexture` without one).
@@ -565,6 +569,10 @@ pub struct Texture {
     /// A raw `.tex` file's float texels as they are, unclamped, laid out as
     /// `rgba` (which holds them clamped to bytes); `None` for bytes.
     pub floats: Option<Arc<[f32]>>,
+    /// Whether texture coordinates clamp to its edge texels
+    /// (`GL_CLAMP_TO_EDGE`) instead of repeating: a `Clamp` line came before
+    /// its command (glman's `Clamp`, *inferred*).
+    pub clamp: bool,
     /// The file it was read from (`None` for an empty texture and for a cube
     /// map, which has six).
     pub path: Option<PathBuf>,

@@ -235,6 +235,7 @@ impl Lowerer<'_> {
     /// unit and target; the shapes before keep theirs), with a message when
     /// no shape used the one it replaces.
     fn bind_texture(&mut self, texture: Texture) {
+        let texture = Texture { clamp: self.clamp_textures, ..texture };
         let (line, unit, kind) = (texture.line, texture.unit, texture.kind);
         if let Some((old, replaced)) = self.bound_now(unit, kind)
             && !self.scene.objects.iter().any(|o| o.textures.contains(&old))
@@ -280,7 +281,18 @@ impl Lowerer<'_> {
         let Some(unit) = unit else { return };
         let line = self.line(cmd.span);
         let (rgba, floats) = (Some(Arc::from(texels.rgba)), texels.floats.map(Arc::from));
-        self.bind_texture(Texture { unit, kind, width, height, depth, rgba, floats, path: Some(path), line });
+        self.bind_texture(Texture {
+            unit,
+            kind,
+            width,
+            height,
+            depth,
+            rgba,
+            floats,
+            clamp: false,
+            path: Some(path),
+            line,
+        });
     }
 
     /// `CubeMap unit +x -x +y -y +z -z`: six square images of one size, the
@@ -341,6 +353,7 @@ impl Lowerer<'_> {
             depth: 6,
             rgba,
             floats: None,
+            clamp: false,
             path: None,
             line,
         });
@@ -369,7 +382,18 @@ impl Lowerer<'_> {
             let width = self.raw_count("texture width", &w, w_span, 1, MAX_TEXTURE_SIZE);
             let height = self.raw_count("texture height", &h, h_span, 1, MAX_TEXTURE_SIZE);
             let (Some(unit), Some(width), Some(height)) = (unit, width, height) else { return };
-            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba: None, floats: None, path: None, line }
+            Texture {
+                unit,
+                kind: TextureKind::D2,
+                width,
+                height,
+                depth: 1,
+                rgba: None,
+                floats: None,
+                clamp: false,
+                path: None,
+                line,
+            }
         } else {
             let (file, file_span) = raw_arg(cmd, 1).unwrap_or_default();
             let path = self.file_path(file_span, &file);
@@ -387,7 +411,18 @@ impl Lowerer<'_> {
             };
             let Some(unit) = unit else { return };
             let (rgba, floats) = (Some(Arc::from(texels.rgba)), texels.floats.map(Arc::from));
-            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba, floats, path: Some(path), line }
+            Texture {
+                unit,
+                kind: TextureKind::D2,
+                width,
+                height,
+                depth: 1,
+                rgba,
+                floats,
+                clamp: false,
+                path: Some(path),
+                line,
+            }
         };
         self.bind_texture(texture);
     }

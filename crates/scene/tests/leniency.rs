@@ -127,14 +127,19 @@ fn glmans_state_commands_are_accepted_with_a_note() {
     ));
     assert_eq!(s.objects.len(), 1);
     let notes = s.messages.join("\n");
-    for said in [
-        "line 2: Pointsize sizes points",
-        "line 4: Clamp clamps",
-        "line 5: Flat is glShadeModel",
-        "line 8: GeometryOutput names",
-    ] {
+    for said in ["line 2: Pointsize sizes points", "line 5: Flat is glShadeModel", "line 8: GeometryOutput names"] {
         assert!(notes.contains(said), "{said}:\n{notes}");
     }
+    // Clamp acts, on an inferred meaning: a warning says so.
+    assert_eq!(
+        warnings(&s),
+        ["4:1: Clamp: the textures loaded after it clamp their coordinates to the edge texels (GL_CLAMP_TO_EDGE) \
+          instead of repeating (inferred from glman's course files)"]
+    );
+    // Flat shades the fixed function until Smooth.
+    let flat = scene(&glib("Sphere\nFlat\nSphere\nSmooth\nSphere\n"));
+    let shades: Vec<bool> = flat.objects.iter().map(|o| o.shade_flat).collect();
+    assert_eq!(shades, [false, true, false]);
 }
 
 #[test]

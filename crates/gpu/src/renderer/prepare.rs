@@ -76,10 +76,9 @@ struct UserBlock {
 }
 
 /// The textures a draw's samplers read, as (texture binding, sampler
-/// binding, view), and the one sampler they share.
+/// binding, view, sampler).
 struct SamplerBindings {
-    views: Vec<(u32, u32, wgpu::TextureView)>,
-    sampler: Option<wgpu::Sampler>,
+    views: Vec<(u32, u32, wgpu::TextureView, wgpu::Sampler)>,
 }
 
 /// A scene uploaded for drawing: buffers, bind groups and pipelines.
@@ -151,6 +150,8 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
         return Ok((ProgramKey::Builtin("wireframe"), builtin_rules, "wireframe".to_string()));
     }
     match source {
+        // glShadeModel(GL_FLAT) (`Flat`): the fixed function, flat.
+        None if object.shade_flat => Ok((ProgramKey::Builtin("flat"), Rules::OPENGL, "flat".to_string())),
         None => Ok((ProgramKey::Builtin("fixedfunction"), Rules::OPENGL, "fixedfunction".to_string())),
         Some(program) => match &program.source {
             ProgramSource::Builtin(b) => {
@@ -253,11 +254,9 @@ fn bind_group_entries<'a>(
     if let Some(surface) = surface {
         entries.push(wgpu::BindGroupEntry { binding: 2, resource: surface.as_entire_binding() });
     }
-    for (texture, sampler, view) in &textures.views {
+    for (texture, sampler, view, s) in &textures.views {
         entries.push(wgpu::BindGroupEntry { binding: *texture, resource: wgpu::BindingResource::TextureView(view) });
-        if let Some(s) = &textures.sampler {
-            entries.push(wgpu::BindGroupEntry { binding: *sampler, resource: wgpu::BindingResource::Sampler(s) });
-        }
+        entries.push(wgpu::BindGroupEntry { binding: *sampler, resource: wgpu::BindingResource::Sampler(s) });
     }
     entries
 }
@@ -568,21 +567,23 @@ impl Renderer {
     ) -> Result<SamplerBindings, GpuError> {
         let mut views = Vec::new();
         for sampler in &self.programs[program].reflection.samplers {
-            let view = match user_program {
+            let (view, with) = match user_program {
                 Some(p) => self.textures.view_for(&self.gpu, scene, object, &scene.programs[p], sampler)?,
                 None => match object.texture {
-                    Some(unit) => self
-                        .textures
-                        .view_of_unit(&self.gpu, scene, object, unit, sampler, true, false)
-                        .map(|(view, _)| view) // lowering checks a built-in's unit has a texture
-                        .map_err(|message| GpuError::Unsupported { program: name.to_string(), message })?,
-                    None => self.textures.white(&self.gpu)?,
+                    Some(unit) => {
+                        let view = self
+                            .textures
+                            .view_of_unit(&self.gpu, scene, object, unit, sampler, true, false)
+                            .map(|(view, _)| view) // lowering checks a built-in's unit has a texture
+                            .map_err(|message| GpuError::Unsupported { program: name.to_string(), message })?;
+                        (view, self.textures.sampler_for(&self.gpu, scene, object, unit, sampler))
+                    }
+                    None => (self.textures.white(&self.gpu)?, self.textures.sampler(&self.gpu, false)),
                 },
             };
-            views.push((sampler.texture_binding, sampler.sampler_binding, view));
+            views.push((sampler.texture_binding, sampler.sampler_binding, view, with));
         }
-        let sampler = (!views.is_empty()).then(|| self.textures.sampler(&self.gpu));
-        Ok(SamplerBindings { views, sampler })
+        Ok(SamplerBindings { views })
     }
 
     /// `object`'s state block and constant attributes (written later by
