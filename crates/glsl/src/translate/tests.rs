@@ -396,3 +396,16 @@ fn what_the_drivers_accept_and_glsl_does_not_is_a_warning_at_its_place() {
             .is_empty()
     );
 }
+
+#[test]
+fn implicit_int_to_float_conversions_translate_as_the_drivers_take_them() {
+    // GLSL 1.20's implicit conversions, as NVIDIA's and AMD's drivers take
+    // them: an int initializer, int arguments to float built-ins, int times
+    // float, an int vector constructor scaled by an int.
+    let v = "#version 120\nvoid main() { gl_Position = ftransform(); }\n";
+    let f = "#version 120\nuniform int uN;\nvoid main() {\n  float x = 1;\n  float y = pow(2, 3);\n  \
+             float z = uN * 0.5;\n  vec3 c = vec3(1, 0, 0) * 2;\n  float m = max(x, 0);\n  \
+             gl_FragColor = vec4(x + y + z + m, c.r, 0, 1);\n}\n";
+    let p = pair(v, f).unwrap_or_else(|e| panic!("{e}"));
+    assert!(p.warnings.is_empty(), "{:?}", p.warnings);
+}
