@@ -138,22 +138,7 @@ impl MeshBuffers {
         let triangles = valid.len() as u32;
         match layout {
             Layout::Indexed { .. } | Layout::Edges { .. } => {
-                let (indices, primitive) = match layout {
-                    // A shape of lines (`Shp`) or points (`PointCloud`); a
-                    // shapefile with both draws its lines.
-                    Layout::Indexed { rotation } if !mesh.lines.is_empty() => {
-                        let swap = rotation != Rotation::None;
-                        let pairs =
-                            mesh.lines.chunks_exact(2).flat_map(|l| if swap { [l[1], l[0]] } else { [l[0], l[1]] });
-                        (pairs.collect(), Primitive::Lines)
-                    }
-                    _ if !mesh.points.is_empty() => (mesh.points.clone(), Primitive::Points),
-                    Layout::Edges { rotation } => (edges(&valid, rotation != Rotation::None), Primitive::Lines),
-                    Layout::Indexed { rotation } => {
-                        (valid.iter().flat_map(|&t| rotation.apply(t)).collect(), Primitive::Triangles)
-                    }
-                    Layout::Corners => unreachable!("matched above"),
-                };
+                let (indices, primitive) = indices(mesh, &valid, layout);
                 let count = indices.len() as u32;
                 MeshBuffers {
                     positions: up("aVertex", bytemuck::cast_slice(&mesh.positions), vertex),
@@ -265,6 +250,28 @@ fn pole_tangents(mesh: &Mesh) -> Vec<Vec3> {
 fn tex_stp(mesh: &Mesh) -> Vec<Vec3> {
     let p = |i: usize| mesh.tex_p.get(i).copied().unwrap_or(0.0);
     mesh.tex_coords.iter().enumerate().map(|(i, st)| st.extend(p(i))).collect()
+}
+
+/// The index buffer of an indexed `layout` of `mesh` (its `valid`
+/// triangles) and what the indices make: a shape of lines (`Shp`; a
+/// shapefile with points too draws its lines) or points (`PointCloud`),
+/// else the triangles' edges ([`Layout::Edges`]) or the triangles.
+fn indices(mesh: &Mesh, valid: &[[u32; 3]], layout: Layout) -> (Vec<u32>, Primitive) {
+    let rotation = match layout {
+        Layout::Indexed { rotation } | Layout::Edges { rotation } => rotation,
+        Layout::Corners => Rotation::None,
+    };
+    let swap = rotation != Rotation::None;
+    if !mesh.lines.is_empty() {
+        let pairs = mesh.lines.chunks_exact(2).flat_map(|l| if swap { [l[1], l[0]] } else { [l[0], l[1]] });
+        (pairs.collect(), Primitive::Lines)
+    } else if !mesh.points.is_empty() {
+        (mesh.points.clone(), Primitive::Points)
+    } else if let Layout::Edges { .. } = layout {
+        (edges(valid, swap), Primitive::Lines)
+    } else {
+        (valid.iter().flat_map(|&t| rotation.apply(t)).collect(), Primitive::Triangles)
+    }
 }
 
 /// Each edge of `triangles` once, as index pairs in the order first met,

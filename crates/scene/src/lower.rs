@@ -374,24 +374,8 @@ impl<'a> Lowerer<'a> {
             Op::Verbose => self.scene.verbose = true,
             Op::MessageBox => self.scene.messages.push(cmd.word(0).map_or(String::new(), |w| w.text.clone())),
             Op::Gstap => {} // the book's names are always available
-            Op::Clamp => {
-                self.clamp_textures = true;
-                self.params.warn(
-                    cmd.name.span,
-                    "Clamp: the textures loaded after it clamp their coordinates to the edge texels \
-                     (GL_CLAMP_TO_EDGE) instead of repeating (inferred from glman's course files)",
-                );
-            }
-            Op::ShadeModel => {
-                self.shade_flat = cmd.name.text.eq_ignore_ascii_case("flat");
-                self.state_only(cmd);
-            }
-            Op::PointSize | Op::PointSizeMode | Op::GeometryPrimitive => self.state_only(cmd),
-            Op::LineWidth => {
-                let base = self.base(cmd.op);
-                self.num_arg(cmd, &base, 0);
-                let line = self.line(cmd.span);
-                self.scene.messages.push(format!("line {line}: LineWidth is ignored: lines are drawn one pixel wide"));
+            Op::Clamp | Op::ShadeModel | Op::PointSize | Op::PointSizeMode | Op::GeometryPrimitive | Op::LineWidth => {
+                self.gl_state(cmd)
             }
             Op::Texture2D | Op::Texture3D | Op::CubeMap | Op::Texture1D | Op::RenderToTexture
                 if cmd.word_args().any(|w| w.text == "<") =>
@@ -490,14 +474,27 @@ impl<'a> Lowerer<'a> {
         }
     }
 
-    /// glman's commands that set OpenGL state shadelab has no use for yet:
-    /// read (their numbers may be sliders), and a note says what they do.
-    fn state_only(&mut self, cmd: &Command) {
-        if cmd.op == Op::PointSize || cmd.op == Op::PointSizeMode {
-            let base = self.base(cmd.op);
-            self.num_arg(cmd, &base, 0);
+    /// glman's commands that set OpenGL state: `Clamp` (textures after it
+    /// clamp, with a warning: inferred) and `Flat`/`Smooth` (the fixed
+    /// function's shade model) act; the others are read (their numbers may
+    /// be sliders), and a note says what they do.
+    fn gl_state(&mut self, cmd: &Command) {
+        match cmd.op {
+            Op::Clamp => {
+                self.clamp_textures = true;
+                let message = "Clamp: the textures loaded after it clamp their coordinates to the edge texels \
+                               (GL_CLAMP_TO_EDGE) instead of repeating (inferred from glman's course files)";
+                return self.params.warn(cmd.name.span, message);
+            }
+            Op::ShadeModel => self.shade_flat = cmd.name.text.eq_ignore_ascii_case("flat"),
+            Op::PointSize | Op::PointSizeMode | Op::LineWidth => {
+                let base = self.base(cmd.op);
+                self.num_arg(cmd, &base, 0);
+            }
+            _ => {}
         }
         let what = match cmd.op {
+            Op::LineWidth => "is ignored: lines are drawn one pixel wide",
             Op::PointSize | Op::PointSizeMode => {
                 "sizes points; wgpu draws every point one pixel wide (WebGPU has no point size), so points stay 1 pixel"
             }

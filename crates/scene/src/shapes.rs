@@ -170,6 +170,34 @@ impl Lowerer<'_> {
         })
     }
 
+    /// The shapes read from a file: `Obj file [crease degrees]` and `Shp file`.
+    fn file_shape_key(&mut self, cmd: &Command, base: &str) -> Option<ShapeKey> {
+        Some(match cmd.op {
+            Op::Obj => {
+                let file = cmd.word(0)?;
+                let crease = match cmd.prop("crease").map(|p| &p.value) {
+                    Some(Value::Scalar(s)) => Some(self.params.scalar(&format!("{base}.crease"), &[], s, false, false)),
+                    _ => None,
+                };
+                let path = self.file_path(file.span, &file.text);
+                if !path.is_file() {
+                    let message = format!("{}: no such file", path.display());
+                    self.params.fail(file.span, ErrorKind::Obj { path, message });
+                    return None;
+                }
+                ShapeKey::Obj { path, crease: crease.map(f32::to_bits) }
+            }
+            Op::Shp => {
+                let file = cmd.word(0)?;
+                let message = "Shp: the shapefile's outlines drawn as lines at its own coordinates, z = 0 (inferred \
+                               from glman's course files)";
+                self.params.warn(cmd.name.span, message);
+                ShapeKey::Shp { path: self.file_path(file.span, &file.text) }
+            }
+            _ => return None,
+        })
+    }
+
     /// `QuadXY`, `QuadXZ`, `QuadYZ`: every argument optional, as glman has
     /// them (a bare `QuadXY` fills `Ortho -1 1 -1 1`); with one count, the
     /// other is the same (glman's cube-map template writes `QuadYZ -5. 5. 10`).
@@ -283,27 +311,7 @@ impl Lowerer<'_> {
                 ShapeKey::Xarrow { slices: self.count_arg(cmd, base, 0, 100, segments)? }
             }
             Op::QuadXY | Op::QuadXZ | Op::QuadYZ => self.quad_key(cmd, base)?,
-            Op::Obj => {
-                let file = cmd.word(0)?;
-                let crease = match cmd.prop("crease").map(|p| &p.value) {
-                    Some(Value::Scalar(s)) => Some(self.params.scalar(&format!("{base}.crease"), &[], s, false, false)),
-                    _ => None,
-                };
-                let path = self.file_path(file.span, &file.text);
-                if !path.is_file() {
-                    let message = format!("{}: no such file", path.display());
-                    self.params.fail(file.span, ErrorKind::Obj { path, message });
-                    return None;
-                }
-                ShapeKey::Obj { path, crease: crease.map(f32::to_bits) }
-            }
-            Op::Shp => {
-                let file = cmd.word(0)?;
-                let message = "Shp: the shapefile's outlines drawn as lines at its own coordinates, z = 0 (inferred \
-                               from glman's course files)";
-                self.params.warn(cmd.name.span, message);
-                ShapeKey::Shp { path: self.file_path(file.span, &file.text) }
-            }
+            Op::Obj | Op::Shp => self.file_shape_key(cmd, base)?,
             Op::Hair => {
                 let d = HairParams::default();
                 let seed = self.count_arg(cmd, base, 3, 1, (0, u32::MAX))?;

@@ -374,56 +374,33 @@ impl Lowerer<'_> {
             return self.params.fail(span, kind);
         }
         let Some(unit) = self.texture_unit(&unit_text, unit_span) else { return };
-        let unit = Some(unit);
         let line = self.line(cmd.span);
-        let texture = if cmd.args.len() == 3 {
+        // The size, and the texels and their file (none: an empty texture).
+        let (width, height, file) = if cmd.args.len() == 3 {
             let (w, w_span) = raw_arg(cmd, 1).unwrap_or_default();
             let (h, h_span) = raw_arg(cmd, 2).unwrap_or_default();
             let width = self.raw_count("texture width", &w, w_span, 1, MAX_TEXTURE_SIZE);
             let height = self.raw_count("texture height", &h, h_span, 1, MAX_TEXTURE_SIZE);
-            let (Some(unit), Some(width), Some(height)) = (unit, width, height) else { return };
-            Texture {
-                unit,
-                kind: TextureKind::D2,
-                width,
-                height,
-                depth: 1,
-                rgba: None,
-                floats: None,
-                clamp: false,
-                path: None,
-                line,
-            }
+            let (Some(width), Some(height)) = (width, height) else { return };
+            (width, height, None)
         } else {
             let (file, file_span) = raw_arg(cmd, 1).unwrap_or_default();
             let path = self.file_path(file_span, &file);
-            let raw = file.to_ascii_lowercase().ends_with(".tex");
-            let read = match raw {
+            let read = match file.to_ascii_lowercase().ends_with(".tex") {
                 true => read_tex(&path),
                 false => read_image(&path).map(|(w, h, rgba)| (w, h, RawTexels { rgba, floats: None })),
             };
-            let (width, height, texels) = match read {
-                Ok(image) => image,
-                Err(message) => {
-                    self.params.fail(file_span, ErrorKind::Texture { path, message });
-                    return;
-                }
-            };
-            let Some(unit) = unit else { return };
-            let (rgba, floats) = (Some(Arc::from(texels.rgba)), texels.floats.map(Arc::from));
-            Texture {
-                unit,
-                kind: TextureKind::D2,
-                width,
-                height,
-                depth: 1,
-                rgba,
-                floats,
-                clamp: false,
-                path: Some(path),
-                line,
+            match read {
+                Ok((width, height, texels)) => (width, height, Some((texels, path))),
+                Err(message) => return self.params.fail(file_span, ErrorKind::Texture { path, message }),
             }
         };
+        let (rgba, floats, path) = match file {
+            Some((texels, path)) => (Some(Arc::from(texels.rgba)), texels.floats.map(Arc::from), Some(path)),
+            None => (None, None, None),
+        };
+        let texture =
+            Texture { unit, kind: TextureKind::D2, width, height, depth: 1, rgba, floats, clamp: false, path, line };
         self.bind_texture(texture);
     }
 
