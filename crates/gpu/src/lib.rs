@@ -20,10 +20,10 @@
 //! | module | owns |
 //! | --- | --- |
 //! | [`device`] | adapters, the device, and turning wgpu's asynchronous failures into errors |
-//! | `mesh` (private) | meshes in vertex and index buffers, OpenGL's provoking vertex, wireframe corners |
+//! | `mesh` (private) | meshes in vertex and index buffers, OpenGL's provoking vertex, wireframe corners, line and point primitives |
 //! | [`program`] | shader modules, bind group layouts, the pipeline cache |
 //! | [`uniforms`] | the user block: GLIB values converted by the declared GLSL type, glman's `Timer` |
-//! | [`textures`] | `Texture2D` images and glman's `Noise2`/`Noise3` with mipmaps; which unit a sampler reads |
+//! | [`textures`] | every texture a GLIB file loads (`Texture1D`/`2D`/`3D`, `CubeMap`, raw floats, render targets) and glman's `Noise2`/`Noise3`, with mipmaps; which texture a sampler finds on its unit |
 //! | [`renderer`] | preparing a scene (programs, buffers, bind groups), encoding frames and timing them, reading the image back and resolving supersampling |
 //! | [`testing`] | how tests find an adapter or loudly skip |
 //!
@@ -32,7 +32,7 @@
 //! index triple where the backend's convention differs (`mesh`,
 //! [`Gpu::provoking_vertex`]); clip depth mapped from [-1, 1] to [0, 1] in the
 //! translated vertex shader (`shadelab_glsl`); no sRGB anywhere
-//! ([`program::COLOR_FORMAT`]).
+//! ([`program::COLOR_FORMAT`]); glman's blending ([`program::BLEND`]).
 //!
 //! Not yet: more than [`MAX_LIGHTS`](shadelab_glsl::state::MAX_LIGHTS)
 //! lights on one object is an error (the CPU renderer draws them all).
