@@ -118,8 +118,8 @@ pub const FLOAT_TEXTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba1
 pub(crate) struct Textures {
     cache: HashMap<Key, Upload>,
     targets: HashMap<usize, RenderTexture>,
-    /// glman's sampler, and the one clamped to the edge (after `Clamp`).
-    samplers: [Option<wgpu::Sampler>; 2],
+    /// The samplers made so far, one per state.
+    samplers: Vec<(SamplerState, wgpu::Sampler)>,
     uploads: u64,
     /// Notes for the user since the last [`Textures::take_notes`]: samplers
     /// that read a unit with no texture.
@@ -297,29 +297,16 @@ impl Textures {
         self.cache.retain(|_, (held, _)| held.as_ref().is_none_or(Held::in_use));
     }
 
-    /// A shared sampler: glman's state ([`SamplerState::GLMAN`]), the one
-    /// the CPU renderer samples with, or with `clamp` (a texture loaded
-    /// after `Clamp`) the same clamped to the edge.
-    pub fn sampler(&mut self, gpu: &Gpu, clamp: bool) -> wgpu::Sampler {
-        let state = match clamp {
-            true => SamplerState { wrap: Wrap::ClampToEdge, ..SamplerState::GLMAN },
-            false => SamplerState::GLMAN,
-        };
-        let slot = &mut self.samplers[usize::from(clamp)];
-        slot.get_or_insert_with(|| gpu.device.create_sampler(&descriptor(&state))).clone()
-    }
-
-    /// The sampler for what `sampler` finds on `unit` when it draws `object`.
-    pub fn sampler_for(
-        &mut self,
-        gpu: &Gpu,
-        scene: &Scene,
-        object: &Object,
-        unit: u32,
-        sampler: &Sampler,
-    ) -> wgpu::Sampler {
-        let clamp = scene.bound(object, unit, texture_kind_of(sampler.kind)).is_some_and(|(_, t)| t.clamp);
-        self.sampler(gpu, clamp)
+    /// The shared sampler of `state` (glman's, [`SamplerState::GLMAN`], or
+    /// clamped for a texture loaded after `Clamp`), the state the CPU
+    /// renderer samples with.
+    pub fn sampler(&mut self, gpu: &Gpu, state: SamplerState) -> wgpu::Sampler {
+        if let Some((_, sampler)) = self.samplers.iter().find(|(s, _)| *s == state) {
+            return sampler.clone();
+        }
+        let sampler = gpu.device.create_sampler(&descriptor(&state));
+        self.samplers.push((state, sampler.clone()));
+        sampler
     }
 
     /// The view `sampler` of scene program `program` reads when it draws
@@ -344,11 +331,11 @@ impl Textures {
             )));
         }
         let set = program.uniform(&sampler.name).is_some();
-        let (view, note) = self.view_of_unit(gpu, scene, object, unit, sampler, set, true).map_err(fail)?;
+        let (view, with, note) = self.view_of_unit(gpu, scene, object, unit, sampler, set, true).map_err(fail)?;
         if let Some(note) = note {
             self.notes.push(crate::error::uniform_note(scene, program, &sampler.name, &note));
         }
-        Ok((view, self.sampler_for(gpu, scene, object, unit, sampler)))
+        Ok((view, with))
     }
 
     /// The view of a 1×1 white texture: what a built-in program's
@@ -392,7 +379,8 @@ impl Textures {
     }
 
     /// The view of the texture `sampler` finds on `unit` when it draws
-    /// `object`, and a note when the unit holds no texture of the
+    /// `object`, the sampler that reads it ([`SamplerState::of`] the
+    /// texture), and a note when the unit holds no texture of the
     /// sampler's kind (the view is then black, as OpenGL samples a target
     /// with no texture); `set` says whether the `Program` line names the
     /// unit. With `floats` (the user's GLSL) a raw texture of floats is
@@ -408,11 +396,12 @@ impl Textures {
         sampler: &Sampler,
         set: bool,
         floats: bool,
-    ) -> Result<(wgpu::TextureView, Option<String>), String> {
+    ) -> Result<(wgpu::TextureView, wgpu::Sampler, Option<String>), String> {
         let kind = sampler.kind;
         let bound = scene.bound(object, unit, texture_kind_of(kind));
+        let with = self.sampler(gpu, bound.map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t)));
         if let Some(target) = bound.and_then(|(i, _)| self.targets.get(&i)) {
-            return Ok((target.sampled_view.clone(), None));
+            return Ok((target.sampled_view.clone(), with, None));
         }
         let mut note = None;
         let key = match bound {
@@ -450,7 +439,7 @@ impl Textures {
             }
         };
         let view = self.upload(gpu, key, kind, format!("texture unit {unit}"), make).map_err(|e| e.to_string())?;
-        Ok((view, note))
+        Ok((view, with, note))
     }
 
     /// The view cached under `key`, or the texels `make` lays out (and the

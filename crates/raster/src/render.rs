@@ -10,7 +10,7 @@ use crate::Target;
 use crate::explain::Explain;
 use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
 use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Textured, Uniforms, Wireframe};
-use crate::texture::{Sampled, SamplerState, Wrap};
+use crate::texture::{Sampled, SamplerState};
 
 /// The largest image, per side, before supersampling.
 pub const MAX_SIZE: u32 = 8192;
@@ -308,13 +308,10 @@ fn may_be_translucent(object: &Object, texture: Option<&Sampled>) -> bool {
         || texels.is_some_and(|mut t| t.any(|texel| texel[3] < 255))
 }
 
-/// How a built-in program samples the 2D texture `object` finds on `unit`:
-/// glman's state, clamped to the edge for a texture loaded after `Clamp`.
+/// How a built-in program samples the 2D texture `object` finds on `unit`
+/// ([`SamplerState::of`]; glman's `Noise2` repeats).
 fn sampler_state(scene: &Scene, object: &Object, unit: u32) -> SamplerState {
-    match scene.bound(object, unit, TextureKind::D2) {
-        Some((_, t)) if t.clamp => SamplerState { wrap: Wrap::ClampToEdge, ..SamplerState::GLMAN },
-        _ => SamplerState::GLMAN,
-    }
+    scene.bound(object, unit, TextureKind::D2).map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t))
 }
 
 /// Draws `program`, or `program` textured with `texture` (its unit,

@@ -68,6 +68,13 @@ impl SamplerState {
     /// glman's: `GL_LINEAR_MIPMAP_LINEAR`, `GL_LINEAR`, `GL_REPEAT`.
     pub const GLMAN: SamplerState =
         SamplerState { mag: Filter::Linear, min: Filter::Linear, mipmap: Some(Filter::Linear), wrap: Wrap::Repeat };
+
+    /// glman's state for `texture`: [`SamplerState::GLMAN`], clamped to the
+    /// edge (`GL_CLAMP_TO_EDGE`) for a texture loaded after `Clamp`.
+    pub fn of(texture: &Texture) -> SamplerState {
+        let wrap = if texture.clamp { Wrap::ClampToEdge } else { Wrap::Repeat };
+        SamplerState { wrap, ..SamplerState::GLMAN }
+    }
 }
 
 /// One mip level: width, height, depth and its RGBA texels (x fastest),

@@ -102,12 +102,26 @@ impl Scene {
     /// its index in [`Scene::textures`]: OpenGL binds one texture per unit
     /// and target, and a texture command binds it for the shapes after it.
     pub fn bound(&self, object: &Object, unit: u32, kind: TextureKind) -> Option<(usize, &Texture)> {
-        object.textures.iter().map(|&i| (i, &self.textures[i])).find(|(_, t)| t.unit == unit && t.kind == kind)
+        self.bound_in(&object.textures, unit, kind)
     }
 
     /// Every texture `object` finds on `unit`, one per kind.
     pub fn bound_on_unit<'s>(&'s self, object: &'s Object, unit: u32) -> impl Iterator<Item = &'s Texture> {
-        object.textures.iter().map(|&i| &self.textures[i]).filter(move |t| t.unit == unit)
+        self.bound_on_unit_in(&object.textures, unit)
+    }
+
+    /// [`Scene::bound`] for a list of bindings (indices into `textures`).
+    pub(crate) fn bound_in(&self, bindings: &[usize], unit: u32, kind: TextureKind) -> Option<(usize, &Texture)> {
+        bindings.iter().map(|&i| (i, &self.textures[i])).find(|(_, t)| t.unit == unit && t.kind == kind)
+    }
+
+    /// [`Scene::bound_on_unit`] for a list of bindings.
+    pub(crate) fn bound_on_unit_in<'s>(
+        &'s self,
+        bindings: &'s [usize],
+        unit: u32,
+    ) -> impl Iterator<Item = &'s Texture> {
+        bindings.iter().map(|&i| &self.textures[i]).filter(move |t| t.unit == unit)
     }
 
     /// The passes a frame draws, in order: runs of objects with one target

@@ -226,8 +226,7 @@ impl Lowerer<'_> {
     /// The texture of `kind` the next shape finds on `unit`, and its index
     /// in `scene.textures`.
     pub(crate) fn bound_now(&self, unit: u32, kind: TextureKind) -> Option<(usize, &Texture)> {
-        let textures = &self.scene.textures;
-        self.bindings.iter().map(|&i| (i, &textures[i])).find(|(_, t)| t.unit == unit && t.kind == kind)
+        self.scene.bound_in(&self.bindings, unit, kind)
     }
 
     /// Binds `texture` to its unit for the shapes after it, in place of the
@@ -497,8 +496,7 @@ impl Lowerer<'_> {
     /// Why a built-in program cannot texture the next shape from `unit`
     /// (`has_2d`: whether a 2D texture is bound there), or `None`.
     fn builtin_texture_problem(&self, unit: u32, has_2d: bool) -> Option<String> {
-        let other = self.bindings.iter().map(|&i| &self.scene.textures[i]).find(|t| t.unit == unit);
-        match other {
+        match self.scene.bound_on_unit_in(&self.bindings, unit).next() {
             _ if has_2d || self.failed_textures.contains(&unit) => None,
             None if unit == NOISE2_UNIT => None,
             None if unit == NOISE3_UNIT => Some("glman's 3D noise texture".to_string()),

@@ -25,6 +25,7 @@ use shadelab_geometry::{Mesh, Surface};
 use shadelab_glsl::state::{GpuState, GpuSurface, MAX_LIGHTS, surface_kind};
 use shadelab_glsl::{AttributeKind, Source};
 use shadelab_light::Rules;
+use shadelab_raster::texture::SamplerState;
 use shadelab_raster::{RenderError, RenderOptions};
 use shadelab_scene::{Object, ProgramSource, Scene, Shading, TIMER_UNIFORM, UniformValue};
 use wgpu::util::DeviceExt;
@@ -570,15 +571,12 @@ impl Renderer {
             let (view, with) = match user_program {
                 Some(p) => self.textures.view_for(&self.gpu, scene, object, &scene.programs[p], sampler)?,
                 None => match object.texture {
-                    Some(unit) => {
-                        let view = self
-                            .textures
-                            .view_of_unit(&self.gpu, scene, object, unit, sampler, true, false)
-                            .map(|(view, _)| view) // lowering checks a built-in's unit has a texture
-                            .map_err(|message| GpuError::Unsupported { program: name.to_string(), message })?;
-                        (view, self.textures.sampler_for(&self.gpu, scene, object, unit, sampler))
-                    }
-                    None => (self.textures.white(&self.gpu)?, self.textures.sampler(&self.gpu, false)),
+                    Some(unit) => self
+                        .textures
+                        .view_of_unit(&self.gpu, scene, object, unit, sampler, true, false)
+                        .map(|(view, with, _)| (view, with)) // lowering checks a built-in's unit has a texture
+                        .map_err(|message| GpuError::Unsupported { program: name.to_string(), message })?,
+                    None => (self.textures.white(&self.gpu)?, self.textures.sampler(&self.gpu, SamplerState::GLMAN)),
                 },
             };
             views.push((sampler.texture_binding, sampler.sampler_binding, view, with));
