@@ -31,6 +31,11 @@ fn scene(dir: &Path, body: &str, program: &str, set: &[&str]) -> Scene {
         "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n{body}\n\
          Vertex s.vert\nFragment s.frag\n{program}\nQuadXY 0 1\n"
     );
+    load_glib(dir, &glib, set)
+}
+
+/// `glib` written as `s.glib` in `dir` and loaded, with `set`.
+fn load_glib(dir: &Path, glib: &str, set: &[&str]) -> Scene {
     std::fs::write(dir.join("s.glib"), glib).unwrap();
     Scene::load(dir.join("s.glib"), &Overrides::parse(set).unwrap()).unwrap_or_else(|e| panic!("{}", e.render()))
 }
@@ -229,8 +234,7 @@ fn a_wire_shape_is_drawn_as_lines_through_the_users_program() {
     );
     let glib = "##OpenGL GLIB\nBackground 0 0 0\nLookAt 0 0 3  0 0 0  0 1 0\nVertex s.vert\nFragment s.frag\n\
                 Program Wire\nWireSphere 1 16 8\n";
-    std::fs::write(dir.join("s.glib"), glib).unwrap();
-    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let scene = load_glib(&dir, glib, &[]);
     const N: u32 = 160;
     let image = renderer.render(&scene, &options(N)).unwrap();
     let pixels: Vec<(u32, [u8; 4])> =
@@ -266,8 +270,7 @@ fn a_point_cloud_draws_one_point_per_lattice_vertex_with_3d_texture_coordinates(
     );
     let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1.53 1.47 -1.53 1.47\nLookAt 0 0 3  0 0 0  0 1 0\n\
                 Vertex s.vert\nFragment s.frag\nProgram Points\nPointCloud 4 4 1\n";
-    std::fs::write(dir.join("s.glib"), glib).unwrap();
-    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let scene = load_glib(&dir, glib, &[]);
     let mut points = lit(&renderer.render(&scene, &options(60)).unwrap());
     points.sort_unstable();
     // Sixteen one-pixel points, s and t from 0 to 1 in thirds, p = ½.
@@ -293,8 +296,7 @@ fn a_quad_box_slices_a_3d_texture_back_to_front() {
     );
     let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n\
                 Vertex s.vert\nFragment s.frag\nProgram Slices\nQuadBox 3\n";
-    std::fs::write(dir.join("s.glib"), glib).unwrap();
-    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let scene = load_glib(&dir, glib, &[]);
     let centre = renderer.render(&scene, &options(8)).unwrap().pixel(4, 4);
     // p = 0, .5, 1 over black: ((0·.5)·.5 + .5·.5)·.5 + 1·.5 = .625.
     assert!(centre[2].abs_diff(159) <= 1 && centre[..2] == [0, 0], "{centre:?}");
@@ -315,8 +317,7 @@ fn glmans_tangent_attribute_points_toward_the_spheres_north_pole() {
     );
     let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n\
                 Vertex s.vert\nFragment s.frag\nProgram T\nSphere 1 64 64\n";
-    std::fs::write(dir.join("s.glib"), glib).unwrap();
-    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let scene = load_glib(&dir, glib, &[]);
     let image = renderer.render(&scene, &options(33)).unwrap();
     let front = image.pixel(16, 16);
     assert!(front[0] < 8 && front[1] > 250 && front[2] < 8, "{front:?}");
@@ -353,8 +354,7 @@ fn a_shapefile_draws_its_outlines_as_lines_at_its_own_coordinates() {
     std::fs::write(dir.join("Roads.shp"), shp).unwrap();
     let glib = "##OpenGL GLIB\nBackground 0 0 0\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n\
                 Vertex s.vert\nFragment s.frag\nProgram Map  uX0 1270005.  uY0 250005.  uScale .1\nShp roads.shp\n";
-    std::fs::write(dir.join("s.glib"), glib).unwrap();
-    let scene = Scene::load(dir.join("s.glib"), &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let scene = load_glib(&dir, glib, &[]);
     assert!(
         scene.warnings.iter().any(|w| w.contains("roads.shp")),
         "the file found in another case: {:?}",
