@@ -14,5 +14,5 @@ out vec4 fFragColor;
 
 void main( )
 {
-    fFragColor = ( ADSLightModel( vECpos, vNormal, vTangent, gl_FrontFacing ) ) * texture( uTexUnit, vTexCoord );
+    fFragColor = ( ADSLightModel( vECpos, vNormal, vTangent, gl_FrontFacing, -1. ) ) * texture( uTexUnit, vTexCoord );
 }

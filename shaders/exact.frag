@@ -187,5 +187,5 @@ vec3 surfaceNormal( vec3 p, vec2 uv, int patchIndex )
 void main( )
 {
     vec3 normal = uSurfaceKind.x == 0 ? vNormal : uNormalMatrix * surfaceNormal( vMCposition, vST, int( vPatch ) );
-    fFragColor = ( ADSLightModel( vECpos, normal, vec3( 0. ), gl_FrontFacing ) ) * texture( uTexUnit, vTexCoord );
+    fFragColor = ( ADSLightModel( vECpos, normal, vec3( 0. ), gl_FrontFacing, -1. ) ) * texture( uTexUnit, vTexCoord );
 }

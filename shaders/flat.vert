@@ -15,8 +15,8 @@ void main( )
 {
     vec3 ECpos = ( uModelViewMatrix * aVertex ).xyz;
     vec3 transNorm = normalizeOrZero( uNormalMatrix * aNormal );
-    vColor = ADSLightModel( ECpos, transNorm, vec3( 0. ), true );
-    vBackColor = uTwoSided != 0 ? ADSLightModel( ECpos, transNorm, vec3( 0. ), false ) : vColor;
+    vColor = ADSLightModel( ECpos, transNorm, vec3( 0. ), true, -1. );
+    vBackColor = uTwoSided != 0 ? ADSLightModel( ECpos, transNorm, vec3( 0. ), false, -1. ) : vColor;
     vTexCoord = aTexCoord0.st;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

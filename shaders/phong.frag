@@ -13,5 +13,5 @@ out vec4 fFragColor;
 
 void main( )
 {
-    fFragColor = ( ADSLightModel( vECpos, vNormal, vec3( 0. ), gl_FrontFacing ) ) * texture( uTexUnit, vTexCoord );
+    fFragColor = ( ADSLightModel( vECpos, vNormal, vec3( 0. ), gl_FrontFacing, -1. ) ) * texture( uTexUnit, vTexCoord );
 }

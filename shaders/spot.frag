@@ -1,6 +1,10 @@
 #version 330 compatibility
-// Spot and fuzzy spot lights: the ADS lighting model at each fragment.
+// The chapter's spot light (Figure 6.2): ambient always, diffuse from the interpolated
+// vLightIntensity times the spot factor at this fragment; no specular unless the Program line
+// sets uKs ("we omit the specular contribution in this case").
 
+in float vLightIntensity;
+in float vBackLightIntensity;
 in vec3 vNormal;
 in vec3 vECpos;
 in vec2 vTexCoord;
@@ -13,5 +17,6 @@ out vec4 fFragColor;
 
 void main( )
 {
-    fFragColor = ( ADSLightModel( vECpos, vNormal, vec3( 0. ), gl_FrontFacing ) ) * texture( uTexUnit, vTexCoord );
+    float intensity = gl_FrontFacing ? vLightIntensity : vBackLightIntensity;
+    fFragColor = ( ADSLightModel( vECpos, vNormal, vec3( 0. ), gl_FrontFacing, intensity ) ) * texture( uTexUnit, vTexCoord );
 }

@@ -1,20 +1,27 @@
 #version 330 compatibility
-// Spot and fuzzy spot lights
-// The chapter's Figure 6.2 and exercise 4: Phong shading whose lights may be spots, hard or fuzzy
-// (uLightSource[i].spotEdgeWidth > 0: the smoothstep edge).
-// The vertex shader sets up the normal and the eye-coordinate position; the fragment
-// shader lights each fragment.
+// The chapter's spot light (Figure 6.2)
+// The vertex shader does the three things the chapter lists: it passes the colour (here the
+// material's, which the Program line's uKa/uKd scale), sets vLightIntensity with the diffuse
+// intensity max(N.L, 0) toward the spot light at this vertex (and vBackLightIntensity, the back
+// side's, for two-sided lighting), and passes the eye-coordinate position vECpos. The fragment
+// shader computes the spot factor (hard, or the fuzzy smoothstep edge) at each fragment.
+// crates/raster: programs::Spot.
 
+out float vLightIntensity;
+out float vBackLightIntensity;
 out vec3 vNormal;
 out vec3 vECpos;
 out vec2 vTexCoord;
 
-#include "lib/normalize.glsl"
+#include "lib/ads.glsl"
 
 void main( )
 {
-    vNormal = normalizeOrZero( uNormalMatrix * aNormal );
     vECpos = ( uModelViewMatrix * aVertex ).xyz;
+    vNormal = normalizeOrZero( uNormalMatrix * aNormal );
+    vec3 L = lightVector( 0, vECpos ).xyz;
+    vLightIntensity = uLightCount > 0 ? lambert( vNormal, L ) : 0.;
+    vBackLightIntensity = uLightCount > 0 ? lambert( uTwoSided != 0 ? -vNormal : vNormal, L ) : 0.;
     vTexCoord = aTexCoord0.st;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

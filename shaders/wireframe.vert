@@ -13,7 +13,7 @@ void main( )
 {
     vec3 ECpos = ( uModelViewMatrix * aVertex ).xyz;
     vec3 transNorm = normalizeOrZero( uNormalMatrix * aNormal );
-    vColor = ADSLightModel( ECpos, transNorm, vec3( 0. ), true );
+    vColor = ADSLightModel( ECpos, transNorm, vec3( 0. ), true, -1. );
     vBarycentric = aBarycentric;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

@@ -88,23 +88,27 @@ float spotFactor( int i, float cosine )
     return cosine >= uLightSource[i].spotCosCutoff ? falloff : 0.;
 }
 
-// One light's ambient + diffuse + specular at eye-space point V (shadelab_light::light_terms).
-vec3 lightTerms( vec3 V, vec3 N, vec3 E, vec3 T, int i, vec3 Ma, vec3 Md, vec3 Ms, float SH )
+// L, the unit vector from eye-space point V to light i, and in w the distance to a positional
+// light (0 for a directional one, w = 0: it shines from xyz) (shadelab_light::light_vector).
+vec4 lightVector( int i, vec3 V )
 {
     vec4 P = uLightSource[i].position;
-    vec3 L;
-    bool positional = P.w != 0.;
-    float d = 0.;
-    if( !positional )
-    {
-        L = normalizeOrZero( P.xyz );
-    }
-    else
-    {
-        vec3 toLight = P.xyz / P.w - V;
-        d = length( toLight );
-        L = ( d > 0. && d < 3.402823e38 ) ? toLight / d : vec3( 0. );
-    }
+    if( P.w == 0. )
+        return vec4( normalizeOrZero( P.xyz ), 0. );
+    vec3 toLight = P.xyz / P.w - V;
+    float d = length( toLight );
+    return vec4( ( d > 0. && d < 3.402823e38 ) ? toLight / d : vec3( 0. ), d );
+}
+
+// One light's ambient + diffuse + specular at eye-space point V (shadelab_light::light_terms).
+// diffuseCosine >= 0: the diffuse cosine the program computed elsewhere (the chapter's spot
+// shader interpolates its vertices' vLightIntensity); negative: max(N.L, 0) here.
+vec3 lightTerms( vec3 V, vec3 N, vec3 E, vec3 T, float diffuseCosine, int i, vec3 Ma, vec3 Md, vec3 Ms, float SH )
+{
+    bool positional = uLightSource[i].position.w != 0.;
+    vec4 toLight = lightVector( i, V );
+    vec3 L = toLight.xyz;
+    float d = toLight.w;
     bool noAttenuation = uLightSource[i].constantAttenuation == 1. && uLightSource[i].linearAttenuation == 0.
                       && uLightSource[i].quadraticAttenuation == 0.;
     float att = ( positional && !noAttenuation ) ? attenuation( i, d ) : 1.;
@@ -135,15 +139,16 @@ vec3 lightTerms( vec3 V, vec3 N, vec3 E, vec3 T, int i, vec3 Ma, vec3 Md, vec3 M
     vec3 ambient = ambientTerm( uLightSource[i].ambient.xyz, Ma );
     if( uAmbientRule == 0 )
         ambient = ambient * scale;
-    vec3 diffuse = diffuseTerm( uLightSource[i].diffuse.xyz, Md, lambert( N, L ) ) * scale;
+    float lambertCosine = diffuseCosine >= 0. ? diffuseCosine : lambert( N, L );
+    vec3 diffuse = diffuseTerm( uLightSource[i].diffuse.xyz, Md, lambertCosine ) * scale;
     vec3 specular = specularTerm( uLightSource[i].specular.xyz, Ms, NdotL, power ) * scale;
     return ambient + diffuse + specular;
 }
 
 // The lit colour at eye-space point V with normal N and tangent T (shadelab_light::shade),
 // on the front or the back: two-sided lighting lights back faces with -N and the back
-// material (OpenGL 2.1 section 2.14.1).
-vec4 ADSLightModel( vec3 V, vec3 N, vec3 T, bool front )
+// material (OpenGL 2.1 section 2.14.1). diffuseCosine: see lightTerms (-1.: computed here).
+vec4 ADSLightModel( vec3 V, vec3 N, vec3 T, bool front, float diffuseCosine )
 {
     bool back = uTwoSided != 0 && !front;
     if( back )
@@ -160,7 +165,7 @@ vec4 ADSLightModel( vec3 V, vec3 N, vec3 T, bool front )
 
     vec3 sum = Me.xyz + ambientTerm( uLightModelAmbient.xyz, Ma.xyz );
     for( int i = 0; i < uLightCount; i++ )
-        sum += lightTerms( V, N, E, T, i, Ma.xyz, Md.xyz, Ms.xyz, SH );
+        sum += lightTerms( V, N, E, T, diffuseCosine, i, Ma.xyz, Md.xyz, Ms.xyz, SH );
     // clamp to [0, 1] as OpenGL does (a NaN channel becomes 0 under min/max clamping)
     return clamp( vec4( sum, Md.w ), 0., 1. );
 }

@@ -161,6 +161,9 @@ fn evaluation_text(w: &mut String, e: &Evaluation) {
 fn light_text(w: &mut String, i: usize, t: &LightTerms) {
     let distance = t.distance.map_or("directional".to_string(), |d| format!("distance {d:.4}"));
     let _ = writeln!(w, "  light {i}: L = {} ({distance}), N·L = {:.4}", v3(t.l), t.n_dot_l);
+    if t.lambert != t.n_dot_l.max(0.0) {
+        let _ = writeln!(w, "    diffuse cosine {:.4}, interpolated from the vertices (vLightIntensity)", t.lambert);
+    }
     let (name, vector, cosine) = match t.specular_vector {
         SpecularVector::Reflection(r) => ("R", r, "R·E"),
         SpecularVector::HalfAngle(h) => ("H", h, "N·H"),
@@ -256,6 +259,7 @@ fn evaluation_json(e: &Evaluation) -> Value {
                 "L": j3(t.l),
                 "distance": t.distance,
                 "n_dot_l": t.n_dot_l,
+                "lambert": t.lambert,
                 "specular_vector": { "kind": kind, "value": j3(vector) },
                 "specular_cosine": t.specular_cosine,
                 "specular_power": t.specular_power,

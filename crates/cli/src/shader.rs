@@ -43,8 +43,8 @@ enum Command {
         /// The same as `--format wgsl`.
         #[arg(long, conflicts_with = "format")]
         wgsl: bool,
-        /// A built-in program (flat, smooth, phong, anisotropic, spot, exact, fixedfunction,
-        /// wireframe), or a vertex shader (.vert) and a fragment shader (.frag).
+        /// A built-in program (flat, smooth, phong, anisotropic, spot, spotads, exact,
+        /// fixedfunction, wireframe), or a vertex shader (.vert) and a fragment shader (.frag).
         #[arg(required = true, num_args = 1..=2, value_name = "NAME | VERT FRAG")]
         shaders: Vec<PathBuf>,
         /// The folder to write into (default: the current one).

@@ -574,8 +574,8 @@ pub fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
 }
 
 /// The names of the built-in programs, each `shaders/NAME.vert` + `.frag`.
-pub const BUILTINS: [&str; 8] =
-    ["flat", "smooth", "phong", "anisotropic", "spot", "exact", "fixedfunction", "wireframe"];
+pub const BUILTINS: [&str; 9] =
+    ["flat", "smooth", "phong", "anisotropic", "spot", "spotads", "exact", "fixedfunction", "wireframe"];
 
 /// A built-in program (one of [`BUILTINS`]), from the repository's `shaders/`
 /// folder (embedded at build time), translated like any user program.
@@ -610,6 +610,7 @@ pub fn builtin_source(name: &str) -> Result<(Source, Source), Error> {
         "phong" => pair!("phong"),
         "anisotropic" => pair!("anisotropic"),
         "spot" => pair!("spot"),
+        "spotads" => pair!("spotads"),
         "exact" => pair!("exact"),
         "fixedfunction" => pair!("fixedfunction"),
         "wireframe" => pair!("wireframe"),

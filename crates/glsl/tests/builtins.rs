@@ -40,14 +40,14 @@ fn per_vertex_programs_pass_front_and_back_colours() {
     assert_eq!(varyings("flat"), flat(true));
     assert_eq!(varyings("smooth"), flat(false));
     assert_eq!(varyings("fixedfunction"), flat(false));
-    for name in ["flat", "smooth", "fixedfunction", "phong", "spot"] {
+    for name in ["flat", "smooth", "fixedfunction", "phong", "spot", "spotads"] {
         assert_eq!(attributes(name), [A::Vertex, A::Normal, A::TexCoord0], "{name}");
     }
 }
 
 #[test]
 fn per_fragment_programs_pass_the_normal_and_eye_position() {
-    for name in ["phong", "spot", "anisotropic", "exact"] {
+    for name in ["phong", "spotads", "anisotropic", "exact"] {
         let v = varyings(name);
         assert_eq!(v[0].0, "vNormal", "{name}");
         assert_eq!(v[1].0, "vECpos", "{name}");
@@ -104,7 +104,9 @@ fn the_lighting_code_stands_once_and_every_lit_program_includes_it() {
         "shaders/smooth.vert",
         "shaders/phong.frag",
         "shaders/anisotropic.frag",
+        "shaders/spot.vert",
         "shaders/spot.frag",
+        "shaders/spotads.frag",
         "shaders/exact.frag",
         "shaders/fixedfunction.vert",
         "shaders/wireframe.vert",
@@ -129,6 +131,7 @@ fn the_lighting_library_mirrors_shadelab_light_function_by_function() {
         ("specular", "vec3 specularTerm("),
         ("attenuation", "float attenuation("),
         ("spot_factor", "float spotFactor("),
+        ("light_vector", "vec4 lightVector("),
         ("light_terms", "vec3 lightTerms("),
         ("shade", "vec4 ADSLightModel("),
     ];

@@ -85,8 +85,9 @@ fn builtin_scene(builtin: &str) -> String {
         "wireframe" => "Builtin smooth\nWireTeapot 6".to_string(),
         "exact" => "Builtin exact\nPushMatrix\nTranslate -1.3 .5 0\nTorus .45 .2 12 16\nPopMatrix\nPushMatrix\nTranslate 1.3 .5 0\nSphere .6 12 8\nPopMatrix\nTranslate 0 -.7 0\nTeapot 4".to_string(),
         "anisotropic" => "Builtin anisotropic\nSphere 1.2 64 32  tangent around".to_string(),
-        "spot" => "Builtin spot\nProgram Spot  uKa .1  uKd .6  uKs .5  uAngle 6  uLeftRight -.5  uWidth 1.5\nTeapot 8"
-            .to_string(),
+        "spot" | "spotads" => {
+            format!("Builtin {builtin}\nProgram Spot  uKa .1  uKd .6  uKs .5  uAngle 6  uLeftRight -.5  uWidth 1.5\nTeapot 8")
+        }
         name => format!("Builtin {name}\nTeapot 8"),
     };
     format!(

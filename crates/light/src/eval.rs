@@ -21,6 +21,18 @@ pub struct SurfacePoint {
     /// Tangent T for anisotropic specular (normalized here; zero when the
     /// surface has none).
     pub tangent: Vec3,
+    /// The diffuse cosine `max(N·L, 0)` when the program computed it
+    /// elsewhere, for every light: the chapter's spot shader (Figure 6.2)
+    /// lights diffusely at the vertices and interpolates that intensity
+    /// (`vLightIntensity`) to the fragment. `None`: computed here from N and L.
+    pub diffuse_cosine: Option<f32>,
+}
+
+impl SurfacePoint {
+    /// A point whose diffuse cosine is computed from its own N and L.
+    pub fn new(position: Vec3, normal: Vec3, tangent: Vec3) -> SurfacePoint {
+        SurfacePoint { position, normal, tangent, diffuse_cosine: None }
+    }
 }
 
 /// The vector the specular term was measured against.
@@ -46,6 +58,9 @@ pub struct LightTerms {
     pub distance: Option<f32>,
     /// N·L (not clamped).
     pub n_dot_l: f32,
+    /// The diffuse cosine the diffuse term used: `max(N·L, 0)`, or the one the
+    /// point was given ([`SurfacePoint::diffuse_cosine`]).
+    pub lambert: f32,
     /// The specular vector R, H or T.
     pub specular_vector: SpecularVector,
     /// R·E, N·H or the anisotropic cosine (not clamped).
@@ -104,28 +119,37 @@ pub fn eye_vector(viewer: Viewer, position: Vec3) -> Vec3 {
     }
 }
 
-/// One light's terms at eye-space `position` with unit normal `n`, unit eye
-/// vector `e` and unit (or zero) tangent `t`.
+/// L, the unit vector from eye-space `position` to the light, and the
+/// distance to a positional light: a directional light (w = 0) shines from
+/// xyz, a positional one sits at xyz / w (OpenGL 2.1 §2.14.1). L is zero at
+/// the light.
 #[inline]
+pub fn light_vector(light: &Light, position: Vec3) -> (Vec3, Option<f32>) {
+    if light.position.w == 0.0 {
+        return (light.position.xyz().normalize_or_zero(), None);
+    }
+    let to_light = light.position.xyz() / light.position.w - position;
+    let distance = to_light.length();
+    let l = if distance > 0.0 && distance.is_finite() { to_light / distance } else { Vec3::ZERO };
+    (l, Some(distance))
+}
+
+/// One light's terms at eye-space `position` with unit normal `n`, unit eye
+/// vector `e`, unit (or zero) tangent `t` and, when the program computed it
+/// elsewhere, the diffuse cosine (see [`SurfacePoint::diffuse_cosine`]).
+#[inline]
+#[allow(clippy::too_many_arguments)]
 pub fn light_terms(
     position: Vec3,
     n: Vec3,
     e: Vec3,
     t: Vec3,
+    diffuse_cosine: Option<f32>,
     material: &Material,
     light: &Light,
     rules: Rules,
 ) -> LightTerms {
-    // L and the distance: a directional light (w = 0) shines from xyz; a
-    // positional one sits at xyz / w (OpenGL 2.1 §2.14.1).
-    let (l, distance) = if light.position.w == 0.0 {
-        (light.position.xyz().normalize_or_zero(), None)
-    } else {
-        let to_light = light.position.xyz() / light.position.w - position;
-        let distance = to_light.length();
-        let l = if distance > 0.0 && distance.is_finite() { to_light / distance } else { Vec3::ZERO };
-        (l, Some(distance))
-    };
+    let (l, distance) = light_vector(light, position);
     // OpenGL's default attenuation (1, 0, 0) is exactly 1: skip the division.
     let attenuation = match distance {
         Some(d) if light.attenuation != crate::Attenuation::NONE => terms::attenuation(&light.attenuation, d),
@@ -163,13 +187,15 @@ pub fn light_terms(
         AmbientRule::OpenGl => ambient * scale,
         AmbientRule::Book => ambient,
     };
-    let diffuse = terms::diffuse(light.diffuse.xyz(), material.diffuse.xyz(), terms::lambert(n, l)) * scale;
+    let lambert = diffuse_cosine.unwrap_or_else(|| terms::lambert(n, l));
+    let diffuse = terms::diffuse(light.diffuse.xyz(), material.diffuse.xyz(), lambert) * scale;
     let specular = terms::specular(light.specular.xyz(), material.specular.xyz(), n_dot_l, specular_power) * scale;
 
     LightTerms {
         l,
         distance,
         n_dot_l,
+        lambert,
         specular_vector,
         specular_cosine,
         specular_power,
@@ -188,7 +214,7 @@ pub fn shade(point: &SurfacePoint, material: &Material, lights: &[Light], model:
     let (n, e, t) = unit_vectors(point, model, rules);
     let mut sum = unlit(material, model);
     for light in lights {
-        sum += light_terms(point.position, n, e, t, material, light, rules).sum();
+        sum += light_terms(point.position, n, e, t, point.diffuse_cosine, material, light, rules).sum();
     }
     finish(sum, material.diffuse.w)
 }
@@ -203,8 +229,10 @@ pub fn breakdown(
     rules: Rules,
 ) -> Breakdown {
     let (n, e, t) = unit_vectors(point, model, rules);
-    let lights: Vec<LightTerms> =
-        lights.iter().map(|light| light_terms(point.position, n, e, t, material, light, rules)).collect();
+    let lights: Vec<LightTerms> = lights
+        .iter()
+        .map(|light| light_terms(point.position, n, e, t, point.diffuse_cosine, material, light, rules))
+        .collect();
     // Summed in the same order as `shade`, so the colours agree to the bit.
     let sum = lights.iter().fold(unlit(material, model), |sum, terms| sum + terms.sum());
     Breakdown {

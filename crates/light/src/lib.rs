@@ -70,7 +70,9 @@ mod model;
 mod rules;
 pub mod terms;
 
-pub use eval::{Breakdown, LightTerms, SpecularVector, SurfacePoint, breakdown, eye_vector, light_terms, shade};
+pub use eval::{
+    Breakdown, LightTerms, SpecularVector, SurfacePoint, breakdown, eye_vector, light_terms, light_vector, shade,
+};
 pub use light::{Attenuation, Light, Spot, SpotEdge};
 pub use material::{Material, Materials};
 pub use model::{LightModel, Viewer};

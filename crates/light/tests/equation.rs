@@ -39,7 +39,7 @@ fn chapter_stub_at_the_mirror_point() {
     // At V = (.5, .25, −.5) with N = +z, the light (1, .5, 0) and the eye are
     // mirror images about N: L = (.5, .25, .5)/.75, E = (−.5, −.25, .5)/.75,
     // so R = E, R·E = 1 and N·L = .5/.75 = 2/3.
-    let point = SurfacePoint { position: Vec3::new(0.5, 0.25, -0.5), normal: Vec3::Z, tangent: Vec3::ZERO };
+    let point = SurfacePoint::new(Vec3::new(0.5, 0.25, -0.5), Vec3::Z, Vec3::ZERO);
     let b = breakdown(&point, &chapter_material(), &[chapter_light()], &LightModel::BOOK, Rules::BOOK);
     let t = &b.lights[0];
     assert_close(t.l, Vec3::new(0.5, 0.25, 0.5) / 0.75);
@@ -57,9 +57,28 @@ fn chapter_stub_at_the_mirror_point() {
 fn chapter_stub_off_the_highlight() {
     // V = (0, .5, 0), N = +x: L = +x, E = −y, R = +x, R·E = 0: no highlight;
     // ambient .2·(1,.5,0) plus diffuse 1·(1,.5,0) = (1.2, .6, 0) → (1, .6, 0).
-    let point = SurfacePoint { position: Vec3::new(0.0, 0.5, 0.0), normal: Vec3::X, tangent: Vec3::ZERO };
+    let point = SurfacePoint::new(Vec3::new(0.0, 0.5, 0.0), Vec3::X, Vec3::ZERO);
     let c = shade(&point, &chapter_material(), &[chapter_light()], &LightModel::BOOK, Rules::BOOK);
     assert!((c - Vec4::new(1.0, 0.6, 0.0, 1.0)).abs().max_element() < EPS, "{c:?}");
+}
+
+#[test]
+fn a_given_diffuse_cosine_replaces_n_dot_l_in_the_diffuse_term_only() {
+    // The chapter's spot shader interpolates the vertices' diffuse intensity:
+    // at the mirror point (N·L = 2/3, R·E = 1) a given cosine of 1/4 makes
+    // the diffuse (1, .5, 0)/4; the specular test still reads N·L.
+    let point = SurfacePoint {
+        diffuse_cosine: Some(0.25),
+        ..SurfacePoint::new(Vec3::new(0.5, 0.25, -0.5), Vec3::Z, Vec3::ZERO)
+    };
+    let b = breakdown(&point, &chapter_material(), &[chapter_light()], &LightModel::BOOK, Rules::BOOK);
+    let t = &b.lights[0];
+    assert!((t.n_dot_l - 2.0 / 3.0).abs() < EPS);
+    assert_eq!(t.lambert, 0.25);
+    assert_close(t.diffuse, Vec3::new(0.25, 0.125, 0.0));
+    assert_close(t.specular, Vec3::splat(0.6));
+    let c = shade(&point, &chapter_material(), &[chapter_light()], &LightModel::BOOK, Rules::BOOK);
+    assert_eq!(c, b.color);
 }
 
 #[test]
@@ -69,7 +88,7 @@ fn half_angle_and_reflection_differ_off_the_mirror() {
     // about x: N·L = cos 30°, R = 2cos30°·N − L is 60° from E: R·E = .5;
     // H = +z is 30° from N: N·H = cos 30°.
     let n = Vec3::new(0.0, 30f32.to_radians().sin(), 30f32.to_radians().cos());
-    let point = SurfacePoint { position: Vec3::new(0.0, 0.0, -3.0), normal: n, tangent: Vec3::ZERO };
+    let point = SurfacePoint::new(Vec3::new(0.0, 0.0, -3.0), n, Vec3::ZERO);
     let light = Light::gl_default(0);
     let material = Material { specular: Vec4::ONE, shininess: 2.0, ..Material::default() };
     let model = LightModel { ambient: Vec4::ZERO, ..LightModel::default() };
@@ -88,7 +107,7 @@ fn opengl_default_state() {
     // glEnable(GL_LIGHTING) with every default: light 0 directional from +z,
     // light-model ambient .2, material ambient .2 / diffuse .8 / specular 0.
     // Facing the light: .2·.2 + .8·1 = .84.
-    let point = SurfacePoint { position: Vec3::new(0.3, -0.2, -5.0), normal: Vec3::Z, tangent: Vec3::ZERO };
+    let point = SurfacePoint::new(Vec3::new(0.3, -0.2, -5.0), Vec3::Z, Vec3::ZERO);
     let lights = [Light::gl_default(0), Light::gl_default(1)];
     let c = shade(&point, &Material::default(), &lights, &LightModel::default(), Rules::OPENGL);
     assert!((c - Vec4::new(0.84, 0.84, 0.84, 1.0)).abs().max_element() < EPS, "{c:?}");
@@ -105,7 +124,7 @@ fn attenuation_and_the_two_ambient_rules() {
     };
     let material = Material { ambient: Vec4::ONE, diffuse: Vec4::ONE, ..Material::default() };
     let model = LightModel { ambient: Vec4::ZERO, ..LightModel::default() };
-    let point = SurfacePoint { position: Vec3::ZERO, normal: Vec3::Z, tangent: Vec3::ZERO };
+    let point = SurfacePoint::new(Vec3::ZERO, Vec3::Z, Vec3::ZERO);
     let gl = breakdown(&point, &material, &[light], &model, Rules::OPENGL);
     let book = breakdown(&point, &material, &[light], &model, Rules::BOOK);
     for b in [&gl, &book] {
@@ -121,7 +140,7 @@ fn attenuation_and_the_two_ambient_rules() {
 fn homogeneous_positions_divide_by_w() {
     // (6, 6, 8, 2) is the point (3, 3, 4): from the origin, L = (3,3,4)/√34.
     let light = Light { position: Vec4::new(6.0, 6.0, 8.0, 2.0), ..Light::gl_default(0) };
-    let point = SurfacePoint { position: Vec3::ZERO, normal: Vec3::Z, tangent: Vec3::ZERO };
+    let point = SurfacePoint::new(Vec3::ZERO, Vec3::Z, Vec3::ZERO);
     let b = breakdown(&point, &Material::default(), &[light], &LightModel::default(), Rules::OPENGL);
     assert_close(b.lights[0].l, Vec3::new(3.0, 3.0, 4.0) / 34f32.sqrt());
     assert!((b.lights[0].distance.unwrap() - 34f32.sqrt()).abs() < EPS);
@@ -131,7 +150,7 @@ fn homogeneous_positions_divide_by_w() {
 fn directional_light_uses_its_direction_everywhere() {
     let light = Light { position: Vec4::new(0.0, 3.0, 4.0, 0.0), ..Light::gl_default(0) };
     let b = breakdown(
-        &SurfacePoint { position: Vec3::new(100.0, -7.0, 2.0), normal: Vec3::Y, tangent: Vec3::ZERO },
+        &SurfacePoint::new(Vec3::new(100.0, -7.0, 2.0), Vec3::Y, Vec3::ZERO),
         &Material::default(),
         &[light],
         &LightModel::default(),
@@ -154,7 +173,7 @@ fn spot_light(cutoff: f32, exponent: f32, edge: SpotEdge) -> Light {
 
 /// The point on the plane z = 0 seen from the light at angle `degrees` off the axis.
 fn point_at_angle(degrees: f32) -> SurfacePoint {
-    SurfacePoint { position: Vec3::new(degrees.to_radians().tan(), 0.0, 0.0), normal: Vec3::Z, tangent: Vec3::ZERO }
+    SurfacePoint::new(Vec3::new(degrees.to_radians().tan(), 0.0, 0.0), Vec3::Z, Vec3::ZERO)
 }
 
 #[test]
@@ -202,7 +221,7 @@ fn anisotropic_term_and_its_bitangent_variant() {
     // L along T: dl = 1, de = 0: the term is 0.
     assert!(terms::anisotropic_cosine(Vec3::X, Vec3::X, Vec3::Z).abs() < EPS);
     // With N = +z and T = +x the bitangent is N × T = +y.
-    let point = SurfacePoint { position: Vec3::new(0.0, 0.0, -1.0), normal: Vec3::Z, tangent: Vec3::X };
+    let point = SurfacePoint::new(Vec3::new(0.0, 0.0, -1.0), Vec3::Z, Vec3::X);
     let light = Light { position: Vec4::new(0.0, 1.0, 1.0, 0.0), ..Light::gl_default(0) };
     let material = Material { specular: Vec4::ONE, shininess: 1.0, ..Material::default() };
     let along = Rules { specular: Specular::Anisotropic(Brush::Tangent), ambient: AmbientRule::OpenGl };
@@ -223,7 +242,7 @@ fn no_specular_where_the_face_turns_from_the_light() {
     // for R, but OpenGL's f_i = 0 when N·L ≤ 0.
     let light = Light { position: Vec4::new(0.0, 0.0, -1.0, 0.0), ..Light::gl_default(0) };
     let material = Material { specular: Vec4::ONE, shininess: 0.0, ..Material::default() };
-    let point = SurfacePoint { position: Vec3::ZERO, normal: Vec3::Z, tangent: Vec3::ZERO };
+    let point = SurfacePoint::new(Vec3::ZERO, Vec3::Z, Vec3::ZERO);
     for rules in [Rules::OPENGL, Rules::BOOK] {
         let b = breakdown(&point, &material, &[light], &LightModel::default(), rules);
         assert_eq!(b.lights[0].specular, Vec3::ZERO);
@@ -271,9 +290,9 @@ fn degenerate_input_is_finite() {
         Material { diffuse: Vec4::splat(inf), shininess: inf, ..Material::default() },
     ];
     let points = [
-        SurfacePoint { position: Vec3::ZERO, normal: Vec3::ZERO, tangent: Vec3::ZERO },
-        SurfacePoint { position: Vec3::new(nan, 0.0, 0.0), normal: Vec3::Z, tangent: Vec3::X },
-        SurfacePoint { position: Vec3::new(0.0, 0.0, -1.0), normal: Vec3::splat(inf), tangent: Vec3::ZERO },
+        SurfacePoint::new(Vec3::ZERO, Vec3::ZERO, Vec3::ZERO),
+        SurfacePoint::new(Vec3::new(nan, 0.0, 0.0), Vec3::Z, Vec3::X),
+        SurfacePoint::new(Vec3::new(0.0, 0.0, -1.0), Vec3::splat(inf), Vec3::ZERO),
     ];
     let anisotropic = Rules { specular: Specular::Anisotropic(Brush::Bitangent), ambient: AmbientRule::Book };
     for point in &points {

@@ -41,10 +41,8 @@ fn rules() -> impl Strategy<Value = Rules> {
 }
 
 fn surface() -> impl Strategy<Value = SurfacePoint> {
-    (point(), unit(), unit()).prop_map(|(position, normal, t)| SurfacePoint {
-        position,
-        normal,
-        tangent: (t - normal * normal.dot(t)).normalize_or_zero(),
+    (point(), unit(), unit()).prop_map(|(position, normal, t)| {
+        SurfacePoint::new(position, normal, (t - normal * normal.dot(t)).normalize_or_zero())
     })
 }
 

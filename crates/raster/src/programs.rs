@@ -9,7 +9,8 @@
 //! | [`PerVertex`] flat (Figure 6.3) | lighting | colour, `flat` (provoking vertex) | applies colour |
 //! | [`PerVertex`] smooth (Figure 6.4) | lighting | colour, `smooth` | applies colour |
 //! | [`PerVertex`] fixed-function | OpenGL's lighting | colour, `smooth` | applies colour |
-//! | [`Phong`] (Figures 6.5, 6.6, 6.2) | setup | normal and eye position | lighting |
+//! | [`Phong`] (Figures 6.5, 6.6; exercise 4's `spotads`) | setup | normal and eye position | lighting |
+//! | [`Spot`] (Figure 6.2) | diffuse intensity | intensity, normal and eye position | spot factor, lighting |
 //! | [`Anisotropic`] (Figure 6.7) | setup | normal, tangent, eye position | lighting |
 //! | [`Exact`] | setup | object position and patch parameters | exact normal, lighting |
 //! | [`Textured`] around any of them | theirs, and `gl_MultiTexCoord0` | theirs, and the texture coordinate with its derivatives | theirs, times the texel |
@@ -22,7 +23,7 @@
 
 use glam::{Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 use shadelab_geometry::Mesh;
-use shadelab_light::{Light, LightModel, Materials, Rules, SurfacePoint, breakdown, shade};
+use shadelab_light::{Light, LightModel, Materials, Rules, SurfacePoint, breakdown, light_vector, shade};
 
 use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
 use crate::pipeline::{Derivatives, Flat, Fragment, Program, Smooth};
@@ -99,24 +100,15 @@ impl<'a> Uniforms<'a> {
 
     /// Lights a point on the given side.
     #[inline]
-    fn light(&self, position: Vec3, normal: Vec3, tangent: Vec3, front_facing: bool) -> Vec4 {
-        let (normal, material) = self.light_model.orient(normal, front_facing, self.materials);
-        shade(&SurfacePoint { position, normal, tangent }, material, self.lights, self.light_model, self.rules)
+    fn light(&self, point: SurfacePoint, front_facing: bool) -> Vec4 {
+        let (normal, material) = self.light_model.orient(point.normal, front_facing, self.materials);
+        shade(&SurfacePoint { normal, ..point }, material, self.lights, self.light_model, self.rules)
     }
 
     /// [`light`](Self::light) with every term kept, for `explain`: the same
     /// orientation and the same evaluation, so the colours agree to the bit.
-    fn evaluate(
-        &self,
-        stage: Stage,
-        weight: f32,
-        position: Vec3,
-        normal: Vec3,
-        tangent: Vec3,
-        front: bool,
-    ) -> Evaluation {
-        let point = SurfacePoint { position, normal, tangent };
-        let (oriented, material) = self.light_model.orient(normal, front, self.materials);
+    fn evaluate(&self, stage: Stage, weight: f32, point: SurfacePoint, front: bool) -> Evaluation {
+        let (oriented, material) = self.light_model.orient(point.normal, front, self.materials);
         let lit = SurfacePoint { normal: oriented, ..point };
         let breakdown = breakdown(&lit, material, self.lights, self.light_model, self.rules);
         Evaluation { stage, weight, point, front: !self.light_model.lights_back(front), breakdown }
@@ -129,14 +121,8 @@ impl<'a> Uniforms<'a> {
             .map(|k| {
                 let weight = if flat { f32::from(u8::from(k == site.provoking)) } else { site.weights.perspective[k] };
                 let i = corners[k] as usize;
-                self.evaluate(
-                    Stage::Vertex(corners[k]),
-                    weight,
-                    self.eye_position(i),
-                    self.eye_normal(i),
-                    Vec3::ZERO,
-                    front,
-                )
+                let point = SurfacePoint::new(self.eye_position(i), self.eye_normal(i), Vec3::ZERO);
+                self.evaluate(Stage::Vertex(corners[k]), weight, point, front)
             })
             .collect()
     }
@@ -223,8 +209,9 @@ impl<C: ColourVarying> Program for PerVertex<'_, C> {
         let u = &self.uniforms;
         let position = u.eye_position(i);
         let normal = u.eye_normal(i);
-        let front = u.light(position, normal, Vec3::ZERO, true);
-        let back = if u.light_model.two_sided { u.light(position, normal, Vec3::ZERO, false) } else { front };
+        let point = SurfacePoint::new(position, normal, Vec3::ZERO);
+        let front = u.light(point, true);
+        let back = if u.light_model.two_sided { u.light(point, false) } else { front };
         (u.clip_position(i), (C::wrap(front), C::wrap(back)))
     }
 
@@ -236,8 +223,8 @@ impl<C: ColourVarying> Program for PerVertex<'_, C> {
 /// Phong shading (Figure 6.5): the vertex stage passes the eye-space normal
 /// and position (`vNormal`, `vECpos`), the fragment stage renormalizes the
 /// normal and evaluates the lighting. With a spot light in the state this is
-/// also the chapter's spot-light program (Figure 6.2, exercise 4): the spot
-/// factor, hard or fuzzy, is evaluated per fragment.
+/// also exercise 4's spot-light program (`spotads`): the whole ADS function
+/// and the spot factor, hard or fuzzy, evaluated per fragment.
 #[derive(Debug, Clone, Copy)]
 pub struct Phong<'a> {
     /// The uniforms.
@@ -256,7 +243,55 @@ impl Program for Phong<'_> {
     }
 
     fn fragment(&self, fragment: &Fragment, (normal, position): &Self::Varyings) -> Option<Vec4> {
-        Some(self.uniforms.light(position.0, normal.0, Vec3::ZERO, fragment.front_facing))
+        Some(self.uniforms.light(SurfacePoint::new(position.0, normal.0, Vec3::ZERO), fragment.front_facing))
+    }
+}
+
+/// The chapter's spot-light program (Figure 6.2): the vertex stage lights
+/// diffusely (`vLightIntensity = max(N·L, 0)` toward the spot light, front
+/// and back) and passes the eye-space position and normal; the fragment stage
+/// computes the spot factor, hard or the fuzzy smoothstep edge, at each
+/// fragment and sums the ADS terms with the interpolated diffuse intensity.
+/// The chapter's program has no specular ("we omit the specular contribution
+/// in this case"): its `uKs` is 0 unless the `Program` line sets it, and a
+/// highlight then is the per-fragment one of `spotads`'s. The spot light is
+/// the first light (the `spot` program has exactly one).
+#[derive(Debug, Clone, Copy)]
+pub struct Spot<'a> {
+    /// The uniforms.
+    pub uniforms: Uniforms<'a>,
+}
+
+impl Spot<'_> {
+    /// `max(N·L, 0)` toward the first light at a vertex, on the given side.
+    fn light_intensity(&self, position: Vec3, normal: Vec3, front: bool) -> f32 {
+        let u = &self.uniforms;
+        let (normal, _) = u.light_model.orient(normal, front, u.materials);
+        u.lights.first().map_or(0.0, |light| shadelab_light::terms::lambert(normal, light_vector(light, position).0))
+    }
+
+    fn point(&self, (front, back, normal, position): &<Self as Program>::Varyings, front_facing: bool) -> SurfacePoint {
+        let intensity = if front_facing { front.0 } else { back.0 };
+        SurfacePoint { diffuse_cosine: Some(intensity), ..SurfacePoint::new(position.0, normal.0, Vec3::ZERO) }
+    }
+}
+
+impl Program for Spot<'_> {
+    /// `vLightIntensity`, `vBackLightIntensity`, `vNormal`, `vECpos`.
+    type Varyings = (Smooth<f32>, Smooth<f32>, Smooth<Vec3>, Smooth<Vec3>);
+    const MAY_DISCARD: bool = false;
+
+    fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
+        let i = index as usize;
+        let u = &self.uniforms;
+        let (position, normal) = (u.eye_position(i), u.eye_normal(i));
+        let front = self.light_intensity(position, normal, true);
+        let back = self.light_intensity(position, normal, false);
+        (u.clip_position(i), (Smooth(front), Smooth(back), Smooth(normal), Smooth(position)))
+    }
+
+    fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4> {
+        Some(self.uniforms.light(self.point(varyings, fragment.front_facing), fragment.front_facing))
     }
 }
 
@@ -284,7 +319,7 @@ impl Program for Anisotropic<'_> {
     }
 
     fn fragment(&self, fragment: &Fragment, (normal, tangent, position): &Self::Varyings) -> Option<Vec4> {
-        Some(self.uniforms.light(position.0, normal.0, tangent.0, fragment.front_facing))
+        Some(self.uniforms.light(SurfacePoint::new(position.0, normal.0, tangent.0), fragment.front_facing))
     }
 }
 
@@ -317,7 +352,7 @@ impl Program for Exact<'_> {
     }
 
     fn fragment(&self, fragment: &Fragment, v: &Self::Varyings) -> Option<Vec4> {
-        Some(self.uniforms.light(v.4.0, self.normal(v), Vec3::ZERO, fragment.front_facing))
+        Some(self.uniforms.light(SurfacePoint::new(v.4.0, self.normal(v), Vec3::ZERO), fragment.front_facing))
     }
 }
 
@@ -389,7 +424,7 @@ impl Program for Wireframe<'_> {
         } else {
             distance[k] = f32::MAX;
         }
-        let colour = u.light(u.eye_position(i), u.eye_normal(i), Vec3::ZERO, true);
+        let colour = u.light(SurfacePoint::new(u.eye_position(i), u.eye_normal(i), Vec3::ZERO), true);
         (clip, (crate::NoPerspective(distance), Smooth(colour)))
     }
 
@@ -484,8 +519,12 @@ impl<C: ColourVarying> Explain for PerVertex<'_, C> {
 
 impl Explain for Phong<'_> {
     fn explain(&self, site: &Site, (normal, position): &Self::Varyings) -> Detail {
-        let evaluation =
-            self.uniforms.evaluate(Stage::Fragment, 1.0, position.0, normal.0, Vec3::ZERO, site.fragment.front_facing);
+        let evaluation = self.uniforms.evaluate(
+            Stage::Fragment,
+            1.0,
+            SurfacePoint::new(position.0, normal.0, Vec3::ZERO),
+            site.fragment.front_facing,
+        );
         Detail {
             varyings: vec![("vNormal", normal.0.to_array().to_vec()), ("vECpos", position.0.to_array().to_vec())],
             evaluations: vec![evaluation],
@@ -494,10 +533,29 @@ impl Explain for Phong<'_> {
     }
 }
 
+impl Explain for Spot<'_> {
+    fn explain(&self, site: &Site, varyings: &Self::Varyings) -> Detail {
+        let front = site.fragment.front_facing;
+        let evaluation = self.uniforms.evaluate(Stage::Fragment, 1.0, self.point(varyings, front), front);
+        let (intensity, back, normal, position) = varyings;
+        let mut named = vec![("vLightIntensity", vec![intensity.0])];
+        if self.uniforms.light_model.two_sided {
+            named.push(("vBackLightIntensity", vec![back.0]));
+        }
+        named.push(("vNormal", normal.0.to_array().to_vec()));
+        named.push(("vECpos", position.0.to_array().to_vec()));
+        Detail { varyings: named, evaluations: vec![evaluation], ..Detail::default() }
+    }
+}
+
 impl Explain for Anisotropic<'_> {
     fn explain(&self, site: &Site, (normal, tangent, position): &Self::Varyings) -> Detail {
-        let evaluation =
-            self.uniforms.evaluate(Stage::Fragment, 1.0, position.0, normal.0, tangent.0, site.fragment.front_facing);
+        let evaluation = self.uniforms.evaluate(
+            Stage::Fragment,
+            1.0,
+            SurfacePoint::new(position.0, normal.0, tangent.0),
+            site.fragment.front_facing,
+        );
         Detail {
             varyings: vec![
                 ("vNormal", normal.0.to_array().to_vec()),
@@ -513,14 +571,8 @@ impl Explain for Anisotropic<'_> {
 impl Explain for Exact<'_> {
     fn explain(&self, site: &Site, v: &Self::Varyings) -> Detail {
         let (object, uv, patch, interpolated, position) = v;
-        let evaluation = self.uniforms.evaluate(
-            Stage::Fragment,
-            1.0,
-            position.0,
-            self.normal(v),
-            Vec3::ZERO,
-            site.fragment.front_facing,
-        );
+        let point = SurfacePoint::new(position.0, self.normal(v), Vec3::ZERO);
+        let evaluation = self.uniforms.evaluate(Stage::Fragment, 1.0, point, site.fragment.front_facing);
         Detail {
             varyings: vec![
                 ("vMCposition", object.0.to_array().to_vec()),

@@ -9,7 +9,7 @@ use shadelab_scene::{Object, ProgramSource, ProvokingVertex, Scene, Shading, Tex
 use crate::Target;
 use crate::explain::Explain;
 use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
-use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Textured, Uniforms, Wireframe};
+use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Spot, Textured, Uniforms, Wireframe};
 use crate::texture::{Sampled, SamplerState};
 
 /// The largest image, per side, before supersampling.
@@ -48,7 +48,7 @@ pub enum RenderError {
     },
     /// The scene uses the user's own GLSL, which only the GPU renderer runs.
     #[error(
-        "program `{program}` (line {line}) is the user's GLSL ({vertex} + {fragment}); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs only the built-in programs (flat, smooth, phong, anisotropic, spot, exact, fixedfunction); the GPU renderer runs it: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
+        "program `{program}` (line {line}) is the user's GLSL ({vertex} + {fragment}); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs only the built-in programs (flat, smooth, phong, anisotropic, spot, spotads, exact, fixedfunction); the GPU renderer runs it: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
     )]
     NeedsGpu {
         /// The program's name.
@@ -286,9 +286,10 @@ fn draw_object(
         Shading::Smooth | Shading::FixedFunction => {
             draw_textured(pass, n, state, PerVertex::smooth(uniforms), texture, tex_coords, vertices, indices)
         }
-        Shading::Phong | Shading::Spot => {
+        Shading::Phong | Shading::SpotAds => {
             draw_textured(pass, n, state, Phong { uniforms }, texture, tex_coords, vertices, indices)
         }
+        Shading::Spot => draw_textured(pass, n, state, Spot { uniforms }, texture, tex_coords, vertices, indices),
         Shading::Anisotropic => {
             draw_textured(pass, n, state, Anisotropic { uniforms }, texture, tex_coords, vertices, indices)
         }

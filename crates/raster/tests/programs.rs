@@ -11,7 +11,7 @@ use glam::{Mat4, Vec3, Vec4};
 use shadelab_geometry::{Mesh, SphereTangent, sphere, teapot};
 use shadelab_golden::{Tolerance, assert_golden};
 use shadelab_light::{AmbientRule, Brush, Light, LightModel, Material, Materials, Rules, Specular, Spot, SpotEdge};
-use shadelab_raster::programs::{Anisotropic, Exact, PerVertex, Phong, Uniforms, Wireframe};
+use shadelab_raster::programs::{Anisotropic, Exact, PerVertex, Phong, Spot as ChapterSpot, Uniforms, Wireframe};
 use shadelab_raster::{DrawState, Program, Target, draw};
 
 const SIZE: u32 = 128;
@@ -197,4 +197,23 @@ fn deferred_shading_gives_the_forward_image() {
     assert_eq!(render(&phong, &s), render(&Forward(phong), &s));
     let flat = PerVertex::flat(uniforms(&s, Rules::OPENGL));
     assert_eq!(render(&flat, &s), render(&Forward(flat), &s));
+}
+
+#[test]
+fn the_chapters_spot_lights_diffusely_at_the_vertices() {
+    // Without a cone to cut it and without specular, the chapter's spot
+    // program (Figure 6.2) is Gouraud shading: its diffuse intensity is lit
+    // at the vertices and interpolated. On this coarse sphere the per-fragment
+    // N·L of Phong shading differs visibly.
+    let mut s = sphere_setup(SphereTangent::AroundAxis);
+    for m in [&mut s.materials.front, &mut s.materials.back] {
+        m.specular = Vec4::W;
+    }
+    let spot = render(&ChapterSpot { uniforms: uniforms(&s, Rules::BOOK) }, &s);
+    let gouraud = render(&PerVertex::smooth(uniforms(&s, Rules::BOOK)), &s);
+    let phong = render(&Phong { uniforms: uniforms(&s, Rules::BOOK) }, &s);
+    let largest =
+        |a: &Target, b: &Target| a.rgba8().iter().zip(b.rgba8()).map(|(x, y)| x.abs_diff(*y)).max().unwrap_or(0);
+    assert!(largest(&spot, &gouraud) <= 1, "the spot program is not lit per vertex");
+    assert!(largest(&spot, &phong) >= 8, "the spot program is lit per fragment");
 }

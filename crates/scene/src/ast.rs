@@ -116,7 +116,7 @@ pub enum Op {
     TessEvaluation,
     /// `Program Name [uName value ...]`.
     Program,
-    /// `Builtin flat|smooth|phong|anisotropic|spot|exact|fixedfunction [specular reflection|halfangle|anisotropic] [brush tangent|bitangent] [ambient opengl|book]`.
+    /// `Builtin flat|smooth|phong|anisotropic|spot|spotads|exact|fixedfunction [specular reflection|halfangle|anisotropic] [brush tangent|bitangent] [ambient opengl|book]`.
     Builtin,
     /// `Teapot [granularity] [bottom true|false]`.
     Teapot,

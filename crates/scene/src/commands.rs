@@ -126,7 +126,7 @@ const fn raw(op: Op, name: &'static str, usage: &'static str) -> Spec {
 
 /// The built-in programs' names, as `Builtin` takes them.
 pub(crate) const SHADINGS: &[&str] =
-    &["flat", "smooth", "gouraud", "phong", "anisotropic", "spot", "exact", "fixedfunction", "fixed"];
+    &["flat", "smooth", "gouraud", "phong", "anisotropic", "spot", "spotads", "exact", "fixedfunction", "fixed"];
 
 const LIGHT_KEYS: &[KeySpec] = &[
     key("position", &[], ValueKind::Vector(&[3, 4])),
@@ -232,7 +232,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
         ..spec(
             Op::Builtin,
             "Builtin",
-            "Builtin flat|smooth|phong|anisotropic|spot|exact|fixedfunction [specular reflection|halfangle|anisotropic] [brush tangent|bitangent] [ambient opengl|book]",
+            "Builtin flat|smooth|phong|anisotropic|spot|spotads|exact|fixedfunction [specular reflection|halfangle|anisotropic] [brush tangent|bitangent] [ambient opengl|book]",
             &[ArgSpec { name: "a shading name", kind: ArgKind::Choice(SHADINGS) }],
         )
     },

@@ -286,18 +286,19 @@ pub(crate) const BOOK_UNIFORMS: &[&str] = &[
 /// The mapping onto OpenGL's state, which `docs/glib.md` documents:
 ///
 /// - `uColor` replaces the current `Color` as the object colour C.
-/// - With any of `uKa`, `uKd`, `uKs` (or under the `spot` program) the
+/// - With any of `uKa`, `uKd`, `uKs` (or under the `spot` programs) the
 ///   program is the chapter's `ADSLightModel`: both materials become
 ///   emission 0, ambient `uKa·C`, diffuse `uKd·C`, specular
-///   `uKs·uSpecularColor` (white when not set), shininess `uShininess` (the
+///   `uKs·uSpecularColor` (white when not set; C under `anisotropic`, whose
+///   chapter shader lights all three terms with vColor), shininess `uShininess` (the
 ///   current material's when not set); a missing coefficient is 0, as an
-///   unset GLSL uniform is, except under `spot`, whose defaults are the
+///   unset GLSL uniform is, except under `spot` and `spotads`, whose defaults are the
 ///   chapter's constants `uKa` 0.5, `uKd` 0.6, `uKs` 0. There is one white
 ///   light (ambient, diffuse, specular 1) at eye position
 ///   `(uLightX, uLightY, uLightZ, 1)` when any of those is set, else at the
 ///   first light in effect (its spot and attenuation kept); the light model
 ///   has no global ambient and a local viewer, as `ADSLightModel` computes.
-/// - `spot` aims that light as the chapter's fuzzy spot does: from eye
+/// - `spot` and `spotads` aim that light as the chapter's fuzzy spot does: from eye
 ///   (0, 0, 40) (unless `uLightX/Y/Z` move it) toward the modelview image of
 ///   the model point (`uLeftRight`, 0, 1.5), cutoff `uAngle` degrees
 ///   (default 20), fuzzy edge `uWidth` degrees (0 or unset: hard).
@@ -357,7 +358,7 @@ impl Book {
         let c = self.color.unwrap_or(color);
         let mut materials = lighting.materials_for(c);
         let in_effect = lighting.lights();
-        let spot = shading == Shading::Spot;
+        let spot = matches!(shading, Shading::Spot | Shading::SpotAds);
         if !(spot || self.ka.is_some() || self.kd.is_some() || self.ks.is_some()) {
             for m in [&mut materials.front, &mut materials.back] {
                 m.shininess = self.shininess.unwrap_or(m.shininess);
@@ -381,7 +382,9 @@ impl Book {
         } else {
             (self.ka.unwrap_or(0.0), self.kd.unwrap_or(0.0), self.ks.unwrap_or(0.0))
         };
-        let s = self.specular_color.unwrap_or(Vec4::ONE);
+        // The chapter's anisotropic shader uses vColor "for all three
+        // components of the ADS lighting model" (Figure 6.7).
+        let s = self.specular_color.unwrap_or(if shading == Shading::Anisotropic { c } else { Vec4::ONE });
         let scaled = |k: f32, v: Vec4| (v.truncate() * k).extend(v.w);
         let material = Material {
             emission: Vec4::W,

@@ -533,6 +533,7 @@ impl<'a> Lowerer<'a> {
             "phong" => Shading::Phong,
             "anisotropic" => Shading::Anisotropic,
             "spot" => Shading::Spot,
+            "spotads" => Shading::SpotAds,
             "exact" => Shading::Exact,
             _ => Shading::FixedFunction,
         };

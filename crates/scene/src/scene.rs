@@ -367,8 +367,12 @@ pub enum Shading {
     Phong,
     /// Per-fragment lighting with anisotropic specular (Figure 6.7).
     Anisotropic,
-    /// The chapter's spot-light program (Figure 6.2).
+    /// The chapter's spot-light program (Figure 6.2): the diffuse intensity
+    /// lit at each vertex and interpolated, the spot's edge per fragment.
     Spot,
+    /// Exercise 4's spot-light program: the whole ADS function at each
+    /// fragment, the spot's edge fading the highlight too.
+    SpotAds,
     /// Per-fragment lighting with exact surface normals (chapter 8).
     Exact,
     /// OpenGL's fixed-function per-vertex lighting.
@@ -384,6 +388,7 @@ impl Shading {
             Shading::Phong => "phong",
             Shading::Anisotropic => "anisotropic",
             Shading::Spot => "spot",
+            Shading::SpotAds => "spotads",
             Shading::Exact => "exact",
             Shading::FixedFunction => "fixedfunction",
         }

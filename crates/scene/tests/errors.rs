@@ -66,7 +66,7 @@ fn sliders_with_min_above_max() {
 fn unknown_words_suggest_the_nearest() {
     assert_eq!(
         error("Builtin phongg"),
-        "2:9: unknown shading name `phongg`; did you mean `phong`?; expected one of: flat, smooth, gouraud, phong, anisotropic, spot, exact, fixedfunction, fixed"
+        "2:9: unknown shading name `phongg`; did you mean `phong`?; expected one of: flat, smooth, gouraud, phong, anisotropic, spot, spotads, exact, fixedfunction, fixed"
     );
     let e = error("Light 0 spotcutof 20");
     assert!(

@@ -331,10 +331,22 @@ fn book_uniforms_drive_the_builtin_programs() {
 }
 
 #[test]
+fn the_anisotropic_highlight_takes_the_colour_unless_a_specular_colour_is_given() {
+    // Figure 6.7: "the color vColor is used for all three components".
+    let s = scene(&glib(
+        "Color .8 .6 .4\nBuiltin anisotropic\nProgram A uKa .1 uKd .5 uKs .5\nSphere\n\
+         Program White uKs .5 uSpecularColor {1 1 1}\nSphere\nBuiltin phong\nProgram P uKs .5\nSphere\n",
+    ));
+    assert!(close4(s.objects[0].materials.front.specular, Vec4::new(0.4, 0.3, 0.2, 1.0)));
+    assert!(close4(s.objects[1].materials.front.specular, Vec4::new(0.5, 0.5, 0.5, 1.0)));
+    assert!(close4(s.objects[2].materials.front.specular, Vec4::new(0.5, 0.5, 0.5, 1.0)), "phong's stays white");
+}
+
+#[test]
 fn the_chapters_fuzzy_spot() {
     let s = scene(&glib(
         "Color 1 1 1\nBuiltin spot\nProgram Spot uAngle <1. 15. 60.> uLeftRight <-1. .5 1.> uWidth <0. 3. 10.>\nTeapot\n\
-         Program Hard uAngle 15\nTeapot\n",
+         Program Hard uAngle 15\nTeapot\nBuiltin spotads\nProgram Ads uAngle 15 uKs .5\nTeapot\n",
     ));
     let o = &s.objects[0];
     let light = o.lights[0];
@@ -348,6 +360,10 @@ fn the_chapters_fuzzy_spot() {
     assert!(close4(o.materials.front.diffuse, Vec4::new(0.6, 0.6, 0.6, 1.0)));
     assert_eq!(o.materials.front.specular, Vec4::new(0.0, 0.0, 0.0, 1.0));
     assert_eq!(s.objects[1].lights[0].spot.edge, SpotEdge::Hard);
+    // Exercise 4's program aims the same light and takes a specular coefficient.
+    let ads = &s.objects[2];
+    assert_eq!(ads.lights[0].spot.cutoff, 15.0);
+    assert!(close4(ads.materials.front.specular, Vec4::new(0.5, 0.5, 0.5, 1.0)));
 }
 
 #[test]

@@ -163,7 +163,9 @@ fn shader_and_program_commands() {
     let b = one("BUILTIN Anisotropic Brush Bitangent");
     assert_eq!(words(&b), ["anisotropic"]);
     assert!(matches!(&b.prop("brush").unwrap().value, Value::Word(w) if w.text == "bitangent"));
-    for name in ["flat", "smooth", "gouraud", "phong", "anisotropic", "spot", "exact", "fixedfunction", "fixed"] {
+    for name in
+        ["flat", "smooth", "gouraud", "phong", "anisotropic", "spot", "spotads", "exact", "fixedfunction", "fixed"]
+    {
         assert_eq!(one(&format!("Builtin {name}")).op, Op::Builtin);
     }
 }
