@@ -21,3 +21,13 @@ for scene in examples/course/*.glib; do
   name=$(basename "$scene" .glib)
   target/release/shadelab render "$scene" -o "docs/figures/course/$name.png" --size 320x320 --samples 4 --renderer gpu
 done
+# The exercises answered with GLSL: the GPU renders them too (into
+# docs/figures/exercises/, long side 480).
+mkdir -p docs/figures/exercises
+for scene in examples/exercises/*.glib; do
+  name=$(basename "$scene" .glib)
+  read -r w h < <(awk 'tolower($1)=="windowsize"{print $2, $3; exit}' "$scene")
+  w=${w:-600} h=${h:-600}
+  if [ "$w" -ge "$h" ]; then size="480x$((480 * h / w))"; else size="$((480 * w / h))x480"; fi
+  target/release/shadelab render "$scene" -o "docs/figures/exercises/$name.png" --size "$size" --samples 4 --renderer gpu
+done
