@@ -7,6 +7,8 @@
 
 flat out vec4 vColor;
 flat out vec4 vBackColor;
+flat out vec4 vSecondaryColor;     // the specular sum under separate specular, else black
+flat out vec4 vBackSecondaryColor;
 out vec2 vTexCoord;
 
 #include "lib/ads.glsl"
@@ -15,8 +17,11 @@ void main( )
 {
     vec3 ECpos = ( uModelViewMatrix * aVertex ).xyz;
     vec3 transNorm = normalizeOrZero( uNormalMatrix * aNormal );
-    vColor = ADSLightModel( ECpos, transNorm, vec3( 0. ), true, -1. );
-    vBackColor = uTwoSided != 0 ? ADSLightModel( ECpos, transNorm, vec3( 0. ), false, -1. ) : vColor;
+    vColor = ADSLightModelSeparate( ECpos, transNorm, vec3( 0. ), true, -1., vSecondaryColor );
+    vBackColor = vColor;
+    vBackSecondaryColor = vSecondaryColor;
+    if( uTwoSided != 0 )
+        vBackColor = ADSLightModelSeparate( ECpos, transNorm, vec3( 0. ), false, -1., vBackSecondaryColor );
     vTexCoord = aTexCoord0.st;
     gl_Position = uModelViewProjectionMatrix * aVertex;
 }

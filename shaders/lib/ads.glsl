@@ -100,10 +100,12 @@ vec4 lightVector( int i, vec3 V )
     return vec4( ( d > 0. && d < 3.402823e38 ) ? toLight / d : vec3( 0. ), d );
 }
 
-// One light's ambient + diffuse + specular at eye-space point V (shadelab_light::light_terms).
+// One light's ambient + diffuse + specular at eye-space point V (shadelab_light::light_terms),
+// and its specular term alone in `specular`.
 // diffuseCosine >= 0: the diffuse cosine the program computed elsewhere (the chapter's spot
 // shader interpolates its vertices' vLightIntensity); negative: max(N.L, 0) here.
-vec3 lightTerms( vec3 V, vec3 N, vec3 E, vec3 T, float diffuseCosine, int i, vec3 Ma, vec3 Md, vec3 Ms, float SH )
+vec3 lightTerms( vec3 V, vec3 N, vec3 E, vec3 T, float diffuseCosine, int i, vec3 Ma, vec3 Md, vec3 Ms, float SH,
+                 out vec3 specular )
 {
     bool positional = uLightSource[i].position.w != 0.;
     vec4 toLight = lightVector( i, V );
@@ -141,14 +143,17 @@ vec3 lightTerms( vec3 V, vec3 N, vec3 E, vec3 T, float diffuseCosine, int i, vec
         ambient = ambient * scale;
     float lambertCosine = diffuseCosine >= 0. ? diffuseCosine : lambert( N, L );
     vec3 diffuse = diffuseTerm( uLightSource[i].diffuse.xyz, Md, lambertCosine ) * scale;
-    vec3 specular = specularTerm( uLightSource[i].specular.xyz, Ms, NdotL, power ) * scale;
+    specular = specularTerm( uLightSource[i].specular.xyz, Ms, NdotL, power ) * scale;
     return ambient + diffuse + specular;
 }
 
-// The lit colour at eye-space point V with normal N and tangent T (shadelab_light::shade),
-// on the front or the back: two-sided lighting lights back faces with -N and the back
-// material (OpenGL 2.1 section 2.14.1). diffuseCosine: see lightTerms (-1.: computed here).
-vec4 ADSLightModel( vec3 V, vec3 N, vec3 T, bool front, float diffuseCosine )
+// The lit colour at eye-space point V with normal N and tangent T as primary and secondary
+// colour (shadelab_light::shade_separate), on the front or the back: two-sided lighting lights
+// back faces with -N and the back material (OpenGL 2.1 section 2.14.1). Under
+// GL_SEPARATE_SPECULAR_COLOR (uSeparateSpecular) the specular sum is the secondary colour,
+// which texturing does not modulate; otherwise the secondary colour is black.
+// diffuseCosine: see lightTerms (-1.: computed here).
+vec4 ADSLightModelSeparate( vec3 V, vec3 N, vec3 T, bool front, float diffuseCosine, out vec4 secondary )
 {
     bool back = uTwoSided != 0 && !front;
     if( back )
@@ -164,9 +169,29 @@ vec4 ADSLightModel( vec3 V, vec3 N, vec3 T, bool front, float diffuseCosine )
     vec3 E = uLocalViewer != 0 ? normalizeOrZero( -V ) : vec3( 0., 0., 1. );
 
     vec3 sum = Me.xyz + ambientTerm( uLightModelAmbient.xyz, Ma.xyz );
+    vec3 specularSum = vec3( 0. );
     for( int i = 0; i < uLightCount; i++ )
-        sum += lightTerms( V, N, E, T, diffuseCosine, i, Ma.xyz, Md.xyz, Ms.xyz, SH );
+    {
+        vec3 specular;
+        sum += lightTerms( V, N, E, T, diffuseCosine, i, Ma.xyz, Md.xyz, Ms.xyz, SH, specular );
+        specularSum += specular;
+    }
     // clamp to [0, 1] as OpenGL does (a NaN channel becomes 0 under min/max clamping)
+    if( uSeparateSpecular != 0 )
+    {
+        secondary = vec4( clamp( specularSum, 0., 1. ), 0. );
+        return clamp( vec4( sum - specularSum, Md.w ), 0., 1. );
+    }
+    secondary = vec4( 0. );
     return clamp( vec4( sum, Md.w ), 0., 1. );
+}
+
+// The lit colour (shadelab_light::shade): the primary and secondary colours summed
+// (OpenGL 2.1 section 3.11's colour sum; the primary alone without separate specular).
+vec4 ADSLightModel( vec3 V, vec3 N, vec3 T, bool front, float diffuseCosine )
+{
+    vec4 secondary;
+    vec4 primary = ADSLightModelSeparate( V, N, T, front, diffuseCosine, secondary );
+    return uSeparateSpecular != 0 ? clamp( primary + secondary, 0., 1. ) : primary;
 }
 // ---- end of ADS lighting ----

@@ -60,11 +60,12 @@ layout(set = 0, binding = 0, std140) uniform ShadelabState {
     int  uAmbientRule;                //  352  0 OpenGL, 1 book
     int  uSupersample;                //  356  target pixels per image pixel, per side (--samples)
     vec2 uViewport;                   //  360  target size in pixels
-    ShadelabMaterial uFrontMaterial;  //  368
-    ShadelabMaterial uBackMaterial;   //  448
-    ShadelabLight uLightSource[8];    //  528 .. 1552
-    ShadelabLightModelProduct uFrontLightModelProduct;  // 1552
-    ShadelabLightModelProduct uBackLightModelProduct;   // 1568
-    ShadelabLightProduct uFrontLightProduct[8];         // 1584 .. 1968
-    ShadelabLightProduct uBackLightProduct[8];          // 1968 .. 2352
+    int  uSeparateSpecular;           //  368  1: GL_SEPARATE_SPECULAR_COLOR (specular added after texturing)
+    ShadelabMaterial uFrontMaterial;  //  384
+    ShadelabMaterial uBackMaterial;   //  464
+    ShadelabLight uLightSource[8];    //  544 .. 1568
+    ShadelabLightModelProduct uFrontLightModelProduct;  // 1568
+    ShadelabLightModelProduct uBackLightModelProduct;   // 1584
+    ShadelabLightProduct uFrontLightProduct[8];         // 1600 .. 1984
+    ShadelabLightProduct uBackLightProduct[8];          // 1984 .. 2368
 } shadelab_state;

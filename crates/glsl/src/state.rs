@@ -180,7 +180,7 @@ pub struct GpuLightModel {
     pub two_sided: i32,
 }
 
-/// The whole block, GLSL `ShadelabState` (set 0, binding 0), 2352 bytes.
+/// The whole block, GLSL `ShadelabState` (set 0, binding 0), 2368 bytes.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
 pub struct GpuState {
@@ -215,19 +215,24 @@ pub struct GpuState {
     pub supersample: i32,
     /// `uViewport` (360): target size in pixels.
     pub viewport: [f32; 2],
-    /// `uFrontMaterial` (368).
+    /// `uSeparateSpecular` (368): 1 under `GL_SEPARATE_SPECULAR_COLOR`
+    /// ([`LightModel::separate_specular`]), else 0.
+    pub separate_specular: i32,
+    /// Padding to the materials' 16-byte alignment (372..384).
+    pub _pad0: [i32; 3],
+    /// `uFrontMaterial` (384).
     pub front_material: GpuMaterial,
-    /// `uBackMaterial` (448).
+    /// `uBackMaterial` (464).
     pub back_material: GpuMaterial,
-    /// `uLightSource[8]` (528..1552).
+    /// `uLightSource[8]` (544..1568).
     pub lights: [GpuLight; MAX_LIGHTS],
-    /// `uFrontLightModelProduct` (1552): `gl_FrontLightModelProduct.sceneColor`.
+    /// `uFrontLightModelProduct` (1568): `gl_FrontLightModelProduct.sceneColor`.
     pub front_scene_color: [f32; 4],
-    /// `uBackLightModelProduct` (1568).
+    /// `uBackLightModelProduct` (1584).
     pub back_scene_color: [f32; 4],
-    /// `uFrontLightProduct[8]` (1584..1968): `gl_FrontLightProduct[i]`.
+    /// `uFrontLightProduct[8]` (1600..1984): `gl_FrontLightProduct[i]`.
     pub front_light_products: [GpuLightProduct; MAX_LIGHTS],
-    /// `uBackLightProduct[8]` (1968..2352).
+    /// `uBackLightProduct[8]` (1984..2368).
     pub back_light_products: [GpuLightProduct; MAX_LIGHTS],
 }
 
@@ -361,6 +366,8 @@ impl GpuState {
             },
             supersample: 1,
             viewport: viewport.to_array(),
+            separate_specular: i32::from(light_model.separate_specular),
+            _pad0: [0; 3],
             front_material: GpuMaterial::from(&materials.front),
             back_material: GpuMaterial::from(&materials.back),
             lights: gpu_lights,
@@ -401,7 +408,7 @@ mod tests {
         assert_eq!(std::mem::size_of::<GpuLight>(), 128);
         assert_eq!(std::mem::size_of::<GpuMaterial>(), 80);
         assert_eq!(std::mem::size_of::<GpuLightProduct>(), 48);
-        assert_eq!(std::mem::size_of::<GpuState>(), 2352);
+        assert_eq!(std::mem::size_of::<GpuState>(), 2368);
         assert_eq!(std::mem::size_of::<GpuSurface>(), 8224);
     }
 

@@ -30,16 +30,20 @@ fn varyings(name: &str) -> Vec<(String, bool, bool)> {
 #[test]
 fn per_vertex_programs_pass_front_and_back_colours() {
     // The colours are flat or smooth; the texture coordinate is always smooth.
-    let flat = |f: bool| {
-        vec![
-            ("vColor".to_string(), f, false),
-            ("vBackColor".to_string(), f, false),
-            ("vTexCoord".to_string(), false, false),
-        ]
+    let colours = |f: bool, secondary: bool| {
+        let mut names = vec!["vColor", "vBackColor"];
+        if secondary {
+            names.extend(["vSecondaryColor", "vBackSecondaryColor"]);
+        }
+        let mut v: Vec<_> = names.into_iter().map(|n| (n.to_string(), f, false)).collect();
+        v.push(("vTexCoord".to_string(), false, false));
+        v
     };
-    assert_eq!(varyings("flat"), flat(true));
-    assert_eq!(varyings("smooth"), flat(false));
-    assert_eq!(varyings("fixedfunction"), flat(false));
+    // The programs that light as fixed-function OpenGL (`fixedfunction`,
+    // and `flat` after GLIB's `Flat`) pass a secondary colour too.
+    assert_eq!(varyings("flat"), colours(true, true));
+    assert_eq!(varyings("smooth"), colours(false, false));
+    assert_eq!(varyings("fixedfunction"), colours(false, true));
     for name in ["flat", "smooth", "fixedfunction", "phong", "spot", "spotads"] {
         assert_eq!(attributes(name), [A::Vertex, A::Normal, A::TexCoord0], "{name}");
     }
@@ -134,6 +138,7 @@ fn the_lighting_library_mirrors_shadelab_light_function_by_function() {
         ("light_vector", "vec4 lightVector("),
         ("light_terms", "vec3 lightTerms("),
         ("shade", "vec4 ADSLightModel("),
+        ("shade_separate", "vec4 ADSLightModelSeparate("),
     ];
     for (rust_fn, glsl_fn) in twins {
         assert!(rust.contains(&format!("pub fn {rust_fn}(")), "crates/light has no `{rust_fn}`");

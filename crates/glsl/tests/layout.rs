@@ -112,6 +112,7 @@ fn state_block_matches_gpu_state() {
             ("uAmbientRule", offset_of!(GpuState, ambient_rule)),
             ("uSupersample", offset_of!(GpuState, supersample)),
             ("uViewport", offset_of!(GpuState, viewport)),
+            ("uSeparateSpecular", offset_of!(GpuState, separate_specular)),
             ("uFrontMaterial", offset_of!(GpuState, front_material)),
             ("uBackMaterial", offset_of!(GpuState, back_material)),
             ("uLightSource", offset_of!(GpuState, lights)),
@@ -140,7 +141,7 @@ fn state_block_matches_gpu_state() {
         })
         .collect();
     assert_eq!(strides, [size_of::<GpuLight>() as u32, size_of::<GpuLightProduct>() as u32]);
-    assert_eq!(size_of::<GpuState>(), 2352);
+    assert_eq!(size_of::<GpuState>(), 2368);
 }
 
 #[test]

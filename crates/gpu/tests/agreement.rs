@@ -195,6 +195,13 @@ fn textured_and_two_pass_scenes_agree_with_the_cpu_renderer() {
         ),
         ("noise2-minified-quad", "Builtin fixedfunction\nProgram F  uTexUnit 2\nRotate -75 1 0 0\nQuadXY 0 3 32 32"),
         (
+            // GL_SEPARATE_SPECULAR_COLOR: the highlight added after texturing,
+            // smooth and (after glman's `Flat`) flat.
+            "separate-specular-textured",
+            "LightModel separatespecular true\nTexture2D 6 checker.png\nBuiltin fixedfunction\nProgram F  uTexUnit 6\n\
+             Translate -.6 0 0\nSphere .55 48 24\nFlat\nTranslate 1.2 0 0\nSphere .55 16 8",
+        ),
+        (
             "two-pass-render-to-texture",
             "Texture2D 5 128 96\nRenderToTexture 5\nClear\nBuiltin phong\nTeapot 8\nRenderToTexture\n\
              Builtin flat\nProgram Screen  uTexUnit 5\nRotate 35 0 1 0\nQuadXY 0 1.3 8 8",

@@ -219,6 +219,35 @@ pub fn shade(point: &SurfacePoint, material: &Material, lights: &[Light], model:
     finish(sum, material.diffuse.w)
 }
 
+/// The lit colour at `point` split as OpenGL's colour control splits it:
+/// `(primary, secondary)`. Under [`LightModel::separate_specular`] the
+/// primary colour is the emission, ambient and diffuse terms and the
+/// secondary the specular sum, each clamped to [0, 1] (OpenGL 2.1 §2.14.1;
+/// the secondary's alpha is 0); otherwise the primary is [`shade`]'s colour
+/// and the secondary black. Texturing modulates the primary only; the colour
+/// sum (OpenGL 2.1 §3.11) adds the secondary after it.
+#[inline]
+pub fn shade_separate(
+    point: &SurfacePoint,
+    material: &Material,
+    lights: &[Light],
+    model: &LightModel,
+    rules: Rules,
+) -> (Vec4, Vec4) {
+    if !model.separate_specular {
+        return (shade(point, material, lights, model, rules), Vec4::ZERO);
+    }
+    let (n, e, t) = unit_vectors(point, model, rules);
+    let mut primary = unlit(material, model);
+    let mut secondary = Vec3::ZERO;
+    for light in lights {
+        let terms = light_terms(point.position, n, e, t, point.diffuse_cosine, material, light, rules);
+        primary += terms.ambient + terms.diffuse;
+        secondary += terms.specular;
+    }
+    (finish(primary, material.diffuse.w), finish(secondary, 0.0))
+}
+
 /// The same evaluation as [`shade`], with every term kept.
 #[inline]
 pub fn breakdown(

@@ -72,6 +72,7 @@ pub mod terms;
 
 pub use eval::{
     Breakdown, LightTerms, SpecularVector, SurfacePoint, breakdown, eye_vector, light_terms, light_vector, shade,
+    shade_separate,
 };
 pub use light::{Attenuation, Light, Spot, SpotEdge};
 pub use material::{Material, Materials};

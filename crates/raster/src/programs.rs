@@ -23,7 +23,9 @@
 
 use glam::{Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 use shadelab_geometry::Mesh;
-use shadelab_light::{Light, LightModel, Materials, Rules, SurfacePoint, breakdown, light_vector, shade};
+use shadelab_light::{
+    Light, LightModel, Materials, Rules, SurfacePoint, breakdown, light_vector, shade, shade_separate,
+};
 
 use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
 use crate::pipeline::{Derivatives, Flat, Fragment, Program, Smooth};
@@ -105,6 +107,14 @@ impl<'a> Uniforms<'a> {
         shade(&SurfacePoint { normal, ..point }, material, self.lights, self.light_model, self.rules)
     }
 
+    /// [`light`](Self::light) as primary and secondary colour
+    /// ([`shade_separate`]: the specular apart under separate specular).
+    #[inline]
+    fn light_separate(&self, point: SurfacePoint, front_facing: bool) -> (Vec4, Vec4) {
+        let (normal, material) = self.light_model.orient(point.normal, front_facing, self.materials);
+        shade_separate(&SurfacePoint { normal, ..point }, material, self.lights, self.light_model, self.rules)
+    }
+
     /// [`light`](Self::light) with every term kept, for `explain`: the same
     /// orientation and the same evaluation, so the colours agree to the bit.
     fn evaluate(&self, stage: Stage, weight: f32, point: SurfacePoint, front: bool) -> Evaluation {
@@ -148,11 +158,14 @@ pub enum VertexColors {
 /// Per-vertex lighting (the chapter's flat and smooth shading, and
 /// fixed-function OpenGL): the vertex stage lights the vertex, the rasterizer
 /// interpolates the colour. Generic over the colour varying, [`Flat`] or
-/// [`Smooth`]; use [`PerVertex::flat`] or [`PerVertex::smooth`].
+/// [`Smooth`], and over the secondary colour: none (`()`), or the same kind
+/// of varying for separate specular ([`LightModel::separate_specular`]: the
+/// specular sum apart, added after texturing). Use [`PerVertex::flat`] or
+/// [`PerVertex::smooth`], and [`PerVertex::separate`] for the secondary colour.
 #[derive(Debug, Clone, Copy)]
-pub struct PerVertex<'a, C> {
+pub struct PerVertex<'a, C, S = ()> {
     uniforms: Uniforms<'a>,
-    _colour: std::marker::PhantomData<C>,
+    _colour: std::marker::PhantomData<(C, S)>,
 }
 
 impl<'a> PerVertex<'a, Flat<Vec4>> {
@@ -166,6 +179,44 @@ impl<'a> PerVertex<'a, Smooth<Vec4>> {
     /// Smooth (Gouraud) shading: the colour lit at each vertex, interpolated.
     pub fn smooth(uniforms: Uniforms<'a>) -> Self {
         PerVertex { uniforms, _colour: std::marker::PhantomData }
+    }
+}
+
+impl<'a, C: ColourVarying> PerVertex<'a, C> {
+    /// The same program carrying a secondary colour, the specular sum under
+    /// separate specular (black when the light model does not separate it).
+    pub fn separate(self) -> PerVertex<'a, C, C> {
+        PerVertex { uniforms: self.uniforms, _colour: std::marker::PhantomData }
+    }
+}
+
+/// A per-vertex program's secondary colour varying: none (`()`), or a
+/// [`ColourVarying`].
+pub trait SecondaryColour: crate::Varyings {
+    /// Whether there is one (then the vertex stage lights with
+    /// [`shade_separate`]).
+    const SEPARATE: bool;
+    /// Wraps a colour (dropped by `()`).
+    fn wrap_secondary(c: Vec4) -> Self;
+    /// Unwraps it (black for `()`).
+    fn secondary(&self) -> Vec4;
+}
+
+impl SecondaryColour for () {
+    const SEPARATE: bool = false;
+    fn wrap_secondary(_: Vec4) -> Self {}
+    fn secondary(&self) -> Vec4 {
+        Vec4::ZERO
+    }
+}
+
+impl<C: ColourVarying> SecondaryColour for C {
+    const SEPARATE: bool = true;
+    fn wrap_secondary(c: Vec4) -> Self {
+        C::wrap(c)
+    }
+    fn secondary(&self) -> Vec4 {
+        self.colour()
     }
 }
 
@@ -199,25 +250,54 @@ impl ColourVarying for Smooth<Vec4> {
     }
 }
 
-impl<C: ColourVarying> Program for PerVertex<'_, C> {
-    /// The front and the back colour (equal unless lighting is two-sided).
-    type Varyings = (C, C);
+/// A per-vertex program's colours: front and back, each primary and
+/// secondary (`vColor`, `vBackColor`, `vSecondaryColor`,
+/// `vBackSecondaryColor`).
+pub type VertexColours<C, S> = ((C, S), (C, S));
+
+impl<C: ColourVarying, S: SecondaryColour> PerVertex<'_, C, S> {
+    /// The colours lit at a vertex on one side.
+    fn colours(&self, point: SurfacePoint, front: bool) -> (C, S) {
+        let u = &self.uniforms;
+        if S::SEPARATE {
+            let (primary, secondary) = u.light_separate(point, front);
+            (C::wrap(primary), S::wrap_secondary(secondary))
+        } else {
+            (C::wrap(u.light(point, front)), S::wrap_secondary(Vec4::ZERO))
+        }
+    }
+}
+
+impl<C: ColourVarying, S: SecondaryColour> Program for PerVertex<'_, C, S> {
+    type Varyings = VertexColours<C, S>;
     const MAY_DISCARD: bool = false;
 
-    fn vertex(&self, index: u32) -> (Vec4, (C, C)) {
+    fn vertex(&self, index: u32) -> (Vec4, VertexColours<C, S>) {
         let i = index as usize;
         let u = &self.uniforms;
-        let position = u.eye_position(i);
-        let normal = u.eye_normal(i);
-        let point = SurfacePoint::new(position, normal, Vec3::ZERO);
-        let front = u.light(point, true);
-        let back = if u.light_model.two_sided { u.light(point, false) } else { front };
-        (u.clip_position(i), (C::wrap(front), C::wrap(back)))
+        let point = SurfacePoint::new(u.eye_position(i), u.eye_normal(i), Vec3::ZERO);
+        let front = self.colours(point, true);
+        let back = if u.light_model.two_sided { self.colours(point, false) } else { front };
+        (u.clip_position(i), (front, back))
     }
 
-    fn fragment(&self, fragment: &Fragment, (front, back): &(C, C)) -> Option<Vec4> {
-        Some(if fragment.front_facing { front.colour() } else { back.colour() })
+    fn fragment(&self, fragment: &Fragment, varyings: &VertexColours<C, S>) -> Option<Vec4> {
+        let (primary, secondary) = self.fragment_parts(fragment, varyings)?;
+        Some(colour_sum(primary, secondary))
     }
+
+    fn fragment_parts(&self, fragment: &Fragment, (front, back): &VertexColours<C, S>) -> Option<(Vec4, Vec4)> {
+        let (primary, secondary) = if fragment.front_facing { front } else { back };
+        Some((primary.colour(), secondary.secondary()))
+    }
+}
+
+/// OpenGL's colour sum (OpenGL 2.1 §3.11): the secondary colour added to
+/// the (textured) primary one, clamped to [0, 1]. Without a secondary
+/// colour it is the primary colour unchanged.
+#[inline]
+pub fn colour_sum(primary: Vec4, secondary: Vec4) -> Vec4 {
+    if secondary == Vec4::ZERO { primary } else { (primary + secondary).clamp(Vec4::ZERO, Vec4::ONE) }
 }
 
 /// Phong shading (Figure 6.5): the vertex stage passes the eye-space normal
@@ -487,8 +567,8 @@ impl<P: Explain> Program for Textured<'_, P> {
     }
 
     fn fragment(&self, fragment: &Fragment, (varyings, st): &Self::Varyings) -> Option<Vec4> {
-        let colour = self.program.fragment(fragment, varyings)?;
-        Some(colour * self.lookup(st).texel)
+        let (primary, secondary) = self.program.fragment_parts(fragment, varyings)?;
+        Some(colour_sum(primary * self.lookup(st).texel, secondary))
     }
 }
 
@@ -505,12 +585,18 @@ impl<P: Explain> Explain for Textured<'_, P> {
     }
 }
 
-impl<C: ColourVarying> Explain for PerVertex<'_, C> {
-    fn explain(&self, site: &Site, (front, back): &(C, C)) -> Detail {
+impl<C: ColourVarying, S: SecondaryColour> Explain for PerVertex<'_, C, S> {
+    fn explain(&self, site: &Site, (front, back): &VertexColours<C, S>) -> Detail {
         let u = &self.uniforms;
-        let mut varyings = vec![("vColor", front.colour().to_array().to_vec())];
+        let mut varyings = vec![("vColor", front.0.colour().to_array().to_vec())];
         if u.light_model.two_sided {
-            varyings.push(("vBackColor", back.colour().to_array().to_vec()));
+            varyings.push(("vBackColor", back.0.colour().to_array().to_vec()));
+        }
+        if S::SEPARATE {
+            varyings.push(("vSecondaryColor", front.1.secondary().to_array().to_vec()));
+            if u.light_model.two_sided {
+                varyings.push(("vBackSecondaryColor", back.1.secondary().to_array().to_vec()));
+            }
         }
         let side = !u.light_model.lights_back(site.fragment.front_facing);
         Detail { varyings, evaluations: u.vertex_evaluations(site, site.vertices, C::FLAT, side), ..Detail::default() }

@@ -280,8 +280,17 @@ fn draw_object(
     }
     let tex_coords = &mesh.tex_coords;
     match shading {
+        // Separate specular carries a secondary colour; only fixed-function
+        // lighting has it (the scene clears it for the book's programs).
+        Shading::Flat if object.light_model.separate_specular => {
+            draw_textured(pass, n, state, PerVertex::flat(uniforms).separate(), texture, tex_coords, vertices, indices)
+        }
         Shading::Flat => {
             draw_textured(pass, n, state, PerVertex::flat(uniforms), texture, tex_coords, vertices, indices)
+        }
+        Shading::Smooth | Shading::FixedFunction if object.light_model.separate_specular => {
+            let program = PerVertex::smooth(uniforms).separate();
+            draw_textured(pass, n, state, program, texture, tex_coords, vertices, indices)
         }
         Shading::Smooth | Shading::FixedFunction => {
             draw_textured(pass, n, state, PerVertex::smooth(uniforms), texture, tex_coords, vertices, indices)

@@ -56,7 +56,7 @@ fn sphere_setup(tangent: SphereTangent) -> Setup {
             ambient: Vec4::splat(0.2),
             ..Light::gl_default(0)
         }],
-        model: LightModel { ambient: Vec4::ZERO, viewer: shadelab_light::Viewer::Local, two_sided: false },
+        model: LightModel { ambient: Vec4::ZERO, ..LightModel::BOOK },
     }
 }
 

@@ -170,3 +170,43 @@ fn a_texture_loaded_after_clamp_does_not_wrap_at_its_edges() {
     assert!(repeat[2] > 100 && repeat[0] > 100, "repeat blends red and blue: {repeat:?}");
     assert_eq!(clamped, [255, 0, 0, 255]);
 }
+
+/// `LightModel separatespecular true` (OpenGL 1.2's
+/// `GL_SEPARATE_SPECULAR_COLOR`): under fixed-function lighting the specular
+/// sum is added after texturing, so a white highlight stays white on a dark
+/// texel, where `GL_SINGLE_COLOR` darkens it with the texel; where there is no
+/// specular the two images are the same to the bit.
+#[test]
+fn separate_specular_adds_the_highlight_after_texturing() {
+    let dir = data("separate-specular");
+    let body = |separate: bool| {
+        format!(
+            "WindowSize 64 64\nPerspective 40\nLookAt 0 0 4  0 0 0  0 1 0\nLightModel separatespecular {separate}\n\
+             Light 0  position [0 0 10 1]  diffuse {{.6 .6 .6}}  specular {{1 1 1}}\n\
+             Material  specular {{1 1 1}}  shininess 4\nTexture2D 6 q.png\nBuiltin fixedfunction\n\
+             Program P  uTexUnit 6\nQuadXY 0 1.2"
+        )
+    };
+    let options = RenderOptions::default();
+    let single = render(&scene(&dir, &body(false)), &options).unwrap();
+    let separate = render(&scene(&dir, &body(true)), &options).unwrap();
+    // The quad faces the light: the highlight is at the centre, where the
+    // four quadrants meet; the blue quadrant (bottom left) is darkest in red.
+    let (mut brighter, mut same) = (0, 0);
+    for y in 0..64 {
+        for x in 0..64 {
+            let (a, b) = (single.pixel(x, y), separate.pixel(x, y));
+            if a == b {
+                same += 1;
+            } else {
+                assert!((0..3).all(|c| b[c] >= a[c]), "pixel {x},{y}: {b:?} is not {a:?} plus a highlight");
+                brighter += 1;
+            }
+        }
+    }
+    assert!(brighter > 100 && same > 100, "{brighter} pixels brighter, {same} the same");
+    // Near the centre of the blue quadrant the single-colour highlight is
+    // tinted blue; the separate one is nearly white.
+    let (a, b) = (single.pixel(18, 46), separate.pixel(18, 46));
+    assert!(a[0] < 40 && b[0] > a[0] + 100, "single {a:?}, separate {b:?}");
+}

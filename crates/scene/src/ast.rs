@@ -209,7 +209,7 @@ pub enum Op {
     Light,
     /// `Material [front|back|both] [emission {r g b}] [ambient ...] [diffuse ...] [specular ...] [shininess s]`.
     Material,
-    /// `LightModel [ambient {r g b}] [localviewer true|false] [twosided true|false]`.
+    /// `LightModel [ambient {r g b}] [localviewer true|false] [twosided true|false] [separatespecular true|false]`.
     LightModel,
     /// `ProvokingVertex last|first`.
     ProvokingVertex,

@@ -158,6 +158,7 @@ const LIGHT_MODEL_KEYS: &[KeySpec] = &[
     key("ambient", &[], ValueKind::Color),
     key("localviewer", &["local"], ValueKind::Bool),
     key("twosided", &["twoside"], ValueKind::Bool),
+    key("separatespecular", &["separatespecularcolor"], ValueKind::Bool),
 ];
 
 const BUILTIN_KEYS: &[KeySpec] = &[
@@ -367,7 +368,7 @@ pub(crate) const COMMANDS: &[Spec] = &[
         ..spec(
             Op::LightModel,
             "LightModel",
-            "LightModel [ambient {r g b}] [localviewer true|false] [twosided true|false]",
+            "LightModel [ambient {r g b}] [localviewer true|false] [twosided true|false] [separatespecular true|false]",
             &[],
         )
     },

@@ -173,6 +173,10 @@ impl Lighting {
                     let local = params.check(&name, &[], c.value, c.word, c.boxed, false);
                     self.light_model.viewer = if local { Viewer::Local } else { Viewer::Infinite };
                 }
+                (Value::Check(c), "separatespecular") => {
+                    let separate = params.check(&name, &[], c.value, c.word, c.boxed, false);
+                    self.light_model.separate_specular = separate;
+                }
                 (Value::Check(c), _) => {
                     self.light_model.two_sided = params.check(&name, &[], c.value, c.word, c.boxed, false);
                 }
@@ -375,7 +379,10 @@ impl Book {
                 }
                 None => in_effect,
             };
-            return Resolved { materials, lights, light_model: lighting.light_model };
+            // Separate specular is fixed-function state: the book's shaders
+            // modulate their whole colour by the texture.
+            let light_model = LightModel { separate_specular: false, ..lighting.light_model };
+            return Resolved { materials, lights, light_model };
         }
         let (ka, kd, ks) = if spot {
             (self.ka.unwrap_or(0.5), self.kd.unwrap_or(0.6), self.ks.unwrap_or(0.0))
@@ -412,8 +419,8 @@ impl Book {
                 _ => SpotEdge::Hard,
             };
         }
-        let light_model =
-            LightModel { ambient: Vec4::W, viewer: Viewer::Local, two_sided: lighting.light_model.two_sided };
+        // The chapter's ADSLightModel: no global ambient, a local viewer.
+        let light_model = LightModel { two_sided: lighting.light_model.two_sided, ..LightModel::BOOK };
         Resolved { materials: Materials::both(material), lights: Arc::from([light]), light_model }
     }
 }

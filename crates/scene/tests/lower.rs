@@ -209,7 +209,8 @@ fn materials_follow_the_colour_until_set() {
     assert_eq!(m2.back.diffuse, Vec4::new(0.3, 0.3, 0.3, 1.0));
     assert_eq!(m2.front.ambient, Vec4::new(0.0, 1.0, 0.0, 1.0));
     let lm = s.objects[3].light_model;
-    assert_eq!(lm, LightModel { ambient: Vec4::new(0.1, 0.1, 0.1, 1.0), viewer: Viewer::Local, two_sided: true });
+    let expected = LightModel { ambient: Vec4::new(0.1, 0.1, 0.1, 1.0), viewer: Viewer::Local, two_sided: true, ..lm };
+    assert_eq!(lm, expected);
 }
 
 #[test]

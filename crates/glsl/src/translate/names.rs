@@ -16,7 +16,7 @@ pub(super) const FIRST_TEXTURE_BINDING: u32 = 8;
 
 /// The state block's members (the book's names), all reachable as
 /// `shadelab_state.NAME`.
-pub(super) const STATE_MEMBERS: [&str; 21] = [
+pub(super) const STATE_MEMBERS: [&str; 22] = [
     "uModelViewMatrix",
     "uProjectionMatrix",
     "uModelViewProjectionMatrix",
@@ -29,6 +29,7 @@ pub(super) const STATE_MEMBERS: [&str; 21] = [
     "uTwoSided",
     "uSpecularRule",
     "uAmbientRule",
+    "uSeparateSpecular",
     "uSupersample",
     "uViewport",
     "uFrontMaterial",

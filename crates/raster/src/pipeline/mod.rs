@@ -73,6 +73,14 @@ pub trait Program: Sync {
 
     /// The fragment stage: the colour of one fragment, or `None` to discard it.
     fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4>;
+
+    /// The fragment's colour in the two parts texturing treats apart: the
+    /// primary colour, which a texture modulates, and the secondary colour
+    /// OpenGL adds after texturing (the colour sum, OpenGL 2.1 §3.11; only
+    /// separate specular makes one). By default the whole colour is primary.
+    fn fragment_parts(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<(Vec4, Vec4)> {
+        self.fragment(fragment, varyings).map(|colour| (colour, Vec4::ZERO))
+    }
 }
 
 /// Which faces are culled (`glCullFace`); front faces are counter-clockwise in
