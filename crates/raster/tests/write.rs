@@ -68,3 +68,46 @@ fn a_png_is_written_only_under_a_png_name() {
     write_png_atomic(&dir.join("out.PNG"), &[0; 4], 1, 1).unwrap();
     assert!(image::open(dir.join("out.PNG")).is_ok());
 }
+
+#[cfg(unix)]
+#[test]
+fn a_replaced_file_keeps_its_mode_and_a_new_one_gets_the_umasks() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = scratch("mode");
+    let path = dir.join("scene.glib");
+    std::fs::write(&path, b"old").unwrap();
+    std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
+    write_atomic(&path, b"new").unwrap();
+    assert_eq!(std::fs::read(&path).unwrap(), b"new");
+    assert_eq!(std::fs::metadata(&path).unwrap().permissions().mode() & 0o777, 0o640);
+    // A new file is created as File::create creates one.
+    let plain = dir.join("plain");
+    std::fs::write(&plain, b"x").unwrap();
+    let fresh = dir.join("fresh.png");
+    write_atomic(&fresh, b"x").unwrap();
+    let mode = |p: &std::path::Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode(&fresh), mode(&plain));
+}
+
+#[cfg(unix)]
+#[test]
+fn a_write_into_a_read_only_folder_fails_clearly_and_leaves_the_file() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = scratch("read-only");
+    let path = dir.join("out.png");
+    std::fs::write(&path, b"old").unwrap();
+    std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o555)).unwrap();
+    // Root may write anywhere: then there is nothing to see.
+    let probe = std::fs::File::create(dir.join("probe")).is_ok();
+    let result = write_atomic(&path, b"new");
+    std::fs::set_permissions(&dir, std::fs::Permissions::from_mode(0o755)).unwrap();
+    if probe {
+        eprintln!("SKIP: this user writes into read-only folders (root)");
+        return;
+    }
+    let error = result.unwrap_err().to_string();
+    assert!(error.contains("out.png"), "{error}");
+    assert_eq!(std::fs::read(&path).unwrap(), b"old");
+    let names: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, ["out.png"]);
+}

@@ -174,8 +174,8 @@ impl Session {
     }
 
     /// Writes the changed values into the file, every other byte kept, and
-    /// returns how many values were written. Atomic: a temporary file in
-    /// the same folder, then a rename.
+    /// returns how many values were written. Atomic (a temporary file in
+    /// the same folder, then a rename), and the file keeps its mode.
     pub fn save(&mut self) -> Result<usize> {
         let (bytes, count) = self.saved_bytes();
         if count == 0 {

@@ -92,6 +92,13 @@ fn a_broken_edit_shows_its_error_and_keeps_the_last_image() {
 fn save_writes_back_only_the_changed_values() {
     let path = copy_example("phong-teapot.glib", "save");
     let original = std::fs::read_to_string(&path).unwrap();
+    // The user's file keeps its mode (here: readable by its group only).
+    #[cfg(unix)]
+    let mode = {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o640)).unwrap();
+        || std::fs::metadata(&path).unwrap().permissions().mode() & 0o777
+    };
     let mut harness = harness(&path);
     harness.get_by_role_and_label(Role::Slider, "uKd").set_value_accesskit(0.45);
     harness.run();
@@ -99,6 +106,8 @@ fn save_writes_back_only_the_changed_values() {
     harness.run();
     let saved = std::fs::read_to_string(&path).unwrap();
     assert_eq!(saved, original.replace("uKd <0. .7 1.>", "uKd <0. 0.45 1.>"));
+    #[cfg(unix)]
+    assert_eq!(mode(), 0o640, "the saved file keeps its mode");
     assert!(harness.state().status.starts_with("saved 1 value"), "{}", harness.state().status);
 }
 
