@@ -17,6 +17,7 @@ use shadelab_raster::{RenderOptions, Target, render};
 use shadelab_scene::{Overrides, Scene, Shading};
 
 use crate::look::Look;
+use crate::{out, outln};
 
 /// `shadelab compare A [B] -o OUT.png`.
 #[derive(clap::Args)]
@@ -32,11 +33,18 @@ pub struct Args {
     #[arg(long, value_parser = crate::parse_size)]
     size: Option<UVec2>,
     /// Samples per pixel for scenes: 1, 4, 9 or 16.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = crate::parse_samples)]
     samples: u32,
     /// A pixel counts as different when a channel differs by more than this (out of 255).
     #[arg(long, default_value_t = 1)]
     threshold: u8,
+    /// Fail (exit status 1, after writing the image) when a larger share of the pixels than this
+    /// differs by more than --threshold: 0.01 allows 1%. A gate for your own images in CI.
+    #[arg(long, value_name = "FRACTION", value_parser = parse_fraction)]
+    fail_above: Option<f64>,
+    /// Print the numbers as JSON instead of text (schema: docs/json.md).
+    #[arg(long)]
+    json: bool,
     /// `--set` for side A.
     #[arg(long = "set-a", value_name = "NAME=VALUE")]
     set_a: Vec<String>,
@@ -144,9 +152,48 @@ pub fn run(args: Args) -> Result<()> {
     let comparison = compare(image_a.rgba8(), image_b.rgba8(), args.threshold);
     let sheet = side_by_side(&image_a, &image_b);
     sheet.write_png(&args.output)?;
-    print!("{}", report(&comparison, args.threshold));
+    let over = args.fail_above.filter(|&limit| f64::from(comparison.bad_fraction()) > limit);
+    if args.json {
+        outln!("{}", serde_json::to_string_pretty(&to_json(&comparison, &args, over.is_some()))?);
+    } else {
+        out!("{}", report(&comparison, args.threshold));
+    }
     eprintln!("wrote {} (A | B | heat map, {}×{})", args.output.display(), sheet.width(), sheet.height());
+    if let Some(limit) = over {
+        bail!(
+            "{:.3}% of the pixels differ by more than {} / 255, more than --fail-above allows ({:.3}%)",
+            100.0 * comparison.bad_fraction(),
+            args.threshold,
+            100.0 * limit
+        );
+    }
     Ok(())
+}
+
+/// `--fail-above`: a share from 0 to 1.
+fn parse_fraction(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(f) if (0.0..=1.0).contains(&f) => Ok(f),
+        _ => Err(format!("`{text}` is not a share of pixels from 0 to 1 (0.01 = 1%)")),
+    }
+}
+
+/// The JSON form (schema in docs/json.md).
+fn to_json(c: &Comparison, args: &Args, failed: bool) -> serde_json::Value {
+    serde_json::json!({
+        "a": args.a.display().to_string(),
+        "b": args.b.as_ref().unwrap_or(&args.a).display().to_string(),
+        "output": args.output.display().to_string(),
+        "pixels": c.pixels,
+        "max_difference": c.max_delta,
+        "mean_difference": c.mean_delta,
+        "psnr_db": c.psnr().is_finite().then(|| c.psnr()),
+        "threshold": args.threshold,
+        "above_threshold": c.bad_pixels,
+        "share_above_threshold": c.bad_fraction(),
+        "fail_above": args.fail_above,
+        "failed": failed,
+    })
 }
 
 /// The numbers, one per line.

@@ -25,12 +25,16 @@ use shadelab_scene::{Overrides, Scene, Shading};
 
 use crate::compare::{Join, join, side_by_side};
 use crate::look::Look;
+use crate::outln;
 
 /// `shadelab experiment …`.
 #[derive(clap::Args)]
 pub struct Args {
     #[command(subcommand)]
     experiment: Experiment,
+    /// Print the results as JSON instead of text (schema: docs/json.md).
+    #[arg(long, global = true)]
+    json: bool,
 }
 
 #[derive(clap::Subcommand)]
@@ -93,9 +97,9 @@ pub fn run(args: Args) -> Result<()> {
                     default
                 }
             };
-            granularity(&scene, parameter, &set, &ladder.0, size, criterion, &out)
+            granularity(&scene, parameter, &set, &ladder.0, size, criterion, &out, args.json)
         }
-        Experiment::Shininess { light_angle, exponents, out } => shininess(light_angle, &exponents.0, &out),
+        Experiment::Shininess { light_angle, exponents, out } => shininess(light_angle, &exponents.0, &out, args.json),
     }
 }
 
@@ -151,6 +155,7 @@ fn with_shading(mut scene: Scene, shading: Shading) -> Scene {
     scene
 }
 
+#[allow(clippy::too_many_arguments)]
 fn granularity(
     path: &Path,
     parameter: Option<String>,
@@ -159,6 +164,7 @@ fn granularity(
     size: UVec2,
     criterion: Criterion,
     out: &Path,
+    json: bool,
 ) -> Result<()> {
     if ladder.is_empty() || ladder.contains(&0) {
         bail!("--ladder needs granularities of 1 or more");
@@ -176,10 +182,45 @@ fn granularity(
     write_atomic(&out.join("granularity.csv"), csv.as_bytes())?;
     write_atomic(&out.join("granularity.svg"), svg.as_bytes())?;
     contact.write_png(&out.join("granularity.png"))?;
-    println!("scene {} at {}×{}, varying {parameter}", path.display(), size.x, size.y);
-    report_granularity(&rungs, criterion);
-    println!("wrote {}/granularity.{{csv,svg,png}} (contact sheet rows: Gouraud | Phong | heat map)", out.display());
+    let files = ["csv", "svg", "png"].map(|e| out.join(format!("granularity.{e}")).display().to_string());
+    if json {
+        let rows: Vec<serde_json::Value> = rungs
+            .iter()
+            .map(|r| {
+                serde_json::json!({
+                    "granularity": r.granularity, "triangles": r.triangles, "max_difference": r.max,
+                    "mean_difference": r.mean, "psnr_db": r.psnr, "share_above": r.above,
+                })
+            })
+            .collect();
+        let report = serde_json::json!({
+            "experiment": "granularity",
+            "scene": path.display().to_string(),
+            "size": [size.x, size.y],
+            "parameter": parameter,
+            "criterion": { "level": criterion.level, "share": criterion.share },
+            "rungs": rows,
+            "indistinguishable_from": indistinguishable_from(&rungs, criterion),
+            "identical_from": identical_from(&rungs, criterion),
+            "files": files,
+        });
+        outln!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    outln!("scene {} at {}×{}, varying {parameter}", path.display(), size.x, size.y);
+    report_granularity(&rungs, criterion)?;
+    outln!("wrote {}/granularity.{{csv,svg,png}} (contact sheet rows: Gouraud | Phong | heat map)", out.display());
     Ok(())
+}
+
+/// The first granularity at which Gouraud is indistinguishable from Phong.
+fn indistinguishable_from(rungs: &[Rung], criterion: Criterion) -> Option<u32> {
+    rungs.iter().find(|r| r.above <= criterion.share).map(|r| r.granularity)
+}
+
+/// The first granularity at which no pixel differs beyond the criterion's level.
+fn identical_from(rungs: &[Rung], criterion: Criterion) -> Option<u32> {
+    rungs.iter().find(|r| r.max <= criterion.level).map(|r| r.granularity)
 }
 
 /// The whole-number parameter the ladder varies: the one named, or the
@@ -247,11 +288,11 @@ fn climb(
 
 /// The table of rungs and the answer: from which granularity Gouraud is
 /// indistinguishable from Phong, and from which no pixel differs at all.
-fn report_granularity(rungs: &[Rung], criterion: Criterion) {
+fn report_granularity(rungs: &[Rung], criterion: Criterion) -> Result<()> {
     let level = criterion.level;
-    println!("granularity  triangles   max  mean     PSNR    >{level}/255");
+    outln!("granularity  triangles   max  mean     PSNR    >{level}/255");
     for r in rungs {
-        println!(
+        outln!(
             "{:>11}  {:>9}  {:>4}  {:.3}  {:>7.2}  {:>6.2}%",
             r.granularity,
             r.triangles,
@@ -262,20 +303,21 @@ fn report_granularity(rungs: &[Rung], criterion: Criterion) {
         );
     }
     let share = 100.0 * criterion.share;
-    match rungs.iter().find(|r| r.above <= criterion.share).map(|r| r.granularity) {
-        Some(g) => println!(
+    match indistinguishable_from(rungs, criterion) {
+        Some(g) => outln!(
             "Gouraud is indistinguishable from Phong from granularity {g}: at most {share}% of pixels differ by more than {level}/255"
         ),
-        None => println!(
+        None => outln!(
             "Gouraud never became indistinguishable from Phong on this ladder (more than {share}% of pixels differ by more than {level}/255); try finer granularities"
         ),
     }
-    match rungs.iter().find(|r| r.max <= criterion.level).map(|r| r.granularity) {
-        Some(g) => println!("no pixel at all differs by more than {level}/255 from granularity {g}"),
-        None => println!(
+    match identical_from(rungs, criterion) {
+        Some(g) => outln!("no pixel at all differs by more than {level}/255 from granularity {g}"),
+        None => outln!(
             "some pixels still differ by more than {level}/255 at every granularity tried: the heat maps in the contact sheet show where (the most curved parts)"
         ),
     }
+    Ok(())
 }
 
 fn granularity_plot(rungs: &[Rung], criterion: Criterion) -> Result<String> {
@@ -403,7 +445,7 @@ fn matching_exponent(target: f64, light: Vec3, n: u32) -> f32 {
     (0.5 * (lo + hi)).exp2()
 }
 
-fn shininess(light_angle: f32, exponents: &[f32], out: &Path) -> Result<()> {
+fn shininess(light_angle: f32, exponents: &[f32], out: &Path, json: bool) -> Result<()> {
     if exponents.is_empty() || exponents.iter().any(|s| !(1.0..=4096.0).contains(s)) {
         bail!("--exponents must be between 1 and 4096");
     }
@@ -433,23 +475,44 @@ fn shininess(light_angle: f32, exponents: &[f32], out: &Path) -> Result<()> {
     std::fs::create_dir_all(out).with_context(|| format!("cannot create {}", out.display()))?;
     write_atomic(&out.join("shininess.csv"), csv.as_bytes())?;
     write_atomic(&out.join("shininess.svg"), svg.as_bytes())?;
-
-    println!("light {light_angle}° from the viewer; highlight = area of the sphere's disc above half the peak");
-    println!("reflection s  highlight area  half-angle s'   s'/s");
-    for &(s, area, m) in &rows {
-        println!("{s:>12}  {:>13.4}%  {m:>13.2}  {:>5.2}", area * 100.0, m / s);
-    }
-    println!("fit: s' = {:.3} · s^{:.3} (RMS relative error {:.2}%)", fit.k, fit.p, fit.rms_relative_error * 100.0);
     // Small angles: tilting N by δ (in the plane of L and E) and δ⊥ (across
     // it) turns R by 2δ and 2cos(α/2)δ⊥ but H not at all, so
     // R·E ≈ 1 − 2δ² − 2cos²(α/2)δ⊥² and N·H ≈ 1 − (δ² + δ⊥²)/2; equal
     // half-maximum ellipse areas need s' = 4 cos(α/2) s.
     let predicted = 4.0 * (0.5 * a).cos();
-    println!(
+    if json {
+        let rows: Vec<serde_json::Value> = rows
+            .iter()
+            .map(|&(s, area, m)| {
+                serde_json::json!({
+                    "reflection_exponent": s, "highlight_area": area,
+                    "matching_half_angle_exponent": m, "ratio": m / s,
+                })
+            })
+            .collect();
+        let files = ["csv", "svg"].map(|e| out.join(format!("shininess.{e}")).display().to_string());
+        let report = serde_json::json!({
+            "experiment": "shininess",
+            "light_angle": light_angle,
+            "rows": rows,
+            "fit": { "k": fit.k, "p": fit.p, "rms_relative_error": fit.rms_relative_error },
+            "predicted_ratio": predicted,
+            "files": files,
+        });
+        outln!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    outln!("light {light_angle}° from the viewer; highlight = area of the sphere's disc above half the peak");
+    outln!("reflection s  highlight area  half-angle s'   s'/s");
+    for &(s, area, m) in &rows {
+        outln!("{s:>12}  {:>13.4}%  {m:>13.2}  {:>5.2}", area * 100.0, m / s);
+    }
+    outln!("fit: s' = {:.3} · s^{:.3} (RMS relative error {:.2}%)", fit.k, fit.p, fit.rms_relative_error * 100.0);
+    outln!(
         "small-angle analysis: s' = 4 cos(α/2) s = {predicted:.3} s (4 s with the light at the eye); measured s'/s at the largest exponent: {:.3}",
         rows.last().map_or(0.0, |&(s, _, m)| m / s)
     );
-    println!("wrote {}/shininess.{{csv,svg}}", out.display());
+    outln!("wrote {}/shininess.{{csv,svg}}", out.display());
     Ok(())
 }
 

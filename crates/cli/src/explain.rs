@@ -2,6 +2,7 @@
 //! (the JSON schema is in docs/explain.md). The numbers come from
 //! `shadelab_raster::explain`, which runs the renderer's own evaluation.
 
+use crate::{out, outln};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -42,9 +43,9 @@ pub fn run(args: Args) -> Result<()> {
     let scene = Scene::load(&args.scene, &Overrides::parse(&args.set)?)?;
     let explanation = shadelab_raster::explain(&scene, args.size, args.pixel)?;
     if args.json {
-        println!("{}", serde_json::to_string_pretty(&to_json(&scene, args.pixel, explanation.as_ref()))?);
+        outln!("{}", serde_json::to_string_pretty(&to_json(&scene, args.pixel, explanation.as_ref()))?);
     } else {
-        print!("{}", to_text(&scene, args.pixel, explanation.as_ref()));
+        out!("{}", to_text(&scene, args.pixel, explanation.as_ref()));
     }
     Ok(())
 }

@@ -11,6 +11,7 @@
 //! which the report says). A slider change is timed on its own: one buffer
 //! write, whatever the size of the scene.
 
+use crate::outln;
 use std::path::Path;
 use std::time::{Duration, Instant};
 
@@ -45,18 +46,33 @@ pub(crate) fn render(
     Ok(())
 }
 
-/// `shadelab adapters`: every adapter wgpu finds, best first.
-pub(crate) fn list_adapters() -> Result<()> {
+/// `shadelab adapters`: every adapter wgpu finds, best first; none is a
+/// failure (exit status 1), with what was searched.
+pub(crate) fn list_adapters(json: bool) -> Result<()> {
     let adapters = shadelab_gpu::adapters();
+    if json {
+        let list: Vec<serde_json::Value> = adapters
+            .iter()
+            .map(|a| {
+                serde_json::json!({
+                    "index": a.index, "name": a.name, "backend": a.backend,
+                    "device_type": a.device_type, "driver": a.driver, "timestamps": a.timestamps,
+                })
+            })
+            .collect();
+        outln!("{}", serde_json::to_string_pretty(&serde_json::json!({ "adapters": list }))?);
+    }
     if adapters.is_empty() {
-        println!("{}", GpuError::NoAdapter { backends: shadelab_gpu::device::searched_backends() });
+        return Err(GpuError::NoAdapter { backends: shadelab_gpu::device::searched_backends() }.into());
+    }
+    if json {
         return Ok(());
     }
     for adapter in &adapters {
         let timestamps = if adapter.timestamps { "timestamps" } else { "no timestamps" };
-        println!("{adapter}, {timestamps}");
+        outln!("{adapter}, {timestamps}");
     }
-    println!("(--adapter takes the index or part of the name; the first is the default)");
+    outln!("(--adapter takes the index or part of the name; the first is the default)");
     Ok(())
 }
 
@@ -85,6 +101,7 @@ pub(crate) fn bench(
     scene: &Scene,
     options: &RenderOptions,
     frames: u32,
+    json: bool,
 ) -> Result<()> {
     let started = Instant::now();
     let prepared = renderer.prepare(scene, options).context("preparing the scene on the GPU")?;
@@ -98,9 +115,38 @@ pub(crate) fn bench(
     });
     let adapter = renderer.adapter();
     let size = prepared.image_size();
-    println!("scene       {}", path.display());
-    println!("renderer    GPU on {adapter}");
-    println!(
+    if json {
+        let gpu_ms = (!gpu.is_empty()).then(|| ms(median(&mut gpu)));
+        let slider = match &slider {
+            Some((name, time, Ok(declared))) => {
+                serde_json::json!({ "name": name, "us": time.as_secs_f64() * 1e6, "one_buffer_write": declared })
+            }
+            Some((_, _, Err(e))) => return Err(anyhow::anyhow!("{e}")),
+            None => serde_json::Value::Null,
+        };
+        let report = serde_json::json!({
+            "scene": path.display().to_string(),
+            "renderer": "gpu",
+            "adapter": adapter.to_string(),
+            "size": [size.x, size.y],
+            "samples": options.samples,
+            "frames": frames,
+            "draw_calls": prepared.draw_calls(),
+            "triangles": prepared.triangles(),
+            "upload_ms": ms(upload),
+            "mesh_bytes": prepared.mesh_bytes(),
+            "cpu_ms": ms(median(&mut cpu)),
+            "uniform_update_ms": ms(median(&mut update)),
+            "gpu_ms": gpu_ms,
+            "wall_ms": ms(median(&mut wall)),
+            "slider": slider,
+        });
+        outln!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    outln!("scene       {}", path.display());
+    outln!("renderer    GPU on {adapter}");
+    outln!(
         "size        {}×{}, {} sample(s)/pixel (target {}×{})",
         size.x,
         size.y,
@@ -108,44 +154,41 @@ pub(crate) fn bench(
         prepared.target_size().x,
         prepared.target_size().y
     );
-    println!(
+    outln!(
         "frames      {frames} after 1 warm-up; {} draw call(s), {} triangles",
         prepared.draw_calls(),
         prepared.triangles()
     );
-    println!(
+    outln!(
         "upload      {:.2} ms once (meshes: {:.1} MiB, programs, pipelines)",
         ms(upload),
         prepared.mesh_bytes() as f64 / (1024.0 * 1024.0)
     );
     let (cpu, update) = (ms(median(&mut cpu)), ms(median(&mut update)));
-    println!(
-        "CPU         {cpu:.3} ms/frame median: uniform updates {update:.3} + encode and submit {:.3}",
-        cpu - update
-    );
+    outln!("CPU         {cpu:.3} ms/frame median: uniform updates {update:.3} + encode and submit {:.3}", cpu - update);
     if gpu.is_empty() {
-        println!(
+        outln!(
             "GPU         {:.2} ms/frame median, wall time from submit until the GPU finished (the adapter has no timestamp queries)",
             ms(median(&mut wall))
         );
     } else {
-        println!(
+        outln!(
             "GPU         {:.2} ms/frame median, timestamp queries around the render pass (wall time submit to done: {:.2} ms)",
             ms(median(&mut gpu)),
             ms(median(&mut wall))
         );
     }
     let tri_rate = prepared.triangles() as f64 / median(&mut wall).as_secs_f64() / 1e6;
-    println!("triangles   {tri_rate:.1} M/s (wall)");
+    outln!("triangles   {tri_rate:.1} M/s (wall)");
     match slider {
         Some((name, time, Ok(true))) => {
-            println!("slider      `{name}`: {:.1} µs, one buffer write", time.as_secs_f64() * 1e6)
+            outln!("slider      `{name}`: {:.1} µs, one buffer write", time.as_secs_f64() * 1e6)
         }
         Some((name, _, Ok(false))) => {
-            println!("slider      `{name}` is lowered into the state blocks (built-in program): one write per object")
+            outln!("slider      `{name}` is lowered into the state blocks (built-in program): one write per object")
         }
         Some((_, _, Err(e))) => return Err(e.into()),
-        None => println!("slider      none in this scene"),
+        None => outln!("slider      none in this scene"),
     }
     Ok(())
 }
@@ -167,7 +210,9 @@ struct FrameTimes {
 fn time_frames(renderer: &mut Renderer, prepared: &PreparedScene, scene: &Scene, frames: u32) -> Result<FrameTimes> {
     let timestamps = renderer.gpu().has_timestamps();
     let mut times = FrameTimes { cpu: Vec::new(), update: Vec::new(), gpu: Vec::new(), wall: Vec::new() };
+    let bar = crate::frame_progress(frames);
     for _ in 0..frames {
+        bar.inc(1);
         let start = Instant::now();
         renderer.update(prepared, scene)?;
         let updated = start.elapsed();
@@ -179,5 +224,6 @@ fn time_frames(renderer: &mut Renderer, prepared: &PreparedScene, scene: &Scene,
             times.gpu.push(t);
         }
     }
+    bar.finish_and_clear();
     Ok(times)
 }

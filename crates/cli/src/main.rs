@@ -8,7 +8,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use glam::UVec2;
 use shadelab_raster::{RenderOptions, render_counted};
@@ -33,15 +33,26 @@ mod view;
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
+/// The exit statuses, as `--help` and the README list them.
+const EXIT_STATUS: &str = "Exit status: 0 success; 1 the job failed (a bad scene or shader, a render error, \
+a comparison over --fail-above, no GPU adapter for `adapters`); 2 a usage error (checked before any work starts); \
+141 stdout was closed early (`| head`).
+
+Logging: wgpu's, naga's and the viewer's warnings are shown (-q: errors only, -v: info, -vv: debug); \
+RUST_LOG=wgpu=debug,… overrides.";
+
 #[derive(Parser)]
 #[command(
     name = "shadelab",
     version,
-    about = "A lighting and shading lab: glman's GLIB scenes, rendered and explained"
+    about = "A lighting and shading lab: glman's GLIB scenes, rendered and explained",
+    after_help = EXIT_STATUS
 )]
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    #[command(flatten)]
+    verbosity: clap_verbosity_flag::Verbosity<clap_verbosity_flag::WarnLevel>,
 }
 
 #[derive(Subcommand)]
@@ -67,8 +78,12 @@ enum Command {
     Experiment(experiment::Args),
     /// Check glman-style GLSL shader pairs, or export them as WGSL.
     Shader(shader::Args),
-    /// List the GPU adapters wgpu finds (what --adapter picks from).
-    Adapters,
+    /// List the GPU adapters wgpu finds (what --adapter picks from); none found is exit status 1.
+    Adapters {
+        /// Print the list as JSON instead of text (schema: docs/json.md).
+        #[arg(long)]
+        json: bool,
+    },
     /// Open the interactive viewer: sliders, live reload, compare, explain on click.
     #[cfg(feature = "viewer")]
     View(view::Args),
@@ -76,12 +91,23 @@ enum Command {
     Bench {
         /// The GLIB scene file.
         scene: PathBuf,
-        /// Frames to time, after one warm-up frame.
-        #[arg(long, default_value_t = 20)]
+        /// Frames to time, after one warm-up frame (1 to 100000).
+        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=100_000))]
         frames: u32,
+        /// Print the timings as JSON instead of text (schema: docs/json.md).
+        #[arg(long)]
+        json: bool,
         #[command(flatten)]
         common: Common,
     },
+    /// Print a shell completion script: `shadelab completions bash > /etc/bash_completion.d/shadelab`.
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff): `shadelab man > shadelab.1; man ./shadelab.1`.
+    Man,
 }
 
 #[derive(clap::Args)]
@@ -99,11 +125,19 @@ struct Common {
     #[arg(long, value_name = "NAME|INDEX")]
     adapter: Option<String>,
     /// Samples per pixel on an ordered grid: 1, 4, 9 or 16.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, default_value_t = 1, value_parser = parse_samples)]
     samples: u32,
     /// Worker threads (default: one per core).
-    #[arg(long)]
-    threads: Option<usize>,
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..=1024))]
+    threads: Option<u16>,
+}
+
+/// `--samples`: the ordered grids the renderers take.
+pub(crate) fn parse_samples(text: &str) -> Result<u32, String> {
+    match text.parse::<u32>() {
+        Ok(n @ (1 | 4 | 9 | 16)) => Ok(n),
+        _ => Err(format!("`{text}` samples: use 1, 4, 9 or 16 (a 1×1 to 4×4 grid per pixel)")),
+    }
 }
 
 pub(crate) fn parse_size(text: &str) -> Result<UVec2, String> {
@@ -116,18 +150,48 @@ pub(crate) fn parse_size(text: &str) -> Result<UVec2, String> {
     Ok(size)
 }
 
-/// A reader that stops early (`shadelab shader check … | head`) closes the
-/// pipe, and `println!` then panics; exit quietly instead, with the status a
-/// program stopped by SIGPIPE has (128 + 13), as command-line tools do.
-fn quiet_on_broken_pipe() {
-    let default = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let message = info.payload().downcast_ref::<String>().map_or("", String::as_str);
-        if message.starts_with("failed printing to stdout") && message.contains("Broken pipe") {
-            std::process::exit(141);
-        }
-        default(info);
-    }));
+/// `println!` that returns the write's error instead of panicking on it: a
+/// reader that stops early (`shadelab shader check … | head`) closes the
+/// pipe, and `main` then exits quietly (see [`exit_code`]).
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        writeln!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+
+/// `print!` as [`outln!`] does it.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        write!(std::io::stdout().lock(), $($arg)*)?
+    }};
+}
+pub(crate) use {out, outln};
+
+/// The exit status of a failed run: a closed stdout pipe is the status a
+/// program stopped by SIGPIPE has (128 + 13), printed nothing, as
+/// command-line tools do; anything else is 1 (a failed job). Usage errors
+/// exit with 2 before any work starts (clap).
+fn exit_code(error: &anyhow::Error) -> Option<ExitCode> {
+    let broken_pipe = error.chain().any(|cause| {
+        cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
+    });
+    broken_pipe.then(|| ExitCode::from(141))
+}
+
+/// A scene's errors with each headline (`file:line:col: message`) after
+/// `error: `, as every other error line starts; the source lines and carets
+/// under them are kept as they are.
+fn with_error_prefix(rendered: &str) -> String {
+    rendered
+        .lines()
+        .map(
+            |line| {
+                if line.starts_with(' ') || line.is_empty() { format!("{line}\n") } else { format!("error: {line}\n") }
+            },
+        )
+        .collect()
 }
 
 /// The error and its causes, `outer: inner: …`, leaving out a cause whose
@@ -145,14 +209,35 @@ fn describe(error: &anyhow::Error) -> String {
     text
 }
 
+/// Installs the logger the libraries log through (wgpu, naga, egui,
+/// eframe, winit): warnings by default, `-q`/`-v` to change it, `RUST_LOG`
+/// over both.
+fn init_logger(level: log::LevelFilter) {
+    let mut builder = env_logger::Builder::new();
+    builder.filter_level(level).format_timestamp(None);
+    // Probing for OpenGL adapters on a machine without an EGL driver logs
+    // errors that only say so; `-v` shows them.
+    if level <= log::LevelFilter::Warn {
+        builder.filter_module("wgpu_hal::gles::egl", log::LevelFilter::Off);
+    }
+    if let Ok(filters) = std::env::var("RUST_LOG") {
+        builder.parse_filters(&filters);
+    }
+    // A second logger (tests) is not an error.
+    let _ = builder.try_init();
+}
+
 fn main() -> ExitCode {
-    quiet_on_broken_pipe();
     let cli = Cli::parse();
+    init_logger(cli.verbosity.log_level_filter());
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
+            if let Some(code) = exit_code(&error) {
+                return code;
+            }
             match error.downcast_ref::<shadelab_scene::Error>() {
-                Some(scene_error) => eprintln!("{}", scene_error.render()),
+                Some(scene_error) => eprint!("{}", with_error_prefix(&scene_error.render())),
                 None => eprintln!("error: {}", describe(&error)),
             }
             ExitCode::FAILURE
@@ -176,21 +261,31 @@ fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Command::Explain(args) => explain::run(args),
-        Command::Adapters => gpu::list_adapters(),
+        Command::Adapters { json } => gpu::list_adapters(json),
+        Command::Completions { shell } => {
+            // Into memory first: clap_complete panics on a failed write.
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut <Cli as clap::CommandFactory>::command(), "shadelab", &mut script);
+            out!("{}", String::from_utf8_lossy(&script));
+            Ok(())
+        }
+        Command::Man => {
+            let mut page = Vec::new();
+            clap_mangen::Man::new(<Cli as clap::CommandFactory>::command()).render(&mut page)?;
+            out!("{}", String::from_utf8_lossy(&page));
+            Ok(())
+        }
         Command::Shader(args) => shader::run(args),
         Command::Compare(args) => compare::run(args),
         Command::Experiment(args) => experiment::run(args),
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
-        Command::Bench { scene: path, frames, common } => {
+        Command::Bench { scene: path, frames, json, common } => {
             let (scene, options) = prepare(&path, &common)?;
-            if frames == 0 {
-                bail!("--frames must be at least 1");
-            }
             if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref(), &scene)? {
-                return gpu::bench(&mut renderer, &path, &scene, &options, frames);
+                return gpu::bench(&mut renderer, &path, &scene, &options, frames, json);
             }
-            with_threads(common.threads, || bench(&path, &scene, &options, frames))?
+            with_threads(common.threads, || bench(&path, &scene, &options, frames, json))?
         }
     }
 }
@@ -216,53 +311,85 @@ fn prepare(path: &std::path::Path, common: &Common) -> Result<(Scene, RenderOpti
     Ok((scene, RenderOptions { size: common.size, samples: common.samples }))
 }
 
-fn with_threads<T: Send>(threads: Option<usize>, f: impl FnOnce() -> T + Send) -> Result<T> {
+fn with_threads<T: Send>(threads: Option<u16>, f: impl FnOnce() -> T + Send) -> Result<T> {
     match threads {
         None => Ok(f()),
-        Some(0) => bail!("--threads must be at least 1"),
         Some(n) => {
-            let pool = rayon::ThreadPoolBuilder::new().num_threads(n).build().context("cannot start threads")?;
+            let pool =
+                rayon::ThreadPoolBuilder::new().num_threads(usize::from(n)).build().context("cannot start threads")?;
             Ok(pool.install(f))
         }
     }
 }
 
-fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames: u32) -> Result<()> {
+/// A bar on stderr for `frames` frames (indicatif draws nothing when
+/// stderr is not a terminal).
+pub(crate) fn frame_progress(frames: u32) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(u64::from(frames));
+    if let Ok(style) = indicatif::ProgressStyle::with_template("bench [{bar:30}] {pos}/{len} frames {elapsed}") {
+        bar.set_style(style.progress_chars("=> "));
+    }
+    bar
+}
+
+fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames: u32, json: bool) -> Result<()> {
     let (warm, stats) = render_counted(scene, options)?;
     let mut times = Vec::with_capacity(frames as usize);
+    let bar = frame_progress(frames);
     for _ in 0..frames {
         let start = Instant::now();
         let frame = render_counted(scene, options)?;
         times.push(start.elapsed().as_secs_f64());
         std::hint::black_box(frame);
+        bar.inc(1);
     }
+    bar.finish_and_clear();
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];
-    println!("scene       {}", path.display());
-    println!(
+    if json {
+        let report = serde_json::json!({
+            "scene": path.display().to_string(),
+            "renderer": "cpu",
+            "size": [warm.width(), warm.height()],
+            "samples": options.samples,
+            "threads": rayon::current_num_threads(),
+            "frames": frames,
+            "median_ms": median * 1e3,
+            "min_ms": times[0] * 1e3,
+            "max_ms": times[times.len() - 1] * 1e3,
+            "triangles": stats.triangles,
+            "rasterized": stats.rasterized,
+            "fragments": stats.fragments,
+            "peak_memory_mib": peak_memory_kib().map(|kib| kib as f64 / 1024.0),
+        });
+        outln!("{}", serde_json::to_string_pretty(&report)?);
+        return Ok(());
+    }
+    outln!("scene       {}", path.display());
+    outln!(
         "size        {}×{}, {} sample(s)/pixel, {} thread(s)",
         warm.width(),
         warm.height(),
         options.samples,
         rayon::current_num_threads()
     );
-    println!("frames      {frames} after 1 warm-up");
-    println!(
+    outln!("frames      {frames} after 1 warm-up");
+    outln!(
         "median      {:.2} ms/frame (min {:.2}, max {:.2})",
         median * 1e3,
         times[0] * 1e3,
         times[times.len() - 1] * 1e3
     );
-    println!(
+    outln!(
         "triangles   {} submitted, {} rasterized: {:.1} M/s",
         stats.triangles,
         stats.rasterized,
         stats.triangles as f64 / median / 1e6
     );
-    println!("fragments   {}: {:.1} M/s", stats.fragments, stats.fragments as f64 / median / 1e6);
+    outln!("fragments   {}: {:.1} M/s", stats.fragments, stats.fragments as f64 / median / 1e6);
     match peak_memory_kib() {
-        Some(kib) => println!("peak memory {:.1} MiB", kib as f64 / 1024.0),
-        None => println!("peak memory unknown on this system"),
+        Some(kib) => outln!("peak memory {:.1} MiB", kib as f64 / 1024.0),
+        None => outln!("peak memory unknown on this system"),
     }
     Ok(())
 }

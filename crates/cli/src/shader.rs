@@ -9,6 +9,7 @@
 //! `export --format glsl` writes a pair (a built-in program, most often) as
 //! self-contained GLSL, its `#include`s spliced in, for a user to start from.
 
+use crate::{out, outln};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -33,6 +34,9 @@ enum Command {
         /// Also print the generated Vulkan-style GLSL of both stages.
         #[arg(long)]
         glsl: bool,
+        /// Print the report as JSON instead of text (schema: docs/json.md).
+        #[arg(long)]
+        json: bool,
     },
     /// Write a pair as WGSL (the translation, NAME.vert.wgsl and NAME.frag.wgsl) or as GLSL (the
     /// pair as written, each `#include` spliced in: a built-in program to start your own from).
@@ -65,21 +69,93 @@ enum Format {
     Glsl,
 }
 
-/// `shader check a.vert a.frag`: the report, and with `glsl` the
-/// generated GLSL of both stages.
-fn check_pair(vertex: &Path, fragment: &Path, glsl: bool) -> Result<Program> {
+/// What `check` prints: the generated GLSL too, and as text or JSON.
+#[derive(Debug, Clone, Copy)]
+struct Output {
+    glsl: bool,
+    json: bool,
+}
+
+/// `shader check a.vert a.frag`: the report (as text, unless `output.json`),
+/// and with `glsl` the generated GLSL of both stages.
+fn check_pair(vertex: &Path, fragment: &Path, output: Output) -> Result<Program> {
     let program = load(vertex, fragment)?;
-    print!("{}", report(vertex, fragment, &program.reflection));
-    if glsl {
-        println!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
-        println!("// ==== {} (generated) ====\n{}", fragment.display(), program.fragment.glsl);
+    if output.json {
+        return Ok(program);
+    }
+    out!("{}", report(vertex, fragment, &program.reflection));
+    for warning in &program.warnings {
+        outln!("warning: {warning}");
+    }
+    if output.glsl {
+        outln!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
+        outln!("// ==== {} (generated) ====\n{}", fragment.display(), program.fragment.glsl);
     }
     Ok(program)
 }
 
+/// The JSON form of a checked pair (schema in docs/json.md).
+fn pair_json(vertex: &Path, fragment: &Path, program: &Program, output: Output) -> serde_json::Value {
+    let r = &program.reflection;
+    let attributes: Vec<_> =
+        r.attributes.iter().map(|a| serde_json::json!({ "location": a.location, "name": a.kind.name() })).collect();
+    let uniforms: Vec<_> = r
+        .uniforms
+        .iter()
+        .map(|u| {
+            serde_json::json!({
+                "name": u.name, "type": u.ty.glsl(), "count": u.count, "offset": u.offset, "default": u.default,
+            })
+        })
+        .collect();
+    let varyings: Vec<_> = r
+        .varyings
+        .iter()
+        .map(|v| {
+            let mode = if v.flat {
+                "flat"
+            } else if v.noperspective {
+                "noperspective"
+            } else {
+                "smooth"
+            };
+            serde_json::json!({
+                "location": v.location, "name": v.name, "type": v.ty, "interpolation": mode,
+                "used_by_fragment": v.used_by_fragment,
+            })
+        })
+        .collect();
+    let samplers: Vec<_> = r
+        .samplers
+        .iter()
+        .map(|s| {
+            serde_json::json!({
+                "name": s.name, "kind": format!("{:?}", s.kind),
+                "texture_binding": s.texture_binding, "sampler_binding": s.sampler_binding,
+            })
+        })
+        .collect();
+    let mut value = serde_json::json!({
+        "vertex": vertex.display().to_string(),
+        "fragment": fragment.display().to_string(),
+        "attributes": attributes,
+        "uniform_block_size": r.uniform_block_size,
+        "uniforms": uniforms,
+        "varyings": varyings,
+        "samplers": samplers,
+        "uses_state": r.uses_state,
+        "uses_surface": r.uses_surface,
+        "warnings": program.warnings.iter().map(ToString::to_string).collect::<Vec<_>>(),
+    });
+    if output.glsl {
+        value["glsl"] = serde_json::json!({ "vertex": program.vertex.glsl, "fragment": program.fragment.glsl });
+    }
+    value
+}
+
 /// `shader check scene.glib`: checks the shaders of each of the scene's
 /// programs that are the user's GLSL, as `shader check a.vert a.frag` would.
-fn check_scene(path: &Path, glsl: bool) -> Result<()> {
+fn check_scene(path: &Path, output: Output) -> Result<()> {
     if path.extension().is_none_or(|e| !e.eq_ignore_ascii_case("glib")) {
         bail!(
             "{}: give a vertex and a fragment shader (`shader check a.vert a.frag`), or one GLIB scene (.glib)",
@@ -88,23 +164,39 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
     }
     let scene = shadelab_scene::Scene::load(path, &shadelab_scene::Overrides::new())
         .map_err(|e| anyhow::anyhow!("{}", e.render()))?;
-    let mut checked = 0;
+    let mut checked = Vec::new();
     for program in &scene.programs {
         let shadelab_scene::ProgramSource::Glsl { vertex, fragment } = &program.source else { continue };
-        println!("== program {} (line {}): {} + {}", program.name, program.line, vertex.display(), fragment.display());
-        let translated = check_pair(vertex, fragment, glsl)?;
-        if let Some(note) = shadelab_gpu::uniforms::undeclared(program, &translated.reflection) {
-            println!("note: {note}");
+        if !output.json {
+            outln!(
+                "== program {} (line {}): {} + {}",
+                program.name,
+                program.line,
+                vertex.display(),
+                fragment.display()
+            );
+        }
+        let translated = check_pair(vertex, fragment, output)?;
+        let note = shadelab_gpu::uniforms::undeclared(program, &translated.reflection);
+        if let (Some(note), false) = (&note, output.json) {
+            outln!("note: {note}");
         }
         // The Program line's values must fit what the shaders declare, as
         // the GPU renderer packs them.
         if let Err(e) = shadelab_gpu::uniforms::pack(&translated.reflection, |name| program.uniform(name)) {
             return Err(shadelab_gpu::GpuError::at_uniform(&scene, program, &e.name, e.to_string()).into());
         }
-        checked += 1;
+        let mut json = pair_json(vertex, fragment, &translated, output);
+        json["program"] = serde_json::json!(program.name);
+        json["line"] = serde_json::json!(program.line);
+        json["notes"] = serde_json::json!(note.into_iter().collect::<Vec<_>>());
+        checked.push(json);
     }
-    if checked == 0 {
-        println!("{}: no program uses the user's GLSL (only built-in programs)", path.display());
+    if output.json {
+        let report = serde_json::json!({ "scene": path.display().to_string(), "programs": checked });
+        outln!("{}", serde_json::to_string_pretty(&report)?);
+    } else if checked.is_empty() {
+        outln!("{}: no program uses the user's GLSL (only built-in programs)", path.display());
     }
     Ok(())
 }
@@ -112,12 +204,19 @@ fn check_scene(path: &Path, glsl: bool) -> Result<()> {
 /// Runs a `shader` subcommand.
 pub fn run(args: Args) -> Result<()> {
     match args.command {
-        Command::Check { vertex, fragment: None, glsl } => check_scene(&vertex, glsl),
+        Command::Check { vertex, fragment: None, glsl, json } => check_scene(&vertex, Output { glsl, json }),
         Command::Check { vertex, fragment: Some(_), .. } if vertex.extension().is_some_and(|e| e == "glib") => bail!(
             "{}: a GLIB scene is checked alone (`shader check scene.glib`), without a shader after it",
             vertex.display()
         ),
-        Command::Check { vertex, fragment: Some(fragment), glsl } => check_pair(&vertex, &fragment, glsl).map(drop),
+        Command::Check { vertex, fragment: Some(fragment), glsl, json } => {
+            let output = Output { glsl, json };
+            let program = check_pair(&vertex, &fragment, output)?;
+            if json {
+                outln!("{}", serde_json::to_string_pretty(&pair_json(&vertex, &fragment, &program, output))?);
+            }
+            Ok(())
+        }
         Command::Export { format, wgsl, shaders, output, force } => {
             let format = match (format, wgsl) {
                 (Some(format), _) => format,

@@ -82,5 +82,6 @@ pub fn glib_files(dir: impl AsRef<std::path::Path>) -> std::io::Result<Vec<std::
     Ok(paths)
 }
 pub use textures::{
-    MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, RawTexels, TEXTURE_UNIFORM, read_raw, read_raw3d,
+    MAX_TEXTURE_SIZE, MAX_TEXTURE_UNIT, MAX_TEXTURE3D_TEXELS, RawTexels, TEXTURE_UNIFORM, decode_image, read_raw,
+    read_raw3d,
 };

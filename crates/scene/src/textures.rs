@@ -97,7 +97,24 @@ pub struct RawTexels {
 
 /// Reads an image file as RGBA8, or says why not.
 fn read_image(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
-    let open = || image::ImageReader::open(path).and_then(|r| r.with_guessed_format()).map_err(|e| e.to_string());
+    let extension = path.extension().and_then(|e| e.to_str());
+    decode_image(&std::fs::read(path).map_err(|e| e.to_string())?, extension)
+}
+
+/// Decodes a BMP, PNG or JPEG file's bytes as RGBA8, or says why not: the
+/// format is told from the bytes, else from the file's `extension` (whose
+/// decoder then says what is wrong). The size is checked against
+/// [`MAX_TEXTURE_SIZE`] before any texel is decoded.
+pub fn decode_image(bytes: &[u8], extension: Option<&str>) -> Result<(u32, u32, Vec<u8>), String> {
+    let named = extension.and_then(image::ImageFormat::from_extension);
+    let open = || {
+        let mut reader =
+            image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format().map_err(|e| e.to_string())?;
+        if let (None, Some(format)) = (reader.format(), named) {
+            reader.set_format(format);
+        }
+        Ok::<_, String>(reader)
+    };
     let reader = open()?;
     if reader.format().is_none() {
         return Err("not a BMP, PNG or JPEG image".to_string());
