@@ -108,6 +108,9 @@ pub struct Viewer {
     pub frames: u64,
     /// Close the window after this many frames (for tests).
     pub exit_after: Option<u64>,
+    /// Whether the window has been fitted to its monitor (once, on the
+    /// first frame that knows the monitor's size).
+    fitted: bool,
     /// Animate glman's `Timer` (when a shader reads it).
     pub animate: bool,
     /// Whether a shader reads `Timer`, as of the last load.
@@ -158,6 +161,7 @@ impl Viewer {
             screenshots: 0,
             frames: 0,
             exit_after: None,
+            fitted: false,
             animate: true,
             timer_used: None,
             clock: Clock::Since(std::time::Instant::now()),
@@ -299,6 +303,24 @@ impl Viewer {
         self.shown_key = Some(key);
     }
 
+    /// Sizes the window, once, so the image fills most of its monitor
+    /// (90% of it at most, the panel beside the image), as large as the
+    /// scene's shape allows.
+    fn fit_to_monitor(&mut self, ctx: &egui::Context) {
+        if self.fitted {
+            return;
+        }
+        let Some(monitor) = ctx.input(|i| i.viewport().monitor_size) else { return };
+        self.fitted = true;
+        let window = self.session.scene.window_size.as_vec2().max(glam::Vec2::ONE);
+        let room = Vec2::new(monitor.x * 0.9 - PANEL_WIDTH, monitor.y * 0.9 - 40.0);
+        let scale = (room.x / window.x).min(room.y / window.y);
+        if scale > 0.0 {
+            let image = Vec2::new(window.x * scale, window.y * scale);
+            ctx.send_viewport_cmd(egui::ViewportCommand::InnerSize(image + Vec2::new(PANEL_WIDTH, 40.0)));
+        }
+    }
+
     /// What renders the images, and what it keeps prepared.
     pub fn backend(&self) -> &RenderCache {
         &self.backend
@@ -313,9 +335,10 @@ impl Viewer {
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         self.frames += 1;
+        self.fit_to_monitor(&ctx);
         self.poll_files();
         self.keys(&ctx);
-        egui::Panel::right("parameters").resizable(true).default_size(320.0).show(ui, |ui| {
+        egui::Panel::right("parameters").resizable(true).default_size(PANEL_WIDTH - 20.0).show(ui, |ui| {
             egui::ScrollArea::vertical().show(ui, |ui| self.panel(ui));
         });
         egui::CentralPanel::default().show(ui, |ui| self.image(ui));
@@ -437,18 +460,11 @@ impl Viewer {
     /// mouse on them.
     fn image(&mut self, ui: &mut egui::Ui) {
         let available = ui.available_size();
-        let halves = if self.compare.is_some() { 2.0 } else { 1.0 };
         let ppp = ui.ctx().pixels_per_point();
-        let half = Vec2::new((available.x - 4.0 * (halves - 1.0)) / halves, available.y - 24.0).max(Vec2::splat(16.0));
-        // Each image keeps the scene's WindowSize shape, centred in its
-        // half: a half-width half must not crop what the window frames.
         let window = self.session.scene.window_size.as_vec2().max(glam::Vec2::ONE);
-        let aspect = window.x / window.y;
-        let shape = if half.x / half.y > aspect {
-            Vec2::new(half.y * aspect, half.y)
-        } else {
-            Vec2::new(half.x, half.x / aspect)
-        };
+        let area = Vec2::new(available.x, available.y - 24.0).max(Vec2::splat(16.0));
+        let layout = Layout::new(area, self.compare.is_some(), window.x / window.y);
+        let shape = layout.shape;
         let size = UVec2::new(((shape.x * ppp) as u32).clamp(16, 4096), ((shape.y * ppp) as u32).clamp(16, 4096));
         self.refresh(ui.ctx(), size);
         ui.horizontal(|ui| {
@@ -463,23 +479,21 @@ impl Viewer {
             }
             ui.label(&self.status);
         });
-        let (rect, response) = ui.allocate_exact_size(Vec2::new(available.x, half.y), Sense::click_and_drag());
-        let margin = (half - shape) * 0.5;
+        let (rect, response) = ui.allocate_exact_size(area, Sense::click_and_drag());
         for (i, shown) in self.shown.iter().enumerate() {
-            let min = rect.min + Vec2::new(i as f32 * (half.x + 4.0), 0.0) + margin;
+            let min = rect.min + layout.origin(i);
             let uv = Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0));
             ui.painter().image(shown.texture.id(), Rect::from_min_size(min, shape), uv, Color32::WHITE);
         }
         if let Some(error) = self.render_error.as_ref().or(self.session.error.as_ref()) {
             error_box(ui, rect, error);
         }
-        self.mouse(ui, &response, rect, (half, shape), size);
+        self.mouse(ui, &response, rect, layout, size);
     }
 
-    /// The mouse on the images: `cell` is each half's cell and the shape of
-    /// the image centred in it, `size` the image's pixels.
-    fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response, rect: Rect, cell: (Vec2, Vec2), size: UVec2) {
-        let (half, shape) = cell;
+    /// The mouse on the images laid out by `layout`, each of `size` pixels.
+    fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response, rect: Rect, layout: Layout, size: UVec2) {
+        let shape = layout.shape;
         let delta = response.drag_delta();
         if response.dragged_by(egui::PointerButton::Primary) && !ui.input(|i| i.modifiers.shift) {
             let turn = Quat::from_rotation_y(delta.x * 0.01) * Quat::from_rotation_x(delta.y * 0.01);
@@ -498,8 +512,8 @@ impl Viewer {
             && let Some(pos) = response.interact_pointer_pos()
         {
             let offset = pos - rect.min;
-            let i = if offset.x > half.x { 1 } else { 0 };
-            let at = offset - Vec2::new(i as f32 * (half.x + 4.0), 0.0) - (half - shape) * 0.5;
+            let i = layout.half_at(offset);
+            let at = offset - layout.origin(i);
             if (0.0..shape.x).contains(&at.x) && (0.0..shape.y).contains(&at.y) {
                 let pixel =
                     UVec2::new((at.x / shape.x * size.x as f32) as u32, (at.y / shape.y * size.y as f32) as u32);
@@ -540,4 +554,79 @@ fn error_box(ui: &mut egui::Ui, rect: Rect, error: &str) {
             });
         });
     });
+}
+
+/// The parameter panel's width with its margins, in points.
+const PANEL_WIDTH: f32 = 340.0;
+
+/// Where the image (or compare mode's two halves) goes in the image area:
+/// each keeps the scene's `WindowSize` shape (a half must not crop what the
+/// window frames), centred in its cell, and two halves stand side by side or
+/// one above the other, whichever shows them larger.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Layout {
+    /// One half's cell (the whole area for one image).
+    cell: Vec2,
+    /// The image's size, within the cell.
+    shape: Vec2,
+    /// From one cell to the next.
+    step: Vec2,
+}
+
+impl Layout {
+    /// The gap between the halves, in points.
+    const GAP: f32 = 4.0;
+
+    fn new(area: Vec2, two: bool, aspect: f32) -> Layout {
+        let fit = |cell: Vec2| {
+            if cell.x / cell.y > aspect {
+                Vec2::new(cell.y * aspect, cell.y)
+            } else {
+                Vec2::new(cell.x, cell.x / aspect)
+            }
+        };
+        let one = |cell: Vec2, step: Vec2| Layout { cell, shape: fit(cell), step };
+        if !two {
+            return one(area, Vec2::ZERO);
+        }
+        let across = Vec2::new((area.x - Self::GAP) * 0.5, area.y).max(Vec2::splat(8.0));
+        let down = Vec2::new(area.x, (area.y - Self::GAP) * 0.5).max(Vec2::splat(8.0));
+        let across = one(across, Vec2::new(across.x + Self::GAP, 0.0));
+        let down = one(down, Vec2::new(0.0, down.y + Self::GAP));
+        if down.shape.x > across.shape.x { down } else { across }
+    }
+
+    /// The top-left corner of half `i`'s image, from the area's.
+    fn origin(&self, i: usize) -> Vec2 {
+        self.step * i as f32 + (self.cell - self.shape) * 0.5
+    }
+
+    /// Which half a point of the area (from its top-left) is in.
+    fn half_at(&self, offset: Vec2) -> usize {
+        let beyond =
+            if self.step.x > 0.0 { offset.x > self.cell.x } else { self.step.y > 0.0 && offset.y > self.cell.y };
+        usize::from(beyond)
+    }
+}
+
+#[cfg(test)]
+mod layout_tests {
+    use super::*;
+
+    #[test]
+    fn two_halves_stand_the_way_that_shows_them_larger() {
+        // A square scene in a wide area: side by side.
+        let wide = Layout::new(Vec2::new(1000.0, 600.0), true, 1.0);
+        assert_eq!(wide.shape, Vec2::splat(498.0));
+        assert_eq!(wide.step, Vec2::new(502.0, 0.0));
+        // A wide scene in the same area: one above the other.
+        let tall = Layout::new(Vec2::new(1000.0, 600.0), true, 2.0);
+        assert_eq!(tall.shape, Vec2::new(596.0, 298.0));
+        assert_eq!(tall.step, Vec2::new(0.0, 302.0));
+        assert_eq!(tall.half_at(Vec2::new(10.0, 400.0)), 1);
+        assert_eq!(tall.half_at(Vec2::new(900.0, 10.0)), 0);
+        // One image fills the area's height or width, centred.
+        let single = Layout::new(Vec2::new(1000.0, 600.0), false, 1.0);
+        assert_eq!((single.shape, single.origin(0)), (Vec2::splat(600.0), Vec2::new(200.0, 0.0)));
+    }
 }

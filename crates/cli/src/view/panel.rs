@@ -134,17 +134,22 @@ const PRESETS: &[(&str, Look, Look)] = &[
 
 /// One half's look: its shading and specular formula, hard spot edges and wireframe.
 fn look_controls(ui: &mut egui::Ui, id: &str, look: &mut Look) {
-    ui.horizontal(|ui| {
-        ui.label(id);
-        egui::ComboBox::new(format!("{id}-shading"), "shading")
+    // Each label before its widget; the row wraps rather than runs past the panel.
+    ui.horizontal_wrapped(|ui| {
+        ui.strong(id);
+        let label = ui.label("shading");
+        egui::ComboBox::from_id_salt(format!("{id}-shading"))
             .selected_text(look.shading.map_or("scene's shading", Shading::name))
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut look.shading, None, "scene's shading");
                 for shading in [Shading::Flat, Shading::Smooth, Shading::Phong, Shading::Anisotropic, Shading::Exact] {
                     ui.selectable_value(&mut look.shading, Some(shading), shading.name());
                 }
-            });
-        egui::ComboBox::new(format!("{id}-specular"), "specular")
+            })
+            .response
+            .labelled_by(label.id);
+        let label = ui.label("specular");
+        egui::ComboBox::from_id_salt(format!("{id}-specular"))
             .selected_text(match look.specular {
                 None => "scene's specular",
                 Some(Specular::Reflection) => "reflection",
@@ -156,9 +161,11 @@ fn look_controls(ui: &mut egui::Ui, id: &str, look: &mut Look) {
                 ui.selectable_value(&mut look.specular, Some(Specular::Reflection), "reflection");
                 ui.selectable_value(&mut look.specular, Some(Specular::HalfAngle), "half-angle");
                 ui.selectable_value(&mut look.specular, Some(Specular::Anisotropic(Brush::Tangent)), "anisotropic");
-            });
+            })
+            .response
+            .labelled_by(label.id);
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut look.hard_spots, format!("{id}: hard spot edges"));
         ui.checkbox(&mut look.wireframe, format!("{id}: wireframe"));
     });
