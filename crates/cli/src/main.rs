@@ -180,6 +180,60 @@ fn exit_code(error: &anyhow::Error) -> Option<ExitCode> {
     broken_pipe.then(|| ExitCode::from(141))
 }
 
+/// The report of a failed run, as stderr shows it: a scene's or a GLSL
+/// translation's error through miette's graphical handler when `graphical`
+/// (stderr is a terminal and `NO_COLOR` is unset: colour, the source line, a
+/// label), else as plain `error: file:line:col: message` lines with the line
+/// and a caret.
+fn report(error: &anyhow::Error, graphical: bool) -> String {
+    let scene = error.downcast_ref::<shadelab_scene::Error>();
+    let glsl = error.downcast_ref::<shadelab_glsl::Error>();
+    if graphical {
+        let handler = miette::GraphicalReportHandler::new();
+        let mut out = String::new();
+        let rendered = match (scene, glsl) {
+            (Some(e), _) => Some(handler.render_report(&mut out, e)),
+            (_, Some(e)) => Some(handler.render_report(&mut out, &GlslReport(e))),
+            _ => None,
+        };
+        if rendered.is_some_and(|r| r.is_ok()) {
+            return out;
+        }
+    }
+    match scene {
+        Some(e) => with_error_prefix(&e.render()),
+        None => format!("error: {}\n", describe(error)),
+    }
+}
+
+/// A GLSL error for miette: its headline as the message (the library's
+/// `Display` carries the line and caret too), its source and label.
+#[derive(Debug)]
+struct GlslReport<'a>(&'a shadelab_glsl::Error);
+
+impl std::fmt::Display for GlslReport<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let e = self.0;
+        write!(f, "{}:{}:{}: {}", e.file.display(), e.line, e.column, e.message)
+    }
+}
+
+impl std::error::Error for GlslReport<'_> {}
+
+impl miette::Diagnostic for GlslReport<'_> {
+    fn code<'a>(&'a self) -> Option<Box<dyn std::fmt::Display + 'a>> {
+        self.0.code()
+    }
+
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        self.0.source_code()
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
+        self.0.labels()
+    }
+}
+
 /// A scene's errors with each headline (`file:line:col: message`) after
 /// `error: `, as every other error line starts; the source lines and carets
 /// under them are kept as they are.
@@ -236,10 +290,9 @@ fn main() -> ExitCode {
             if let Some(code) = exit_code(&error) {
                 return code;
             }
-            match error.downcast_ref::<shadelab_scene::Error>() {
-                Some(scene_error) => eprint!("{}", with_error_prefix(&scene_error.render())),
-                None => eprintln!("error: {}", describe(&error)),
-            }
+            use std::io::IsTerminal as _;
+            let graphical = std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+            eprint!("{}", report(&error, graphical));
             ExitCode::FAILURE
         }
     }
@@ -399,4 +452,30 @@ fn peak_memory_kib() -> Option<u64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
     let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
     line.split_whitespace().nth(1)?.parse().ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_glsl_error_reports_through_miette_with_its_line_number_and_label() {
+        let error = shadelab_glsl::Error {
+            file: "s.frag".into(),
+            line: 12,
+            column: 9,
+            message: "`vNormal` is not linked".into(),
+            source_line: "in vec3 vNormal;".into(),
+        };
+        let mut out = String::new();
+        miette::GraphicalReportHandler::new_themed(miette::GraphicalTheme::unicode_nocolor())
+            .render_report(&mut out, &GlslReport(&error))
+            .unwrap();
+        assert!(out.contains("s.frag:12:9: `vNormal` is not linked"), "{out}");
+        assert!(out.contains("12 │ in vec3 vNormal;"), "{out}");
+        assert!(out.contains("here"), "{out}");
+        // Piped, the plain form: as the library prints it, after `error: `.
+        let plain = report(&anyhow::Error::new(error), false);
+        assert_eq!(plain, "error: s.frag:12:9: `vNormal` is not linked\n 12 | in vec3 vNormal;\n    |         ^\n");
+    }
 }

@@ -568,6 +568,44 @@ impl Error {
     }
 }
 
+/// The error as miette reports it: the offending line is its source code,
+/// numbered as in the user's file, and the label points at the column.
+impl miette::Diagnostic for Error {
+    fn code<'a>(&'a self) -> Option<Box<dyn std::fmt::Display + 'a>> {
+        Some(Box::new("shadelab::glsl"))
+    }
+
+    fn source_code(&self) -> Option<&dyn miette::SourceCode> {
+        (self.line > 0 && !self.source_line.is_empty()).then_some(self as &dyn miette::SourceCode)
+    }
+
+    fn labels(&self) -> Option<Box<dyn Iterator<Item = miette::LabeledSpan> + '_>> {
+        self.source_code()?;
+        let at: usize = self.source_line.chars().take(self.column.saturating_sub(1) as usize).map(char::len_utf8).sum();
+        let width = self.source_line[at.min(self.source_line.len())..].chars().next().map_or(0, char::len_utf8);
+        Some(Box::new(std::iter::once(miette::LabeledSpan::new_primary_with_span(Some("here".into()), (at, width)))))
+    }
+}
+
+impl miette::SourceCode for Error {
+    fn read_span<'a>(
+        &'a self,
+        _span: &miette::SourceSpan,
+        _before: usize,
+        _after: usize,
+    ) -> Result<Box<dyn miette::SpanContents<'a> + 'a>, miette::MietteError> {
+        let line = self.source_line.as_bytes();
+        Ok(Box::new(miette::MietteSpanContents::new_named(
+            self.file.display().to_string(),
+            line,
+            (0, line.len()).into(),
+            self.line.saturating_sub(1) as usize,
+            0,
+            1,
+        )))
+    }
+}
+
 /// Translates and validates a glman-style vertex + fragment pair.
 pub fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
     translate::translate(vertex, fragment)
