@@ -163,13 +163,15 @@ pub fn read_raw<const N: usize>(bytes: &[u8]) -> Result<([u32; N], RawTexels), S
         return Err(format!("the {which} {shown} in the header {are} at least 1"));
     }
     let sizes: [u32; N] = std::array::from_fn(|i| header[i] as u32);
-    let texels: u64 = sizes.iter().map(|&n| u64::from(n)).product();
     let (limit, side) = match N {
         1 => (u64::from(MAX_TEXTURE_SIZE), MAX_TEXTURE_SIZE),
         2 => (u64::from(MAX_TEXTURE_SIZE) * u64::from(MAX_TEXTURE_SIZE), MAX_TEXTURE_SIZE),
         _ => (MAX_TEXTURE3D_TEXELS, 2048),
     };
-    if texels > limit || sizes.iter().any(|&n| n > side) {
+    // Sides first: three sides of up to 2³¹ would overflow the product.
+    let texels: u64 =
+        if sizes.iter().all(|&n| n <= side) { sizes.iter().map(|&n| u64::from(n)).product() } else { u64::MAX };
+    if texels > limit {
         return Err(format!("{shown} texels is over the limit of {limit} texels ({side} a side)"));
     }
     let data = &bytes[4 * N..];

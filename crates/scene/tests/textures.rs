@@ -608,3 +608,16 @@ fn a_built_in_program_textures_with_utexunit() {
           that unit: a texture cannot be read while it is drawn into"]
     );
 }
+
+/// Found by the `texture` fuzz target (docs/fuzzing.md): a raw 3D header of
+/// three huge sizes overflowed the texel count's product. Each reader takes
+/// the input as the fuzz target does (its first byte picks the reader).
+#[test]
+fn fuzz_found_inputs_are_errors() {
+    let crash = include_bytes!("data/fuzz/raw3d-size-overflow.bin");
+    let error = shadelab_scene::read_raw3d(&crash[1..]).unwrap_err();
+    assert!(error.contains("over the limit"), "{error}");
+    let huge: Vec<u8> = [i32::MAX; 3].iter().flat_map(|n| n.to_le_bytes()).collect();
+    let error = shadelab_scene::read_raw3d(&huge).unwrap_err();
+    assert!(error.contains("over the limit of 16777216 texels (2048 a side)"), "{error}");
+}
