@@ -112,13 +112,7 @@ fn pair_json(vertex: &Path, fragment: &Path, program: &Program, output: Output) 
         .varyings
         .iter()
         .map(|v| {
-            let mode = if v.flat {
-                "flat"
-            } else if v.noperspective {
-                "noperspective"
-            } else {
-                "smooth"
-            };
+            let mode = interpolation(v);
             serde_json::json!({
                 "location": v.location, "name": v.name, "type": v.ty, "interpolation": mode,
                 "used_by_fragment": v.used_by_fragment,
@@ -336,13 +330,7 @@ fn report(vertex: &Path, fragment: &Path, r: &Reflection) -> String {
     } else {
         let _ = writeln!(out, "varyings:");
         for v in &r.varyings {
-            let mode = if v.flat {
-                "flat"
-            } else if v.noperspective {
-                "noperspective"
-            } else {
-                "smooth"
-            };
+            let mode = interpolation(v);
             let unused = if v.used_by_fragment { "" } else { "  (not read by the fragment shader)" };
             let _ = writeln!(out, "  location {}  {:<13} {:<6} {}{unused}", v.location, mode, v.ty, v.name);
         }
@@ -359,6 +347,17 @@ fn report(vertex: &Path, fragment: &Path, r: &Reflection) -> String {
         let _ = writeln!(out, "surface block (ShadelabSurface, binding 2): read");
     }
     out
+}
+
+/// How a varying crosses the triangle: `flat`, `noperspective` or `smooth`.
+fn interpolation(v: &shadelab_glsl::Varying) -> &'static str {
+    if v.flat {
+        "flat"
+    } else if v.noperspective {
+        "noperspective"
+    } else {
+        "smooth"
+    }
 }
 
 /// A uniform's name as declared: `uKa`, or `uWeights[5]` for an array.
