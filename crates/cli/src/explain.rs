@@ -122,7 +122,20 @@ pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
             t.st.y,
             v4(t.texel)
         );
-        let _ = writeln!(w, "colour = lit colour × texel (GL_MODULATE) = {}", v4(lit * t.texel));
+        match t.parts {
+            (primary, secondary) if secondary != Vec4::ZERO => {
+                let _ = writeln!(
+                    w,
+                    "colour = primary {} × texel + secondary (separate specular) {} = {}",
+                    v4(primary),
+                    v4(secondary),
+                    v4(shadelab_raster::programs::colour_sum(primary * t.texel, secondary))
+                );
+            }
+            _ => {
+                let _ = writeln!(w, "colour = lit colour × texel (GL_MODULATE) = {}", v4(lit * t.texel));
+            }
+        }
     }
     let _ = writeln!(w, "colour = {} (as the fragment stage returned it)", v4(x.color));
     if x.color.w < 1.0 {

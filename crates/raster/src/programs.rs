@@ -545,13 +545,17 @@ pub struct TextureLookup {
     pub lod: f32,
     /// The filtered texel, which multiplies the program's colour.
     pub texel: Vec4,
+    /// The program's primary colour, which the texel multiplies, and its
+    /// secondary colour, added after (separate specular; else black and the
+    /// primary colour is the whole lit colour).
+    pub parts: (Vec4, Vec4),
 }
 
 impl<P: Explain> Textured<'_, P> {
     fn lookup(&self, st: &Derivatives<glam::Vec2>) -> TextureLookup {
         let lod = self.texture.lod(st.dx.extend(0.0), st.dy.extend(0.0));
         let texel = self.texture.sample(&self.state, st.value.extend(0.0), lod);
-        TextureLookup { unit: self.unit, st: st.value, lod, texel }
+        TextureLookup { unit: self.unit, st: st.value, lod, texel, parts: (Vec4::ONE, Vec4::ZERO) }
     }
 }
 
@@ -576,7 +580,8 @@ impl<P: Explain> Explain for Textured<'_, P> {
     fn explain(&self, site: &Site, (varyings, st): &Self::Varyings) -> Detail {
         let mut detail = self.program.explain(site, varyings);
         detail.varyings.push(("vST", st.value.to_array().to_vec()));
-        detail.texture = Some(self.lookup(st));
+        let parts = self.program.fragment_parts(&site.fragment, varyings).unwrap_or_default();
+        detail.texture = Some(TextureLookup { parts, ..self.lookup(st) });
         detail
     }
 

@@ -209,4 +209,11 @@ fn separate_specular_adds_the_highlight_after_texturing() {
     // tinted blue; the separate one is nearly white.
     let (a, b) = (single.pixel(18, 46), separate.pixel(18, 46));
     assert!(a[0] < 40 && b[0] > a[0] + 100, "single {a:?}, separate {b:?}");
+    // `explain` shows the sum: primary × texel + secondary is the fragment's colour.
+    let scene = scene(&dir, &body(true));
+    let e = shadelab_raster::explain(&scene, None, glam::UVec2::new(18, 46)).unwrap().expect("the quad is there");
+    let t = e.detail.texture.expect("textured");
+    let (primary, secondary) = t.parts;
+    assert!(secondary.max_element() > 0.1, "{secondary}");
+    assert_eq!(shadelab_raster::programs::colour_sum(primary * t.texel, secondary), e.color);
 }
