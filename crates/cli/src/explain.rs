@@ -252,6 +252,7 @@ pub fn to_json(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
             "st": [t.st.x, t.st.y],
             "lod": t.lod,
             "texel": j4(t.texel),
+            "secondary": j4(t.parts.1),
         })),
         "color": j4(x.color),
         "rgba8": x.rgba8,
