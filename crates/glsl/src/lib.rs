@@ -555,14 +555,8 @@ impl Error {
         }
         let mut out = format!("{}:{}:{}: {}", self.file.display(), self.line, self.column, self.message);
         if !self.source_line.is_empty() {
-            let gutter = self.line.to_string();
-            let pad: String = self
-                .source_line
-                .chars()
-                .take(self.column.saturating_sub(1) as usize)
-                .map(|c| if c == '\t' { '\t' } else { ' ' })
-                .collect();
-            out.push_str(&format!("\n {gutter} | {}\n {} | {pad}^", self.source_line, " ".repeat(gutter.len())));
+            out.push('\n');
+            out.push_str(&shadelab_diag::caret_lines(self.line, &self.source_line, self.column as usize, 1));
         }
         out
     }

@@ -406,14 +406,11 @@ impl Error {
                 (&error.0.source_text, error.0.span, error.0.position, binary)
             {
                 let source = Source::new("", text.clone());
-                let line = printable(source.line_text(p.line));
-                let number = p.line.to_string();
-                let pad = " ".repeat(number.len());
-                let prefix: String =
-                    line.chars().take(p.column - 1).map(|c| if c == '\t' { '\t' } else { ' ' }).collect();
                 let line_end = source.position(span.end);
-                let width = if line_end.line == p.line { (line_end.column - p.column).max(1) } else { 1 };
-                out.push_str(&format!(" {number} | {line}\n {pad} | {prefix}{}\n", "^".repeat(width)));
+                let width = if line_end.line == p.line { line_end.column - p.column } else { 1 };
+                let number = u32::try_from(p.line).unwrap_or(u32::MAX);
+                out.push_str(&shadelab_diag::caret_lines(number, source.line_text(p.line), p.column, width));
+                out.push('\n');
             }
         }
         out
