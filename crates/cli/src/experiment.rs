@@ -16,7 +16,6 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use glam::{UVec2, Vec3};
-use indicatif::{ProgressBar, ProgressStyle};
 use plotters::prelude::*;
 use shadelab_golden::compare;
 use shadelab_light::terms;
@@ -113,15 +112,6 @@ struct List<T>(Vec<T>);
 fn list<T: std::str::FromStr>(text: &str) -> Result<List<T>, String> {
     let items = text.split(|c: char| c == ',' || c.is_whitespace()).filter(|t| !t.is_empty());
     items.map(|t| t.parse().map_err(|_| format!("`{t}` is not a number"))).collect::<Result<_, _>>().map(List)
-}
-
-fn progress(len: usize, what: &str) -> ProgressBar {
-    let bar = ProgressBar::new(len as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}").unwrap().progress_chars("=> "),
-    );
-    bar.set_message(what.to_string());
-    bar
 }
 
 /// One rung of the granularity ladder.
@@ -261,7 +251,7 @@ fn climb(
     criterion: Criterion,
 ) -> Result<(Vec<Rung>, Vec<Target>)> {
     let options = RenderOptions { size: Some(size), samples: 1 };
-    let bar = progress(ladder.len(), "granularity");
+    let bar = crate::progress(ladder.len(), "granularity");
     let mut rungs = Vec::new();
     let mut sheet: Vec<Target> = Vec::new();
     for &g in ladder {
@@ -455,7 +445,7 @@ fn shininess(light_angle: f32, exponents: &[f32], out: &Path, json: bool) -> Res
     const GRID: u32 = 768;
     let a = light_angle.to_radians();
     let light = Vec3::new(a.sin(), 0.0, a.cos());
-    let bar = progress(exponents.len(), "shininess");
+    let bar = crate::progress(exponents.len(), "shininess");
     let mut rows = Vec::new();
     for &s in exponents {
         let area = highlight_area(false, s, light, GRID);

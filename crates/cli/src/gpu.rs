@@ -210,7 +210,7 @@ struct FrameTimes {
 fn time_frames(renderer: &mut Renderer, prepared: &PreparedScene, scene: &Scene, frames: u32) -> Result<FrameTimes> {
     let timestamps = renderer.gpu().has_timestamps();
     let mut times = FrameTimes { cpu: Vec::new(), update: Vec::new(), gpu: Vec::new(), wall: Vec::new() };
-    let bar = crate::frame_progress(frames);
+    let bar = crate::progress(frames as usize, "bench");
     for _ in 0..frames {
         bar.inc(1);
         let start = Instant::now();

@@ -213,8 +213,7 @@ struct GlslReport<'a>(&'a shadelab_glsl::Error);
 
 impl std::fmt::Display for GlslReport<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let e = self.0;
-        write!(f, "{}:{}:{}: {}", e.file.display(), e.line, e.column, e.message)
+        f.write_str(&self.0.headline())
     }
 }
 
@@ -375,20 +374,21 @@ fn with_threads<T: Send>(threads: Option<u16>, f: impl FnOnce() -> T + Send) -> 
     }
 }
 
-/// A bar on stderr for `frames` frames (indicatif draws nothing when
-/// stderr is not a terminal).
-pub(crate) fn frame_progress(frames: u32) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::new(u64::from(frames));
-    if let Ok(style) = indicatif::ProgressStyle::with_template("bench [{bar:30}] {pos}/{len} frames {elapsed}") {
+/// A bar on stderr for `len` steps of `what` (`bench`'s frames, an
+/// experiment's rungs); indicatif draws nothing when stderr is not a terminal.
+pub(crate) fn progress(len: usize, what: &str) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(len as u64);
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {pos}/{len} {elapsed}") {
         bar.set_style(style.progress_chars("=> "));
     }
+    bar.set_message(what.to_string());
     bar
 }
 
 fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames: u32, json: bool) -> Result<()> {
     let (warm, stats) = render_counted(scene, options)?;
     let mut times = Vec::with_capacity(frames as usize);
-    let bar = frame_progress(frames);
+    let bar = progress(frames as usize, "bench");
     for _ in 0..frames {
         let start = Instant::now();
         let frame = render_counted(scene, options)?;

@@ -548,13 +548,19 @@ impl Error {
         Error { file: path.to_path_buf(), line, column, message: message.into(), source_line: text.to_string() }
     }
 
-    /// `file:line:col: message`, the line, and a caret.
-    pub fn render(&self) -> String {
+    /// `file:line:col: message` (`file: message` without a place).
+    pub fn headline(&self) -> String {
         if self.line == 0 {
-            return format!("{}: {}", self.file.display(), self.message);
+            format!("{}: {}", self.file.display(), self.message)
+        } else {
+            format!("{}:{}:{}: {}", self.file.display(), self.line, self.column, self.message)
         }
-        let mut out = format!("{}:{}:{}: {}", self.file.display(), self.line, self.column, self.message);
-        if !self.source_line.is_empty() {
+    }
+
+    /// The [`headline`](Self::headline), the line, and a caret.
+    pub fn render(&self) -> String {
+        let mut out = self.headline();
+        if self.line > 0 && !self.source_line.is_empty() {
             out.push('\n');
             out.push_str(&shadelab_diag::caret_lines(self.line, &self.source_line, self.column as usize, 1));
         }

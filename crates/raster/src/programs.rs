@@ -366,7 +366,7 @@ impl Program for Spot<'_> {
         let u = &self.uniforms;
         let (position, normal) = (u.eye_position(i), u.eye_normal(i));
         let front = self.light_intensity(position, normal, true);
-        let back = self.light_intensity(position, normal, false);
+        let back = if u.light_model.two_sided { self.light_intensity(position, normal, false) } else { front };
         (u.clip_position(i), (Smooth(front), Smooth(back), Smooth(normal), Smooth(position)))
     }
 
