@@ -42,6 +42,7 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+pub mod geometry;
 mod lex;
 pub mod state;
 mod translate;
@@ -200,6 +201,10 @@ pub struct Program {
     /// drivers glman runs on read them (`return 0;` in a float function, an
     /// input assigned to): each at its place in the user's file.
     pub warnings: Vec<Error>,
+    /// The geometry stage, run as compute shaders, when the program has a
+    /// geometry shader ([`translate_geometry`]); `vertex` is then the
+    /// generated stage that feeds the fragment shader the emitted vertices.
+    pub geometry: Option<geometry::GeometryStages>,
 }
 
 /// One translated stage.
@@ -609,6 +614,29 @@ impl miette::SourceCode for Error {
 /// Translates and validates a glman-style vertex + fragment pair.
 pub fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
     translate::translate(vertex, fragment)
+}
+
+/// The primitive types a GLIB file gives an old-style (EXT) geometry
+/// shader that has no layout qualifiers: `GeometryInput gl_triangles`,
+/// `GeometryOutput gl_triangle_strip`. A shader's own layout wins.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub struct GeometryPrimitives {
+    /// `GeometryInput`.
+    pub input: Option<geometry::InputPrimitive>,
+    /// `GeometryOutput`.
+    pub output: Option<geometry::OutputPrimitive>,
+}
+
+/// Translates and validates a glman-style program with a geometry shader:
+/// the vertex and geometry stages become compute shaders and the fragment
+/// stage reads what the geometry shader emits (see [`geometry`]).
+pub fn translate_geometry(
+    vertex: &Source,
+    geometry: &Source,
+    fragment: &Source,
+    given: &GeometryPrimitives,
+) -> Result<Program, Error> {
+    translate::translate_geometry(vertex, geometry, fragment, given)
 }
 
 /// The names of the built-in programs, each `shaders/NAME.vert` + `.frag`.

@@ -129,7 +129,8 @@ impl MeshBuffers {
         // pipeline skips it.
         let valid: Vec<[u32; 3]> = mesh.triangles().filter(|t| t.iter().all(|&i| (i as usize) < n)).collect();
         let has = |len: usize| len == n && n > 0;
-        let vertex = wgpu::BufferUsages::VERTEX;
+        // STORAGE too: a geometry stage's compute shaders read the mesh.
+        let vertex = wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::STORAGE;
         let mut bytes = 0u64;
         let mut up = |label: &str, data: &[u8], usage| {
             bytes += data.len() as u64;
@@ -158,7 +159,7 @@ impl MeshBuffers {
                     barycentric: None,
                     patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
                     pole_tangents: up("Tangent", bytemuck::cast_slice(&pole_tangents(mesh)), vertex),
-                    indices: Some((up("indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX), count)),
+                    indices: Some((up("indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX | wgpu::BufferUsages::STORAGE), count)),
                     primitive,
                     triangles,
                     vertex_count: n as u32,

@@ -70,6 +70,8 @@ pub enum ProgramKey {
         vertex_text: String,
         /// The fragment shader's text.
         fragment_text: String,
+        /// The geometry shader's path and text, with GLIB's primitive types.
+        geometry: Option<(PathBuf, String, shadelab_glsl::GeometryPrimitives)>,
     },
 }
 
@@ -89,6 +91,8 @@ pub struct CompiledProgram {
     /// The layout of its bind group 0.
     pub bind_group_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
+    /// The compute pipelines of its geometry stage, when it has one.
+    pub geometry: Option<crate::geometry::GeometryPipelines>,
 }
 
 /// Where a draw's attribute comes from.
@@ -139,6 +143,7 @@ impl CompiledProgram {
         }
         let uses_surface = checked_bindings(name, program)?;
         let entries = layout_entries(program, uses_surface);
+        let geometry = program.geometry.as_ref();
         gpu.scoped(
             || format!("the shaders of program `{name}`"),
             || {
@@ -159,6 +164,9 @@ impl CompiledProgram {
                     bind_group_layouts: &[Some(&bind_group_layout)],
                     immediate_size: 0,
                 });
+                let geometry = geometry.map(|stages| {
+                    crate::geometry::GeometryPipelines::new(gpu, name, stages, &program.reflection, &bind_group_layout)
+                });
                 CompiledProgram {
                     name: name.to_string(),
                     reflection: program.reflection.clone(),
@@ -168,6 +176,7 @@ impl CompiledProgram {
                     fragment,
                     bind_group_layout,
                     layout,
+                    geometry,
                 }
             },
         )
@@ -179,6 +188,10 @@ impl CompiledProgram {
 fn checked_bindings(name: &str, program: &Program) -> Result<bool, GpuError> {
     let mut used: Vec<(u32, naga::AddressSpace)> = bindings(&program.vertex.module);
     used.extend(bindings(&program.fragment.module));
+    if let Some(g) = &program.geometry {
+        used.extend(bindings(&g.vertex.module));
+        used.extend(bindings(&g.geometry.module));
+    }
     used.sort_by_key(|b| b.0);
     used.dedup_by_key(|b| b.0);
     let samplers = &program.reflection.samplers;
@@ -205,9 +218,14 @@ fn checked_bindings(name: &str, program: &Program) -> Result<bool, GpuError> {
 /// filterable float texture of its dimension and a filtering sampler (the
 /// translator's split of `sampler2D`).
 fn layout_entries(program: &Program, uses_surface: bool) -> Vec<wgpu::BindGroupLayoutEntry> {
+    // The compute shaders of a geometry stage read the same group.
+    let visibility = match program.geometry {
+        Some(_) => wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE,
+        None => wgpu::ShaderStages::VERTEX_FRAGMENT,
+    };
     let entry = |binding: u32, ty: wgpu::BindingType| wgpu::BindGroupLayoutEntry {
         binding,
-        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        visibility,
         ty,
         count: None,
     };
@@ -261,6 +279,7 @@ impl Pipelines {
         if let Some(p) = self.cache.get(key) {
             return Ok(p.clone());
         }
+        let emitted = program.geometry.as_ref().map(|g| g.emitted_layout());
         let attributes: Vec<[wgpu::VertexAttribute; 1]> = key
             .attributes
             .iter()
@@ -283,6 +302,15 @@ impl Pipelines {
                 })
             })
             .collect();
+        // A geometry stage's emitted records, slot k at location k.
+        let buffers = match &emitted {
+            Some((stride, slots)) => vec![Some(wgpu::VertexBufferLayout {
+                array_stride: *stride,
+                step_mode: wgpu::VertexStepMode::Vertex,
+                attributes: slots,
+            })],
+            None => buffers,
+        };
         let pipeline = gpu.scoped(
             || format!("the pipeline of program `{}`", program.name),
             || {

@@ -86,7 +86,7 @@ const FIXED_FUNCTION: Shading = Shading::FixedFunction;
 /// Checks that every object of `scene` can be drawn on the CPU.
 pub fn check(scene: &Scene) -> Result<(), RenderError> {
     for object in &scene.objects {
-        if let Some(ProgramSource::Glsl { vertex, fragment }) = object.program.map(|p| &scene.programs[p].source) {
+        if let Some(ProgramSource::Glsl { vertex, fragment, .. }) = object.program.map(|p| &scene.programs[p].source) {
             let program = &scene.programs[object.program.unwrap_or_default()];
             return Err(RenderError::NeedsGpu {
                 program: program.name.clone(),

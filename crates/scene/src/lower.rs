@@ -31,7 +31,7 @@ use crate::overrides::Overrides;
 use crate::params::{Params, VectorKind, color_of};
 use crate::parse::parse;
 use crate::scene::TextureKind;
-use crate::scene::{Builtin, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue};
+use crate::scene::{Builtin, GeometryShader, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue};
 use crate::shapes::ShapeCache;
 use crate::source::{Source, Span};
 use crate::textures::TEXTURE_UNIFORM;
@@ -82,6 +82,12 @@ fn surrounds_origin(object: &Object) -> bool {
     !positions.is_empty() && origin.cmpge(lo).all() && origin.cmple(hi).all()
 }
 
+/// `GeometryInput`'s words: OpenGL's primitive names (`GL_TRIANGLES`).
+const GEOMETRY_INPUTS: [&str; 5] =
+    ["gl_points", "gl_lines", "gl_lines_adjacency", "gl_triangles", "gl_triangles_adjacency"];
+/// `GeometryOutput`'s words.
+const GEOMETRY_OUTPUTS: [&str; 3] = ["gl_points", "gl_line_strip", "gl_triangle_strip"];
+
 /// Where the next `Program` gets its shaders.
 #[derive(Debug, Clone, Copy)]
 enum Mode {
@@ -108,6 +114,10 @@ pub(crate) struct Lowerer<'a> {
     /// The last `Vertex`/`Fragment` files (`Err` after a reported error).
     vertex: Option<Result<PathBuf, ()>>,
     fragment: Option<Result<PathBuf, ()>>,
+    /// The last `Geometry` file, and what `GeometryInput`/`GeometryOutput` gave.
+    geometry: Option<Result<PathBuf, ()>>,
+    geometry_input: Option<String>,
+    geometry_output: Option<String>,
     mode: Mode,
     /// The program shapes are drawn with now.
     pub(crate) current: Option<usize>,
@@ -158,6 +168,9 @@ impl<'a> Lowerer<'a> {
             lighting: Lighting::new(file_has_lights),
             vertex: None,
             fragment: None,
+            geometry: None,
+            geometry_input: None,
+            geometry_output: None,
             mode: Mode::Nothing,
             current: None,
             shapes: ShapeCache::default(),
@@ -345,8 +358,11 @@ impl<'a> Lowerer<'a> {
                 self.fragment = Some(self.shader(cmd, "fragment", "frag"));
                 self.mode = Mode::Glsl;
             }
-            Op::Geometry
-            | Op::TessControl
+            Op::Geometry => {
+                self.geometry = Some(self.shader(cmd, "geometry", "geom"));
+                self.mode = Mode::Glsl;
+            }
+            Op::TessControl
             | Op::TessEvaluation
             | Op::ObjAdj
             | Op::ObjPatch
@@ -487,6 +503,7 @@ impl<'a> Lowerer<'a> {
                 return self.params.warn(cmd.name.span, message);
             }
             Op::ShadeModel => self.shade_flat = cmd.name.text.eq_ignore_ascii_case("flat"),
+            Op::GeometryPrimitive => return self.geometry_primitive(cmd),
             Op::PointSize | Op::PointSizeMode | Op::LineWidth => {
                 let base = self.base(cmd.op);
                 self.num_arg(cmd, &base, 0);
@@ -501,10 +518,25 @@ impl<'a> Lowerer<'a> {
             Op::ShadeModel => {
                 "is glShadeModel: it shades the shapes drawn with no program (OpenGL's fixed function); a program shades flat or smooth by its own `flat` varyings"
             }
-            _ => "names a geometry shader's primitive type; shadelab does not run geometry shaders yet",
+            _ => return,
         };
         let line = self.line(cmd.span);
         self.scene.messages.push(format!("line {line}: {} {what}", cmd.name.text));
+    }
+
+    /// `GeometryInput type` / `GeometryOutput type`: the primitive types
+    /// of the geometry shaders that follow, for old-style (EXT) shaders
+    /// that have no layout qualifiers (a shader's own layout wins).
+    fn geometry_primitive(&mut self, cmd: &Command) {
+        let Some(word) = cmd.word(0) else { return };
+        let input = cmd.name.text.eq_ignore_ascii_case("GeometryInput");
+        let known: &[&str] = if input { &GEOMETRY_INPUTS } else { &GEOMETRY_OUTPUTS };
+        let lower = word.text.to_ascii_lowercase();
+        if !known.contains(&lower.as_str()) {
+            let message = format!("{} takes one of {}", cmd.name.text, known.join(", "));
+            return self.params.fail(word.span, ErrorKind::Invalid(message));
+        }
+        if input { self.geometry_input = Some(lower) } else { self.geometry_output = Some(lower) }
     }
 
     /// Finds a shader file: as written, then with the stage's extension.
@@ -622,8 +654,17 @@ impl<'a> Lowerer<'a> {
             command: command.into(),
         };
         match (&self.vertex, &self.fragment) {
+            _ if matches!(self.geometry, Some(Err(()))) => None,
             (Some(Ok(vertex)), Some(Ok(fragment))) => {
-                Some((ProgramSource::Glsl { vertex: vertex.clone(), fragment: fragment.clone() }, None))
+                let geometry = match &self.geometry {
+                    Some(Ok(path)) => Some(GeometryShader {
+                        path: path.clone(),
+                        input: self.geometry_input.clone(),
+                        output: self.geometry_output.clone(),
+                    }),
+                    _ => None,
+                };
+                Some((ProgramSource::Glsl { vertex: vertex.clone(), fragment: fragment.clone(), geometry }, None))
             }
             (Some(Err(())), _) | (_, Some(Err(()))) => None,
             (None, _) => {

@@ -187,9 +187,16 @@ impl Scene {
                 None => "fixed-function OpenGL".to_string(),
                 Some(p) => match &p.source {
                     ProgramSource::Builtin(b) => format!("program {} (built-in {})", p.name, b.shading.name()),
-                    ProgramSource::Glsl { vertex, fragment } => {
+                    ProgramSource::Glsl { vertex, fragment, geometry: None } => {
                         format!("program {} ({} + {})", p.name, vertex.display(), fragment.display())
                     }
+                    ProgramSource::Glsl { vertex, fragment, geometry: Some(g) } => format!(
+                        "program {} ({} + {} + {})",
+                        p.name,
+                        vertex.display(),
+                        g.path.display(),
+                        fragment.display()
+                    ),
                 },
             };
             out.push_str(&format!(
@@ -344,7 +351,22 @@ pub enum ProgramSource {
         vertex: PathBuf,
         /// The fragment shader.
         fragment: PathBuf,
+        /// The geometry shader (`Geometry file.geom`), if any.
+        geometry: Option<GeometryShader>,
     },
+}
+
+/// A program's geometry shader: its file and the primitive types GLIB's
+/// `GeometryInput` and `GeometryOutput` gave (the words as written, e.g.
+/// `gl_triangles`, for an old-style shader without layout qualifiers).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct GeometryShader {
+    /// The file.
+    pub path: PathBuf,
+    /// `GeometryInput`'s word.
+    pub input: Option<String>,
+    /// `GeometryOutput`'s word.
+    pub output: Option<String>,
 }
 
 /// A built-in program: a shading method and the lighting rules it follows.

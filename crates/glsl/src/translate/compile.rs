@@ -7,13 +7,18 @@
 use super::diagnose::{explain_parse, explain_validation, located};
 use super::emit::MappedText;
 use super::link::{Linkage, UserInterface};
-use super::scan::{LooseUniform, StageEdits};
+use super::scan::{LooseUniform, StageEdits, StageKind};
 use crate::{Attribute, AttributeKind, Error, Reflection, Stage, UniformField};
 
 /// Compiles and validates one stage's generated text.
 pub(super) fn compile(s: &StageEdits, out: &MappedText) -> Result<Stage, Error> {
     let mut frontend = naga::front::glsl::Frontend::default();
-    let options = naga::front::glsl::Options::from(s.stage);
+    let stage = match s.stage {
+        _ if s.compute => naga::ShaderStage::Compute,
+        StageKind::Fragment => naga::ShaderStage::Fragment,
+        _ => naga::ShaderStage::Vertex,
+    };
+    let options = naga::front::glsl::Options::from(stage);
     let module = frontend.parse(&options, &out.text).map_err(|errors| {
         let mut errors = errors.errors;
         errors.sort_by_key(|e| e.meta.to_range().map_or(usize::MAX, |r| r.start));
@@ -74,26 +79,47 @@ fn first_double(s: &StageEdits) -> Error {
     }
 }
 
-/// What the runtime must feed the compiled pair.
-pub(super) fn reflect(vertex: &Stage, fragment: &Stage, interface: &UserInterface, linkage: Linkage) -> Reflection {
-    let (uniforms, uniform_block_size) = user_block_layout(&vertex.module, &interface.uniforms);
-    let reads = |binding| uses_binding(vertex, binding) || uses_binding(fragment, binding);
+/// What the runtime must feed the compiled stages: `attributes` (what the
+/// vertex stage reads), and of `stages` the user block (from the first,
+/// which every stage declares alike), the blocks any reads and the first
+/// use of double precision.
+pub(super) fn reflect(
+    attributes: Vec<Attribute>,
+    stages: &[&Stage],
+    interface: &UserInterface,
+    linkage: Linkage,
+) -> Reflection {
+    let (uniforms, uniform_block_size) = user_block_layout(&stages[0].module, &interface.uniforms);
+    let reads = |binding| stages.iter().any(|s| uses_binding(s, binding));
     Reflection {
-        attributes: attributes(vertex),
+        attributes,
         uniforms,
         uniform_block_size,
         varyings: linkage.varyings,
         uses_state: reads(crate::state::STATE_BINDING),
         uses_surface: reads(crate::state::SURFACE_BINDING),
         samplers: interface.samplers.clone(),
-        // The stage that writes a `double` names it (the other may only
+        // The stage that writes a `double` names it (the others may only
         // share the user block that holds one).
-        needs_f64: [&vertex.needs_f64, &fragment.needs_f64].into_iter().flatten().min_by_key(|e| e.line == 0).cloned(),
+        needs_f64: stages.iter().filter_map(|s| s.needs_f64.as_ref()).min_by_key(|e| e.line == 0).cloned(),
     }
 }
 
+/// Compiles text the translator generated whole (no user code), for a
+/// vertex stage; an error is the translator's, reported against `s`.
+pub(super) fn compile_generated(s: &StageEdits, text: String) -> Result<Stage, Error> {
+    let fail = |what: String| Error::without_location(&s.source.path, format!("shadelab's generated stage: {what}"));
+    let mut frontend = naga::front::glsl::Frontend::default();
+    let options = naga::front::glsl::Options::from(naga::ShaderStage::Vertex);
+    let module = frontend.parse(&options, &text).map_err(|e| fail(format!("{e:?}")))?;
+    let mut validator =
+        naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::FLOAT64);
+    let info = validator.validate(&module).map_err(|e| fail(e.as_inner().to_string()))?;
+    Ok(Stage { module, info, glsl: text, needs_f64: None })
+}
+
 /// The vertex inputs of the entry point, by location.
-fn attributes(vertex: &Stage) -> Vec<Attribute> {
+pub(super) fn attributes(vertex: &Stage) -> Vec<Attribute> {
     let mut attributes: Vec<Attribute> = Vec::new();
     for arg in vertex.module.entry_points.iter().take(1).flat_map(|ep| &ep.function.arguments) {
         if let Some(naga::Binding::Location { location, .. }) = arg.binding

@@ -5,11 +5,9 @@
 //! located declarations after linking), and globals (initializers that read
 //! uniforms moved into `main`).
 
-use naga::ShaderStage;
-
 use super::names::{GL_STATE, GLMAN_BUILTINS, STATE_MEMBERS, is_qualifier, sampler_kind};
 use super::scan::{
-    Edit, Interpolation, LooseUniform, MovedInitializer, SamplerUniform, StageDeclaration, StageEdits, StageVariable,
+    Edit, Interpolation, LooseUniform, MovedInitializer, SamplerUniform, StageDeclaration, StageEdits, StageKind, StageVariable,
 };
 use crate::{AttributeKind, Error, UniformType};
 
@@ -24,6 +22,8 @@ struct Qualifiers {
     interpolation: Interpolation,
     /// `layout(location = N)`.
     location: Option<u32>,
+    /// The tokens inside `layout( … )`, as indices into the statement.
+    layout: Option<std::ops::Range<usize>>,
     /// Index (in the statement) of the first token after them.
     end: usize,
 }
@@ -45,6 +45,12 @@ pub(super) fn declaration(s: &mut StageEdits, code: &[usize], k: usize, semi: us
     let statement = &code[k..semi];
     let qualifiers = qualifiers(s, statement)?;
     let mut q = qualifiers.end;
+    if q >= statement.len() && s.stage == StageKind::Geometry {
+        // `layout(triangles) in;`, `layout(triangle_strip, max_vertices = 3) out;`
+        geometry_layout(s, statement, &qualifiers)?;
+        s.drop_tokens(code, k, semi);
+        return Ok(());
+    }
     if q >= statement.len() || matches!(s.text(statement[q]), "precision" | "struct") {
         // `precision …`, struct definitions and `layout(…) in;` are naga's.
         return Ok(());
@@ -84,7 +90,8 @@ pub(super) fn declaration(s: &mut StageEdits, code: &[usize], k: usize, semi: us
 
 /// Reads the qualifiers at the start of a statement.
 fn qualifiers(s: &StageEdits, statement: &[usize]) -> Result<Qualifiers, Error> {
-    let mut found = Qualifiers { storage: None, interpolation: Interpolation::Default, location: None, end: 0 };
+    let mut found =
+        Qualifiers { storage: None, interpolation: Interpolation::Default, location: None, layout: None, end: 0 };
     let mut q = 0;
     while q < statement.len() {
         let word = s.text(statement[q]);
@@ -92,6 +99,7 @@ fn qualifiers(s: &StageEdits, statement: &[usize]) -> Result<Qualifiers, Error> 
             if q + 1 < statement.len() && s.text(statement[q + 1]) == "(" {
                 let close = s.matching(statement, q + 1)?;
                 found.location = layout_location(s, &statement[q + 2..close]);
+                found.layout = Some(q + 2..close);
                 q = close + 1;
                 continue;
             }
@@ -100,7 +108,7 @@ fn qualifiers(s: &StageEdits, statement: &[usize]) -> Result<Qualifiers, Error> 
         if !is_qualifier(word) {
             break;
         }
-        let vertex = s.stage == ShaderStage::Vertex;
+        let vertex = s.stage == StageKind::Vertex;
         match word {
             "flat" => found.interpolation = Interpolation::Flat,
             "smooth" => found.interpolation = Interpolation::Smooth,
@@ -286,7 +294,7 @@ fn stage_variables(
     ty: &str,
     qualifiers: &Qualifiers,
 ) -> Result<Vec<(String, String, Interpolation)>, Error> {
-    let is_attribute = s.stage == ShaderStage::Vertex && storage == "in";
+    let is_attribute = s.stage == StageKind::Vertex && storage == "in";
     let mut variables = Vec::new();
     for d in declarators {
         let name = s.text(d.name).to_string();
@@ -418,6 +426,49 @@ fn reads_uniforms(s: &StageEdits, tokens: &[usize]) -> bool {
             || GL_STATE.iter().any(|(n, _)| *n == w)
             || w == "gl_LightModel"
     })
+}
+
+/// The primitive types a geometry shader's `layout(…) in;` may name.
+pub(super) const GEOMETRY_INPUTS: [&str; 5] =
+    ["points", "lines", "lines_adjacency", "triangles", "triangles_adjacency"];
+/// The primitive types its `layout(…) out;` may name.
+pub(super) const GEOMETRY_OUTPUTS: [&str; 3] = ["points", "line_strip", "triangle_strip"];
+
+/// A geometry shader's `layout(…) in;` or `layout(…) out;`: the primitive
+/// type and `max_vertices` noted in `s.geometry` (GLSL 4.60 §4.4.1.2 and
+/// §4.4.2.2).
+fn geometry_layout(s: &mut StageEdits, statement: &[usize], qualifiers: &Qualifiers) -> Result<(), Error> {
+    let (Some(storage), Some(inner)) = (qualifiers.storage, qualifiers.layout.clone()) else {
+        return Err(s.err(statement[0], "expected `layout(…) in;` or `layout(…) out;`"));
+    };
+    let inner = &statement[inner];
+    let mut m = 0;
+    while m < inner.len() {
+        let (i, word) = (inner[m], s.text(inner[m]).to_string());
+        let value = (inner.get(m + 1).map(|&j| s.text(j)) == Some("=")).then(|| inner.get(m + 2)).flatten();
+        let at = s.tokens[i].start;
+        match (storage, word.as_str(), value) {
+            ("in", w, None) if GEOMETRY_INPUTS.contains(&w) => s.geometry.input = Some((word, at)),
+            ("out", w, None) if GEOMETRY_OUTPUTS.contains(&w) => s.geometry.output = Some((word, at)),
+            ("out", "max_vertices", Some(&v)) => {
+                let n = super::preprocess::integer(&s.defines, s.text(v)).filter(|n| *n >= 1);
+                let n = n.ok_or_else(|| s.err(v, "`max_vertices` is a whole number of at least 1"))?;
+                s.geometry.max_vertices = Some((u32::try_from(n).unwrap_or(u32::MAX), at));
+            }
+            ("in", "invocations", Some(_)) => {
+                return Err(s.err(i, "instanced geometry shaders (`invocations = N`) are not supported"));
+            }
+            (_, "stream", _) => return Err(s.err(i, "geometry shader output streams are not supported")),
+            (_, ",", None) => {}
+            _ => {
+                let expected = if storage == "in" { GEOMETRY_INPUTS.join(", ") } else { GEOMETRY_OUTPUTS.join(", ") };
+                let message = format!("`{word}` is not a geometry shader {storage}put layout (expected {expected})");
+                return Err(s.err(i, message));
+            }
+        }
+        m += if value.is_some() { 3 } else { 1 };
+    }
+    Ok(())
 }
 
 /// `location = N` inside a layout qualifier's parentheses.

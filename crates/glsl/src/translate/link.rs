@@ -22,23 +22,24 @@ pub(super) struct UserInterface {
 }
 
 impl UserInterface {
-    /// One user block and one set of samplers for both stages, vertex
-    /// declarations first; a name both declare must agree.
-    pub(super) fn merge(v: &StageEdits, f: &StageEdits) -> Result<UserInterface, Error> {
-        let uniforms = merge_uniforms(v, f)?;
-        let samplers = merge_samplers(v, f)?;
+    /// One user block and one set of samplers for all stages, in stage
+    /// order (vertex declarations first); a name two declare must agree.
+    pub(super) fn merge(stages: &[&StageEdits]) -> Result<UserInterface, Error> {
+        let uniforms = merge_uniforms(stages)?;
+        let samplers = merge_samplers(stages)?;
         let names = uniforms.iter().map(|u| u.name.clone()).chain(samplers.iter().map(|t| t.name.clone())).collect();
         let bool_uniforms = uniforms.iter().filter(|u| u.ty == UniformType::Bool).map(|u| u.name.clone()).collect();
         Ok(UserInterface { uniforms, samplers, names, bool_uniforms })
     }
 }
 
-fn merge_uniforms(v: &StageEdits, f: &StageEdits) -> Result<Vec<LooseUniform>, Error> {
+fn merge_uniforms(stages: &[&StageEdits]) -> Result<Vec<LooseUniform>, Error> {
     let mut uniforms: Vec<LooseUniform> = Vec::new();
-    for (stage, u) in v.uniforms.iter().map(|u| (v, u)).chain(f.uniforms.iter().map(|u| (f, u))) {
+    for (stage, u) in stages.iter().flat_map(|s| s.uniforms.iter().map(move |u| (*s, u))) {
         match uniforms.iter().find(|x| x.name == u.name) {
             Some(prev) if prev.ty != u.ty || prev.count != u.count => {
-                let first = if v.uniforms.iter().any(|x| x.name == u.name && x.at == prev.at) { v } else { f };
+                let declares = |s: &&&StageEdits| s.uniforms.iter().any(|x| x.name == u.name && x.at == prev.at);
+                let first = stages.iter().find(declares).copied().unwrap_or(stage);
                 let (path, line, col) = first.source.place(prev.at);
                 let message = format!(
                     "uniform `{}` is `{}` here but `{}` at {}:{line}:{col}",
@@ -63,9 +64,9 @@ fn merge_uniforms(v: &StageEdits, f: &StageEdits) -> Result<Vec<LooseUniform>, E
     Ok(uniforms)
 }
 
-fn merge_samplers(v: &StageEdits, f: &StageEdits) -> Result<Vec<Sampler>, Error> {
+fn merge_samplers(stages: &[&StageEdits]) -> Result<Vec<Sampler>, Error> {
     let mut samplers: Vec<Sampler> = Vec::new();
-    for (stage, t) in v.samplers.iter().map(|t| (v, t)).chain(f.samplers.iter().map(|t| (f, t))) {
+    for (stage, t) in stages.iter().flat_map(|s| s.samplers.iter().map(move |t| (*s, t))) {
         match samplers.iter().find(|x| x.name == t.name) {
             Some(prev) if prev.kind != t.kind => {
                 let message = format!("sampler `{}` is declared with two different types", t.name);
@@ -83,6 +84,7 @@ fn merge_samplers(v: &StageEdits, f: &StageEdits) -> Result<Vec<Sampler>, Error>
 }
 
 /// The link: each varying's location and interpolation.
+#[derive(Default)]
 pub(super) struct Linkage {
     pub varyings: Vec<Varying>,
     pub interpolation: HashMap<String, Interpolation>,
@@ -208,8 +210,9 @@ fn agreed_interpolation(
     let mismatch = |here: &str, there: &str| {
         let (path, line, col) = v.source.place(out.at);
         let message = format!(
-            "varying `{}` is `{here}` here but `{there}` in the vertex shader ({}:{line}:{col})",
+            "varying `{}` is `{here}` here but `{there}` in the {} shader ({}:{line}:{col})",
             input.name,
+            v.stage_name(),
             path.display()
         );
         Error::at(f.source, input.at, message)
@@ -227,13 +230,13 @@ fn agreed_interpolation(
 
 /// A fragment input no vertex output feeds.
 fn unlinked(v: &StageEdits, f: &StageEdits, input: &StageVariable) -> Error {
-    let vertex = v.source.path.display();
+    let (stage, path) = (v.stage_name(), v.source.path.display());
     let message = match GL_VARYINGS.iter().find(|g| g.2 == input.name) {
         Some(g) => {
-            format!("fragment input `{}` is not linked: the vertex shader ({vertex}) never writes `{}`", g.1, g.0)
+            format!("fragment input `{}` is not linked: the {stage} shader ({path}) never writes `{}`", g.1, g.0)
         }
         None => format!(
-            "fragment input `{}` is not linked: the vertex shader ({vertex}) has no output of that name",
+            "fragment input `{}` is not linked: the {stage} shader ({path}) has no output of that name",
             input.name
         ),
     };

@@ -90,11 +90,12 @@
 //! preprocessor expands them, but errors then point into the prelude, and
 //! `attribute`, `gl_FragData[0]` or global initializers cannot be macros).
 
-use naga::ShaderStage;
+use scan::StageKind;
 
 use crate::{Error, Program, Source};
 
 mod compile;
+mod compute;
 mod declare;
 mod diagnose;
 mod emit;
@@ -109,16 +110,63 @@ mod tests;
 /// Translates a pair: scan both, merge what they share, rename, link, emit,
 /// compile, reflect.
 pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
-    let mut v = scan::scan(vertex, ShaderStage::Vertex)?;
-    let mut f = scan::scan(fragment, ShaderStage::Fragment)?;
-    let interface = link::UserInterface::merge(&v, &f)?;
+    let mut v = scan::scan(vertex, StageKind::Vertex, false)?;
+    let mut f = scan::scan(fragment, StageKind::Fragment, false)?;
+    let interface = link::UserInterface::merge(&[&v, &f])?;
     rename::rename(&mut v, &interface)?;
     rename::rename(&mut f, &interface)?;
     link::settle(&v, &mut f);
     let linkage = link::link(&v, &f)?;
     let vertex_stage = compile::compile(&v, &emit::emit(&v, &interface, &linkage))?;
     let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
-    let reflection = compile::reflect(&vertex_stage, &fragment_stage, &interface, linkage);
+    let attributes = compile::attributes(&vertex_stage);
+    let reflection = compile::reflect(attributes, &[&vertex_stage, &fragment_stage], &interface, linkage);
     let warnings = v.warnings.into_iter().chain(f.warnings).collect();
-    Ok(Program { vertex: vertex_stage, fragment: fragment_stage, reflection, warnings })
+    Ok(Program { vertex: vertex_stage, fragment: fragment_stage, reflection, warnings, geometry: None })
+}
+
+/// Translates a program with a geometry shader: the vertex and geometry
+/// stages as compute shaders ([`compute`]), the fragment stage as for a
+/// pair, linked to the geometry shader's outputs, and the generated vertex
+/// stage between them.
+pub(crate) fn translate_geometry(
+    vertex: &Source,
+    geometry: &Source,
+    fragment: &Source,
+    given: &crate::GeometryPrimitives,
+) -> Result<Program, Error> {
+    let mut v = scan::scan(vertex, StageKind::Vertex, true)?;
+    let mut g = scan::scan(geometry, StageKind::Geometry, true)?;
+    let mut f = scan::scan(fragment, StageKind::Fragment, false)?;
+    let (input, output, max_vertices) = compute::resolve_layout(&mut g, given)?;
+    let interface = link::UserInterface::merge(&[&v, &g, &f])?;
+    rename::rename(&mut v, &interface)?;
+    rename::rename(&mut g, &interface)?;
+    rename::rename(&mut f, &interface)?;
+    link::settle(&g, &mut f);
+    let linkage = link::link(&g, &f)?;
+    let vertex_record = compute::vertex_record(&v, &g)?;
+    let emitted = compute::emitted_record(&g, &linkage)?;
+    let shape = compute::GeometryShape { vertex_record: &vertex_record, emitted: &emitted, output, max_vertices };
+    let vertex_stage = compile::compile(&v, &compute::emit_vertex(&v, &interface, &vertex_record))?;
+    let geometry_stage = compile::compile(&g, &compute::emit_geometry(&g, &interface, &shape))?;
+    let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
+    let passthrough = compile::compile_generated(&g, compute::passthrough(&emitted, &linkage))?;
+    let attributes = compute::attribute_kinds(&v)
+        .into_iter()
+        .map(|kind| crate::Attribute { kind, location: kind.location() })
+        .collect();
+    let stages = [&vertex_stage, &geometry_stage, &fragment_stage];
+    let reflection = compile::reflect(attributes, &stages, &interface, linkage);
+    let warnings = v.warnings.into_iter().chain(g.warnings).chain(f.warnings).collect();
+    let geometry = crate::geometry::GeometryStages {
+        vertex: vertex_stage,
+        geometry: geometry_stage,
+        input,
+        output,
+        max_vertices,
+        vertex_slots: vertex_record.slots,
+        emitted_slots: emitted.slots,
+    };
+    Ok(Program { vertex: passthrough, fragment: fragment_stage, reflection, warnings, geometry: Some(geometry) })
 }

@@ -7,14 +7,12 @@
 //! varyings, the GL state, outputs and built-in functions, samplers and
 //! `bool` uniforms. A name the shader declares itself is left alone.
 
-use naga::ShaderStage;
-
 use super::link::UserInterface;
 use super::names::{
     FRAG_COLOR, GL_DERIVED, GL_STATE, GL_UNSUPPORTED, GL_VARYINGS, STATE, STATE_MEMBERS, SURFACE, SURFACE_MEMBERS,
     TEXTURE_FUNCTIONS, sampler_kind, sampler_types,
 };
-use super::scan::{Edit, StageEdits};
+use super::scan::{Edit, StageEdits, StageKind};
 use crate::lex::Kind;
 use crate::{AttributeKind, Error};
 
@@ -50,7 +48,7 @@ pub(super) fn rename(s: &mut StageEdits, interface: &UserInterface) -> Result<()
         let shadowed = s.declares(&word, i) || interface.names.contains(&word);
         let next = s.next_significant(i).map(|j| s.text(j).to_string()).unwrap_or_default();
         let name = Name { i, word, shadowed, next };
-        let families = [attribute, gl_varying, gl_state, output_or_function, user_uniform];
+        let families = [emulated_builtin, attribute, gl_varying, gl_state, output_or_function, user_uniform];
         let mut after = i;
         for family in families {
             if let Renamed::After(last) = family(s, &name, interface)? {
@@ -86,24 +84,91 @@ fn attribute(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed,
     if kind == AttributeKind::PoleTangent {
         return Ok(Renamed::No);
     }
-    if s.stage == ShaderStage::Vertex {
+    if s.stage == StageKind::Vertex {
         note_attribute(s, kind);
         if n.word.starts_with("gl_") {
             s.edits.insert(n.i, Edit::Text(kind.name().to_string()));
         }
         return Ok(Renamed::After(n.i));
     }
-    if n.word != "gl_Color" && !n.shadowed {
+    if (s.stage == StageKind::Geometry || n.word != "gl_Color") && !n.shadowed {
         // The fragment's gl_Color is the interpolated gl_FrontColor (a built-in varying).
         return Err(s.err(
             n.i,
             format!(
-                "`{}` is a vertex attribute: a fragment shader reads it through a varying set by the vertex shader",
-                n.word
+                "`{}` is a vertex attribute: a {} shader reads it through a varying set by the vertex shader",
+                n.word,
+                s.stage_name()
             ),
         ));
     }
     Ok(Renamed::No)
+}
+
+/// The built-ins of a stage run as a compute shader ([`super::compute`]):
+/// what the geometry shader reads of its input primitive (`gl_in[i]`, the
+/// EXT names `gl_PositionIn[i]` and `gl_VerticesIn`, `gl_PrimitiveIDIn`)
+/// and the functions that emit (`EmitVertex`, `EndPrimitive`) become the
+/// emulation's private variables and functions, as do `gl_Position` and
+/// the vertex shader's `gl_VertexID` there.
+fn emulated_builtin(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed, Error> {
+    if !s.compute {
+        return Ok(Renamed::No);
+    }
+    let geometry = s.stage == StageKind::Geometry;
+    let text = match n.word.as_str() {
+        "gl_Position" => "shadelab_Position",
+        "gl_VertexID" if !geometry => "int(shadelab_VertexIndex)",
+        "gl_InstanceID" if !geometry => "0",
+        "gl_in" if geometry => return gl_in(s, n.i),
+        "gl_PositionIn" if geometry => "shadelab_PositionIn",
+        "gl_PointSizeIn" if geometry => "shadelab_PointSizeIn",
+        "gl_VerticesIn" if geometry => "shadelab_VerticesIn",
+        "gl_PrimitiveIDIn" if geometry => "int(shadelab_PrimitiveID)",
+        // Written for a fragment shader that reads gl_PrimitiveID, which
+        // shadelab's fragment stage does not have: kept, unread.
+        "gl_PrimitiveID" if geometry => "shadelab_PrimitiveIDOut",
+        "EmitVertex" if geometry && !n.shadowed => "shadelab_EmitVertex",
+        "EndPrimitive" if geometry && !n.shadowed => "shadelab_EndPrimitive",
+        w @ ("gl_Layer" | "gl_ViewportIndex" | "gl_InvocationID" | "EmitStreamVertex" | "EndStreamPrimitive")
+            if geometry =>
+        {
+            return Err(s.err(n.i, format!("`{w}` is not supported: shadelab's geometry stage draws one layer, \
+                                           one viewport and one stream")));
+        }
+        w if geometry && w.starts_with("gl_") && w.ends_with("In") => {
+            return Err(s.err(
+                n.i,
+                format!("`{w}` is not supported: pass the value from the vertex shader in an `out` variable of your own"),
+            ));
+        }
+        _ => return Ok(Renamed::No),
+    };
+    s.edits.insert(n.i, Edit::Text(text.to_string()));
+    Ok(Renamed::After(n.i))
+}
+
+/// `gl_in[i].gl_Position` (and `.gl_PointSize`): the element of the
+/// emulation's array of the input vertices, and its member renamed.
+fn gl_in(s: &mut StageEdits, i: usize) -> Result<Renamed, Error> {
+    s.edits.insert(i, Edit::Text("shadelab_gl_in".to_string()));
+    if s.next_significant(i).is_some_and(|j| s.text(j) == ".") {
+        return Ok(Renamed::After(i)); // gl_in.length()
+    }
+    let open = s.next_significant(i).filter(|&j| s.text(j) == "[");
+    let Some(close) = open.and_then(|j| s.closing(j)) else {
+        return Err(s.err(i, "`gl_in` is read one vertex at a time: `gl_in[i].gl_Position`"));
+    };
+    let member = s.next_significant(close).filter(|&j| s.text(j) == ".").and_then(|j| s.next_significant(j));
+    match member.map(|m| (m, s.text(m))) {
+        Some((m, "gl_Position")) => s.edits.insert(m, Edit::Text("shadelab_Position".to_string())),
+        Some((m, "gl_PointSize")) => s.edits.insert(m, Edit::Text("shadelab_PointSize".to_string())),
+        Some((m, other)) => {
+            return Err(s.err(m, format!("`gl_in[i].{other}`: shadelab's gl_in has gl_Position and gl_PointSize")));
+        }
+        None => None,
+    };
+    Ok(Renamed::After(i))
 }
 
 /// Notes that the vertex stage reads an attribute it may not declare.
@@ -116,7 +181,7 @@ fn note_attribute(s: &mut StageEdits, kind: AttributeKind) {
 /// OpenGL's built-in varyings (`gl_FrontColor` → `gl_Color`,
 /// `gl_TexCoord[0]`) become generated ones.
 fn gl_varying(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed, Error> {
-    let vertex = s.stage == ShaderStage::Vertex;
+    let vertex = s.stage != StageKind::Fragment;
     let Some(g) = GL_VARYINGS.iter().position(|(v, f, _)| {
         let name = if vertex { v } else { f };
         name.split('[').next() == Some(n.word.as_str())
@@ -190,7 +255,7 @@ fn gl_state(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed, 
 /// compatibility names shadelab refuses.
 fn output_or_function(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed, Error> {
     let (i, word) = (n.i, n.word.as_str());
-    let fragment = s.stage != ShaderStage::Vertex;
+    let fragment = s.stage == StageKind::Fragment;
     let text = |t: &str| Edit::Text(t.to_string());
     match word {
         "gl_FragColor" if fragment => {

@@ -10,12 +10,33 @@
 use std::collections::{BTreeSet, HashMap, HashSet};
 use std::ops::Range;
 
-use naga::ShaderStage;
-
 use super::names::{USER_MAIN, is_builtin_type};
 use super::{declare, preprocess};
 use crate::lex::{self, Kind, Token};
 use crate::{AttributeKind, Error, SamplerKind, Source, UniformType};
+
+/// Which shader of a program a stage is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum StageKind {
+    Vertex,
+    /// A geometry shader, run as a compute shader (see [`super::compute`]).
+    Geometry,
+    Fragment,
+}
+
+/// What a geometry shader's `layout(…) in;` and `layout(…) out;` say, each
+/// with the byte offset where it was written.
+#[derive(Debug, Clone, Default)]
+pub(super) struct GeometryLayout {
+    /// `points`, `lines`, `lines_adjacency`, `triangles` or `triangles_adjacency`.
+    pub input: Option<(String, usize)>,
+    /// `points`, `line_strip` or `triangle_strip`.
+    pub output: Option<(String, usize)>,
+    /// `max_vertices = N`.
+    pub max_vertices: Option<(u32, usize)>,
+    /// Vertices of the input primitive, once known (the input arrays' length).
+    pub input_vertices: u32,
+}
 
 /// Interpolation qualifier of a varying.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -122,7 +143,12 @@ pub(super) struct FunctionScope {
 /// renaming): what it declares and uses, and the edits to its tokens.
 pub(super) struct StageEdits<'a> {
     pub source: &'a Source,
-    pub stage: ShaderStage,
+    pub stage: StageKind,
+    /// Whether the stage is emitted as a compute shader: a geometry shader,
+    /// and the vertex shader of a program with one.
+    pub compute: bool,
+    /// A geometry shader's input and output layout.
+    pub geometry: GeometryLayout,
     pub tokens: Vec<Token>,
     pub edits: HashMap<usize, Edit>,
     /// The `#define`s in effect at the end of the file.
@@ -180,8 +206,9 @@ impl StageEdits<'_> {
 
     pub(super) fn stage_name(&self) -> &'static str {
         match self.stage {
-            ShaderStage::Vertex => "vertex",
-            _ => "fragment",
+            StageKind::Vertex => "vertex",
+            StageKind::Geometry => "geometry",
+            StageKind::Fragment => "fragment",
         }
     }
 
@@ -270,10 +297,12 @@ impl StageEdits<'_> {
 
 /// Scans one stage: reads its directives, classifies the top-level
 /// statements and plans the edits.
-pub(super) fn scan(source: &Source, stage: ShaderStage) -> Result<StageEdits<'_>, Error> {
+pub(super) fn scan(source: &Source, stage: StageKind, compute: bool) -> Result<StageEdits<'_>, Error> {
     let mut s = StageEdits {
         source,
         stage,
+        compute,
+        geometry: GeometryLayout::default(),
         tokens: lex::tokenize(&source.text),
         edits: HashMap::new(),
         defines: HashMap::new(),

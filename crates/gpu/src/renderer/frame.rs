@@ -70,6 +70,40 @@ struct Attachments<'a> {
     depth_load: wgpu::LoadOp<f32>,
 }
 
+/// Begins a render pass into `attachments`, loading what is there when
+/// `load` (a pass resumed after a geometry stage's compute pass).
+/// The pass holds no borrow of the encoder (`forget_lifetime`): the frame
+/// ends it before encoding anything else.
+fn begin_pass(
+    encoder: &mut wgpu::CommandEncoder,
+    attachments: &Attachments<'_>,
+    load: bool,
+    timestamp_writes: Option<wgpu::RenderPassTimestampWrites<'_>>,
+) -> wgpu::RenderPass<'static> {
+    let (color_load, depth_load) = match load {
+        true => (wgpu::LoadOp::Load, wgpu::LoadOp::Load),
+        false => (attachments.color_load, attachments.depth_load),
+    };
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("scene"),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view: attachments.color,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations { load: color_load, store: wgpu::StoreOp::Store },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: attachments.depth,
+            depth_ops: Some(wgpu::Operations { load: depth_load, store: wgpu::StoreOp::Store }),
+            stencil_ops: None,
+        }),
+        timestamp_writes,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
+    .forget_lifetime()
+}
+
 /// Sets `draw`'s pipeline, bind group and vertex buffers (a mesh's
 /// attribute or the object's constant) on `pass` and draws it.
 fn encode_draw(pass: &mut wgpu::RenderPass<'_>, draw: &Draw) {
@@ -117,29 +151,47 @@ impl Renderer {
             let first_use = !started.contains(&scene_pass.target);
             started.push(scene_pass.target);
             let attachments = self.attachments(prepared, scene_pass, first_use)?;
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("scene"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: attachments.color,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations { load: attachments.color_load, store: wgpu::StoreOp::Store },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: attachments.depth,
-                    depth_ops: Some(wgpu::Operations { load: attachments.depth_load, store: wgpu::StoreOp::Store }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: timer.map(|t| wgpu::RenderPassTimestampWrites {
+            let draws = &prepared.draws[scene_pass.draws.clone()];
+            // Every geometry stage's vertices and first chunk, before the pass.
+            if draws.iter().any(|d| d.geometry.is_some()) {
+                let mut compute = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
+                for draw in draws {
+                    if let Some(g) = &draw.geometry {
+                        g.encode_compute(&mut compute, &draw.bind_group, 0, true);
+                    }
+                }
+            }
+            // A later chunk's compute pass ends the render pass; the next
+            // one loads what the earlier drew.
+            let segments = 1 + draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
+            let timestamps = |segment: usize| {
+                timer.map(|t| wgpu::RenderPassTimestampWrites {
                     query_set: &t.queries,
-                    beginning_of_pass_write_index: (i == 0).then_some(0),
-                    end_of_pass_write_index: (i == last).then_some(1),
-                }),
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            for draw in &prepared.draws[scene_pass.draws.clone()] {
-                encode_draw(&mut pass, draw);
+                    beginning_of_pass_write_index: (i == 0 && segment == 0).then_some(0),
+                    end_of_pass_write_index: (i == last && segment + 1 == segments).then_some(1),
+                })
+            };
+            let mut segment = 0;
+            let mut pass = Some(begin_pass(&mut encoder, &attachments, false, timestamps(0)));
+            for draw in draws {
+                let Some(g) = &draw.geometry else {
+                    encode_draw(pass.as_mut().expect("a pass is open"), draw);
+                    continue;
+                };
+                for k in 0..g.chunk_count() {
+                    if k > 0 {
+                        drop(pass.take());
+                        let mut compute = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
+                        g.encode_compute(&mut compute, &draw.bind_group, k, false);
+                        drop(compute);
+                        segment += 1;
+                        pass = Some(begin_pass(&mut encoder, &attachments, true, timestamps(segment)));
+                    }
+                    let pass = pass.as_mut().expect("a pass is open");
+                    pass.set_pipeline(&draw.pipeline);
+                    pass.set_bind_group(0, &draw.bind_group, &[]);
+                    g.draw(pass, k);
+                }
             }
             drop(pass);
             if let Some(index) = scene_pass.target {

@@ -31,6 +31,7 @@ use shadelab_scene::{Object, ProgramSource, Scene, Shading, TIMER_UNIFORM, Unifo
 use wgpu::util::DeviceExt;
 
 use super::{RenderTarget, Renderer, supersampling_factor};
+use crate::geometry::{GeometryDraw, GeometryInputs};
 use crate::mesh::{Layout, MeshBuffers, Rotation};
 use crate::program::{AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
 use crate::{GpuError, uniforms};
@@ -56,6 +57,8 @@ pub(super) struct Draw {
     /// Target pixels per image pixel along a side: the supersampling factor
     /// in the window's pass, 1 in a render target's.
     supersample: u32,
+    /// Its geometry stage, when its program has a geometry shader.
+    pub(super) geometry: Option<GeometryDraw>,
 }
 
 /// A run of draws into one target ([`shadelab_scene::Scene::passes`]).
@@ -158,9 +161,13 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
             ProgramSource::Builtin(b) => {
                 Ok((ProgramKey::Builtin(b.shading.name()), builtin_rules, program.name.clone()))
             }
-            ProgramSource::Glsl { vertex, fragment } => {
+            ProgramSource::Glsl { vertex, fragment, geometry } => {
                 let read = |path: &std::path::Path| {
                     std::fs::read_to_string(path).map_err(|source| GpuError::Read { path: path.to_path_buf(), source })
+                };
+                let geometry = match geometry {
+                    Some(g) => Some((g.path.clone(), read(&g.path)?, geometry_primitives(g))),
+                    None => None,
                 };
                 Ok((
                     ProgramKey::Glsl {
@@ -168,12 +175,22 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
                         fragment: fragment.clone(),
                         vertex_text: read(vertex)?,
                         fragment_text: read(fragment)?,
+                        geometry,
                     },
                     Rules::OPENGL,
                     program.name.clone(),
                 ))
             }
         },
+    }
+}
+
+/// GLIB's `GeometryInput`/`GeometryOutput` words as the translator takes them.
+fn geometry_primitives(g: &shadelab_scene::GeometryShader) -> shadelab_glsl::GeometryPrimitives {
+    use shadelab_glsl::geometry::{InputPrimitive, OutputPrimitive};
+    shadelab_glsl::GeometryPrimitives {
+        input: g.input.as_deref().and_then(InputPrimitive::from_name),
+        output: g.output.as_deref().and_then(OutputPrimitive::from_name),
     }
 }
 
@@ -401,10 +418,19 @@ impl Renderer {
         let program = match &key {
             ProgramKey::Builtin(builtin) => shadelab_glsl::builtin(builtin)?,
             // The user's files, each `#include` spliced from beside it.
-            ProgramKey::Glsl { vertex, fragment, vertex_text, fragment_text } => shadelab_glsl::translate(
-                &Source::with_includes(vertex.clone(), vertex_text.clone())?,
-                &Source::with_includes(fragment.clone(), fragment_text.clone())?,
-            )?,
+            ProgramKey::Glsl { vertex, fragment, vertex_text, fragment_text, geometry } => {
+                let vertex = Source::with_includes(vertex.clone(), vertex_text.clone())?;
+                let fragment = Source::with_includes(fragment.clone(), fragment_text.clone())?;
+                match geometry {
+                    None => shadelab_glsl::translate(&vertex, &fragment)?,
+                    Some((path, text, given)) => shadelab_glsl::translate_geometry(
+                        &vertex,
+                        &Source::with_includes(path.clone(), text.clone())?,
+                        &fragment,
+                        given,
+                    )?,
+                }
+            }
         };
         let compiled = CompiledProgram::new(&self.gpu, name, &program)?;
         self.programs.push(compiled);
@@ -491,10 +517,13 @@ impl Renderer {
         let (key, rules, name) = program_of(scene, object)?;
         let is_user = matches!(key, ProgramKey::Glsl { .. });
         let program = self.program(key, &name)?;
+        // A geometry shader sees each primitive's vertices in OpenGL's order.
+        let has_geometry = self.programs[program].geometry.is_some();
+        let input_rotation = if has_geometry { Rotation::None } else { rotation };
         let layout = match (object.wireframe, is_user) {
-            (true, true) => Layout::Edges { rotation },
+            (true, true) => Layout::Edges { rotation: input_rotation },
             (true, false) => Layout::Corners,
-            (false, _) => Layout::Indexed { rotation },
+            (false, _) => Layout::Indexed { rotation: input_rotation },
         };
         let mesh = self.mesh(&object.mesh, layout)?;
         if mesh.is_empty() {
@@ -502,15 +531,37 @@ impl Renderer {
         }
         let compiled = &self.programs[program];
         let attributes = attribute_sources(compiled, &mesh, &name)?;
-        let pipeline = self.pipelines.get(
-            &self.gpu,
-            compiled,
-            &PipelineKey { program, attributes: attributes.clone(), primitive: mesh.primitive },
-        )?;
+        let key = match &compiled.geometry {
+            Some(g) => PipelineKey { program, attributes: Vec::new(), primitive: g.primitive() },
+            None => PipelineKey { program, attributes: attributes.clone(), primitive: mesh.primitive },
+        };
+        let pipeline = self.pipelines.get(&self.gpu, compiled, &key)?;
         let user_buffer = self.user_buffer(object, is_user, program, user_blocks);
         let user_program = object.program.filter(|_| is_user);
         let textures = self.sampler_bindings(scene, object, user_program, program, &name)?;
         let (state, constants, bind_group) = self.bind_object(object, program, user_buffer.as_ref(), &textures)?;
+        let geometry = match &self.programs[program].geometry {
+            None => None,
+            Some(pipelines) => {
+                let inputs = GeometryInputs {
+                    pipelines,
+                    program: &name,
+                    mesh: &mesh,
+                    attributes: &attributes,
+                    constants: &constants,
+                    provoking_first: scene.provoking == shadelab_scene::ProvokingVertex::First,
+                    rotation: match rotation {
+                        Rotation::None => 0,
+                        Rotation::LastFirst => 1,
+                        Rotation::FirstLast => 2,
+                    },
+                };
+                Some(self.gpu.scoped(|| format!("the geometry stage of {}", object.label), || {
+                    GeometryDraw::new(&self.gpu, &inputs)
+                })??)
+            }
+        };
+        let attributes = if geometry.is_some() { Vec::new() } else { attributes };
         Ok(Some(Draw {
             object: index,
             program,
@@ -525,6 +576,7 @@ impl Renderer {
             projection,
             viewport,
             supersample: 1,
+            geometry,
         }))
     }
 
@@ -608,7 +660,8 @@ impl Renderer {
                 let constants = device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some("constant attributes"),
                     size: 32,
-                    usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+                    // STORAGE: a geometry stage's vertex shader reads constants there.
+                    usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
                     mapped_at_creation: false,
                 });
                 let surface = compiled.uses_surface.then(|| {

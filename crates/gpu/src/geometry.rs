@@ -1,0 +1,354 @@
+//! The geometry stage on the device: a program's compute pipelines
+//! ([`GeometryPipelines`], one per program) and one object's buffers and
+//! bind groups for them ([`GeometryDraw`]), encoded before the object's
+//! draw. What the shaders do is told in [`shadelab_glsl::geometry`].
+//!
+//! # Memory
+//!
+//! An object drawn through a geometry shader holds its vertex records
+//! (`vertices × vertex_slots × 16` bytes, beside the mesh's own buffers of
+//! the same order of size) and the buffers of one chunk of primitives: the
+//! emitted records and the draw's indices, at most [`CHUNK_BYTES`] however
+//! large the mesh (and never more than the device binds in one storage
+//! buffer). A mesh with more primitives than a chunk holds is drawn chunk
+//! by chunk: the compute pass of a chunk, then its draw, then the next.
+
+use shadelab_glsl::Reflection;
+use shadelab_glsl::geometry::{
+    DRAW_INDICES_BINDING, EMITTED_BINDING, FIRST_ATTRIBUTE_BINDING, GeometryParams, GeometryStages, InputPrimitive,
+    OutputPrimitive, PARAMS_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING, WORKGROUP_SIZE,
+};
+use shadelab_glsl::{AttributeKind, Stage};
+use bytemuck::Zeroable;
+use wgpu::util::DeviceExt;
+
+use crate::GpuError;
+use crate::device::Gpu;
+use crate::mesh::{MeshBuffers, Primitive};
+use crate::program::{AttributeSource, constant_offset};
+
+/// The most bytes of emitted records and draw indices one object's chunk
+/// of primitives holds.
+pub const CHUNK_BYTES: u64 = 64 << 20;
+
+/// A program's geometry stage on the device.
+#[derive(Debug)]
+pub struct GeometryPipelines {
+    /// What the geometry shader takes.
+    pub input: InputPrimitive,
+    /// What it emits.
+    pub output: OutputPrimitive,
+    /// The most vertices one primitive emits.
+    pub max_vertices: u32,
+    vertex_slots: u32,
+    emitted_slots: u32,
+    vertex_pipeline: wgpu::ComputePipeline,
+    geometry_pipeline: wgpu::ComputePipeline,
+    vertex_group: wgpu::BindGroupLayout,
+    geometry_group: wgpu::BindGroupLayout,
+    /// The emitted record's vec4s as vertex attributes, slot k at location k.
+    emitted_attributes: Vec<wgpu::VertexAttribute>,
+}
+
+/// A layout entry of group 1, seen by compute shaders.
+fn entry(binding: u32, ty: wgpu::BufferBindingType) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer { ty, has_dynamic_offset: false, min_binding_size: None },
+        count: None,
+    }
+}
+
+fn storage(read_only: bool) -> wgpu::BufferBindingType {
+    wgpu::BufferBindingType::Storage { read_only }
+}
+
+impl GeometryPipelines {
+    /// The compute pipelines of `stages`, group 0 laid out as `group0`.
+    pub(crate) fn new(
+        gpu: &Gpu,
+        name: &str,
+        stages: &GeometryStages,
+        reflection: &Reflection,
+        group0: &wgpu::BindGroupLayout,
+    ) -> GeometryPipelines {
+        let device = &gpu.device;
+        let layout = |label: &str, entries: &[wgpu::BindGroupLayoutEntry]| {
+            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(label), entries })
+        };
+        let mut vertex_entries =
+            vec![entry(PARAMS_BINDING, wgpu::BufferBindingType::Uniform), entry(RECORDS_BINDING, storage(false))];
+        for a in &reflection.attributes {
+            vertex_entries.push(entry(FIRST_ATTRIBUTE_BINDING + a.location, storage(true)));
+        }
+        let vertex_group = layout("geometry: vertex stage", &vertex_entries);
+        let geometry_group = layout(
+            "geometry: geometry stage",
+            &[
+                entry(PARAMS_BINDING, wgpu::BufferBindingType::Uniform),
+                entry(RECORDS_BINDING, storage(true)),
+                entry(PRIMITIVES_BINDING, storage(true)),
+                entry(EMITTED_BINDING, storage(false)),
+                entry(DRAW_INDICES_BINDING, storage(false)),
+            ],
+        );
+        let pipeline = |stage: &Stage, group: &wgpu::BindGroupLayout, label: String| {
+            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(&label),
+                source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(stage.module.clone())),
+            });
+            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                label: Some(&label),
+                bind_group_layouts: &[Some(group0), Some(group)],
+                immediate_size: 0,
+            });
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(&label),
+                layout: Some(&layout),
+                module: &module,
+                entry_point: None,
+                compilation_options: Default::default(),
+                cache: None,
+            })
+        };
+        let emitted_attributes = (0..stages.emitted_slots)
+            .map(|k| wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x4,
+                offset: 16 * u64::from(k),
+                shader_location: k,
+            })
+            .collect();
+        GeometryPipelines {
+            input: stages.input,
+            output: stages.output,
+            max_vertices: stages.max_vertices,
+            vertex_slots: stages.vertex_slots,
+            emitted_slots: stages.emitted_slots,
+            vertex_pipeline: pipeline(&stages.vertex, &vertex_group, format!("{name}: vertex stage (compute)")),
+            geometry_pipeline: pipeline(&stages.geometry, &geometry_group, format!("{name}: geometry stage (compute)")),
+            vertex_group,
+            geometry_group,
+            emitted_attributes,
+        }
+    }
+
+    /// The render pipeline's vertex buffer: its stride and attributes.
+    pub(crate) fn emitted_layout(&self) -> (u64, &[wgpu::VertexAttribute]) {
+        (16 * u64::from(self.emitted_slots), &self.emitted_attributes)
+    }
+
+    /// Draw indices per input primitive.
+    fn indices_per_primitive(&self) -> u32 {
+        self.output.indices_per_primitive(self.max_vertices)
+    }
+
+    /// What the draw's indices make.
+    pub(crate) fn primitive(&self) -> Primitive {
+        match self.output {
+            OutputPrimitive::Points => Primitive::Points,
+            OutputPrimitive::LineStrip => Primitive::Lines,
+            OutputPrimitive::TriangleStrip => Primitive::Triangles,
+        }
+    }
+
+    /// The mesh primitive the geometry shader's input needs.
+    pub(crate) fn needs(&self) -> Option<Primitive> {
+        match self.input {
+            InputPrimitive::Points => Some(Primitive::Points),
+            InputPrimitive::Lines => Some(Primitive::Lines),
+            InputPrimitive::Triangles => Some(Primitive::Triangles),
+            InputPrimitive::LinesAdjacency | InputPrimitive::TrianglesAdjacency => None,
+        }
+    }
+}
+
+/// One chunk of primitives: its bind group (its params) and size.
+#[derive(Debug)]
+struct Chunk {
+    group: wgpu::BindGroup,
+    primitives: u32,
+}
+
+/// One object's geometry stage: its buffers and bind groups.
+#[derive(Debug)]
+pub(crate) struct GeometryDraw {
+    vertex_pipeline: wgpu::ComputePipeline,
+    geometry_pipeline: wgpu::ComputePipeline,
+    vertex_group: wgpu::BindGroup,
+    vertex_workgroups: u32,
+    chunks: Vec<Chunk>,
+    emitted: wgpu::Buffer,
+    draw_indices: wgpu::Buffer,
+    indices_per_primitive: u32,
+    /// Bytes of the intermediate buffers (records, emitted, indices).
+    pub bytes: u64,
+}
+
+/// What a [`GeometryDraw`] is made from.
+pub(crate) struct GeometryInputs<'a> {
+    pub pipelines: &'a GeometryPipelines,
+    pub program: &'a str,
+    pub mesh: &'a MeshBuffers,
+    pub attributes: &'a [(AttributeKind, AttributeSource)],
+    pub constants: &'a wgpu::Buffer,
+    /// The scene's provoking vertex is the first.
+    pub provoking_first: bool,
+    /// `GeometryParams::rotation`.
+    pub rotation: u32,
+}
+
+impl GeometryDraw {
+    /// The buffers and bind groups that run `inputs.pipelines` over `inputs.mesh`.
+    pub(crate) fn new(gpu: &Gpu, inputs: &GeometryInputs) -> Result<GeometryDraw, GpuError> {
+        let p = inputs.pipelines;
+        let unsupported = |message: String| GpuError::Unsupported { program: inputs.program.to_string(), message };
+        let limits = gpu.device.limits();
+        let vertices = inputs.mesh.vertex_count;
+        let (Some((primitive_indices, index_count)), Some(needed)) = (&inputs.mesh.indices, p.needs()) else {
+            return Err(unsupported(format!("geometry shaders taking {} are not supported yet", p.input.name())));
+        };
+        let per_vertex = p.input.vertices();
+        let primitives = index_count / per_vertex;
+        let record_bytes = u64::from(vertices) * u64::from(p.vertex_slots) * 16;
+        let binding_limit = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+        let workgroup_limit = u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(WORKGROUP_SIZE);
+        if inputs.mesh.primitive != needed {
+            return Err(unsupported(format!(
+                "the geometry shader takes {}, but the shape is drawn as {:?} (OpenGL refuses such a draw: \
+                 GL_INVALID_OPERATION)",
+                p.input.name(),
+                inputs.mesh.primitive
+            )));
+        }
+        if record_bytes > binding_limit || u64::from(vertices) > workgroup_limit {
+            return Err(unsupported(format!(
+                "the mesh's {vertices} vertices need {record_bytes} bytes of vertex records, more than the device \
+                 binds ({binding_limit})"
+            )));
+        }
+        let per_primitive = u64::from(p.max_vertices) * u64::from(p.emitted_slots) * 16
+            + u64::from(p.indices_per_primitive()) * 4;
+        let budget = CHUNK_BYTES.min(binding_limit);
+        let chunk = (budget / per_primitive).clamp(1, workgroup_limit).min(u64::from(primitives.max(1))) as u32;
+        let device = &gpu.device;
+        let buffer = |label: &str, size: u64, usage: wgpu::BufferUsages| {
+            device.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size, usage, mapped_at_creation: false })
+        };
+        let storage = wgpu::BufferUsages::STORAGE;
+        let records = buffer("geometry: vertex records", record_bytes.max(16), storage);
+        let emitted_bytes = (1 + u64::from(chunk) * u64::from(p.max_vertices)) * u64::from(p.emitted_slots) * 16;
+        let emitted = buffer("geometry: emitted", emitted_bytes, storage | wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST);
+        // Record 0: outside the clip volume (w < 0), where unused indices point.
+        gpu.queue.write_buffer(&emitted, 0, bytemuck::cast_slice(&[0.0f32, 0.0, 0.0, -1.0]));
+        let index_bytes = (u64::from(chunk) * u64::from(p.indices_per_primitive()) * 4).max(4);
+        let draw_indices = buffer("geometry: draw indices", index_bytes, storage | wgpu::BufferUsages::INDEX);
+        let mut params = GeometryParams {
+            vertex_count: vertices,
+            provoking_first: u32::from(inputs.provoking_first),
+            rotation: inputs.rotation,
+            ..GeometryParams::zeroed()
+        };
+        for &(kind, source) in inputs.attributes {
+            let l = kind.location() as usize;
+            let words = crate::mesh::format(kind).size() as u32 / 4;
+            (params.attribute_stride[l], params.attribute_offset[l]) = match source {
+                AttributeSource::Mesh => (words, 0),
+                AttributeSource::Constant => (0, constant_offset(kind) as u32 / 4),
+            };
+        }
+        let uniform = |label: &str, params: &GeometryParams| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents: params.as_bytes(),
+                usage: wgpu::BufferUsages::UNIFORM,
+            })
+        };
+        let vertex_params = uniform("geometry: vertex params", &params);
+        let mut entries = vec![
+            wgpu::BindGroupEntry { binding: PARAMS_BINDING, resource: vertex_params.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: RECORDS_BINDING, resource: records.as_entire_binding() },
+        ];
+        for &(kind, source) in inputs.attributes {
+            let resource = match source {
+                AttributeSource::Mesh => inputs.mesh.attribute(kind).expect("checked when prepared"),
+                AttributeSource::Constant => inputs.constants,
+            };
+            let binding = FIRST_ATTRIBUTE_BINDING + kind.location();
+            entries.push(wgpu::BindGroupEntry { binding, resource: resource.as_entire_binding() });
+        }
+        let vertex_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("geometry: vertex stage"),
+            layout: &p.vertex_group,
+            entries: &entries,
+        });
+        let chunks = (0..primitives.div_ceil(chunk))
+            .map(|c| {
+                params.first_primitive = c * chunk;
+                params.primitive_count = chunk.min(primitives - c * chunk);
+                let chunk_params = uniform("geometry: chunk params", &params);
+                fn bind(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+                    wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
+                }
+                let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some("geometry: geometry stage"),
+                    layout: &p.geometry_group,
+                    entries: &[
+                        bind(PARAMS_BINDING, &chunk_params),
+                        bind(RECORDS_BINDING, &records),
+                        bind(PRIMITIVES_BINDING, primitive_indices),
+                        bind(EMITTED_BINDING, &emitted),
+                        bind(DRAW_INDICES_BINDING, &draw_indices),
+                    ],
+                });
+                Chunk { group, primitives: params.primitive_count }
+            })
+            .collect();
+        Ok(GeometryDraw {
+            vertex_pipeline: p.vertex_pipeline.clone(),
+            geometry_pipeline: p.geometry_pipeline.clone(),
+            vertex_group,
+            vertex_workgroups: vertices.div_ceil(WORKGROUP_SIZE),
+            chunks,
+            emitted,
+            draw_indices,
+            indices_per_primitive: p.indices_per_primitive(),
+            bytes: record_bytes + emitted_bytes + index_bytes,
+        })
+    }
+
+    /// Chunks the mesh is drawn in.
+    pub(crate) fn chunk_count(&self) -> usize {
+        self.chunks.len()
+    }
+
+    /// Encodes the vertex stage (when `with_vertices`, before the first
+    /// chunk) and the geometry stage of chunk `k`, with `group0` the
+    /// object's bind group.
+    pub(crate) fn encode_compute(
+        &self,
+        pass: &mut wgpu::ComputePass<'_>,
+        group0: &wgpu::BindGroup,
+        k: usize,
+        with_vertices: bool,
+    ) {
+        pass.set_bind_group(0, group0, &[]);
+        if with_vertices {
+            pass.set_pipeline(&self.vertex_pipeline);
+            pass.set_bind_group(1, &self.vertex_group, &[]);
+            pass.dispatch_workgroups(self.vertex_workgroups, 1, 1);
+        }
+        let Some(chunk) = self.chunks.get(k) else { return };
+        pass.set_pipeline(&self.geometry_pipeline);
+        pass.set_bind_group(1, &chunk.group, &[]);
+        pass.dispatch_workgroups(chunk.primitives.div_ceil(WORKGROUP_SIZE), 1, 1);
+    }
+
+    /// Draws chunk `k`'s emitted primitives (the pipeline and group 0 set).
+    pub(crate) fn draw(&self, pass: &mut wgpu::RenderPass<'_>, k: usize) {
+        let Some(chunk) = self.chunks.get(k) else { return };
+        pass.set_vertex_buffer(0, self.emitted.slice(..));
+        pass.set_index_buffer(self.draw_indices.slice(..), wgpu::IndexFormat::Uint32);
+        pass.draw_indexed(0..chunk.primitives * self.indices_per_primitive, 0, 0..1);
+    }
+}
