@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use shadelab_glsl::{Program, Reflection, Source};
+use shadelab_scene::GeometryShader;
 
 /// `shadelab shader …`.
 #[derive(clap::Args)]
@@ -78,17 +79,23 @@ struct Output {
 
 /// `shader check a.vert a.frag`: the report (as text, unless `output.json`),
 /// and with `glsl` the generated GLSL of both stages.
-fn check_pair(vertex: &Path, fragment: &Path, output: Output) -> Result<Program> {
-    let program = load(vertex, fragment)?;
+fn check_pair(vertex: &Path, fragment: &Path, geometry: Option<&GeometryShader>, output: Output) -> Result<Program> {
+    let program = load(vertex, fragment, geometry)?;
     if output.json {
         return Ok(program);
     }
-    out!("{}", report(vertex, fragment, &program.reflection));
+    out!("{}", report(vertex, fragment, &program));
     for warning in &program.warnings {
         outln!("warning: {warning}");
     }
     if output.glsl {
-        outln!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
+        if let (Some(g), Some(stages)) = (geometry, &program.geometry) {
+            outln!("\n// ==== {} (generated: a compute shader) ====\n{}", vertex.display(), stages.vertex.glsl);
+            outln!("// ==== {} (generated: a compute shader) ====\n{}", g.path.display(), stages.geometry.glsl);
+            outln!("// ==== the vertex stage (generated) ====\n{}", program.vertex.glsl);
+        } else {
+            outln!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
+        }
         outln!("// ==== {} (generated) ====\n{}", fragment.display(), program.fragment.glsl);
     }
     Ok(program)
@@ -160,7 +167,7 @@ fn check_scene(path: &Path, output: Output) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("{}", e.render()))?;
     let mut checked = Vec::new();
     for program in &scene.programs {
-        let shadelab_scene::ProgramSource::Glsl { vertex, fragment } = &program.source else { continue };
+        let shadelab_scene::ProgramSource::Glsl { vertex, fragment, geometry } = &program.source else { continue };
         if !output.json {
             outln!(
                 "== program {} (line {}): {} + {}",
@@ -170,7 +177,7 @@ fn check_scene(path: &Path, output: Output) -> Result<()> {
                 fragment.display()
             );
         }
-        let translated = check_pair(vertex, fragment, output)?;
+        let translated = check_pair(vertex, fragment, geometry.as_ref(), output)?;
         let note = shadelab_gpu::uniforms::undeclared(program, &translated.reflection);
         if let (Some(note), false) = (&note, output.json) {
             outln!("note: {note}");
@@ -205,7 +212,7 @@ pub fn run(args: Args) -> Result<()> {
         ),
         Command::Check { vertex, fragment: Some(fragment), glsl, json } => {
             let output = Output { glsl, json };
-            let program = check_pair(&vertex, &fragment, output)?;
+            let program = check_pair(&vertex, &fragment, None, output)?;
             if json {
                 outln!("{}", serde_json::to_string_pretty(&pair_json(&vertex, &fragment, &program, output))?);
             }
@@ -277,8 +284,15 @@ fn export_glsl(vertex: &Source, fragment: &Source, output: &Path, force: bool) -
 }
 
 /// Reads and translates a pair.
-fn load(vertex: &Path, fragment: &Path) -> Result<Program> {
-    translate(&Source::read(vertex)?, &Source::read(fragment)?)
+fn load(vertex: &Path, fragment: &Path, geometry: Option<&GeometryShader>) -> Result<Program> {
+    let (vertex, fragment) = (Source::read(vertex)?, Source::read(fragment)?);
+    match geometry {
+        None => translate(&vertex, &fragment),
+        Some(g) => {
+            let given = shadelab_gpu::geometry::geometry_primitives(g);
+            Ok(shadelab_glsl::translate_geometry(&vertex, &Source::read(&g.path)?, &fragment, &given)?)
+        }
+    }
 }
 
 /// Translates a pair; the error, if any, is the translator's
@@ -299,9 +313,29 @@ fn translate(vertex: &Source, fragment: &Source) -> Result<Program> {
 }
 
 /// The report `check` prints.
-fn report(vertex: &Path, fragment: &Path, r: &Reflection) -> String {
+fn report(vertex: &Path, fragment: &Path, program: &Program) -> String {
+    let r = &program.reflection;
     let mut out = String::new();
-    let _ = writeln!(out, "ok: {} + {} translate and validate", vertex.display(), fragment.display());
+    match &program.geometry {
+        None => {
+            let _ = writeln!(out, "ok: {} + {} translate and validate", vertex.display(), fragment.display());
+        }
+        Some(g) => {
+            let _ = writeln!(
+                out,
+                "ok: {} + a geometry shader + {} translate and validate",
+                vertex.display(),
+                fragment.display()
+            );
+            let _ = writeln!(
+                out,
+                "geometry: takes {}, emits {} (at most {} vertices each), run as compute passes",
+                g.input.name(),
+                g.output.name(),
+                g.max_vertices
+            );
+        }
+    }
     let _ = writeln!(out, "attributes:");
     for a in &r.attributes {
         let _ = writeln!(out, "  location {}  {}", a.location, a.kind.name());

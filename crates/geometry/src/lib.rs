@@ -35,6 +35,7 @@
 
 pub mod limits;
 
+mod adjacency;
 mod error;
 mod hair;
 mod mesh;
@@ -48,6 +49,7 @@ mod teapot;
 mod teapot_data;
 mod torus;
 
+pub use adjacency::{Adjacency, lines_adjacency, with_adjacency};
 pub use error::{ElementKind, GeometryError, ObjErrorKind};
 pub use glam::{Vec2, Vec3, Vec4};
 pub use hair::{HairParams, hair};

@@ -53,6 +53,14 @@ pub struct Mesh {
     pub points: Vec<u32>,
     /// Line segments (`GL_LINES`, glman's `Shp` outlines), two indices each.
     pub lines: Vec<u32>,
+    /// Triangles with their neighbours (`GL_TRIANGLES_ADJACENCY`, glman's
+    /// `ObjAdj`), six indices each, for a geometry shader; empty otherwise
+    /// (see [`crate::with_adjacency`]).
+    pub triangles_adjacency: Vec<u32>,
+    /// Lines with their neighbours (`GL_LINES_ADJACENCY`, glman's
+    /// `LinesAdjacency`), four indices each; the line itself is indices 1
+    /// and 2, also in `lines`.
+    pub lines_adjacency: Vec<u32>,
 }
 
 /// An axis-aligned bounding box.
@@ -109,6 +117,8 @@ impl Mesh {
             tex_p: Vec::new(),
             points: Vec::new(),
             lines: Vec::new(),
+            triangles_adjacency: Vec::new(),
+            lines_adjacency: Vec::new(),
         }
     }
 
@@ -337,6 +347,8 @@ mod tests {
             tex_p: Vec::new(),
             points: Vec::new(),
             lines: Vec::new(),
+            triangles_adjacency: Vec::new(),
+            lines_adjacency: Vec::new(),
         }
     }
 

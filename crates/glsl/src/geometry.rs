@@ -145,6 +145,15 @@ impl OutputPrimitive {
         })
     }
 
+    /// The layout qualifier's word.
+    pub fn name(self) -> &'static str {
+        match self {
+            OutputPrimitive::Points => "points",
+            OutputPrimitive::LineStrip => "line_strip",
+            OutputPrimitive::TriangleStrip => "triangle_strip",
+        }
+    }
+
     /// Indices one input primitive's draw region holds when it emits
     /// `max_vertices` vertices in one strip: the most it can complete.
     pub fn indices_per_primitive(self, max_vertices: u32) -> u32 {

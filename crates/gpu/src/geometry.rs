@@ -13,19 +13,27 @@
 //! buffer). A mesh with more primitives than a chunk holds is drawn chunk
 //! by chunk: the compute pass of a chunk, then its draw, then the next.
 
+use bytemuck::Zeroable;
 use shadelab_glsl::Reflection;
 use shadelab_glsl::geometry::{
     DRAW_INDICES_BINDING, EMITTED_BINDING, FIRST_ATTRIBUTE_BINDING, GeometryParams, GeometryStages, InputPrimitive,
     OutputPrimitive, PARAMS_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING, WORKGROUP_SIZE,
 };
 use shadelab_glsl::{AttributeKind, Stage};
-use bytemuck::Zeroable;
 use wgpu::util::DeviceExt;
 
 use crate::GpuError;
 use crate::device::Gpu;
 use crate::mesh::{MeshBuffers, Primitive};
 use crate::program::{AttributeSource, constant_offset};
+
+/// GLIB's `GeometryInput`/`GeometryOutput` words as the translator takes them.
+pub fn geometry_primitives(g: &shadelab_scene::GeometryShader) -> shadelab_glsl::GeometryPrimitives {
+    shadelab_glsl::GeometryPrimitives {
+        input: g.input.as_deref().and_then(InputPrimitive::from_name),
+        output: g.output.as_deref().and_then(OutputPrimitive::from_name),
+    }
+}
 
 /// The most bytes of emitted records and draw indices one object's chunk
 /// of primitives holds.
@@ -153,13 +161,19 @@ impl GeometryPipelines {
     }
 
     /// The mesh primitive the geometry shader's input needs.
-    pub(crate) fn needs(&self) -> Option<Primitive> {
+    pub(crate) fn needs(&self) -> Primitive {
         match self.input {
-            InputPrimitive::Points => Some(Primitive::Points),
-            InputPrimitive::Lines => Some(Primitive::Lines),
-            InputPrimitive::Triangles => Some(Primitive::Triangles),
-            InputPrimitive::LinesAdjacency | InputPrimitive::TrianglesAdjacency => None,
+            InputPrimitive::Points => Primitive::Points,
+            InputPrimitive::Lines => Primitive::Lines,
+            InputPrimitive::Triangles => Primitive::Triangles,
+            InputPrimitive::LinesAdjacency => Primitive::LinesAdjacency,
+            InputPrimitive::TrianglesAdjacency => Primitive::TrianglesAdjacency,
         }
+    }
+
+    /// Whether the shader takes primitives with their neighbours.
+    pub(crate) fn takes_adjacency(&self) -> bool {
+        matches!(self.input, InputPrimitive::LinesAdjacency | InputPrimitive::TrianglesAdjacency)
     }
 }
 
@@ -181,6 +195,9 @@ pub(crate) struct GeometryDraw {
     emitted: wgpu::Buffer,
     draw_indices: wgpu::Buffer,
     indices_per_primitive: u32,
+    emitted_slots: u32,
+    /// Vertices per drawn primitive: 1, 2 or 3.
+    pub(crate) vertices_per_primitive: usize,
     /// Bytes of the intermediate buffers (records, emitted, indices).
     pub bytes: u64,
 }
@@ -205,18 +222,25 @@ impl GeometryDraw {
         let unsupported = |message: String| GpuError::Unsupported { program: inputs.program.to_string(), message };
         let limits = gpu.device.limits();
         let vertices = inputs.mesh.vertex_count;
-        let (Some((primitive_indices, index_count)), Some(needed)) = (&inputs.mesh.indices, p.needs()) else {
-            return Err(unsupported(format!("geometry shaders taking {} are not supported yet", p.input.name())));
+        let Some((primitive_indices, index_count)) = &inputs.mesh.indices else {
+            return Err(unsupported("a geometry shader needs an indexed mesh".to_string()));
         };
+        let needed = p.needs();
         let per_vertex = p.input.vertices();
         let primitives = index_count / per_vertex;
         let record_bytes = u64::from(vertices) * u64::from(p.vertex_slots) * 16;
         let binding_limit = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
         let workgroup_limit = u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(WORKGROUP_SIZE);
         if inputs.mesh.primitive != needed {
+            let hint = match needed {
+                Primitive::TrianglesAdjacency => " (ObjAdj loads an OBJ file's triangles with their neighbours)",
+                Primitive::LinesAdjacency => " (LinesAdjacency gives lines with their neighbours)",
+                Primitive::Points => " (PointCloud draws points)",
+                _ => "",
+            };
             return Err(unsupported(format!(
-                "the geometry shader takes {}, but the shape is drawn as {:?} (OpenGL refuses such a draw: \
-                 GL_INVALID_OPERATION)",
+                "the geometry shader takes {}, but the shape is drawn as {:?}: OpenGL refuses such a draw \
+                 (GL_INVALID_OPERATION){hint}",
                 p.input.name(),
                 inputs.mesh.primitive
             )));
@@ -227,8 +251,8 @@ impl GeometryDraw {
                  binds ({binding_limit})"
             )));
         }
-        let per_primitive = u64::from(p.max_vertices) * u64::from(p.emitted_slots) * 16
-            + u64::from(p.indices_per_primitive()) * 4;
+        let per_primitive =
+            u64::from(p.max_vertices) * u64::from(p.emitted_slots) * 16 + u64::from(p.indices_per_primitive()) * 4;
         let budget = CHUNK_BYTES.min(binding_limit);
         let chunk = (budget / per_primitive).clamp(1, workgroup_limit).min(u64::from(primitives.max(1))) as u32;
         let device = &gpu.device;
@@ -238,11 +262,12 @@ impl GeometryDraw {
         let storage = wgpu::BufferUsages::STORAGE;
         let records = buffer("geometry: vertex records", record_bytes.max(16), storage);
         let emitted_bytes = (1 + u64::from(chunk) * u64::from(p.max_vertices)) * u64::from(p.emitted_slots) * 16;
-        let emitted = buffer("geometry: emitted", emitted_bytes, storage | wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST);
+        let copy = wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
+        let emitted = buffer("geometry: emitted", emitted_bytes, storage | wgpu::BufferUsages::VERTEX | copy);
         // Record 0: outside the clip volume (w < 0), where unused indices point.
         gpu.queue.write_buffer(&emitted, 0, bytemuck::cast_slice(&[0.0f32, 0.0, 0.0, -1.0]));
         let index_bytes = (u64::from(chunk) * u64::from(p.indices_per_primitive()) * 4).max(4);
-        let draw_indices = buffer("geometry: draw indices", index_bytes, storage | wgpu::BufferUsages::INDEX);
+        let draw_indices = buffer("geometry: draw indices", index_bytes, storage | wgpu::BufferUsages::INDEX | copy);
         let mut params = GeometryParams {
             vertex_count: vertices,
             provoking_first: u32::from(inputs.provoking_first),
@@ -313,6 +338,12 @@ impl GeometryDraw {
             emitted,
             draw_indices,
             indices_per_primitive: p.indices_per_primitive(),
+            emitted_slots: p.emitted_slots,
+            vertices_per_primitive: match p.output {
+                OutputPrimitive::Points => 1,
+                OutputPrimitive::LineStrip => 2,
+                OutputPrimitive::TriangleStrip => 3,
+            },
             bytes: record_bytes + emitted_bytes + index_bytes,
         })
     }
@@ -342,6 +373,18 @@ impl GeometryDraw {
         pass.set_pipeline(&self.geometry_pipeline);
         pass.set_bind_group(1, &chunk.group, &[]);
         pass.dispatch_workgroups(chunk.primitives.div_ceil(WORKGROUP_SIZE), 1, 1);
+    }
+
+    /// The emitted records and the draw indices, with the index count of
+    /// the last chunk (what a readback of the last frame finds).
+    pub(crate) fn outputs(&self) -> (&wgpu::Buffer, &wgpu::Buffer, u32) {
+        let last = self.chunks.last().map_or(0, |c| c.primitives * self.indices_per_primitive);
+        (&self.emitted, &self.draw_indices, last)
+    }
+
+    /// vec4s per emitted record.
+    pub(crate) fn emitted_slots(&self) -> u32 {
+        self.emitted_slots
     }
 
     /// Draws chunk `k`'s emitted primitives (the pipeline and group 0 set).

@@ -43,6 +43,12 @@ pub enum Primitive {
     Lines,
     /// One vertex each, the mesh's points (`PointCloud`): `GL_POINTS`.
     Points,
+    /// Six per triangle, its neighbours between its corners
+    /// (`GL_TRIANGLES_ADJACENCY`, `ObjAdj`): a geometry stage's input only.
+    TrianglesAdjacency,
+    /// Four per line (`GL_LINES_ADJACENCY`, `LinesAdjacency`): a geometry
+    /// stage's input only.
+    LinesAdjacency,
 }
 
 /// How a mesh is laid out in its buffers.
@@ -55,6 +61,9 @@ pub(crate) enum Layout {
     },
     /// De-indexed corners with barycentric coordinates (wireframe).
     Corners,
+    /// The primitives with their neighbours, for a geometry shader that
+    /// takes them ([`Primitive::TrianglesAdjacency`], [`Primitive::LinesAdjacency`]).
+    Adjacency,
     /// Indexed line pairs, each triangle edge once, swapped when `rotation`
     /// is not [`Rotation::None`] (a wire shape with the user's program).
     Edges {
@@ -138,7 +147,7 @@ impl MeshBuffers {
         };
         let triangles = valid.len() as u32;
         match layout {
-            Layout::Indexed { .. } | Layout::Edges { .. } => {
+            Layout::Indexed { .. } | Layout::Edges { .. } | Layout::Adjacency => {
                 let (indices, primitive) = indices(mesh, &valid, layout);
                 let count = indices.len() as u32;
                 MeshBuffers {
@@ -159,7 +168,14 @@ impl MeshBuffers {
                     barycentric: None,
                     patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
                     pole_tangents: up("Tangent", bytemuck::cast_slice(&pole_tangents(mesh)), vertex),
-                    indices: Some((up("indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX | wgpu::BufferUsages::STORAGE), count)),
+                    indices: Some((
+                        up(
+                            "indices",
+                            bytemuck::cast_slice(&indices),
+                            wgpu::BufferUsages::INDEX | wgpu::BufferUsages::STORAGE,
+                        ),
+                        count,
+                    )),
                     primitive,
                     triangles,
                     vertex_count: n as u32,
@@ -260,9 +276,19 @@ fn tex_stp(mesh: &Mesh) -> Vec<Vec3> {
 fn indices(mesh: &Mesh, valid: &[[u32; 3]], layout: Layout) -> (Vec<u32>, Primitive) {
     let rotation = match layout {
         Layout::Indexed { rotation } | Layout::Edges { rotation } => rotation,
-        Layout::Corners => Rotation::None,
+        Layout::Corners | Layout::Adjacency => Rotation::None,
     };
     let swap = rotation != Rotation::None;
+    let in_range = |indices: &[u32], n: usize| indices.iter().all(|&i| (i as usize) < mesh.positions.len()) && n > 0;
+    if layout == Layout::Adjacency {
+        return if in_range(&mesh.lines_adjacency, mesh.lines_adjacency.len()) {
+            (mesh.lines_adjacency.clone(), Primitive::LinesAdjacency)
+        } else if in_range(&mesh.triangles_adjacency, mesh.triangles_adjacency.len()) {
+            (mesh.triangles_adjacency.clone(), Primitive::TrianglesAdjacency)
+        } else {
+            (valid.iter().flatten().copied().collect(), Primitive::Triangles)
+        };
+    }
     if !mesh.lines.is_empty() {
         let pairs = mesh.lines.chunks_exact(2).flat_map(|l| if swap { [l[1], l[0]] } else { [l[0], l[1]] });
         (pairs.collect(), Primitive::Lines)

@@ -223,12 +223,8 @@ fn layout_entries(program: &Program, uses_surface: bool) -> Vec<wgpu::BindGroupL
         Some(_) => wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE,
         None => wgpu::ShaderStages::VERTEX_FRAGMENT,
     };
-    let entry = |binding: u32, ty: wgpu::BindingType| wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility,
-        ty,
-        count: None,
-    };
+    let entry =
+        |binding: u32, ty: wgpu::BindingType| wgpu::BindGroupLayoutEntry { binding, visibility, ty, count: None };
     let uniform = |binding: u32| {
         let ty = wgpu::BufferBindingType::Uniform;
         entry(binding, wgpu::BindingType::Buffer { ty, has_dynamic_offset: false, min_binding_size: None })
@@ -325,8 +321,12 @@ impl Pipelines {
                     },
                     primitive: wgpu::PrimitiveState {
                         topology: match key.primitive {
-                            Primitive::Triangles => wgpu::PrimitiveTopology::TriangleList,
-                            Primitive::Lines => wgpu::PrimitiveTopology::LineList,
+                            // Adjacency only feeds a geometry stage, whose
+                            // pipeline draws what it emits.
+                            Primitive::Triangles | Primitive::TrianglesAdjacency => {
+                                wgpu::PrimitiveTopology::TriangleList
+                            }
+                            Primitive::Lines | Primitive::LinesAdjacency => wgpu::PrimitiveTopology::LineList,
                             Primitive::Points => wgpu::PrimitiveTopology::PointList,
                         },
                         strip_index_format: None,

@@ -153,7 +153,7 @@ pub enum ErrorKind {
         message: String,
     },
     /// A glman command shadelab cannot implement on its GPU back end.
-    #[error("{command} is not supported: wgpu has no geometry/tessellation stage")]
+    #[error("{command} is not supported yet: shadelab runs geometry shaders, not tessellation shaders")]
     NoSuchStage {
         /// The command as written.
         command: String,

@@ -31,7 +31,9 @@ use crate::overrides::Overrides;
 use crate::params::{Params, VectorKind, color_of};
 use crate::parse::parse;
 use crate::scene::TextureKind;
-use crate::scene::{Builtin, GeometryShader, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue};
+use crate::scene::{
+    Builtin, GeometryShader, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue,
+};
 use crate::shapes::ShapeCache;
 use crate::source::{Source, Span};
 use crate::textures::TEXTURE_UNIFORM;
@@ -362,13 +364,7 @@ impl<'a> Lowerer<'a> {
                 self.geometry = Some(self.shader(cmd, "geometry", "geom"));
                 self.mode = Mode::Glsl;
             }
-            Op::TessControl
-            | Op::TessEvaluation
-            | Op::ObjAdj
-            | Op::ObjPatch
-            | Op::LinesAdjacency
-            | Op::GlBegin
-            | Op::NumPatchVertices => {
+            Op::TessControl | Op::TessEvaluation | Op::ObjPatch | Op::GlBegin | Op::NumPatchVertices => {
                 self.params.fail(cmd.name.span, ErrorKind::NoSuchStage { command: cmd.name.text.clone() });
             }
             Op::GlVertex | Op::GlEnd => {} // reported with their glBegin
@@ -433,7 +429,9 @@ impl<'a> Lowerer<'a> {
             | Op::QuadXZ
             | Op::QuadYZ
             | Op::Obj
+            | Op::ObjAdj
             | Op::Triangles
+            | Op::LinesAdjacency
             | Op::QuadBox
             | Op::PointCloud
             | Op::Xarrow

@@ -39,9 +39,10 @@ pub(crate) enum ShapeKey {
     Cone { radius: u32, height: u32, slices: u32 },
     Disk { z: u32, radius: u32, slices: u32, rings: u32 },
     Quad { plane: u8, offset: u32, size: u32, nx: u32, ny: u32 },
-    Obj { path: PathBuf, crease: Option<u32> },
+    Obj { path: PathBuf, crease: Option<u32>, adjacency: bool },
     Hair { count: u32, length: u32, curl: u32, width: u32, segments: u32, seed: u64, cap: u32, radius: u32 },
     Triangles { corners: Vec<[u32; 3]> },
+    LinesAdjacency { corners: Vec<[u32; 3]> },
     QuadBox { n: u32 },
     Xarrow { slices: u32 },
     Shp { path: PathBuf },
@@ -68,6 +69,7 @@ impl ShapeKey {
             ShapeKey::Obj { .. } => 0,
             ShapeKey::Hair { count, segments, .. } => 2 * n(count) * n(segments),
             ShapeKey::Triangles { ref corners } => corners.len() as u64 / 3,
+            ShapeKey::LinesAdjacency { ref corners } => corners.len() as u64 / 4,
             ShapeKey::QuadBox { n: slices } => 2 * n(slices),
             ShapeKey::Xarrow { slices } => 6 * n(slices),
             ShapeKey::Shp { .. } => 0,
@@ -92,7 +94,7 @@ impl ShapeKey {
                 let plane = [QuadPlane::XY, QuadPlane::XZ, QuadPlane::YZ][usize::from(*plane).min(2)];
                 geometry::quad(plane, f(*offset), f(*size), *nx, *ny)
             }
-            ShapeKey::Obj { path, crease } => {
+            ShapeKey::Obj { path, crease, .. } => {
                 geometry::load_obj(path, &ObjOptions { crease_angle_degrees: crease.map(f) })?
             }
             ShapeKey::Hair { count, length, curl, width, segments, seed, cap, radius } => geometry::hair(&HairParams {
@@ -108,6 +110,10 @@ impl ShapeKey {
             ShapeKey::Triangles { corners } => {
                 let corners: Vec<Vec3> = corners.iter().map(|c| Vec3::from_array(c.map(f))).collect();
                 geometry::triangles(&corners)
+            }
+            ShapeKey::LinesAdjacency { corners } => {
+                let corners: Vec<Vec3> = corners.iter().map(|c| Vec3::from_array(c.map(f))).collect();
+                geometry::lines_adjacency(&corners)
             }
             ShapeKey::QuadBox { n } => geometry::quad_box(*n),
             ShapeKey::Xarrow { slices } => geometry::x_arrow(*slices),
@@ -173,7 +179,7 @@ impl Lowerer<'_> {
     /// The shapes read from a file: `Obj file [crease degrees]` and `Shp file`.
     fn file_shape_key(&mut self, cmd: &Command, base: &str) -> Option<ShapeKey> {
         Some(match cmd.op {
-            Op::Obj => {
+            Op::Obj | Op::ObjAdj => {
                 let file = cmd.word(0)?;
                 let crease = match cmd.prop("crease").map(|p| &p.value) {
                     Some(Value::Scalar(s)) => Some(self.params.scalar(&format!("{base}.crease"), &[], s, false, false)),
@@ -185,7 +191,7 @@ impl Lowerer<'_> {
                     self.params.fail(file.span, ErrorKind::Obj { path, message });
                     return None;
                 }
-                ShapeKey::Obj { path, crease: crease.map(f32::to_bits) }
+                ShapeKey::Obj { path, crease: crease.map(f32::to_bits), adjacency: cmd.op == Op::ObjAdj }
             }
             Op::Shp => {
                 let file = cmd.word(0)?;
@@ -311,7 +317,7 @@ impl Lowerer<'_> {
                 ShapeKey::Xarrow { slices: self.count_arg(cmd, base, 0, 100, segments)? }
             }
             Op::QuadXY | Op::QuadXZ | Op::QuadYZ => self.quad_key(cmd, base)?,
-            Op::Obj | Op::Shp => self.file_shape_key(cmd, base)?,
+            Op::Obj | Op::ObjAdj | Op::Shp => self.file_shape_key(cmd, base)?,
             Op::Hair => {
                 let d = HairParams::default();
                 let seed = self.count_arg(cmd, base, 3, 1, (0, u32::MAX))?;
@@ -344,22 +350,26 @@ impl Lowerer<'_> {
                     radius: radius.to_bits(),
                 }
             }
-            Op::Triangles => ShapeKey::Triangles { corners: self.listed_corners(cmd)? },
+            Op::Triangles => ShapeKey::Triangles { corners: self.listed_corners(cmd, 3)? },
+            Op::LinesAdjacency => ShapeKey::LinesAdjacency { corners: self.listed_corners(cmd, 4)? },
             _ => return None,
         })
     }
 
-    /// The corners of `Triangles [x y z] [x y z] [x y z] …` (floats by their
-    /// bits), or `None` after reporting the first thing wrong: a vertex is
-    /// three numbers in brackets, and corners come in threes.
-    fn listed_corners(&mut self, cmd: &Command) -> Option<Vec<[u32; 3]>> {
-        const USAGE: &str = "Triangles [x y z] [x y z] [x y z] …";
+    /// The corners of `Triangles [x y z] [x y z] [x y z] …` (or of
+    /// `LinesAdjacency`, in fours: `group`), floats by their bits, or `None`
+    /// after reporting the first thing wrong: a vertex is three numbers in
+    /// brackets, and corners come in groups.
+    fn listed_corners(&mut self, cmd: &Command, group: usize) -> Option<Vec<[u32; 3]>> {
+        let name = cmd.name.text.as_str();
+        let usage = format!("{name}{}", " [x y z]".repeat(group) + " …");
+        let (what, groups) = if group == 3 { ("triangle", "threes") } else { ("line", "fours") };
         let mut corners = Vec::new();
         let mut spans = Vec::new();
         let mut words = cmd.word_args();
         while let Some(open) = words.next() {
             if open.text != "[" {
-                let expected = format!("`[` starting a vertex (usage: `{USAGE}`)");
+                let expected = format!("`[` starting a vertex (usage: `{usage}`)");
                 self.params.fail(open.span, ErrorKind::Expected { expected, found: open.text.clone() });
                 return None;
             }
@@ -376,7 +386,7 @@ impl Lowerer<'_> {
                     Some((v, _)) => numbers.push(v),
                     None => {
                         let expected = if word.text == "<" {
-                            "a plain number (a Triangles vertex takes no sliders)".to_string()
+                            format!("a plain number (a {name} vertex takes no sliders)")
                         } else {
                             "a number (a vertex is `[x y z]`)".to_string()
                         };
@@ -387,35 +397,31 @@ impl Lowerer<'_> {
             };
             let span = open.span.to(close.span);
             let Ok(corner) = <[f32; 3]>::try_from(numbers.as_slice()) else {
-                let message = format!("a Triangles vertex is `[x y z]`, three numbers; this one has {}", numbers.len());
+                let message = format!("a {name} vertex is `[x y z]`, three numbers; this one has {}", numbers.len());
                 self.params.fail(span, ErrorKind::Invalid(message));
                 return None;
             };
             corners.push(corner.map(f32::to_bits));
             spans.push(span);
         }
-        let left = corners.len() % 3;
-        let listed = corners.len() as u64 / 3;
+        let left = corners.len() % group;
+        let listed = (corners.len() / group) as u64;
         if listed > MAX_LISTED_TRIANGLES {
-            let what = "a Triangles line's triangle count (use an Obj file for big meshes)".to_string();
+            let what = format!("a {name} line's {what} count (use an Obj file for big meshes)");
             self.params.fail(cmd.name.span, ErrorKind::Limit { what, value: listed, limit: MAX_LISTED_TRIANGLES });
             return None;
         }
         if corners.is_empty() {
             self.params.fail(
                 cmd.name.span,
-                ErrorKind::MissingArgument {
-                    command: cmd.name.text.clone(),
-                    argument: "the vertices".into(),
-                    usage: USAGE.into(),
-                },
+                ErrorKind::MissingArgument { command: cmd.name.text.clone(), argument: "the vertices".into(), usage },
             );
             return None;
         }
         if left != 0 {
             let span = spans[spans.len() - left].to(spans[spans.len() - 1]);
             let message = format!(
-                "Triangles takes its vertices in threes, one triangle each; {} vertices leave {left} over",
+                "{name} takes its vertices in {groups}, one {what} each; {} vertices leave {left} over",
                 corners.len()
             );
             self.params.fail(span, ErrorKind::Invalid(message));
@@ -441,7 +447,7 @@ impl Lowerer<'_> {
                     return None;
                 }
                 let mesh = match key.build() {
-                    Ok(mesh) => Arc::new(mesh),
+                    Ok(mesh) => Arc::new(self.with_adjacency(&key, mesh, cmd)),
                     Err(error) => {
                         let span = cmd.word(0).map_or(cmd.name.span, |w| w.span);
                         let message = error.to_string();
@@ -466,6 +472,26 @@ impl Lowerer<'_> {
         }
         self.shapes.triangles = total;
         Some(mesh)
+    }
+}
+
+impl Lowerer<'_> {
+    /// `mesh` with its triangles' neighbours when `key` is an `ObjAdj`
+    /// file's, warning of edges shared by more than two triangles.
+    fn with_adjacency(&mut self, key: &ShapeKey, mesh: Mesh, cmd: &Command) -> Mesh {
+        if !matches!(key, ShapeKey::Obj { adjacency: true, .. }) {
+            return mesh;
+        }
+        let (mesh, found) = geometry::with_adjacency(mesh);
+        if found.non_manifold_edges > 0 {
+            let message = format!(
+                "ObjAdj: {} edges have more than two triangles (the mesh is not manifold); each triangle takes the \
+                 first other triangle along such an edge as its neighbour",
+                found.non_manifold_edges
+            );
+            self.params.warn(cmd.name.span, &message);
+        }
+        mesh
     }
 }
 

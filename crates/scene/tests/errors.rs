@@ -126,16 +126,16 @@ fn missing_shader_and_obj_files() {
 }
 
 #[test]
-fn unsupported_commands_say_so() {
-    assert_eq!(error("Geometry silh.geom"), "2:1: Geometry is not supported: wgpu has no geometry/tessellation stage");
+fn tessellation_is_refused_and_geometry_files_are_looked_for() {
+    let tessellation = "is not supported yet: shadelab runs geometry shaders, not tessellation shaders";
+    assert_eq!(error("TessControl b.tcs"), format!("2:1: TessControl {tessellation}"));
+    assert_eq!(error("glBegin GL_PATCHES\nglVertex 0 0 0\nglEnd"), format!("2:1: glBegin {tessellation}"));
+    assert_eq!(error("NumPatchVertices 3"), format!("2:1: NumPatchVertices {tessellation}"));
+    assert!(error("Geometry silh.geom").starts_with("2:10: geometry shader not found: "));
+    assert!(error("ObjAdj x.obj").starts_with("2:8: cannot load OBJ file: "));
     assert_eq!(
-        error("TessControl b.tcs"),
-        "2:1: TessControl is not supported: wgpu has no geometry/tessellation stage"
-    );
-    assert_eq!(error("ObjAdj x.obj"), "2:1: ObjAdj is not supported: wgpu has no geometry/tessellation stage");
-    assert_eq!(
-        error("glBegin GL_PATCHES\nglVertex 0 0 0\nglEnd"),
-        "2:1: glBegin is not supported: wgpu has no geometry/tessellation stage"
+        error("GeometryInput gl_quads"),
+        "2:15: GeometryInput takes one of gl_points, gl_lines, gl_lines_adjacency, gl_triangles, gl_triangles_adjacency"
     );
 }
 

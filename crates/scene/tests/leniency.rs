@@ -87,7 +87,7 @@ fn quads_take_any_of_their_arguments_and_check_boxes_take_0_and_1() {
 fn a_file_is_found_as_windows_finds_it_whatever_its_case() {
     // The project folder holds light.vert, light.frag and tri.obj.
     let s = scene(&glib("Vertex LIGHT.vert\nFragment Light\nProgram P\nObj Tri.OBJ\n"));
-    let shadelab_scene::ProgramSource::Glsl { vertex, fragment } = &s.programs[0].source else { panic!() };
+    let shadelab_scene::ProgramSource::Glsl { vertex, fragment, .. } = &s.programs[0].source else { panic!() };
     assert!(vertex.ends_with("light.vert") && fragment.ends_with("light.frag"), "{vertex:?} {fragment:?}");
     assert_eq!(s.objects.len(), 1);
     assert_eq!(
@@ -127,9 +127,11 @@ fn glmans_state_commands_are_accepted_with_a_note() {
     ));
     assert_eq!(s.objects.len(), 1);
     let notes = s.messages.join("\n");
-    for said in ["line 2: Pointsize sizes points", "line 5: Flat is glShadeModel", "line 8: GeometryOutput names"] {
+    for said in ["line 2: Pointsize sizes points", "line 5: Flat is glShadeModel"] {
         assert!(notes.contains(said), "{said}:\n{notes}");
     }
+    // GeometryInput/Output act: the next geometry shader's primitive types.
+    assert!(!notes.contains("Geometry"), "{notes}");
     // Clamp acts, on an inferred meaning: a warning says so.
     assert_eq!(
         warnings(&s),

@@ -253,9 +253,32 @@ fn shader_lines_after_a_builtin_make_the_next_program_the_users_glsl() {
     let glsl = s.objects[1].program.unwrap();
     assert_eq!(
         s.programs[glsl].source,
-        ProgramSource::Glsl { vertex: dir.join("light.vert"), fragment: dir.join("light.frag") }
+        ProgramSource::Glsl { vertex: dir.join("light.vert"), fragment: dir.join("light.frag"), geometry: None }
     );
     assert!(s.messages.is_empty(), "{:?}", s.messages);
+}
+
+#[test]
+fn a_geometry_line_joins_the_next_programs_and_stays_for_the_later_ones() {
+    let dir = common::project("geometry");
+    std::fs::write(dir.join("shrink.geom"), "#version 150\nvoid main() {}\n").unwrap();
+    let text = glib(
+        "GeometryInput gl_triangles\nGeometryOutput GL_TRIANGLE_STRIP\nVertex light\nGeometry shrink\n\
+         Fragment light\nProgram A\nSphere\nFragment ovals\nProgram B\nTeapot\n",
+    );
+    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    let geometry = Some(shadelab_scene::GeometryShader {
+        path: dir.join("shrink.geom"),
+        input: Some("gl_triangles".into()),
+        output: Some("gl_triangle_strip".into()),
+    });
+    let expected = |fragment: &str| ProgramSource::Glsl {
+        vertex: dir.join("light.vert"),
+        fragment: dir.join(fragment),
+        geometry: geometry.clone(),
+    };
+    assert_eq!(s.programs[0].source, expected("light.frag"));
+    assert_eq!(s.programs[1].source, expected("ovals.frag"), "a shader stage persists, as glman's do");
 }
 
 #[test]
@@ -265,7 +288,7 @@ fn glsl_programs_resolve_their_files() {
     let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
     assert_eq!(
         s.programs[0].source,
-        ProgramSource::Glsl { vertex: dir.join("light.vert"), fragment: dir.join("light.frag") }
+        ProgramSource::Glsl { vertex: dir.join("light.vert"), fragment: dir.join("light.frag"), geometry: None }
     );
     assert_eq!(s.programs[0].uniform("uTexUnit"), Some(&UniformValue::Int(5)));
     assert_eq!(s.programs[0].uniform("uScale"), Some(&UniformValue::Float(2.0)));

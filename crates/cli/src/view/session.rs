@@ -155,8 +155,9 @@ impl Session {
     fn shader_files(&self) -> Vec<PathBuf> {
         let mut files = Vec::new();
         for program in &self.scene.programs {
-            if let ProgramSource::Glsl { vertex, fragment } = &program.source {
+            if let ProgramSource::Glsl { vertex, fragment, geometry } = &program.source {
                 files.extend([vertex.clone(), fragment.clone()]);
+                files.extend(geometry.iter().map(|g| g.path.clone()));
             }
         }
         files

@@ -36,10 +36,7 @@ pub(super) struct Record {
 impl Record {
     /// A record of `values` (name, type, where declared), in order, after
     /// the position; a type no record can carry is an error there.
-    fn new<'a>(
-        s: &StageEdits,
-        values: impl Iterator<Item = (&'a str, &'a str, usize)>,
-    ) -> Result<Record, Error> {
+    fn new<'a>(s: &StageEdits, values: impl Iterator<Item = (&'a str, &'a str, usize)>) -> Result<Record, Error> {
         let mut record = Record { fields: Vec::new(), slots: 1 };
         for (name, ty, at) in values {
             let Some(n) = slots(ty) else {
@@ -161,7 +158,7 @@ pub(super) fn resolve_layout(
             let message = format!(
                 "the geometry shader gives no `max_vertices`: shadelab lets it emit up to {DEFAULT_MAX_VERTICES} \
                  vertices per primitive (write `layout({}, max_vertices = N) out;` to say how many)",
-                g.geometry.output.as_ref().map_or("triangle_strip", |(w, _)| w.as_str())
+                output.name()
             );
             g.warnings.push(Error::at(g.source, main_at, message));
             DEFAULT_MAX_VERTICES
@@ -296,9 +293,8 @@ fn attribute_load(kind: AttributeKind, ty: &str) -> String {
         return format!("{ty}({buffer}[{word}])");
     }
     let components = if kind == AttributeKind::Color { 4 } else { 3 };
-    let values: Vec<String> = (0..4)
-        .map(|c| if c < components { format!("{buffer}[o{l} + {c}u]") } else { "1.".to_string() })
-        .collect();
+    let values: Vec<String> =
+        (0..4).map(|c| if c < components { format!("{buffer}[o{l} + {c}u]") } else { "1.".to_string() }).collect();
     format!("{{ uint o{l} = {word}; {name} = {ty}(vec4({})); }}", values.join(", "), name = kind.name())
 }
 
@@ -476,18 +472,23 @@ pub(super) fn passthrough(emitted: &Record, linkage: &Linkage) -> String {
             (_, true) => "noperspective ",
             _ => "",
         };
-        let slots: Vec<String> = (0..slots(&field.ty).unwrap_or(1)).map(|k| format!("shadelab_slot{}", field.slot + k)).collect();
+        let slots: Vec<String> =
+            (0..slots(&field.ty).unwrap_or(1)).map(|k| format!("shadelab_slot{}", field.slot + k)).collect();
         match matrix_shape(&field.ty) {
             Some((columns, rows)) => {
                 for c in 0..columns {
                     let location = varying.location + c;
-                    text += &format!("layout(location = {location}) {qualifier}out vec{rows} shadelab_{}_{c};\n", field.name);
+                    text += &format!(
+                        "layout(location = {location}) {qualifier}out vec{rows} shadelab_{}_{c};\n",
+                        field.name
+                    );
                     let value = unpack(&format!("vec{rows}"), &slots[c as usize..]);
                     body += &format!("    shadelab_{}_{c} = {value};\n", field.name);
                 }
             }
             None => {
-                text += &format!("layout(location = {}) {qualifier}out {} {};\n", varying.location, field.ty, field.name);
+                text +=
+                    &format!("layout(location = {}) {qualifier}out {} {};\n", varying.location, field.ty, field.name);
                 body += &format!("    {} = {};\n", field.name, unpack(&field.ty, &slots));
             }
         }

@@ -7,7 +7,8 @@
 
 use super::names::{GL_STATE, GLMAN_BUILTINS, STATE_MEMBERS, is_qualifier, sampler_kind};
 use super::scan::{
-    Edit, Interpolation, LooseUniform, MovedInitializer, SamplerUniform, StageDeclaration, StageEdits, StageKind, StageVariable,
+    Edit, Interpolation, LooseUniform, MovedInitializer, SamplerUniform, StageDeclaration, StageEdits, StageKind,
+    StageVariable,
 };
 use crate::{AttributeKind, Error, UniformType};
 

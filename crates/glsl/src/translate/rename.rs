@@ -133,13 +133,20 @@ fn emulated_builtin(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<R
         w @ ("gl_Layer" | "gl_ViewportIndex" | "gl_InvocationID" | "EmitStreamVertex" | "EndStreamPrimitive")
             if geometry =>
         {
-            return Err(s.err(n.i, format!("`{w}` is not supported: shadelab's geometry stage draws one layer, \
-                                           one viewport and one stream")));
+            return Err(s.err(
+                n.i,
+                format!(
+                    "`{w}` is not supported: shadelab's geometry stage draws one layer, \
+                                           one viewport and one stream"
+                ),
+            ));
         }
         w if geometry && w.starts_with("gl_") && w.ends_with("In") => {
             return Err(s.err(
                 n.i,
-                format!("`{w}` is not supported: pass the value from the vertex shader in an `out` variable of your own"),
+                format!(
+                    "`{w}` is not supported: pass the value from the vertex shader in an `out` variable of your own"
+                ),
             ));
         }
         _ => return Ok(Renamed::No),

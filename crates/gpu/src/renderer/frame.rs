@@ -84,24 +84,25 @@ fn begin_pass(
         true => (wgpu::LoadOp::Load, wgpu::LoadOp::Load),
         false => (attachments.color_load, attachments.depth_load),
     };
-    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-        label: Some("scene"),
-        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-            view: attachments.color,
-            depth_slice: None,
-            resolve_target: None,
-            ops: wgpu::Operations { load: color_load, store: wgpu::StoreOp::Store },
-        })],
-        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-            view: attachments.depth,
-            depth_ops: Some(wgpu::Operations { load: depth_load, store: wgpu::StoreOp::Store }),
-            stencil_ops: None,
-        }),
-        timestamp_writes,
-        occlusion_query_set: None,
-        multiview_mask: None,
-    })
-    .forget_lifetime()
+    encoder
+        .begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("scene"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: attachments.color,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: color_load, store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: attachments.depth,
+                depth_ops: Some(wgpu::Operations { load: depth_load, store: wgpu::StoreOp::Store }),
+                stencil_ops: None,
+            }),
+            timestamp_writes,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        })
+        .forget_lifetime()
 }
 
 /// Sets `draw`'s pipeline, bind group and vertex buffers (a mesh's
@@ -163,7 +164,8 @@ impl Renderer {
             }
             // A later chunk's compute pass ends the render pass; the next
             // one loads what the earlier drew.
-            let segments = 1 + draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
+            let segments =
+                1 + draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
             let timestamps = |segment: usize| {
                 timer.map(|t| wgpu::RenderPassTimestampWrites {
                     query_set: &t.queries,

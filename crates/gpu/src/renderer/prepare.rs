@@ -31,7 +31,7 @@ use shadelab_scene::{Object, ProgramSource, Scene, Shading, TIMER_UNIFORM, Unifo
 use wgpu::util::DeviceExt;
 
 use super::{RenderTarget, Renderer, supersampling_factor};
-use crate::geometry::{GeometryDraw, GeometryInputs};
+use crate::geometry::{GeometryDraw, GeometryInputs, geometry_primitives};
 use crate::mesh::{Layout, MeshBuffers, Rotation};
 use crate::program::{AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
 use crate::{GpuError, uniforms};
@@ -128,6 +128,17 @@ impl PreparedScene {
         &self.warnings
     }
 
+    /// Bytes of the geometry stages' intermediate buffers (vertex records,
+    /// emitted vertices, draw indices), all objects together.
+    pub fn geometry_bytes(&self) -> u64 {
+        self.draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.bytes).sum()
+    }
+
+    /// Chunks the geometry stages process per frame, all objects together.
+    pub fn geometry_chunks(&self) -> usize {
+        self.draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count()).sum()
+    }
+
     /// Draw calls per frame.
     pub fn draw_calls(&self) -> usize {
         self.draws.len()
@@ -182,15 +193,6 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
                 ))
             }
         },
-    }
-}
-
-/// GLIB's `GeometryInput`/`GeometryOutput` words as the translator takes them.
-fn geometry_primitives(g: &shadelab_scene::GeometryShader) -> shadelab_glsl::GeometryPrimitives {
-    use shadelab_glsl::geometry::{InputPrimitive, OutputPrimitive};
-    shadelab_glsl::GeometryPrimitives {
-        input: g.input.as_deref().and_then(InputPrimitive::from_name),
-        output: g.output.as_deref().and_then(OutputPrimitive::from_name),
     }
 }
 
@@ -518,9 +520,10 @@ impl Renderer {
         let is_user = matches!(key, ProgramKey::Glsl { .. });
         let program = self.program(key, &name)?;
         // A geometry shader sees each primitive's vertices in OpenGL's order.
-        let has_geometry = self.programs[program].geometry.is_some();
-        let input_rotation = if has_geometry { Rotation::None } else { rotation };
+        let geometry = self.programs[program].geometry.as_ref();
+        let input_rotation = if geometry.is_some() { Rotation::None } else { rotation };
         let layout = match (object.wireframe, is_user) {
+            _ if geometry.is_some_and(|g| g.takes_adjacency()) => Layout::Adjacency,
             (true, true) => Layout::Edges { rotation: input_rotation },
             (true, false) => Layout::Corners,
             (false, _) => Layout::Indexed { rotation: input_rotation },
@@ -556,9 +559,10 @@ impl Renderer {
                         Rotation::FirstLast => 2,
                     },
                 };
-                Some(self.gpu.scoped(|| format!("the geometry stage of {}", object.label), || {
-                    GeometryDraw::new(&self.gpu, &inputs)
-                })??)
+                Some(self.gpu.scoped(
+                    || format!("the geometry stage of {}", object.label),
+                    || GeometryDraw::new(&self.gpu, &inputs),
+                )??)
             }
         };
         let attributes = if geometry.is_some() { Vec::new() } else { attributes };

@@ -96,3 +96,46 @@ impl Renderer {
         Ok(Target::from_rgba8(size.x, size.y, rgba).downsample(prepared.factor))
     }
 }
+
+impl Renderer {
+    /// What the geometry stage of draw `draw` emitted in the last frame
+    /// drawn for `prepared` (of its last chunk, the whole mesh when it has
+    /// one): each drawn primitive's vertex positions, in draw order, in clip
+    /// coordinates with wgpu's depth; `None` for a draw without one. For
+    /// tests and reports.
+    pub fn geometry_output(
+        &self,
+        prepared: &PreparedScene,
+        draw: usize,
+    ) -> Result<Option<Vec<Vec<[f32; 4]>>>, GpuError> {
+        let Some(g) = prepared.draws.get(draw).and_then(|d| d.geometry.as_ref()) else { return Ok(None) };
+        let (emitted, indices, count) = g.outputs();
+        let device = &self.gpu.device;
+        let copy = |source: &wgpu::Buffer| {
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("geometry readback"),
+                size: source.size(),
+                usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+                mapped_at_creation: false,
+            })
+        };
+        let (emitted_copy, indices_copy) = (copy(emitted), copy(indices));
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("readback") });
+        for (source, target) in [(emitted, &emitted_copy), (indices, &indices_copy)] {
+            encoder.copy_buffer_to_buffer(source, 0, target, 0, source.size());
+        }
+        let submission = self.gpu.queue.submit([encoder.finish()]);
+        let (emitted_map, indices_map) = (Mapping::request(&emitted_copy), Mapping::request(&indices_copy));
+        self.gpu.wait(submission, "reading the geometry stage back")?;
+        let records: Vec<[f32; 4]> = emitted_map.read(bytemuck::pod_collect_to_vec)?;
+        let indices: Vec<u32> = indices_map.read(bytemuck::pod_collect_to_vec)?;
+        let slots = g.emitted_slots() as usize;
+        let position = |i: u32| records.get(i as usize * slots).copied().unwrap_or_default();
+        let primitives = indices[..count as usize]
+            .chunks_exact(g.vertices_per_primitive)
+            .filter(|p| p.iter().any(|&i| i != 0))
+            .map(|p| p.iter().map(|&i| position(i)).collect())
+            .collect();
+        Ok(Some(primitives))
+    }
+}

@@ -1,0 +1,8 @@
+#version 120
+// Written for shadelab's tests: the normal's components as the colour.
+varying vec3 gNormal;
+
+void main()
+{
+    gl_FragColor = vec4(abs(normalize(gNormal)), 1.);
+}
