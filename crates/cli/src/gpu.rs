@@ -35,6 +35,9 @@ pub(crate) fn render(
     let image = if alpha { image } else { image.opaque() };
     image.write_png(output)?;
     crate::print_notes(scene, prepared.warnings(), prepared.notes());
+    if let Some(line) = geometry_line(&prepared) {
+        eprintln!("{line}");
+    }
     eprintln!(
         "wrote {} ({}×{}, GPU renderer on {}, {})",
         output.display(),
@@ -44,6 +47,18 @@ pub(crate) fn render(
         renderer.adapter().backend
     );
     Ok(())
+}
+
+/// What the scene's geometry stages hold, when it has any: their chunks and
+/// the bytes of their intermediate buffers.
+fn geometry_line(prepared: &PreparedScene) -> Option<String> {
+    let chunks = prepared.geometry_chunks();
+    (chunks > 0).then(|| {
+        format!(
+            "geometry stage: {chunks} chunk(s) per frame, {:.2} MiB of vertex records, emitted vertices and draw indices",
+            prepared.geometry_bytes() as f64 / (1024.0 * 1024.0)
+        )
+    })
 }
 
 /// `shadelab adapters`: every adapter wgpu finds, best first; none is a
@@ -135,6 +150,8 @@ pub(crate) fn bench(
             "triangles": prepared.triangles(),
             "upload_ms": ms(upload),
             "mesh_bytes": prepared.mesh_bytes(),
+            "geometry_bytes": prepared.geometry_bytes(),
+            "geometry_chunks": prepared.geometry_chunks(),
             "cpu_ms": ms(median(&mut cpu)),
             "uniform_update_ms": ms(median(&mut update)),
             "gpu_ms": gpu_ms,
@@ -164,6 +181,9 @@ pub(crate) fn bench(
         ms(upload),
         prepared.mesh_bytes() as f64 / (1024.0 * 1024.0)
     );
+    if let Some(line) = geometry_line(&prepared) {
+        outln!("geometry    {}", line.trim_start_matches("geometry stage: "));
+    }
     let (cpu, update) = (ms(median(&mut cpu)), ms(median(&mut update)));
     outln!("CPU         {cpu:.3} ms/frame median: uniform updates {update:.3} + encode and submit {:.3}", cpu - update);
     if gpu.is_empty() {
@@ -173,7 +193,7 @@ pub(crate) fn bench(
         );
     } else {
         outln!(
-            "GPU         {:.2} ms/frame median, timestamp queries around the render pass (wall time submit to done: {:.2} ms)",
+            "GPU         {:.2} ms/frame median, timestamp queries around the frame's passes (wall time submit to done: {:.2} ms)",
             ms(median(&mut gpu)),
             ms(median(&mut wall))
         );

@@ -3,8 +3,9 @@
 //! their comments say: every one renders, a Noise3-bumped sphere is bumpy,
 //! an OBJ's texture is the right way up, the Timer moves a pattern and
 //! loops, a `uFlat` check box switches flat and smooth shading, and a
-//! two-pass `RenderToTexture` scene post-processes its first pass, and a
-//! skybox room gives each wall its own image on one unit.
+//! two-pass `RenderToTexture` scene post-processes its first pass, a
+//! skybox room gives each wall its own image on one unit, and the geometry
+//! shaders make a sphere, outline a barrel and blow a teapot apart.
 
 mod common;
 
@@ -226,4 +227,43 @@ fn the_skybox_room_gives_each_wall_its_image_and_the_teapot_the_cube_map() {
     let plain = render(&mut renderer, "skybox-room.glib", &["uMirror=0"]);
     let grey = plain.pixel(SIZE / 2, (0.53 * SIZE as f32) as u32);
     assert!(grey[0] == grey[1] && grey[1] == grey[2], "uMirror 0 is plain grey: {grey:?}");
+}
+
+/// Pixels that are not the background.
+fn covered(image: &Target) -> usize {
+    pixels(image).filter(|p| !background(p)).count()
+}
+
+#[test]
+fn the_geometry_sphere_is_round_at_level_six_an_octahedron_at_one_and_shrinks_apart() {
+    let Some(mut renderer) = common::renderer("geometry_sphere") else { return };
+    let round = covered(&render(&mut renderer, "geometry-sphere.glib", &[]));
+    let octahedron = covered(&render(&mut renderer, "geometry-sphere.glib", &["uLevel=1"]));
+    let shrunk = covered(&render(&mut renderer, "geometry-sphere.glib", &["uShrink=0.5"]));
+    eprintln!("covered: round {round}, octahedron {octahedron}, shrunk {shrunk}");
+    // The octahedron is inscribed in the sphere: it covers less.
+    assert!(octahedron < round * 9 / 10 && octahedron > round / 3, "octahedron {octahedron}, sphere {round}");
+    // Halving every little triangle leaves about three quarters of the sphere's pixels to the background.
+    assert!(shrunk < round / 2 && shrunk > round / 8, "shrunk {shrunk}, sphere {round}");
+}
+
+#[test]
+fn the_silhouette_outlines_the_barrel_and_vanishes_at_width_zero() {
+    let Some(mut renderer) = common::renderer("geometry_silhouette") else { return };
+    let red = |image: &Target| pixels(image).filter(|p| p[0] > 200 && p[1] < 60 && p[2] < 60).count();
+    let outlined = red(&render(&mut renderer, "geometry-silhouette.glib", &["uLineColor=1,0,0"]));
+    let none = red(&render(&mut renderer, "geometry-silhouette.glib", &["uLineColor=1,0,0", "uWidth=0"]));
+    assert!(outlined > 200, "{outlined} outline pixels");
+    assert_eq!(none, 0, "a zero-width outline covers nothing");
+}
+
+#[test]
+fn the_explode_flies_apart_and_at_zero_is_the_whole_teapot() {
+    let Some(mut renderer) = common::renderer("geometry_explode") else { return };
+    let whole = render(&mut renderer, "geometry-explode.glib", &["uExplode=0", "uCopies=1"]);
+    let again = render(&mut renderer, "geometry-explode.glib", &["uExplode=0", "uCopies=3"]);
+    let apart = render(&mut renderer, "geometry-explode.glib", &[]);
+    // At zero the trail's copies lie inside the triangle itself: the same teapot.
+    assert_eq!(covered(&whole), covered(&again));
+    assert!(differing(&whole, &apart) > 2000, "the default explodes");
 }

@@ -153,9 +153,17 @@ impl Renderer {
             started.push(scene_pass.target);
             let attachments = self.attachments(prepared, scene_pass, first_use)?;
             let draws = &prepared.draws[scene_pass.draws.clone()];
-            // Every geometry stage's vertices and first chunk, before the pass.
-            if draws.iter().any(|d| d.geometry.is_some()) {
-                let mut compute = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
+            // Every geometry stage's vertices and first chunk, before the
+            // pass (and the frame's first timestamp before them).
+            let computes = draws.iter().any(|d| d.geometry.is_some());
+            if computes {
+                let timestamp_writes = timer.filter(|_| i == 0).map(|t| wgpu::ComputePassTimestampWrites {
+                    query_set: &t.queries,
+                    beginning_of_pass_write_index: Some(0),
+                    end_of_pass_write_index: None,
+                });
+                let mut compute = encoder
+                    .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("geometry"), timestamp_writes });
                 for draw in draws {
                     if let Some(g) = &draw.geometry {
                         g.encode_compute(&mut compute, &draw.bind_group, 0, true);
@@ -167,10 +175,12 @@ impl Renderer {
             let segments =
                 1 + draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
             let timestamps = |segment: usize| {
-                timer.map(|t| wgpu::RenderPassTimestampWrites {
+                let begin = (i == 0 && segment == 0 && !computes).then_some(0);
+                let end = (i == last && segment + 1 == segments).then_some(1);
+                timer.filter(|_| begin.is_some() || end.is_some()).map(|t| wgpu::RenderPassTimestampWrites {
                     query_set: &t.queries,
-                    beginning_of_pass_write_index: (i == 0 && segment == 0).then_some(0),
-                    end_of_pass_write_index: (i == last && segment + 1 == segments).then_some(1),
+                    beginning_of_pass_write_index: begin,
+                    end_of_pass_write_index: end,
                 })
             };
             let mut segment = 0;
