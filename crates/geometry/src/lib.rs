@@ -47,6 +47,7 @@ mod sphere;
 mod surface;
 mod teapot;
 mod teapot_data;
+pub mod tessellation;
 mod torus;
 
 pub use adjacency::{Adjacency, lines_adjacency, with_adjacency};
