@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use shadelab_glsl::{Program, Reflection, Source};
-use shadelab_scene::GeometryShader;
+use shadelab_scene::{GeometryShader, TessellationShaders};
 
 /// `shadelab shader …`.
 #[derive(clap::Args)]
@@ -79,8 +79,15 @@ struct Output {
 
 /// `shader check a.vert a.frag`: the report (as text, unless `output.json`),
 /// and with `glsl` the generated GLSL of both stages.
-fn check_pair(vertex: &Path, fragment: &Path, geometry: Option<&GeometryShader>, output: Output) -> Result<Program> {
-    let program = load(vertex, fragment, geometry)?;
+/// The stages a scene's program adds between the vertex and fragment shaders.
+#[derive(Clone, Copy, Default)]
+struct Middle<'a> {
+    geometry: Option<&'a GeometryShader>,
+    tessellation: Option<&'a TessellationShaders>,
+}
+
+fn check_pair(vertex: &Path, fragment: &Path, middle: Middle, output: Output) -> Result<Program> {
+    let program = load(vertex, fragment, middle)?;
     if output.json {
         return Ok(program);
     }
@@ -89,10 +96,14 @@ fn check_pair(vertex: &Path, fragment: &Path, geometry: Option<&GeometryShader>,
         outln!("warning: {warning}");
     }
     if output.glsl {
-        if let (Some(g), Some(stages)) = (geometry, &program.geometry) {
+        if let (Some(g), Some(stages)) = (middle.geometry, &program.geometry) {
             outln!("\n// ==== {} (generated: a compute shader) ====\n{}", vertex.display(), stages.vertex.glsl);
             outln!("// ==== {} (generated: a compute shader) ====\n{}", g.path.display(), stages.geometry.glsl);
             outln!("// ==== the vertex stage (generated) ====\n{}", program.vertex.glsl);
+        } else if let (Some(t), Some(stages)) = (middle.tessellation, &program.tessellation) {
+            outln!("\n// ==== {} (generated: a compute shader) ====\n{}", vertex.display(), stages.vertex.glsl);
+            outln!("// ==== {} (generated: a compute shader) ====\n{}", t.control.display(), stages.control.glsl);
+            outln!("// ==== {} (generated: the vertex stage) ====\n{}", t.evaluation.display(), program.vertex.glsl);
         } else {
             outln!("\n// ==== {} (generated) ====\n{}", vertex.display(), program.vertex.glsl);
         }
@@ -167,7 +178,9 @@ fn check_scene(path: &Path, output: Output) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("{}", e.render()))?;
     let mut checked = Vec::new();
     for program in &scene.programs {
-        let shadelab_scene::ProgramSource::Glsl { vertex, fragment, geometry } = &program.source else { continue };
+        let shadelab_scene::ProgramSource::Glsl { vertex, fragment, geometry, tessellation } = &program.source else {
+            continue;
+        };
         if !output.json {
             outln!(
                 "== program {} (line {}): {} + {}",
@@ -177,7 +190,8 @@ fn check_scene(path: &Path, output: Output) -> Result<()> {
                 fragment.display()
             );
         }
-        let translated = check_pair(vertex, fragment, geometry.as_ref(), output)?;
+        let middle = Middle { geometry: geometry.as_ref(), tessellation: tessellation.as_ref() };
+        let translated = check_pair(vertex, fragment, middle, output)?;
         let note = shadelab_gpu::uniforms::undeclared(program, &translated.reflection);
         if let (Some(note), false) = (&note, output.json) {
             outln!("note: {note}");
@@ -212,7 +226,7 @@ pub fn run(args: Args) -> Result<()> {
         ),
         Command::Check { vertex, fragment: Some(fragment), glsl, json } => {
             let output = Output { glsl, json };
-            let program = check_pair(&vertex, &fragment, None, output)?;
+            let program = check_pair(&vertex, &fragment, Middle::default(), output)?;
             if json {
                 outln!("{}", serde_json::to_string_pretty(&pair_json(&vertex, &fragment, &program, output))?);
             }
@@ -284,14 +298,19 @@ fn export_glsl(vertex: &Source, fragment: &Source, output: &Path, force: bool) -
 }
 
 /// Reads and translates a pair.
-fn load(vertex: &Path, fragment: &Path, geometry: Option<&GeometryShader>) -> Result<Program> {
+fn load(vertex: &Path, fragment: &Path, middle: Middle) -> Result<Program> {
     let (vertex, fragment) = (Source::read(vertex)?, Source::read(fragment)?);
-    match geometry {
-        None => translate(&vertex, &fragment),
-        Some(g) => {
+    match (middle.geometry, middle.tessellation) {
+        (None, None) => translate(&vertex, &fragment),
+        (Some(g), None) => {
             let given = shadelab_gpu::geometry::geometry_primitives(g);
             Ok(shadelab_glsl::translate_geometry(&vertex, &Source::read(&g.path)?, &fragment, &given)?)
         }
+        (None, Some(t)) => {
+            let (control, evaluation) = (Source::read(&t.control)?, Source::read(&t.evaluation)?);
+            Ok(shadelab_glsl::translate_tessellation(&vertex, &control, &evaluation, &fragment)?)
+        }
+        (Some(_), Some(_)) => bail!("a geometry shader after tessellation shaders is not supported yet"),
     }
 }
 

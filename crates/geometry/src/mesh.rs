@@ -61,6 +61,15 @@ pub struct Mesh {
     /// `LinesAdjacency`), four indices each; the line itself is indices 1
     /// and 2, also in `lines`.
     pub lines_adjacency: Vec<u32>,
+    /// Vertices per tessellation patch (`GL_PATCHES`, glman's
+    /// `NumPatchVertices`); 0 when the mesh is no patches.
+    pub patch_vertices: u32,
+    /// The patches, `patch_vertices` indices each (`glBegin gl_patches`,
+    /// `ObjPatch`).
+    pub patch_indices: Vec<u32>,
+    /// Each vertex's w (`glVertex x y z w`: shaders read it as data); empty
+    /// for w = 1 everywhere.
+    pub position_w: Vec<f32>,
 }
 
 /// An axis-aligned bounding box.
@@ -119,6 +128,9 @@ impl Mesh {
             lines: Vec::new(),
             triangles_adjacency: Vec::new(),
             lines_adjacency: Vec::new(),
+            patch_vertices: 0,
+            patch_indices: Vec::new(),
+            position_w: Vec::new(),
         }
     }
 
@@ -349,6 +361,9 @@ mod tests {
             lines: Vec::new(),
             triangles_adjacency: Vec::new(),
             lines_adjacency: Vec::new(),
+            patch_vertices: 0,
+            patch_indices: Vec::new(),
+            position_w: Vec::new(),
         }
     }
 

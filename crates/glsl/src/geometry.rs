@@ -197,6 +197,27 @@ impl GeometryStages {
     }
 }
 
+/// A program's tessellation stages: the vertex and control shaders as
+/// compute shaders, and what the tessellator and the evaluation stage need.
+#[derive(Debug, Clone)]
+pub struct TessellationStages {
+    /// The user's vertex shader: one invocation per mesh vertex, writing
+    /// vertex records as a geometry stage's does.
+    pub vertex: Stage,
+    /// The user's control shader: one invocation per patch, which runs the
+    /// user's `main` for each output vertex and writes the patch's record.
+    pub control: Stage,
+    /// The evaluation shader's domain, spacing, winding and point mode.
+    pub layout: shadelab_geometry::tessellation::TessLayout,
+    /// Vertices per output patch (`layout(vertices = N) out`).
+    pub output_vertices: u32,
+    /// vec4s per vertex record.
+    pub vertex_slots: u32,
+    /// vec4s per patch record: the outer levels, the inner levels, the
+    /// `patch` outputs, then each output vertex's position and outputs.
+    pub patch_slots: u32,
+}
+
 /// The emulation's uniform block (group 1, binding 0), std140, as
 /// [`PARAMS_GLSL`] declares it.
 #[repr(C)]
@@ -214,8 +235,10 @@ pub struct GeometryParams {
     /// last vertex first (`(c, a, b)`), 2 its first vertex last (`(b, c, a)`);
     /// a line is swapped when this is not 0.
     pub rotation: u32,
+    /// Vertices per patch (a tessellation control shader's input).
+    pub patch_vertices: u32,
     /// Padding to the next vec4.
-    pub pad: [u32; 3],
+    pub pad: [u32; 2],
     /// 32-bit words between one vertex's attribute and the next, by
     /// location (0: a constant, read at the offset for every vertex).
     pub attribute_stride: [u32; 8],
@@ -237,6 +260,7 @@ pub const PARAMS_GLSL: &str = "layout(set = 1, binding = 0, std140) uniform Shad
     uint firstPrimitive;
     uint provokingFirst;
     uint rotation;
+    uint patchVertices;
     uvec4 attributeStride[2];
     uvec4 attributeOffset[2];
 } shadelab_geometry;

@@ -205,6 +205,10 @@ pub struct Program {
     /// geometry shader ([`translate_geometry`]); `vertex` is then the
     /// generated stage that feeds the fragment shader the emitted vertices.
     pub geometry: Option<geometry::GeometryStages>,
+    /// The tessellation stages, when the program has tessellation shaders
+    /// ([`translate_tessellation`]); `vertex` is then the evaluation
+    /// shader, run on the tessellator's vertices.
+    pub tessellation: Option<geometry::TessellationStages>,
 }
 
 /// One translated stage.
@@ -637,6 +641,19 @@ pub fn translate_geometry(
     given: &GeometryPrimitives,
 ) -> Result<Program, Error> {
     translate::translate_geometry(vertex, geometry, fragment, given)
+}
+
+/// Translates and validates a glman-style program with tessellation
+/// shaders: the vertex and control stages become compute shaders, the
+/// evaluation stage the vertex stage of the tessellator's vertices (see
+/// [`geometry`]).
+pub fn translate_tessellation(
+    vertex: &Source,
+    control: &Source,
+    evaluation: &Source,
+    fragment: &Source,
+) -> Result<Program, Error> {
+    translate::translate_tessellation(vertex, control, evaluation, fragment)
 }
 
 /// The names of the built-in programs, each `shaders/NAME.vert` + `.frag`.

@@ -59,7 +59,7 @@ pub struct GeometryPipelines {
 }
 
 /// A layout entry of group 1, seen by compute shaders.
-fn entry(binding: u32, ty: wgpu::BufferBindingType) -> wgpu::BindGroupLayoutEntry {
+pub(crate) fn entry(binding: u32, ty: wgpu::BufferBindingType) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::COMPUTE,
@@ -68,8 +68,50 @@ fn entry(binding: u32, ty: wgpu::BufferBindingType) -> wgpu::BindGroupLayoutEntr
     }
 }
 
-fn storage(read_only: bool) -> wgpu::BufferBindingType {
+pub(crate) fn storage(read_only: bool) -> wgpu::BufferBindingType {
     wgpu::BufferBindingType::Storage { read_only }
+}
+
+/// The group-1 layout of a vertex stage run as a compute shader: the
+/// params, the records it writes, and each attribute `reflection` reads.
+pub(crate) fn vertex_group_layout(gpu: &Gpu, reflection: &Reflection) -> wgpu::BindGroupLayout {
+    let mut entries =
+        vec![entry(PARAMS_BINDING, wgpu::BufferBindingType::Uniform), entry(RECORDS_BINDING, storage(false))];
+    for a in &reflection.attributes {
+        entries.push(entry(FIRST_ATTRIBUTE_BINDING + a.location, storage(true)));
+    }
+    gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("vertex stage (compute)"),
+        entries: &entries,
+    })
+}
+
+/// A compute pipeline of `stage` with bind groups 0 and 1 laid out as given.
+pub(crate) fn compute_pipeline(
+    gpu: &Gpu,
+    stage: &Stage,
+    group0: &wgpu::BindGroupLayout,
+    group1: &wgpu::BindGroupLayout,
+    label: String,
+) -> wgpu::ComputePipeline {
+    let device = &gpu.device;
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(&label),
+        source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(stage.module.clone())),
+    });
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(&label),
+        bind_group_layouts: &[Some(group0), Some(group1)],
+        immediate_size: 0,
+    });
+    device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        label: Some(&label),
+        layout: Some(&layout),
+        module: &module,
+        entry_point: None,
+        compilation_options: Default::default(),
+        cache: None,
+    })
 }
 
 impl GeometryPipelines {
@@ -81,44 +123,19 @@ impl GeometryPipelines {
         reflection: &Reflection,
         group0: &wgpu::BindGroupLayout,
     ) -> GeometryPipelines {
-        let device = &gpu.device;
-        let layout = |label: &str, entries: &[wgpu::BindGroupLayoutEntry]| {
-            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(label), entries })
-        };
-        let mut vertex_entries =
-            vec![entry(PARAMS_BINDING, wgpu::BufferBindingType::Uniform), entry(RECORDS_BINDING, storage(false))];
-        for a in &reflection.attributes {
-            vertex_entries.push(entry(FIRST_ATTRIBUTE_BINDING + a.location, storage(true)));
-        }
-        let vertex_group = layout("geometry: vertex stage", &vertex_entries);
-        let geometry_group = layout(
-            "geometry: geometry stage",
-            &[
+        let vertex_group = vertex_group_layout(gpu, reflection);
+        let geometry_group = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("geometry stage (compute)"),
+            entries: &[
                 entry(PARAMS_BINDING, wgpu::BufferBindingType::Uniform),
                 entry(RECORDS_BINDING, storage(true)),
                 entry(PRIMITIVES_BINDING, storage(true)),
                 entry(EMITTED_BINDING, storage(false)),
                 entry(DRAW_INDICES_BINDING, storage(false)),
             ],
-        );
+        });
         let pipeline = |stage: &Stage, group: &wgpu::BindGroupLayout, label: String| {
-            let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(&label),
-                source: wgpu::ShaderSource::Naga(std::borrow::Cow::Owned(stage.module.clone())),
-            });
-            let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                label: Some(&label),
-                bind_group_layouts: &[Some(group0), Some(group)],
-                immediate_size: 0,
-            });
-            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(&label),
-                layout: Some(&layout),
-                module: &module,
-                entry_point: None,
-                compilation_options: Default::default(),
-                cache: None,
-            })
+            compute_pipeline(gpu, stage, group0, group, label)
         };
         let emitted_attributes = (0..stages.emitted_slots)
             .map(|k| wgpu::VertexAttribute {
@@ -175,6 +192,67 @@ impl GeometryPipelines {
     pub(crate) fn takes_adjacency(&self) -> bool {
         matches!(self.input, InputPrimitive::LinesAdjacency | InputPrimitive::TrianglesAdjacency)
     }
+}
+
+/// What a vertex stage run as a compute shader reads: the mesh's
+/// attributes, or the draw's constants for those it lacks.
+pub(crate) struct VertexInputs<'a> {
+    pub mesh: &'a MeshBuffers,
+    pub attributes: &'a [(AttributeKind, AttributeSource)],
+    pub constants: &'a wgpu::Buffer,
+}
+
+impl VertexInputs<'_> {
+    /// Each attribute's stride and offset, in 32-bit words, into `params`.
+    pub(crate) fn strides(&self, params: &mut GeometryParams) {
+        for &(kind, source) in self.attributes {
+            let l = kind.location() as usize;
+            let words = match kind {
+                AttributeKind::Vertex => self.mesh.position_words,
+                _ => crate::mesh::format(kind).size() as u32 / 4,
+            };
+            (params.attribute_stride[l], params.attribute_offset[l]) = match source {
+                AttributeSource::Mesh => (words, 0),
+                AttributeSource::Constant => (0, constant_offset(kind) as u32 / 4),
+            };
+        }
+    }
+
+    /// The vertex stage's group 1: `params`, the `records` it writes, the attributes.
+    pub(crate) fn bind_group(
+        &self,
+        gpu: &Gpu,
+        layout: &wgpu::BindGroupLayout,
+        params: &wgpu::Buffer,
+        records: &wgpu::Buffer,
+    ) -> wgpu::BindGroup {
+        let mut entries = vec![
+            wgpu::BindGroupEntry { binding: PARAMS_BINDING, resource: params.as_entire_binding() },
+            wgpu::BindGroupEntry { binding: RECORDS_BINDING, resource: records.as_entire_binding() },
+        ];
+        for &(kind, source) in self.attributes {
+            let resource = match source {
+                AttributeSource::Mesh => self.mesh.attribute(kind).expect("checked when prepared"),
+                AttributeSource::Constant => self.constants,
+            };
+            let binding = FIRST_ATTRIBUTE_BINDING + kind.location();
+            entries.push(wgpu::BindGroupEntry { binding, resource: resource.as_entire_binding() });
+        }
+        gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("vertex stage (compute)"),
+            layout,
+            entries: &entries,
+        })
+    }
+}
+
+/// A uniform buffer holding `params`.
+pub(crate) fn uniform_buffer(gpu: &Gpu, label: &str, params: &GeometryParams) -> wgpu::Buffer {
+    gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some(label),
+        contents: params.as_bytes(),
+        usage: wgpu::BufferUsages::UNIFORM,
+    })
 }
 
 /// One chunk of primitives: its bind group (its params) and size.
@@ -274,39 +352,11 @@ impl GeometryDraw {
             rotation: inputs.rotation,
             ..GeometryParams::zeroed()
         };
-        for &(kind, source) in inputs.attributes {
-            let l = kind.location() as usize;
-            let words = crate::mesh::format(kind).size() as u32 / 4;
-            (params.attribute_stride[l], params.attribute_offset[l]) = match source {
-                AttributeSource::Mesh => (words, 0),
-                AttributeSource::Constant => (0, constant_offset(kind) as u32 / 4),
-            };
-        }
-        let uniform = |label: &str, params: &GeometryParams| {
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents: params.as_bytes(),
-                usage: wgpu::BufferUsages::UNIFORM,
-            })
-        };
-        let vertex_params = uniform("geometry: vertex params", &params);
-        let mut entries = vec![
-            wgpu::BindGroupEntry { binding: PARAMS_BINDING, resource: vertex_params.as_entire_binding() },
-            wgpu::BindGroupEntry { binding: RECORDS_BINDING, resource: records.as_entire_binding() },
-        ];
-        for &(kind, source) in inputs.attributes {
-            let resource = match source {
-                AttributeSource::Mesh => inputs.mesh.attribute(kind).expect("checked when prepared"),
-                AttributeSource::Constant => inputs.constants,
-            };
-            let binding = FIRST_ATTRIBUTE_BINDING + kind.location();
-            entries.push(wgpu::BindGroupEntry { binding, resource: resource.as_entire_binding() });
-        }
-        let vertex_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("geometry: vertex stage"),
-            layout: &p.vertex_group,
-            entries: &entries,
-        });
+        let vertex = VertexInputs { mesh: inputs.mesh, attributes: inputs.attributes, constants: inputs.constants };
+        vertex.strides(&mut params);
+        let uniform = |label: &str, params: &GeometryParams| uniform_buffer(gpu, label, params);
+        let vertex_group =
+            vertex.bind_group(gpu, &p.vertex_group, &uniform("geometry: vertex params", &params), &records);
         let chunks = (0..primitives.div_ceil(chunk))
             .map(|c| {
                 params.first_primitive = c * chunk;

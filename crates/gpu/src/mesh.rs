@@ -49,6 +49,9 @@ pub enum Primitive {
     /// Four per line (`GL_LINES_ADJACENCY`, `LinesAdjacency`): a geometry
     /// stage's input only.
     LinesAdjacency,
+    /// `GL_PATCHES` (`glBegin gl_patches`, `ObjPatch`, or a shape's
+    /// triangles as patches of 3): a tessellation stage's input only.
+    Patches,
 }
 
 /// How a mesh is laid out in its buffers.
@@ -64,6 +67,8 @@ pub(crate) enum Layout {
     /// The primitives with their neighbours, for a geometry shader that
     /// takes them ([`Primitive::TrianglesAdjacency`], [`Primitive::LinesAdjacency`]).
     Adjacency,
+    /// The mesh's patches, for tessellation shaders ([`Primitive::Patches`]).
+    Patches,
     /// Indexed line pairs, each triangle edge once, swapped when `rotation`
     /// is not [`Rotation::None`] (a wire shape with the user's program).
     Edges {
@@ -122,6 +127,10 @@ pub(crate) struct MeshBuffers {
     triangles: u32,
     /// Vertices in the buffers.
     pub vertex_count: u32,
+    /// 32-bit words per position: 3, or 4 where `glVertex` gave a w.
+    pub position_words: u32,
+    /// Vertices per patch ([`Layout::Patches`]), else 0.
+    pub patch_vertices: u32,
     /// Bytes uploaded, for reports.
     pub bytes: u64,
 }
@@ -147,11 +156,24 @@ impl MeshBuffers {
         };
         let triangles = valid.len() as u32;
         match layout {
-            Layout::Indexed { .. } | Layout::Edges { .. } | Layout::Adjacency => {
+            Layout::Indexed { .. } | Layout::Edges { .. } | Layout::Adjacency | Layout::Patches => {
                 let (indices, primitive) = indices(mesh, &valid, layout);
                 let count = indices.len() as u32;
+                let with_w = mesh.position_w.len() == n;
+                let positions: Vec<f32> = match with_w {
+                    true => {
+                        mesh.positions.iter().zip(&mesh.position_w).flat_map(|(p, w)| [p.x, p.y, p.z, *w]).collect()
+                    }
+                    false => bytemuck::cast_slice(&mesh.positions).to_vec(),
+                };
                 MeshBuffers {
-                    positions: up("aVertex", bytemuck::cast_slice(&mesh.positions), vertex),
+                    positions: up("aVertex", bytemuck::cast_slice(&positions), vertex),
+                    position_words: if with_w { 4 } else { 3 },
+                    patch_vertices: match primitive {
+                        Primitive::Patches if mesh.patch_vertices > 0 => mesh.patch_vertices,
+                        Primitive::Patches => 3,
+                        _ => 0,
+                    },
                     normals: up("aNormal", bytemuck::cast_slice(&normals_or_zero(mesh)), vertex),
                     tex_coords: has(mesh.tex_coords.len())
                         .then(|| up("aTexCoord0", bytemuck::cast_slice(&tex_stp(mesh)), vertex)),
@@ -198,6 +220,8 @@ impl MeshBuffers {
                     .map(|c| corners.iter().map(|&i| c[i as usize]).collect());
                 MeshBuffers {
                     positions: up("aVertex", bytemuck::cast_slice(&positions), vertex),
+                    position_words: 3,
+                    patch_vertices: 0,
                     normals: up("aNormal", bytemuck::cast_slice(&normals), vertex),
                     tex_coords: tex.map(|t| up("aTexCoord0", bytemuck::cast_slice(&t), vertex)),
                     tangents: tangents.map(|t| up("aTangent", bytemuck::cast_slice(&t), vertex)),
@@ -276,10 +300,20 @@ fn tex_stp(mesh: &Mesh) -> Vec<Vec3> {
 fn indices(mesh: &Mesh, valid: &[[u32; 3]], layout: Layout) -> (Vec<u32>, Primitive) {
     let rotation = match layout {
         Layout::Indexed { rotation } | Layout::Edges { rotation } => rotation,
-        Layout::Corners | Layout::Adjacency => Rotation::None,
+        Layout::Corners | Layout::Adjacency | Layout::Patches => Rotation::None,
     };
     let swap = rotation != Rotation::None;
     let in_range = |indices: &[u32], n: usize| indices.iter().all(|&i| (i as usize) < mesh.positions.len()) && n > 0;
+    if layout == Layout::Patches {
+        // A shape that is no patches: its triangles, as patches of 3.
+        return match mesh.patch_vertices {
+            0 => (valid.iter().flatten().copied().collect(), Primitive::Patches),
+            _ if in_range(&mesh.patch_indices, mesh.patch_indices.len()) => {
+                (mesh.patch_indices.clone(), Primitive::Patches)
+            }
+            _ => (Vec::new(), Primitive::Patches),
+        };
+    }
     if layout == Layout::Adjacency {
         return if in_range(&mesh.lines_adjacency, mesh.lines_adjacency.len()) {
             (mesh.lines_adjacency.clone(), Primitive::LinesAdjacency)

@@ -72,6 +72,8 @@ pub enum ProgramKey {
         fragment_text: String,
         /// The geometry shader's path and text, with GLIB's primitive types.
         geometry: Option<(PathBuf, String, shadelab_glsl::GeometryPrimitives)>,
+        /// The tessellation control and evaluation shaders' paths and texts.
+        tessellation: Option<Box<[(PathBuf, String); 2]>>,
     },
 }
 
@@ -93,6 +95,8 @@ pub struct CompiledProgram {
     layout: wgpu::PipelineLayout,
     /// The compute pipelines of its geometry stage, when it has one.
     pub geometry: Option<crate::geometry::GeometryPipelines>,
+    /// Its tessellation stages, when it has them.
+    pub tessellation: Option<crate::tessellation::TessellationPipelines>,
 }
 
 /// Where a draw's attribute comes from.
@@ -159,13 +163,24 @@ impl CompiledProgram {
                     label: Some(name),
                     entries: &entries,
                 });
-                let layout = gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                    label: Some(name),
-                    bind_group_layouts: &[Some(&bind_group_layout)],
-                    immediate_size: 0,
-                });
                 let geometry = geometry.map(|stages| {
                     crate::geometry::GeometryPipelines::new(gpu, name, stages, &program.reflection, &bind_group_layout)
+                });
+                let tessellation = program.tessellation.as_ref().map(|stages| {
+                    crate::tessellation::TessellationPipelines::new(
+                        gpu,
+                        name,
+                        stages,
+                        &program.reflection,
+                        &bind_group_layout,
+                    )
+                });
+                // The evaluation stage reads the patch records from group 1.
+                let group1 = tessellation.as_ref().map(|t| &t.evaluation_group);
+                let layout = gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some(name),
+                    bind_group_layouts: &[Some(&bind_group_layout), group1],
+                    immediate_size: 0,
                 });
                 CompiledProgram {
                     name: name.to_string(),
@@ -177,6 +192,7 @@ impl CompiledProgram {
                     bind_group_layout,
                     layout,
                     geometry,
+                    tessellation,
                 }
             },
         )
@@ -191,6 +207,10 @@ fn checked_bindings(name: &str, program: &Program) -> Result<bool, GpuError> {
     if let Some(g) = &program.geometry {
         used.extend(bindings(&g.vertex.module));
         used.extend(bindings(&g.geometry.module));
+    }
+    if let Some(t) = &program.tessellation {
+        used.extend(bindings(&t.vertex.module));
+        used.extend(bindings(&t.control.module));
     }
     used.sort_by_key(|b| b.0);
     used.dedup_by_key(|b| b.0);
@@ -219,9 +239,9 @@ fn checked_bindings(name: &str, program: &Program) -> Result<bool, GpuError> {
 /// translator's split of `sampler2D`).
 fn layout_entries(program: &Program, uses_surface: bool) -> Vec<wgpu::BindGroupLayoutEntry> {
     // The compute shaders of a geometry stage read the same group.
-    let visibility = match program.geometry {
-        Some(_) => wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE,
-        None => wgpu::ShaderStages::VERTEX_FRAGMENT,
+    let visibility = match program.geometry.is_some() || program.tessellation.is_some() {
+        true => wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE,
+        false => wgpu::ShaderStages::VERTEX_FRAGMENT,
     };
     let entry =
         |binding: u32, ty: wgpu::BindingType| wgpu::BindGroupLayoutEntry { binding, visibility, ty, count: None };
@@ -275,7 +295,13 @@ impl Pipelines {
         if let Some(p) = self.cache.get(key) {
             return Ok(p.clone());
         }
-        let emitted = program.geometry.as_ref().map(|g| g.emitted_layout());
+        // A geometry stage's emitted records, slot k at location k; the
+        // tessellator's vertices, (u, v, w) and the patch.
+        let emitted = match (&program.geometry, &program.tessellation) {
+            (Some(g), _) => Some(g.emitted_layout()),
+            (_, Some(t)) => Some(t.vertex_layout()),
+            _ => None,
+        };
         let attributes: Vec<[wgpu::VertexAttribute; 1]> = key
             .attributes
             .iter()
@@ -298,7 +324,6 @@ impl Pipelines {
                 })
             })
             .collect();
-        // A geometry stage's emitted records, slot k at location k.
         let buffers = match &emitted {
             Some((stride, slots)) => vec![Some(wgpu::VertexBufferLayout {
                 array_stride: *stride,
@@ -327,6 +352,7 @@ impl Pipelines {
                                 wgpu::PrimitiveTopology::TriangleList
                             }
                             Primitive::Lines | Primitive::LinesAdjacency => wgpu::PrimitiveTopology::LineList,
+                            Primitive::Patches => wgpu::PrimitiveTopology::TriangleList,
                             Primitive::Points => wgpu::PrimitiveTopology::PointList,
                         },
                         strip_index_format: None,

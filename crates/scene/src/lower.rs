@@ -32,7 +32,8 @@ use crate::params::{Params, VectorKind, color_of};
 use crate::parse::parse;
 use crate::scene::TextureKind;
 use crate::scene::{
-    Builtin, GeometryShader, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, Uniform, UniformValue,
+    Builtin, GeometryShader, Object, Program, ProgramSource, ProvokingVertex, Scene, Shading, TessellationShaders,
+    Uniform, UniformValue,
 };
 use crate::shapes::ShapeCache;
 use crate::source::{Source, Span};
@@ -120,6 +121,14 @@ pub(crate) struct Lowerer<'a> {
     geometry: Option<Result<PathBuf, ()>>,
     geometry_input: Option<String>,
     geometry_output: Option<String>,
+    /// The last `TessControl` and `TessEvaluation` files.
+    tess_control: Option<Result<PathBuf, ()>>,
+    tess_evaluation: Option<Result<PathBuf, ()>>,
+    /// `NumPatchVertices` (OpenGL's `GL_PATCH_VERTICES`, 3 until set).
+    pub(crate) patch_vertices: u32,
+    /// The `glBegin` being read, and the `glVertex`es since (`None` for a
+    /// refused `glBegin`, whose vertices are read and dropped).
+    immediate: Option<(Command, Option<Vec<[f32; 4]>>)>,
     mode: Mode,
     /// The program shapes are drawn with now.
     pub(crate) current: Option<usize>,
@@ -173,6 +182,10 @@ impl<'a> Lowerer<'a> {
             geometry: None,
             geometry_input: None,
             geometry_output: None,
+            tess_control: None,
+            tess_evaluation: None,
+            patch_vertices: 3,
+            immediate: None,
             mode: Mode::Nothing,
             current: None,
             shapes: ShapeCache::default(),
@@ -364,10 +377,15 @@ impl<'a> Lowerer<'a> {
                 self.geometry = Some(self.shader(cmd, "geometry", "geom"));
                 self.mode = Mode::Glsl;
             }
-            Op::TessControl | Op::TessEvaluation | Op::ObjPatch | Op::GlBegin | Op::NumPatchVertices => {
-                self.params.fail(cmd.name.span, ErrorKind::NoSuchStage { command: cmd.name.text.clone() });
+            Op::TessControl => {
+                self.tess_control = Some(self.shader(cmd, "tessellation control", "tcs"));
+                self.mode = Mode::Glsl;
             }
-            Op::GlVertex | Op::GlEnd => {} // reported with their glBegin
+            Op::TessEvaluation => {
+                self.tess_evaluation = Some(self.shader(cmd, "tessellation evaluation", "tes"));
+                self.mode = Mode::Glsl;
+            }
+            Op::NumPatchVertices | Op::GlBegin | Op::GlVertex | Op::GlEnd => self.immediate(cmd),
             Op::Program => self.program(cmd),
             Op::Builtin => self.builtin(cmd),
             Op::Light => self.light(cmd),
@@ -430,6 +448,7 @@ impl<'a> Lowerer<'a> {
             | Op::QuadYZ
             | Op::Obj
             | Op::ObjAdj
+            | Op::ObjPatch
             | Op::Triangles
             | Op::LinesAdjacency
             | Op::QuadBox
@@ -652,8 +671,27 @@ impl<'a> Lowerer<'a> {
             command: command.into(),
         };
         match (&self.vertex, &self.fragment) {
-            _ if matches!(self.geometry, Some(Err(()))) => None,
+            _ if [&self.geometry, &self.tess_control, &self.tess_evaluation]
+                .iter()
+                .any(|s| matches!(s, Some(Err(())))) =>
+            {
+                None
+            }
             (Some(Ok(vertex)), Some(Ok(fragment))) => {
+                let tessellation = match (&self.tess_control, &self.tess_evaluation) {
+                    (Some(Ok(control)), Some(Ok(evaluation))) => {
+                        Some(TessellationShaders { control: control.clone(), evaluation: evaluation.clone() })
+                    }
+                    (None, None) => None,
+                    (None, _) => {
+                        self.params.fail(cmd.name.span, missing("tessellation control", "TessControl"));
+                        return None;
+                    }
+                    _ => {
+                        self.params.fail(cmd.name.span, missing("tessellation evaluation", "TessEvaluation"));
+                        return None;
+                    }
+                };
                 let geometry = match &self.geometry {
                     Some(Ok(path)) => Some(GeometryShader {
                         path: path.clone(),
@@ -662,7 +700,9 @@ impl<'a> Lowerer<'a> {
                     }),
                     _ => None,
                 };
-                Some((ProgramSource::Glsl { vertex: vertex.clone(), fragment: fragment.clone(), geometry }, None))
+                let source =
+                    ProgramSource::Glsl { vertex: vertex.clone(), fragment: fragment.clone(), geometry, tessellation };
+                Some((source, None))
             }
             (Some(Err(())), _) | (_, Some(Err(()))) => None,
             (None, _) => {
@@ -739,6 +779,91 @@ impl<'a> Lowerer<'a> {
     fn shape(&mut self, cmd: &Command) {
         let base = self.base(cmd.op);
         let Some(mesh) = self.shape_mesh(cmd, &base) else { return };
+        self.object(cmd, mesh);
+    }
+
+    /// `NumPatchVertices n`, and the immediate-mode patches
+    /// `glBegin gl_patches`, `glVertex x y z [w]` …, `glEnd`: the vertices
+    /// between `glBegin` and `glEnd`, `n` per patch, become one shape.
+    fn immediate(&mut self, cmd: &Command) {
+        let numbers: Vec<(f32, Span)> =
+            cmd.word_args().filter_map(|w| crate::lex::parse_number(&w.text).map(|(v, _)| (v, w.span))).collect();
+        let given = cmd.word_args().count();
+        match cmd.op {
+            Op::NumPatchVertices => match numbers.as_slice() {
+                [(n, _)] if given == 1 && n.fract() == 0.0 && (1.0..=32.0).contains(n) => {
+                    self.patch_vertices = *n as u32
+                }
+                _ => self.invalid(cmd.name.span, "NumPatchVertices takes one whole number from 1 to 32".into()),
+            },
+            Op::GlBegin => {
+                if self.immediate.is_some() {
+                    return self.invalid(cmd.name.span, "glBegin inside glBegin … glEnd".into());
+                }
+                let kind = cmd.word(0).map(|w| w.text.to_ascii_lowercase());
+                let patches = kind.as_deref() == Some("gl_patches");
+                if !patches {
+                    let message = "glBegin takes gl_patches (immediate-mode patches for tessellation shaders)";
+                    self.invalid(cmd.word(0).map_or(cmd.name.span, |w| w.span), message.into());
+                }
+                self.immediate = Some((cmd.clone(), patches.then(Vec::new)));
+            }
+            Op::GlVertex => {
+                let Some((_, read)) = &mut self.immediate else {
+                    return self.invalid(cmd.name.span, "glVertex outside glBegin … glEnd".into());
+                };
+                let Some(vertices) = read else { return };
+                match numbers.as_slice() {
+                    [x, y, z] if given == 3 => vertices.push([x.0, y.0, z.0, 1.0]),
+                    [x, y, z, w] if given == 4 => vertices.push([x.0, y.0, z.0, w.0]),
+                    _ => {
+                        // The shape is dropped with its bad vertex, said once.
+                        *read = None;
+                        self.invalid(cmd.name.span, "glVertex takes three numbers (x y z) or four (x y z w)".into())
+                    }
+                }
+            }
+            _ => match self.immediate.take() {
+                None => self.invalid(cmd.name.span, "glEnd without glBegin".into()),
+                Some((begin, Some(vertices))) => self.patches(&begin, &vertices),
+                Some((_, None)) => {}
+            },
+        }
+    }
+
+    /// The shape `glBegin gl_patches` … `glEnd` made of `vertices`.
+    fn patches(&mut self, begin: &Command, vertices: &[[f32; 4]]) {
+        let n = self.patch_vertices as usize;
+        if vertices.len() < n {
+            let message = format!("glBegin gl_patches … glEnd: {} vertices make no patch of {n}", vertices.len());
+            return self.invalid(begin.name.span, message);
+        }
+        if !vertices.len().is_multiple_of(n) {
+            let message = format!(
+                "glBegin gl_patches: {} vertices in patches of {n} (NumPatchVertices) leave {} over, which OpenGL ignores",
+                vertices.len(),
+                vertices.len() % n
+            );
+            self.params.warn(begin.name.span, &message);
+        }
+        let mut mesh = shadelab_geometry::Mesh::with_capacity(vertices.len(), 0);
+        mesh.tangents = None;
+        for v in vertices {
+            mesh.positions.push(Vec3::new(v[0], v[1], v[2]));
+            mesh.normals.push(Vec3::Z);
+            mesh.tex_coords.push(glam::Vec2::ZERO);
+        }
+        if vertices.iter().any(|v| v[3] != 1.0) {
+            mesh.position_w = vertices.iter().map(|v| v[3]).collect();
+        }
+        mesh.patch_vertices = n as u32;
+        mesh.patch_indices = (0..(vertices.len() / n * n) as u32).collect();
+        self.object(begin, Arc::new(mesh));
+    }
+
+    /// Draws `mesh` as the object of shape command `cmd`, with the current
+    /// matrix, colour, program and lighting.
+    fn object(&mut self, cmd: &Command, mesh: Arc<shadelab_geometry::Mesh>) {
         let texture = self.builtin_texture(cmd);
         // No program at all draws with the fixed-function program.
         let builtin = match self.current.and_then(|i| self.scene.programs.get(i)) {

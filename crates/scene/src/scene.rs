@@ -187,16 +187,15 @@ impl Scene {
                 None => "fixed-function OpenGL".to_string(),
                 Some(p) => match &p.source {
                     ProgramSource::Builtin(b) => format!("program {} (built-in {})", p.name, b.shading.name()),
-                    ProgramSource::Glsl { vertex, fragment, geometry: None } => {
-                        format!("program {} ({} + {})", p.name, vertex.display(), fragment.display())
+                    ProgramSource::Glsl { vertex, fragment, geometry, tessellation } => {
+                        let mut files = vec![vertex.display().to_string()];
+                        if let Some(t) = tessellation {
+                            files.extend([t.control.display().to_string(), t.evaluation.display().to_string()]);
+                        }
+                        files.extend(geometry.iter().map(|g| g.path.display().to_string()));
+                        files.push(fragment.display().to_string());
+                        format!("program {} ({})", p.name, files.join(" + "))
                     }
-                    ProgramSource::Glsl { vertex, fragment, geometry: Some(g) } => format!(
-                        "program {} ({} + {} + {})",
-                        p.name,
-                        vertex.display(),
-                        g.path.display(),
-                        fragment.display()
-                    ),
                 },
             };
             out.push_str(&format!(
@@ -353,7 +352,18 @@ pub enum ProgramSource {
         fragment: PathBuf,
         /// The geometry shader (`Geometry file.geom`), if any.
         geometry: Option<GeometryShader>,
+        /// The tessellation shaders (`TessControl`, `TessEvaluation`), if any.
+        tessellation: Option<TessellationShaders>,
     },
+}
+
+/// A program's tessellation control and evaluation shaders.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TessellationShaders {
+    /// `TessControl file.tcs`.
+    pub control: PathBuf,
+    /// `TessEvaluation file.tes`.
+    pub evaluation: PathBuf,
 }
 
 /// A program's geometry shader: its file and the primitive types GLIB's

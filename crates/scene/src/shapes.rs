@@ -39,7 +39,7 @@ pub(crate) enum ShapeKey {
     Cone { radius: u32, height: u32, slices: u32 },
     Disk { z: u32, radius: u32, slices: u32, rings: u32 },
     Quad { plane: u8, offset: u32, size: u32, nx: u32, ny: u32 },
-    Obj { path: PathBuf, crease: Option<u32>, adjacency: bool },
+    Obj { path: PathBuf, crease: Option<u32>, adjacency: bool, patch_vertices: u32 },
     Hair { count: u32, length: u32, curl: u32, width: u32, segments: u32, seed: u64, cap: u32, radius: u32 },
     Triangles { corners: Vec<[u32; 3]> },
     LinesAdjacency { corners: Vec<[u32; 3]> },
@@ -94,8 +94,15 @@ impl ShapeKey {
                 let plane = [QuadPlane::XY, QuadPlane::XZ, QuadPlane::YZ][usize::from(*plane).min(2)];
                 geometry::quad(plane, f(*offset), f(*size), *nx, *ny)
             }
-            ShapeKey::Obj { path, crease, .. } => {
-                geometry::load_obj(path, &ObjOptions { crease_angle_degrees: crease.map(f) })?
+            ShapeKey::Obj { path, crease, patch_vertices, .. } => {
+                let mut mesh = geometry::load_obj(path, &ObjOptions { crease_angle_degrees: crease.map(f) })?;
+                if *patch_vertices > 0 {
+                    // ObjPatch: the triangles' corners, in order, as patches.
+                    let whole = mesh.indices.len() / *patch_vertices as usize * *patch_vertices as usize;
+                    mesh.patch_indices = mesh.indices[..whole].to_vec();
+                    mesh.patch_vertices = *patch_vertices;
+                }
+                mesh
             }
             ShapeKey::Hair { count, length, curl, width, segments, seed, cap, radius } => geometry::hair(&HairParams {
                 count: *count,
@@ -179,7 +186,7 @@ impl Lowerer<'_> {
     /// The shapes read from a file: `Obj file [crease degrees]` and `Shp file`.
     fn file_shape_key(&mut self, cmd: &Command, base: &str) -> Option<ShapeKey> {
         Some(match cmd.op {
-            Op::Obj | Op::ObjAdj => {
+            Op::Obj | Op::ObjAdj | Op::ObjPatch => {
                 let file = cmd.word(0)?;
                 let crease = match cmd.prop("crease").map(|p| &p.value) {
                     Some(Value::Scalar(s)) => Some(self.params.scalar(&format!("{base}.crease"), &[], s, false, false)),
@@ -191,7 +198,13 @@ impl Lowerer<'_> {
                     self.params.fail(file.span, ErrorKind::Obj { path, message });
                     return None;
                 }
-                ShapeKey::Obj { path, crease: crease.map(f32::to_bits), adjacency: cmd.op == Op::ObjAdj }
+                let patch_vertices = if cmd.op == Op::ObjPatch { self.patch_vertices } else { 0 };
+                ShapeKey::Obj {
+                    path,
+                    crease: crease.map(f32::to_bits),
+                    adjacency: cmd.op == Op::ObjAdj,
+                    patch_vertices,
+                }
             }
             Op::Shp => {
                 let file = cmd.word(0)?;
@@ -317,7 +330,7 @@ impl Lowerer<'_> {
                 ShapeKey::Xarrow { slices: self.count_arg(cmd, base, 0, 100, segments)? }
             }
             Op::QuadXY | Op::QuadXZ | Op::QuadYZ => self.quad_key(cmd, base)?,
-            Op::Obj | Op::ObjAdj | Op::Shp => self.file_shape_key(cmd, base)?,
+            Op::Obj | Op::ObjAdj | Op::ObjPatch | Op::Shp => self.file_shape_key(cmd, base)?,
             Op::Hair => {
                 let d = HairParams::default();
                 let seed = self.count_arg(cmd, base, 3, 1, (0, u32::MAX))?;

@@ -126,12 +126,23 @@ fn missing_shader_and_obj_files() {
 }
 
 #[test]
-fn tessellation_is_refused_and_geometry_files_are_looked_for() {
-    let tessellation = "is not supported yet: shadelab runs geometry shaders, not tessellation shaders";
-    assert_eq!(error("TessControl b.tcs"), format!("2:1: TessControl {tessellation}"));
-    assert_eq!(error("glBegin GL_PATCHES\nglVertex 0 0 0\nglEnd"), format!("2:1: glBegin {tessellation}"));
-    assert_eq!(error("NumPatchVertices 3"), format!("2:1: NumPatchVertices {tessellation}"));
+fn stage_files_are_looked_for_and_immediate_patches_checked() {
+    assert!(error("TessControl b.tcs").starts_with("2:13: tessellation control shader not found: "));
     assert!(error("Geometry silh.geom").starts_with("2:10: geometry shader not found: "));
+    assert_eq!(error("NumPatchVertices 40"), "2:1: NumPatchVertices takes one whole number from 1 to 32");
+    assert_eq!(
+        error("glBegin gl_triangles\nglVertex 0 0 0\nglEnd"),
+        "2:9: glBegin takes gl_patches (immediate-mode patches for tessellation shaders)"
+    );
+    assert_eq!(error("glVertex 0 0 0"), "2:1: glVertex outside glBegin … glEnd");
+    assert_eq!(
+        error("glBegin gl_patches\nglVertex 0 0\nglEnd"),
+        "3:1: glVertex takes three numbers (x y z) or four (x y z w)"
+    );
+    assert_eq!(
+        error("glBegin gl_patches\nglVertex 0 0 0\nglEnd"),
+        "2:1: glBegin gl_patches … glEnd: 1 vertices make no patch of 3"
+    );
     assert!(error("ObjAdj x.obj").starts_with("2:8: cannot load OBJ file: "));
     assert_eq!(
         error("GeometryInput gl_quads"),

@@ -253,7 +253,12 @@ fn shader_lines_after_a_builtin_make_the_next_program_the_users_glsl() {
     let glsl = s.objects[1].program.unwrap();
     assert_eq!(
         s.programs[glsl].source,
-        ProgramSource::Glsl { vertex: dir.join("light.vert"), fragment: dir.join("light.frag"), geometry: None }
+        ProgramSource::Glsl {
+            vertex: dir.join("light.vert"),
+            fragment: dir.join("light.frag"),
+            geometry: None,
+            tessellation: None
+        }
     );
     assert!(s.messages.is_empty(), "{:?}", s.messages);
 }
@@ -276,9 +281,28 @@ fn a_geometry_line_joins_the_next_programs_and_stays_for_the_later_ones() {
         vertex: dir.join("light.vert"),
         fragment: dir.join(fragment),
         geometry: geometry.clone(),
+        tessellation: None,
     };
     assert_eq!(s.programs[0].source, expected("light.frag"));
     assert_eq!(s.programs[1].source, expected("ovals.frag"), "a shader stage persists, as glman's do");
+}
+
+#[test]
+fn tessellation_lines_join_the_program_and_glbegin_makes_patches() {
+    let dir = common::project("tessellation");
+    for (file, text) in [("bez.tcs", "#version 400\nvoid main() {}\n"), ("bez.tes", "#version 400\nvoid main() {}\n")] {
+        std::fs::write(dir.join(file), text).unwrap();
+    }
+    let text = glib(
+        "NumPatchVertices 4\nVertex light\nTessControl bez\nTessEvaluation bez.tes\nFragment light\nProgram B\n\
+         glBegin gl_patches\nglVertex 0 0 0\nglVertex 1 0 0\nglVertex 1 1 0 .5\nglVertex 0 1 0\nglEnd\n",
+    );
+    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    let ProgramSource::Glsl { tessellation: Some(t), .. } = &s.programs[0].source else { panic!("{:?}", s.programs) };
+    assert_eq!((t.control.clone(), t.evaluation.clone()), (dir.join("bez.tcs"), dir.join("bez.tes")));
+    let mesh = &s.objects[0].mesh;
+    assert_eq!((mesh.patch_vertices, mesh.patch_indices.as_slice()), (4, [0, 1, 2, 3].as_slice()));
+    assert_eq!(mesh.position_w, [1.0, 1.0, 0.5, 1.0], "glVertex's fourth number is w");
 }
 
 #[test]
@@ -288,7 +312,12 @@ fn glsl_programs_resolve_their_files() {
     let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
     assert_eq!(
         s.programs[0].source,
-        ProgramSource::Glsl { vertex: dir.join("light.vert"), fragment: dir.join("light.frag"), geometry: None }
+        ProgramSource::Glsl {
+            vertex: dir.join("light.vert"),
+            fragment: dir.join("light.frag"),
+            geometry: None,
+            tessellation: None
+        }
     );
     assert_eq!(s.programs[0].uniform("uTexUnit"), Some(&UniformValue::Int(5)));
     assert_eq!(s.programs[0].uniform("uScale"), Some(&UniformValue::Float(2.0)));

@@ -155,9 +155,10 @@ impl Session {
     fn shader_files(&self) -> Vec<PathBuf> {
         let mut files = Vec::new();
         for program in &self.scene.programs {
-            if let ProgramSource::Glsl { vertex, fragment, geometry } = &program.source {
+            if let ProgramSource::Glsl { vertex, fragment, geometry, tessellation } = &program.source {
                 files.extend([vertex.clone(), fragment.clone()]);
                 files.extend(geometry.iter().map(|g| g.path.clone()));
+                files.extend(tessellation.iter().flat_map(|t| [t.control.clone(), t.evaluation.clone()]));
             }
         }
         files

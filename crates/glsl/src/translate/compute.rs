@@ -36,7 +36,10 @@ pub(super) struct Record {
 impl Record {
     /// A record of `values` (name, type, where declared), in order, after
     /// the position; a type no record can carry is an error there.
-    fn new<'a>(s: &StageEdits, values: impl Iterator<Item = (&'a str, &'a str, usize)>) -> Result<Record, Error> {
+    pub(super) fn new<'a>(
+        s: &StageEdits,
+        values: impl Iterator<Item = (&'a str, &'a str, usize)>,
+    ) -> Result<Record, Error> {
         let mut record = Record { fields: Vec::new(), slots: 1 };
         for (name, ty, at) in values {
             let Some(n) = slots(ty) else {
@@ -70,7 +73,7 @@ fn scalar_shape(ty: &str) -> Option<(char, u32)> {
 }
 
 /// Slots a value of `ty` takes (`None`: not one a record carries).
-fn slots(ty: &str) -> Option<u32> {
+pub(super) fn slots(ty: &str) -> Option<u32> {
     match matrix_shape(ty) {
         Some((columns, _)) => Some(columns),
         None => scalar_shape(ty).map(|_| 1),
@@ -78,7 +81,7 @@ fn slots(ty: &str) -> Option<u32> {
 }
 
 /// The vec4 expressions that store `value` (of type `ty`), one per slot.
-fn pack(ty: &str, value: &str) -> Vec<String> {
+pub(super) fn pack(ty: &str, value: &str) -> Vec<String> {
     if let Some((columns, rows)) = matrix_shape(ty) {
         return (0..columns).flat_map(|c| pack(&format!("vec{rows}"), &format!("{value}[{c}]"))).collect();
     }
@@ -95,7 +98,7 @@ fn pack(ty: &str, value: &str) -> Vec<String> {
 }
 
 /// The value of type `ty` that `slots` (vec4 expressions) hold.
-fn unpack(ty: &str, slots: &[String]) -> String {
+pub(super) fn unpack(ty: &str, slots: &[String]) -> String {
     if let Some((columns, rows)) = matrix_shape(ty) {
         let parts: Vec<String> = (0..columns as usize).map(|c| unpack(&format!("vec{rows}"), &slots[c..])).collect();
         return format!("{ty}({})", parts.join(", "));
@@ -113,7 +116,7 @@ fn unpack(ty: &str, slots: &[String]) -> String {
 }
 
 /// The slot expressions of `field` in `buffer` for the record at `base`.
-fn field_slots(field: &RecordField, buffer: &str, base: &str) -> Vec<String> {
+pub(super) fn field_slots(field: &RecordField, buffer: &str, base: &str) -> Vec<String> {
     let n = slots(&field.ty).unwrap_or(1);
     (0..n).map(|k| format!("{buffer}.data[{base} + {}u]", field.slot + k)).collect()
 }
@@ -181,14 +184,17 @@ pub(super) fn vertex_record(v: &StageEdits, g: &StageEdits) -> Result<Record, Er
     for input in &g.inputs {
         let Some((element, _)) = input.ty.split_once('[') else {
             let message = format!(
-                "a geometry shader's inputs are arrays, one value per vertex: `in {0} {1}[];`",
-                input.ty, input.name
+                "a {} shader's inputs are arrays, one value per vertex: `in {1} {2}[];`",
+                g.stage_name(),
+                input.ty,
+                input.name
             );
             return Err(Error::at(g.source, input.at, message));
         };
         let Some(output) = v.outputs.iter().find(|o| o.name == input.name) else {
             let message = format!(
-                "geometry input `{}` is not linked: the vertex shader ({}) has no output of that name",
+                "{} input `{}` is not linked: the vertex shader ({}) has no output of that name",
+                g.stage_name(),
                 input.name,
                 v.source.path.display()
             );
@@ -221,10 +227,15 @@ pub(super) fn emitted_record(g: &StageEdits, linkage: &Linkage) -> Result<Record
 /// A stage's `in`/`out` declaration in a compute shader: private globals
 /// (a geometry input an array of the input primitive's vertices).
 pub(super) fn declaration(out: &mut MappedText, s: &StageEdits, declaration: &StageDeclaration, at: usize) {
+    let outputs = s.geometry.output_vertices.map_or(0, |(n, _)| n);
     for (k, (name, ty, _)) in declaration.variables.iter().enumerate() {
         let text = match ty.split_once('[') {
             Some((element, _)) if declaration.storage == "in" && s.geometry.input_vertices > 0 => {
                 format!("{element} {name}[{}];", s.geometry.input_vertices)
+            }
+            // A control shader's per-vertex output: one per output vertex.
+            Some((element, _)) if declaration.storage == "out" && outputs > 0 => {
+                format!("{element} {name}[{outputs}];")
             }
             _ => format!("{ty} {name};"),
         };
@@ -237,7 +248,7 @@ pub(super) fn declaration(out: &mut MappedText, s: &StageEdits, declaration: &St
 
 /// The compute shader's opening: the header, the workgroup size, the
 /// emulation's block, then `buffers`.
-fn opening(s: &StageEdits, interface: &UserInterface, what: &str, buffers: &[String]) -> MappedText {
+pub(super) fn opening(s: &StageEdits, interface: &UserInterface, what: &str, buffers: &[String]) -> MappedText {
     let mut out = emit::header(s, interface, what);
     out.generated(&format!("layout(local_size_x = {WORKGROUP_SIZE}) in;\n"));
     out.generated(PARAMS_GLSL);
@@ -248,7 +259,7 @@ fn opening(s: &StageEdits, interface: &UserInterface, what: &str, buffers: &[Str
 }
 
 /// A storage buffer declaration of group 1: `binding`, access, element type.
-fn storage(binding: u32, access: &str, block: &str, element: &str) -> String {
+pub(super) fn storage(binding: u32, access: &str, block: &str, element: &str) -> String {
     format!(
         "layout(set = 1, binding = {binding}, std430) {access}buffer Shadelab{block} {{ {element} data[]; }} \
          shadelab_{block};\n"

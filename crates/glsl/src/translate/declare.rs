@@ -46,9 +46,15 @@ pub(super) fn declaration(s: &mut StageEdits, code: &[usize], k: usize, semi: us
     let statement = &code[k..semi];
     let qualifiers = qualifiers(s, statement)?;
     let mut q = qualifiers.end;
-    if q >= statement.len() && s.stage == StageKind::Geometry {
-        // `layout(triangles) in;`, `layout(triangle_strip, max_vertices = 3) out;`
-        geometry_layout(s, statement, &qualifiers)?;
+    if q >= statement.len()
+        && matches!(s.stage, StageKind::Geometry | StageKind::TessControl | StageKind::TessEvaluation)
+    {
+        // `layout(triangles) in;`, `layout(triangle_strip, max_vertices = 3) out;`,
+        // `layout(vertices = 16) out;`, `layout(quads, equal_spacing, ccw) in;`
+        match s.stage {
+            StageKind::Geometry => geometry_layout(s, statement, &qualifiers)?,
+            _ => super::tessellation::layout(s, statement, qualifiers.storage, qualifiers.layout.clone())?,
+        }
         s.drop_tokens(code, k, semi);
         return Ok(());
     }

@@ -163,7 +163,7 @@ fn located_declaration(
     declaration: &StageDeclaration,
     at: usize,
 ) {
-    if s.compute {
+    if s.compute || (s.stage == StageKind::TessEvaluation && declaration.storage == "in") {
         return super::compute::declaration(out, s, declaration, at);
     }
     let storage = declaration.storage;

@@ -104,6 +104,7 @@ mod names;
 mod preprocess;
 mod rename;
 mod scan;
+mod tessellation;
 #[cfg(test)]
 mod tests;
 
@@ -122,7 +123,14 @@ pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, E
     let attributes = compile::attributes(&vertex_stage);
     let reflection = compile::reflect(attributes, &[&vertex_stage, &fragment_stage], &interface, linkage);
     let warnings = v.warnings.into_iter().chain(f.warnings).collect();
-    Ok(Program { vertex: vertex_stage, fragment: fragment_stage, reflection, warnings, geometry: None })
+    Ok(Program {
+        vertex: vertex_stage,
+        fragment: fragment_stage,
+        reflection,
+        warnings,
+        geometry: None,
+        tessellation: None,
+    })
 }
 
 /// Translates a program with a geometry shader: the vertex and geometry
@@ -168,5 +176,66 @@ pub(crate) fn translate_geometry(
         vertex_slots: vertex_record.slots,
         emitted_slots: emitted.slots,
     };
-    Ok(Program { vertex: passthrough, fragment: fragment_stage, reflection, warnings, geometry: Some(geometry) })
+    Ok(Program {
+        vertex: passthrough,
+        fragment: fragment_stage,
+        reflection,
+        warnings,
+        geometry: Some(geometry),
+        tessellation: None,
+    })
+}
+
+/// Translates a program with tessellation shaders: the vertex and control
+/// stages as compute shaders, the evaluation stage as the vertex stage of
+/// the generated vertices ([`tessellation`]), the fragment stage linked to
+/// the evaluation shader's outputs.
+pub(crate) fn translate_tessellation(
+    vertex: &Source,
+    control: &Source,
+    evaluation: &Source,
+    fragment: &Source,
+) -> Result<Program, Error> {
+    let mut v = scan::scan(vertex, StageKind::Vertex, true)?;
+    let mut c = scan::scan(control, StageKind::TessControl, true)?;
+    let mut e = scan::scan(evaluation, StageKind::TessEvaluation, false)?;
+    let mut f = scan::scan(fragment, StageKind::Fragment, false)?;
+    let (layout, points) = tessellation::resolve(&mut c, &mut e)?;
+    let interface = link::UserInterface::merge(&[&v, &c, &e, &f])?;
+    for s in [&mut v, &mut c, &mut e, &mut f] {
+        rename::rename(s, &interface)?;
+    }
+    link::settle(&e, &mut f);
+    let linkage = link::link(&e, &f)?;
+    let vertex_record = compute::vertex_record(&v, &c)?;
+    let patch_record = tessellation::patch_record(&c, &e, points)?;
+    let vertex_stage = compile::compile(&v, &compute::emit_vertex(&v, &interface, &vertex_record))?;
+    let control_stage =
+        compile::compile(&c, &tessellation::emit_control(&c, &interface, &vertex_record, &patch_record))?;
+    let evaluation_stage =
+        compile::compile(&e, &tessellation::emit_evaluation(&e, &interface, &linkage, &patch_record))?;
+    let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
+    let attributes = compute::attribute_kinds(&v)
+        .into_iter()
+        .map(|kind| crate::Attribute { kind, location: kind.location() })
+        .collect();
+    let stages = [&vertex_stage, &control_stage, &evaluation_stage, &fragment_stage];
+    let reflection = compile::reflect(attributes, &stages, &interface, linkage);
+    let warnings = [v.warnings, c.warnings, e.warnings, f.warnings].into_iter().flatten().collect();
+    let tessellation = crate::geometry::TessellationStages {
+        vertex: vertex_stage,
+        control: control_stage,
+        layout,
+        output_vertices: points,
+        vertex_slots: vertex_record.slots,
+        patch_slots: patch_record.slots(),
+    };
+    Ok(Program {
+        vertex: evaluation_stage,
+        fragment: fragment_stage,
+        reflection,
+        warnings,
+        geometry: None,
+        tessellation: Some(tessellation),
+    })
 }

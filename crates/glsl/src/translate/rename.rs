@@ -105,73 +105,102 @@ fn attribute(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed,
     Ok(Renamed::No)
 }
 
-/// The built-ins of a stage run as a compute shader ([`super::compute`]):
-/// what the geometry shader reads of its input primitive (`gl_in[i]`, the
-/// EXT names `gl_PositionIn[i]` and `gl_VerticesIn`, `gl_PrimitiveIDIn`)
-/// and the functions that emit (`EmitVertex`, `EndPrimitive`) become the
-/// emulation's private variables and functions, as do `gl_Position` and
-/// the vertex shader's `gl_VertexID` there.
+/// The built-ins of the stages shadelab emulates ([`super::compute`],
+/// [`super::tessellation`]): what a geometry or tessellation shader reads
+/// of its input (`gl_in[i]`, the EXT names `gl_PositionIn[i]` and
+/// `gl_VerticesIn`, `gl_PrimitiveIDIn`, `gl_TessCoord`, …) and writes
+/// (`gl_out[i]`, `gl_TessLevelOuter`, …), and the functions that emit
+/// (`EmitVertex`, `EndPrimitive`) become the emulation's private variables
+/// and functions, as do `gl_Position` and `gl_VertexID` in a vertex
+/// shader run as a compute shader.
 fn emulated_builtin(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<Renamed, Error> {
-    if !s.compute {
-        return Ok(Renamed::No);
-    }
-    let geometry = s.stage == StageKind::Geometry;
-    let text = match n.word.as_str() {
-        "gl_Position" => "shadelab_Position",
-        "gl_VertexID" if !geometry => "int(shadelab_VertexIndex)",
-        "gl_InstanceID" if !geometry => "0",
-        "gl_in" if geometry => return gl_in(s, n.i),
-        "gl_PositionIn" if geometry => "shadelab_PositionIn",
-        "gl_PointSizeIn" if geometry => "shadelab_PointSizeIn",
-        "gl_VerticesIn" if geometry => "shadelab_VerticesIn",
-        "gl_PrimitiveIDIn" if geometry => "int(shadelab_PrimitiveID)",
-        // Written for a fragment shader that reads gl_PrimitiveID, which
-        // shadelab's fragment stage does not have: kept, unread.
-        "gl_PrimitiveID" if geometry => "shadelab_PrimitiveIDOut",
-        "EmitVertex" if geometry && !n.shadowed => "shadelab_EmitVertex",
-        "EndPrimitive" if geometry && !n.shadowed => "shadelab_EndPrimitive",
-        w @ ("gl_Layer" | "gl_ViewportIndex" | "gl_InvocationID" | "EmitStreamVertex" | "EndStreamPrimitive")
-            if geometry =>
-        {
-            return Err(s.err(
-                n.i,
-                format!(
-                    "`{w}` is not supported: shadelab's geometry stage draws one layer, \
-                                           one viewport and one stream"
-                ),
-            ));
+    let word = n.word.as_str();
+    let text = match s.stage {
+        StageKind::Geometry => {
+            match word {
+                "gl_in" => return per_vertex_array(s, n.i, "shadelab_gl_in"),
+                "gl_Position" => "shadelab_Position",
+                "gl_PositionIn" => "shadelab_PositionIn",
+                "gl_PointSizeIn" => "shadelab_PointSizeIn",
+                "gl_VerticesIn" => "shadelab_VerticesIn",
+                "gl_PrimitiveIDIn" => "int(shadelab_PrimitiveID)",
+                // Written for a fragment shader that reads gl_PrimitiveID, which
+                // shadelab's fragment stage does not have: kept, unread.
+                "gl_PrimitiveID" => "shadelab_PrimitiveIDOut",
+                "EmitVertex" if !n.shadowed => "shadelab_EmitVertex",
+                "EndPrimitive" if !n.shadowed => "shadelab_EndPrimitive",
+                "gl_Layer" | "gl_ViewportIndex" | "gl_InvocationID" | "EmitStreamVertex" | "EndStreamPrimitive" => {
+                    return Err(s.err(
+                    n.i,
+                    format!("`{word}` is not supported: shadelab's geometry stage draws one layer, one viewport and one stream"),
+                ));
+                }
+                w if w.starts_with("gl_") && w.ends_with("In") => {
+                    return Err(s.err(
+                    n.i,
+                    format!("`{w}` is not supported: pass the value from the vertex shader in an `out` variable of your own"),
+                ));
+                }
+                _ => return Ok(Renamed::No),
+            }
         }
-        w if geometry && w.starts_with("gl_") && w.ends_with("In") => {
-            return Err(s.err(
-                n.i,
-                format!(
-                    "`{w}` is not supported: pass the value from the vertex shader in an `out` variable of your own"
-                ),
-            ));
-        }
+        StageKind::TessControl => match word {
+            "gl_in" => return per_vertex_array(s, n.i, "shadelab_gl_in"),
+            "gl_out" => return per_vertex_array(s, n.i, "shadelab_gl_out"),
+            "gl_Position" => "shadelab_Position",
+            "gl_InvocationID" => "int(shadelab_InvocationID)",
+            "gl_PatchVerticesIn" => "int(shadelab_geometry.patchVertices)",
+            "gl_PrimitiveID" => "int(shadelab_PrimitiveID)",
+            "gl_TessLevelOuter" => "shadelab_TessLevelOuter",
+            "gl_TessLevelInner" => "shadelab_TessLevelInner",
+            "barrier" if !n.shadowed && n.next == "(" => {
+                let message = "barrier(): shadelab runs a patch's control shader invocations one after another \
+                               (gl_InvocationID 0, 1, …), so an invocation sees the outputs of those before it";
+                s.warnings.push(s.err(n.i, message));
+                "shadelab_barrier"
+            }
+            _ => return Ok(Renamed::No),
+        },
+        StageKind::TessEvaluation => match word {
+            "gl_in" => return per_vertex_array(s, n.i, "shadelab_gl_in"),
+            "gl_TessCoord" => "shadelab_TessCoord",
+            "gl_PatchVerticesIn" => "shadelab_PatchVerticesIn",
+            "gl_PrimitiveID" => "int(shadelab_PrimitiveID)",
+            "gl_TessLevelOuter" => "shadelab_TessLevelOuter",
+            "gl_TessLevelInner" => "shadelab_TessLevelInner",
+            _ => return Ok(Renamed::No),
+        },
+        StageKind::Vertex if s.compute => match word {
+            "gl_Position" => "shadelab_Position",
+            "gl_VertexID" => "int(shadelab_VertexIndex)",
+            "gl_InstanceID" => "0",
+            _ => return Ok(Renamed::No),
+        },
         _ => return Ok(Renamed::No),
     };
     s.edits.insert(n.i, Edit::Text(text.to_string()));
     Ok(Renamed::After(n.i))
 }
 
-/// `gl_in[i].gl_Position` (and `.gl_PointSize`): the element of the
-/// emulation's array of the input vertices, and its member renamed.
-fn gl_in(s: &mut StageEdits, i: usize) -> Result<Renamed, Error> {
-    s.edits.insert(i, Edit::Text("shadelab_gl_in".to_string()));
+/// `gl_in[i].gl_Position` (and `.gl_PointSize`; `gl_out[i]` likewise): the
+/// element of the emulation's array `array` of the vertices, its member
+/// renamed; `gl_in.length()` as it is.
+fn per_vertex_array(s: &mut StageEdits, i: usize, array: &str) -> Result<Renamed, Error> {
+    let word = s.text(i).to_string();
+    s.edits.insert(i, Edit::Text(array.to_string()));
     if s.next_significant(i).is_some_and(|j| s.text(j) == ".") {
         return Ok(Renamed::After(i)); // gl_in.length()
     }
     let open = s.next_significant(i).filter(|&j| s.text(j) == "[");
     let Some(close) = open.and_then(|j| s.closing(j)) else {
-        return Err(s.err(i, "`gl_in` is read one vertex at a time: `gl_in[i].gl_Position`"));
+        return Err(s.err(i, format!("`{word}` is read one vertex at a time: `{word}[i].gl_Position`")));
     };
     let member = s.next_significant(close).filter(|&j| s.text(j) == ".").and_then(|j| s.next_significant(j));
     match member.map(|m| (m, s.text(m))) {
         Some((m, "gl_Position")) => s.edits.insert(m, Edit::Text("shadelab_Position".to_string())),
         Some((m, "gl_PointSize")) => s.edits.insert(m, Edit::Text("shadelab_PointSize".to_string())),
         Some((m, other)) => {
-            return Err(s.err(m, format!("`gl_in[i].{other}`: shadelab's gl_in has gl_Position and gl_PointSize")));
+            return Err(s.err(m, format!("`{word}[i].{other}`: shadelab's {word} has gl_Position and gl_PointSize")));
         }
         None => None,
     };

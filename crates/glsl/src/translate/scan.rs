@@ -21,6 +21,12 @@ pub(super) enum StageKind {
     Vertex,
     /// A geometry shader, run as a compute shader (see [`super::compute`]).
     Geometry,
+    /// A tessellation control shader, run as a compute shader (see
+    /// [`super::tessellation`]).
+    TessControl,
+    /// A tessellation evaluation shader, run as the vertex stage of the
+    /// draw of the generated vertices.
+    TessEvaluation,
     Fragment,
 }
 
@@ -36,6 +42,11 @@ pub(super) struct GeometryLayout {
     pub max_vertices: Option<(u32, usize)>,
     /// Vertices of the input primitive, once known (the input arrays' length).
     pub input_vertices: u32,
+    /// A control shader's `layout(vertices = N) out;`.
+    pub output_vertices: Option<(u32, usize)>,
+    /// An evaluation shader's `layout(…) in;` words (domain, spacing,
+    /// winding, `point_mode`).
+    pub tess: Vec<(String, usize)>,
 }
 
 /// Interpolation qualifier of a varying.
@@ -208,6 +219,8 @@ impl StageEdits<'_> {
         match self.stage {
             StageKind::Vertex => "vertex",
             StageKind::Geometry => "geometry",
+            StageKind::TessControl => "tessellation control",
+            StageKind::TessEvaluation => "tessellation evaluation",
             StageKind::Fragment => "fragment",
         }
     }

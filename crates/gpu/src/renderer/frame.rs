@@ -141,6 +141,7 @@ impl Renderer {
             self.timer = Some(Timer::new(&self.gpu.device));
         }
         self.target_for(prepared)?;
+        self.tessellate(prepared)?;
         let timer = self.timer.as_ref().filter(|_| time_gpu);
         let start = Instant::now();
         let mut encoder =
@@ -186,6 +187,13 @@ impl Renderer {
             let mut segment = 0;
             let mut pass = Some(begin_pass(&mut encoder, &attachments, false, timestamps(0)));
             for draw in draws {
+                if let Some(t) = &draw.tessellation {
+                    let pass = pass.as_mut().expect("a pass is open");
+                    pass.set_pipeline(&draw.pipeline);
+                    pass.set_bind_group(0, &draw.bind_group, &[]);
+                    t.draw(pass);
+                    continue;
+                }
                 let Some(g) = &draw.geometry else {
                     encode_draw(pass.as_mut().expect("a pass is open"), draw);
                     continue;
@@ -227,6 +235,38 @@ impl Renderer {
             Some(mapping) => Some(self.pass_time(mapping)?),
         };
         Ok(FrameTiming { encode, gpu, wait })
+    }
+
+    /// Runs the vertex and control stages of every tessellated draw, reads
+    /// the patch records back and tessellates them on the CPU (see
+    /// [`crate::tessellation`]): a submission and a wait before the frame's.
+    fn tessellate(&self, prepared: &PreparedScene) -> Result<(), GpuError> {
+        let draws: Vec<_> = prepared.draws.iter().filter(|d| d.tessellation.is_some()).collect();
+        if draws.is_empty() {
+            return Ok(());
+        }
+        let mut encoder =
+            self.gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("tessellation") });
+        for draw in &draws {
+            if let Some(t) = &draw.tessellation {
+                t.encode_compute(&mut encoder, &draw.bind_group);
+            }
+        }
+        let submission = self.gpu.scoped(
+            || "running the tessellation control stage".to_string(),
+            || self.gpu.queue.submit([encoder.finish()]),
+        )?;
+        let mappings: Vec<_> = draws
+            .iter()
+            .filter_map(|d| d.tessellation.as_ref())
+            .map(|t| (t, Mapping::request(t.read_buffer())))
+            .collect();
+        self.gpu.wait(submission, "running the tessellation control stage")?;
+        for (t, mapping) in mappings {
+            let records = mapping.read(|bytes| bytes.to_vec())?;
+            t.generate(&self.gpu, &records);
+        }
+        Ok(())
     }
 
     /// Clears each render target's sampled texture at the frame's start

@@ -34,6 +34,7 @@ use super::{RenderTarget, Renderer, supersampling_factor};
 use crate::geometry::{GeometryDraw, GeometryInputs, geometry_primitives};
 use crate::mesh::{Layout, MeshBuffers, Rotation};
 use crate::program::{AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
+use crate::tessellation::{TessellationDraw, TessellationInputs};
 use crate::{GpuError, uniforms};
 
 /// One object's draw.
@@ -59,6 +60,8 @@ pub(super) struct Draw {
     supersample: u32,
     /// Its geometry stage, when its program has a geometry shader.
     pub(super) geometry: Option<GeometryDraw>,
+    /// Its tessellation stages, when its program has tessellation shaders.
+    pub(super) tessellation: Option<TessellationDraw>,
 }
 
 /// A run of draws into one target ([`shadelab_scene::Scene::passes`]).
@@ -131,12 +134,25 @@ impl PreparedScene {
     /// Bytes of the geometry stages' intermediate buffers (vertex records,
     /// emitted vertices, draw indices), all objects together.
     pub fn geometry_bytes(&self) -> u64 {
-        self.draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.bytes).sum()
+        let geometry = self.draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.bytes);
+        geometry.chain(self.draws.iter().filter_map(|d| d.tessellation.as_ref()).map(|t| t.bytes)).sum()
     }
 
     /// Chunks the geometry stages process per frame, all objects together.
     pub fn geometry_chunks(&self) -> usize {
         self.draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count()).sum()
+    }
+
+    /// Primitives the tessellator generated for the last frame drawn, all
+    /// objects together.
+    pub fn tessellated_primitives(&self) -> u64 {
+        self.draws.iter().filter_map(|d| d.tessellation.as_ref()).map(|t| t.primitives()).sum()
+    }
+
+    /// The tessellation levels of draw `draw`'s patches in the last frame
+    /// (outer 4, inner 2 each), as its control shader wrote them.
+    pub fn tessellation_levels(&self, draw: usize) -> Option<Vec<[f32; 6]>> {
+        self.draws.get(draw)?.tessellation.as_ref().map(|t| t.levels())
     }
 
     /// Draw calls per frame.
@@ -172,12 +188,19 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
             ProgramSource::Builtin(b) => {
                 Ok((ProgramKey::Builtin(b.shading.name()), builtin_rules, program.name.clone()))
             }
-            ProgramSource::Glsl { vertex, fragment, geometry } => {
+            ProgramSource::Glsl { vertex, fragment, geometry, tessellation } => {
                 let read = |path: &std::path::Path| {
                     std::fs::read_to_string(path).map_err(|source| GpuError::Read { path: path.to_path_buf(), source })
                 };
                 let geometry = match geometry {
                     Some(g) => Some((g.path.clone(), read(&g.path)?, geometry_primitives(g))),
+                    None => None,
+                };
+                let tessellation = match tessellation {
+                    Some(t) => Some(Box::new([
+                        (t.control.clone(), read(&t.control)?),
+                        (t.evaluation.clone(), read(&t.evaluation)?),
+                    ])),
                     None => None,
                 };
                 Ok((
@@ -187,6 +210,7 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
                         vertex_text: read(vertex)?,
                         fragment_text: read(fragment)?,
                         geometry,
+                        tessellation,
                     },
                     Rules::OPENGL,
                     program.name.clone(),
@@ -420,17 +444,34 @@ impl Renderer {
         let program = match &key {
             ProgramKey::Builtin(builtin) => shadelab_glsl::builtin(builtin)?,
             // The user's files, each `#include` spliced from beside it.
-            ProgramKey::Glsl { vertex, fragment, vertex_text, fragment_text, geometry } => {
+            ProgramKey::Glsl { vertex, fragment, vertex_text, fragment_text, geometry, tessellation } => {
                 let vertex = Source::with_includes(vertex.clone(), vertex_text.clone())?;
                 let fragment = Source::with_includes(fragment.clone(), fragment_text.clone())?;
-                match geometry {
-                    None => shadelab_glsl::translate(&vertex, &fragment)?,
-                    Some((path, text, given)) => shadelab_glsl::translate_geometry(
+                let source =
+                    |(path, text): &(std::path::PathBuf, String)| Source::with_includes(path.clone(), text.clone());
+                match (geometry, tessellation) {
+                    (None, None) => shadelab_glsl::translate(&vertex, &fragment)?,
+                    (Some((path, text, given)), None) => shadelab_glsl::translate_geometry(
                         &vertex,
-                        &Source::with_includes(path.clone(), text.clone())?,
+                        &source(&(path.clone(), text.clone()))?,
                         &fragment,
                         given,
                     )?,
+                    (None, Some(files)) => {
+                        let [control, evaluation] = files.as_ref();
+                        shadelab_glsl::translate_tessellation(
+                            &vertex,
+                            &source(control)?,
+                            &source(evaluation)?,
+                            &fragment,
+                        )?
+                    }
+                    (Some(_), Some(_)) => {
+                        return Err(GpuError::Unsupported {
+                            program: name.to_string(),
+                            message: "a geometry shader after tessellation shaders is not supported yet".to_string(),
+                        });
+                    }
                 }
             }
         };
@@ -521,8 +562,10 @@ impl Renderer {
         let program = self.program(key, &name)?;
         // A geometry shader sees each primitive's vertices in OpenGL's order.
         let geometry = self.programs[program].geometry.as_ref();
-        let input_rotation = if geometry.is_some() { Rotation::None } else { rotation };
+        let tessellated = self.programs[program].tessellation.is_some();
+        let input_rotation = if geometry.is_some() || tessellated { Rotation::None } else { rotation };
         let layout = match (object.wireframe, is_user) {
+            _ if tessellated => Layout::Patches,
             _ if geometry.is_some_and(|g| g.takes_adjacency()) => Layout::Adjacency,
             (true, true) => Layout::Edges { rotation: input_rotation },
             (true, false) => Layout::Corners,
@@ -534,9 +577,10 @@ impl Renderer {
         }
         let compiled = &self.programs[program];
         let attributes = attribute_sources(compiled, &mesh, &name)?;
-        let key = match &compiled.geometry {
-            Some(g) => PipelineKey { program, attributes: Vec::new(), primitive: g.primitive() },
-            None => PipelineKey { program, attributes: attributes.clone(), primitive: mesh.primitive },
+        let key = match (&compiled.geometry, &compiled.tessellation) {
+            (Some(g), _) => PipelineKey { program, attributes: Vec::new(), primitive: g.primitive() },
+            (_, Some(t)) => PipelineKey { program, attributes: Vec::new(), primitive: t.primitive() },
+            _ => PipelineKey { program, attributes: attributes.clone(), primitive: mesh.primitive },
         };
         let pipeline = self.pipelines.get(&self.gpu, compiled, &key)?;
         let user_buffer = self.user_buffer(object, is_user, program, user_blocks);
@@ -565,7 +609,23 @@ impl Renderer {
                 )??)
             }
         };
-        let attributes = if geometry.is_some() { Vec::new() } else { attributes };
+        let tessellation = match &self.programs[program].tessellation {
+            None => None,
+            Some(pipelines) => {
+                let inputs = TessellationInputs {
+                    pipelines,
+                    program: &name,
+                    mesh: &mesh,
+                    attributes: &attributes,
+                    constants: &constants,
+                };
+                Some(self.gpu.scoped(
+                    || format!("the tessellation stages of {}", object.label),
+                    || TessellationDraw::new(&self.gpu, &inputs),
+                )??)
+            }
+        };
+        let attributes = if geometry.is_some() || tessellation.is_some() { Vec::new() } else { attributes };
         Ok(Some(Draw {
             object: index,
             program,
@@ -581,6 +641,7 @@ impl Renderer {
             viewport,
             supersample: 1,
             geometry,
+            tessellation,
         }))
     }
 
