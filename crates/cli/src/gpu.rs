@@ -122,7 +122,8 @@ pub(crate) fn bench(
     let prepared = renderer.prepare(scene, options).context("preparing the scene on the GPU")?;
     let upload = started.elapsed();
     renderer.frame(&prepared, true)?;
-    let FrameTimes { mut cpu, mut update, mut gpu, mut wall } = time_frames(renderer, &prepared, scene, frames)?;
+    let FrameTimes { mut cpu, mut update, mut gpu, mut wall, mut tessellate } =
+        time_frames(renderer, &prepared, scene, frames)?;
     let slider = some_uniform(scene).map(|(program, name, value)| {
         let start = Instant::now();
         let declared = renderer.set_uniform(&prepared, program, &name, &value);
@@ -152,6 +153,8 @@ pub(crate) fn bench(
             "mesh_bytes": prepared.mesh_bytes(),
             "geometry_bytes": prepared.geometry_bytes(),
             "geometry_chunks": prepared.geometry_chunks(),
+            "tessellated_primitives": prepared.tessellated_primitives(),
+            "tessellate_ms": ms(median(&mut tessellate)),
             "cpu_ms": ms(median(&mut cpu)),
             "uniform_update_ms": ms(median(&mut update)),
             "gpu_ms": gpu_ms,
@@ -183,6 +186,14 @@ pub(crate) fn bench(
     );
     if let Some(line) = geometry_line(&prepared) {
         outln!("geometry    {}", line.trim_start_matches("geometry stage: "));
+    }
+    if prepared.tessellated_primitives() > 0 {
+        outln!(
+            "tessellate  {:.2} ms/frame median before the frame's passes (control stage, readback, CPU tessellator): \
+             {} primitives generated",
+            ms(median(&mut tessellate)),
+            prepared.tessellated_primitives()
+        );
     }
     let (cpu, update) = (ms(median(&mut cpu)), ms(median(&mut update)));
     outln!("CPU         {cpu:.3} ms/frame median: uniform updates {update:.3} + encode and submit {:.3}", cpu - update);
@@ -221,15 +232,19 @@ struct FrameTimes {
     update: Vec<Duration>,
     /// GPU time by timestamp queries (empty where the adapter has none).
     gpu: Vec<Duration>,
-    /// Wall time: encoding and submitting, then waiting for the GPU to finish.
+    /// Wall time: the tessellation stages, encoding and submitting, then
+    /// waiting for the GPU to finish.
     wall: Vec<Duration>,
+    /// The tessellation stages before the frame's passes.
+    tessellate: Vec<Duration>,
 }
 
 /// Times `frames` frames of `prepared`, each rewriting every object's
 /// uniform blocks first, as a frame after a change would.
 fn time_frames(renderer: &mut Renderer, prepared: &PreparedScene, scene: &Scene, frames: u32) -> Result<FrameTimes> {
     let timestamps = renderer.gpu().has_timestamps();
-    let mut times = FrameTimes { cpu: Vec::new(), update: Vec::new(), gpu: Vec::new(), wall: Vec::new() };
+    let mut times =
+        FrameTimes { cpu: Vec::new(), update: Vec::new(), gpu: Vec::new(), wall: Vec::new(), tessellate: Vec::new() };
     let bar = crate::progress(frames as usize, "bench");
     for _ in 0..frames {
         bar.inc(1);
@@ -239,7 +254,8 @@ fn time_frames(renderer: &mut Renderer, prepared: &PreparedScene, scene: &Scene,
         let timing = renderer.frame(prepared, timestamps)?;
         times.update.push(updated);
         times.cpu.push(updated + timing.encode);
-        times.wall.push(timing.encode + timing.wait);
+        times.wall.push(timing.tessellate + timing.encode + timing.wait);
+        times.tessellate.push(timing.tessellate);
         if let Some(t) = timing.gpu {
             times.gpu.push(t);
         }

@@ -267,3 +267,22 @@ fn the_explode_flies_apart_and_at_zero_is_the_whole_teapot() {
     assert_eq!(covered(&whole), covered(&again));
     assert!(differing(&whole, &apart) > 2000, "the default explodes");
 }
+
+#[test]
+fn the_bezier_surface_is_smooth_when_finely_tessellated_and_two_triangles_at_level_one() {
+    let Some(mut renderer) = common::renderer("tessellation_bezier") else { return };
+    let fine = render(&mut renderer, "tessellation-bezier.glib", &[]);
+    let coarse = render(&mut renderer, "tessellation-bezier.glib", &["uOuter=1", "uInner=1"]);
+    let finer = render(&mut renderer, "tessellation-bezier.glib", &["uOuter=64", "uInner=64"]);
+    assert!(covered(&fine) > 3000, "the sheet is drawn: {} pixels", covered(&fine));
+    assert!(differing(&fine, &coarse) > 1000, "two triangles are not the curved sheet");
+    // Past 16 the sheet hardly changes: its shading is converged (no pixel
+    // more than 8/255 off, but for a few along the silhouette).
+    let far = |a: &Target, b: &Target| {
+        pixels(a).zip(pixels(b)).filter(|(p, q)| (0..3).any(|k| p[k].abs_diff(q[k]) > 8)).count()
+    };
+    let (a, b) = (far(&fine, &finer), far(&fine, &coarse));
+    assert!(a * 10 < b, "16 vs 64: {a} pixels differ by more than 8/255; 16 vs 1: {b}");
+    let (_, rough_fine) = roughness(&fine);
+    assert!(rough_fine > 1000, "{rough_fine} runs on the sheet");
+}

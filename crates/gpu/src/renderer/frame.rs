@@ -27,6 +27,10 @@ pub struct FrameTiming {
     pub gpu: Option<Duration>,
     /// Wall time from submission until the GPU finished.
     pub wait: Duration,
+    /// Wall time of the tessellation stages before the frame (the control
+    /// stage's submission and wait, the readback and the CPU tessellator);
+    /// zero without tessellation shaders.
+    pub tessellate: Duration,
 }
 
 /// Timestamp queries around the frame's passes: index 0 at the first
@@ -141,7 +145,9 @@ impl Renderer {
             self.timer = Some(Timer::new(&self.gpu.device));
         }
         self.target_for(prepared)?;
+        let tessellating = Instant::now();
         self.tessellate(prepared)?;
+        let tessellate = tessellating.elapsed();
         let timer = self.timer.as_ref().filter(|_| time_gpu);
         let start = Instant::now();
         let mut encoder =
@@ -234,7 +240,7 @@ impl Renderer {
             None => None,
             Some(mapping) => Some(self.pass_time(mapping)?),
         };
-        Ok(FrameTiming { encode, gpu, wait })
+        Ok(FrameTiming { encode, gpu, wait, tessellate })
     }
 
     /// Runs the vertex and control stages of every tessellated draw, reads

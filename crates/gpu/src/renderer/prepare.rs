@@ -115,8 +115,10 @@ impl PreparedScene {
     }
 
     /// Triangles drawn per frame.
+    /// (A tessellated draw's are those the tessellator made for the last
+    /// frame drawn.)
     pub fn triangles(&self) -> u64 {
-        self.triangles
+        self.triangles + self.tessellated_primitives()
     }
 
     /// What a user should know of the scene's GLSL programs: uniforms their
@@ -338,7 +340,11 @@ impl Renderer {
             factor,
             passes,
             clear: wgpu::Color { r: background[0], g: background[1], b: background[2], a: background[3] },
-            triangles: draws.iter().map(|d| u64::from(d.mesh.triangle_count())).sum(),
+            triangles: draws
+                .iter()
+                .filter(|d| d.tessellation.is_none())
+                .map(|d| u64::from(d.mesh.triangle_count()))
+                .sum(),
             draws,
             user_blocks,
             notes,
