@@ -310,7 +310,19 @@ fn load(vertex: &Path, fragment: &Path, middle: Middle) -> Result<Program> {
             let (control, evaluation) = (Source::read(&t.control)?, Source::read(&t.evaluation)?);
             Ok(shadelab_glsl::translate_tessellation(&vertex, &control, &evaluation, &fragment)?)
         }
-        (Some(_), Some(_)) => bail!("a geometry shader after tessellation shaders is not supported yet"),
+        (Some(g), Some(t)) => {
+            let (control, evaluation) = (Source::read(&t.control)?, Source::read(&t.evaluation)?);
+            let given = shadelab_gpu::geometry::geometry_primitives(g);
+            let geometry = Source::read(&g.path)?;
+            Ok(shadelab_glsl::translate_tessellation_geometry(
+                &vertex,
+                &control,
+                &evaluation,
+                &geometry,
+                &fragment,
+                &given,
+            )?)
+        }
     }
 }
 

@@ -204,6 +204,8 @@ pub struct Program {
     /// The geometry stage, run as compute shaders, when the program has a
     /// geometry shader ([`translate_geometry`]); `vertex` is then the
     /// generated stage that feeds the fragment shader the emitted vertices.
+    /// After tessellation shaders, its `vertex` stage is the evaluation
+    /// shader, run once per generated vertex.
     pub geometry: Option<geometry::GeometryStages>,
     /// The tessellation stages, when the program has tessellation shaders
     /// ([`translate_tessellation`]); `vertex` is then the evaluation
@@ -653,7 +655,21 @@ pub fn translate_tessellation(
     evaluation: &Source,
     fragment: &Source,
 ) -> Result<Program, Error> {
-    translate::translate_tessellation(vertex, control, evaluation, fragment)
+    translate::translate_tessellation(vertex, control, evaluation, None, fragment)
+}
+
+/// Translates and validates a glman-style program with tessellation
+/// shaders and a geometry shader after them: the evaluation stage becomes a
+/// compute shader too, feeding the geometry stage (see [`geometry`]).
+pub fn translate_tessellation_geometry(
+    vertex: &Source,
+    control: &Source,
+    evaluation: &Source,
+    geometry: &Source,
+    fragment: &Source,
+    given: &GeometryPrimitives,
+) -> Result<Program, Error> {
+    translate::translate_tessellation(vertex, control, evaluation, Some((geometry, given)), fragment)
 }
 
 /// The names of the built-in programs, each `shaders/NAME.vert` + `.frag`.

@@ -70,3 +70,39 @@ fn bad_tessellation_shaders_are_refused_at_the_users_line() {
         assert!(error.contains(expected), "expected {expected:?}, got {error}");
     }
 }
+
+#[test]
+fn a_geometry_shader_may_follow_the_tessellation_shaders() {
+    let given = shadelab_glsl::GeometryPrimitives::default();
+    let p = shadelab_glsl::translate_tessellation_geometry(
+        &source("patch.vert"),
+        &source("levels.tcs"),
+        &source("flat.tes"),
+        &source("shrink.geom"),
+        &source("orange.frag"),
+        &given,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let g = p.geometry.as_ref().expect("a geometry stage");
+    assert_eq!(g.vertex_slots, 2, "the evaluation shader's position and teCoord");
+    assert!(g.vertex.glsl.contains("shadelab_Generated"), "the evaluation stage reads the tessellator's vertices");
+    let isolines =
+        std::fs::read_to_string(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/tessellation/flat.tes"))
+            .unwrap()
+            .replace("triangles, equal_spacing", "isolines, equal_spacing");
+    let error = shadelab_glsl::translate_tessellation_geometry(
+        &source("patch.vert"),
+        &source("levels.tcs"),
+        &Source::new("lines.tes", isolines),
+        &source("shrink.geom"),
+        &source("orange.frag"),
+        &given,
+    )
+    .expect_err("triangles after isolines");
+    assert!(
+        error
+            .to_string()
+            .contains("shrink.geom:4:8: the geometry shader takes triangles, but the tessellator makes lines"),
+        "{error}"
+    );
+}

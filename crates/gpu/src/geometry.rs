@@ -40,7 +40,7 @@ pub fn geometry_primitives(g: &shadelab_scene::GeometryShader) -> shadelab_glsl:
 pub const CHUNK_BYTES: u64 = 64 << 20;
 
 /// A program's geometry stage on the device.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct GeometryPipelines {
     /// What the geometry shader takes.
     pub input: InputPrimitive,
@@ -122,8 +122,22 @@ impl GeometryPipelines {
         stages: &GeometryStages,
         reflection: &Reflection,
         group0: &wgpu::BindGroupLayout,
+        after_tessellation: bool,
     ) -> GeometryPipelines {
-        let vertex_group = vertex_group_layout(gpu, reflection);
+        // After tessellation shaders the "vertex stage" is the evaluation
+        // shader, reading the tessellator's vertices and the patch records.
+        let vertex_group = match after_tessellation {
+            false => vertex_group_layout(gpu, reflection),
+            true => gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                label: Some("tessellation evaluation stage (compute)"),
+                entries: &[
+                    entry(PARAMS_BINDING, wgpu::BufferBindingType::Uniform),
+                    entry(RECORDS_BINDING, storage(false)),
+                    entry(PRIMITIVES_BINDING, storage(true)),
+                    entry(EMITTED_BINDING, storage(true)),
+                ],
+            }),
+        };
         let geometry_group = gpu.device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("geometry stage (compute)"),
             entries: &[
@@ -156,6 +170,11 @@ impl GeometryPipelines {
             geometry_group,
             emitted_attributes,
         }
+    }
+
+    /// The group-1 layout of its vertex (or evaluation) stage.
+    pub(crate) fn vertex_group_layout(&self) -> &wgpu::BindGroupLayout {
+        &self.vertex_group
     }
 
     /// The render pipeline's vertex buffer: its stride and attributes.
@@ -255,6 +274,43 @@ pub(crate) fn uniform_buffer(gpu: &Gpu, label: &str, params: &GeometryParams) ->
     })
 }
 
+/// The vertex records a geometry stage reads: the buffer its vertex (or
+/// evaluation) stage writes, for `vertices` vertices.
+pub(crate) struct Records {
+    pub buffer: wgpu::Buffer,
+    pub vertices: u32,
+    pub bytes: u64,
+}
+
+impl Records {
+    /// The records of `vertices` vertices for `p`, or why the device cannot hold them.
+    pub(crate) fn new(gpu: &Gpu, p: &GeometryPipelines, vertices: u32) -> Result<Records, String> {
+        let limits = gpu.device.limits();
+        let bytes = u64::from(vertices) * u64::from(p.vertex_slots) * 16;
+        let binding_limit = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+        let workgroup_limit = u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(WORKGROUP_SIZE);
+        if bytes > binding_limit || u64::from(vertices) > workgroup_limit {
+            return Err(format!(
+                "{vertices} vertices need {bytes} bytes of vertex records, more than the device binds ({binding_limit})"
+            ));
+        }
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("geometry: vertex records"),
+            size: bytes.max(16),
+            usage: wgpu::BufferUsages::STORAGE,
+            mapped_at_creation: false,
+        });
+        Ok(Records { buffer, vertices, bytes })
+    }
+}
+
+/// The input primitives of a geometry stage: an index buffer and how many
+/// primitives it holds.
+pub(crate) struct Primitives<'a> {
+    pub indices: &'a wgpu::Buffer,
+    pub count: u32,
+}
+
 /// One chunk of primitives: its bind group (its params) and size.
 #[derive(Debug)]
 struct Chunk {
@@ -298,17 +354,10 @@ impl GeometryDraw {
     pub(crate) fn new(gpu: &Gpu, inputs: &GeometryInputs) -> Result<GeometryDraw, GpuError> {
         let p = inputs.pipelines;
         let unsupported = |message: String| GpuError::Unsupported { program: inputs.program.to_string(), message };
-        let limits = gpu.device.limits();
-        let vertices = inputs.mesh.vertex_count;
         let Some((primitive_indices, index_count)) = &inputs.mesh.indices else {
             return Err(unsupported("a geometry shader needs an indexed mesh".to_string()));
         };
         let needed = p.needs();
-        let per_vertex = p.input.vertices();
-        let primitives = index_count / per_vertex;
-        let record_bytes = u64::from(vertices) * u64::from(p.vertex_slots) * 16;
-        let binding_limit = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
-        let workgroup_limit = u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(WORKGROUP_SIZE);
         if inputs.mesh.primitive != needed {
             let hint = match needed {
                 Primitive::TrianglesAdjacency => " (ObjAdj loads an OBJ file's triangles with their neighbours)",
@@ -323,22 +372,46 @@ impl GeometryDraw {
                 inputs.mesh.primitive
             )));
         }
-        if record_bytes > binding_limit || u64::from(vertices) > workgroup_limit {
-            return Err(unsupported(format!(
-                "the mesh's {vertices} vertices need {record_bytes} bytes of vertex records, more than the device \
-                 binds ({binding_limit})"
-            )));
-        }
+        let vertices = inputs.mesh.vertex_count;
+        let records = Records::new(gpu, p, vertices).map_err(unsupported)?;
+        let mut params = GeometryParams { vertex_count: vertices, ..GeometryParams::zeroed() };
+        let vertex = VertexInputs { mesh: inputs.mesh, attributes: inputs.attributes, constants: inputs.constants };
+        vertex.strides(&mut params);
+        let vertex_group = vertex.bind_group(
+            gpu,
+            &p.vertex_group,
+            &uniform_buffer(gpu, "geometry: vertex params", &params),
+            &records.buffer,
+        );
+        let primitives = Primitives { indices: primitive_indices, count: index_count / p.input.vertices() };
+        let order = (inputs.provoking_first, inputs.rotation);
+        GeometryDraw::from_parts(gpu, p, vertex_group, records, primitives, order).map_err(unsupported)
+    }
+
+    /// The geometry stage over `primitives`, whose vertices `vertex_group`'s
+    /// stage writes into `records`; `order` is the scene's provoking vertex
+    /// (first?) and the device's rotation (see [`GeometryParams`]).
+    pub(crate) fn from_parts(
+        gpu: &Gpu,
+        p: &GeometryPipelines,
+        vertex_group: wgpu::BindGroup,
+        records: Records,
+        primitives: Primitives,
+        order: (bool, u32),
+    ) -> Result<GeometryDraw, String> {
+        let limits = gpu.device.limits();
+        let binding_limit = limits.max_storage_buffer_binding_size.min(limits.max_buffer_size);
+        let workgroup_limit = u64::from(limits.max_compute_workgroups_per_dimension) * u64::from(WORKGROUP_SIZE);
         let per_primitive =
             u64::from(p.max_vertices) * u64::from(p.emitted_slots) * 16 + u64::from(p.indices_per_primitive()) * 4;
         let budget = CHUNK_BYTES.min(binding_limit);
-        let chunk = (budget / per_primitive).clamp(1, workgroup_limit).min(u64::from(primitives.max(1))) as u32;
+        let count = primitives.count;
+        let chunk = (budget / per_primitive).clamp(1, workgroup_limit).min(u64::from(count.max(1))) as u32;
         let device = &gpu.device;
         let buffer = |label: &str, size: u64, usage: wgpu::BufferUsages| {
             device.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size, usage, mapped_at_creation: false })
         };
         let storage = wgpu::BufferUsages::STORAGE;
-        let records = buffer("geometry: vertex records", record_bytes.max(16), storage);
         let emitted_bytes = (1 + u64::from(chunk) * u64::from(p.max_vertices)) * u64::from(p.emitted_slots) * 16;
         let copy = wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
         let emitted = buffer("geometry: emitted", emitted_bytes, storage | wgpu::BufferUsages::VERTEX | copy);
@@ -347,21 +420,16 @@ impl GeometryDraw {
         let index_bytes = (u64::from(chunk) * u64::from(p.indices_per_primitive()) * 4).max(4);
         let draw_indices = buffer("geometry: draw indices", index_bytes, storage | wgpu::BufferUsages::INDEX | copy);
         let mut params = GeometryParams {
-            vertex_count: vertices,
-            provoking_first: u32::from(inputs.provoking_first),
-            rotation: inputs.rotation,
+            vertex_count: records.vertices,
+            provoking_first: u32::from(order.0),
+            rotation: order.1,
             ..GeometryParams::zeroed()
         };
-        let vertex = VertexInputs { mesh: inputs.mesh, attributes: inputs.attributes, constants: inputs.constants };
-        vertex.strides(&mut params);
-        let uniform = |label: &str, params: &GeometryParams| uniform_buffer(gpu, label, params);
-        let vertex_group =
-            vertex.bind_group(gpu, &p.vertex_group, &uniform("geometry: vertex params", &params), &records);
-        let chunks = (0..primitives.div_ceil(chunk))
+        let chunks = (0..count.div_ceil(chunk))
             .map(|c| {
                 params.first_primitive = c * chunk;
-                params.primitive_count = chunk.min(primitives - c * chunk);
-                let chunk_params = uniform("geometry: chunk params", &params);
+                params.primitive_count = chunk.min(count - c * chunk);
+                let chunk_params = uniform_buffer(gpu, "geometry: chunk params", &params);
                 fn bind(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
                     wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
                 }
@@ -370,8 +438,8 @@ impl GeometryDraw {
                     layout: &p.geometry_group,
                     entries: &[
                         bind(PARAMS_BINDING, &chunk_params),
-                        bind(RECORDS_BINDING, &records),
-                        bind(PRIMITIVES_BINDING, primitive_indices),
+                        bind(RECORDS_BINDING, &records.buffer),
+                        bind(PRIMITIVES_BINDING, primitives.indices),
                         bind(EMITTED_BINDING, &emitted),
                         bind(DRAW_INDICES_BINDING, &draw_indices),
                     ],
@@ -383,7 +451,7 @@ impl GeometryDraw {
             vertex_pipeline: p.vertex_pipeline.clone(),
             geometry_pipeline: p.geometry_pipeline.clone(),
             vertex_group,
-            vertex_workgroups: vertices.div_ceil(WORKGROUP_SIZE),
+            vertex_workgroups: records.vertices.div_ceil(WORKGROUP_SIZE),
             chunks,
             emitted,
             draw_indices,
@@ -394,7 +462,7 @@ impl GeometryDraw {
                 OutputPrimitive::LineStrip => 2,
                 OutputPrimitive::TriangleStrip => 3,
             },
-            bytes: record_bytes + emitted_bytes + index_bytes,
+            bytes: records.bytes + emitted_bytes + index_bytes,
         })
     }
 

@@ -164,7 +164,16 @@ impl CompiledProgram {
                     entries: &entries,
                 });
                 let geometry = geometry.map(|stages| {
-                    crate::geometry::GeometryPipelines::new(gpu, name, stages, &program.reflection, &bind_group_layout)
+                    let after_tessellation = program.tessellation.is_some();
+                    let reflection = &program.reflection;
+                    crate::geometry::GeometryPipelines::new(
+                        gpu,
+                        name,
+                        stages,
+                        reflection,
+                        &bind_group_layout,
+                        after_tessellation,
+                    )
                 });
                 let tessellation = program.tessellation.as_ref().map(|stages| {
                     crate::tessellation::TessellationPipelines::new(
@@ -175,8 +184,9 @@ impl CompiledProgram {
                         &bind_group_layout,
                     )
                 });
-                // The evaluation stage reads the patch records from group 1.
-                let group1 = tessellation.as_ref().map(|t| &t.evaluation_group);
+                // The evaluation stage reads the patch records from group 1
+                // (unless it is a compute shader before a geometry stage).
+                let group1 = tessellation.as_ref().filter(|_| geometry.is_none()).map(|t| &t.evaluation_group);
                 let layout = gpu.device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
                     label: Some(name),
                     bind_group_layouts: &[Some(&bind_group_layout), group1],

@@ -20,7 +20,7 @@
 //! The readback is a wait per frame; it keeps the tessellator exact and
 //! testable on the CPU, where the GPU would need a pass per ring.
 
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 
 use bytemuck::Zeroable;
 use shadelab_geometry::tessellation::{TessLayout, TessPrimitive, tessellate};
@@ -32,7 +32,10 @@ use shadelab_glsl::geometry::{
 
 use crate::GpuError;
 use crate::device::Gpu;
-use crate::geometry::{VertexInputs, compute_pipeline, entry, storage, uniform_buffer, vertex_group_layout};
+use crate::geometry::{
+    GeometryDraw, GeometryPipelines, Primitives, Records, VertexInputs, compute_pipeline, entry, storage,
+    uniform_buffer, vertex_group_layout,
+};
 use crate::mesh::{MeshBuffers, Primitive};
 use crate::program::AttributeSource;
 use shadelab_glsl::AttributeKind;
@@ -135,6 +138,8 @@ struct Generated {
     indices: Option<wgpu::Buffer>,
     index_count: u32,
     primitives: u64,
+    /// The geometry stage over the generated primitives, when one follows.
+    geometry: Option<Arc<GeometryDraw>>,
 }
 
 /// One object's tessellation stages: its buffers and bind groups.
@@ -153,6 +158,9 @@ pub(crate) struct TessellationDraw {
     layout: TessLayout,
     patch_slots: u32,
     generated: Mutex<Generated>,
+    /// The geometry stage after the evaluation stage, if any, with the
+    /// scene's provoking vertex (first?) and the device's rotation.
+    geometry: Option<(GeometryPipelines, (bool, u32))>,
     /// Bytes of the records on the device.
     pub bytes: u64,
 }
@@ -164,6 +172,9 @@ pub(crate) struct TessellationInputs<'a> {
     pub mesh: &'a MeshBuffers,
     pub attributes: &'a [(AttributeKind, AttributeSource)],
     pub constants: &'a wgpu::Buffer,
+    /// A geometry stage after the evaluation stage, with the scene's
+    /// provoking vertex (first?) and the device's rotation.
+    pub geometry: Option<(&'a GeometryPipelines, (bool, u32))>,
 }
 
 impl TessellationDraw {
@@ -249,6 +260,7 @@ impl TessellationDraw {
             layout: p.layout,
             patch_slots: p.patch_slots,
             generated: Mutex::new(Generated::default()),
+            geometry: inputs.geometry.map(|(g, order)| (g.clone(), order)),
             bytes: record_bytes + 2 * patch_bytes,
         })
     }
@@ -277,7 +289,7 @@ impl TessellationDraw {
     /// Tessellates each patch at the levels in `records` (the patch records
     /// read back) and uploads the vertices and indices, unless the levels
     /// are those of the last call.
-    pub(crate) fn generate(&self, gpu: &Gpu, records: &[u8]) {
+    pub(crate) fn generate(&self, gpu: &Gpu, records: &[u8]) -> Result<(), GpuError> {
         let words: &[f32] = bytemuck::cast_slice(records);
         let stride = self.patch_slots as usize * 4;
         let levels: Vec<[f32; 6]> = (0..self.patch_count as usize)
@@ -288,7 +300,7 @@ impl TessellationDraw {
             .collect();
         let mut generated = self.generated.lock().unwrap_or_else(|e| e.into_inner());
         if generated.vertices.is_some() && bits(&generated.levels) == bits(&levels) {
-            return;
+            return Ok(());
         }
         let (mut vertices, mut indices, mut primitives): (Vec<[u32; 4]>, Vec<u32>, u64) = (Vec::new(), Vec::new(), 0);
         for (patch, l) in levels.iter().enumerate() {
@@ -307,16 +319,66 @@ impl TessellationDraw {
         let upload = |label: &str, contents: &[u8], usage| {
             gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
         };
-        // Never empty: a buffer of zero bytes cannot be bound.
+        // Never empty: a buffer of zero bytes cannot be bound. (STORAGE:
+        // a geometry stage after the evaluation stage reads them.)
+        let vertex_count = vertices.len() as u32;
         vertices.push([0; 4]);
-        generated.vertices =
-            Some(upload("tessellated vertices", bytemuck::cast_slice(&vertices), wgpu::BufferUsages::VERTEX));
+        let storage = wgpu::BufferUsages::STORAGE;
+        let vertex_buffer =
+            upload("tessellated vertices", bytemuck::cast_slice(&vertices), wgpu::BufferUsages::VERTEX | storage);
         generated.index_count = indices.len() as u32;
         indices.push(0);
-        generated.indices =
-            Some(upload("tessellated indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX));
+        let index_buffer =
+            upload("tessellated indices", bytemuck::cast_slice(&indices), wgpu::BufferUsages::INDEX | storage);
+        generated.geometry = match &self.geometry {
+            None => None,
+            Some((g, order)) => {
+                let generated_vertices = (&vertex_buffer, vertex_count);
+                let generated_indices = (&index_buffer, generated.index_count);
+                Some(Arc::new(self.geometry_after(gpu, g, *order, generated_vertices, generated_indices)?))
+            }
+        };
+        generated.vertices = Some(vertex_buffer);
+        generated.indices = Some(index_buffer);
         generated.primitives = primitives;
         generated.levels = levels;
+        Ok(())
+    }
+
+    /// The geometry stage over the generated primitives: the evaluation
+    /// shader, a compute shader here, writes a record per generated vertex.
+    fn geometry_after(
+        &self,
+        gpu: &Gpu,
+        g: &GeometryPipelines,
+        order: (bool, u32),
+        (vertices, vertex_count): (&wgpu::Buffer, u32),
+        (indices, index_count): (&wgpu::Buffer, u32),
+    ) -> Result<GeometryDraw, GpuError> {
+        let unsupported = |message: String| GpuError::Unsupported { program: "tessellation".to_string(), message };
+        let records = Records::new(gpu, g, vertex_count).map_err(unsupported)?;
+        let params = GeometryParams { vertex_count, ..GeometryParams::zeroed() };
+        let params = uniform_buffer(gpu, "tessellation evaluation params", &params);
+        fn bind(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+            wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
+        }
+        let vertex_group = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("tessellation evaluation stage (compute)"),
+            layout: g.vertex_group_layout(),
+            entries: &[
+                bind(PARAMS_BINDING, &params),
+                bind(RECORDS_BINDING, &records.buffer),
+                bind(PRIMITIVES_BINDING, vertices),
+                bind(EMITTED_BINDING, &self.patches),
+            ],
+        });
+        let primitives = Primitives { indices, count: index_count / g.input.vertices() };
+        GeometryDraw::from_parts(gpu, g, vertex_group, records, primitives, order).map_err(unsupported)
+    }
+
+    /// The geometry stage after the evaluation stage, for the last levels.
+    pub(crate) fn geometry(&self) -> Option<Arc<GeometryDraw>> {
+        self.generated.lock().unwrap_or_else(|e| e.into_inner()).geometry.clone()
     }
 
     /// Triangles (lines, points) the last frame drew.

@@ -105,3 +105,23 @@ fn a_shape_without_patches_is_tessellated_as_patches_of_three() {
     assert_eq!(levels.len() as u64, triangles);
     assert_eq!(primitives, 6 * triangles, "level 2: six triangles a patch");
 }
+
+#[test]
+fn a_geometry_shader_after_tessellation_sees_the_tessellated_triangles() {
+    let stages = "Vertex @patch.vert\nTessControl @levels.tcs\nTessEvaluation @flat.tes\nGeometry @shrink.geom\n\
+                  Fragment @orange.frag";
+    let whole = format!("{stages}\nProgram P uOuter 3 uInner 5 uShrink 1\n{TRIANGLE}");
+    let Some((image, primitives, _)) = render("tess-geometry", &scene("tess-geometry", &whole)) else { return };
+    assert_eq!(primitives, 31);
+    let direct = format!("Vertex @direct.vert\nFragment @orange.frag\nProgram P\n{TRIANGLE}");
+    let Some((plain, _, _)) = render("tess-geometry", &scene("tess-geometry-direct", &direct)) else { return };
+    assert_eq!(differing(&image, &plain), 0, "a pass-through geometry shader after tessellation changes nothing");
+    let shrunk = format!("{stages}\nProgram P uOuter 3 uInner 5 uShrink .5\n{TRIANGLE}");
+    let Some((gaps, _, _)) = render("tess-geometry", &scene("tess-geometry-shrunk", &shrunk)) else { return };
+    let lit = |t: &Target| {
+        (0..96).flat_map(|y| (0..96).map(move |x| (x, y))).filter(|&(x, y)| t.pixel(x, y)[0] == 255).count()
+    };
+    // Each of the 31 triangles halved: about a quarter of the area.
+    let (a, b) = (lit(&gaps), lit(&plain));
+    assert!(a * 3 < b && a * 6 > b, "{a} of {b} pixels");
+}

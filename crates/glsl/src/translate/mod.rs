@@ -90,7 +90,7 @@
 //! preprocessor expands them, but errors then point into the prelude, and
 //! `attribute`, `gl_FragData[0]` or global initializers cannot be macros).
 
-use scan::StageKind;
+use scan::{StageEdits, StageKind};
 
 use crate::{Error, Program, Source};
 
@@ -189,39 +189,91 @@ pub(crate) fn translate_geometry(
 /// Translates a program with tessellation shaders: the vertex and control
 /// stages as compute shaders, the evaluation stage as the vertex stage of
 /// the generated vertices ([`tessellation`]), the fragment stage linked to
-/// the evaluation shader's outputs.
+/// the evaluation shader's outputs. With a geometry shader after them, the
+/// evaluation stage is a compute shader too, writing the geometry shader's
+/// vertex records, and the geometry stage follows as [`translate_geometry`]'s.
 pub(crate) fn translate_tessellation(
     vertex: &Source,
     control: &Source,
     evaluation: &Source,
+    geometry: Option<(&Source, &crate::GeometryPrimitives)>,
     fragment: &Source,
 ) -> Result<Program, Error> {
     let mut v = scan::scan(vertex, StageKind::Vertex, true)?;
     let mut c = scan::scan(control, StageKind::TessControl, true)?;
-    let mut e = scan::scan(evaluation, StageKind::TessEvaluation, false)?;
+    let mut e = scan::scan(evaluation, StageKind::TessEvaluation, geometry.is_some())?;
+    let mut g = geometry.map(|(source, _)| scan::scan(source, StageKind::Geometry, true)).transpose()?;
     let mut f = scan::scan(fragment, StageKind::Fragment, false)?;
     let (layout, points) = tessellation::resolve(&mut c, &mut e)?;
-    let interface = link::UserInterface::merge(&[&v, &c, &e, &f])?;
-    for s in [&mut v, &mut c, &mut e, &mut f] {
+    let shape = match (&mut g, geometry) {
+        (Some(g), Some((_, given))) => Some(compute::resolve_layout(g, given)?),
+        _ => None,
+    };
+    let mut stages: Vec<&StageEdits> = vec![&v, &c, &e];
+    stages.extend(g.as_ref());
+    stages.push(&f);
+    let interface = link::UserInterface::merge(&stages)?;
+    for s in [&mut v, &mut c, &mut e, &mut f].into_iter().chain(g.as_mut()) {
         rename::rename(s, &interface)?;
     }
-    link::settle(&e, &mut f);
-    let linkage = link::link(&e, &f)?;
+    let last = g.as_ref().unwrap_or(&e);
+    link::settle(last, &mut f);
+    let linkage = link::link(last, &f)?;
     let vertex_record = compute::vertex_record(&v, &c)?;
     let patch_record = tessellation::patch_record(&c, &e, points)?;
     let vertex_stage = compile::compile(&v, &compute::emit_vertex(&v, &interface, &vertex_record))?;
     let control_stage =
         compile::compile(&c, &tessellation::emit_control(&c, &interface, &vertex_record, &patch_record))?;
-    let evaluation_stage =
-        compile::compile(&e, &tessellation::emit_evaluation(&e, &interface, &linkage, &patch_record))?;
     let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
-    let attributes = compute::attribute_kinds(&v)
+    let attributes: Vec<crate::Attribute> = compute::attribute_kinds(&v)
         .into_iter()
         .map(|kind| crate::Attribute { kind, location: kind.location() })
         .collect();
-    let stages = [&vertex_stage, &control_stage, &evaluation_stage, &fragment_stage];
-    let reflection = compile::reflect(attributes, &stages, &interface, linkage);
-    let warnings = [v.warnings, c.warnings, e.warnings, f.warnings].into_iter().flatten().collect();
+    let (program_vertex, geometry_stages) = match (&g, shape) {
+        (Some(g), Some((input, output, max_vertices))) => {
+            use crate::geometry::InputPrimitive;
+            use shadelab_geometry::tessellation::Domain;
+            let makes = match (layout.point_mode, layout.domain) {
+                (true, _) => InputPrimitive::Points,
+                (_, Domain::Isolines) => InputPrimitive::Lines,
+                _ => InputPrimitive::Triangles,
+            };
+            if input != makes {
+                let message = format!(
+                    "the geometry shader takes {}, but the tessellator makes {} here (OpenGL refuses such a program)",
+                    input.name(),
+                    makes.name()
+                );
+                return Err(Error::at(g.source, g.geometry.input.as_ref().map_or(0, |(_, at)| *at), message));
+            }
+            let evaluation_record = compute::vertex_record(&e, g)?;
+            let emitted = compute::emitted_record(g, &linkage)?;
+            let text = tessellation::emit_evaluation_compute(&e, &interface, &patch_record, &evaluation_record);
+            let evaluation_stage = compile::compile(&e, &text)?;
+            let shape =
+                compute::GeometryShape { vertex_record: &evaluation_record, emitted: &emitted, output, max_vertices };
+            let geometry_stage = compile::compile(g, &compute::emit_geometry(g, &interface, &shape))?;
+            let passthrough = compile::compile_generated(g, compute::passthrough(&emitted, &linkage))?;
+            let stages = crate::geometry::GeometryStages {
+                vertex: evaluation_stage,
+                geometry: geometry_stage,
+                input,
+                output,
+                max_vertices,
+                vertex_slots: evaluation_record.slots,
+                emitted_slots: emitted.slots,
+            };
+            (passthrough, Some(stages))
+        }
+        _ => (compile::compile(&e, &tessellation::emit_evaluation(&e, &interface, &linkage, &patch_record))?, None),
+    };
+    let mut compiled = vec![&vertex_stage, &control_stage, &program_vertex, &fragment_stage];
+    if let Some(gs) = &geometry_stages {
+        compiled.extend([&gs.vertex, &gs.geometry]);
+    }
+    let reflection = compile::reflect(attributes, &compiled, &interface, linkage);
+    let warnings =
+        [v.warnings, c.warnings, e.warnings, f.warnings].into_iter().chain(g.map(|g| g.warnings)).flatten().collect();
     let tessellation = crate::geometry::TessellationStages {
         vertex: vertex_stage,
         control: control_stage,
@@ -231,11 +283,11 @@ pub(crate) fn translate_tessellation(
         patch_slots: patch_record.slots(),
     };
     Ok(Program {
-        vertex: evaluation_stage,
+        vertex: program_vertex,
         fragment: fragment_stage,
         reflection,
         warnings,
-        geometry: None,
+        geometry: geometry_stages,
         tessellation: Some(tessellation),
     })
 }

@@ -163,6 +163,7 @@ fn emulated_builtin(s: &mut StageEdits, n: &Name, _: &UserInterface) -> Result<R
         },
         StageKind::TessEvaluation => match word {
             "gl_in" => return per_vertex_array(s, n.i, "shadelab_gl_in"),
+            "gl_Position" if s.compute => "shadelab_Position",
             "gl_TessCoord" => "shadelab_TessCoord",
             "gl_PatchVerticesIn" => "shadelab_PatchVerticesIn",
             "gl_PrimitiveID" => "int(shadelab_PrimitiveID)",

@@ -290,8 +290,77 @@ pub(super) fn emit_evaluation(
          vec3 shadelab_TessCoord;\nuint shadelab_PrimitiveID;\n// ---- user code ----\n"
     ));
     emit::user_code(&mut out, e, linkage);
+    out.generated("\n// ---- generated entry point ----\nvoid main() {\n");
+    load_patch(&mut out, record);
+    emit::initializers_and_main(&mut out, e);
+    for output in &e.outputs {
+        for col in 0..matrix_shape(&output.ty).map_or(0, |(columns, _)| columns) {
+            out.generated(&format!("    shadelab_{0}_{col} = {0}[{col}];\n", output.name));
+        }
+    }
+    // OpenGL's clip depth [-w, w] to wgpu's [0, w]: z' = (z + w) / 2.
+    out.generated("    gl_Position.z = 0.5 * (gl_Position.z + gl_Position.w);\n}\n");
+    out
+}
+
+/// Bindings (group 1) of the evaluation shader run as a compute shader
+/// (before a geometry shader): the params at 0, the vertex records it
+/// writes at 1, the tessellator's vertices (u, v, w bits and the patch) at
+/// 2, the patch records at 3.
+pub(crate) const GENERATED_BINDING: u32 = 2;
+
+/// The evaluation shader as a compute shader, for a geometry shader after
+/// it: one invocation per generated vertex, its outputs the geometry shader
+/// reads written as a vertex record (see [`compute::vertex_record`]).
+pub(super) fn emit_evaluation_compute(
+    e: &StageEdits,
+    interface: &UserInterface,
+    record: &PatchRecord,
+    vertex_record: &Record,
+) -> MappedText {
+    use crate::geometry::{EMITTED_BINDING, RECORDS_BINDING};
+    let buffers = [
+        compute::storage(RECORDS_BINDING, "", "Records", "vec4"),
+        compute::storage(GENERATED_BINDING, "readonly ", "Generated", "uvec4"),
+        compute::storage(EMITTED_BINDING, "readonly ", "Patches", "vec4"),
+    ];
+    let what = " (the tessellation evaluation stage, run as a compute shader)";
+    let mut out = compute::opening(e, interface, what, &buffers);
+    emit::declarations(&mut out, e, interface, &Linkage::default());
+    let n = record.points;
     out.generated(&format!(
-        "\n// ---- generated entry point ----\nvoid main() {{\n    shadelab_TessCoord = shadelab_coord;\n\
+        "struct ShadelabPerVertex {{ vec4 shadelab_Position; float shadelab_PointSize; }};\n\
+         ShadelabPerVertex shadelab_gl_in[{n}];\nconst int shadelab_PatchVerticesIn = {n};\n\
+         float shadelab_TessLevelOuter[4];\nfloat shadelab_TessLevelInner[2];\n\
+         vec3 shadelab_TessCoord;\nuint shadelab_PrimitiveID;\nvec4 shadelab_Position;\n// ---- user code ----\n"
+    ));
+    emit::user_code(&mut out, e, &Linkage::default());
+    out.generated(
+        "\n// ---- generated entry point ----\nvoid main() {\n    uint i = gl_GlobalInvocationID.x;\n\
+         \x20   if (i >= shadelab_geometry.vertexCount) { return; }\n    uvec4 g = shadelab_Generated.data[i];\n\
+         \x20   vec3 shadelab_coord = uintBitsToFloat(g.xyz);\n    uint shadelab_patch = g.w;\n",
+    );
+    load_patch(&mut out, record);
+    out.generated("    shadelab_Position = vec4(0., 0., 0., 1.);\n");
+    emit::initializers_and_main(&mut out, e);
+    let slots = vertex_record.slots;
+    out.generated(&format!("    uint r = i * {slots}u;\n    shadelab_Records.data[r] = shadelab_Position;\n"));
+    for field in &vertex_record.fields {
+        for (k, value) in compute::pack(&field.ty, &field.name).into_iter().enumerate() {
+            out.generated(&format!("    shadelab_Records.data[r + {}u] = {value};\n", field.slot + k as u32));
+        }
+    }
+    out.generated("}\n");
+    out
+}
+
+/// The start of an evaluation stage's `main`: `gl_TessCoord`, the patch,
+/// its levels, `patch` values and output vertices from its record (the
+/// coordinate in `shadelab_coord`, the patch in `shadelab_patch`).
+fn load_patch(out: &mut MappedText, record: &PatchRecord) {
+    let n = record.points;
+    out.generated(&format!(
+        "    shadelab_TessCoord = shadelab_coord;\n\
          \x20   shadelab_PrimitiveID = shadelab_patch;\n    uint t = shadelab_patch * {}u;\n\
          \x20   vec4 outer = shadelab_Patches.data[t];\n    vec4 inner = shadelab_Patches.data[t + 1u];\n\
          \x20   for (int l = 0; l < 4; l++) {{ shadelab_TessLevelOuter[l] = outer[l]; }}\n\
@@ -312,13 +381,4 @@ pub(super) fn emit_evaluation(
         out.generated(&format!("        {}[c] = {value};\n", field.name));
     }
     out.generated("    }\n");
-    emit::initializers_and_main(&mut out, e);
-    for output in &e.outputs {
-        for col in 0..matrix_shape(&output.ty).map_or(0, |(columns, _)| columns) {
-            out.generated(&format!("    shadelab_{0}_{col} = {0}[{col}];\n", output.name));
-        }
-    }
-    // OpenGL's clip depth [-w, w] to wgpu's [0, w]: z' = (z + w) / 2.
-    out.generated("    gl_Position.z = 0.5 * (gl_Position.z + gl_Position.w);\n}\n");
-    out
 }

@@ -160,9 +160,10 @@ impl Renderer {
             started.push(scene_pass.target);
             let attachments = self.attachments(prepared, scene_pass, first_use)?;
             let draws = &prepared.draws[scene_pass.draws.clone()];
+            let geometries: Vec<_> = draws.iter().map(|d| d.geometry()).collect();
             // Every geometry stage's vertices and first chunk, before the
             // pass (and the frame's first timestamp before them).
-            let computes = draws.iter().any(|d| d.geometry.is_some());
+            let computes = geometries.iter().any(Option::is_some);
             if computes {
                 let timestamp_writes = timer.filter(|_| i == 0).map(|t| wgpu::ComputePassTimestampWrites {
                     query_set: &t.queries,
@@ -171,16 +172,15 @@ impl Renderer {
                 });
                 let mut compute = encoder
                     .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("geometry"), timestamp_writes });
-                for draw in draws {
-                    if let Some(g) = &draw.geometry {
+                for (draw, g) in draws.iter().zip(&geometries) {
+                    if let Some(g) = g {
                         g.encode_compute(&mut compute, &draw.bind_group, 0, true);
                     }
                 }
             }
             // A later chunk's compute pass ends the render pass; the next
             // one loads what the earlier drew.
-            let segments =
-                1 + draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
+            let segments = 1 + geometries.iter().flatten().map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
             let timestamps = |segment: usize| {
                 let begin = (i == 0 && segment == 0 && !computes).then_some(0);
                 let end = (i == last && segment + 1 == segments).then_some(1);
@@ -192,15 +192,15 @@ impl Renderer {
             };
             let mut segment = 0;
             let mut pass = Some(begin_pass(&mut encoder, &attachments, false, timestamps(0)));
-            for draw in draws {
-                if let Some(t) = &draw.tessellation {
+            for (draw, g) in draws.iter().zip(&geometries) {
+                if let (Some(t), None) = (&draw.tessellation, g) {
                     let pass = pass.as_mut().expect("a pass is open");
                     pass.set_pipeline(&draw.pipeline);
                     pass.set_bind_group(0, &draw.bind_group, &[]);
                     t.draw(pass);
                     continue;
                 }
-                let Some(g) = &draw.geometry else {
+                let Some(g) = g else {
                     encode_draw(pass.as_mut().expect("a pass is open"), draw);
                     continue;
                 };
@@ -270,7 +270,7 @@ impl Renderer {
         self.gpu.wait(submission, "running the tessellation control stage")?;
         for (t, mapping) in mappings {
             let records = mapping.read(|bytes| bytes.to_vec())?;
-            t.generate(&self.gpu, &records);
+            t.generate(&self.gpu, &records)?;
         }
         Ok(())
     }

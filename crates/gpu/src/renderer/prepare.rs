@@ -58,10 +58,19 @@ pub(super) struct Draw {
     /// Target pixels per image pixel along a side: the supersampling factor
     /// in the window's pass, 1 in a render target's.
     supersample: u32,
-    /// Its geometry stage, when its program has a geometry shader.
-    pub(super) geometry: Option<GeometryDraw>,
+    /// Its geometry stage, when its program has a geometry shader (and no
+    /// tessellation shaders: see [`Draw::geometry`]).
+    geometry: Option<Arc<GeometryDraw>>,
     /// Its tessellation stages, when its program has tessellation shaders.
     pub(super) tessellation: Option<TessellationDraw>,
+}
+
+impl Draw {
+    /// Its geometry stage: its own, or after tessellation shaders the one
+    /// over the primitives the tessellator made for the last levels.
+    pub(super) fn geometry(&self) -> Option<Arc<GeometryDraw>> {
+        self.geometry.clone().or_else(|| self.tessellation.as_ref().and_then(|t| t.geometry()))
+    }
 }
 
 /// A run of draws into one target ([`shadelab_scene::Scene::passes`]).
@@ -136,13 +145,13 @@ impl PreparedScene {
     /// Bytes of the geometry stages' intermediate buffers (vertex records,
     /// emitted vertices, draw indices), all objects together.
     pub fn geometry_bytes(&self) -> u64 {
-        let geometry = self.draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.bytes);
+        let geometry = self.draws.iter().filter_map(|d| d.geometry()).map(|g| g.bytes);
         geometry.chain(self.draws.iter().filter_map(|d| d.tessellation.as_ref()).map(|t| t.bytes)).sum()
     }
 
     /// Chunks the geometry stages process per frame, all objects together.
     pub fn geometry_chunks(&self) -> usize {
-        self.draws.iter().filter_map(|d| d.geometry.as_ref()).map(|g| g.chunk_count()).sum()
+        self.draws.iter().filter_map(|d| d.geometry()).map(|g| g.chunk_count()).sum()
     }
 
     /// Primitives the tessellator generated for the last frame drawn, all
@@ -219,6 +228,15 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
                 ))
             }
         },
+    }
+}
+
+/// `GeometryParams::rotation` for a rotation of the index triples.
+fn rotation_code(rotation: Rotation) -> u32 {
+    match rotation {
+        Rotation::None => 0,
+        Rotation::LastFirst => 1,
+        Rotation::FirstLast => 2,
     }
 }
 
@@ -472,11 +490,16 @@ impl Renderer {
                             &fragment,
                         )?
                     }
-                    (Some(_), Some(_)) => {
-                        return Err(GpuError::Unsupported {
-                            program: name.to_string(),
-                            message: "a geometry shader after tessellation shaders is not supported yet".to_string(),
-                        });
+                    (Some((path, text, given)), Some(files)) => {
+                        let [control, evaluation] = files.as_ref();
+                        shadelab_glsl::translate_tessellation_geometry(
+                            &vertex,
+                            &source(control)?,
+                            &source(evaluation)?,
+                            &source(&(path.clone(), text.clone()))?,
+                            &fragment,
+                            given,
+                        )?
                     }
                 }
             }
@@ -593,7 +616,10 @@ impl Renderer {
         let user_program = object.program.filter(|_| is_user);
         let textures = self.sampler_bindings(scene, object, user_program, program, &name)?;
         let (state, constants, bind_group) = self.bind_object(object, program, user_buffer.as_ref(), &textures)?;
+        // (After tessellation shaders the geometry stage runs over the
+        // tessellator's primitives, made anew with each frame's levels.)
         let geometry = match &self.programs[program].geometry {
+            _ if tessellated => None,
             None => None,
             Some(pipelines) => {
                 let inputs = GeometryInputs {
@@ -603,11 +629,7 @@ impl Renderer {
                     attributes: &attributes,
                     constants: &constants,
                     provoking_first: scene.provoking == shadelab_scene::ProvokingVertex::First,
-                    rotation: match rotation {
-                        Rotation::None => 0,
-                        Rotation::LastFirst => 1,
-                        Rotation::FirstLast => 2,
-                    },
+                    rotation: rotation_code(rotation),
                 };
                 Some(self.gpu.scoped(
                     || format!("the geometry stage of {}", object.label),
@@ -618,12 +640,14 @@ impl Renderer {
         let tessellation = match &self.programs[program].tessellation {
             None => None,
             Some(pipelines) => {
+                let order = (scene.provoking == shadelab_scene::ProvokingVertex::First, rotation_code(rotation));
                 let inputs = TessellationInputs {
                     pipelines,
                     program: &name,
                     mesh: &mesh,
                     attributes: &attributes,
                     constants: &constants,
+                    geometry: self.programs[program].geometry.as_ref().map(|g| (g, order)),
                 };
                 Some(self.gpu.scoped(
                     || format!("the tessellation stages of {}", object.label),
@@ -646,7 +670,7 @@ impl Renderer {
             projection,
             viewport,
             supersample: 1,
-            geometry,
+            geometry: geometry.map(Arc::new),
             tessellation,
         }))
     }

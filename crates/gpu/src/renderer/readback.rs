@@ -108,7 +108,7 @@ impl Renderer {
         prepared: &PreparedScene,
         draw: usize,
     ) -> Result<Option<Vec<Vec<[f32; 4]>>>, GpuError> {
-        let Some(g) = prepared.draws.get(draw).and_then(|d| d.geometry.as_ref()) else { return Ok(None) };
+        let Some(g) = prepared.draws.get(draw).and_then(|d| d.geometry()) else { return Ok(None) };
         let (emitted, indices, count) = g.outputs();
         let device = &self.gpu.device;
         let copy = |source: &wgpu::Buffer| {
