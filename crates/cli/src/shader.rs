@@ -159,6 +159,19 @@ fn pair_json(vertex: &Path, fragment: &Path, program: &Program, output: Output) 
         "uses_surface": r.uses_surface,
         "warnings": program.warnings.iter().map(ToString::to_string).collect::<Vec<_>>(),
     });
+    if let Some(g) = &program.geometry {
+        value["geometry"] = serde_json::json!({
+            "input": g.input.name(), "output": g.output.name(), "max_vertices": g.max_vertices,
+        });
+    }
+    if let Some(t) = &program.tessellation {
+        value["tessellation"] = serde_json::json!({
+            "output_vertices": t.output_vertices,
+            "domain": t.layout.domain.name(),
+            "spacing": t.layout.spacing.name(),
+            "clockwise": t.layout.clockwise, "point_mode": t.layout.point_mode,
+        });
+    }
     if output.glsl {
         value["glsl"] = serde_json::json!({ "vertex": program.vertex.glsl, "fragment": program.fragment.glsl });
     }
@@ -347,25 +360,31 @@ fn translate(vertex: &Source, fragment: &Source) -> Result<Program> {
 fn report(vertex: &Path, fragment: &Path, program: &Program) -> String {
     let r = &program.reflection;
     let mut out = String::new();
-    match &program.geometry {
-        None => {
-            let _ = writeln!(out, "ok: {} + {} translate and validate", vertex.display(), fragment.display());
-        }
-        Some(g) => {
-            let _ = writeln!(
-                out,
-                "ok: {} + a geometry shader + {} translate and validate",
-                vertex.display(),
-                fragment.display()
-            );
-            let _ = writeln!(
-                out,
-                "geometry: takes {}, emits {} (at most {} vertices each), run as compute passes",
-                g.input.name(),
-                g.output.name(),
-                g.max_vertices
-            );
-        }
+    let middle = match (&program.geometry, &program.tessellation) {
+        (None, None) => "",
+        (Some(_), None) => " + a geometry shader",
+        (None, Some(_)) => " + tessellation shaders",
+        (Some(_), Some(_)) => " + tessellation shaders + a geometry shader",
+    };
+    let _ = writeln!(out, "ok: {}{middle} + {} translate and validate", vertex.display(), fragment.display());
+    if let Some(t) = &program.tessellation {
+        let _ = writeln!(
+            out,
+            "tessellation: patches of {} vertices out, {}, {}; the control stage runs as a compute pass, the \
+             tessellator on the CPU",
+            t.output_vertices,
+            t.layout.domain.name(),
+            t.layout.spacing.name()
+        );
+    }
+    if let Some(g) = &program.geometry {
+        let _ = writeln!(
+            out,
+            "geometry: takes {}, emits {} (at most {} vertices each), run as compute passes",
+            g.input.name(),
+            g.output.name(),
+            g.max_vertices
+        );
     }
     let _ = writeln!(out, "attributes:");
     for a in &r.attributes {

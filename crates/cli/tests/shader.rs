@@ -177,3 +177,17 @@ fn export_glsl_writes_a_builtin_self_contained_and_keeps_what_exists() {
     let out = shadelab(&["shader", "export", "--format", "wgsl", "toon"]);
     assert!(text(&out.stderr).contains("no built-in program `toon`"), "{}", text(&out.stderr));
 }
+
+#[test]
+fn check_takes_a_scenes_geometry_and_tessellation_shaders() {
+    let out = shadelab(&["shader", "check", "examples/course/geometry-sphere.glib"]);
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", text(&out.stderr));
+    assert!(stdout.contains("+ a geometry shader +"), "{stdout}");
+    assert!(stdout.contains("geometry: takes triangles, emits triangle_strip (at most 240 vertices each)"), "{stdout}");
+    let out = shadelab(&["shader", "check", "examples/course/tessellation-bezier.glib", "--glsl"]);
+    let stdout = text(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", text(&out.stderr));
+    assert!(stdout.contains("tessellation: patches of 16 vertices out, quads, equal_spacing"), "{stdout}");
+    assert!(stdout.contains("tessellation-bezier.tcs (generated: a compute shader)"), "{stdout}");
+}

@@ -86,7 +86,27 @@ pub struct TessLayout {
     pub point_mode: bool,
 }
 
+impl Domain {
+    /// The layout qualifier's word.
+    pub fn name(self) -> &'static str {
+        match self {
+            Domain::Triangles => "triangles",
+            Domain::Quads => "quads",
+            Domain::Isolines => "isolines",
+        }
+    }
+}
+
 impl Spacing {
+    /// The layout qualifier's word.
+    pub fn name(self) -> &'static str {
+        match self {
+            Spacing::Equal => "equal_spacing",
+            Spacing::FractionalEven => "fractional_even_spacing",
+            Spacing::FractionalOdd => "fractional_odd_spacing",
+        }
+    }
+
     /// The clamped level and its segment count (§2.12.2).
     fn round(self, level: f32) -> (f32, u32) {
         match self {
