@@ -1,6 +1,6 @@
 //! The geometry stage on the device: a program's compute pipelines
 //! ([`GeometryPipelines`], one per program) and one object's buffers and
-//! bind groups for them ([`GeometryDraw`]), encoded before the object's
+//! bind groups for them (`GeometryDraw`), encoded before the object's
 //! draw. What the shaders do is told in [`shadelab_glsl::geometry`].
 //!
 //! # Memory

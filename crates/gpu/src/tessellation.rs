@@ -1,6 +1,6 @@
 //! The tessellation stages on the device: a program's pipelines
 //! ([`TessellationPipelines`]) and one object's buffers for them
-//! ([`TessellationDraw`]). What the shaders do is told in
+//! (`TessellationDraw`). What the shaders do is told in
 //! [`shadelab_glsl::geometry`].
 //!
 //! # A frame
