@@ -330,28 +330,7 @@ fn quads(spacing: Spacing, outer: [f32; 4], inner: [f32; 2]) -> Tessellation {
         let ring_corners = [[tu, tv, 0.0], [1.0 - tu, tv, 0.0], [1.0 - tu, 1.0 - tv, 0.0], [tu, 1.0 - tv, 0.0]];
         let (su, sv) = (nu - 2 * k, nv - 2 * k);
         let inner_sides = if su == 0 || sv == 0 {
-            // A line (or a point) along the longer direction.
-            let a = b.vertex(ring_corners[0]);
-            let line: Vec<(u32, f32)> = match (su, sv) {
-                (0, 0) => vec![(a, 0.0)],
-                (0, _) => {
-                    let cuts = spacing.cuts(inner[1], k);
-                    let mut l = vec![(a, 0.0)];
-                    for &t in &cuts[1..] {
-                        l.push((b.vertex(lerp(ring_corners[0], ring_corners[3], t)), t));
-                    }
-                    l
-                }
-                _ => {
-                    let cuts = spacing.cuts(inner[0], k);
-                    let mut l = vec![(a, 0.0)];
-                    for &t in &cuts[1..] {
-                        l.push((b.vertex(lerp(ring_corners[0], ring_corners[1], t)), t));
-                    }
-                    l
-                }
-            };
-            degenerate_sides(&line, su == 0)
+            collapsed_ring(&mut b, spacing, inner, k, &ring_corners, su == 0)
         } else {
             let cuts_u = spacing.cuts(inner[0], k);
             let cuts_v = spacing.cuts(inner[1], k);
@@ -376,6 +355,28 @@ fn quads(spacing: Spacing, outer: [f32; 4], inner: [f32; 2]) -> Tessellation {
         }
     }
     b.finish(TessPrimitive::Triangles)
+}
+
+/// The innermost ring of quads when it has no width (`along_v`: a line up
+/// the middle at u = ½) or no height (a line along v = ½), or both (a
+/// point): the line, cut as ring `k` is, as four sides.
+fn collapsed_ring(
+    b: &mut Builder,
+    spacing: Spacing,
+    inner: [f32; 2],
+    k: u32,
+    corners: &[[f32; 3]; 4],
+    along_v: bool,
+) -> Vec<Vec<(u32, f32)>> {
+    let start = b.vertex(corners[0]);
+    let (level, end) = if along_v { (inner[1], corners[3]) } else { (inner[0], corners[1]) };
+    let mut line = vec![(start, 0.0)];
+    if corners[0] != end {
+        for &t in &spacing.cuts(level, k)[1..] {
+            line.push((b.vertex(lerp(corners[0], end, t)), t));
+        }
+    }
+    degenerate_sides(&line, along_v)
 }
 
 /// Cut positions read from the other end (a side run backwards).

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use glam::UVec2;
 use shadelab_raster::{RenderOptions, Target};
-use shadelab_scene::{Overrides, Scene};
+use shadelab_scene::Scene;
 
 /// The test shaders' folder.
 fn shaders() -> PathBuf {
@@ -19,15 +19,7 @@ fn shaders() -> PathBuf {
 /// into a scratch folder for test `name`.
 fn scene(name: &str, body: &str) -> Scene {
     let dir = shadelab_testkit::scratch!("geometry", name);
-    let glib = format!("##OpenGL GLIB\nPerspective 70\nLookAt 0 0 3  0 0 0  0 1 0\n{body}\n");
-    let quoted = |word: &str| match word.strip_prefix('@') {
-        Some(file) => format!("\"{}\"", shaders().join(file).display()),
-        None => word.to_string(),
-    };
-    let glib: Vec<String> = glib.lines().map(|l| l.split(' ').map(quoted).collect::<Vec<_>>().join(" ")).collect();
-    let glib = glib.join("\n");
-    std::fs::write(dir.join("s.glib"), glib).unwrap();
-    Scene::load(dir.join("s.glib"), &Overrides::default()).unwrap_or_else(|e| panic!("{}", e.render()))
+    common::scene_with_shaders(&dir, &shaders(), "Perspective 70\nLookAt 0 0 3  0 0 0  0 1 0", body)
 }
 
 fn render(name: &str, scene: &Scene) -> Option<Target> {

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 
 use glam::UVec2;
 use shadelab_raster::{RenderOptions, Target};
-use shadelab_scene::{Overrides, Scene};
+use shadelab_scene::Scene;
 
 fn shaders() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../glsl/tests/tessellation")
@@ -18,14 +18,7 @@ fn shaders() -> PathBuf {
 /// A scene of `body` (`@file`: a test shader) in a scratch folder.
 fn scene(name: &str, body: &str) -> Scene {
     let dir = shadelab_testkit::scratch!("tessellation", name);
-    let glib = format!("##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\n{body}\n");
-    let quoted = |word: &str| match word.strip_prefix('@') {
-        Some(file) => format!("\"{}\"", shaders().join(file).display()),
-        None => word.to_string(),
-    };
-    let glib: Vec<String> = glib.lines().map(|l| l.split(' ').map(quoted).collect::<Vec<_>>().join(" ")).collect();
-    std::fs::write(dir.join("s.glib"), glib.join("\n")).unwrap();
-    Scene::load(dir.join("s.glib"), &Overrides::default()).unwrap_or_else(|e| panic!("{}", e.render()))
+    common::scene_with_shaders(&dir, &shaders(), "Ortho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0", body)
 }
 
 /// The render of `scene`, the primitives tessellated and draw 0's levels.

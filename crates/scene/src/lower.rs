@@ -864,6 +864,19 @@ impl<'a> Lowerer<'a> {
     /// Draws `mesh` as the object of shape command `cmd`, with the current
     /// matrix, colour, program and lighting.
     fn object(&mut self, cmd: &Command, mesh: Arc<shadelab_geometry::Mesh>) {
+        let tessellated = self
+            .current
+            .and_then(|i| self.scene.programs.get(i))
+            .is_some_and(|p| matches!(&p.source, ProgramSource::Glsl { tessellation: Some(_), .. }));
+        if mesh.patch_vertices > 0 && !tessellated {
+            // OpenGL refuses to draw GL_PATCHES without tessellation shaders.
+            let message = format!(
+                "{} draws patches, which only tessellation shaders draw: put TessControl and TessEvaluation \
+                 lines before the Program",
+                cmd.name.text
+            );
+            return self.invalid(cmd.name.span, message);
+        }
         let texture = self.builtin_texture(cmd);
         // No program at all draws with the fixed-function program.
         let builtin = match self.current.and_then(|i| self.scene.programs.get(i)) {

@@ -143,6 +143,11 @@ fn stage_files_are_looked_for_and_immediate_patches_checked() {
         error("glBegin gl_patches\nglVertex 0 0 0\nglEnd"),
         "2:1: glBegin gl_patches … glEnd: 1 vertices make no patch of 3"
     );
+    assert_eq!(
+        error("glBegin gl_patches\nglVertex 0 0 0\nglVertex 1 0 0\nglVertex 0 1 0\nglEnd"),
+        "2:1: glBegin draws patches, which only tessellation shaders draw: put TessControl and TessEvaluation lines \
+         before the Program"
+    );
     assert!(error("ObjAdj x.obj").starts_with("2:8: cannot load OBJ file: "));
     assert_eq!(
         error("GeometryInput gl_quads"),

@@ -334,6 +334,13 @@ pub(super) fn emit_vertex(v: &StageEdits, interface: &UserInterface, record: &Re
     }
     out.generated("    shadelab_Position = vec4(0., 0., 0., 1.);\n");
     emit::initializers_and_main(&mut out, v);
+    store_record(&mut out, record);
+    out.generated("}\n");
+    out
+}
+
+/// Writes vertex `i`'s record: `shadelab_Position`, then `record`'s fields.
+pub(super) fn store_record(out: &mut MappedText, record: &Record) {
     let slots = record.slots;
     out.generated(&format!("    uint r = i * {slots}u;\n    shadelab_Records.data[r] = shadelab_Position;\n"));
     for field in &record.fields {
@@ -341,8 +348,6 @@ pub(super) fn emit_vertex(v: &StageEdits, interface: &UserInterface, record: &Re
             out.generated(&format!("    shadelab_Records.data[r + {}u] = {value};\n", field.slot + k as u32));
         }
     }
-    out.generated("}\n");
-    out
 }
 
 /// What the geometry shader's compute shader is made for.

@@ -343,13 +343,7 @@ pub(super) fn emit_evaluation_compute(
     load_patch(&mut out, record);
     out.generated("    shadelab_Position = vec4(0., 0., 0., 1.);\n");
     emit::initializers_and_main(&mut out, e);
-    let slots = vertex_record.slots;
-    out.generated(&format!("    uint r = i * {slots}u;\n    shadelab_Records.data[r] = shadelab_Position;\n"));
-    for field in &vertex_record.fields {
-        for (k, value) in compute::pack(&field.ty, &field.name).into_iter().enumerate() {
-            out.generated(&format!("    shadelab_Records.data[r + {}u] = {value};\n", field.slot + k as u32));
-        }
-    }
+    compute::store_record(&mut out, vertex_record);
     out.generated("}\n");
     out
 }

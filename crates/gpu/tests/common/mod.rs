@@ -28,6 +28,21 @@ pub fn renderer(test: &str) -> Option<MutexGuard<'static, Renderer>> {
     }
 }
 
+/// A scene written into `dir` as `s.glib`: the header, `prelude`, then
+/// `body`, in which a word `@file` is the quoted path of `file` in
+/// `shaders` (the GLSL test shaders of another crate).
+pub fn scene_with_shaders(dir: &std::path::Path, shaders: &std::path::Path, prelude: &str, body: &str) -> Scene {
+    let glib = format!("##OpenGL GLIB\n{prelude}\n{body}\n");
+    let quoted = |word: &str| match word.strip_prefix('@') {
+        Some(file) => format!("\"{}\"", shaders.join(file).display()),
+        None => word.to_string(),
+    };
+    let glib: Vec<String> = glib.lines().map(|l| l.split(' ').map(quoted).collect::<Vec<_>>().join(" ")).collect();
+    std::fs::write(dir.join("s.glib"), glib.join("\n")).unwrap();
+    let overrides = shadelab_scene::Overrides::default();
+    Scene::load(dir.join("s.glib"), &overrides).unwrap_or_else(|e| panic!("{}", e.render()))
+}
+
 /// The scene's window size scaled so its long side is [`LONG_SIDE`].
 pub fn test_size(scene: &Scene) -> UVec2 {
     shadelab_testkit::fit_long_side(scene.window_size, LONG_SIDE)
