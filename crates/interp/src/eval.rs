@@ -1,0 +1,392 @@
+//! Expressions: computing each one of a function from those it uses, and
+//! the module's constant expressions; texture access through [`Textures`];
+//! derivatives through the quad's recorded sites.
+
+use naga::{Expression, Handle, ImageDimension, ImageQuery, Module, SampleLevel, TypeInner};
+
+use crate::Error;
+use crate::exec::{Frame, Invocation};
+use crate::ops;
+use crate::value::{Pointer, Root, Scalar, Value, Vector};
+
+/// What a texture sample asks for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample {
+    /// The texture's binding.
+    pub texture: naga::ResourceBinding,
+    /// The sampler's binding.
+    pub sampler: naga::ResourceBinding,
+    /// The texture's dimension.
+    pub dim: ImageDimension,
+    /// The coordinates (s, t, p as the dimension has them; a cube map's
+    /// direction).
+    pub coordinate: [f32; 3],
+    /// The level of detail.
+    pub level: Level,
+}
+
+/// How a sample picks its mipmap level.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Level {
+    /// This level of detail (`textureLod`; 0 for the base level).
+    Lod(f32),
+    /// From the coordinates' screen-space derivatives, plus `bias`
+    /// (`texture`, `textureGrad`).
+    Gradient {
+        /// The coordinates' change one pixel to the right.
+        dx: [f32; 3],
+        /// Their change one pixel down (wgpu's y).
+        dy: [f32; 3],
+        /// Added to the level of detail (`texture(s, p, bias)`).
+        bias: f32,
+    },
+}
+
+/// The textures an invocation reads, by binding.
+pub trait Textures {
+    /// The filtered texel of a sample, RGBA.
+    fn sample(&self, sample: &Sample) -> Result<[f32; 4], Error>;
+    /// The texel at integer coordinates of mipmap `level` (`texelFetch`).
+    fn fetch(&self, texture: &naga::ResourceBinding, coordinate: [i32; 3], level: i32) -> Result<[f32; 4], Error>;
+    /// The size of mipmap `level` (`textureSize`).
+    fn size(&self, texture: &naga::ResourceBinding, level: u32) -> Result<[u32; 3], Error>;
+    /// How many mipmap levels the texture has (`textureQueryLevels`).
+    fn levels(&self, texture: &naga::ResourceBinding) -> Result<u32, Error>;
+}
+
+/// No textures: every access is an error.
+pub struct NoTextures;
+
+impl Textures for NoTextures {
+    fn sample(&self, _: &Sample) -> Result<[f32; 4], Error> {
+        Err(Error::binding("the stage samples a texture, but none is bound"))
+    }
+    fn fetch(&self, _: &naga::ResourceBinding, _: [i32; 3], _: i32) -> Result<[f32; 4], Error> {
+        Err(Error::binding("the stage reads a texture, but none is bound"))
+    }
+    fn size(&self, _: &naga::ResourceBinding, _: u32) -> Result<[u32; 3], Error> {
+        Err(Error::binding("the stage asks a texture's size, but none is bound"))
+    }
+    fn levels(&self, _: &naga::ResourceBinding) -> Result<u32, Error> {
+        Err(Error::binding("the stage asks a texture's levels, but none is bound"))
+    }
+}
+
+/// A derivative site: the function (`None`: the entry point), the
+/// expression, and the value there.
+pub(crate) type Site = (Option<Handle<naga::Function>>, Handle<Expression>, Value);
+
+/// What derivative sites do in an invocation.
+pub(crate) enum Sites {
+    /// Give 0 (no quad).
+    Ignore,
+    /// Record their values and give 0 (a quad neighbour).
+    Record(Vec<Site>),
+    /// Give the differences with the neighbours' recorded values.
+    Replay {
+        horizontal: (Vec<Site>, bool),
+        vertical: (Vec<Site>, bool),
+        /// The next site's index.
+        next: usize,
+    },
+}
+
+/// The value of a constant expression of the module (`values`: those of the
+/// expressions before it).
+pub(crate) fn constant(module: &Module, expr: &Expression, values: &[Option<Value>]) -> Result<Value, Error> {
+    let get = |h: Handle<Expression>| {
+        values.get(h.index()).cloned().flatten().ok_or_else(|| Error::unsupported("this constant"))
+    };
+    Ok(match *expr {
+        Expression::Literal(literal) => literal_value(literal)?,
+        Expression::Constant(c) => get(module.constants[c].init)?,
+        Expression::ZeroValue(ty) => Value::zero(&module.types, ty)?,
+        Expression::Compose { ty, ref components } => {
+            compose(&module.types[ty].inner, components.iter().map(|&c| get(c)).collect::<Result<_, _>>()?)?
+        }
+        Expression::Splat { size, value } => Value::Vector(Vector::splat(get(value)?.scalar()?, size as u8)),
+        ref other => return Err(Error::unsupported(format!("the constant expression {other:?}"))),
+    })
+}
+
+/// A literal's value (abstract numbers as 32-bit ones: validated modules
+/// have none left).
+fn literal_value(literal: naga::Literal) -> Result<Value, Error> {
+    use naga::Literal as L;
+    Ok(Value::Scalar(match literal {
+        L::F64(v) => Scalar::F64(v),
+        L::F32(v) => Scalar::F32(v),
+        L::U32(v) => Scalar::U32(v),
+        L::I32(v) => Scalar::I32(v),
+        L::U64(v) => Scalar::U64(v),
+        L::I64(v) => Scalar::I64(v),
+        L::Bool(v) => Scalar::Bool(v),
+        L::AbstractInt(v) => Scalar::I32(v as i32),
+        L::AbstractFloat(v) => Scalar::F32(v as f32),
+        other => return Err(Error::unsupported(format!("the literal {other:?}"))),
+    }))
+}
+
+/// A value of type `inner` from its parts: a vector's scalars or smaller
+/// vectors, a matrix's columns, an array's elements, a struct's members.
+fn compose(inner: &TypeInner, parts: Vec<Value>) -> Result<Value, Error> {
+    match inner {
+        TypeInner::Vector { .. } => {
+            let mut scalars = Vec::with_capacity(4);
+            for part in &parts {
+                scalars.extend_from_slice(part.components()?);
+            }
+            Ok(Value::Vector(Vector::from_slice(&scalars)))
+        }
+        _ => Ok(Value::Composite(parts)),
+    }
+}
+
+impl<'m> Invocation<'_, 'm> {
+    /// The value of expression `h`: computed before (an emitted one, or a
+    /// constant, pointer or argument computed when first used).
+    pub(crate) fn eval(&mut self, frame: &mut Frame<'m>, h: Handle<Expression>) -> Result<Value, Error> {
+        if let Some(value) = &frame.exprs[h.index()] {
+            return Ok(value.clone());
+        }
+        let value = self.compute(frame, h).map_err(|e| e.at(frame.function.expressions.get_span(h)))?;
+        frame.exprs[h.index()] = Some(value.clone());
+        Ok(value)
+    }
+
+    /// Computes expression `h` of the frame's function.
+    pub(crate) fn compute(&mut self, frame: &mut Frame<'m>, h: Handle<Expression>) -> Result<Value, Error> {
+        let module = self.interp.module;
+        let function = frame.function;
+        Ok(match function.expressions[h] {
+            Expression::Literal(literal) => literal_value(literal)?,
+            Expression::Constant(c) => self.interp.constants[module.constants[c].init.index()]
+                .clone()
+                .ok_or_else(|| Error::unsupported("this constant"))?,
+            Expression::Override(_) => return Err(Error::unsupported("pipeline-overridable constants")),
+            Expression::ZeroValue(ty) => Value::zero(&module.types, ty)?,
+            Expression::Compose { ty, ref components } => {
+                let parts = components.iter().map(|&c| self.eval(frame, c)).collect::<Result<_, _>>()?;
+                compose(&module.types[ty].inner, parts)?
+            }
+            Expression::Access { base, index } => {
+                let index = self.eval(frame, index)?.scalar()?.as_index();
+                self.index(frame, base, index)?
+            }
+            Expression::AccessIndex { base, index } => self.index(frame, base, u64::from(index))?,
+            Expression::Splat { size, value } => {
+                Value::Vector(Vector::splat(self.eval(frame, value)?.scalar()?, size as u8))
+            }
+            Expression::Swizzle { size, vector, pattern } => {
+                let v = self.eval(frame, vector)?;
+                let c = v.components()?;
+                let picked: Vec<Scalar> = pattern[..size as usize].iter().map(|&p| c[p as usize]).collect();
+                Value::Vector(Vector::from_slice(&picked))
+            }
+            Expression::FunctionArgument(i) => {
+                frame.args.get(i as usize).cloned().ok_or_else(|| Error::internal("an argument out of range"))?
+            }
+            Expression::GlobalVariable(g) => match module.global_variables[g].space {
+                naga::AddressSpace::Handle => Value::Resource(g),
+                _ => Value::Pointer(Pointer { root: Root::Global(g), path: Default::default() }),
+            },
+            Expression::LocalVariable(variable) => {
+                Value::Pointer(Pointer { root: Root::Local { frame: frame.depth, variable }, path: Default::default() })
+            }
+            Expression::Load { pointer } => match self.eval(frame, pointer)? {
+                Value::Pointer(p) => self.load(&p)?,
+                other => return Err(Error::internal(format!("a load of {other:?}"))),
+            },
+            Expression::ImageSample {
+                image,
+                sampler,
+                gather: None,
+                coordinate,
+                array_index: None,
+                offset: None,
+                level,
+                depth_ref: None,
+                ..
+            } => self.sample(frame, h, image, sampler, coordinate, level)?,
+            Expression::ImageSample { .. } => {
+                return Err(Error::unsupported("texture gathers, array textures, shadow samplers and texel offsets"));
+            }
+            Expression::ImageLoad { image, coordinate, array_index: None, sample: None, level } => {
+                let texture = self.binding_of(frame, image)?;
+                let c: Vec<i32> =
+                    self.eval(frame, coordinate)?.components()?.iter().map(|s| s.as_i64() as i32).collect();
+                let level = match level {
+                    Some(l) => self.eval(frame, l)?.scalar()?.as_i64() as i32,
+                    None => 0,
+                };
+                let coordinate = [c[0], c.get(1).copied().unwrap_or(0), c.get(2).copied().unwrap_or(0)];
+                Value::from_f32s(&self.textures.fetch(&texture, coordinate, level)?)
+            }
+            Expression::ImageLoad { .. } => {
+                return Err(Error::unsupported("texel fetches from arrays or multisampled textures"));
+            }
+            Expression::ImageQuery { image, query } => self.query(frame, image, query)?,
+            Expression::Unary { op, expr } => ops::unary(op, &self.eval(frame, expr)?)?,
+            Expression::Binary { op, left, right } => {
+                ops::binary(op, &self.eval(frame, left)?, &self.eval(frame, right)?)?
+            }
+            Expression::Select { condition, accept, reject } => {
+                ops::select(&self.eval(frame, condition)?, &self.eval(frame, accept)?, &self.eval(frame, reject)?)?
+            }
+            Expression::Derivative { axis, expr, .. } => {
+                let value = self.eval(frame, expr)?;
+                let (dx, dy) = self.differences(frame, h, &value)?;
+                match axis {
+                    naga::DerivativeAxis::X => dx,
+                    naga::DerivativeAxis::Y => dy,
+                    naga::DerivativeAxis::Width => {
+                        let abs = |v: &Value| crate::math::math(naga::MathFunction::Abs, std::slice::from_ref(v));
+                        ops::binary(naga::BinaryOperator::Add, &abs(&dx)?, &abs(&dy)?)?
+                    }
+                }
+            }
+            Expression::Relational { fun, argument } => ops::relational(fun, &self.eval(frame, argument)?)?,
+            Expression::Math { fun, arg, arg1, arg2, arg3 } => {
+                let mut args = vec![self.eval(frame, arg)?];
+                for a in [arg1, arg2, arg3].into_iter().flatten() {
+                    args.push(self.eval(frame, a)?);
+                }
+                crate::math::math(fun, &args)?
+            }
+            Expression::As { expr, kind, convert } => ops::cast(&self.eval(frame, expr)?, kind, convert)?,
+            Expression::CallResult(_) => return Err(Error::internal("a call's result before the call")),
+            ref other => {
+                let debug = format!("{other:?}");
+                let name: String = debug.chars().take_while(|c| c.is_alphanumeric()).collect();
+                return Err(Error::unsupported(format!("the `{name}` expression")));
+            }
+        })
+    }
+
+    /// Part `index` of expression `base`: a pointer one step deeper, or
+    /// the part of a value.
+    fn index(&mut self, frame: &mut Frame<'m>, base: Handle<Expression>, index: u64) -> Result<Value, Error> {
+        match self.eval(frame, base)? {
+            Value::Pointer(p) => {
+                Ok(Value::Pointer(Pointer { root: p.root, path: p.path.then(index.min(u64::from(u32::MAX)) as u32)? }))
+            }
+            value => value.part(index),
+        }
+    }
+
+    /// The binding of the texture or sampler that `expr` names.
+    fn binding_of(&mut self, frame: &mut Frame<'m>, expr: Handle<Expression>) -> Result<naga::ResourceBinding, Error> {
+        match self.eval(frame, expr)? {
+            Value::Resource(g) => self.interp.module.global_variables[g]
+                .binding
+                .ok_or_else(|| Error::internal("a texture without a binding")),
+            other => Err(Error::internal(format!("a texture was expected, not {other:?}"))),
+        }
+    }
+
+    /// `texture(…)` and its variants.
+    fn sample(
+        &mut self,
+        frame: &mut Frame<'m>,
+        h: Handle<Expression>,
+        image: Handle<Expression>,
+        sampler: Handle<Expression>,
+        coordinate: Handle<Expression>,
+        level: SampleLevel,
+    ) -> Result<Value, Error> {
+        let texture = self.binding_of(frame, image)?;
+        let sampler = self.binding_of(frame, sampler)?;
+        let dim = match frame.function.expressions[image] {
+            Expression::GlobalVariable(g) => {
+                match self.interp.module.types[self.interp.module.global_variables[g].ty].inner {
+                    TypeInner::Image { dim, .. } => dim,
+                    _ => return Err(Error::internal("a sample of a non-image")),
+                }
+            }
+            _ => return Err(Error::unsupported("textures passed as function arguments")),
+        };
+        let coordinates = self.eval(frame, coordinate)?;
+        let level = match level {
+            SampleLevel::Zero => Level::Lod(0.0),
+            SampleLevel::Exact(l) => Level::Lod(self.eval(frame, l)?.scalar()?.as_f32()),
+            SampleLevel::Auto | SampleLevel::Bias(_) => {
+                let bias = match level {
+                    SampleLevel::Bias(b) => self.eval(frame, b)?.scalar()?.as_f32(),
+                    _ => 0.0,
+                };
+                let (dx, dy) = self.differences(frame, h, &coordinates)?;
+                Level::Gradient { dx: three(&dx)?, dy: three(&dy)?, bias }
+            }
+            SampleLevel::Gradient { x, y } => {
+                let (dx, dy) = (self.eval(frame, x)?, self.eval(frame, y)?);
+                Level::Gradient { dx: three(&dx)?, dy: three(&dy)?, bias: 0.0 }
+            }
+        };
+        let sample = Sample { texture, sampler, dim, coordinate: three(&coordinates)?, level };
+        Ok(Value::from_f32s(&self.textures.sample(&sample)?))
+    }
+
+    /// `textureSize` and `textureQueryLevels`.
+    fn query(&mut self, frame: &mut Frame<'m>, image: Handle<Expression>, query: ImageQuery) -> Result<Value, Error> {
+        let texture = self.binding_of(frame, image)?;
+        let dims = match frame.function.expressions[image] {
+            Expression::GlobalVariable(g) => {
+                match self.interp.module.types[self.interp.module.global_variables[g].ty].inner {
+                    TypeInner::Image { dim: ImageDimension::D1, .. } => 1,
+                    TypeInner::Image { dim: ImageDimension::D3, .. } => 3,
+                    _ => 2,
+                }
+            }
+            _ => return Err(Error::unsupported("textures passed as function arguments")),
+        };
+        match query {
+            ImageQuery::Size { level } => {
+                let level = match level {
+                    Some(l) => self.eval(frame, l)?.scalar()?.as_index() as u32,
+                    None => 0,
+                };
+                let size = self.textures.size(&texture, level)?;
+                let c: Vec<Scalar> = size[..dims].iter().map(|&s| Scalar::U32(s)).collect();
+                Ok(if dims == 1 { Value::Scalar(c[0]) } else { Value::Vector(Vector::from_slice(&c)) })
+            }
+            ImageQuery::NumLevels => Ok(Value::Scalar(Scalar::U32(self.textures.levels(&texture)?))),
+            other => Err(Error::unsupported(format!("the texture query {other:?}"))),
+        }
+    }
+
+    /// The differences of `value` at derivative site `h` with the quad's
+    /// neighbours along x and y (zero without a quad; see the crate docs).
+    fn differences(
+        &mut self,
+        frame: &Frame<'m>,
+        h: Handle<Expression>,
+        value: &Value,
+    ) -> Result<(Value, Value), Error> {
+        let zero = || crate::ops::binary(naga::BinaryOperator::Subtract, value, value);
+        match &mut self.sites {
+            Sites::Ignore => Ok((zero()?, zero()?)),
+            Sites::Record(sites) => {
+                sites.push((frame.handle, h, value.clone()));
+                Ok((zero()?, zero()?))
+            }
+            Sites::Replay { horizontal, vertical, next } => {
+                let k = *next;
+                *next += 1;
+                let difference = |(sites, after): &(Vec<Site>, bool)| match sites.get(k) {
+                    Some((f, e, theirs)) if *f == frame.handle && *e == h => {
+                        let (later, earlier) = if *after { (theirs, value) } else { (value, theirs) };
+                        crate::ops::binary(naga::BinaryOperator::Subtract, later, earlier)
+                    }
+                    _ => zero(),
+                };
+                Ok((difference(horizontal)?, difference(vertical)?))
+            }
+        }
+    }
+}
+
+/// The first three components of a float vector (zeros after).
+fn three(v: &Value) -> Result<[f32; 3], Error> {
+    let c = v.components()?;
+    Ok([0, 1, 2].map(|i| c.get(i).map_or(0.0, |s| s.as_f32())))
+}

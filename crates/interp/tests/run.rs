@@ -1,0 +1,245 @@
+//! The interpreter runs translated glman GLSL: each test translates a
+//! shader pair written for it with shadelab's translator, runs a stage on
+//! chosen inputs and checks the outputs against values worked out by hand.
+
+use glam::{Mat4, Vec2, Vec3, Vec4};
+use naga::{Binding, BuiltIn, ResourceBinding, ShaderStage};
+use shadelab_glsl::state::GpuState;
+use shadelab_glsl::{Program, Source};
+use shadelab_interp::{Interpreter, Neighbour, NoTextures, Outcome, Quad, Value};
+use shadelab_light::{LightModel, Materials, Rules};
+
+fn translate(vertex: &str, fragment: &str) -> Program {
+    let vertex = Source::new("t.vert", vertex);
+    let fragment = Source::new("t.frag", fragment);
+    shadelab_glsl::translate(&vertex, &fragment).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// A state block with `model_view` and `projection`.
+fn state(model_view: Mat4, projection: Mat4) -> GpuState {
+    let model = LightModel::default();
+    GpuState::new(
+        model_view,
+        projection,
+        Mat4::IDENTITY,
+        Vec4::ONE,
+        Vec2::new(64.0, 64.0),
+        &Materials::default(),
+        &[],
+        &model,
+        Rules::OPENGL,
+    )
+}
+
+fn binding(n: u32) -> ResourceBinding {
+    ResourceBinding { group: 0, binding: n }
+}
+
+/// Runs `stage` of `program` with the inputs `by_binding` gives each of its
+/// inputs, and returns the outputs by binding.
+fn run(
+    program: &Program,
+    stage: ShaderStage,
+    buffers: &[(ResourceBinding, &[u8])],
+    by_binding: impl Fn(&Binding) -> Value,
+    quad: Option<&dyn Fn(bool) -> Quad>,
+) -> Option<Vec<(Binding, Value)>> {
+    let module = match stage {
+        ShaderStage::Vertex => &program.vertex.module,
+        _ => &program.fragment.module,
+    };
+    let interp = Interpreter::new(module, stage, buffers).unwrap();
+    let inputs: Vec<Value> = interp.inputs().iter().map(|(b, _)| by_binding(b)).collect();
+    let quad = quad.map(|q| q(true));
+    match interp.run(&inputs, &NoTextures, quad.as_ref(), None).unwrap_or_else(|e| panic!("{e} at {:?}", e.span)) {
+        Outcome::Output(values) => Some(interp.outputs().into_iter().map(|(b, _)| b).zip(values).collect()),
+        Outcome::Discarded => None,
+    }
+}
+
+fn output(outputs: &[(Binding, Value)], binding: &Binding) -> Vec<f32> {
+    outputs
+        .iter()
+        .find(|(b, _)| b == binding)
+        .map(|(_, v)| v.floats())
+        .unwrap_or_else(|| panic!("no {binding:?} in {outputs:?}"))
+}
+
+const POSITION: Binding = Binding::BuiltIn(BuiltIn::Position { invariant: false });
+
+fn location(n: u32) -> Binding {
+    Binding::Location { location: n, interpolation: None, sampling: None, blend_src: None, per_primitive: false }
+}
+
+/// The location of input or output `n`, whatever its interpolation.
+fn is_location(b: &Binding, n: u32) -> bool {
+    matches!(b, Binding::Location { location, .. } if *location == n)
+}
+
+fn find(outputs: &[(Binding, Value)], n: u32) -> Vec<f32> {
+    outputs
+        .iter()
+        .find(|(b, _)| is_location(b, n))
+        .map(|(_, v)| v.floats())
+        .unwrap_or_else(|| panic!("no location {n} in {outputs:?}"))
+}
+
+#[test]
+fn a_vertex_shader_transforms_gl_vertex_by_the_state_matrices() {
+    let program = translate(
+        "#version 120\nvarying vec3 vN;\nvoid main() { vN = gl_NormalMatrix * gl_Normal; gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex; }\n",
+        "#version 120\nvarying vec3 vN;\nvoid main() { gl_FragColor = vec4(normalize(vN), 1.); }\n",
+    );
+    let model_view = Mat4::from_translation(Vec3::new(0.0, 0.0, -3.0)) * Mat4::from_rotation_y(0.5);
+    let projection = Mat4::from_cols(
+        Vec4::new(1.2, 0.0, 0.0, 0.0),
+        Vec4::new(0.0, 1.5, 0.0, 0.0),
+        Vec4::new(0.0, 0.0, -1.1, -1.0),
+        Vec4::new(0.0, 0.0, -1.05, 0.0),
+    );
+    let block = state(model_view, projection);
+    let buffers = [(binding(0), block.as_bytes())];
+    let vertex = Vec3::new(0.25, -0.5, 1.0);
+    let normal = Vec3::new(0.0, 0.6, 0.8);
+    let outputs = run(
+        &program,
+        ShaderStage::Vertex,
+        &buffers,
+        |b| match b {
+            Binding::Location { location: 0, .. } => Value::from_f32s(&vertex.to_array()),
+            Binding::Location { location: 1, .. } => Value::from_f32s(&normal.to_array()),
+            other => panic!("unexpected input {other:?}"),
+        },
+        None,
+    )
+    .unwrap();
+    // The translator's epilogue maps OpenGL's depth to wgpu's: z' = (z + w)/2.
+    let clip = projection * model_view * vertex.extend(1.0);
+    let want = [clip.x, clip.y, (clip.z + clip.w) / 2.0, clip.w];
+    let got = output(&outputs, &POSITION);
+    for (g, w) in got.iter().zip(want) {
+        assert!((g - w).abs() < 1e-5, "{got:?} vs {want:?}");
+    }
+    let n = glam::Mat3::from_mat4(model_view).inverse().transpose() * normal;
+    let got = find(&outputs, 0);
+    assert!((Vec3::from_slice(&got) - n).length() < 1e-5, "{got:?} vs {n}");
+}
+
+/// A fragment shader of control flow: a loop with `continue` and `break`,
+/// a `switch` with fall-through, an `inout` function argument, `discard`.
+const CONTROL: &str = "#version 330 compatibility
+in vec2 vST;
+out vec4 fColor;
+void bump(inout float x, float by) { x += by; }
+float steps(int n) {
+    float s = 0.;
+    for (int i = 0; i < 100; i++) {
+        if (i == n) break;
+        if (i % 2 == 1) continue;
+        s += float(i);
+    }
+    return s;
+}
+void main() {
+    if (vST.x < 0.) discard;
+    float a = steps(7);          // 0 + 2 + 4 + 6 = 12
+    int k = int(vST.y * 4.);
+    float b = 0.;
+    switch (k) {
+        case 1: b += 1.;         // falls through
+        case 2: b += 2.; break;
+        default: b = 10.;
+    }
+    bump(a, 0.5);
+    fColor = vec4(a / 100., b / 10., float(k) / 10., 1.);
+}
+";
+
+#[test]
+fn control_flow_runs_as_glsl_defines_it() {
+    let vertex = "#version 330 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = gl_Vertex; }\n";
+    let program = translate(vertex, CONTROL);
+    let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
+    let buffers = [(binding(0), block.as_bytes())];
+    let at = |st: [f32; 2]| {
+        run(
+            &program,
+            ShaderStage::Fragment,
+            &buffers,
+            |b| match b {
+                Binding::Location { .. } => Value::from_f32s(&st),
+                Binding::BuiltIn(BuiltIn::Position { .. }) => Value::from_f32s(&[10.5, 20.5, 0.5, 1.0]),
+                Binding::BuiltIn(BuiltIn::FrontFacing) => Value::Scalar(shadelab_interp::Scalar::Bool(true)),
+                other => panic!("unexpected input {other:?}"),
+            },
+            None,
+        )
+    };
+    // k = 1: case 1 falls into case 2: b = 3.
+    let colour = find(&at([0.5, 0.3]).unwrap(), 0);
+    assert_eq!(colour, vec![0.125, 0.3, 0.1, 1.0]);
+    // k = 2: b = 2; k = 3: the default, b = 10.
+    assert_eq!(find(&at([0.5, 0.6]).unwrap(), 0)[1], 0.2);
+    assert_eq!(find(&at([0.5, 0.9]).unwrap(), 0)[1], 1.0);
+    assert!(at([-0.5, 0.5]).is_none(), "discarded");
+}
+
+#[test]
+fn derivatives_are_differences_across_the_quad() {
+    let vertex = "#version 330 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = gl_Vertex; }\n";
+    // dFdx of a square: the difference of the squares across the quad's row.
+    let fragment = "#version 330 compatibility\nin vec2 vST;\nout vec4 fColor;\nvoid main() { float q = vST.x * vST.x; fColor = vec4(dFdx(q), dFdy(vST.y), fwidth(vST.x), 1.); }\n";
+    let program = translate(vertex, fragment);
+    let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
+    let buffers = [(binding(0), block.as_bytes())];
+    let inputs = |st: [f32; 2], y: f32| {
+        move |b: &Binding| match b {
+            Binding::Location { .. } => Value::from_f32s(&st),
+            Binding::BuiltIn(BuiltIn::Position { .. }) => Value::from_f32s(&[10.5, y, 0.5, 1.0]),
+            Binding::BuiltIn(BuiltIn::FrontFacing) => Value::Scalar(shadelab_interp::Scalar::Bool(true)),
+            other => panic!("unexpected input {other:?}"),
+        }
+    };
+    let interp = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).unwrap();
+    assert!(interp.takes_derivatives());
+    let list = |f: &dyn Fn(&Binding) -> Value| interp.inputs().iter().map(|(b, _)| f(b)).collect::<Vec<_>>();
+    let own = list(&inputs([0.5, 0.25], 20.5));
+    // The neighbour to the right at s = 0.75; the one above (wgpu's y − 1,
+    // so before the fragment) at t = 0.5: OpenGL's dFdy is t(up) − t.
+    let quad = Quad {
+        horizontal: Neighbour { inputs: list(&inputs([0.75, 0.25], 20.5)), after: true },
+        vertical: Neighbour { inputs: list(&inputs([0.5, 0.5], 19.5)), after: false },
+    };
+    let Outcome::Output(out) = interp.run(&own, &NoTextures, Some(&quad), None).unwrap() else { panic!("discarded") };
+    // 0.75² − 0.5² = 0.3125; the translator negates wgpu's dFdy (y down) to
+    // OpenGL's: 0.25 − 0.5 along wgpu's y is −0.25, so +0.25.
+    assert_eq!(out[0].floats(), vec![0.3125, 0.25, 0.25, 1.0]);
+    // Without the quad, derivatives are 0.
+    let Outcome::Output(out) = interp.run(&own, &NoTextures, None, None).unwrap() else { panic!("discarded") };
+    assert_eq!(out[0].floats(), vec![0.0, 0.0, 0.0, 1.0]);
+    let _ = location(0);
+}
+
+#[test]
+fn a_runaway_loop_stops_with_an_error_at_the_loop() {
+    let vertex =
+        "#version 330 compatibility\nout float vX;\nvoid main() { vX = gl_Vertex.x; gl_Position = gl_Vertex; }\n";
+    let fragment = "#version 330 compatibility\nin float vX;\nout vec4 fColor;\nvoid main() { float s = 0.; while (vX < 1.) { s += 1.; } fColor = vec4(s); }\n";
+    let program = translate(vertex, fragment);
+    let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
+    let buffers = [(binding(0), block.as_bytes())];
+    let interp = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).unwrap();
+    let inputs: Vec<Value> = interp
+        .inputs()
+        .iter()
+        .map(|(b, _)| match b {
+            Binding::BuiltIn(BuiltIn::FrontFacing) => Value::Scalar(shadelab_interp::Scalar::Bool(true)),
+            Binding::BuiltIn(_) => Value::from_f32s(&[0.5, 0.5, 0.5, 1.0]),
+            _ => Value::from_f32s(&[0.0]),
+        })
+        .collect();
+    let error = interp.run(&inputs, &NoTextures, None, None).unwrap_err();
+    assert_eq!(error.kind, shadelab_interp::ErrorKind::RunawayLoop);
+    let span = error.span.expect("the loop's place");
+    assert!(program.fragment.glsl[span].contains("while"), "the span points at the loop");
+}
