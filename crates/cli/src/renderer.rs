@@ -46,8 +46,9 @@ impl Backend {
     }
 
     /// The renderer of `render` and `bench` for `scene`: `auto` takes the
-    /// CPU when it draws the scene and the GPU when the scene has the user's
-    /// GLSL; `--adapter` goes only with a GPU renderer.
+    /// CPU when it draws the scene with the built-in programs, and the GPU
+    /// when the scene has the user's GLSL (the CPU without an adapter) or
+    /// what only the GPU draws; `--adapter` goes only with a GPU renderer.
     pub fn open(choice: RendererChoice, adapter: Option<&str>, scene: &Scene) -> Result<Backend> {
         match choice {
             RendererChoice::Cpu => {
@@ -59,7 +60,10 @@ impl Backend {
             }
             RendererChoice::Gpu => Ok(Backend::gpu(&adapter_choice(adapter))?),
             RendererChoice::Auto => match shadelab_raster::render::check(scene) {
-                Ok(()) if adapter.is_none() => Ok(Backend::Cpu),
+                // The user's GLSL goes to a GPU where there is one: the CPU
+                // interprets it, many times slower.
+                Ok(()) if adapter.is_none() && !shadelab_raster::render::uses_user_glsl(scene) => Ok(Backend::Cpu),
+                Ok(()) if adapter.is_none() && !shadelab_gpu::adapter_available() => Ok(Backend::Cpu),
                 Ok(()) => Ok(Backend::gpu(&adapter_choice(adapter))?),
                 Err(needs_gpu) if !shadelab_gpu::adapter_available() => {
                     bail!(

@@ -205,13 +205,13 @@ fn check_scene(path: &Path, output: Output) -> Result<()> {
         }
         let middle = Middle { geometry: geometry.as_ref(), tessellation: tessellation.as_ref() };
         let translated = check_pair(vertex, fragment, middle, output)?;
-        let note = shadelab_gpu::uniforms::undeclared(program, &translated.reflection);
+        let note = shadelab_raster::uniforms::undeclared(program, &translated.reflection);
         if let (Some(note), false) = (&note, output.json) {
             outln!("note: {note}");
         }
         // The Program line's values must fit what the shaders declare, as
         // the GPU renderer packs them.
-        if let Err(e) = shadelab_gpu::uniforms::pack(&translated.reflection, |name| program.uniform(name)) {
+        if let Err(e) = shadelab_raster::uniforms::pack(&translated.reflection, |name| program.uniform(name)) {
             return Err(shadelab_gpu::GpuError::at_uniform(&scene, program, &e.name, e.to_string()).into());
         }
         let mut json = pair_json(vertex, fragment, &translated, output);

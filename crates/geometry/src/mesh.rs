@@ -110,6 +110,37 @@ const UNIT_TOLERANCE: f32 = 1e-3;
 const OBJ_CHUNK: usize = 1 << 16;
 
 impl Mesh {
+    /// The mesh's normals, or zeros when it has none (a malformed mesh).
+    pub fn normals_or_zero(&self) -> Vec<Vec3> {
+        if self.normals.len() == self.positions.len() {
+            self.normals.clone()
+        } else {
+            vec![Vec3::ZERO; self.positions.len()]
+        }
+    }
+
+    /// glman's `Tangent` attribute: on its sphere the tangent toward the north
+    /// pole (+Y); here, on every mesh, the direction in the surface most nearly
+    /// +Y, `normalize(Y − (Y·N) N)`, which on the sphere is exactly that
+    /// (∂P/∂φ). Where the normal is ±Y (the poles, a flat floor) the mesh's own
+    /// tangent, or +X.
+    pub fn pole_tangents(&self) -> Vec<Vec3> {
+        let normals = self.normals_or_zero();
+        let fallback = |i: usize| self.tangents.as_ref().and_then(|t| t.get(i).copied()).unwrap_or(Vec3::X);
+        normals
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (Vec3::Y - Vec3::Y.dot(*n) * *n).try_normalize().unwrap_or_else(|| fallback(i)))
+            .collect()
+    }
+
+    /// The texture coordinates as `aTexCoord0` is uploaded: (s, t, p), p from
+    /// [`Mesh::tex_p`] or 0 (OpenGL's default for a missing component; q is 1).
+    pub fn tex_stp(&self) -> Vec<Vec3> {
+        let p = |i: usize| self.tex_p.get(i).copied().unwrap_or(0.0);
+        self.tex_coords.iter().enumerate().map(|(i, st)| st.extend(p(i))).collect()
+    }
+
     /// An empty mesh with room for `vertices` vertices and `triangles`
     /// triangles, as the generators start one: with tangents (empty), no
     /// colours, no surface and no patch numbers.

@@ -224,9 +224,53 @@ pub struct Stage {
     pub glsl: String,
     /// Where the stage first uses double precision ([`Reflection::needs_f64`]).
     pub needs_f64: Option<Error>,
+    /// The user's shader the stage was translated from.
+    source: Source,
+    /// Per byte of `glsl`: the byte of `source` it was copied from, or
+    /// `None` for generated text.
+    origin: Vec<Option<usize>>,
 }
 
 impl Stage {
+    /// The stage from its parts.
+    pub(crate) fn new(
+        module: naga::Module,
+        info: naga::valid::ModuleInfo,
+        glsl: String,
+        needs_f64: Option<Error>,
+        source: &Source,
+        origin: Vec<Option<usize>>,
+    ) -> Stage {
+        Stage { module, info, glsl, needs_f64, source: source.clone(), origin }
+    }
+
+    /// The place in the user's file (file, 1-based line and column) that
+    /// byte `generated` of [`Stage::glsl`] (a naga span's start) was
+    /// translated from: the nearest user text on its line, before it
+    /// first; `None` for a line of generated code only.
+    pub fn place(&self, generated: usize) -> Option<(&Path, u32, u32)> {
+        self.user_offset(generated).map(|offset| self.source.place(offset))
+    }
+
+    /// [`Stage::place`]'s byte offset in the user's text.
+    fn user_offset(&self, generated: usize) -> Option<usize> {
+        let at = generated.min(self.origin.len().checked_sub(1)?);
+        let line_start = self.glsl[..at].rfind('\n').map_or(0, |p| p + 1);
+        let line_end = self.glsl[at..].find('\n').map_or(self.glsl.len(), |p| at + p);
+        self.origin[at]
+            .or_else(|| self.origin[line_start..at].iter().rev().find_map(|o| *o))
+            .or_else(|| self.origin[at..line_end].iter().find_map(|o| *o))
+    }
+
+    /// An error with `message` at the user's place of byte `generated` of
+    /// [`Stage::glsl`] (the file alone when there is none).
+    pub fn error_at(&self, generated: Option<usize>, message: impl Into<String>) -> Error {
+        match generated.and_then(|g| self.user_offset(g)) {
+            Some(offset) => Error::at(&self.source, offset, message),
+            None => Error::without_location(&self.source.path, message),
+        }
+    }
+
     /// The stage as WGSL (naga's WGSL back end), for use in one's own wgpu
     /// application.
     pub fn wgsl(&self) -> Result<String, Error> {

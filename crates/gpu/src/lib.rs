@@ -11,7 +11,7 @@
 //! object (the built-in programs are the GLSL pairs in `shaders/`, the
 //! user's GLSL is translated by `shadelab_glsl`), the same state (the state
 //! block `shadelab_glsl::state::GpuState` at binding 0, the user's uniforms
-//! at binding 1), the same image orientation, 8-bit conversion and
+//! at binding 1, packed by `shadelab_raster::uniforms`), the same image orientation, 8-bit conversion and
 //! supersampling resolve. For interactive use a scene is
 //! [prepared](Renderer::prepare) once and then drawn frame after frame
 //! ([`Renderer::frame`]), a slider being one buffer write
@@ -24,7 +24,6 @@
 //! | [`program`] | shader modules, bind group layouts, the pipeline cache |
 //! | [`geometry`] | the geometry stage as compute passes: its pipelines, an object's records, emitted vertices and chunks |
 //! | [`tessellation`] | the tessellation stages: the control shader as a compute pass, the tessellator on the CPU, the evaluation shader as the draw's vertex stage |
-//! | [`uniforms`] | the user block: GLIB values converted by the declared GLSL type, glman's `Timer` |
 //! | [`textures`] | every texture a GLIB file loads (`Texture1D`/`2D`/`3D`, `CubeMap`, raw floats, render targets) and glman's `Noise2`/`Noise3`, with mipmaps; which texture a sampler finds on its unit |
 //! | [`renderer`] | preparing a scene (programs, buffers, bind groups), encoding frames and timing them, reading the image back and resolving supersampling |
 //! | [`testing`] | how tests find an adapter or loudly skip |
@@ -50,7 +49,6 @@ pub mod renderer;
 pub mod tessellation;
 pub mod testing;
 pub mod textures;
-pub mod uniforms;
 
 pub use device::{AdapterChoice, AdapterSummary, Gpu, adapter_available, adapters};
 pub use error::GpuError;

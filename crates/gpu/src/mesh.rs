@@ -117,7 +117,7 @@ pub(crate) struct MeshBuffers {
     colors: Option<wgpu::Buffer>,
     barycentric: Option<wgpu::Buffer>,
     patches: Option<wgpu::Buffer>,
-    /// glman's `Tangent` ([`pole_tangents`]).
+    /// glman's `Tangent` ([`Mesh::pole_tangents`]).
     pole_tangents: wgpu::Buffer,
     /// The index buffer and its length; `None` for [`Layout::Corners`].
     pub indices: Option<(wgpu::Buffer, u32)>,
@@ -174,9 +174,9 @@ impl MeshBuffers {
                         Primitive::Patches => 3,
                         _ => 0,
                     },
-                    normals: up("aNormal", bytemuck::cast_slice(&normals_or_zero(mesh)), vertex),
+                    normals: up("aNormal", bytemuck::cast_slice(&mesh.normals_or_zero()), vertex),
                     tex_coords: has(mesh.tex_coords.len())
-                        .then(|| up("aTexCoord0", bytemuck::cast_slice(&tex_stp(mesh)), vertex)),
+                        .then(|| up("aTexCoord0", bytemuck::cast_slice(&mesh.tex_stp()), vertex)),
                     tangents: mesh
                         .tangents
                         .as_ref()
@@ -189,7 +189,7 @@ impl MeshBuffers {
                         .map(|c| up("aColor", bytemuck::cast_slice(c), vertex)),
                     barycentric: None,
                     patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
-                    pole_tangents: up("Tangent", bytemuck::cast_slice(&pole_tangents(mesh)), vertex),
+                    pole_tangents: up("Tangent", bytemuck::cast_slice(&mesh.pole_tangents()), vertex),
                     indices: Some((
                         up(
                             "indices",
@@ -207,11 +207,11 @@ impl MeshBuffers {
             Layout::Corners => {
                 let corners: Vec<u32> = valid.iter().flatten().copied().collect();
                 let gather = |data: &[Vec3]| -> Vec<Vec3> { corners.iter().map(|&i| data[i as usize]).collect() };
-                let normals = normals_or_zero(mesh);
+                let normals = mesh.normals_or_zero();
                 let bary: Vec<Vec3> = (0..corners.len()).map(|k| Vec3::AXES[k % 3]).collect();
                 let positions = gather(&mesh.positions);
                 let normals = gather(&normals);
-                let tex: Option<Vec<Vec3>> = has(mesh.tex_coords.len()).then(|| gather(&tex_stp(mesh)));
+                let tex: Option<Vec<Vec3>> = has(mesh.tex_coords.len()).then(|| gather(&mesh.tex_stp()));
                 let tangents = mesh.tangents.as_ref().filter(|t| has(t.len())).map(|t| gather(t));
                 let colors: Option<Vec<glam::Vec4>> = mesh
                     .colors
@@ -227,7 +227,7 @@ impl MeshBuffers {
                     tangents: tangents.map(|t| up("aTangent", bytemuck::cast_slice(&t), vertex)),
                     colors: colors.map(|c| up("aColor", bytemuck::cast_slice(&c), vertex)),
                     barycentric: Some(up("aBarycentric", bytemuck::cast_slice(&bary), vertex)),
-                    pole_tangents: up("Tangent", bytemuck::cast_slice(&gather(&pole_tangents(mesh))), vertex),
+                    pole_tangents: up("Tangent", bytemuck::cast_slice(&gather(&mesh.pole_tangents())), vertex),
                     patches: has(mesh.patches.len()).then(|| {
                         let p: Vec<u32> = corners.iter().map(|&i| mesh.patches[i as usize]).collect();
                         up("aPatch", bytemuck::cast_slice(&p), vertex)
@@ -269,28 +269,6 @@ impl MeshBuffers {
             None => self.vertex_count == 0,
         }
     }
-}
-
-/// glman's `Tangent` attribute: on its sphere the tangent toward the north
-/// pole (+Y); here, on every mesh, the direction in the surface most nearly
-/// +Y, `normalize(Y − (Y·N) N)`, which on the sphere is exactly that
-/// (∂P/∂φ). Where the normal is ±Y (the poles, a flat floor) the mesh's own
-/// tangent, or +X.
-fn pole_tangents(mesh: &Mesh) -> Vec<Vec3> {
-    let normals = normals_or_zero(mesh);
-    let fallback = |i: usize| mesh.tangents.as_ref().and_then(|t| t.get(i).copied()).unwrap_or(Vec3::X);
-    normals
-        .iter()
-        .enumerate()
-        .map(|(i, n)| (Vec3::Y - Vec3::Y.dot(*n) * *n).try_normalize().unwrap_or_else(|| fallback(i)))
-        .collect()
-}
-
-/// The texture coordinates as `aTexCoord0` is uploaded: (s, t, p), p from
-/// [`Mesh::tex_p`] or 0 (OpenGL's default for a missing component; q is 1).
-fn tex_stp(mesh: &Mesh) -> Vec<Vec3> {
-    let p = |i: usize| mesh.tex_p.get(i).copied().unwrap_or(0.0);
-    mesh.tex_coords.iter().enumerate().map(|(i, st)| st.extend(p(i))).collect()
 }
 
 /// The index buffer of an indexed `layout` of `mesh` (its `valid`
@@ -348,15 +326,6 @@ fn edges(triangles: &[[u32; 3]], swap: bool) -> Vec<u32> {
         }
     }
     pairs
-}
-
-/// The mesh's normals, or zeros when it has none (a malformed mesh).
-fn normals_or_zero(mesh: &Mesh) -> Vec<Vec3> {
-    if mesh.normals.len() == mesh.positions.len() {
-        mesh.normals.clone()
-    } else {
-        vec![Vec3::ZERO; mesh.positions.len()]
-    }
 }
 
 /// The vertex format each attribute is uploaded in (the contract's table;

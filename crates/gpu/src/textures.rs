@@ -2,18 +2,13 @@
 //! built-in `Noise2`/`Noise3`, uploaded with their mipmaps, and which
 //! texture each of a program's sampler uniforms reads.
 //!
-//! # How a sampler finds its texture (glman's rules)
+//! # How a sampler finds its texture
 //!
-//! A sampler uniform holds a texture unit, which the `Program` line gives as
-//! an integer (`uTexUnit 6`, glman's `glUniform1i`). A sampler the line does
-//! not set reads unit 0 (every uniform starts at 0, OpenGL 2.1 §2.15.3),
-//! except glman's own `Noise2` and `Noise3`, which glman sets to units 2 and
-//! 3. Unit 2 holds the 2D noise texture and unit 3 the 3D one
-//! ([`shadelab_scene::noise`]); any other unit holds what the file's
-//! `Texture2D unit …`, `Texture3D unit file` or `CubeMap unit …` line
-//! loaded. A sampler whose unit holds nothing, or a
-//! texture of another dimension than the sampler's, is an error naming the
-//! GLIB line of the program.
+//! By glman's rules, which both renderers follow
+//! ([`shadelab_raster::user::unit_of`]: a sampler reads the unit its
+//! `Program` line gives, unit 0 unset, glman's `Noise2`/`Noise3` units 2
+//! and 3). A sampler whose unit holds nothing of its dimension reads black,
+//! with a note naming the GLIB line of the program.
 //!
 //! # Sampling state (glman's)
 //!
@@ -35,8 +30,9 @@ use glam::UVec2;
 
 use shadelab_glsl::{Sampler, SamplerKind};
 use shadelab_raster::texture::{Filter, Sampled, SamplerState, Wrap};
-use shadelab_scene::noise::{self, NOISE2_UNIFORM, NOISE2_UNIT, NOISE3_UNIFORM, NOISE3_UNIT};
-use shadelab_scene::{Object, Program, Scene, TextureKind, UniformValue};
+use shadelab_raster::user::{texture_kind_of, unit_of};
+use shadelab_scene::noise::{self, NOISE2_UNIT, NOISE3_UNIT};
+use shadelab_scene::{Object, Program, Scene, TextureKind};
 
 use crate::GpuError;
 use crate::device::Gpu;
@@ -227,24 +223,6 @@ impl RenderTexture {
                 wgpu::Extent3d { width: self.size.x, height: 1, depth_or_array_layers: 1 },
             );
         }
-    }
-}
-
-/// The texture unit a sampler reads, by glman's rules (see the module docs).
-pub fn unit_of(program: &Program, sampler: &Sampler) -> Result<u32, String> {
-    let default = match sampler.name.as_str() {
-        NOISE2_UNIFORM => NOISE2_UNIT,
-        NOISE3_UNIFORM => NOISE3_UNIT,
-        _ => 0,
-    };
-    match program.uniform(&sampler.name) {
-        None => Ok(default),
-        Some(UniformValue::Int(u)) if *u >= 0 => Ok(*u as u32),
-        Some(UniformValue::Float(f)) if *f >= 0.0 && f.fract() == 0.0 && *f < 1e6 => Ok(*f as u32),
-        Some(other) => Err(format!(
-            "sampler uniform `{}` takes a texture unit, a whole number ≥ 0 (`{} 6`), not {other}",
-            sampler.name, sampler.name
-        )),
     }
 }
 
@@ -509,16 +487,6 @@ impl Textures {
         self.uploads += 1;
         self.cache.insert(key, (held, view.clone()));
         Ok(view)
-    }
-}
-
-/// The kind of texture a sampler of `kind` reads.
-fn texture_kind_of(kind: SamplerKind) -> TextureKind {
-    match kind {
-        SamplerKind::D1 => TextureKind::D1,
-        SamplerKind::D2 => TextureKind::D2,
-        SamplerKind::D3 => TextureKind::D3,
-        SamplerKind::Cube => TextureKind::Cube,
     }
 }
 

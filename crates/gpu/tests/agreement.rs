@@ -29,7 +29,27 @@ const MAX_BAD_SHARE: f64 = 0.002;
 /// shift of a silhouette or a facet boundary is a large difference).
 const MAX_EDGE_BAD_SHARE: f64 = 0.01;
 
+/// Share of edge pixels allowed beyond [`THRESHOLD`] for the user's GLSL
+/// (measured on lavapipe at 192 pixels: at most 1.8% but for the skybox's
+/// 11%). A GPU takes an implicit texture level of detail once per 2×2
+/// quad, from its top-left fragment's differences, where the interpreter
+/// takes each fragment's own pair; where the coordinates bend fast (a
+/// reflection vector at a silhouette) the two levels differ. And Vulkan
+/// filters across cube-map faces (seamless), where OpenGL, Mesa's GL and
+/// the CPU clamp each face. Inside, both agree as the built-ins do.
+const MAX_EDGE_BAD_SHARE_USER: f64 = 0.12;
+
 fn check(name: &str, scene: &Scene, renderer: &mut shadelab_gpu::Renderer, failures: &mut Vec<String>) {
+    check_within(name, scene, renderer, MAX_EDGE_BAD_SHARE, failures)
+}
+
+fn check_within(
+    name: &str,
+    scene: &Scene,
+    renderer: &mut shadelab_gpu::Renderer,
+    max_edge_bad_share: f64,
+    failures: &mut Vec<String>,
+) {
     let size = common::test_size(scene);
     let options = RenderOptions { size: Some(size), samples: 1 };
     let cpu = render(scene, &options).unwrap_or_else(|e| panic!("{name}: CPU: {e}"));
@@ -56,7 +76,7 @@ fn check(name: &str, scene: &Scene, renderer: &mut shadelab_gpu::Renderer, failu
         a.edge_bad
     );
     eprintln!("{line}");
-    if a.bad_share() > MAX_BAD_SHARE || a.edge_bad as f64 > MAX_EDGE_BAD_SHARE * a.edges.max(1) as f64 {
+    if a.bad_share() > MAX_BAD_SHARE || a.edge_bad as f64 > max_edge_bad_share * a.edges.max(1) as f64 {
         failures.push(format!("{line}\n    images in {}", dir.display()));
     }
 }
@@ -72,6 +92,61 @@ fn every_example_agrees_with_the_cpu_renderer() {
         let scene = Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
         let name = path.file_stem().unwrap().to_string_lossy().to_string();
         check(&name, &scene, &mut renderer, &mut failures);
+    }
+    assert!(failures.is_empty(), "CPU and GPU disagree:\n{}", failures.join("\n"));
+}
+
+/// The course's scenes, the user's GLSL run by the interpreter on the CPU
+/// (`shadelab_raster::user`) and by the GPU: the same tolerance as the
+/// built-ins. Scenes with geometry or tessellation shaders are the GPU's
+/// only, and the CPU says so.
+#[test]
+fn every_course_example_agrees_with_the_cpu_interpreter() {
+    let Some(mut renderer) = common::renderer("every_course_example_agrees_with_the_cpu_interpreter") else { return };
+    let mut failures = Vec::new();
+    let mut drawn = 0;
+    for path in shadelab_testkit::course_examples() {
+        let scene = Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
+        let name = path.file_stem().unwrap().to_string_lossy().to_string();
+        if let Err(e) = shadelab_raster::render::check(&scene) {
+            assert!(matches!(e, shadelab_raster::RenderError::NeedsGpu { .. }), "{name}: {e}");
+            continue;
+        }
+        check_within(&format!("course-{name}"), &scene, &mut renderer, MAX_EDGE_BAD_SHARE_USER, &mut failures);
+        drawn += 1;
+    }
+    assert!(drawn >= 7, "only {drawn} course scenes drawn on the CPU");
+    assert!(failures.is_empty(), "CPU and GPU disagree:\n{}", failures.join("\n"));
+}
+
+/// The GLSL test corpus (crates/glsl/tests/corpus: the chapter's shaders
+/// and the course's patterns), each pair on a teapot under the built-in
+/// scene's lights, with the uniforms they declare set (a texture unit, a
+/// warp matrix, colours), so that none draws black or nothing.
+#[test]
+fn every_corpus_shader_pair_agrees_with_the_cpu_interpreter() {
+    let Some(mut renderer) = common::renderer("every_corpus_shader_pair_agrees_with_the_cpu_interpreter") else {
+        return;
+    };
+    let corpus = shadelab_testkit::workspace().join("crates/glsl/tests/corpus");
+    let mut names: Vec<String> = std::fs::read_dir(&corpus)
+        .unwrap()
+        .filter_map(|e| e.ok()?.path().file_stem().map(|s| s.to_string_lossy().to_string()))
+        .collect();
+    names.sort();
+    names.dedup();
+    assert!(names.len() >= 13, "{names:?}");
+    let mut failures = Vec::new();
+    for name in names {
+        let program = format!(
+            "Vertex \"{dir}/{name}.vert\"\nFragment \"{dir}/{name}.frag\"\nProgram Corpus  uKa .2  uKd .6  uKs .4  uShininess 20  uLightX 2  uLightY 3  uLightZ 4  uAngle 20  uWidth 1  uColor {{1 .5 0 1}}  uSpecularColor {{1 1 1 1}}  uTexUnit 2  uWarp [1 0 0 0  0 1 0 0  0 0 1 0  0 0 0 1]  uGrid [4 4]  uTint {{1 .8 .6}}  uTime 1  uAmp .1  uFreq 3  uCount 3  uLight [1 1 1]\nTeapot 8",
+            dir = corpus.display()
+        );
+        let text = builtin_scene("").replace("Builtin \nTeapot 8", &program);
+        let path = shadelab_testkit::workspace().join(format!("examples/corpus-{name}.glib"));
+        let scene = Scene::from_source(&Source::new(path, text.as_str()), &Overrides::new())
+            .unwrap_or_else(|e| panic!("{name}: {}", e.render()));
+        check_within(&format!("corpus-{name}"), &scene, &mut renderer, MAX_EDGE_BAD_SHARE_USER, &mut failures);
     }
     assert!(failures.is_empty(), "CPU and GPU disagree:\n{}", failures.join("\n"));
 }

@@ -18,7 +18,7 @@ use std::sync::Mutex;
 
 use glam::{UVec2, Vec2, Vec3, Vec4};
 use shadelab_light::{Breakdown, Rules, SurfacePoint};
-use shadelab_scene::{Scene, Shading};
+use shadelab_scene::{ProgramSource, Scene, Shading};
 
 use crate::Target;
 use crate::pipeline::{DrawState, DrawStats, Fragment, Program, Provoking, Weights, draw};
@@ -131,6 +131,16 @@ pub struct Explanation {
 /// `None` when the pixel shows the background.
 pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Option<Explanation>, RenderError> {
     check(scene)?;
+    if let Some(program) = scene
+        .objects
+        .iter()
+        .find_map(|o| o.program.filter(|&p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. })))
+    {
+        // The interpreter's trace of the user's fragment shader is not an
+        // explanation in the lighting equation's terms yet.
+        let message = "`explain` tells the built-in programs' lighting equation term by term; it does not trace the user's GLSL yet (`render --renderer cpu` and `gpu` draw it)";
+        return Err(RenderError::user(&scene.programs[program], message));
+    }
     let (size, _) = checked_size(scene, &RenderOptions { size, samples: 1 })?;
     if pixel.x >= size.x || pixel.y >= size.y {
         return Err(RenderError::Pixel { x: pixel.x, y: pixel.y, width: size.x, height: size.y });
@@ -138,7 +148,7 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
     // Window coordinates: y up, pixel centres at .5.
     let window = Vec2::new(pixel.x as f32 + 0.5, (size.y - pixel.y) as f32 - 0.5);
     let mut probe = ProbePass { target: Target::new(size.x, size.y, scene.background), window, found: Vec::new() };
-    draw_scene(scene, size, &mut probe);
+    draw_scene(scene, size, 1, &mut probe)?;
     let depth = probe.target.depth(pixel.x, pixel.y);
     let Some(found) = probe.found.into_iter().find(|f| f.site.fragment.depth == depth) else {
         return Ok(None);

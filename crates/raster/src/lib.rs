@@ -25,6 +25,8 @@ pub mod programs;
 pub mod render;
 mod target;
 pub mod texture;
+pub mod uniforms;
+pub mod user;
 
 pub use explain::{Explanation, explain};
 pub use pipeline::{

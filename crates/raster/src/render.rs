@@ -1,6 +1,7 @@
 //! Rendering a whole GLIB [`Scene`] with the built-in programs.
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use glam::{Mat4, UVec2, Vec4};
 use shadelab_light::Rules;
@@ -46,20 +47,34 @@ pub enum RenderError {
         /// "points" or "lines".
         what: &'static str,
     },
-    /// The scene uses the user's own GLSL, which only the GPU renderer runs.
+    /// A program has geometry or tessellation shaders, which only the GPU
+    /// renderer runs.
     #[error(
-        "program `{program}` (line {line}) is the user's GLSL ({vertex} + {fragment}); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs only the built-in programs (flat, smooth, phong, anisotropic, spot, spotads, exact, fixedfunction); the GPU renderer runs it: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
+        "program `{program}` (line {line}) has {stages}, which only the GPU renderer runs (emulated with compute passes); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs vertex and fragment shaders: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
     )]
     NeedsGpu {
         /// The program's name.
         program: String,
         /// Its line in the GLIB file.
         line: usize,
-        /// Its vertex shader.
-        vertex: String,
-        /// Its fragment shader.
-        fragment: String,
+        /// "a geometry shader", "tessellation shaders".
+        stages: &'static str,
     },
+    /// The user's GLSL asks for what the CPU renderer does not run, or its
+    /// `Program` line gives a value that does not fit.
+    #[error("program `{program}` (line {line}): {message}")]
+    User {
+        /// The program's name.
+        program: String,
+        /// Its line in the GLIB file.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// An error in the user's shader file, at its line and column (the
+    /// translator's, or the interpreter's as it ran the shader).
+    #[error("{0}")]
+    Shader(String),
     /// The size is 0 or too large.
     #[error("image size {0}×{1} is out of range (1 to {MAX_SIZE} per side)")]
     Size(u32, u32),
@@ -83,17 +98,33 @@ pub enum RenderError {
 /// The program objects use when the scene names none: fixed-function OpenGL.
 const FIXED_FUNCTION: Shading = Shading::FixedFunction;
 
+impl RenderError {
+    /// An error of scene program `program`.
+    pub fn user(program: &shadelab_scene::Program, message: impl Into<String>) -> RenderError {
+        RenderError::User { program: program.name.clone(), line: program.line, message: message.into() }
+    }
+}
+
 /// Checks that every object of `scene` can be drawn on the CPU.
 pub fn check(scene: &Scene) -> Result<(), RenderError> {
     for object in &scene.objects {
-        if let Some(ProgramSource::Glsl { vertex, fragment, .. }) = object.program.map(|p| &scene.programs[p].source) {
-            let program = &scene.programs[object.program.unwrap_or_default()];
-            return Err(RenderError::NeedsGpu {
-                program: program.name.clone(),
-                line: program.line,
-                vertex: vertex.display().to_string(),
-                fragment: fragment.display().to_string(),
-            });
+        let program = object.program.map(|p| &scene.programs[p]);
+        if let Some(ProgramSource::Glsl { geometry, tessellation, .. }) = program.map(|p| &p.source) {
+            let program = program.expect("matched");
+            let stages = match (geometry, tessellation) {
+                (_, Some(_)) => Some("tessellation shaders"),
+                (Some(_), None) => Some("a geometry shader"),
+                (None, None) => None,
+            };
+            if let Some(stages) = stages {
+                return Err(RenderError::NeedsGpu { program: program.name.clone(), line: program.line, stages });
+            }
+            if object.wireframe {
+                return Err(RenderError::NeedsGpuFor {
+                    shape: object.label.clone(),
+                    what: "lines (a wire shape with the user's GLSL)",
+                });
+            }
         }
         let what = if !object.mesh.lines.is_empty() { "lines" } else { "points" };
         if !object.mesh.points.is_empty() || !object.mesh.lines.is_empty() {
@@ -101,6 +132,15 @@ pub fn check(scene: &Scene) -> Result<(), RenderError> {
         }
     }
     Ok(())
+}
+
+/// Whether `scene` draws with the user's GLSL (which `auto` gives the GPU
+/// renderer when there is one: the CPU interprets it, much slower).
+pub fn uses_user_glsl(scene: &Scene) -> bool {
+    scene
+        .objects
+        .iter()
+        .any(|o| o.program.is_some_and(|p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. })))
 }
 
 /// Renders `scene` into a new target (resolved when supersampled).
@@ -113,7 +153,7 @@ pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target,
     check(scene)?;
     let (size, factor) = checked_size(scene, options)?;
     let mut target = Target::new(size.x * factor, size.y * factor, scene.background);
-    let stats = draw_scene(scene, size, &mut Render { target: &mut target });
+    let stats = draw_scene(scene, size, factor, &mut Render { target: &mut target })?;
     let target = if factor == 1 { target } else { target.downsample(factor) };
     Ok((target, stats))
 }
@@ -171,8 +211,14 @@ impl Pass for Render<'_> {
 /// passes after it sample (as a one-level texture, bottom row first). The
 /// one place a scene object becomes a built-in program. `size` is the
 /// window's image size before supersampling (it sets the aspect ratio); a
-/// render target's pass has its texture's size and aspect.
-pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> DrawStats {
+/// render target's pass has its texture's size and aspect; `factor` is the
+/// window's supersampling factor per side.
+pub(crate) fn draw_scene(
+    scene: &Scene,
+    size: UVec2,
+    factor: u32,
+    pass: &mut impl Pass,
+) -> Result<DrawStats, RenderError> {
     let state = DrawState {
         cull: Cull::None,
         provoking: match scene.provoking {
@@ -182,7 +228,7 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
         depth: DepthTest::Less,
         blend: false,
     };
-    let mut textures = SceneTextures::default();
+    let mut textures = Resources::default();
     let mut stats = DrawStats::default();
     for scene_pass in scene.passes() {
         match scene_pass.target {
@@ -192,7 +238,7 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
                 }
                 let projection = scene.camera.projection_matrix(size.x as f32 / size.y as f32);
                 for n in scene_pass.objects {
-                    stats += draw_object(scene, n, projection, &state, &mut textures, pass);
+                    stats += draw_object(scene, n, projection, factor, &state, &mut textures, pass)?;
                 }
             }
             Some(index) => {
@@ -206,43 +252,143 @@ pub(crate) fn draw_scene(scene: &Scene, size: UVec2, pass: &mut impl Pass) -> Dr
                 let projection = scene.camera.projection_matrix(target.width() as f32 / target.height() as f32);
                 let mut into = Render { target: &mut target };
                 for n in scene_pass.objects {
-                    stats += draw_object(scene, n, projection, &state, &mut textures, &mut into);
+                    stats += draw_object(scene, n, projection, 1, &state, &mut textures, &mut into)?;
                 }
-                textures.sampled.insert(Some(index), Sampled::from_target(&target));
+                textures.sampled.insert(Key::Texture(index), Sampled::from_target(&target));
                 textures.targets.insert(index, target);
             }
         }
     }
-    stats
+    Ok(stats)
 }
 
-/// The textures of a scene as the CPU samples them, made when first
-/// sampled, by their index in [`Scene::textures`] (`None`: glman's
-/// `Noise2`), and the render targets' images so far.
+/// What a frame's draws share, made when first needed: the textures of the
+/// scene as the CPU samples them ([`Key`]), the render targets' images so
+/// far, and the user's programs translated.
 #[derive(Default)]
-struct SceneTextures {
-    sampled: HashMap<Option<usize>, Sampled>,
+struct Resources {
+    sampled: HashMap<Key, Sampled>,
     targets: HashMap<usize, Target>,
+    programs: HashMap<usize, Arc<shadelab_glsl::Program>>,
 }
 
-impl SceneTextures {
-    /// The 2D texture `object` finds on `unit`: the file's, a render
-    /// target's image (transparent black before its first pass), or glman's
-    /// `Noise2` on unit 2 (lowering checks the unit holds one of them).
-    fn get(&mut self, scene: &Scene, object: &Object, unit: u32) -> &Sampled {
-        let index = scene.bound(object, unit, TextureKind::D2).map(|(i, _)| i);
-        self.sampled.entry(index).or_insert_with(|| match index {
-            Some(i) if scene.render_targets().contains(&i) => {
+/// A texture the CPU samples.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Key {
+    /// `Scene::textures[i]` (a render target's image after its pass).
+    Texture(usize),
+    /// glman's `Noise2`.
+    Noise2,
+    /// glman's `Noise3`.
+    Noise3,
+    /// Black, for a sampler whose unit holds nothing of its kind.
+    Black(TextureKind),
+}
+
+impl Resources {
+    /// The key of the texture of `kind` that `object` finds on `unit`: the
+    /// file's, glman's noise on units 2 and 3, or black.
+    fn key(scene: &Scene, object: &Object, unit: u32, kind: TextureKind) -> Key {
+        match scene.bound(object, unit, kind) {
+            Some((i, _)) => Key::Texture(i),
+            None if unit == noise::NOISE2_UNIT && kind == TextureKind::D2 => Key::Noise2,
+            None if unit == noise::NOISE3_UNIT && kind == TextureKind::D3 => Key::Noise3,
+            None => Key::Black(kind),
+        }
+    }
+
+    /// Makes the texture of `key` when it is not made yet: a render
+    /// target's image is transparent black before its first pass.
+    fn make(&mut self, scene: &Scene, key: Key) {
+        self.sampled.entry(key).or_insert_with(|| match key {
+            Key::Texture(i) if scene.render_targets().contains(&i) => {
                 let texture = &scene.textures[i];
                 Sampled::from_target(&Target::new(texture.width, texture.height, Vec4::ZERO))
             }
-            Some(i) => Sampled::from_scene(&scene.textures[i]),
-            None => {
+            Key::Texture(i) => Sampled::from_scene(&scene.textures[i]),
+            Key::Noise2 => {
                 let n = scene.noise.noise2;
                 Sampled::new(TextureKind::D2, n, n, 1, &noise::noise2(n).rgba)
             }
-        })
+            Key::Noise3 => {
+                let n = scene.noise.noise3;
+                Sampled::new(TextureKind::D3, n, n, n, &noise::noise3(n).rgba)
+            }
+            Key::Black(kind) => {
+                let faces = if kind == TextureKind::Cube { 6 } else { 1 };
+                Sampled::new(kind, 1, 1, 1, &[0, 0, 0, 255].repeat(faces))
+            }
+        });
     }
+
+    /// The 2D texture `object` finds on `unit` (lowering checks a built-in's
+    /// unit holds one).
+    fn get(&mut self, scene: &Scene, object: &Object, unit: u32) -> &Sampled {
+        let key = Resources::key(scene, object, unit, TextureKind::D2);
+        self.make(scene, key);
+        &self.sampled[&key]
+    }
+
+    /// Scene program `p` translated (once per frame).
+    fn program(&mut self, scene: &Scene, p: usize) -> Result<Arc<shadelab_glsl::Program>, RenderError> {
+        if let Some(program) = self.programs.get(&p) {
+            return Ok(program.clone());
+        }
+        let ProgramSource::Glsl { vertex, fragment, .. } = &scene.programs[p].source else {
+            return Err(RenderError::user(&scene.programs[p], "is not the user's GLSL"));
+        };
+        let shader = |e: shadelab_glsl::Error| RenderError::Shader(e.render());
+        let vertex = shadelab_glsl::Source::read(vertex).map_err(shader)?;
+        let fragment = shadelab_glsl::Source::read(fragment).map_err(shader)?;
+        let program = Arc::new(shadelab_glsl::translate(&vertex, &fragment).map_err(shader)?);
+        self.programs.insert(p, program.clone());
+        Ok(program)
+    }
+}
+
+/// Draws object `n`, whose program is the user's GLSL (scene program `p`),
+/// through `pass` ([`crate::user`]).
+#[allow(clippy::too_many_arguments)]
+fn draw_user(
+    scene: &Scene,
+    n: usize,
+    p: usize,
+    projection: Mat4,
+    factor: u32,
+    state: &DrawState,
+    resources: &mut Resources,
+    pass: &mut impl Pass,
+) -> Result<DrawStats, RenderError> {
+    let object = &scene.objects[n];
+    let program = resources.program(scene, p)?;
+    let scene_program = &scene.programs[p];
+    let (width, height) = (pass.target().width(), pass.target().height());
+    let viewport = glam::Vec2::new(width as f32, height as f32);
+    let blocks = crate::user::Blocks::new(scene, object, p, &program, projection, viewport, factor)?;
+    let mut keys = Vec::new();
+    for sampler in &program.reflection.samplers {
+        let unit = crate::user::unit_of(scene_program, sampler).map_err(|m| RenderError::user(scene_program, m))?;
+        let kind = crate::user::texture_kind_of(sampler.kind);
+        if object.target.is_some() && object.target == scene.bound(object, unit, kind).map(|(i, _)| i) {
+            let message = format!(
+                "sampler `{}` reads texture unit {unit}, which this shape is drawn into (RenderToTexture {unit}): a texture cannot be read while it is drawn into",
+                sampler.name
+            );
+            return Err(RenderError::user(scene_program, message));
+        }
+        let key = Resources::key(scene, object, unit, kind);
+        resources.make(scene, key);
+        let sampling = scene.bound(object, unit, kind).map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t));
+        keys.push((sampler.texture_binding, key, sampling));
+    }
+    let bound = keys
+        .iter()
+        .map(|&(binding, key, state)| crate::user::Bound { binding, texels: &resources.sampled[&key], state })
+        .collect();
+    let textures = crate::user::CpuTextures { bound };
+    // glman blends every draw; the user's alpha is unknown beforehand.
+    let state = DrawState { blend: true, ..*state };
+    crate::user::draw(pass, n, scene, p, &program, &blocks, textures, &state)
 }
 
 /// Draws object `n` of `scene` through `pass` with its program, textured
@@ -251,11 +397,15 @@ fn draw_object(
     scene: &Scene,
     n: usize,
     projection: Mat4,
+    factor: u32,
     state: &DrawState,
-    textures: &mut SceneTextures,
+    textures: &mut Resources,
     pass: &mut impl Pass,
-) -> DrawStats {
+) -> Result<DrawStats, RenderError> {
     let object = &scene.objects[n];
+    if let Some(p) = object.program.filter(|&p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. })) {
+        return draw_user(scene, n, p, projection, factor, state, textures, pass);
+    }
     let (shading, rules) = object_program(scene, n);
     let uniforms = Uniforms::new(
         &object.mesh,
@@ -276,10 +426,10 @@ fn draw_object(
         let (width, height) = (pass.target().width(), pass.target().height());
         let wire = Wireframe::new(uniforms, width, height);
         // Lines are not textured (the GPU's wireframe program has no sampler).
-        return pass.draw(n, state, &wire, wire.corners().len() as u32, wire.corners());
+        return Ok(pass.draw(n, state, &wire, wire.corners().len() as u32, wire.corners()));
     }
     let tex_coords = &mesh.tex_coords;
-    match shading {
+    Ok(match shading {
         // Separate specular carries a secondary colour; only fixed-function
         // lighting has it (the scene clears it for the book's programs).
         Shading::Flat if object.light_model.separate_specular => {
@@ -303,7 +453,7 @@ fn draw_object(
             draw_textured(pass, n, state, Anisotropic { uniforms }, texture, tex_coords, vertices, indices)
         }
         Shading::Exact => draw_textured(pass, n, state, Exact { uniforms }, texture, tex_coords, vertices, indices),
-    }
+    })
 }
 
 /// Whether a built-in program may give `object` a fragment alpha below 1:

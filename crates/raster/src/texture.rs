@@ -30,6 +30,35 @@ use shadelab_scene::{Texture, TextureKind};
 
 use crate::Target;
 
+/// The cube face that direction `r` selects (the major axis, Table 3.21):
+/// +X, −X, +Y, −Y, +Z, −Z.
+fn cube_face(r: Vec3) -> usize {
+    let a = r.abs();
+    if a.x >= a.y && a.x >= a.z {
+        if r.x >= 0.0 { 0 } else { 1 }
+    } else if a.y >= a.z {
+        if r.y >= 0.0 { 2 } else { 3 }
+    } else if r.z >= 0.0 {
+        4
+    } else {
+        5
+    }
+}
+
+/// The (s, t, 0) of direction `r` on cube face `face` (Table 3.21:
+/// s = (sc/|ma| + 1)/2, t = (tc/|ma| + 1)/2).
+fn cube_st(face: usize, r: Vec3) -> Vec3 {
+    let (sc, tc, ma) = match face {
+        0 => (-r.z, -r.y, r.x),
+        1 => (r.z, -r.y, -r.x),
+        2 => (r.x, r.z, r.y),
+        3 => (r.x, -r.z, -r.y),
+        4 => (r.x, -r.y, r.z),
+        _ => (-r.x, -r.y, -r.z),
+    };
+    Vec3::new((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0, 0.0)
+}
+
 /// How texels are filtered (`GL_NEAREST`, `GL_LINEAR`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Filter {
@@ -237,18 +266,19 @@ impl Sampled {
 
     /// A cube map's filtered texel in direction `r` (OpenGL 2.1 Table 3.21).
     pub fn sample_cube(&self, state: &SamplerState, r: Vec3, lod: f32) -> Vec4 {
-        let a = r.abs();
-        let (face, sc, tc, ma) = if a.x >= a.y && a.x >= a.z {
-            if r.x >= 0.0 { (0, -r.z, -r.y, a.x) } else { (1, r.z, -r.y, a.x) }
-        } else if a.y >= a.z {
-            if r.y >= 0.0 { (2, r.x, r.z, a.y) } else { (3, r.x, -r.z, a.y) }
-        } else if r.z >= 0.0 {
-            (4, r.x, -r.y, a.z)
-        } else {
-            (5, -r.x, -r.y, a.z)
-        };
-        let st = Vec3::new((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0, 0.0);
+        let face = cube_face(r);
+        let st = cube_st(face, r);
         self.sample_layer(face, &SamplerState { wrap: Wrap::ClampToEdge, ..*state }, st, lod)
+    }
+
+    /// The level of detail of a cube map sampled in direction `r` whose
+    /// changes one pixel right and up are `dx` and `dy`: [`Sampled::lod`]
+    /// of the face coordinates' changes, on `r`'s face (OpenGL 4.6
+    /// §8.13.4: the derivatives of s and t after the face is chosen).
+    pub fn cube_lod(&self, r: Vec3, dx: Vec3, dy: Vec3) -> f32 {
+        let face = cube_face(r);
+        let st = cube_st(face, r);
+        self.lod(cube_st(face, r + dx) - st, cube_st(face, r + dy) - st)
     }
 
     fn sample_layer(&self, layer: usize, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {

@@ -585,7 +585,7 @@ impl Timer {
 
 /// What kind of texture a unit holds, which decides the sampler type that
 /// may read it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum TextureKind {
     /// `Texture1D`: a `sampler1D` reads it.
     D1,

@@ -45,7 +45,7 @@ pub(super) fn compile(s: &StageEdits, out: &MappedText) -> Result<Stage, Error> 
         located(s, out, span, explain_validation(&message))
     })?;
     let needs_f64 = uses_f64(&module).then(|| first_double(s));
-    Ok(Stage { module, info, glsl: out.text.clone(), needs_f64 })
+    Ok(Stage::new(module, info, out.text.clone(), needs_f64, s.source, out.origin.clone()))
 }
 
 /// Whether `module` has a double-precision type.
@@ -115,7 +115,8 @@ pub(super) fn compile_generated(s: &StageEdits, text: String) -> Result<Stage, E
     let mut validator =
         naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::FLOAT64);
     let info = validator.validate(&module).map_err(|e| fail(e.as_inner().to_string()))?;
-    Ok(Stage { module, info, glsl: text, needs_f64: None })
+    let origin = vec![None; text.len()];
+    Ok(Stage::new(module, info, text, None, s.source, origin))
 }
 
 /// The vertex inputs of the entry point, by location.

@@ -12,7 +12,7 @@
 //! (binding 0, [`GpuState`]: matrices from the camera and its model matrix,
 //! its materials, lights already in eye space, light model, rules, and the
 //! viewport in target pixels), and its program's user block (binding 1,
-//! see [`crate::uniforms`]), and the textures its samplers read (a
+//! see [`shadelab_raster::uniforms`]), and the textures its samplers read (a
 //! built-in's `uTexUnit` the object's texture or a white texel). Objects are
 //! drawn in scene order, one pass per `Scene::passes` entry (see
 //! `super::frame`), each pass with the projection of its target's aspect
@@ -31,11 +31,12 @@ use shadelab_scene::{Object, ProgramSource, Scene, Shading, TIMER_UNIFORM, Unifo
 use wgpu::util::DeviceExt;
 
 use super::{RenderTarget, Renderer, supersampling_factor};
+use crate::GpuError;
 use crate::geometry::{GeometryDraw, GeometryInputs, geometry_primitives};
 use crate::mesh::{Layout, MeshBuffers, Rotation};
 use crate::program::{AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
 use crate::tessellation::{TessellationDraw, TessellationInputs};
-use crate::{GpuError, uniforms};
+use shadelab_raster::uniforms;
 
 /// One object's draw.
 #[derive(Debug)]

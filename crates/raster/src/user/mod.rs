@@ -1,0 +1,539 @@
+//! The user's GLSL on the CPU: each object drawn with a `Program` of the
+//! user's shaders runs them through [`shadelab_interp`], on the same
+//! pipeline as the built-in programs (clipping, OpenGL's provoking vertex,
+//! the top-left rule, the depth test, glman's blending).
+//!
+//! # One draw
+//!
+//! The program is translated as the GPU renderer translates it
+//! ([`shadelab_glsl::translate`]), and run with the same resources: the
+//! state block (binding 0, [`GpuState`], the viewport in target pixels and
+//! the supersampling factor), the user block packed from the `Program`
+//! line ([`crate::uniforms`], binding 1), the textures its samplers find by
+//! glman's rules ([`textures`]), the mesh's attributes at their locations
+//! (a mesh without one gives OpenGL's current value: the object's colour
+//! for `gl_Color`, zeros else, completed to (0, 0, 0, 1)).
+//!
+//! The vertex stage runs once per vertex. Its clip position is wgpu's (the
+//! translator maps depth to [0, 1]); the pipeline takes OpenGL's, `z = 2z′
+//! − w`. Its outputs become [`UserVaryings`], each float interpolated by
+//! the fragment shader's qualifier, plus 1/w (window-linear) for
+//! `gl_FragCoord.w`. The fragment stage sees wgpu's `gl_FragCoord` (origin
+//! top left, y down, in target pixels) as the translated module expects.
+//! Every draw blends, as the GPU's does (the user's alpha is unknown
+//! beforehand), so every fragment that passes the depth test is shaded in
+//! order.
+//!
+//! # Derivatives
+//!
+//! A fragment shader that takes derivatives (`dFdx`, `dFdy`, `fwidth`,
+//! `texture` with its implicit level of detail) runs with its quad
+//! neighbours ([`shadelab_interp::Quad`]), paired as a GPU pairs them: a
+//! fragment at an even x with the one to its right, at an odd x with the
+//! one to its left, and likewise along y. A neighbour's varyings are the
+//! fragment's plus (or minus) the rasterizer's per-pixel differences.
+//!
+//! # What only the GPU runs
+//!
+//! Geometry and tessellation shaders, `gl_FragDepth`, `gl_ClipDistance`
+//! and wire shapes drawn with the user's GLSL (lines): each is a
+//! [`RenderError`] naming the program and saying to use the GPU renderer.
+
+mod textures;
+mod varyings;
+
+use std::sync::{Arc, Mutex};
+
+use glam::{Vec2, Vec4};
+use naga::{Binding, BuiltIn, ScalarKind, ShaderStage, TypeInner};
+use shadelab_glsl::AttributeKind;
+use shadelab_glsl::state::GpuState;
+use shadelab_interp::{Interpreter, Neighbour, Outcome, Quad, Scalar, Value, Vector};
+use shadelab_light::Rules;
+use shadelab_scene::{Object, Scene, TIMER_UNIFORM, UniformValue};
+
+use crate::explain::{Detail, Explain, Site};
+use crate::pipeline::{DrawState, DrawStats, Fragment, Program};
+use crate::render::{Pass, RenderError};
+
+pub use textures::{Bound, CpuTextures, texture_kind_of, unit_of};
+pub use varyings::{MAX_VARYING_FLOATS, UserVaryings};
+
+/// Where a vertex-stage input comes from.
+enum VertexInput {
+    /// Per-vertex values (or one value for every vertex: a constant).
+    Attribute { values: Vec<[f32; 4]>, components: usize, integer: bool },
+    /// `gl_VertexID`.
+    VertexIndex,
+    /// `gl_InstanceID` (always 0: one instance).
+    InstanceIndex,
+}
+
+/// Where a varying lies among the [`UserVaryings`] floats.
+#[derive(Debug, Clone, Copy)]
+struct Slot {
+    location: u32,
+    offset: usize,
+    len: usize,
+    /// The scalar kind (integers and booleans travel as bits).
+    kind: ScalarKind,
+}
+
+/// What the vertex stage's outputs become.
+enum VertexOutput {
+    Position,
+    Varying(Slot),
+    Ignored,
+}
+
+/// What a fragment-stage input is.
+enum FragmentInput {
+    Varying(Slot),
+    FragCoord,
+    FrontFacing,
+    PrimitiveIndex,
+}
+
+/// A draw of the user's GLSL, as a [`Program`] of the pipeline. `L` is 3
+/// when the fragment stage takes derivatives, else 1 ([`UserVaryings`]).
+pub struct UserProgram<'a, const L: usize> {
+    program: &'a shadelab_glsl::Program,
+    vertex: Interpreter<'a>,
+    fragment: Interpreter<'a>,
+    vertex_inputs: Vec<VertexInput>,
+    vertex_outputs: Vec<VertexOutput>,
+    fragment_inputs: Vec<FragmentInput>,
+    /// The fragment output that is the colour (location 0).
+    colour: usize,
+    /// The layout of the varyings, all zero.
+    template: UserVaryings<L>,
+    /// The float that holds 1/w.
+    inv_w: usize,
+    /// The target's height, for wgpu's `gl_FragCoord.y`.
+    height: f32,
+    textures: CpuTextures<'a>,
+    /// The first error an invocation met: the draw's result.
+    error: Mutex<Option<shadelab_glsl::Error>>,
+}
+
+/// The resources of one draw: the state and user blocks' bytes.
+pub struct Blocks {
+    state: GpuState,
+    user: Vec<u8>,
+}
+
+impl Blocks {
+    /// The blocks object `object` (drawn with scene program `p`) reads, in a
+    /// pass of `viewport` pixels with `projection`, supersampled `factor`
+    /// times per side.
+    pub fn new(
+        scene: &Scene,
+        object: &Object,
+        p: usize,
+        program: &shadelab_glsl::Program,
+        projection: glam::Mat4,
+        viewport: Vec2,
+        factor: u32,
+    ) -> Result<Blocks, RenderError> {
+        let mut state = GpuState::new(
+            scene.camera.view * object.model,
+            projection,
+            object.model,
+            object.color,
+            viewport,
+            &object.materials,
+            &object.lights,
+            &object.light_model,
+            Rules::OPENGL,
+        );
+        state.supersample = factor as i32;
+        let scene_program = &scene.programs[p];
+        // glman's built-in `Timer`, unless the Program line sets it.
+        let timer = UniformValue::Float(scene.timer.value);
+        let lookup = |name: &str| scene_program.uniform(name).or((name == TIMER_UNIFORM).then_some(&timer));
+        let user = crate::uniforms::pack(&program.reflection, lookup)
+            .map_err(|e| RenderError::user(scene_program, e.to_string()))?;
+        Ok(Blocks { state, user })
+    }
+
+    /// The buffers by binding, as the interpreter takes them.
+    fn buffers(&self) -> [(naga::ResourceBinding, &[u8]); 2] {
+        let at = |binding| naga::ResourceBinding { group: 0, binding };
+        [(at(shadelab_glsl::state::STATE_BINDING), self.state.as_bytes()), (at(1), &self.user)]
+    }
+}
+
+impl<'a, const L: usize> UserProgram<'a, L> {
+    /// The draw of `object` with `program` (scene program `p`), reading
+    /// `blocks` and `textures`, into a target `height` pixels high.
+    pub fn new(
+        scene: &Scene,
+        object: &Object,
+        p: usize,
+        program: &'a shadelab_glsl::Program,
+        blocks: &'a Blocks,
+        textures: CpuTextures<'a>,
+        height: u32,
+    ) -> Result<UserProgram<'a, L>, RenderError> {
+        let fail = |e: shadelab_interp::Error| RenderError::user(&scene.programs[p], e.to_string());
+        let buffers = blocks.buffers();
+        let vertex = Interpreter::new(&program.vertex.module, ShaderStage::Vertex, &buffers).map_err(fail)?;
+        let fragment = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).map_err(fail)?;
+        let unsupported = |what: &str| {
+            RenderError::user(
+                &scene.programs[p],
+                format!("{what} runs on the GPU renderer only: `shadelab render --renderer gpu`"),
+            )
+        };
+        let vertex_inputs = vertex_inputs(&vertex, object).map_err(|what| unsupported(&what))?;
+        let (vertex_outputs, slots) = vertex_outputs(&vertex).map_err(|what| unsupported(&what))?;
+        let (fragment_inputs, mut template) =
+            fragment_inputs::<L>(&fragment, &slots).map_err(|what| unsupported(&what))?;
+        let inv_w = usize::from(template.count);
+        if inv_w >= MAX_VARYING_FLOATS {
+            let message = format!(
+                "the shaders pass more than {} varying floats (GL_MAX_VARYING_COMPONENTS)",
+                MAX_VARYING_FLOATS - 1
+            );
+            return Err(RenderError::user(&scene.programs[p], message));
+        }
+        template.count += 1;
+        template.linear |= 1 << inv_w;
+        let colour = fragment_colour(&fragment).map_err(|what| unsupported(&what))?;
+        Ok(UserProgram {
+            program,
+            vertex,
+            fragment,
+            vertex_inputs,
+            vertex_outputs,
+            fragment_inputs,
+            colour,
+            template,
+            inv_w,
+            height: height as f32,
+            textures,
+            error: Mutex::new(None),
+        })
+    }
+
+    /// The draw's result: the first error an invocation met, in the user's
+    /// file.
+    pub fn finish(self) -> Result<(), shadelab_glsl::Error> {
+        match self.error.into_inner().unwrap_or_else(|e| e.into_inner()) {
+            Some(error) => Err(error),
+            None => Ok(()),
+        }
+    }
+
+    /// Keeps the first error, placed in the user's file of `stage`.
+    fn failed(&self, stage: &shadelab_glsl::Stage, error: shadelab_interp::Error) {
+        let mut slot = self.error.lock().unwrap_or_else(|e| e.into_inner());
+        if slot.is_none() {
+            *slot = Some(stage.error_at(error.span.as_ref().map(|s| s.start), error.to_string()));
+        }
+    }
+
+    /// The vertex stage's inputs for vertex `index`.
+    fn vertex_values(&self, index: u32) -> Vec<Value> {
+        let i = index as usize;
+        self.vertex_inputs
+            .iter()
+            .map(|input| match input {
+                VertexInput::Attribute { values, components, integer } => {
+                    let v = values.get(i).or(values.first()).copied().unwrap_or([0.0; 4]);
+                    match integer {
+                        true => Value::Scalar(Scalar::U32(v[0] as u32)),
+                        false => Value::from_f32s(&v[..*components]),
+                    }
+                }
+                VertexInput::VertexIndex => Value::Scalar(Scalar::U32(index)),
+                VertexInput::InstanceIndex => Value::Scalar(Scalar::U32(0)),
+            })
+            .collect()
+    }
+
+    /// The fragment stage's inputs at `position` (wgpu's window
+    /// coordinates) from the floats `floats`.
+    fn fragment_values(&self, fragment: &Fragment, position: Vec2, floats: &[f32]) -> Vec<Value> {
+        self.fragment_inputs
+            .iter()
+            .map(|input| match input {
+                FragmentInput::Varying(slot) => slot_value(slot, &floats[slot.offset..slot.offset + slot.len]),
+                FragmentInput::FragCoord => {
+                    Value::from_f32s(&[position.x, position.y, fragment.depth, floats[self.inv_w]])
+                }
+                FragmentInput::FrontFacing => Value::Scalar(Scalar::Bool(fragment.front_facing)),
+                FragmentInput::PrimitiveIndex => Value::Scalar(Scalar::U32(fragment.primitive)),
+            })
+            .collect()
+    }
+
+    /// The quad neighbours of a fragment at wgpu's `position` (module docs).
+    fn quad(&self, fragment: &Fragment, position: Vec2, varyings: &UserVaryings<L>) -> Quad {
+        let even = |v: f32| (v.floor() as i64).rem_euclid(2) == 0;
+        // Layer 1 is the change one pixel right; layer 2 one pixel up in
+        // OpenGL's window, which is one row back in wgpu's.
+        let (right, down) = (even(position.x), even(position.y));
+        let horizontal = varyings.stepped(1, if right { 1.0 } else { -1.0 });
+        let vertical = varyings.stepped(2, if down { -1.0 } else { 1.0 });
+        let dx = Vec2::new(if right { 1.0 } else { -1.0 }, 0.0);
+        let dy = Vec2::new(0.0, if down { 1.0 } else { -1.0 });
+        Quad {
+            horizontal: Neighbour { inputs: self.fragment_values(fragment, position + dx, &horizontal), after: right },
+            vertical: Neighbour { inputs: self.fragment_values(fragment, position + dy, &vertical), after: down },
+        }
+    }
+}
+
+impl<const L: usize> Program for UserProgram<'_, L> {
+    type Varyings = UserVaryings<L>;
+
+    fn vertex(&self, index: u32) -> (Vec4, UserVaryings<L>) {
+        let mut varyings = self.template;
+        let outputs = match self.vertex.run(&self.vertex_values(index), &self.textures, None, None) {
+            Ok(Outcome::Output(outputs)) => outputs,
+            Ok(Outcome::Discarded) => Vec::new(),
+            Err(e) => {
+                self.failed(&self.program.vertex, e);
+                // A vertex at w = 0 clips its triangles away.
+                return (Vec4::ZERO, varyings);
+            }
+        };
+        let mut position = Vec4::ZERO;
+        for (output, value) in self.vertex_outputs.iter().zip(&outputs) {
+            match output {
+                VertexOutput::Position => position = Vec4::from_slice(&pad4(&value.floats())),
+                VertexOutput::Varying(slot) => {
+                    write_slot(value, &mut varyings.values_mut()[slot.offset..slot.offset + slot.len])
+                }
+                VertexOutput::Ignored => {}
+            }
+        }
+        // wgpu's depth back to OpenGL's clip z.
+        position.z = 2.0 * position.z - position.w;
+        varyings.values_mut()[self.inv_w] = 1.0 / position.w;
+        (position, varyings)
+    }
+
+    fn fragment(&self, fragment: &Fragment, varyings: &UserVaryings<L>) -> Option<Vec4> {
+        let position = Vec2::new(fragment.position.x, self.height - fragment.position.y);
+        let inputs = self.fragment_values(fragment, position, varyings.values());
+        let quad = (L == 3).then(|| self.quad(fragment, position, varyings));
+        match self.fragment.run(&inputs, &self.textures, quad.as_ref(), None) {
+            Ok(Outcome::Output(outputs)) => Some(Vec4::from_slice(&pad4(&outputs.get(self.colour)?.floats()))),
+            Ok(Outcome::Discarded) => None,
+            Err(e) => {
+                self.failed(&self.program.fragment, e);
+                None
+            }
+        }
+    }
+}
+
+impl<const L: usize> Explain for UserProgram<'_, L> {
+    /// The user's varyings are named by the shader, not by the built-in
+    /// programs' fixed names; `explain` refuses user programs before it
+    /// draws (crate::explain), so this tells nothing more.
+    fn explain(&self, _site: &Site, _varyings: &UserVaryings<L>) -> Detail {
+        Detail::default()
+    }
+}
+
+/// Four floats, zeros after the given ones.
+fn pad4(v: &[f32]) -> [f32; 4] {
+    [0, 1, 2, 3].map(|i| v.get(i).copied().unwrap_or(0.0))
+}
+
+/// The vertex stage's inputs, each from `object`'s mesh.
+fn vertex_inputs(vertex: &Interpreter<'_>, object: &Object) -> Result<Vec<VertexInput>, String> {
+    let mesh = &object.mesh;
+    let n = mesh.positions.len();
+    let per_vertex = |values: Vec<[f32; 4]>, components| VertexInput::Attribute { values, components, integer: false };
+    let constant = |v: [f32; 4], components| VertexInput::Attribute { values: vec![v], components, integer: false };
+    let vec3s = |v: &[glam::Vec3]| v.iter().map(|p| p.extend(0.0).to_array()).collect::<Vec<_>>();
+    vertex
+        .inputs()
+        .iter()
+        .map(|(binding, _)| {
+            Ok(match binding {
+                Binding::BuiltIn(BuiltIn::VertexIndex) => VertexInput::VertexIndex,
+                Binding::BuiltIn(BuiltIn::InstanceIndex) => VertexInput::InstanceIndex,
+                Binding::Location { location, .. } => match AttributeKind::ALL.get(*location as usize) {
+                    Some(AttributeKind::Vertex) => {
+                        let w = |i: usize| if mesh.position_w.len() == n { mesh.position_w[i] } else { 1.0 };
+                        per_vertex(
+                            mesh.positions.iter().enumerate().map(|(i, p)| p.extend(w(i)).to_array()).collect(),
+                            4,
+                        )
+                    }
+                    Some(AttributeKind::Normal) => per_vertex(vec3s(&mesh.normals_or_zero()), 3),
+                    Some(AttributeKind::Color) => match &mesh.colors {
+                        Some(c) if c.len() == n => per_vertex(c.iter().map(|c| c.to_array()).collect(), 4),
+                        _ => constant(object.color.to_array(), 4),
+                    },
+                    Some(AttributeKind::TexCoord0) if mesh.tex_coords.len() == n => {
+                        per_vertex(vec3s(&mesh.tex_stp()), 3)
+                    }
+                    Some(AttributeKind::Tangent) => match &mesh.tangents {
+                        Some(t) if t.len() == n => per_vertex(vec3s(t), 3),
+                        _ => constant([0.0; 4], 3),
+                    },
+                    Some(AttributeKind::PoleTangent) => per_vertex(vec3s(&mesh.pole_tangents()), 3),
+                    Some(AttributeKind::Patch) => VertexInput::Attribute {
+                        values: if mesh.patches.len() == n {
+                            mesh.patches.iter().map(|&p| [p as f32, 0.0, 0.0, 0.0]).collect()
+                        } else {
+                            vec![[0.0; 4]]
+                        },
+                        components: 1,
+                        integer: true,
+                    },
+                    Some(AttributeKind::Barycentric) => return Err("`aBarycentric` (wireframe corners)".to_string()),
+                    Some(AttributeKind::TexCoord0) | None => constant([0.0; 4], 3),
+                },
+                other => return Err(format!("the vertex input {other:?}")),
+            })
+        })
+        .collect()
+}
+
+/// What becomes of each vertex output, and the varyings' slots.
+fn vertex_outputs(vertex: &Interpreter<'_>) -> Result<(Vec<VertexOutput>, Vec<Slot>), String> {
+    let types = &vertex.module().types;
+    let mut slots = Vec::new();
+    let mut offset = 0;
+    let mut outputs = Vec::new();
+    for (binding, ty) in vertex.outputs() {
+        outputs.push(match binding {
+            Binding::BuiltIn(BuiltIn::Position { .. }) => VertexOutput::Position,
+            Binding::BuiltIn(BuiltIn::ClipDistances | BuiltIn::CullDistance) => {
+                return Err("`gl_ClipDistance`".to_string());
+            }
+            Binding::BuiltIn(_) => VertexOutput::Ignored,
+            Binding::Location { location, .. } => {
+                let (len, kind) = match types[ty].inner {
+                    TypeInner::Scalar(s) => (1, s.kind),
+                    TypeInner::Vector { size, scalar } => (size as usize, scalar.kind),
+                    ref other => return Err(format!("a varying of type {other:?}")),
+                };
+                let slot = Slot { location, offset, len, kind };
+                offset += len;
+                if offset >= MAX_VARYING_FLOATS {
+                    return Err(format!("more than {} varying floats", MAX_VARYING_FLOATS - 1));
+                }
+                slots.push(slot);
+                VertexOutput::Varying(slot)
+            }
+        });
+    }
+    Ok((outputs, slots))
+}
+
+/// The fragment stage's inputs, and the varyings' layout with each float's
+/// interpolation (the fragment shader's qualifier; integers flat).
+fn fragment_inputs<const L: usize>(
+    fragment: &Interpreter<'_>,
+    slots: &[Slot],
+) -> Result<(Vec<FragmentInput>, UserVaryings<L>), String> {
+    let count = slots.iter().map(|s| s.offset + s.len).max().unwrap_or(0);
+    let mut template = UserVaryings::<L>::new(count as u8, 0, 0);
+    let mut inputs = Vec::new();
+    for (binding, _) in fragment.inputs() {
+        inputs.push(match binding {
+            Binding::BuiltIn(BuiltIn::Position { .. }) => FragmentInput::FragCoord,
+            Binding::BuiltIn(BuiltIn::FrontFacing) => FragmentInput::FrontFacing,
+            Binding::BuiltIn(BuiltIn::PrimitiveIndex) => FragmentInput::PrimitiveIndex,
+            Binding::BuiltIn(other) => return Err(format!("the fragment input {other:?}")),
+            Binding::Location { location, interpolation, .. } => {
+                let slot = *slots
+                    .iter()
+                    .find(|s| s.location == location)
+                    .ok_or_else(|| format!("a fragment input at location {location} that no vertex output writes"))?;
+                let bits = ((1u64 << slot.len) - 1) << slot.offset;
+                match interpolation {
+                    _ if slot.kind != ScalarKind::Float => template.flat |= bits,
+                    Some(naga::Interpolation::Flat) => template.flat |= bits,
+                    Some(naga::Interpolation::Linear) => template.linear |= bits,
+                    _ => {}
+                }
+                FragmentInput::Varying(slot)
+            }
+        });
+    }
+    Ok((inputs, template))
+}
+
+/// Which fragment output is the colour (location 0); `gl_FragDepth` is refused.
+fn fragment_colour(fragment: &Interpreter<'_>) -> Result<usize, String> {
+    let outputs = fragment.outputs();
+    if outputs.iter().any(|(b, _)| matches!(b, Binding::BuiltIn(BuiltIn::FragDepth))) {
+        return Err("writing `gl_FragDepth`".to_string());
+    }
+    Ok(outputs.iter().position(|(b, _)| matches!(b, Binding::Location { location: 0, .. })).unwrap_or(usize::MAX))
+}
+
+/// Writes a varying's value into its floats (integers and booleans as bits).
+fn write_slot(value: &Value, out: &mut [f32]) {
+    let Ok(components) = value.components() else { return };
+    for (slot, c) in out.iter_mut().zip(components) {
+        *slot = match *c {
+            Scalar::F32(v) => v,
+            Scalar::F64(v) => v as f32,
+            Scalar::I32(v) => f32::from_bits(v as u32),
+            Scalar::U32(v) => f32::from_bits(v),
+            Scalar::Bool(b) => f32::from_bits(u32::from(b)),
+            other => other.as_f32(),
+        };
+    }
+}
+
+/// A varying's value from its floats.
+fn slot_value(slot: &Slot, floats: &[f32]) -> Value {
+    let scalars: Vec<Scalar> = floats
+        .iter()
+        .map(|&f| match slot.kind {
+            ScalarKind::Sint => Scalar::I32(f.to_bits() as i32),
+            ScalarKind::Uint => Scalar::U32(f.to_bits()),
+            ScalarKind::Bool => Scalar::Bool(f.to_bits() != 0),
+            _ => Scalar::F32(f),
+        })
+        .collect();
+    match scalars.len() {
+        1 => Value::Scalar(scalars[0]),
+        _ => Value::Vector(Vector::from_slice(&scalars)),
+    }
+}
+
+/// A draw of `object` with the user's `program`, made and run through
+/// `pass`, `L` chosen by whether the fragment stage takes derivatives.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn draw(
+    pass: &mut impl Pass,
+    n: usize,
+    scene: &Scene,
+    p: usize,
+    program: &Arc<shadelab_glsl::Program>,
+    blocks: &Blocks,
+    textures: CpuTextures<'_>,
+    state: &DrawState,
+) -> Result<DrawStats, RenderError> {
+    let object = &scene.objects[n];
+    let height = pass.target().height();
+    let derivatives = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &blocks.buffers())
+        .map(|f| f.takes_derivatives())
+        .unwrap_or(false);
+    let vertices = object.mesh.positions.len() as u32;
+    let indices = &object.mesh.indices;
+    let located = |e: shadelab_glsl::Error| RenderError::Shader(e.to_string());
+    if derivatives {
+        let user = UserProgram::<3>::new(scene, object, p, program, blocks, textures, height)?;
+        let stats = pass.draw(n, state, &user, vertices, indices);
+        user.finish().map_err(located)?;
+        Ok(stats)
+    } else {
+        let user = UserProgram::<1>::new(scene, object, p, program, blocks, textures, height)?;
+        let stats = pass.draw(n, state, &user, vertices, indices);
+        user.finish().map_err(located)?;
+        Ok(stats)
+    }
+}

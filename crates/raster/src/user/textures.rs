@@ -1,0 +1,123 @@
+//! Which texture each sampler uniform of the user's GLSL reads (glman's
+//! rules, shared by both renderers), and those textures sampled on the CPU
+//! for the interpreter ([`CpuTextures`]).
+//!
+//! # How a sampler finds its texture (glman's rules)
+//!
+//! A sampler uniform holds a texture unit, which the `Program` line gives as
+//! an integer (`uTexUnit 6`, glman's `glUniform1i`). A sampler the line does
+//! not set reads unit 0 (every uniform starts at 0, OpenGL 2.1 §2.15.3),
+//! except glman's own `Noise2` and `Noise3`, which glman sets to units 2 and
+//! 3 ([`unit_of`]). Unit 2 holds the 2D noise texture and unit 3 the 3D one
+//! ([`shadelab_scene::noise`]); any other unit holds what the file's
+//! `Texture2D unit …`, `Texture3D unit file` or `CubeMap unit …` line
+//! loaded, of the sampler's dimension ([`texture_kind_of`]); a unit that
+//! holds nothing of it reads black.
+
+use glam::Vec3;
+use shadelab_glsl::{Sampler, SamplerKind};
+use shadelab_interp::{Error, Level, Sample, Textures};
+use shadelab_scene::noise::{NOISE2_UNIFORM, NOISE2_UNIT, NOISE3_UNIFORM, NOISE3_UNIT};
+use shadelab_scene::{Program, TextureKind, UniformValue};
+
+use crate::texture::{Sampled, SamplerState};
+
+/// The texture unit a sampler reads, by glman's rules (module docs).
+pub fn unit_of(program: &Program, sampler: &Sampler) -> Result<u32, String> {
+    let default = match sampler.name.as_str() {
+        NOISE2_UNIFORM => NOISE2_UNIT,
+        NOISE3_UNIFORM => NOISE3_UNIT,
+        _ => 0,
+    };
+    match program.uniform(&sampler.name) {
+        None => Ok(default),
+        Some(UniformValue::Int(u)) if *u >= 0 => Ok(*u as u32),
+        Some(UniformValue::Float(f)) if *f >= 0.0 && f.fract() == 0.0 && *f < 1e6 => Ok(*f as u32),
+        Some(other) => Err(format!(
+            "sampler uniform `{}` takes a texture unit, a whole number ≥ 0 (`{} 6`), not {other}",
+            sampler.name, sampler.name
+        )),
+    }
+}
+
+/// The kind of texture a sampler of `kind` reads.
+pub fn texture_kind_of(kind: SamplerKind) -> TextureKind {
+    match kind {
+        SamplerKind::D1 => TextureKind::D1,
+        SamplerKind::D2 => TextureKind::D2,
+        SamplerKind::D3 => TextureKind::D3,
+        SamplerKind::Cube => TextureKind::Cube,
+    }
+}
+
+/// One bound texture: its binding in the module, its texels and how it
+/// is sampled.
+pub struct Bound<'a> {
+    /// The texture's binding (group 0).
+    pub binding: u32,
+    /// The texels, laid out for sampling.
+    pub texels: &'a Sampled,
+    /// Filters and wrap.
+    pub state: SamplerState,
+}
+
+/// The textures of one draw of the user's GLSL, sampled as the built-in
+/// programs sample theirs (`crate::texture`: the same filtering, mipmaps
+/// and level of detail).
+pub struct CpuTextures<'a> {
+    /// Each sampler's texture.
+    pub bound: Vec<Bound<'a>>,
+}
+
+impl CpuTextures<'_> {
+    fn find(&self, texture: &naga::ResourceBinding) -> Result<&Bound<'_>, Error> {
+        self.bound
+            .iter()
+            .find(|b| b.binding == texture.binding)
+            .ok_or_else(|| Error::binding(format!("no texture at binding {}", texture.binding)))
+    }
+}
+
+impl Textures for CpuTextures<'_> {
+    fn sample(&self, sample: &Sample) -> Result<[f32; 4], Error> {
+        let bound = self.find(&sample.texture)?;
+        let at = Vec3::from(sample.coordinate);
+        let cube = sample.dim == naga::ImageDimension::Cube;
+        let lod = match sample.level {
+            Level::Lod(lod) => lod,
+            Level::Gradient { dx, dy, bias } if cube => {
+                bound.texels.cube_lod(at, Vec3::from(dx), Vec3::from(dy)) + bias
+            }
+            Level::Gradient { dx, dy, bias } => bound.texels.lod(Vec3::from(dx), Vec3::from(dy)) + bias,
+        };
+        let texel = match cube {
+            true => bound.texels.sample_cube(&bound.state, at, lod),
+            false => bound.texels.sample(&bound.state, at, lod),
+        };
+        Ok(texel.to_array())
+    }
+
+    fn fetch(&self, texture: &naga::ResourceBinding, c: [i32; 3], level: i32) -> Result<[f32; 4], Error> {
+        let bound = self.find(texture)?;
+        let levels = &bound.texels.layers[0];
+        // Out of range reads zeros, as robust buffer access gives them.
+        let Some((w, h, d, texels)) = usize::try_from(level).ok().and_then(|l| levels.get(l)) else {
+            return Ok([0.0; 4]);
+        };
+        let inside = |v: i32, n: u32| v >= 0 && (v as u32) < n;
+        if !(inside(c[0], *w) && inside(c[1], *h) && inside(c[2], *d)) {
+            return Ok([0.0; 4]);
+        }
+        let i = (((c[2] as u32 * h + c[1] as u32) * w + c[0] as u32) * 4) as usize;
+        Ok([0, 1, 2, 3].map(|k| f32::from(texels[i + k]) / 255.0))
+    }
+
+    fn size(&self, texture: &naga::ResourceBinding, level: u32) -> Result<[u32; 3], Error> {
+        let levels = &self.find(texture)?.texels.layers[0];
+        Ok(levels.get(level as usize).map_or([0; 3], |(w, h, d, _)| [*w, *h, *d]))
+    }
+
+    fn levels(&self, texture: &naga::ResourceBinding) -> Result<u32, Error> {
+        Ok(self.find(texture)?.texels.layers[0].len() as u32)
+    }
+}
