@@ -77,14 +77,12 @@ fn user_glsl_with_sliders_renders_and_follows_set() {
     let (a, b) = (pixel(&plain, 48, 48), pixel(&set, 48, 48));
     assert!(a[0] > 60 && a[1] > 20 && a[1] < a[0] && a[2] < 20, "{a:?}");
     assert!(b[1] > 60 && b[1] > 3 * b[0] && b[1] > 3 * b[2], "{b:?}");
-    // The CPU renderer refuses the user's GLSL and says to use the GPU.
-    let output = render(glib, &plain, &["--renderer", "cpu"]);
-    assert!(
-        !output.status.success()
-            && text(&output).contains("the GPU renderer runs it: `shadelab render --renderer gpu`"),
-        "{}",
-        text(&output)
-    );
+    // The CPU renderer interprets the user's GLSL: the same image.
+    let cpu = out_dir().join("ovals-cpu.png");
+    let output = render(glib, &cpu, &["--size", "96x96", "--renderer", "cpu"]);
+    assert!(output.status.success() && text(&output).contains("CPU renderer)"), "{}", text(&output));
+    let c = pixel(&cpu, 48, 48);
+    assert!(c.iter().zip(a).all(|(x, y)| x.abs_diff(y) <= 2), "{c:?} vs {a:?}");
 }
 
 #[test]

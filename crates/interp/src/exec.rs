@@ -30,6 +30,8 @@ pub struct Interpreter<'m> {
     private: Vec<Option<Value>>,
     /// Whether the entry point takes derivatives (see [`Quad`]).
     derivatives: bool,
+    /// Whether it takes them only for textures' levels of detail.
+    lod_only: bool,
 }
 
 /// How an invocation ended.
@@ -110,6 +112,7 @@ impl<'m> Interpreter<'m> {
             shared: Vec::new(),
             private: Vec::new(),
             derivatives: false,
+            lod_only: false,
         };
         interp.constants = interp.global_expressions();
         for (handle, var) in module.global_variables.iter() {
@@ -117,7 +120,8 @@ impl<'m> Interpreter<'m> {
             interp.shared.push(shared);
             interp.private.push(private);
         }
-        interp.derivatives = takes_derivatives(module);
+        interp.derivatives = takes_derivatives(module, true);
+        interp.lod_only = interp.derivatives && !takes_derivatives(module, false);
         Ok(interp)
     }
 
@@ -206,6 +210,13 @@ impl<'m> Interpreter<'m> {
         self.derivatives
     }
 
+    /// Whether its only derivatives are textures' implicit levels of detail
+    /// (a caller whose textures have one level and one filter, where the
+    /// level changes nothing, may then run it without a [`Quad`]).
+    pub fn derivatives_only_for_lod(&self) -> bool {
+        self.lod_only
+    }
+
     /// The module.
     pub fn module(&self) -> &'m Module {
         self.module
@@ -249,17 +260,18 @@ impl<'m> Interpreter<'m> {
     }
 }
 
-/// Whether any function of `module` has a derivative or an implicitly
-/// levelled texture sample.
-fn takes_derivatives(module: &Module) -> bool {
+/// Whether any function of `module` has a derivative or (`samples`) an
+/// implicitly levelled texture sample.
+fn takes_derivatives(module: &Module, samples: bool) -> bool {
     let functions = module.functions.iter().map(|(_, f)| f).chain(module.entry_points.iter().map(|e| &e.function));
     functions.into_iter().any(|f| {
         f.expressions.iter().any(|(_, e)| {
-            matches!(
-                e,
-                Expression::Derivative { .. }
-                    | Expression::ImageSample { level: naga::SampleLevel::Auto | naga::SampleLevel::Bias(_), .. }
-            )
+            matches!(e, Expression::Derivative { .. })
+                || samples
+                    && matches!(
+                        e,
+                        Expression::ImageSample { level: naga::SampleLevel::Auto | naga::SampleLevel::Bias(_), .. }
+                    )
         })
     })
 }
@@ -489,25 +501,29 @@ impl<'a, 'm> Invocation<'a, 'm> {
         Ok(flow)
     }
 
-    /// The value `pointer` points at.
+    /// The value `pointer` points at (only that part cloned).
     pub(crate) fn load(&self, pointer: &Pointer) -> Result<Value, Error> {
         let mut value = self.root(pointer.root)?;
-        for &step in pointer.path.steps() {
-            value = value.part(u64::from(step))?;
+        let steps = pointer.path.steps();
+        for (i, &step) in steps.iter().enumerate() {
+            match value {
+                Value::Composite(parts) if !parts.is_empty() => value = &parts[(step as usize).min(parts.len() - 1)],
+                Value::Vector(_) if i + 1 == steps.len() => return value.part(u64::from(step)),
+                _ => return Err(Error::internal("a pointer path past its value")),
+            }
         }
-        Ok(value)
+        Ok(value.clone())
     }
 
     /// The variable at `root`.
-    fn root(&self, root: Root) -> Result<Value, Error> {
+    fn root(&self, root: Root) -> Result<&Value, Error> {
         match root {
-            Root::Local { frame, variable } => self.locals[frame as usize]
-                .get(variable.index())
-                .cloned()
-                .ok_or_else(|| Error::internal("a local out of range")),
+            Root::Local { frame, variable } => {
+                self.locals[frame as usize].get(variable.index()).ok_or_else(|| Error::internal("a local out of range"))
+            }
             Root::Global(h) => self.private[h.index()]
-                .clone()
-                .or_else(|| self.interp.shared[h.index()].clone())
+                .as_ref()
+                .or(self.interp.shared[h.index()].as_ref())
                 .ok_or_else(|| self.interp.unsupported_global(h)),
         }
     }

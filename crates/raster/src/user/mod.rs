@@ -31,7 +31,10 @@
 //! neighbours ([`shadelab_interp::Quad`]), paired as a GPU pairs them: a
 //! fragment at an even x with the one to its right, at an odd x with the
 //! one to its left, and likewise along y. A neighbour's varyings are the
-//! fragment's plus (or minus) the rasterizer's per-pixel differences.
+//! fragment's plus (or minus) the rasterizer's per-pixel differences. A
+//! shader whose only derivatives are texture levels of detail, on textures
+//! of one level and one filter (render targets), runs alone: the level
+//! changes nothing there.
 //!
 //! # What only the GPU runs
 //!
@@ -519,8 +522,11 @@ pub(crate) fn draw(
 ) -> Result<DrawStats, RenderError> {
     let object = &scene.objects[n];
     let height = pass.target().height();
+    // A level of detail changes nothing on textures of one level sampled
+    // with one filter (a render target's image): no quad is needed there.
+    let single = textures.bound.iter().all(|b| b.texels.layers[0].len() == 1 && b.state.mag == b.state.min);
     let derivatives = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &blocks.buffers())
-        .map(|f| f.takes_derivatives())
+        .map(|f| f.takes_derivatives() && !(f.derivatives_only_for_lod() && single))
         .unwrap_or(false);
     let vertices = object.mesh.positions.len() as u32;
     let indices = &object.mesh.indices;

@@ -120,11 +120,10 @@ mod tests {
     #[test]
     fn each_float_is_interpolated_by_its_own_qualifier() {
         // Float 0 smooth, 1 flat, 2 noperspective.
-        let [a, mut b, mut c] = three([[0.0, 1.0, 0.0], [1.0, 2.0, 1.0], [2.0, 3.0, 2.0]], 0b010, 0b100);
-        b.provoke(&c);
-        c.provoke(&c);
-        let mut a = a;
+        let [mut a, mut b, c] = three([[0.0, 1.0, 0.0], [1.0, 2.0, 1.0], [2.0, 3.0, 2.0]], 0b010, 0b100);
+        // The last vertex provokes: its flat float 3 goes to the others.
         a.provoke(&c);
+        b.provoke(&c);
         let w = Weights {
             screen: [0.5, 0.5, 0.0],
             perspective: [0.25, 0.75, 0.0],
