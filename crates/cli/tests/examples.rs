@@ -73,7 +73,10 @@ fn render_reports_bad_input() {
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--set", "uNope=1"], "uNope"),
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--size", "0x10"], "1 to 8192"),
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--samples", "3"], "1, 4, 9 or 16"),
-        (&["render", "examples/course/geometry-sphere.glib", "-o", &out, "--renderer", "cpu"], "has a geometry shader, which only the GPU renderer runs"),
+        (
+            &["render", "examples/course/geometry-sphere.glib", "-o", &out, "--renderer", "cpu"],
+            "has a geometry shader, which only the GPU renderer runs",
+        ),
         (&["render", "examples/phong-teapot.glib", "-o", "never-written.jpg"], "name the file .png, not .jpg"),
         (&["render", "no-such-scene.glib", "-o", &out], "no-such-scene.glib"),
     ];
