@@ -350,11 +350,19 @@ impl<'a, 'm> Invocation<'a, 'm> {
         let mut frame =
             Frame { function, handle, args, exprs: vec![None; function.expressions.len()], depth: depth as u32 };
         let mut locals = Vec::with_capacity(function.local_variables.len());
-        for (_, local) in function.local_variables.iter() {
-            locals.push(match local.init {
-                Some(init) => self.eval(&mut frame, init)?,
+        for (handle, local) in function.local_variables.iter() {
+            let value = match local.init {
+                Some(init) => {
+                    let value = self.eval(&mut frame, init)?;
+                    // A constant initializer is the variable's first store.
+                    if let Some(tracer) = self.tracer.as_deref_mut() {
+                        tracer.store(local.name.as_deref(), function.local_variables.get_span(handle), &value);
+                    }
+                    value
+                }
                 None => Value::zero(&self.interp.module.types, local.ty)?,
-            });
+            };
+            locals.push(value);
         }
         self.locals.push(locals);
         let flow = self.block(&mut frame, &function.body);

@@ -243,3 +243,61 @@ fn a_runaway_loop_stops_with_an_error_at_the_loop() {
     let span = error.span.expect("the loop's place");
     assert!(program.fragment.glsl[span].contains("while"), "the span points at the loop");
 }
+
+/// Collects what a tracer hears: each store's name, value and the user's
+/// line it maps to.
+#[derive(Default)]
+struct Stores {
+    seen: Vec<(String, String, naga::Span)>,
+    branches: Vec<bool>,
+    loops: Vec<u64>,
+}
+
+impl shadelab_interp::Tracer for Stores {
+    fn store(&mut self, name: Option<&str>, span: naga::Span, value: &Value) {
+        self.seen.push((name.unwrap_or("?").to_string(), value.to_string(), span));
+    }
+    fn branch(&mut self, _span: naga::Span, taken: bool) {
+        self.branches.push(taken);
+    }
+    fn looped(&mut self, _span: naga::Span, iterations: u64) {
+        self.loops.push(iterations);
+    }
+}
+
+#[test]
+fn a_tracer_hears_each_store_at_the_users_line() {
+    let vertex = "#version 330 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = gl_Vertex; }\n";
+    let program = translate(vertex, CONTROL);
+    let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
+    let buffers = [(binding(0), block.as_bytes())];
+    let interp = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).unwrap();
+    let inputs: Vec<Value> = interp
+        .inputs()
+        .iter()
+        .map(|(b, _)| match b {
+            Binding::Location { .. } => Value::from_f32s(&[0.5, 0.3]),
+            Binding::BuiltIn(BuiltIn::FrontFacing) => Value::Scalar(shadelab_interp::Scalar::Bool(true)),
+            _ => Value::from_f32s(&[10.5, 20.5, 0.5, 1.0]),
+        })
+        .collect();
+    let mut stores = Stores::default();
+    interp.run(&inputs, &NoTextures, None, Some(&mut stores)).unwrap();
+    // `int k = …` is line 17 of CONTROL, `float b = 0.;` line 18; the
+    // switch's `case 1` adds 1 (line 20), `case 2` 2 (line 21).
+    let line_of = |name: &str, value: &str| {
+        let (_, _, span) = stores
+            .seen
+            .iter()
+            .find(|(n, v, _)| n == name && v == value)
+            .unwrap_or_else(|| panic!("no store {name} = {value} in {:?}", stores.seen));
+        program.fragment.place(span.to_range().unwrap().start).unwrap().1
+    };
+    assert_eq!(line_of("k", "1"), 17);
+    assert_eq!(line_of("b", "0"), 18);
+    assert_eq!(line_of("b", "1"), 20);
+    assert_eq!(line_of("b", "3"), 21);
+    // The loop of steps(7) ran 8 times (i = 0 … 7, breaking at 7).
+    assert!(stores.loops.contains(&8), "{:?}", stores.loops);
+    assert!(stores.branches.contains(&true) && stores.branches.contains(&false));
+}
