@@ -10,7 +10,7 @@
 //! state block (binding 0, [`GpuState`], the viewport in target pixels and
 //! the supersampling factor), the user block packed from the `Program`
 //! line ([`crate::uniforms`], binding 1), the textures its samplers find by
-//! glman's rules ([`textures`]), the mesh's attributes at their locations
+//! glman's rules ([`unit_of`]), the mesh's attributes at their locations
 //! (a mesh without one gives OpenGL's current value: the object's colour
 //! for `gl_Color`, zeros else, completed to (0, 0, 0, 1)).
 //!
