@@ -10,7 +10,7 @@ use anyhow::Result;
 use glam::{UVec2, Vec3, Vec4};
 use serde_json::{Value, json};
 use shadelab_light::{AmbientRule, Brush, LightTerms, Rules, Specular, SpecularVector};
-use shadelab_raster::explain::{Evaluation, Explanation, Stage};
+use shadelab_raster::explain::{Evaluation, Explanation, ShaderTrace, Stage, TraceKind};
 use shadelab_scene::{Overrides, Scene};
 
 /// `shadelab explain SCENE --pixel X,Y`.
@@ -88,6 +88,11 @@ pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
     let _ = writeln!(w, "pixel {},{} of {}×{}: {}", pixel.x, pixel.y, x.size.x, x.size.y, x.label);
     let side = if x.front_facing { "front" } else { "back" };
     let _ = writeln!(w, "  triangle {} ({side} face), vertices {:?}, depth {:.6}", x.triangle, x.vertices, x.depth);
+    if let Some(trace) = &x.detail.shader {
+        shader_text(w, scene, x, trace);
+        pixel_text(w, x);
+        return out;
+    }
     let program = if x.wireframe { "wireframe (per-vertex colours, smooth)" } else { x.shading.name() };
     let _ = writeln!(w, "  program {program}: {}", rules_name(x.rules));
     let _ = writeln!(
@@ -138,6 +143,12 @@ pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
         }
     }
     let _ = writeln!(w, "colour = {} (as the fragment stage returned it)", v4(x.color));
+    pixel_text(w, x);
+    out
+}
+
+/// The last line: the pixel as stored, and how blending made it.
+fn pixel_text(w: &mut String, x: &Explanation) {
     if x.color.w < 1.0 {
         let _ = writeln!(
             w,
@@ -148,7 +159,79 @@ pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
     } else {
         let _ = writeln!(w, "pixel  = {:?} (RGBA8, each channel round(255 × c))", x.rgba8);
     }
-    out
+}
+
+/// The program's name and files, for the user's GLSL.
+fn user_program(scene: &Scene, x: &Explanation) -> (String, String, String) {
+    let program = scene.objects[x.object].program.map(|p| &scene.programs[p]);
+    let file = |path: &std::path::Path| path.file_name().map_or(String::new(), |n| n.to_string_lossy().to_string());
+    match program.map(|p| (&p.name, &p.source)) {
+        Some((name, shadelab_scene::ProgramSource::Glsl { vertex, fragment, .. })) => {
+            (name.clone(), file(vertex), file(fragment))
+        }
+        _ => (String::new(), String::new(), String::new()),
+    }
+}
+
+/// The user's shaders at the pixel: vertex outputs, interpolated inputs,
+/// the fragment shader line by line, its colour.
+fn shader_text(w: &mut String, scene: &Scene, x: &Explanation, trace: &ShaderTrace) {
+    let (name, vertex, fragment) = user_program(scene, x);
+    let _ = writeln!(w, "  program {name}: your GLSL ({vertex} + {fragment}), run by the CPU interpreter");
+    let _ = writeln!(w, "vertex shader outputs at the triangle's vertices:");
+    for (vertex, outputs) in x.vertices.iter().zip(&trace.vertices) {
+        let named: Vec<String> = outputs.iter().map(|(n, v)| format!("{n} = {}", list(v))).collect();
+        let _ = writeln!(w, "  vertex {vertex}: {}", named.join(", "));
+    }
+    let _ = writeln!(w, "fragment shader inputs (interpolated):");
+    for (name, value) in &trace.inputs {
+        let _ = writeln!(w, "  {name} = {}", list(value));
+    }
+    let _ = writeln!(w, "fragment shader, by line:");
+    for line in &trace.lines {
+        let file = line.file.file_name().map_or(String::new(), |n| n.to_string_lossy().to_string());
+        let what = match &line.what {
+            TraceKind::Store(name) => format!("{name} ="),
+            TraceKind::Branch => "if:".to_string(),
+            TraceKind::Loop => "loop:".to_string(),
+        };
+        let more = if line.count > line.values.len() { ", …" } else { "" };
+        let times = if line.count > 1 { format!("  ({} times)", line.count) } else { String::new() };
+        let _ = writeln!(w, "  {file}:{:<4} {what} {}{more}{times}", line.line, line.values.join(", "));
+    }
+    match trace.colour {
+        Some(c) => {
+            let _ = writeln!(w, "colour = {} (as the fragment shader wrote it)", v4(c));
+        }
+        None => {
+            let _ = writeln!(w, "the fragment shader discarded this fragment on its second run");
+        }
+    }
+}
+
+/// [`shader_text`] as JSON (docs/explain.md).
+fn shader_json(trace: &ShaderTrace) -> Value {
+    let named = |list: &[(String, Vec<f32>)]| -> serde_json::Map<String, Value> {
+        list.iter().map(|(n, v)| (n.clone(), json!(v))).collect()
+    };
+    let lines: Vec<Value> = trace
+        .lines
+        .iter()
+        .map(|l| {
+            let (kind, name) = match &l.what {
+                TraceKind::Store(name) => ("store", Some(name.as_str())),
+                TraceKind::Branch => ("branch", None),
+                TraceKind::Loop => ("loop", None),
+            };
+            json!({ "file": l.file.display().to_string(), "line": l.line, "kind": kind, "name": name, "values": l.values, "count": l.count })
+        })
+        .collect();
+    json!({
+        "vertices": trace.vertices.iter().map(|v| Value::Object(named(v))).collect::<Vec<_>>(),
+        "inputs": named(&trace.inputs),
+        "lines": lines,
+        "color": trace.colour.map(j4),
+    })
 }
 
 fn evaluation_text(w: &mut String, e: &Evaluation) {
@@ -235,7 +318,12 @@ pub fn to_json(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
             "provoking": x.vertices[x.provoking],
             "weights": { "perspective": x.weights.perspective, "screen": x.weights.screen },
         },
-        "program": {
+        "program": match &x.detail.shader {
+            Some(_) => {
+                let (name, vertex, fragment) = user_program(scene, x);
+                json!({ "shading": "glsl", "name": name, "vertex": vertex, "fragment": fragment })
+            }
+            None => json!({
             "shading": if x.wireframe { "wireframe" } else { x.shading.name() },
             "specular": match x.rules.specular {
                 Specular::Reflection => "reflection",
@@ -244,7 +332,9 @@ pub fn to_json(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
                 Specular::Anisotropic(Brush::Bitangent) => "anisotropic-bitangent",
             },
             "ambient": match x.rules.ambient { AmbientRule::OpenGl => "opengl", AmbientRule::Book => "book" },
+            }),
         },
+        "shader": x.detail.shader.as_ref().map(shader_json),
         "varyings": varyings,
         "evaluations": evaluations,
         "texture": x.detail.texture.map(|t| json!({

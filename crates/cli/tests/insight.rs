@@ -140,3 +140,27 @@ fn the_shininess_experiment_finds_about_four_times() {
     }
     assert!(text.contains("s' = 4 cos(α/2) s = 4.000 s"), "{text}");
 }
+
+#[test]
+fn explain_traces_the_users_glsl_by_its_lines() {
+    let scene = "examples/course/flat-smooth-toggle.glib";
+    let args = ["explain", scene, "--pixel", "30,30", "--size", "64x64"];
+    let text = ok(shadelab(&args));
+    // flat-smooth-toggle.frag: `if( uFlat )` on line 14, `color = vColorSmooth;` on 17.
+    for expected in [
+        "your GLSL (flat-smooth-toggle.vert + flat-smooth-toggle.frag)",
+        "flat-smooth-toggle.frag:14   if: not taken",
+        "flat-smooth-toggle.frag:17   color = ",
+        "gl_FragColor = ",
+    ] {
+        assert!(text.contains(expected), "{expected:?} missing in:\n{text}");
+    }
+    let json: Value = serde_json::from_str(&ok(shadelab(&[&args[..], &["--json"]].concat()))).expect("JSON");
+    assert_eq!(json["program"]["shading"], "glsl");
+    assert_eq!(json["program"]["name"], "FlatSmooth");
+    let lines = json["shader"]["lines"].as_array().expect("the trace's lines");
+    let color = lines.iter().find(|l| l["name"] == "color").expect("the store to color");
+    assert_eq!((color["line"].as_u64(), color["kind"].as_str()), (Some(17), Some("store")));
+    assert_eq!(json["shader"]["color"], json["color"], "the traced colour is the drawn one");
+    assert_eq!(json["shader"]["vertices"].as_array().map(Vec::len), Some(3));
+}

@@ -418,9 +418,11 @@ impl<'a, 'm> Invocation<'a, 'm> {
                 let Value::Pointer(pointer) = pointer else {
                     return Err(Error::internal("a store through a non-pointer"));
                 };
-                if let Some(tracer) = self.tracer.as_deref_mut() {
-                    let name = self.interp.root_name(frame, pointer.root);
-                    tracer.store(name, span, &value);
+                if self.tracer.is_some() {
+                    let name = self.interp.root_name(frame, pointer.root).map(|n| self.path_name(n, &pointer));
+                    if let Some(tracer) = self.tracer.as_deref_mut() {
+                        tracer.store(name.as_deref(), span, &value);
+                    }
                 }
                 self.store(&pointer, value)?;
                 Ok(Flow::Next)
@@ -534,6 +536,28 @@ impl<'a, 'm> Invocation<'a, 'm> {
                 .or(self.interp.shared[h.index()].as_ref())
                 .ok_or_else(|| self.interp.unsupported_global(h)),
         }
+    }
+
+    /// `name` with `pointer`'s path: `.x`…`.w` for a vector's component,
+    /// `[i]` for a part of anything else (`n.z`, `uLights[2][0]`).
+    fn path_name(&self, name: &str, pointer: &Pointer) -> String {
+        let mut out = name.to_string();
+        let Ok(mut value) = self.root(pointer.root) else { return out };
+        for &step in pointer.path.steps() {
+            match value {
+                Value::Vector(_) => out.push(['x', 'y', 'z', 'w'][(step as usize).min(3)]),
+                Value::Composite(parts) if !parts.is_empty() => {
+                    out.push_str(&format!("[{step}]"));
+                    value = &parts[(step as usize).min(parts.len() - 1)];
+                    continue;
+                }
+                _ => {}
+            }
+            if matches!(value, Value::Vector(_)) {
+                out.insert(out.len() - 1, '.');
+            }
+        }
+        out
     }
 
     /// Writes `value` where `pointer` points.

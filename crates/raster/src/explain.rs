@@ -18,7 +18,7 @@ use std::sync::Mutex;
 
 use glam::{UVec2, Vec2, Vec3, Vec4};
 use shadelab_light::{Breakdown, Rules, SurfacePoint};
-use shadelab_scene::{ProgramSource, Scene, Shading};
+use shadelab_scene::{Scene, Shading};
 
 use crate::Target;
 use crate::pipeline::{DrawState, DrawStats, Fragment, Program, Provoking, Weights, draw};
@@ -72,6 +72,58 @@ pub struct Detail {
     pub evaluations: Vec<Evaluation>,
     /// The texel that multiplied the lit colour, for a textured program.
     pub texture: Option<crate::programs::TextureLookup>,
+    /// For the user's GLSL: what its shaders computed (`crate::user`).
+    pub shader: Option<ShaderTrace>,
+}
+
+/// What the user's shaders computed for one fragment, from the
+/// interpreter's trace ([`shadelab_interp::Tracer`]) of a second run of the
+/// fragment with the very varyings the rasterizer gave it, so its colour is
+/// the one drawn.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ShaderTrace {
+    /// The vertex stage's outputs at the triangle's three vertices, by name
+    /// (`gl_Position` in wgpu's clip space, as the translated shader writes it).
+    pub vertices: Vec<Vec<(String, Vec<f32>)>>,
+    /// The fragment stage's inputs as interpolated, by name.
+    pub inputs: Vec<(String, Vec<f32>)>,
+    /// What the fragment stage did, in the order of the user's lines.
+    pub lines: Vec<TraceLine>,
+    /// The colour it wrote; `None` when it discarded the fragment.
+    pub colour: Option<Vec4>,
+}
+
+/// One line's worth of a [`ShaderTrace`]: a variable assigned, a branch
+/// taken or a loop run, with the values it had (at most
+/// [`TraceLine::SHOWN`] of them, in order, and how many there were).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TraceLine {
+    /// The user's file.
+    pub file: std::path::PathBuf,
+    /// Its 1-based line.
+    pub line: u32,
+    /// What happened: `d = …` (a store), `if` (a branch) or `loop`.
+    pub what: TraceKind,
+    /// The values (a store's value; `taken`/`not taken`; iteration counts).
+    pub values: Vec<String>,
+    /// How many times it happened (loops run a line many times).
+    pub count: usize,
+}
+
+impl TraceLine {
+    /// The most values kept per line.
+    pub const SHOWN: usize = 8;
+}
+
+/// The kinds of [`TraceLine`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum TraceKind {
+    /// A variable assigned, by name.
+    Store(String),
+    /// An `if` on the line: whether it took its branch.
+    Branch,
+    /// A loop starting on the line: its iteration counts.
+    Loop,
 }
 
 /// A program that can say how it coloured a fragment.
@@ -131,16 +183,6 @@ pub struct Explanation {
 /// `None` when the pixel shows the background.
 pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Option<Explanation>, RenderError> {
     check(scene)?;
-    if let Some(program) = scene
-        .objects
-        .iter()
-        .find_map(|o| o.program.filter(|&p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. })))
-    {
-        // The interpreter's trace of the user's fragment shader is not an
-        // explanation in the lighting equation's terms yet.
-        let message = "`explain` tells the built-in programs' lighting equation term by term; it does not trace the user's GLSL yet (`render --renderer cpu` and `gpu` draw it)";
-        return Err(RenderError::user(&scene.programs[program], message));
-    }
     let (size, _) = checked_size(scene, &RenderOptions { size, samples: 1 })?;
     if pixel.x >= size.x || pixel.y >= size.y {
         return Err(RenderError::Pixel { x: pixel.x, y: pixel.y, width: size.x, height: size.y });
@@ -241,6 +283,12 @@ impl<P: Program> Program for Probe<'_, P> {
     }
 
     fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4> {
+        // Another pixel's colour is never read; where the program cannot
+        // discard, its fragments still write depth without being shaded
+        // (the user's GLSL, interpreted, is slow to shade).
+        if fragment.position != self.window && !self.program.may_discard() {
+            return Some(Vec4::ZERO);
+        }
         let color = self.program.fragment(fragment, varyings)?;
         if fragment.position == self.window {
             let mut seen = self.seen.lock().unwrap_or_else(|poisoned| poisoned.into_inner());

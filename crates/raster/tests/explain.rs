@@ -119,3 +119,31 @@ fn a_textured_pixel_is_explained_with_its_texel() {
     }
     assert!(seen > 60, "only {seen} textured pixels");
 }
+
+/// A course scene of the user's GLSL (examples/course/noise-bumped-sphere):
+/// the trace of its fragment shader ends in the rendered pixel, and names
+/// the user's variables on the user's lines.
+#[test]
+fn the_users_glsl_is_traced_to_the_rendered_pixel() {
+    use shadelab_raster::explain::TraceKind;
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/course/noise-bumped-sphere.glib");
+    let scene = Scene::load(&path, &Overrides::default()).expect("the course scene loads");
+    let size = UVec2::new(96, 96);
+    let image = render(&scene, &RenderOptions { size: Some(size), samples: 1 }).unwrap();
+    let mut traced = 0;
+    for (x, y) in [(48, 48), (40, 30), (60, 66), (30, 50)] {
+        let e = explain(&scene, Some(size), UVec2::new(x, y)).unwrap().expect("the sphere covers the centre");
+        assert_eq!(e.rgba8, image.pixel(x, y), "pixel {x},{y}");
+        let trace = e.detail.shader.as_ref().expect("a trace of the user's shaders");
+        assert_eq!(trace.colour, Some(e.color), "pixel {x},{y}: the traced colour is the drawn one");
+        assert_eq!(trace.vertices.len(), 3);
+        assert!(trace.inputs.iter().any(|(name, v)| name == "vN" && v.len() == 3), "{:?}", trace.inputs);
+        // `float d = max( dot( Normal, Light ), 0. );` is line 59 of the file.
+        let d = trace.lines.iter().find(|l| l.what == TraceKind::Store("d".to_string())).expect("d is traced");
+        assert_eq!((d.file.file_name().unwrap().to_str(), d.line), (Some("noise-bumped-sphere.frag"), 59));
+        let last = trace.lines.iter().rfind(|l| l.what == TraceKind::Store("gl_FragColor".to_string()));
+        assert!(last.is_some(), "gl_FragColor is traced: {:?}", trace.lines);
+        traced += 1;
+    }
+    assert_eq!(traced, 4);
+}

@@ -151,6 +151,21 @@ fn clicking_the_image_explains_the_pixel() {
     harness.get_by_label_contains("lighting at the fragment");
 }
 
+#[test]
+fn clicking_a_pixel_of_the_users_glsl_shows_its_trace() {
+    // The course scene opens on the CPU, whose interpreter runs its GLSL.
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/course/flat-smooth-toggle.glib");
+    let mut harness = harness(&path);
+    let size = harness.state().shown()[0].size;
+    assert!(drawn(&image(&harness)) > 1000, "the CPU draws the user's GLSL");
+    harness.state_mut().explain(0, size / 2, size);
+    harness.run();
+    let text = harness.state().explanation.clone().unwrap();
+    assert!(text.contains("fragment shader, by line:") && text.contains("flat-smooth-toggle.frag:17"), "{text}");
+    // The explain window shows it.
+    harness.get_by_label_contains("flat-smooth-toggle.frag:17");
+}
+
 /// The GPU backend, or a loud skip (a failure with `SHADELAB_REQUIRE_GPU=1`).
 fn gpu_backend(test: &str) -> Option<Backend> {
     if !shadelab_gpu::testing::adapter_or_skip(test) {

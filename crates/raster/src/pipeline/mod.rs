@@ -67,6 +67,13 @@ pub trait Program: Sync {
     /// depth test (the image is the same).
     const MAY_DISCARD: bool = true;
 
+    /// Whether this program's fragment stage may discard: by default
+    /// [`Program::MAY_DISCARD`]; a program that knows better at run time
+    /// (the user's GLSL without `discard`) says so.
+    fn may_discard(&self) -> bool {
+        Self::MAY_DISCARD
+    }
+
     /// The vertex stage for vertex `index` of the draw's vertex range:
     /// its clip-space position (`gl_Position`) and varyings.
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings);

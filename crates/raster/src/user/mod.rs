@@ -43,6 +43,7 @@
 //! [`RenderError`] naming the program and saying to use the GPU renderer.
 
 mod textures;
+mod trace;
 mod varyings;
 
 use std::sync::{Arc, Mutex};
@@ -291,6 +292,11 @@ impl<'a, const L: usize> UserProgram<'a, L> {
 impl<const L: usize> Program for UserProgram<'_, L> {
     type Varyings = UserVaryings<L>;
 
+    fn may_discard(&self) -> bool {
+        // The translated text has a `discard` wherever the user's has one.
+        self.program.fragment.glsl.contains("discard")
+    }
+
     fn vertex(&self, index: u32) -> (Vec4, UserVaryings<L>) {
         let mut varyings = self.template;
         let outputs = match self.vertex.run(&self.vertex_values(index), &self.textures, None, None) {
@@ -319,12 +325,8 @@ impl<const L: usize> Program for UserProgram<'_, L> {
     }
 
     fn fragment(&self, fragment: &Fragment, varyings: &UserVaryings<L>) -> Option<Vec4> {
-        let position = Vec2::new(fragment.position.x, self.height - fragment.position.y);
-        let inputs = self.fragment_values(fragment, position, varyings.values());
-        let quad = (L == 3).then(|| self.quad(fragment, position, varyings));
-        match self.fragment.run(&inputs, &self.textures, quad.as_ref(), None) {
-            Ok(Outcome::Output(outputs)) => Some(Vec4::from_slice(&pad4(&outputs.get(self.colour)?.floats()))),
-            Ok(Outcome::Discarded) => None,
+        match self.shade(fragment, varyings, None) {
+            Ok(colour) => colour,
             Err(e) => {
                 self.failed(&self.program.fragment, e);
                 None
@@ -333,12 +335,71 @@ impl<const L: usize> Program for UserProgram<'_, L> {
     }
 }
 
+impl<const L: usize> UserProgram<'_, L> {
+    /// The fragment stage at `fragment` with `varyings` (its quad too when
+    /// it takes derivatives), heard by `tracer`: the colour, or `None` when
+    /// discarded.
+    fn shade<'t>(
+        &'t self,
+        fragment: &Fragment,
+        varyings: &UserVaryings<L>,
+        tracer: Option<&'t mut dyn shadelab_interp::Tracer>,
+    ) -> Result<Option<Vec4>, shadelab_interp::Error> {
+        let position = Vec2::new(fragment.position.x, self.height - fragment.position.y);
+        let inputs = self.fragment_values(fragment, position, varyings.values());
+        let quad = (L == 3).then(|| self.quad(fragment, position, varyings));
+        Ok(match self.fragment.run(&inputs, &self.textures, quad.as_ref(), tracer)? {
+            Outcome::Output(outputs) => outputs.get(self.colour).map(|c| Vec4::from_slice(&pad4(&c.floats()))),
+            Outcome::Discarded => None,
+        })
+    }
+
+    /// The name of the varying at `location` (as the vertex shader declares it).
+    fn varying_name(&self, location: u32) -> String {
+        let varyings = &self.program.reflection.varyings;
+        varyings.iter().find(|v| v.location == location).map_or(format!("location {location}"), |v| v.name.clone())
+    }
+
+    /// The vertex stage's outputs for draw vertex `index`, by name.
+    fn vertex_trace(&self, index: u32) -> Vec<(String, Vec<f32>)> {
+        let Ok(Outcome::Output(outputs)) = self.vertex.run(&self.vertex_values(index), &self.textures, None, None)
+        else {
+            return Vec::new();
+        };
+        let named = self.vertex_outputs.iter().zip(&outputs).filter_map(|(output, value)| match output {
+            VertexOutput::Position => Some(("gl_Position".to_string(), value.floats())),
+            VertexOutput::Varying(slot) => Some((self.varying_name(slot.location), value.floats())),
+            VertexOutput::Ignored => None,
+        });
+        named.collect()
+    }
+}
+
 impl<const L: usize> Explain for UserProgram<'_, L> {
-    /// The user's varyings are named by the shader, not by the built-in
-    /// programs' fixed names; `explain` refuses user programs before it
-    /// draws (crate::explain), so this tells nothing more.
-    fn explain(&self, _site: &Site, _varyings: &UserVaryings<L>) -> Detail {
-        Detail::default()
+    /// The user's shaders at the fragment: the vertex outputs at its three
+    /// vertices, its interpolated inputs, and the fragment stage run again
+    /// with a tracer ([`trace`]), to the colour it wrote.
+    fn explain(&self, site: &Site, varyings: &UserVaryings<L>) -> Detail {
+        let floats = varyings.values();
+        let inputs = self
+            .fragment_inputs
+            .iter()
+            .filter_map(|input| match input {
+                FragmentInput::Varying(slot) => {
+                    Some((self.varying_name(slot.location), floats[slot.offset..slot.offset + slot.len].to_vec()))
+                }
+                _ => None,
+            })
+            .collect();
+        let mut collector = trace::Collector::default();
+        let colour = self.shade(&site.fragment, varyings, Some(&mut collector)).ok().flatten();
+        let shader = crate::explain::ShaderTrace {
+            vertices: site.vertices.iter().map(|&i| self.vertex_trace(i)).collect(),
+            inputs,
+            lines: collector.lines(&self.program.fragment),
+            colour,
+        };
+        Detail { shader: Some(shader), ..Detail::default() }
     }
 }
 
