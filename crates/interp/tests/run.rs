@@ -65,6 +65,17 @@ fn output(outputs: &[(Binding, Value)], binding: &Binding) -> Vec<f32> {
         .unwrap_or_else(|| panic!("no {binding:?} in {outputs:?}"))
 }
 
+/// A fragment stage's inputs: every varying `varying`, gl_FragCoord at a
+/// fixed place, a front face.
+fn fragment_inputs(interp: &Interpreter<'_>, varying: &[f32]) -> Vec<Value> {
+    let input = |b: &Binding| match b {
+        Binding::Location { .. } => Value::from_f32s(varying),
+        Binding::BuiltIn(BuiltIn::FrontFacing) => Value::Scalar(shadelab_interp::Scalar::Bool(true)),
+        _ => Value::from_f32s(&[10.5, 20.5, 0.5, 1.0]),
+    };
+    interp.inputs().iter().map(|(b, _)| input(b)).collect()
+}
+
 const POSITION: Binding = Binding::BuiltIn(BuiltIn::Position { invariant: false });
 
 fn location(n: u32) -> Binding {
@@ -229,15 +240,7 @@ fn a_runaway_loop_stops_with_an_error_at_the_loop() {
     let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
     let buffers = [(binding(0), block.as_bytes())];
     let interp = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).unwrap();
-    let inputs: Vec<Value> = interp
-        .inputs()
-        .iter()
-        .map(|(b, _)| match b {
-            Binding::BuiltIn(BuiltIn::FrontFacing) => Value::Scalar(shadelab_interp::Scalar::Bool(true)),
-            Binding::BuiltIn(_) => Value::from_f32s(&[0.5, 0.5, 0.5, 1.0]),
-            _ => Value::from_f32s(&[0.0]),
-        })
-        .collect();
+    let inputs = fragment_inputs(&interp, &[0.0]);
     let error = interp.run(&inputs, &NoTextures, None, None).unwrap_err();
     assert_eq!(error.kind, shadelab_interp::ErrorKind::RunawayLoop);
     let span = error.span.expect("the loop's place");
@@ -272,15 +275,7 @@ fn a_tracer_hears_each_store_at_the_users_line() {
     let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
     let buffers = [(binding(0), block.as_bytes())];
     let interp = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).unwrap();
-    let inputs: Vec<Value> = interp
-        .inputs()
-        .iter()
-        .map(|(b, _)| match b {
-            Binding::Location { .. } => Value::from_f32s(&[0.5, 0.3]),
-            Binding::BuiltIn(BuiltIn::FrontFacing) => Value::Scalar(shadelab_interp::Scalar::Bool(true)),
-            _ => Value::from_f32s(&[10.5, 20.5, 0.5, 1.0]),
-        })
-        .collect();
+    let inputs = fragment_inputs(&interp, &[0.5, 0.3]);
     let mut stores = Stores::default();
     interp.run(&inputs, &NoTextures, None, Some(&mut stores)).unwrap();
     // `int k = …` is line 17 of CONTROL, `float b = 0.;` line 18; the

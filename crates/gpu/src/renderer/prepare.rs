@@ -786,18 +786,14 @@ impl Renderer {
         for draw in &prepared.draws {
             let viewport = Vec2::new(draw.viewport.x as f32, draw.viewport.y as f32);
             let object = &scene.objects[draw.object];
-            let mut state = GpuState::new(
-                scene.camera.view * object.model,
+            let state = shadelab_raster::user::state_block(
+                scene,
+                object,
                 draw.projection,
-                object.model,
-                object.color,
                 viewport,
-                &object.materials,
-                &object.lights,
-                &object.light_model,
                 draw.rules,
+                draw.supersample,
             );
-            state.supersample = draw.supersample as i32;
             queue.write_buffer(&draw.state, 0, state.as_bytes());
             let constants = [object.color, Vec4::ZERO];
             queue.write_buffer(&draw.constants, 0, bytemuck::cast_slice(&constants));

@@ -120,6 +120,32 @@ pub struct UserProgram<'a, const L: usize> {
     error: Mutex<Option<shadelab_glsl::Error>>,
 }
 
+/// The state block (binding 0) of `object` drawn with `rules` in a pass of
+/// `viewport` pixels with `projection`, supersampled `factor` times per
+/// side: what both renderers feed a translated program.
+pub fn state_block(
+    scene: &Scene,
+    object: &Object,
+    projection: glam::Mat4,
+    viewport: Vec2,
+    rules: Rules,
+    factor: u32,
+) -> GpuState {
+    let mut state = GpuState::new(
+        scene.camera.view * object.model,
+        projection,
+        object.model,
+        object.color,
+        viewport,
+        &object.materials,
+        &object.lights,
+        &object.light_model,
+        rules,
+    );
+    state.supersample = factor as i32;
+    state
+}
+
 /// The resources of one draw: the state and user blocks' bytes.
 pub struct Blocks {
     state: GpuState,
@@ -139,18 +165,7 @@ impl Blocks {
         viewport: Vec2,
         factor: u32,
     ) -> Result<Blocks, RenderError> {
-        let mut state = GpuState::new(
-            scene.camera.view * object.model,
-            projection,
-            object.model,
-            object.color,
-            viewport,
-            &object.materials,
-            &object.lights,
-            &object.light_model,
-            Rules::OPENGL,
-        );
-        state.supersample = factor as i32;
+        let state = state_block(scene, object, projection, viewport, Rules::OPENGL, factor);
         let scene_program = &scene.programs[p];
         // glman's built-in `Timer`, unless the Program line sets it.
         let timer = UniformValue::Float(scene.timer.value);
