@@ -393,7 +393,7 @@ impl<const L: usize> UserProgram<'_, L> {
 impl<const L: usize> Explain for UserProgram<'_, L> {
     /// The user's shaders at the fragment: the vertex outputs at its three
     /// vertices, its interpolated inputs, and the fragment stage run again
-    /// with a tracer ([`trace`]), to the colour it wrote.
+    /// with a tracer (the `trace` module), to the colour it wrote.
     fn explain(&self, site: &Site, varyings: &UserVaryings<L>) -> Detail {
         let floats = varyings.values();
         let inputs = self
