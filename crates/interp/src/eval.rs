@@ -212,15 +212,7 @@ impl<'m> Invocation<'_, 'm> {
                 return Err(Error::unsupported("texture gathers, array textures, shadow samplers and texel offsets"));
             }
             Expression::ImageLoad { image, coordinate, array_index: None, sample: None, level } => {
-                let texture = self.binding_of(frame, image)?;
-                let c: Vec<i32> =
-                    self.eval(frame, coordinate)?.components()?.iter().map(|s| s.as_i64() as i32).collect();
-                let level = match level {
-                    Some(l) => self.eval(frame, l)?.scalar()?.as_i64() as i32,
-                    None => 0,
-                };
-                let coordinate = [c[0], c.get(1).copied().unwrap_or(0), c.get(2).copied().unwrap_or(0)];
-                Value::from_f32s(&self.textures.fetch(&texture, coordinate, level)?)
+                self.fetch(frame, image, coordinate, level)?
             }
             Expression::ImageLoad { .. } => {
                 return Err(Error::unsupported("texel fetches from arrays or multisampled textures"));
@@ -233,18 +225,7 @@ impl<'m> Invocation<'_, 'm> {
             Expression::Select { condition, accept, reject } => {
                 ops::select(&self.eval(frame, condition)?, &self.eval(frame, accept)?, &self.eval(frame, reject)?)?
             }
-            Expression::Derivative { axis, expr, .. } => {
-                let value = self.eval(frame, expr)?;
-                let (dx, dy) = self.differences(frame, h, &value)?;
-                match axis {
-                    naga::DerivativeAxis::X => dx,
-                    naga::DerivativeAxis::Y => dy,
-                    naga::DerivativeAxis::Width => {
-                        let abs = |v: &Value| crate::math::math(naga::MathFunction::Abs, std::slice::from_ref(v));
-                        ops::binary(naga::BinaryOperator::Add, &abs(&dx)?, &abs(&dy)?)?
-                    }
-                }
-            }
+            Expression::Derivative { axis, expr, .. } => self.derivative(frame, h, axis, expr)?,
             Expression::Relational { fun, argument } => ops::relational(fun, &self.eval(frame, argument)?)?,
             Expression::Math { fun, arg, arg1, arg2, arg3 } => {
                 let mut args = vec![self.eval(frame, arg)?];
@@ -255,11 +236,7 @@ impl<'m> Invocation<'_, 'm> {
             }
             Expression::As { expr, kind, convert } => ops::cast(&self.eval(frame, expr)?, kind, convert)?,
             Expression::CallResult(_) => return Err(Error::internal("a call's result before the call")),
-            ref other => {
-                let debug = format!("{other:?}");
-                let name: String = debug.chars().take_while(|c| c.is_alphanumeric()).collect();
-                return Err(Error::unsupported(format!("the `{name}` expression")));
-            }
+            ref other => return Err(Error::unsupported(format!("the `{}` expression", crate::variant_name(other)))),
         })
     }
 
@@ -272,6 +249,45 @@ impl<'m> Invocation<'_, 'm> {
             }
             value => value.part(index),
         }
+    }
+
+    /// `texelFetch`: the texel of `image` at integer `coordinate` of
+    /// mipmap `level` (0 without one).
+    fn fetch(
+        &mut self,
+        frame: &mut Frame<'m>,
+        image: Handle<Expression>,
+        coordinate: Handle<Expression>,
+        level: Option<Handle<Expression>>,
+    ) -> Result<Value, Error> {
+        let texture = self.binding_of(frame, image)?;
+        let c: Vec<i32> = self.eval(frame, coordinate)?.components()?.iter().map(|s| s.as_i64() as i32).collect();
+        let level = match level {
+            Some(l) => self.eval(frame, l)?.scalar()?.as_i64() as i32,
+            None => 0,
+        };
+        let coordinate = [c[0], c.get(1).copied().unwrap_or(0), c.get(2).copied().unwrap_or(0)];
+        Ok(Value::from_f32s(&self.textures.fetch(&texture, coordinate, level)?))
+    }
+
+    /// `dFdx`, `dFdy` or `fwidth` of `expr` (derivative site `h`).
+    fn derivative(
+        &mut self,
+        frame: &mut Frame<'m>,
+        h: Handle<Expression>,
+        axis: naga::DerivativeAxis,
+        expr: Handle<Expression>,
+    ) -> Result<Value, Error> {
+        let value = self.eval(frame, expr)?;
+        let (dx, dy) = self.differences(frame, h, &value)?;
+        Ok(match axis {
+            naga::DerivativeAxis::X => dx,
+            naga::DerivativeAxis::Y => dy,
+            naga::DerivativeAxis::Width => {
+                let abs = |v: &Value| crate::math::math(naga::MathFunction::Abs, std::slice::from_ref(v));
+                ops::binary(naga::BinaryOperator::Add, &abs(&dx)?, &abs(&dy)?)?
+            }
+        })
     }
 
     /// The binding of the texture or sampler that `expr` names.

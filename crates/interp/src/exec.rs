@@ -28,10 +28,21 @@ pub struct Interpreter<'m> {
     shared: Vec<Option<Value>>,
     /// Each private global variable's initial value.
     private: Vec<Option<Value>>,
-    /// Whether the entry point takes derivatives (see [`Quad`]).
-    derivatives: bool,
-    /// Whether it takes them only for textures' levels of detail.
-    lod_only: bool,
+    /// Which derivatives the module takes (see [`Quad`]).
+    derivatives: Derivatives,
+}
+
+/// Which derivatives a module takes: only then does a [`Quad`] matter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Derivatives {
+    /// None.
+    None,
+    /// Only textures' implicit levels of detail (a caller whose textures
+    /// have one level and one filter, where the level changes nothing, may
+    /// run it without a quad).
+    LevelOfDetail,
+    /// `dFdx`, `dFdy` or `fwidth` (and maybe levels of detail).
+    Expressions,
 }
 
 /// How an invocation ended.
@@ -111,8 +122,7 @@ impl<'m> Interpreter<'m> {
             constants: Vec::new(),
             shared: Vec::new(),
             private: Vec::new(),
-            derivatives: false,
-            lod_only: false,
+            derivatives: derivatives(module),
         };
         interp.constants = interp.global_expressions();
         for (handle, var) in module.global_variables.iter() {
@@ -120,8 +130,6 @@ impl<'m> Interpreter<'m> {
             interp.shared.push(shared);
             interp.private.push(private);
         }
-        interp.derivatives = takes_derivatives(module, true);
-        interp.lod_only = interp.derivatives && !takes_derivatives(module, false);
         Ok(interp)
     }
 
@@ -204,17 +212,9 @@ impl<'m> Interpreter<'m> {
         }
     }
 
-    /// Whether the entry point takes derivatives (of an expression, or for
-    /// a texture's level of detail): only then does a [`Quad`] matter.
-    pub fn takes_derivatives(&self) -> bool {
+    /// Which derivatives the entry point takes ([`derivatives`]).
+    pub fn derivatives(&self) -> Derivatives {
         self.derivatives
-    }
-
-    /// Whether its only derivatives are textures' implicit levels of detail
-    /// (a caller whose textures have one level and one filter, where the
-    /// level changes nothing, may then run it without a [`Quad`]).
-    pub fn derivatives_only_for_lod(&self) -> bool {
-        self.lod_only
     }
 
     /// The module.
@@ -234,7 +234,7 @@ impl<'m> Interpreter<'m> {
         tracer: Option<&'s mut dyn Tracer>,
     ) -> Result<Outcome, Error> {
         let sites = match quad {
-            Some(quad) if self.derivatives => {
+            Some(quad) if self.derivatives != Derivatives::None => {
                 let record = |n: &Neighbour| -> Result<(Vec<crate::eval::Site>, bool), Error> {
                     let mut inv = self.invocation(textures, Sites::Record(Vec::new()), None);
                     inv.entry(&n.inputs)?;
@@ -260,20 +260,21 @@ impl<'m> Interpreter<'m> {
     }
 }
 
-/// Whether any function of `module` has a derivative or (`samples`) an
-/// implicitly levelled texture sample.
-fn takes_derivatives(module: &Module, samples: bool) -> bool {
+/// Which derivatives the functions of `module` take: a `Derivative`
+/// expression, or an implicitly levelled texture sample.
+pub fn derivatives(module: &Module) -> Derivatives {
     let functions = module.functions.iter().map(|(_, f)| f).chain(module.entry_points.iter().map(|e| &e.function));
-    functions.into_iter().any(|f| {
-        f.expressions.iter().any(|(_, e)| {
-            matches!(e, Expression::Derivative { .. })
-                || samples
-                    && matches!(
-                        e,
-                        Expression::ImageSample { level: naga::SampleLevel::Auto | naga::SampleLevel::Bias(_), .. }
-                    )
-        })
-    })
+    let mut found = Derivatives::None;
+    for (_, e) in functions.flat_map(|f| f.expressions.iter()) {
+        match e {
+            Expression::Derivative { .. } => return Derivatives::Expressions,
+            Expression::ImageSample { level: naga::SampleLevel::Auto | naga::SampleLevel::Bias(_), .. } => {
+                found = Derivatives::LevelOfDetail;
+            }
+            _ => {}
+        }
+    }
+    found
 }
 
 impl<'a, 'm> Invocation<'a, 'm> {
@@ -633,7 +634,5 @@ fn conform(value: &Value, inner: &TypeInner) -> Result<Value, Error> {
 
 /// A statement's name, for errors.
 fn statement_name(statement: &Statement) -> String {
-    let debug = format!("{statement:?}");
-    let name: String = debug.chars().take_while(|c| c.is_alphanumeric()).collect();
-    format!("the `{name}` statement")
+    format!("the `{}` statement", crate::variant_name(statement))
 }

@@ -57,7 +57,7 @@ mod uniform;
 pub mod value;
 
 pub use eval::{Level, NoTextures, Sample, Textures};
-pub use exec::{Buffers, Interpreter, Neighbour, Outcome, Quad};
+pub use exec::{Buffers, Derivatives, Interpreter, Neighbour, Outcome, Quad, derivatives};
 pub use trace::Tracer;
 pub use value::{Scalar, Value, Vector};
 
@@ -97,6 +97,12 @@ pub enum ErrorKind {
     /// interpreter or of its caller).
     #[error("internal error of the interpreter: {0}")]
     Internal(String),
+}
+
+/// The variant name of a naga enum value (`Atomic` of `Atomic { … }`), for
+/// errors naming what the interpreter does not run.
+pub(crate) fn variant_name(value: &impl std::fmt::Debug) -> String {
+    format!("{value:?}").chars().take_while(|c| c.is_alphanumeric()).collect()
 }
 
 impl Error {

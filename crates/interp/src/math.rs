@@ -20,6 +20,9 @@ pub fn math(fun: M, args: &[Value]) -> Result<Value, Error> {
     let f1 = |g: fn(f64) -> f64| each(&[arg(0)?], |s| Ok(s[0].float_like(g(s[0].as_f64()))));
     let f2 =
         |g: fn(f64, f64) -> f64| each(&[arg(0)?, arg(1)?], |s| Ok(s[0].float_like(g(s[0].as_f64(), s[1].as_f64()))));
+    if let Some(g) = elementary(fun) {
+        return f1(g);
+    }
     Ok(match fun {
         M::Abs => each(&[arg(0)?], |s| numeric(s, f64::abs, i64::abs))?,
         M::Min => each(&[arg(0)?, arg(1)?], |s| numeric(s, Two(f64::min), Two(i64::min)))?,
@@ -27,35 +30,9 @@ pub fn math(fun: M, args: &[Value]) -> Result<Value, Error> {
         M::Clamp => each(&[arg(0)?, arg(1)?, arg(2)?], |s| {
             numeric(s, Three(|x: f64, lo, hi| x.max(lo).min(hi)), Three(|x: i64, lo, hi| x.max(lo).min(hi)))
         })?,
-        M::Saturate => f1(|x| x.clamp(0.0, 1.0))?,
-        M::Cos => f1(f64::cos)?,
-        M::Cosh => f1(f64::cosh)?,
-        M::Sin => f1(f64::sin)?,
-        M::Sinh => f1(f64::sinh)?,
-        M::Tan => f1(f64::tan)?,
-        M::Tanh => f1(f64::tanh)?,
-        M::Acos => f1(f64::acos)?,
-        M::Asin => f1(f64::asin)?,
-        M::Atan => f1(f64::atan)?,
         M::Atan2 => f2(f64::atan2)?,
-        M::Asinh => f1(f64::asinh)?,
-        M::Acosh => f1(f64::acosh)?,
-        M::Atanh => f1(f64::atanh)?,
-        M::Radians => f1(f64::to_radians)?,
-        M::Degrees => f1(f64::to_degrees)?,
-        M::Ceil => f1(f64::ceil)?,
-        M::Floor => f1(f64::floor)?,
-        M::Round => f1(f64::round_ties_even)?,
-        M::Fract => f1(|x| x - x.floor())?,
-        M::Trunc => f1(f64::trunc)?,
         M::Ldexp => f2(|x, e| x * (e as i32 as f64).exp2())?,
-        M::Exp => f1(f64::exp)?,
-        M::Exp2 => f1(f64::exp2)?,
-        M::Log => f1(f64::ln)?,
-        M::Log2 => f1(f64::log2)?,
         M::Pow => f2(|x, y| (y * x.log2()).exp2())?,
-        M::Sqrt => f1(f64::sqrt)?,
-        M::InverseSqrt => f1(|x| 1.0 / x.sqrt())?,
         M::Sign => each(&[arg(0)?], |s| {
             numeric(
                 s,
@@ -128,6 +105,39 @@ pub fn math(fun: M, args: &[Value]) -> Result<Value, Error> {
         M::CountOneBits => each(&[arg(0)?], |s| bits(s[0], |b| b.count_ones(), |b| b.count_ones()))?,
         M::ReverseBits => each(&[arg(0)?], |s| bits(s[0], u32::reverse_bits, |b| b.reverse_bits() as u32))?,
         other => return Err(Error::unsupported(format!("the built-in function {other:?}"))),
+    })
+}
+
+/// The one-argument float function `fun` is, for the functions that are one.
+fn elementary(fun: M) -> Option<fn(f64) -> f64> {
+    Some(match fun {
+        M::Saturate => |x| x.clamp(0.0, 1.0),
+        M::Cos => f64::cos,
+        M::Cosh => f64::cosh,
+        M::Sin => f64::sin,
+        M::Sinh => f64::sinh,
+        M::Tan => f64::tan,
+        M::Tanh => f64::tanh,
+        M::Acos => f64::acos,
+        M::Asin => f64::asin,
+        M::Atan => f64::atan,
+        M::Asinh => f64::asinh,
+        M::Acosh => f64::acosh,
+        M::Atanh => f64::atanh,
+        M::Radians => f64::to_radians,
+        M::Degrees => f64::to_degrees,
+        M::Ceil => f64::ceil,
+        M::Floor => f64::floor,
+        M::Round => f64::round_ties_even,
+        M::Fract => |x| x - x.floor(),
+        M::Trunc => f64::trunc,
+        M::Exp => f64::exp,
+        M::Exp2 => f64::exp2,
+        M::Log => f64::ln,
+        M::Log2 => f64::log2,
+        M::Sqrt => f64::sqrt,
+        M::InverseSqrt => |x| 1.0 / x.sqrt(),
+        _ => return None,
     })
 }
 

@@ -78,10 +78,6 @@ fn fragment_inputs(interp: &Interpreter<'_>, varying: &[f32]) -> Vec<Value> {
 
 const POSITION: Binding = Binding::BuiltIn(BuiltIn::Position { invariant: false });
 
-fn location(n: u32) -> Binding {
-    Binding::Location { location: n, interpolation: None, sampling: None, blend_src: None, per_primitive: false }
-}
-
 /// The location of input or output `n`, whatever its interpolation.
 fn is_location(b: &Binding, n: u32) -> bool {
     matches!(b, Binding::Location { location, .. } if *location == n)
@@ -212,7 +208,7 @@ fn derivatives_are_differences_across_the_quad() {
         }
     };
     let interp = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).unwrap();
-    assert!(interp.takes_derivatives());
+    assert_eq!(interp.derivatives(), shadelab_interp::Derivatives::Expressions);
     let list = |f: &dyn Fn(&Binding) -> Value| interp.inputs().iter().map(|(b, _)| f(b)).collect::<Vec<_>>();
     let own = list(&inputs([0.5, 0.25], 20.5));
     // The neighbour to the right at s = 0.75; the one above (wgpu's y − 1,
@@ -228,7 +224,6 @@ fn derivatives_are_differences_across_the_quad() {
     // Without the quad, derivatives are 0.
     let Outcome::Output(out) = interp.run(&own, &NoTextures, None, None).unwrap() else { panic!("discarded") };
     assert_eq!(out[0].floats(), vec![0.0, 0.0, 0.0, 1.0]);
-    let _ = location(0);
 }
 
 #[test]

@@ -289,8 +289,13 @@ impl Resources {
     /// The key of the texture of `kind` that `object` finds on `unit`: the
     /// file's, glman's noise on units 2 and 3, or black.
     fn key(scene: &Scene, object: &Object, unit: u32, kind: TextureKind) -> Key {
-        match scene.bound(object, unit, kind) {
-            Some((i, _)) => Key::Texture(i),
+        Resources::key_of(scene.bound(object, unit, kind).map(|(i, _)| i), unit, kind)
+    }
+
+    /// [`Resources::key`] of `bound`, the scene texture found there.
+    fn key_of(bound: Option<usize>, unit: u32, kind: TextureKind) -> Key {
+        match bound {
+            Some(i) => Key::Texture(i),
             None if unit == noise::NOISE2_UNIT && kind == TextureKind::D2 => Key::Noise2,
             None if unit == noise::NOISE3_UNIT && kind == TextureKind::D3 => Key::Noise3,
             None => Key::Black(kind),
@@ -369,16 +374,17 @@ fn draw_user(
     for sampler in &program.reflection.samplers {
         let unit = crate::user::unit_of(scene_program, sampler).map_err(|m| RenderError::user(scene_program, m))?;
         let kind = crate::user::texture_kind_of(sampler.kind);
-        if object.target.is_some() && object.target == scene.bound(object, unit, kind).map(|(i, _)| i) {
+        let bound = scene.bound(object, unit, kind);
+        if object.target.is_some() && object.target == bound.map(|(i, _)| i) {
             let message = format!(
                 "sampler `{}` reads texture unit {unit}, which this shape is drawn into (RenderToTexture {unit}): a texture cannot be read while it is drawn into",
                 sampler.name
             );
             return Err(RenderError::user(scene_program, message));
         }
-        let key = Resources::key(scene, object, unit, kind);
+        let key = Resources::key_of(bound.map(|(i, _)| i), unit, kind);
         resources.make(scene, key);
-        let sampling = scene.bound(object, unit, kind).map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t));
+        let sampling = bound.map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t));
         keys.push((sampler.texture_binding, key, sampling));
     }
     let bound = keys

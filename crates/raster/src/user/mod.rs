@@ -52,7 +52,7 @@ use glam::{Vec2, Vec4};
 use naga::{Binding, BuiltIn, ScalarKind, ShaderStage, TypeInner};
 use shadelab_glsl::AttributeKind;
 use shadelab_glsl::state::GpuState;
-use shadelab_interp::{Interpreter, Neighbour, Outcome, Quad, Scalar, Value, Vector};
+use shadelab_interp::{Derivatives, Interpreter, Neighbour, Outcome, Quad, Scalar, Value, Vector};
 use shadelab_light::Rules;
 use shadelab_scene::{Object, Scene, TIMER_UNIFORM, UniformValue};
 
@@ -118,6 +118,9 @@ pub struct UserProgram<'a, const L: usize> {
     textures: CpuTextures<'a>,
     /// The first error an invocation met: the draw's result.
     error: Mutex<Option<shadelab_glsl::Error>>,
+    /// Whether the fragment stage may discard (the translated text has a
+    /// `discard` wherever the user's has one).
+    discards: bool,
 }
 
 /// The state block (binding 0) of `object` drawn with `rules` in a pass of
@@ -232,6 +235,7 @@ impl<'a, const L: usize> UserProgram<'a, L> {
             height: height as f32,
             textures,
             error: Mutex::new(None),
+            discards: program.fragment.glsl.contains("discard"),
         })
     }
 
@@ -308,8 +312,7 @@ impl<const L: usize> Program for UserProgram<'_, L> {
     type Varyings = UserVaryings<L>;
 
     fn may_discard(&self) -> bool {
-        // The translated text has a `discard` wherever the user's has one.
-        self.program.fragment.glsl.contains("discard")
+        self.discards
     }
 
     fn vertex(&self, index: u32) -> (Vec4, UserVaryings<L>) {
@@ -601,9 +604,11 @@ pub(crate) fn draw(
     // A level of detail changes nothing on textures of one level sampled
     // with one filter (a render target's image): no quad is needed there.
     let single = textures.bound.iter().all(|b| b.texels.layers[0].len() == 1 && b.state.mag == b.state.min);
-    let derivatives = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &blocks.buffers())
-        .map(|f| f.takes_derivatives() && !(f.derivatives_only_for_lod() && single))
-        .unwrap_or(false);
+    let derivatives = match shadelab_interp::derivatives(&program.fragment.module) {
+        Derivatives::None => false,
+        Derivatives::LevelOfDetail => !single,
+        Derivatives::Expressions => true,
+    };
     let vertices = object.mesh.positions.len() as u32;
     let indices = &object.mesh.indices;
     let located = |e: shadelab_glsl::Error| RenderError::Shader(e.to_string());
