@@ -161,24 +161,75 @@ fn pixel_text(w: &mut String, x: &Explanation) {
     }
 }
 
-/// The program's name and files, for the user's GLSL.
-fn user_program(scene: &Scene, x: &Explanation) -> (String, String, String) {
-    let program = scene.objects[x.object].program.map(|p| &scene.programs[p]);
-    let file = |path: &std::path::Path| path.file_name().map_or(String::new(), |n| n.to_string_lossy().to_string());
-    match program.map(|p| (&p.name, &p.source)) {
-        Some((name, shadelab_scene::ProgramSource::Glsl { vertex, fragment, .. })) => {
-            (name.clone(), file(vertex), file(fragment))
+/// A user program's name and its shader files' names.
+#[derive(Default)]
+struct UserFiles {
+    name: String,
+    vertex: String,
+    geometry: Option<String>,
+    /// The control and evaluation shaders.
+    tessellation: Option<(String, String)>,
+    fragment: String,
+}
+
+impl UserFiles {
+    /// The program's name and files, for the user's GLSL.
+    fn of(scene: &Scene, x: &Explanation) -> UserFiles {
+        let program = scene.objects[x.object].program.map(|p| &scene.programs[p]);
+        let file = |path: &std::path::Path| path.file_name().map_or(String::new(), |n| n.to_string_lossy().to_string());
+        match program.map(|p| (&p.name, &p.source)) {
+            Some((name, shadelab_scene::ProgramSource::Glsl { vertex, fragment, geometry, tessellation })) => {
+                UserFiles {
+                    name: name.clone(),
+                    vertex: file(vertex),
+                    geometry: geometry.as_ref().map(|g| file(&g.path)),
+                    tessellation: tessellation.as_ref().map(|t| (file(&t.control), file(&t.evaluation))),
+                    fragment: file(fragment),
+                }
+            }
+            _ => UserFiles::default(),
         }
-        _ => (String::new(), String::new(), String::new()),
+    }
+
+    /// The files in the order the stages run, joined by ` + `.
+    fn joined(&self) -> String {
+        let mut files = vec![self.vertex.as_str()];
+        if let Some((control, evaluation)) = &self.tessellation {
+            files.extend([control.as_str(), evaluation.as_str()]);
+        }
+        files.extend(self.geometry.as_deref());
+        files.push(&self.fragment);
+        files.join(" + ")
+    }
+
+    /// What made the vertices the rasterizer drew.
+    fn vertex_outputs(&self) -> &'static str {
+        match (&self.geometry, &self.tessellation) {
+            (Some(_), _) => "the geometry shader's emitted vertices (numbered as emitted) of the triangle:",
+            (None, Some(_)) => "the evaluation shader's outputs at the tessellated triangle's vertices:",
+            (None, None) => "vertex shader outputs at the triangle's vertices:",
+        }
+    }
+
+    fn json(&self) -> Value {
+        json!({
+            "shading": "glsl",
+            "name": self.name,
+            "vertex": self.vertex,
+            "control": self.tessellation.as_ref().map(|t| &t.0),
+            "evaluation": self.tessellation.as_ref().map(|t| &t.1),
+            "geometry": self.geometry,
+            "fragment": self.fragment,
+        })
     }
 }
 
 /// The user's shaders at the pixel: vertex outputs, interpolated inputs,
 /// the fragment shader line by line, its colour.
 fn shader_text(w: &mut String, scene: &Scene, x: &Explanation, trace: &ShaderTrace) {
-    let (name, vertex, fragment) = user_program(scene, x);
-    let _ = writeln!(w, "  program {name}: your GLSL ({vertex} + {fragment}), run by the CPU interpreter");
-    let _ = writeln!(w, "vertex shader outputs at the triangle's vertices:");
+    let files = UserFiles::of(scene, x);
+    let _ = writeln!(w, "  program {}: your GLSL ({}), run by the CPU interpreter", files.name, files.joined());
+    let _ = writeln!(w, "{}", files.vertex_outputs());
     for (vertex, outputs) in x.vertices.iter().zip(&trace.vertices) {
         let named: Vec<String> = outputs.iter().map(|(n, v)| format!("{n} = {}", list(v))).collect();
         let _ = writeln!(w, "  vertex {vertex}: {}", named.join(", "));
@@ -319,10 +370,7 @@ pub fn to_json(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
             "weights": { "perspective": x.weights.perspective, "screen": x.weights.screen },
         },
         "program": match &x.detail.shader {
-            Some(_) => {
-                let (name, vertex, fragment) = user_program(scene, x);
-                json!({ "shading": "glsl", "name": name, "vertex": vertex, "fragment": fragment })
-            }
+            Some(_) => UserFiles::of(scene, x).json(),
             None => json!({
             "shading": if x.wireframe { "wireframe" } else { x.shading.name() },
             "specular": match x.rules.specular {

@@ -312,31 +312,10 @@ fn export_glsl(vertex: &Source, fragment: &Source, output: &Path, force: bool) -
 
 /// Reads and translates a pair.
 fn load(vertex: &Path, fragment: &Path, middle: Middle) -> Result<Program> {
-    let (vertex, fragment) = (Source::read(vertex)?, Source::read(fragment)?);
-    match (middle.geometry, middle.tessellation) {
-        (None, None) => translate(&vertex, &fragment),
-        (Some(g), None) => {
-            let given = shadelab_gpu::geometry::geometry_primitives(g);
-            Ok(shadelab_glsl::translate_geometry(&vertex, &Source::read(&g.path)?, &fragment, &given)?)
-        }
-        (None, Some(t)) => {
-            let (control, evaluation) = (Source::read(&t.control)?, Source::read(&t.evaluation)?);
-            Ok(shadelab_glsl::translate_tessellation(&vertex, &control, &evaluation, &fragment)?)
-        }
-        (Some(g), Some(t)) => {
-            let (control, evaluation) = (Source::read(&t.control)?, Source::read(&t.evaluation)?);
-            let given = shadelab_gpu::geometry::geometry_primitives(g);
-            let geometry = Source::read(&g.path)?;
-            Ok(shadelab_glsl::translate_tessellation_geometry(
-                &vertex,
-                &control,
-                &evaluation,
-                &geometry,
-                &fragment,
-                &given,
-            )?)
-        }
+    if middle.geometry.is_none() && middle.tessellation.is_none() {
+        return translate(&Source::read(vertex)?, &Source::read(fragment)?);
     }
+    Ok(shadelab_raster::user::translate_files(vertex, middle.geometry, middle.tessellation, fragment)?)
 }
 
 /// Translates a pair; the error, if any, is the translator's

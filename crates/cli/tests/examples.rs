@@ -69,14 +69,10 @@ fn render_writes_a_png_and_honours_set() {
 fn render_reports_bad_input() {
     let out = std::env::temp_dir().join("shadelab-cli-never-written.png");
     let out = out.to_string_lossy();
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 5] = [
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--set", "uNope=1"], "uNope"),
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--size", "0x10"], "1 to 8192"),
         (&["render", "examples/phong-teapot.glib", "-o", &out, "--samples", "3"], "1, 4, 9 or 16"),
-        (
-            &["render", "examples/course/geometry-sphere.glib", "-o", &out, "--renderer", "cpu"],
-            "has a geometry shader, which only the GPU renderer runs",
-        ),
         (&["render", "examples/phong-teapot.glib", "-o", "never-written.jpg"], "name the file .png, not .jpg"),
         (&["render", "no-such-scene.glib", "-o", &out], "no-such-scene.glib"),
     ];
@@ -88,6 +84,23 @@ fn render_reports_bad_input() {
         assert!(!stderr.contains("panicked"), "{stderr}");
     }
     assert!(!Path::new(&*out).exists());
+}
+
+#[test]
+fn the_cpu_renderer_runs_a_geometry_shader() {
+    let dir = scratch!("cli-examples", "geometry-cpu");
+    let out = dir.join("sphere.png");
+    let out_text = out.to_string_lossy().into_owned();
+    let args =
+        ["render", "examples/course/geometry-sphere.glib", "-o", &out_text, "--renderer", "cpu", "--size", "48x48"];
+    let run = shadelab(&args);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(run.status.success(), "{stderr}");
+    assert!(stderr.contains("CPU renderer"), "{stderr}");
+    let image = image::open(&out).unwrap().to_rgba8();
+    let centre = image.get_pixel(24, 24).0;
+    assert!(centre[0] > 150 && centre[2] < 80, "the orange ball the geometry shader made: {centre:?}");
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

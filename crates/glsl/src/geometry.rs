@@ -65,6 +65,14 @@ pub const PRIMITIVES_BINDING: u32 = 2;
 pub const EMITTED_BINDING: u32 = 3;
 /// Binding (group 1) of the draw's indices.
 pub const DRAW_INDICES_BINDING: u32 = 4;
+/// Binding (group 1 of the draw) of the patch records the tessellation
+/// evaluation stage reads.
+pub const PATCHES_BINDING: u32 = 0;
+/// Binding (group 1) of the tessellator's vertices (`uvec4`: u, v, w bits
+/// and the patch) in the evaluation shader run as a compute shader, before
+/// a geometry shader; its params are at 0, the vertex records it writes at
+/// 1, the patch records at 3.
+pub const GENERATED_BINDING: u32 = 2;
 /// Binding (group 1) of the attribute at location 0; location L is at this + L.
 pub const FIRST_ATTRIBUTE_BINDING: u32 = 8;
 
@@ -107,6 +115,22 @@ impl InputPrimitive {
             InputPrimitive::Triangles => "triangles",
             InputPrimitive::TrianglesAdjacency => "triangles_adjacency",
         }
+    }
+
+    /// The error of a draw of a shape drawn as `drawn` (`Triangles`)
+    /// through a geometry shader that takes these primitives.
+    pub fn mismatch(self, drawn: &str) -> String {
+        let hint = match self {
+            InputPrimitive::TrianglesAdjacency => " (ObjAdj loads an OBJ file's triangles with their neighbours)",
+            InputPrimitive::LinesAdjacency => " (LinesAdjacency gives lines with their neighbours)",
+            InputPrimitive::Points => " (PointCloud draws points)",
+            _ => "",
+        };
+        format!(
+            "the geometry shader takes {}, but the shape is drawn as {drawn}: OpenGL refuses such a draw \
+             (GL_INVALID_OPERATION){hint}",
+            self.name()
+        )
     }
 
     /// Vertices per primitive (`gl_VerticesIn`, the input arrays' length).
@@ -221,7 +245,7 @@ pub struct TessellationStages {
 /// The emulation's uniform block (group 1, binding 0), std140, as
 /// [`PARAMS_GLSL`] declares it.
 #[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Pod, Zeroable)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Pod, Zeroable)]
 pub struct GeometryParams {
     /// Mesh vertices (vertex-stage invocations).
     pub vertex_count: u32,

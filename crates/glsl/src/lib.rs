@@ -677,6 +677,40 @@ pub struct GeometryPrimitives {
     pub output: Option<geometry::OutputPrimitive>,
 }
 
+impl GeometryPrimitives {
+    /// GLIB's `GeometryInput` and `GeometryOutput` words (`gl_triangles`,
+    /// any case); a word that names no primitive gives none.
+    pub fn from_names(input: Option<&str>, output: Option<&str>) -> GeometryPrimitives {
+        GeometryPrimitives {
+            input: input.and_then(geometry::InputPrimitive::from_name),
+            output: output.and_then(geometry::OutputPrimitive::from_name),
+        }
+    }
+}
+
+/// The shaders a program may have between its vertex and fragment shaders.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MiddleStages<'a> {
+    /// A geometry shader, with the primitives GLIB's lines gave.
+    pub geometry: Option<(&'a Source, GeometryPrimitives)>,
+    /// Tessellation control and evaluation shaders.
+    pub tessellation: Option<(&'a Source, &'a Source)>,
+}
+
+/// Translates and validates a program with any of the middle stages: the
+/// one of [`translate`], [`translate_geometry`], [`translate_tessellation`]
+/// and [`translate_tessellation_geometry`] that `middle` calls for.
+pub fn translate_program(vertex: &Source, middle: MiddleStages<'_>, fragment: &Source) -> Result<Program, Error> {
+    match (middle.geometry, middle.tessellation) {
+        (None, None) => translate(vertex, fragment),
+        (Some((geometry, given)), None) => translate_geometry(vertex, geometry, fragment, &given),
+        (geometry, Some((control, evaluation))) => {
+            let geometry = geometry.as_ref().map(|(source, given)| (*source, given));
+            translate::translate_tessellation(vertex, control, evaluation, geometry, fragment)
+        }
+    }
+}
+
 /// Translates and validates a glman-style program with a geometry shader:
 /// the vertex and geometry stages become compute shaders and the fragment
 /// stage reads what the geometry shader emits (see [`geometry`]).

@@ -27,14 +27,6 @@ use crate::device::Gpu;
 use crate::mesh::{MeshBuffers, Primitive};
 use crate::program::{AttributeSource, constant_offset};
 
-/// GLIB's `GeometryInput`/`GeometryOutput` words as the translator takes them.
-pub fn geometry_primitives(g: &shadelab_scene::GeometryShader) -> shadelab_glsl::GeometryPrimitives {
-    shadelab_glsl::GeometryPrimitives {
-        input: g.input.as_deref().and_then(InputPrimitive::from_name),
-        output: g.output.as_deref().and_then(OutputPrimitive::from_name),
-    }
-}
-
 /// The most bytes of emitted records and draw indices one object's chunk
 /// of primitives holds.
 pub const CHUNK_BYTES: u64 = 64 << 20;
@@ -359,18 +351,7 @@ impl GeometryDraw {
         };
         let needed = p.needs();
         if inputs.mesh.primitive != needed {
-            let hint = match needed {
-                Primitive::TrianglesAdjacency => " (ObjAdj loads an OBJ file's triangles with their neighbours)",
-                Primitive::LinesAdjacency => " (LinesAdjacency gives lines with their neighbours)",
-                Primitive::Points => " (PointCloud draws points)",
-                _ => "",
-            };
-            return Err(unsupported(format!(
-                "the geometry shader takes {}, but the shape is drawn as {:?}: OpenGL refuses such a draw \
-                 (GL_INVALID_OPERATION){hint}",
-                p.input.name(),
-                inputs.mesh.primitive
-            )));
+            return Err(unsupported(p.input.mismatch(&format!("{:?}", inputs.mesh.primitive))));
         }
         let vertices = inputs.mesh.vertex_count;
         let records = Records::new(gpu, p, vertices).map_err(unsupported)?;

@@ -97,9 +97,8 @@ fn every_example_agrees_with_the_cpu_renderer() {
 }
 
 /// The course's scenes, the user's GLSL run by the interpreter on the CPU
-/// (`shadelab_raster::user`) and by the GPU: the same tolerance as the
-/// built-ins. Scenes with geometry or tessellation shaders are the GPU's
-/// only, and the CPU says so.
+/// (`shadelab_raster::user`, geometry and tessellation shaders included)
+/// and by the GPU: the same tolerance as the built-ins.
 #[test]
 fn every_course_example_agrees_with_the_cpu_interpreter() {
     let Some(mut renderer) = common::renderer("every_course_example_agrees_with_the_cpu_interpreter") else { return };
@@ -108,14 +107,10 @@ fn every_course_example_agrees_with_the_cpu_interpreter() {
     for path in shadelab_testkit::course_examples() {
         let scene = Scene::load(&path, &Overrides::new()).unwrap_or_else(|e| panic!("{}", e.render()));
         let name = path.file_stem().unwrap().to_string_lossy().to_string();
-        if let Err(e) = shadelab_raster::render::check(&scene) {
-            assert!(matches!(e, shadelab_raster::RenderError::NeedsGpu { .. }), "{name}: {e}");
-            continue;
-        }
         check_within(&format!("course-{name}"), &scene, &mut renderer, MAX_EDGE_BAD_SHARE_USER, &mut failures);
         drawn += 1;
     }
-    assert!(drawn >= 7, "only {drawn} course scenes drawn on the CPU");
+    assert!(drawn >= 11, "only {drawn} course scenes drawn on the CPU");
     assert!(failures.is_empty(), "CPU and GPU disagree:\n{}", failures.join("\n"));
 }
 

@@ -7,11 +7,13 @@ use naga::{
 };
 
 use crate::eval::{Sites, Textures};
+use crate::memory::{Memory, writable};
 use crate::trace::Tracer;
 use crate::value::{PartMut, Pointer, Root, Scalar, Value, Vector};
 use crate::{Error, ErrorKind, MAX_CALL_DEPTH, MAX_ITERATIONS};
 
-/// The bytes of each uniform buffer the module reads, by binding.
+/// The bytes of each uniform buffer and read-only storage buffer the
+/// module reads, by binding.
 pub type Buffers<'a> = &'a [(naga::ResourceBinding, &'a [u8])];
 
 /// An entry point ready to run: its module, and the module-scope values
@@ -105,6 +107,8 @@ pub(crate) struct Invocation<'a, 'm> {
     locals: Vec<Vec<Value>>,
     pub(crate) sites: Sites,
     pub(crate) tracer: Option<&'a mut dyn Tracer>,
+    /// The storage buffers a compute stage writes.
+    memory: Option<&'a mut Memory>,
 }
 
 impl<'m> Interpreter<'m> {
@@ -162,19 +166,20 @@ impl<'m> Interpreter<'m> {
                 };
                 (None, Some(init))
             }
-            AddressSpace::Uniform => {
-                let binding = var.binding.ok_or_else(|| Error::internal("a uniform without a binding"))?;
+            AddressSpace::Uniform | AddressSpace::Storage { .. } if !writable(var) => {
+                let binding = var.binding.ok_or_else(|| Error::internal("a buffer without a binding"))?;
                 let bytes = buffers.iter().find(|(b, _)| *b == binding).map(|(_, bytes)| *bytes).ok_or_else(|| {
                     let name = var.name.as_deref().unwrap_or("?");
                     Error::binding(format!(
-                        "no bytes for uniform block `{name}` (group {}, binding {})",
+                        "no bytes for buffer `{name}` (group {}, binding {})",
                         binding.group, binding.binding
                     ))
                 })?;
-                (Some(crate::uniform::decode(types, &types[var.ty].inner, bytes, 0)?), None)
+                (Some(crate::layout::decode(types, &types[var.ty].inner, bytes, 0)?), None)
             }
             AddressSpace::Handle => (Some(Value::Resource(handle)), None),
-            // Only used where a compute stage runs; an error there.
+            // Writable storage buffers are in the invocation's memory;
+            // workgroup variables and the like are an error where used.
             _ => (None, None),
         })
     }
@@ -236,7 +241,7 @@ impl<'m> Interpreter<'m> {
         let sites = match quad {
             Some(quad) if self.derivatives != Derivatives::None => {
                 let record = |n: &Neighbour| -> Result<(Vec<crate::eval::Site>, bool), Error> {
-                    let mut inv = self.invocation(textures, Sites::Record(Vec::new()), None);
+                    let mut inv = self.invocation(textures, Sites::Record(Vec::new()), None, None);
                     inv.entry(&n.inputs)?;
                     match inv.sites {
                         Sites::Record(sites) => Ok((sites, n.after)),
@@ -247,7 +252,34 @@ impl<'m> Interpreter<'m> {
             }
             _ => Sites::Ignore,
         };
-        self.invocation(textures, sites, tracer).entry(inputs)
+        self.invocation(textures, sites, tracer, None).entry(inputs)
+    }
+
+    /// Runs a compute entry point's invocations `0..count` in order, as
+    /// one row of workgroups along x (how the translator's compute stages
+    /// are dispatched), reading and writing the storage buffers in
+    /// `memory`.
+    pub fn dispatch(&self, count: u32, memory: &mut Memory, textures: &dyn Textures) -> Result<(), Error> {
+        let size = self.entry.workgroup_size[0].max(1);
+        let inputs = self.inputs();
+        let uvec3 = |x: u32| Value::Vector(Vector::from_slice(&[Scalar::U32(x), Scalar::U32(0), Scalar::U32(0)]));
+        for i in 0..count {
+            let values = inputs
+                .iter()
+                .map(|(binding, _)| match binding {
+                    Binding::BuiltIn(naga::BuiltIn::GlobalInvocationId) => Ok(uvec3(i)),
+                    Binding::BuiltIn(naga::BuiltIn::LocalInvocationId) => Ok(uvec3(i % size)),
+                    Binding::BuiltIn(naga::BuiltIn::LocalInvocationIndex) => Ok(Value::Scalar(Scalar::U32(i % size))),
+                    Binding::BuiltIn(naga::BuiltIn::WorkGroupId) => Ok(uvec3(i / size)),
+                    Binding::BuiltIn(naga::BuiltIn::NumWorkGroups) => {
+                        Ok(Value::Vector(Vector::from_slice(&[count.div_ceil(size), 1, 1].map(Scalar::U32))))
+                    }
+                    other => Err(Error::unsupported(format!("the compute input {other:?}"))),
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            self.invocation(textures, Sites::Ignore, None, Some(&mut *memory)).entry(&values)?;
+        }
+        Ok(())
     }
 
     fn invocation<'a>(
@@ -255,8 +287,10 @@ impl<'m> Interpreter<'m> {
         textures: &'a dyn Textures,
         sites: Sites,
         tracer: Option<&'a mut dyn Tracer>,
+        memory: Option<&'a mut Memory>,
     ) -> Invocation<'a, 'm> {
-        Invocation { interp: self, textures, private: self.private.clone(), locals: Vec::new(), sites, tracer }
+        let private = self.private.clone();
+        Invocation { interp: self, textures, private, locals: Vec::new(), sites, tracer, memory }
     }
 }
 
@@ -514,6 +548,10 @@ impl<'a, 'm> Invocation<'a, 'm> {
 
     /// The value `pointer` points at (only that part cloned).
     pub(crate) fn load(&self, pointer: &Pointer) -> Result<Value, Error> {
+        if let Some(var) = self.in_memory(pointer.root) {
+            let memory = self.memory.as_deref().ok_or_else(|| self.interp.unsupported_global(var))?;
+            return memory.load(self.interp.module, &self.interp.module.global_variables[var], &pointer.path);
+        }
         let mut value = self.root(pointer.root)?;
         let steps = pointer.path.steps();
         for (i, &step) in steps.iter().enumerate() {
@@ -561,8 +599,21 @@ impl<'a, 'm> Invocation<'a, 'm> {
         out
     }
 
+    /// The writable storage buffer `root` is, if it is one.
+    fn in_memory(&self, root: Root) -> Option<Handle<naga::GlobalVariable>> {
+        match root {
+            Root::Global(h) if writable(&self.interp.module.global_variables[h]) => Some(h),
+            _ => None,
+        }
+    }
+
     /// Writes `value` where `pointer` points.
     fn store(&mut self, pointer: &Pointer, value: Value) -> Result<(), Error> {
+        if let Some(var) = self.in_memory(pointer.root) {
+            let module = self.interp.module;
+            let memory = self.memory.as_deref_mut().ok_or_else(|| self.interp.unsupported_global(var))?;
+            return memory.store(module, &module.global_variables[var], &pointer.path, &value);
+        }
         let mut place: &mut Value = match pointer.root {
             Root::Local { frame, variable } => &mut self.locals[frame as usize][variable.index()],
             Root::Global(h) => match &mut self.private[h.index()] {

@@ -1,5 +1,5 @@
-//! A naga IR interpreter: runs the vertex or fragment entry point of a
-//! validated [`naga::Module`] on the CPU, one invocation at a time.
+//! A naga IR interpreter: runs the vertex, fragment or compute entry point
+//! of a validated [`naga::Module`] on the CPU, one invocation at a time.
 //!
 //! # Brief overview
 //!
@@ -12,11 +12,18 @@
 //! neighbours ([`Quad`]). It returns the outputs in the order of
 //! [`Interpreter::outputs`], or [`Outcome::Discarded`].
 //!
+//! A compute entry point (the stages shadelab's translator makes of
+//! geometry and tessellation shaders) runs with [`Interpreter::dispatch`]:
+//! its invocations in order, reading read-only storage buffers given with
+//! the uniforms and reading and writing the others in a [`Memory`], held as
+//! the bytes a device holds, each access placed by the module's layout.
+//!
 //! # What it runs
 //!
 //! Everything shadelab's GLSL translator emits and the course's shaders
 //! use: scalars (`bool`, `int`, `uint`, `float`, `double`), vectors,
-//! matrices, arrays, structs, uniform blocks, private and local variables,
+//! matrices, arrays, structs, uniform blocks, storage buffers, private and
+//! local variables,
 //! pointers (`inout`/`out` arguments), `if`, `switch` with fall-through,
 //! loops with `break`, `continue` and `break if`, `return`, `discard`,
 //! function calls, every operator ([`ops`]), the math built-ins ([`math`]),
@@ -50,14 +57,16 @@
 
 mod eval;
 mod exec;
+mod layout;
 pub mod math;
+mod memory;
 pub mod ops;
 pub mod trace;
-mod uniform;
 pub mod value;
 
 pub use eval::{Level, NoTextures, Sample, Textures};
 pub use exec::{Buffers, Derivatives, Interpreter, Neighbour, Outcome, Quad, derivatives};
+pub use memory::Memory;
 pub use trace::Tracer;
 pub use value::{Scalar, Value, Vector};
 

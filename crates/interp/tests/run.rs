@@ -291,3 +291,75 @@ fn a_tracer_hears_each_store_at_the_users_line() {
     assert!(stores.loops.contains(&8), "{:?}", stores.loops);
     assert!(stores.branches.contains(&true) && stores.branches.contains(&false));
 }
+
+/// The little-endian words of `bytes` as floats.
+fn floats(bytes: &[u8]) -> Vec<f32> {
+    bytes.chunks_exact(4).map(|w| f32::from_le_bytes([w[0], w[1], w[2], w[3]])).collect()
+}
+
+#[test]
+fn compute_stages_read_and_write_storage_buffers_as_the_device_holds_them() {
+    use shadelab_glsl::geometry::{
+        DRAW_INDICES_BINDING, EMITTED_BINDING, FIRST_ATTRIBUTE_BINDING, GeometryParams, PARAMS_BINDING,
+        PRIMITIVES_BINDING, RECORDS_BINDING,
+    };
+    use shadelab_interp::Memory;
+    let source = |path: &str, text: &str| Source::new(path, text);
+    let program = shadelab_glsl::translate_geometry(
+        &source("t.vert", "#version 330 compatibility\nvoid main() { gl_Position = 2. * gl_Vertex; }\n"),
+        &source(
+            "t.geom",
+            "#version 330 compatibility\nlayout(triangles) in;\nlayout(triangle_strip, max_vertices = 3) out;\n\
+             void main() { for (int i = 0; i < 3; i++) { gl_Position = gl_in[i].gl_Position + vec4(i); EmitVertex(); } }\n",
+        ),
+        &source("t.frag", "#version 330 compatibility\nvoid main() { gl_FragColor = vec4(1.); }\n"),
+        &Default::default(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let g = program.geometry.as_ref().expect("a geometry stage");
+    let group1 = |binding| ResourceBinding { group: 1, binding };
+    let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
+    let positions: Vec<u8> =
+        [1.0f32, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0].iter().flat_map(|f| f.to_le_bytes()).collect();
+    let mut params = GeometryParams { vertex_count: 3, primitive_count: 1, ..Default::default() };
+    params.attribute_stride[0] = 3;
+    let buffers = [
+        (binding(0), block.as_bytes()),
+        (group1(PARAMS_BINDING), params.as_bytes()),
+        (group1(FIRST_ATTRIBUTE_BINDING), positions.as_slice()),
+    ];
+    // The vertex stage: one record of `vertex_slots` vec4s per vertex.
+    let mut memory = Memory::default();
+    memory.insert(group1(RECORDS_BINDING), vec![0; 3 * g.vertex_slots as usize * 16]);
+    let vertex = Interpreter::new(&g.vertex.module, ShaderStage::Compute, &buffers).unwrap();
+    vertex.dispatch(3, &mut memory, &NoTextures).unwrap_or_else(|e| panic!("{e}"));
+    let records = memory.bytes(group1(RECORDS_BINDING)).unwrap().to_vec();
+    let slot0 = |v: usize| floats(&records[v * g.vertex_slots as usize * 16..][..16]);
+    assert_eq!(slot0(0), [2.0, 4.0, 6.0, 2.0], "gl_Position = 2 gl_Vertex, w 1 doubled");
+    assert_eq!(slot0(2), [14.0, 16.0, 18.0, 2.0]);
+    // The geometry stage: the primitive's three vertices emitted at records
+    // 1..=3 (0 is the unused slots' place), their triangle's indices.
+    let indices: Vec<u8> = [0u32, 1, 2].iter().flat_map(|i| i.to_le_bytes()).collect();
+    let buffers = [
+        (binding(0), block.as_bytes()),
+        (group1(PARAMS_BINDING), params.as_bytes()),
+        (group1(RECORDS_BINDING), records.as_slice()),
+        (group1(PRIMITIVES_BINDING), indices.as_slice()),
+    ];
+    let mut memory = Memory::default();
+    memory.insert(group1(EMITTED_BINDING), vec![0; 4 * g.emitted_slots as usize * 16]);
+    memory.insert(group1(DRAW_INDICES_BINDING), vec![0; 3 * 4]);
+    let geometry = Interpreter::new(&g.geometry.module, ShaderStage::Compute, &buffers).unwrap();
+    geometry.dispatch(1, &mut memory, &NoTextures).unwrap_or_else(|e| panic!("{e}"));
+    let draw: Vec<u32> = memory
+        .bytes(group1(DRAW_INDICES_BINDING))
+        .unwrap()
+        .chunks_exact(4)
+        .map(|w| u32::from_le_bytes(w.try_into().unwrap()))
+        .collect();
+    assert_eq!(draw, [1, 2, 3]);
+    let emitted = floats(memory.bytes(group1(EMITTED_BINDING)).unwrap());
+    let record = |e: usize| emitted[e * g.emitted_slots as usize * 4..][..4].to_vec();
+    // Vertex 2 plus 2, its depth wgpu's: (z + w) / 2.
+    assert_eq!(record(3), [16.0, 18.0, (20.0 + 4.0) / 2.0, 4.0]);
+}

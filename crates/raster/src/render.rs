@@ -47,19 +47,6 @@ pub enum RenderError {
         /// "points" or "lines".
         what: &'static str,
     },
-    /// A program has geometry or tessellation shaders, which only the GPU
-    /// renderer runs.
-    #[error(
-        "program `{program}` (line {line}) has {stages}, which only the GPU renderer runs (emulated with compute passes); the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) runs vertex and fragment shaders: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
-    )]
-    NeedsGpu {
-        /// The program's name.
-        program: String,
-        /// Its line in the GLIB file.
-        line: usize,
-        /// "a geometry shader", "tessellation shaders".
-        stages: &'static str,
-    },
     /// The user's GLSL asks for what the CPU renderer does not run, or its
     /// `Program` line gives a value that does not fit.
     #[error("program `{program}` (line {line}): {message}")]
@@ -109,16 +96,11 @@ impl RenderError {
 pub fn check(scene: &Scene) -> Result<(), RenderError> {
     for object in &scene.objects {
         let program = object.program.map(|p| &scene.programs[p]);
+        let mut middle_stages = false;
         if let Some(ProgramSource::Glsl { geometry, tessellation, .. }) = program.map(|p| &p.source) {
-            let program = program.expect("matched");
-            let stages = match (geometry, tessellation) {
-                (_, Some(_)) => Some("tessellation shaders"),
-                (Some(_), None) => Some("a geometry shader"),
-                (None, None) => None,
-            };
-            if let Some(stages) = stages {
-                return Err(RenderError::NeedsGpu { program: program.name.clone(), line: program.line, stages });
-            }
+            // A geometry shader takes points and lines too; what it emits
+            // is checked when it runs.
+            middle_stages = geometry.is_some() || tessellation.is_some();
             if object.wireframe {
                 return Err(RenderError::NeedsGpuFor {
                     shape: object.label.clone(),
@@ -127,7 +109,7 @@ pub fn check(scene: &Scene) -> Result<(), RenderError> {
             }
         }
         let what = if !object.mesh.lines.is_empty() { "lines" } else { "points" };
-        if !object.mesh.points.is_empty() || !object.mesh.lines.is_empty() {
+        if !middle_stages && (!object.mesh.points.is_empty() || !object.mesh.lines.is_empty()) {
             return Err(RenderError::NeedsGpuFor { shape: object.label.clone(), what });
         }
     }
@@ -339,13 +321,12 @@ impl Resources {
         if let Some(program) = self.programs.get(&p) {
             return Ok(program.clone());
         }
-        let ProgramSource::Glsl { vertex, fragment, .. } = &scene.programs[p].source else {
+        let ProgramSource::Glsl { vertex, fragment, geometry, tessellation } = &scene.programs[p].source else {
             return Err(RenderError::user(&scene.programs[p], "is not the user's GLSL"));
         };
-        let shader = |e: shadelab_glsl::Error| RenderError::Shader(e.render());
-        let vertex = shadelab_glsl::Source::read(vertex).map_err(shader)?;
-        let fragment = shadelab_glsl::Source::read(fragment).map_err(shader)?;
-        let program = Arc::new(shadelab_glsl::translate(&vertex, &fragment).map_err(shader)?);
+        let program = crate::user::translate_files(vertex, geometry.as_ref(), tessellation.as_ref(), fragment)
+            .map_err(|e| RenderError::Shader(e.render()))?;
+        let program = Arc::new(program);
         self.programs.insert(p, program.clone());
         Ok(program)
     }

@@ -264,8 +264,7 @@ fn store_fields(out: &mut MappedText, fields: &[RecordField], base: &str, index:
     }
 }
 
-/// Binding (group 1) of the patch records in the evaluation stage.
-pub(crate) const PATCHES_BINDING: u32 = 0;
+use crate::geometry::PATCHES_BINDING;
 
 /// The evaluation shader as the vertex stage of the generated vertices:
 /// `gl_TessCoord` at location 0, the patch at location 1, the patch's
@@ -303,11 +302,7 @@ pub(super) fn emit_evaluation(
     out
 }
 
-/// Bindings (group 1) of the evaluation shader run as a compute shader
-/// (before a geometry shader): the params at 0, the vertex records it
-/// writes at 1, the tessellator's vertices (u, v, w bits and the patch) at
-/// 2, the patch records at 3.
-pub(crate) const GENERATED_BINDING: u32 = 2;
+use crate::geometry::GENERATED_BINDING;
 
 /// The evaluation shader as a compute shader, for a geometry shader after
 /// it: one invocation per generated vertex, its outputs the geometry shader

@@ -32,7 +32,7 @@ use wgpu::util::DeviceExt;
 
 use super::{RenderTarget, Renderer, supersampling_factor};
 use crate::GpuError;
-use crate::geometry::{GeometryDraw, GeometryInputs, geometry_primitives};
+use crate::geometry::{GeometryDraw, GeometryInputs};
 use crate::mesh::{Layout, MeshBuffers, Rotation};
 use crate::program::{AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
 use crate::tessellation::{TessellationDraw, TessellationInputs};
@@ -205,7 +205,11 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
                     std::fs::read_to_string(path).map_err(|source| GpuError::Read { path: path.to_path_buf(), source })
                 };
                 let geometry = match geometry {
-                    Some(g) => Some((g.path.clone(), read(&g.path)?, geometry_primitives(g))),
+                    Some(g) => Some((
+                        g.path.clone(),
+                        read(&g.path)?,
+                        shadelab_glsl::GeometryPrimitives::from_names(g.input.as_deref(), g.output.as_deref()),
+                    )),
                     None => None,
                 };
                 let tessellation = match tessellation {
@@ -474,35 +478,19 @@ impl Renderer {
                 let fragment = Source::with_includes(fragment.clone(), fragment_text.clone())?;
                 let source =
                     |(path, text): &(std::path::PathBuf, String)| Source::with_includes(path.clone(), text.clone());
-                match (geometry, tessellation) {
-                    (None, None) => shadelab_glsl::translate(&vertex, &fragment)?,
-                    (Some((path, text, given)), None) => shadelab_glsl::translate_geometry(
-                        &vertex,
-                        &source(&(path.clone(), text.clone()))?,
-                        &fragment,
-                        given,
-                    )?,
-                    (None, Some(files)) => {
-                        let [control, evaluation] = files.as_ref();
-                        shadelab_glsl::translate_tessellation(
-                            &vertex,
-                            &source(control)?,
-                            &source(evaluation)?,
-                            &fragment,
-                        )?
-                    }
-                    (Some((path, text, given)), Some(files)) => {
-                        let [control, evaluation] = files.as_ref();
-                        shadelab_glsl::translate_tessellation_geometry(
-                            &vertex,
-                            &source(control)?,
-                            &source(evaluation)?,
-                            &source(&(path.clone(), text.clone()))?,
-                            &fragment,
-                            given,
-                        )?
-                    }
-                }
+                let geometry = match geometry {
+                    Some((path, text, given)) => Some((source(&(path.clone(), text.clone()))?, *given)),
+                    None => None,
+                };
+                let tessellation = match tessellation.as_deref() {
+                    Some([control, evaluation]) => Some((source(control)?, source(evaluation)?)),
+                    None => None,
+                };
+                let middle = shadelab_glsl::MiddleStages {
+                    geometry: geometry.as_ref().map(|(source, given)| (source, *given)),
+                    tessellation: tessellation.as_ref().map(|(control, evaluation)| (control, evaluation)),
+                };
+                shadelab_glsl::translate_program(&vertex, middle, &fragment)?
             }
         };
         let compiled = CompiledProgram::new(&self.gpu, name, &program)?;

@@ -36,12 +36,20 @@
 //! of one level and one filter (render targets), runs alone: the level
 //! changes nothing there.
 //!
+//! # Geometry and tessellation shaders
+//!
+//! The translator makes compute shaders of the stages before the
+//! rasterizer; the `stages` module runs them here on the GPU renderer's
+//! buffers, and the draw reads the vertices they made ([`Feed`]).
+//!
 //! # What only the GPU runs
 //!
-//! Geometry and tessellation shaders, `gl_FragDepth`, `gl_ClipDistance`
-//! and wire shapes drawn with the user's GLSL (lines): each is a
-//! [`RenderError`] naming the program and saying to use the GPU renderer.
+//! `gl_FragDepth`, `gl_ClipDistance`, and points and lines (wire shapes
+//! drawn with the user's GLSL, geometry shaders emitting them, isolines):
+//! each is a [`RenderError`] naming the program and saying to use the GPU
+//! renderer.
 
+mod stages;
 mod textures;
 mod trace;
 mod varyings;
@@ -54,7 +62,7 @@ use shadelab_glsl::AttributeKind;
 use shadelab_glsl::state::GpuState;
 use shadelab_interp::{Derivatives, Interpreter, Neighbour, Outcome, Quad, Scalar, Value, Vector};
 use shadelab_light::Rules;
-use shadelab_scene::{Object, Scene, TIMER_UNIFORM, UniformValue};
+use shadelab_scene::{GeometryShader, Object, Scene, TIMER_UNIFORM, TessellationShaders, UniformValue};
 
 use crate::explain::{Detail, Explain, Site};
 use crate::pipeline::{DrawState, DrawStats, Fragment, Program};
@@ -63,9 +71,21 @@ use crate::render::{Pass, RenderError};
 pub use textures::{Bound, CpuTextures, texture_kind_of, unit_of};
 pub use varyings::{MAX_VARYING_FLOATS, UserVaryings};
 
+/// What a draw's vertex stage reads: the object's mesh, or the vertices
+/// the stages before it made ([`stages`]).
+pub(crate) enum Feed<'a> {
+    /// The mesh's attributes.
+    Mesh(&'a Object),
+    /// The inputs by location, and the read-only storage buffers the vertex
+    /// stage reads (a tessellation evaluation shader's patch records).
+    Given { attributes: Vec<(u32, VertexInput)>, buffers: Vec<(naga::ResourceBinding, Vec<u8>)> },
+}
+
 /// Where a vertex-stage input comes from.
-enum VertexInput {
-    /// Per-vertex values (or one value for every vertex: a constant).
+#[derive(Debug, Clone)]
+pub(crate) enum VertexInput {
+    /// Per-vertex values (or one value for every vertex: a constant), of
+    /// `components` floats each, or one `uint` when `integer`.
     Attribute { values: Vec<[f32; 4]>, components: usize, integer: bool },
     /// `gl_VertexID`.
     VertexIndex,
@@ -121,6 +141,33 @@ pub struct UserProgram<'a, const L: usize> {
     /// Whether the fragment stage may discard (the translated text has a
     /// `discard` wherever the user's has one).
     discards: bool,
+}
+
+/// Reads the user's shader files (splicing their `#include`s) and
+/// translates them: the vertex and fragment shaders, with the geometry and
+/// tessellation shaders the program has.
+pub fn translate_files(
+    vertex: &std::path::Path,
+    geometry: Option<&GeometryShader>,
+    tessellation: Option<&TessellationShaders>,
+    fragment: &std::path::Path,
+) -> Result<shadelab_glsl::Program, shadelab_glsl::Error> {
+    use shadelab_glsl::{GeometryPrimitives, Source};
+    let geometry = match geometry {
+        Some(g) => {
+            Some((Source::read(&g.path)?, GeometryPrimitives::from_names(g.input.as_deref(), g.output.as_deref())))
+        }
+        None => None,
+    };
+    let tessellation = match tessellation {
+        Some(t) => Some((Source::read(&t.control)?, Source::read(&t.evaluation)?)),
+        None => None,
+    };
+    let middle = shadelab_glsl::MiddleStages {
+        geometry: geometry.as_ref().map(|(source, given)| (source, *given)),
+        tessellation: tessellation.as_ref().map(|(control, evaluation)| (control, evaluation)),
+    };
+    shadelab_glsl::translate_program(&Source::read(vertex)?, middle, &Source::read(fragment)?)
 }
 
 /// The state block (binding 0) of `object` drawn with `rules` in a pass of
@@ -179,18 +226,18 @@ impl Blocks {
     }
 
     /// The buffers by binding, as the interpreter takes them.
-    fn buffers(&self) -> [(naga::ResourceBinding, &[u8]); 2] {
+    pub(crate) fn buffers(&self) -> [(naga::ResourceBinding, &[u8]); 2] {
         let at = |binding| naga::ResourceBinding { group: 0, binding };
         [(at(shadelab_glsl::state::STATE_BINDING), self.state.as_bytes()), (at(1), &self.user)]
     }
 }
 
 impl<'a, const L: usize> UserProgram<'a, L> {
-    /// The draw of `object` with `program` (scene program `p`), reading
+    /// The draw of `feed` with `program` (scene program `p`), reading
     /// `blocks` and `textures`, into a target `height` pixels high.
-    pub fn new(
+    pub(crate) fn new(
         scene: &Scene,
-        object: &Object,
+        feed: &Feed<'_>,
         p: usize,
         program: &'a shadelab_glsl::Program,
         blocks: &'a Blocks,
@@ -198,7 +245,10 @@ impl<'a, const L: usize> UserProgram<'a, L> {
         height: u32,
     ) -> Result<UserProgram<'a, L>, RenderError> {
         let fail = |e: shadelab_interp::Error| RenderError::user(&scene.programs[p], e.to_string());
-        let buffers = blocks.buffers();
+        let mut buffers = blocks.buffers().to_vec();
+        if let Feed::Given { buffers: given, .. } = feed {
+            buffers.extend(given.iter().map(|(binding, bytes)| (*binding, bytes.as_slice())));
+        }
         let vertex = Interpreter::new(&program.vertex.module, ShaderStage::Vertex, &buffers).map_err(fail)?;
         let fragment = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).map_err(fail)?;
         let unsupported = |what: &str| {
@@ -207,7 +257,7 @@ impl<'a, const L: usize> UserProgram<'a, L> {
                 format!("{what} runs on the GPU renderer only: `shadelab render --renderer gpu`"),
             )
         };
-        let vertex_inputs = vertex_inputs(&vertex, object).map_err(|what| unsupported(&what))?;
+        let vertex_inputs = vertex_inputs(&vertex, feed).map_err(|what| unsupported(&what))?;
         let (vertex_outputs, slots) = vertex_outputs(&vertex).map_err(|what| unsupported(&what))?;
         let (fragment_inputs, mut template) =
             fragment_inputs::<L>(&fragment, &slots).map_err(|what| unsupported(&what))?;
@@ -426,13 +476,8 @@ fn pad4(v: &[f32]) -> [f32; 4] {
     [0, 1, 2, 3].map(|i| v.get(i).copied().unwrap_or(0.0))
 }
 
-/// The vertex stage's inputs, each from `object`'s mesh.
-fn vertex_inputs(vertex: &Interpreter<'_>, object: &Object) -> Result<Vec<VertexInput>, String> {
-    let mesh = &object.mesh;
-    let n = mesh.positions.len();
-    let per_vertex = |values: Vec<[f32; 4]>, components| VertexInput::Attribute { values, components, integer: false };
-    let constant = |v: [f32; 4], components| VertexInput::Attribute { values: vec![v], components, integer: false };
-    let vec3s = |v: &[glam::Vec3]| v.iter().map(|p| p.extend(0.0).to_array()).collect::<Vec<_>>();
+/// The vertex stage's inputs, each from `feed`.
+fn vertex_inputs(vertex: &Interpreter<'_>, feed: &Feed<'_>) -> Result<Vec<VertexInput>, String> {
     vertex
         .inputs()
         .iter()
@@ -440,43 +485,56 @@ fn vertex_inputs(vertex: &Interpreter<'_>, object: &Object) -> Result<Vec<Vertex
             Ok(match binding {
                 Binding::BuiltIn(BuiltIn::VertexIndex) => VertexInput::VertexIndex,
                 Binding::BuiltIn(BuiltIn::InstanceIndex) => VertexInput::InstanceIndex,
-                Binding::Location { location, .. } => match AttributeKind::ALL.get(*location as usize) {
-                    Some(AttributeKind::Vertex) => {
-                        let w = |i: usize| if mesh.position_w.len() == n { mesh.position_w[i] } else { 1.0 };
-                        per_vertex(
-                            mesh.positions.iter().enumerate().map(|(i, p)| p.extend(w(i)).to_array()).collect(),
-                            4,
-                        )
-                    }
-                    Some(AttributeKind::Normal) => per_vertex(vec3s(&mesh.normals_or_zero()), 3),
-                    Some(AttributeKind::Color) => match &mesh.colors {
-                        Some(c) if c.len() == n => per_vertex(c.iter().map(|c| c.to_array()).collect(), 4),
-                        _ => constant(object.color.to_array(), 4),
-                    },
-                    Some(AttributeKind::TexCoord0) if mesh.tex_coords.len() == n => {
-                        per_vertex(vec3s(&mesh.tex_stp()), 3)
-                    }
-                    Some(AttributeKind::Tangent) => match &mesh.tangents {
-                        Some(t) if t.len() == n => per_vertex(vec3s(t), 3),
-                        _ => constant([0.0; 4], 3),
-                    },
-                    Some(AttributeKind::PoleTangent) => per_vertex(vec3s(&mesh.pole_tangents()), 3),
-                    Some(AttributeKind::Patch) => VertexInput::Attribute {
-                        values: if mesh.patches.len() == n {
-                            mesh.patches.iter().map(|&p| [p as f32, 0.0, 0.0, 0.0]).collect()
-                        } else {
-                            vec![[0.0; 4]]
-                        },
-                        components: 1,
-                        integer: true,
-                    },
-                    Some(AttributeKind::Barycentric) => return Err("`aBarycentric` (wireframe corners)".to_string()),
-                    Some(AttributeKind::TexCoord0) | None => constant([0.0; 4], 3),
+                Binding::Location { location, .. } => match feed {
+                    Feed::Mesh(object) => mesh_attribute(object, *location)?,
+                    Feed::Given { attributes, .. } => attributes
+                        .iter()
+                        .find(|(l, _)| l == location)
+                        .map(|(_, input)| input.clone())
+                        .ok_or_else(|| format!("the vertex input at location {location}"))?,
                 },
                 other => return Err(format!("the vertex input {other:?}")),
             })
         })
         .collect()
+}
+
+/// The attribute at `location` of `object`'s mesh (OpenGL's current value
+/// where the mesh has none).
+pub(crate) fn mesh_attribute(object: &Object, location: u32) -> Result<VertexInput, String> {
+    let mesh = &object.mesh;
+    let n = mesh.positions.len();
+    let per_vertex = |values: Vec<[f32; 4]>, components| VertexInput::Attribute { values, components, integer: false };
+    let constant = |v: [f32; 4], components| VertexInput::Attribute { values: vec![v], components, integer: false };
+    let vec3s = |v: &[glam::Vec3]| v.iter().map(|p| p.extend(0.0).to_array()).collect::<Vec<_>>();
+    Ok(match AttributeKind::ALL.get(location as usize) {
+        Some(AttributeKind::Vertex) => {
+            let w = |i: usize| if mesh.position_w.len() == n { mesh.position_w[i] } else { 1.0 };
+            per_vertex(mesh.positions.iter().enumerate().map(|(i, p)| p.extend(w(i)).to_array()).collect(), 4)
+        }
+        Some(AttributeKind::Normal) => per_vertex(vec3s(&mesh.normals_or_zero()), 3),
+        Some(AttributeKind::Color) => match &mesh.colors {
+            Some(c) if c.len() == n => per_vertex(c.iter().map(|c| c.to_array()).collect(), 4),
+            _ => constant(object.color.to_array(), 4),
+        },
+        Some(AttributeKind::TexCoord0) if mesh.tex_coords.len() == n => per_vertex(vec3s(&mesh.tex_stp()), 3),
+        Some(AttributeKind::Tangent) => match &mesh.tangents {
+            Some(t) if t.len() == n => per_vertex(vec3s(t), 3),
+            _ => constant([0.0; 4], 3),
+        },
+        Some(AttributeKind::PoleTangent) => per_vertex(vec3s(&mesh.pole_tangents()), 3),
+        Some(AttributeKind::Patch) => VertexInput::Attribute {
+            values: if mesh.patches.len() == n {
+                mesh.patches.iter().map(|&p| [p as f32, 0.0, 0.0, 0.0]).collect()
+            } else {
+                vec![[0.0; 4]]
+            },
+            components: 1,
+            integer: true,
+        },
+        Some(AttributeKind::Barycentric) => return Err("`aBarycentric` (wireframe corners)".to_string()),
+        Some(AttributeKind::TexCoord0) | None => constant([0.0; 4], 3),
+    })
 }
 
 /// What becomes of each vertex output, and the varyings' slots.
@@ -609,17 +667,23 @@ pub(crate) fn draw(
         Derivatives::LevelOfDetail => !single,
         Derivatives::Expressions => true,
     };
-    let vertices = object.mesh.positions.len() as u32;
-    let indices = &object.mesh.indices;
+    let ctx = stages::Context { scene, object, p, blocks, textures: &textures };
+    let expanded = stages::expand(program, &ctx)?;
+    let (feed, vertices, indices) = match expanded {
+        Some(e) => (e.feed, e.vertices, std::borrow::Cow::Owned(e.indices)),
+        None => {
+            (Feed::Mesh(object), object.mesh.positions.len() as u32, std::borrow::Cow::Borrowed(&object.mesh.indices))
+        }
+    };
     let located = |e: shadelab_glsl::Error| RenderError::Shader(e.to_string());
     if derivatives {
-        let user = UserProgram::<3>::new(scene, object, p, program, blocks, textures, height)?;
-        let stats = pass.draw(n, state, &user, vertices, indices);
+        let user = UserProgram::<3>::new(scene, &feed, p, program, blocks, textures, height)?;
+        let stats = pass.draw(n, state, &user, vertices, &indices);
         user.finish().map_err(located)?;
         Ok(stats)
     } else {
-        let user = UserProgram::<1>::new(scene, object, p, program, blocks, textures, height)?;
-        let stats = pass.draw(n, state, &user, vertices, indices);
+        let user = UserProgram::<1>::new(scene, &feed, p, program, blocks, textures, height)?;
+        let stats = pass.draw(n, state, &user, vertices, &indices);
         user.finish().map_err(located)?;
         Ok(stats)
     }
