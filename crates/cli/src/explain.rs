@@ -47,7 +47,11 @@ pub fn run(args: Args) -> Result<()> {
     } else {
         out!("{}", to_text(&scene, args.pixel, explanation.as_ref()));
     }
-    Ok(())
+    // What the shader did before it stopped is printed; the job failed.
+    match explanation.and_then(|x| x.detail.shader).and_then(|s| s.error) {
+        Some(error) => anyhow::bail!("the fragment shader stopped at this pixel: {error}"),
+        None => Ok(()),
+    }
 }
 
 fn rules_name(rules: Rules) -> String {
@@ -90,7 +94,9 @@ pub fn to_text(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
     let _ = writeln!(w, "  triangle {} ({side} face), vertices {:?}, depth {:.6}", x.triangle, x.vertices, x.depth);
     if let Some(trace) = &x.detail.shader {
         shader_text(w, scene, x, trace);
-        pixel_text(w, x);
+        if trace.error.is_none() {
+            pixel_text(w, x);
+        }
         return out;
     }
     let program = if x.wireframe { "wireframe (per-vertex colours, smooth)" } else { x.shading.name() };
@@ -245,16 +251,21 @@ fn shader_text(w: &mut String, scene: &Scene, x: &Explanation, trace: &ShaderTra
             TraceKind::Store(name) => format!("{name} ="),
             TraceKind::Branch => "if:".to_string(),
             TraceKind::Loop => "loop:".to_string(),
+            TraceKind::Value(name) => format!("{name}(…) ="),
         };
         let more = if line.count > line.values.len() { ", …" } else { "" };
         let times = if line.count > 1 { format!("  ({} times)", line.count) } else { String::new() };
         let _ = writeln!(w, "  {file}:{:<4} {what} {}{more}{times}", line.line, line.values.join(", "));
     }
-    match trace.colour {
-        Some(c) => {
+    match (trace.colour, &trace.error) {
+        (_, Some(error)) => {
+            let _ =
+                writeln!(w, "the fragment shader stopped here, so the colour and the pixel are skipped:\n  {error}");
+        }
+        (Some(c), None) => {
             let _ = writeln!(w, "colour = {} (as the fragment shader wrote it)", v4(c));
         }
-        None => {
+        (None, None) => {
             let _ = writeln!(w, "the fragment shader discarded this fragment on its second run");
         }
     }
@@ -273,6 +284,7 @@ fn shader_json(trace: &ShaderTrace) -> Value {
                 TraceKind::Store(name) => ("store", Some(name.as_str())),
                 TraceKind::Branch => ("branch", None),
                 TraceKind::Loop => ("loop", None),
+                TraceKind::Value(name) => ("value", Some(name.as_str())),
             };
             json!({ "file": l.file.display().to_string(), "line": l.line, "kind": kind, "name": name, "values": l.values, "count": l.count })
         })
@@ -282,6 +294,7 @@ fn shader_json(trace: &ShaderTrace) -> Value {
         "inputs": named(&trace.inputs),
         "lines": lines,
         "color": trace.colour.map(j4),
+        "error": trace.error,
     })
 }
 

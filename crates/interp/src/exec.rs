@@ -8,7 +8,7 @@ use naga::{
 
 use crate::eval::{Sites, Textures};
 use crate::memory::{Memory, writable};
-use crate::trace::Tracer;
+use crate::trace::{Computed, Tracer};
 use crate::value::{PartMut, Pointer, Root, Scalar, Value, Vector};
 use crate::{Error, ErrorKind, MAX_CALL_DEPTH, MAX_ITERATIONS};
 
@@ -424,7 +424,10 @@ impl<'a, 'm> Invocation<'a, 'm> {
                     let value = self.compute(frame, h).map_err(|e| e.at(frame.function.expressions.get_span(h)))?;
                     if let Some(tracer) = self.tracer.as_deref_mut() {
                         let name = frame.function.named_expressions.get(&h).map(String::as_str);
-                        tracer.value(frame.handle, name, frame.function.expressions.get_span(h), &value);
+                        let what = Computed::of(&frame.function.expressions[h], name);
+                        // The front end may leave expressions without spans: the Emit's, then.
+                        let at = frame.function.expressions.get_span(h);
+                        tracer.value(frame.handle, &what, if at == Span::UNDEFINED { span } else { at }, &value);
                     }
                     frame.exprs[h.index()] = Some(value);
                 }
@@ -469,6 +472,10 @@ impl<'a, 'm> Invocation<'a, 'm> {
                     Flow::Kill => Ok(Flow::Kill),
                     Flow::Return(value) => {
                         if let (Some(result), Some(value)) = (result, value) {
+                            if let Some(tracer) = self.tracer.as_deref_mut() {
+                                let what = Computed::Call(callee.name.as_deref().unwrap_or("?"));
+                                tracer.value(frame.handle, &what, span, &value);
+                            }
                             frame.exprs[result.index()] = Some(value);
                         }
                         Ok(Flow::Next)

@@ -67,7 +67,7 @@ pub mod value;
 pub use eval::{Level, NoTextures, Sample, Textures};
 pub use exec::{Buffers, Derivatives, Interpreter, Neighbour, Outcome, Quad, derivatives};
 pub use memory::Memory;
-pub use trace::Tracer;
+pub use trace::{Computed, Tracer};
 pub use value::{Scalar, Value, Vector};
 
 /// The most iterations one execution of a loop may take.

@@ -7,16 +7,16 @@ use crate::value::Value;
 /// What an invocation reports as it runs. Every method does nothing by
 /// default.
 pub trait Tracer {
-    /// Expression `expression` of `function` (`None`: the entry point)
-    /// computed `value`; `name` is its name in the source, when it has one.
+    /// An expression of `function` (`None`: the entry point), or a call
+    /// it made, computed `value`; `what` says what it was.
     fn value(
         &mut self,
         function: Option<naga::Handle<naga::Function>>,
-        name: Option<&str>,
+        what: &Computed<'_>,
         span: naga::Span,
         value: &Value,
     ) {
-        let _ = (function, name, span, value);
+        let _ = (function, what, span, value);
     }
     /// A variable was assigned `value` (`name` when the variable has one).
     fn store(&mut self, name: Option<&str>, span: naga::Span, value: &Value) {
@@ -29,6 +29,45 @@ pub trait Tracer {
     /// A loop at `span` ended after `iterations` iterations.
     fn looped(&mut self, span: naga::Span, iterations: u64) {
         let _ = (span, iterations);
+    }
+}
+
+/// What computed a value a [`Tracer`] hears of.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Computed<'a> {
+    /// An expression with a name in the source.
+    Named(&'a str),
+    /// A built-in function, by its GLSL name (`pow`, `texture`, `dFdx`).
+    Builtin(String),
+    /// A call of one of the module's functions, by its name.
+    Call(&'a str),
+    /// Anything else: an operator, a load, a constant, a constructor.
+    Other,
+}
+
+impl Computed<'_> {
+    /// What `expression` is.
+    pub(crate) fn of<'m>(expression: &naga::Expression, name: Option<&'m str>) -> Computed<'m> {
+        use naga::{DerivativeAxis, Expression, MathFunction};
+        if let Some(name) = name {
+            return Computed::Named(name);
+        }
+        match expression {
+            Expression::Math { fun: MathFunction::Atan2, .. } => Computed::Builtin("atan".to_string()),
+            Expression::Math { fun, .. } => Computed::Builtin(crate::variant_name(fun).to_lowercase()),
+            Expression::ImageSample { .. } => Computed::Builtin("texture".to_string()),
+            Expression::ImageLoad { .. } => Computed::Builtin("texelFetch".to_string()),
+            Expression::Derivative { axis, .. } => Computed::Builtin(
+                match axis {
+                    DerivativeAxis::X => "dFdx",
+                    DerivativeAxis::Y => "dFdy",
+                    DerivativeAxis::Width => "fwidth",
+                }
+                .to_string(),
+            ),
+            Expression::Relational { fun, .. } => Computed::Builtin(crate::variant_name(fun).to_lowercase()),
+            _ => Computed::Other,
+        }
     }
 }
 

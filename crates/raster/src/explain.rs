@@ -89,8 +89,12 @@ pub struct ShaderTrace {
     pub inputs: Vec<(String, Vec<f32>)>,
     /// What the fragment stage did, in the order of the user's lines.
     pub lines: Vec<TraceLine>,
-    /// The colour it wrote; `None` when it discarded the fragment.
+    /// The colour it wrote; `None` when it discarded the fragment or stopped.
     pub colour: Option<Vec4>,
+    /// Why the fragment stage stopped before its end (a construct the
+    /// interpreter does not run, a runaway loop), at the user's
+    /// `file:line:col`: `lines` hold what it did before.
+    pub error: Option<String>,
 }
 
 /// One line's worth of a [`ShaderTrace`]: a variable assigned, a branch
@@ -124,6 +128,9 @@ pub enum TraceKind {
     Branch,
     /// A loop starting on the line: its iteration counts.
     Loop,
+    /// A built-in function's result (`pow`), or a call of the user's
+    /// function, by its name.
+    Value(String),
 }
 
 /// A program that can say how it coloured a fragment.
@@ -190,11 +197,19 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
     // Window coordinates: y up, pixel centres at .5.
     let window = Vec2::new(pixel.x as f32 + 0.5, (size.y - pixel.y) as f32 - 0.5);
     let mut probe = ProbePass { target: Target::new(size.x, size.y, scene.background), window, found: Vec::new() };
-    draw_scene(scene, size, 1, &mut probe)?;
-    let depth = probe.target.depth(pixel.x, pixel.y);
-    let Some(found) = probe.found.into_iter().find(|f| f.site.fragment.depth == depth) else {
-        return Ok(None);
+    let found = match draw_scene(scene, size, 1, &mut probe) {
+        Ok(_) => {
+            let depth = probe.target.depth(pixel.x, pixel.y);
+            probe.found.into_iter().find(|f| f.color.is_some() && f.site.fragment.depth == depth)
+        }
+        // The user's shader stopped at this pixel: what it did before.
+        Err(e) => {
+            let nearest = probe.found.into_iter().filter(Found::stopped);
+            Some(nearest.min_by(|a, b| a.site.fragment.depth.total_cmp(&b.site.fragment.depth)).ok_or(e)?)
+        }
     };
+    let Some(found) = found else { return Ok(None) };
+    let depth = found.site.fragment.depth;
     let (shading, rules) = object_program(scene, found.object);
     Ok(Some(Explanation {
         pixel,
@@ -211,7 +226,7 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
         depth,
         front_facing: found.site.fragment.front_facing,
         detail: found.detail,
-        color: found.color,
+        color: found.color.unwrap_or(Vec4::ZERO),
         rgba8: probe.target.pixel(pixel.x, pixel.y),
     }))
 }
@@ -222,7 +237,15 @@ struct Found {
     site: Site,
     mesh_vertices: [u32; 3],
     detail: Detail,
-    color: Vec4,
+    /// Its colour; `None`: discarded, or its shader stopped.
+    color: Option<Vec4>,
+}
+
+impl Found {
+    /// Whether the user's fragment shader stopped on it with an error.
+    fn stopped(&self) -> bool {
+        self.detail.shader.as_ref().is_some_and(|s| s.error.is_some())
+    }
 }
 
 /// The pass that draws the scene with every program wrapped in a [`Probe`].
@@ -271,8 +294,13 @@ impl Pass for ProbePass {
 struct Probe<'p, P: Program> {
     program: &'p P,
     window: Vec2,
-    seen: Mutex<Vec<(Fragment, P::Varyings, Vec4)>>,
+    /// The fragments at the position, shaded or not (discarded, failed).
+    seen: Mutex<Vec<Seen<P::Varyings>>>,
 }
+
+/// A fragment at the watched position: its varyings and colour (`None`:
+/// discarded, or its shader stopped).
+type Seen<V> = (Fragment, V, Option<Vec4>);
 
 impl<P: Program> Program for Probe<'_, P> {
     type Varyings = P::Varyings;
@@ -289,12 +317,12 @@ impl<P: Program> Program for Probe<'_, P> {
         if fragment.position != self.window && !self.program.may_discard() {
             return Some(Vec4::ZERO);
         }
-        let color = self.program.fragment(fragment, varyings)?;
+        let color = self.program.fragment(fragment, varyings);
         if fragment.position == self.window {
             let mut seen = self.seen.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
             seen.push((*fragment, *varyings, color));
         }
-        Some(color)
+        color
     }
 }
 

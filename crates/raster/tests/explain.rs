@@ -147,3 +147,54 @@ fn the_users_glsl_is_traced_to_the_rendered_pixel() {
     }
     assert_eq!(traced, 4);
 }
+
+/// Results no variable holds are traced too: on line 66 of the course's
+/// `s = pow( max( dot( ref, Eye ), 0. ), uShininess );` the dot product and
+/// the max, each the value the line's formula gives.
+#[test]
+fn built_in_function_results_are_traced_by_their_line() {
+    use shadelab_raster::explain::TraceKind;
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/course/noise-bumped-sphere.glib");
+    let scene = Scene::load(&path, &Overrides::default()).expect("the course scene loads");
+    let e = explain(&scene, Some(UVec2::new(96, 96)), UVec2::new(48, 48)).unwrap().expect("the sphere");
+    let trace = e.detail.shader.expect("a trace");
+    let on = |line: u32, what: TraceKind| trace.lines.iter().find(|l| l.line == line && l.what == what).cloned();
+    let dot = on(66, TraceKind::Value("dot".into())).unwrap_or_else(|| panic!("{:#?}", trace.lines));
+    let max = on(66, TraceKind::Value("max".into())).expect("max on line 66");
+    let s = on(66, TraceKind::Store("s".into())).expect("s on line 66");
+    let number = |v: &str| v.parse::<f64>().unwrap();
+    assert_eq!(dot.values, max.values, "dot(ref, Eye) > 0 at the centre: max changes nothing");
+    // s = max^uShininess, within the four digits shown.
+    let shininess = 30.0;
+    let want = number(&max.values[0]).powf(shininess);
+    assert!((number(&s.values[0]) - want).abs() <= want * 0.01, "{} vs {want}", s.values[0]);
+    // A result stored as it is shows once, as the store.
+    assert!(on(65, TraceKind::Value("normalize".into())).is_none(), "{:#?}", trace.lines);
+}
+
+/// A fragment shader that cannot finish at the pixel (here a loop that
+/// never ends) is still explained up to where it stopped, with the error at
+/// the loop's line; the varyings and the vertex outputs are there.
+#[test]
+fn a_shader_that_stops_is_explained_up_to_where_it_stopped() {
+    let dir = shadelab_testkit::scratch!("explain", "stops");
+    let vert =
+        "#version 330 compatibility\nout vec3 vN;\nvoid main() { vN = gl_Normal; gl_Position = ftransform(); }\n";
+    let frag = "#version 330 compatibility\nuniform int uStep;\nin vec3 vN;\nvoid main()\n{\n    float d = vN.z;\n    \
+                for (int i = 0; i < 10; i += uStep)\n        d += 1.;\n    gl_FragColor = vec4(d);\n}\n";
+    std::fs::write(dir.join("s.vert"), vert).unwrap();
+    std::fs::write(dir.join("s.frag"), frag).unwrap();
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nVertex s.vert\nFragment s.frag\nProgram P uStep 0\nQuadXY 0 2\n";
+    std::fs::write(dir.join("s.glib"), glib).unwrap();
+    let scene = Scene::load(dir.join("s.glib"), &Overrides::default()).unwrap_or_else(|e| panic!("{}", e.render()));
+    let size = Some(UVec2::new(4, 4));
+    assert!(render(&scene, &RenderOptions { size, samples: 1 }).is_err(), "the render fails");
+    let e = explain(&scene, size, UVec2::new(2, 2)).unwrap().expect("the quad is explained");
+    let trace = e.detail.shader.expect("a trace");
+    let error = trace.error.as_deref().expect("why it stopped");
+    assert!(error.contains("s.frag:7:5") && error.contains("loop ran more than"), "{error}");
+    assert_eq!(trace.colour, None);
+    assert!(trace.inputs.iter().any(|(name, _)| name == "vN"), "{:?}", trace.inputs);
+    let d = trace.lines.iter().find(|l| l.line == 8).expect("the loop's body ran");
+    assert_eq!(d.count as u64, shadelab_interp::MAX_ITERATIONS, "{d:?}");
+}

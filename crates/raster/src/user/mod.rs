@@ -40,7 +40,7 @@
 //!
 //! The translator makes compute shaders of the stages before the
 //! rasterizer; the `stages` module runs them here on the GPU renderer's
-//! buffers, and the draw reads the vertices they made ([`Feed`]).
+//! buffers, and the draw reads the vertices they made (a `Feed`).
 //!
 //! # What only the GPU runs
 //!
@@ -138,6 +138,9 @@ pub struct UserProgram<'a, const L: usize> {
     textures: CpuTextures<'a>,
     /// The first error an invocation met: the draw's result.
     error: Mutex<Option<shadelab_glsl::Error>>,
+    /// Whether one did: the draw's other invocations are skipped (a
+    /// runaway loop in every fragment would take hours).
+    failing: std::sync::atomic::AtomicBool,
     /// Whether the fragment stage may discard (the translated text has a
     /// `discard` wherever the user's has one).
     discards: bool,
@@ -285,6 +288,7 @@ impl<'a, const L: usize> UserProgram<'a, L> {
             height: height as f32,
             textures,
             error: Mutex::new(None),
+            failing: Default::default(),
             discards: program.fragment.glsl.contains("discard"),
         })
     }
@@ -298,8 +302,14 @@ impl<'a, const L: usize> UserProgram<'a, L> {
         }
     }
 
+    /// Whether an invocation of the draw met an error.
+    fn failing(&self) -> bool {
+        self.failing.load(std::sync::atomic::Ordering::Relaxed)
+    }
+
     /// Keeps the first error, placed in the user's file of `stage`.
     fn failed(&self, stage: &shadelab_glsl::Stage, error: shadelab_interp::Error) {
+        self.failing.store(true, std::sync::atomic::Ordering::Relaxed);
         let mut slot = self.error.lock().unwrap_or_else(|e| e.into_inner());
         if slot.is_none() {
             *slot = Some(stage.error_at(error.span.as_ref().map(|s| s.start), error.to_string()));
@@ -367,6 +377,10 @@ impl<const L: usize> Program for UserProgram<'_, L> {
 
     fn vertex(&self, index: u32) -> (Vec4, UserVaryings<L>) {
         let mut varyings = self.template;
+        if self.failing() {
+            // A vertex at w = 0 clips its triangles away.
+            return (Vec4::ZERO, varyings);
+        }
         let outputs = match self.vertex.run(&self.vertex_values(index), &self.textures, None, None) {
             Ok(Outcome::Output(outputs)) => outputs,
             Ok(Outcome::Discarded) => Vec::new(),
@@ -393,6 +407,9 @@ impl<const L: usize> Program for UserProgram<'_, L> {
     }
 
     fn fragment(&self, fragment: &Fragment, varyings: &UserVaryings<L>) -> Option<Vec4> {
+        if self.failing() {
+            return None;
+        }
         match self.shade(fragment, varyings, None) {
             Ok(colour) => colour,
             Err(e) => {
@@ -459,13 +476,20 @@ impl<const L: usize> Explain for UserProgram<'_, L> {
                 _ => None,
             })
             .collect();
-        let mut collector = trace::Collector::default();
-        let colour = self.shade(&site.fragment, varyings, Some(&mut collector)).ok().flatten();
+        let mut collector = trace::Collector::new(&self.program.fragment);
+        let (colour, error) = match self.shade(&site.fragment, varyings, Some(&mut collector)) {
+            Ok(colour) => (colour, None),
+            Err(e) => {
+                let at = e.span.as_ref().map(|s| s.start);
+                (None, Some(self.program.fragment.error_at(at, e.to_string()).to_string()))
+            }
+        };
         let shader = crate::explain::ShaderTrace {
             vertices: site.vertices.iter().map(|&i| self.vertex_trace(i)).collect(),
             inputs,
-            lines: collector.lines(&self.program.fragment),
+            lines: collector.lines(),
             colour,
+            error,
         };
         Detail { shader: Some(shader), ..Detail::default() }
     }
