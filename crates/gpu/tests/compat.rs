@@ -395,10 +395,6 @@ fn double_precision_runs_where_the_adapter_has_it_and_is_refused_clearly_elsewhe
 
 #[test]
 fn a_raw_float_texture_keeps_its_values_unclamped_for_the_users_glsl() {
-    let Some(mut renderer) = common::renderer("a_raw_float_texture_keeps_its_values_unclamped_for_the_users_glsl")
-    else {
-        return;
-    };
     // A 1×1 `.tex` of floats (a temperature of 169 and a signed vector),
     // and a 1×1×1 raw 3D one; the shader scales them back into view.
     let dir = shaders(
@@ -415,10 +411,19 @@ fn a_raw_float_texture_keeps_its_values_unclamped_for_the_users_glsl() {
     std::fs::write(dir.join("data.tex"), floats(&[1, 1], [169.0, -0.5, 0.0, 1.0])).unwrap();
     std::fs::write(dir.join("volume.tex"), floats(&[1, 1, 1], [3.0, 0.0, 0.0, 1.0])).unwrap();
     let body = "Texture2D 5 data.tex\nTexture3D 6 volume.tex";
-    let image = renderer.render(&scene(&dir, body, "Program F  uData 5  uVolume 6", &[]), &options(8)).unwrap();
-    // 169 / 200 = .845; the negative component is seen; 3 / 4 = .75.
-    let [r, g, b, _] = image.pixel(4, 4);
-    assert!(r.abs_diff(215) <= 1 && g == 255 && b.abs_diff(191) <= 1, "{:?}", image.pixel(4, 4));
+    let scene = scene(&dir, body, "Program F  uData 5  uVolume 6", &[]);
+    // 169 / 200 = .845; the negative component is seen; 3 / 4 = .75: on
+    // the CPU (its interpreter samples the floats) and on the GPU.
+    let expected = |image: &shadelab_raster::Target, renderer: &str| {
+        let [r, g, b, _] = image.pixel(4, 4);
+        assert!(r.abs_diff(215) <= 1 && g == 255 && b.abs_diff(191) <= 1, "{renderer}: {:?}", image.pixel(4, 4));
+    };
+    expected(&shadelab_raster::render(&scene, &options(8)).unwrap(), "cpu");
+    let Some(mut renderer) = common::renderer("a_raw_float_texture_keeps_its_values_unclamped_for_the_users_glsl")
+    else {
+        return;
+    };
+    expected(&renderer.render(&scene, &options(8)).unwrap(), "gpu");
 }
 
 #[test]

@@ -250,6 +250,8 @@ pub(crate) fn draw_scene(
 #[derive(Default)]
 struct Resources {
     sampled: HashMap<Key, Sampled>,
+    /// Raw float textures' floats, for the user's GLSL (by scene texture).
+    floats: HashMap<usize, Sampled<f32>>,
     targets: HashMap<usize, Target>,
     programs: HashMap<usize, Arc<shadelab_glsl::Program>>,
 }
@@ -365,12 +367,26 @@ fn draw_user(
         }
         let key = Resources::key_of(bound.map(|(i, _)| i), unit, kind);
         resources.make(scene, key);
+        if let Key::Texture(i) = key
+            && !resources.floats.contains_key(&i)
+            && let Some(floats) = Sampled::floats_of(&scene.textures[i])
+        {
+            resources.floats.insert(i, floats);
+        }
         let sampling = bound.map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t));
         keys.push((sampler.texture_binding, key, sampling));
     }
     let bound = keys
         .iter()
-        .map(|&(binding, key, state)| crate::user::Bound { binding, texels: &resources.sampled[&key], state })
+        .map(|&(binding, key, state)| {
+            let texels = match key {
+                Key::Texture(i) if resources.floats.contains_key(&i) => {
+                    crate::user::Texels::Floats(&resources.floats[&i])
+                }
+                _ => crate::user::Texels::Bytes(&resources.sampled[&key]),
+            };
+            crate::user::Bound { binding, texels, state }
+        })
         .collect();
     let textures = crate::user::CpuTextures { bound };
     // glman blends every draw; the user's alpha is unknown beforehand.

@@ -117,6 +117,11 @@ pub trait Texel: Copy + Default {
     fn mean(sum: f64, count: u32) -> Self;
     /// The component as a number.
     fn value(self) -> f64;
+    /// The component as a float, before [`Texel::normalized`].
+    fn float(self) -> f32;
+    /// A weighted sum of components as the colour it reads as: bytes over
+    /// 255 (UNORM), floats as they are.
+    fn normalized(sum: Vec4) -> Vec4;
 }
 
 impl Texel for u8 {
@@ -126,6 +131,12 @@ impl Texel for u8 {
     fn value(self) -> f64 {
         f64::from(self)
     }
+    fn float(self) -> f32 {
+        f32::from(self)
+    }
+    fn normalized(sum: Vec4) -> Vec4 {
+        sum / 255.0
+    }
 }
 
 impl Texel for f32 {
@@ -134,6 +145,12 @@ impl Texel for f32 {
     }
     fn value(self) -> f64 {
         f64::from(self)
+    }
+    fn float(self) -> f32 {
+        self
+    }
+    fn normalized(sum: Vec4) -> Vec4 {
+        sum
     }
 }
 
@@ -243,7 +260,9 @@ impl Sampled {
         let levels = vec![(w, h, 1, bottom_up(target.rgba8(), w, h))];
         Sampled { kind: TextureKind::D2, layers: vec![levels] }
     }
+}
 
+impl<T: Texel> Sampled<T> {
     /// The level of detail λ for coordinate derivatives `dx`, `dy` (per
     /// pixel right and up; in texture coordinates, s t r), before clamping
     /// (module docs).
@@ -259,7 +278,7 @@ impl Sampled {
     }
 
     /// The filtered texel at coordinate `stp` (1D reads s, 2D s t, 3D all
-    /// three) and level of detail `lod`, as floats in [0, 1].
+    /// three) and level of detail `lod`, as floats (in [0, 1] for bytes).
     pub fn sample(&self, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {
         self.sample_layer(0, state, stp, lod)
     }
@@ -332,7 +351,7 @@ fn wrap_index(i: i64, n: u32, wrap: Wrap) -> u32 {
 
 /// One level filtered at `stp`: the texels and weights along each axis the
 /// level has (a side of 1 is one texel), combined.
-fn filter(level: &MipLevel, filter: Filter, wrap: Wrap, stp: Vec3) -> Vec4 {
+fn filter<T: Texel>(level: &MipLevel<T>, filter: Filter, wrap: Wrap, stp: Vec3) -> Vec4 {
     let (w, h, d, texels) = level;
     let axis = |coord: f32, n: u32| -> [(u32, f32); 2] {
         if n == 1 {
@@ -363,11 +382,11 @@ fn filter(level: &MipLevel, filter: Filter, wrap: Wrap, stp: Vec3) -> Vec4 {
                 }
                 let i = (((z * h + y) * w + x) * 4) as usize;
                 let c = &texels[i..i + 4];
-                sum += Vec4::new(c[0] as f32, c[1] as f32, c[2] as f32, c[3] as f32) * weight;
+                sum += Vec4::new(c[0].float(), c[1].float(), c[2].float(), c[3].float()) * weight;
             }
         }
     }
-    sum / 255.0
+    T::normalized(sum)
 }
 
 #[cfg(test)]

@@ -68,7 +68,7 @@ use crate::explain::{Detail, Explain, Site};
 use crate::pipeline::{DrawState, DrawStats, Fragment, Program};
 use crate::render::{Pass, RenderError};
 
-pub use textures::{Bound, CpuTextures, texture_kind_of, unit_of};
+pub use textures::{Bound, CpuTextures, Texels, texture_kind_of, unit_of};
 pub use varyings::{MAX_VARYING_FLOATS, UserVaryings};
 
 /// What a draw's vertex stage reads: the object's mesh, or the vertices
@@ -254,23 +254,14 @@ impl<'a, const L: usize> UserProgram<'a, L> {
         }
         let vertex = Interpreter::new(&program.vertex.module, ShaderStage::Vertex, &buffers).map_err(fail)?;
         let fragment = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).map_err(fail)?;
-        let unsupported = |what: &str| {
-            RenderError::user(
-                &scene.programs[p],
-                format!("{what} runs on the GPU renderer only: `shadelab render --renderer gpu`"),
-            )
-        };
+        let unsupported = |message: &str| RenderError::user(&scene.programs[p], message);
         let vertex_inputs = vertex_inputs(&vertex, feed).map_err(|what| unsupported(&what))?;
         let (vertex_outputs, slots) = vertex_outputs(&vertex).map_err(|what| unsupported(&what))?;
         let (fragment_inputs, mut template) =
             fragment_inputs::<L>(&fragment, &slots).map_err(|what| unsupported(&what))?;
         let inv_w = usize::from(template.count);
         if inv_w >= MAX_VARYING_FLOATS {
-            let message = format!(
-                "the shaders pass more than {} varying floats (GL_MAX_VARYING_COMPONENTS)",
-                MAX_VARYING_FLOATS - 1
-            );
-            return Err(RenderError::user(&scene.programs[p], message));
+            return Err(unsupported(&too_many_varyings()));
         }
         template.count += 1;
         template.linear |= 1 << inv_w;
@@ -495,6 +486,16 @@ impl<const L: usize> Explain for UserProgram<'_, L> {
     }
 }
 
+/// The error of shaders passing more floats than [`UserVaryings`] holds.
+fn too_many_varyings() -> String {
+    format!("the shaders pass more than {} varying floats (GL_MAX_VARYING_COMPONENTS)", MAX_VARYING_FLOATS - 1)
+}
+
+/// The refusal of `what`, which the CPU renderer does not run.
+fn gpu_only(what: &str) -> String {
+    format!("{what} runs on the GPU renderer only: `shadelab render --renderer gpu`")
+}
+
 /// Four floats, zeros after the given ones.
 fn pad4(v: &[f32]) -> [f32; 4] {
     [0, 1, 2, 3].map(|i| v.get(i).copied().unwrap_or(0.0))
@@ -515,9 +516,9 @@ fn vertex_inputs(vertex: &Interpreter<'_>, feed: &Feed<'_>) -> Result<Vec<Vertex
                         .iter()
                         .find(|(l, _)| l == location)
                         .map(|(_, input)| input.clone())
-                        .ok_or_else(|| format!("the vertex input at location {location}"))?,
+                        .ok_or_else(|| format!("no vertex made the input at location {location}"))?,
                 },
-                other => return Err(format!("the vertex input {other:?}")),
+                other => return Err(gpu_only(&format!("the vertex input {other:?}"))),
             })
         })
         .collect()
@@ -556,7 +557,7 @@ pub(crate) fn mesh_attribute(object: &Object, location: u32) -> Result<VertexInp
             components: 1,
             integer: true,
         },
-        Some(AttributeKind::Barycentric) => return Err("`aBarycentric` (wireframe corners)".to_string()),
+        Some(AttributeKind::Barycentric) => return Err(gpu_only("`aBarycentric` (wireframe corners)")),
         Some(AttributeKind::TexCoord0) | None => constant([0.0; 4], 3),
     })
 }
@@ -571,19 +572,19 @@ fn vertex_outputs(vertex: &Interpreter<'_>) -> Result<(Vec<VertexOutput>, Vec<Sl
         outputs.push(match binding {
             Binding::BuiltIn(BuiltIn::Position { .. }) => VertexOutput::Position,
             Binding::BuiltIn(BuiltIn::ClipDistances | BuiltIn::CullDistance) => {
-                return Err("`gl_ClipDistance`".to_string());
+                return Err(gpu_only("`gl_ClipDistance`"));
             }
             Binding::BuiltIn(_) => VertexOutput::Ignored,
             Binding::Location { location, .. } => {
                 let (len, kind) = match types[ty].inner {
                     TypeInner::Scalar(s) => (1, s.kind),
                     TypeInner::Vector { size, scalar } => (size as usize, scalar.kind),
-                    ref other => return Err(format!("a varying of type {other:?}")),
+                    ref other => return Err(gpu_only(&format!("a varying of type {other:?}"))),
                 };
                 let slot = Slot { location, offset, len, kind };
                 offset += len;
                 if offset >= MAX_VARYING_FLOATS {
-                    return Err(format!("more than {} varying floats", MAX_VARYING_FLOATS - 1));
+                    return Err(too_many_varyings());
                 }
                 slots.push(slot);
                 VertexOutput::Varying(slot)
@@ -607,7 +608,7 @@ fn fragment_inputs<const L: usize>(
             Binding::BuiltIn(BuiltIn::Position { .. }) => FragmentInput::FragCoord,
             Binding::BuiltIn(BuiltIn::FrontFacing) => FragmentInput::FrontFacing,
             Binding::BuiltIn(BuiltIn::PrimitiveIndex) => FragmentInput::PrimitiveIndex,
-            Binding::BuiltIn(other) => return Err(format!("the fragment input {other:?}")),
+            Binding::BuiltIn(other) => return Err(gpu_only(&format!("the fragment input {other:?}"))),
             Binding::Location { location, interpolation, .. } => {
                 let slot = *slots
                     .iter()
@@ -631,7 +632,7 @@ fn fragment_inputs<const L: usize>(
 fn fragment_colour(fragment: &Interpreter<'_>) -> Result<usize, String> {
     let outputs = fragment.outputs();
     if outputs.iter().any(|(b, _)| matches!(b, Binding::BuiltIn(BuiltIn::FragDepth))) {
-        return Err("writing `gl_FragDepth`".to_string());
+        return Err(gpu_only("writing `gl_FragDepth`"));
     }
     Ok(outputs.iter().position(|(b, _)| matches!(b, Binding::Location { location: 0, .. })).unwrap_or(usize::MAX))
 }
@@ -685,7 +686,7 @@ pub(crate) fn draw(
     let height = pass.target().height();
     // A level of detail changes nothing on textures of one level sampled
     // with one filter (a render target's image): no quad is needed there.
-    let single = textures.bound.iter().all(|b| b.texels.layers[0].len() == 1 && b.state.mag == b.state.min);
+    let single = textures.bound.iter().all(|b| b.texels.sizes().len() == 1 && b.state.mag == b.state.min);
     let derivatives = match shadelab_interp::derivatives(&program.fragment.module) {
         Derivatives::None => false,
         Derivatives::LevelOfDetail => !single,

@@ -120,7 +120,7 @@ fn run_vertices(stage: &Stage, slots: u32, ctx: &Context<'_>) -> Result<Vec<u8>,
         };
         let location = binding.binding - FIRST_ATTRIBUTE_BINDING;
         let attribute = mesh_attribute(ctx.object, location)
-            .map_err(|what| RenderError::user(&ctx.scene.programs[ctx.p], format!("{what} runs on the GPU only")))?;
+            .map_err(|message| RenderError::user(&ctx.scene.programs[ctx.p], message))?;
         let (stride, words) = attribute_words(&attribute, vertices as usize);
         params.attribute_stride[location as usize] = stride;
         buffers.push((binding, words));
