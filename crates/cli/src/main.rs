@@ -403,6 +403,7 @@ fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames:
         let report = serde_json::json!({
             "scene": path.display().to_string(),
             "renderer": "cpu",
+            "adapter": null,
             "size": [warm.width(), warm.height()],
             "samples": options.samples,
             "threads": rayon::current_num_threads(),
@@ -413,6 +414,7 @@ fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames:
             "triangles": stats.triangles,
             "rasterized": stats.rasterized,
             "fragments": stats.fragments,
+            "fragments_per_s": stats.fragments as f64 / median,
             "peak_memory_mib": peak_memory_kib().map(|kib| kib as f64 / 1024.0),
         });
         outln!("{}", serde_json::to_string_pretty(&report)?);

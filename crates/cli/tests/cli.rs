@@ -38,6 +38,9 @@ fn bench_json_reports_the_frame_times() {
         (v["min_ms"].as_f64().unwrap(), v["median_ms"].as_f64().unwrap(), v["max_ms"].as_f64().unwrap());
     assert!(0.0 < min && min <= median && median <= max, "{v}");
     assert!(v["fragments"].as_u64().unwrap() > 100, "{v}");
+    let rate = v["fragments"].as_f64().unwrap() / (median / 1e3);
+    assert!((v["fragments_per_s"].as_f64().unwrap() / rate - 1.0).abs() < 1e-9, "{v}");
+    assert!(v["adapter"].is_null() && v["threads"].as_u64().unwrap() >= 1, "{v}");
 }
 
 #[test]

@@ -53,6 +53,9 @@ pub(super) struct Triangle<V> {
 /// Triangles set up per parallel task.
 const SETUP_CHUNK: usize = 2048;
 
+/// Triangles binned to bands per parallel task.
+const BIN_CHUNK: usize = 8192;
+
 /// Clips, divides, snaps and culls the triangles of a draw, in parallel
 /// chunks whose results are joined in submission order.
 pub(super) fn setup<V: Varyings>(
@@ -289,9 +292,9 @@ fn shade<P: Program>(
 /// (the same winner, the same arithmetic), but overdrawn fragments — half a
 /// closed mesh's when back faces are not culled — cost no shading.
 #[allow(clippy::too_many_arguments)]
-fn draw_band<P: Program>(
+fn draw_band<'b, P: Program>(
     triangles: &[&Triangle<P::Varyings>],
-    bin: &[u32],
+    bin: impl Iterator<Item = &'b u32> + Clone,
     rows: std::ops::Range<i32>,
     width: usize,
     height: usize,
@@ -366,20 +369,29 @@ pub(super) fn rasterize<P: Program>(
     let width = target.width() as usize;
     let height = target.height() as usize;
     let bands = height.div_ceil(BAND_ROWS);
-    let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
-    for (i, t) in triangles.iter().enumerate() {
-        for band in t.min.1 as usize / BAND_ROWS..=t.max.1 as usize / BAND_ROWS {
-            bins[band].push(i as u32);
-        }
-    }
+    // Binned in parallel chunks of triangles; a band reads its list from
+    // each chunk in turn, so it still sees its triangles in order.
+    let bins: Vec<Vec<Vec<u32>>> = triangles
+        .par_chunks(BIN_CHUNK)
+        .enumerate()
+        .map(|(chunk, triangles)| {
+            let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
+            for (i, t) in triangles.iter().enumerate() {
+                for band in t.min.1 as usize / BAND_ROWS..=t.max.1 as usize / BAND_ROWS {
+                    bins[band].push((chunk * BIN_CHUNK + i) as u32);
+                }
+            }
+            bins
+        })
+        .collect();
     let (color, depth) = target.buffers_mut();
     color
         .par_chunks_mut(width * BAND_ROWS)
         .zip(depth.par_chunks_mut(width * BAND_ROWS))
-        .zip(bins.par_iter())
         .enumerate()
-        .map(|(band, ((color, depth), bin))| {
+        .map(|(band, (color, depth))| {
             let rows = (band * BAND_ROWS) as i32..((band + 1) * BAND_ROWS).min(height) as i32;
+            let bin = bins.iter().flat_map(|chunk| &chunk[band]);
             draw_band(triangles, bin, rows, width, height, state, program, color, depth)
         })
         .sum()
