@@ -146,12 +146,18 @@ impl<'m> Invocation<'_, 'm> {
     /// The value of expression `h`: computed before (an emitted one, or a
     /// constant, pointer or argument computed when first used).
     pub(crate) fn eval(&mut self, frame: &mut Frame<'m>, h: Handle<Expression>) -> Result<Value, Error> {
-        if let Some(value) = &frame.exprs[h.index()] {
-            return Ok(value.clone());
+        self.ensure(frame, h)?;
+        Ok(cached(frame, h)?.clone())
+    }
+
+    /// Computes expression `h` and keeps its value, unless that was done;
+    /// [`cached`] then borrows it (no copy of a matrix or a struct).
+    pub(crate) fn ensure(&mut self, frame: &mut Frame<'m>, h: Handle<Expression>) -> Result<(), Error> {
+        if frame.exprs[h.index()].is_none() {
+            let value = self.compute(frame, h).map_err(|e| e.at(frame.function.expressions.get_span(h)))?;
+            frame.exprs[h.index()] = Some(value);
         }
-        let value = self.compute(frame, h).map_err(|e| e.at(frame.function.expressions.get_span(h)))?;
-        frame.exprs[h.index()] = Some(value.clone());
-        Ok(value)
+        Ok(())
     }
 
     /// Computes expression `h` of the frame's function.
@@ -178,8 +184,8 @@ impl<'m> Invocation<'_, 'm> {
                 Value::Vector(Vector::splat(self.eval(frame, value)?.scalar()?, size as u8))
             }
             Expression::Swizzle { size, vector, pattern } => {
-                let v = self.eval(frame, vector)?;
-                let c = v.components()?;
+                self.ensure(frame, vector)?;
+                let c = cached(frame, vector)?.components()?;
                 let picked: Vec<Scalar> = pattern[..size as usize].iter().map(|&p| c[p as usize]).collect();
                 Value::Vector(Vector::from_slice(&picked))
             }
@@ -218,12 +224,20 @@ impl<'m> Invocation<'_, 'm> {
                 return Err(Error::unsupported("texel fetches from arrays or multisampled textures"));
             }
             Expression::ImageQuery { image, query } => self.query(frame, image, query)?,
-            Expression::Unary { op, expr } => ops::unary(op, &self.eval(frame, expr)?)?,
+            Expression::Unary { op, expr } => {
+                self.ensure(frame, expr)?;
+                ops::unary(op, cached(frame, expr)?)?
+            }
             Expression::Binary { op, left, right } => {
-                ops::binary(op, &self.eval(frame, left)?, &self.eval(frame, right)?)?
+                self.ensure(frame, left)?;
+                self.ensure(frame, right)?;
+                ops::binary(op, cached(frame, left)?, cached(frame, right)?)?
             }
             Expression::Select { condition, accept, reject } => {
-                ops::select(&self.eval(frame, condition)?, &self.eval(frame, accept)?, &self.eval(frame, reject)?)?
+                for e in [condition, accept, reject] {
+                    self.ensure(frame, e)?;
+                }
+                ops::select(cached(frame, condition)?, cached(frame, accept)?, cached(frame, reject)?)?
             }
             Expression::Derivative { axis, expr, .. } => self.derivative(frame, h, axis, expr)?,
             Expression::Relational { fun, argument } => ops::relational(fun, &self.eval(frame, argument)?)?,
@@ -243,7 +257,8 @@ impl<'m> Invocation<'_, 'm> {
     /// Part `index` of expression `base`: a pointer one step deeper, or
     /// the part of a value.
     fn index(&mut self, frame: &mut Frame<'m>, base: Handle<Expression>, index: u64) -> Result<Value, Error> {
-        match self.eval(frame, base)? {
+        self.ensure(frame, base)?;
+        match cached(frame, base)? {
             Value::Pointer(p) => {
                 Ok(Value::Pointer(Pointer { root: p.root, path: p.path.then(index.min(u64::from(u32::MAX)) as u32)? }))
             }
@@ -399,6 +414,11 @@ impl<'m> Invocation<'_, 'm> {
             }
         }
     }
+}
+
+/// The kept value of expression `h` ([`Invocation::ensure`] made it).
+fn cached<'f>(frame: &'f Frame<'_>, h: Handle<Expression>) -> Result<&'f Value, Error> {
+    frame.exprs[h.index()].as_ref().ok_or_else(|| Error::internal("an expression used before it was computed"))
 }
 
 /// The first three components of a float vector (zeros after).
