@@ -1,6 +1,8 @@
 //! The viewer in a real window: under Xvfb, `shadelab view` opens on an
-//! example, a screenshot of the screen (ImageMagick's `import`) shows the lit
-//! teapot, and the viewer exits cleanly after the frames asked for.
+//! example, the GPU renderer draws on the window's device and the window
+//! shows its texture directly, a screenshot of the screen (ImageMagick's
+//! `import`) shows the lit teapot, and the viewer exits cleanly after the
+//! frames asked for.
 //!
 //! Needs `Xvfb` and `import` (Debian: xvfb, imagemagick) and a wgpu adapter
 //! that can present (Mesa's lavapipe will do). Without them the test says so
@@ -95,6 +97,9 @@ fn the_viewer_shows_the_lit_teapot_in_a_window_and_exits() {
         return;
     }
     assert!(status.success(), "the viewer did not exit cleanly ({status}):\n{stderr}");
+    // The GPU renders on the window's device and its texture is shown as
+    // it is (a wrong view of it shows the teapot dark: the share below).
+    assert!(stderr.contains("the GPU's texture shown directly"), "{stderr}");
     assert!(
         best > TEAPOT_SHARE,
         "the window never showed the teapot (best orange share {best:.3}); last screenshot {}",

@@ -213,20 +213,7 @@ impl Gpu {
         };
         let adapter = adapters.into_iter().nth(index).expect("index checked");
         let info = summary(index, &adapter);
-        let mut required_features = wgpu::Features::empty();
-        if info.timestamps {
-            required_features |= wgpu::Features::TIMESTAMP_QUERY;
-        }
-        // The user's `double`s run where the adapter has them (GLSL 4.00).
-        required_features |= adapter.features() & wgpu::Features::SHADER_F64;
-        // The adapter's own limits: always grantable, and the largest
-        // textures it has (supersampled targets are large).
-        let descriptor = wgpu::DeviceDescriptor {
-            label: Some("shadelab"),
-            required_features,
-            required_limits: adapter.limits(),
-            ..Default::default()
-        };
+        let descriptor = device_descriptor(&adapter);
         let (device, queue) = pollster::block_on(adapter.request_device(&descriptor))
             .map_err(|e| GpuError::RequestDevice { adapter: info.name.clone(), message: e.to_string() })?;
         let failures = Arc::new(Mutex::new(Failures::default()));
@@ -245,7 +232,7 @@ impl Gpu {
         Ok(Gpu { adapter, device, queue, info, failures })
     }
 
-    /// Wraps a device someone else opened (a window's: eframe's `egui_wgpu`
+    /// Wraps a device someone else opened (with [`device_descriptor`]) (a window's: eframe's `egui_wgpu`
     /// runs on the same wgpu), so the renderer draws with it and its textures
     /// can be shown without a readback. Only a device-lost callback is
     /// installed: the owner keeps its uncaptured-error handler, and every
@@ -345,5 +332,25 @@ impl Gpu {
     /// The largest texture side the device allows.
     pub fn max_texture_side(&self) -> u32 {
         self.device.limits().max_texture_dimension_2d
+    }
+}
+
+/// What the renderer asks of a device on `adapter`: timestamp queries where
+/// the adapter has them (`bench`'s GPU times), 64-bit floats where it has
+/// them (the user's `double`s, GLSL 4.00), and the adapter's own limits
+/// (always grantable, and the largest textures it has: supersampled targets
+/// are large). A window that opens the device for both (the viewer's) asks
+/// the same.
+pub fn device_descriptor(adapter: &wgpu::Adapter) -> wgpu::DeviceDescriptor<'static> {
+    let features = adapter.features();
+    let mut required_features = features & wgpu::Features::SHADER_F64;
+    if features.contains(wgpu::Features::TIMESTAMP_QUERY) {
+        required_features |= wgpu::Features::TIMESTAMP_QUERY;
+    }
+    wgpu::DeviceDescriptor {
+        label: Some("shadelab"),
+        required_features,
+        required_limits: adapter.limits(),
+        ..Default::default()
     }
 }

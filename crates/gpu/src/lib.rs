@@ -50,6 +50,6 @@ pub mod tessellation;
 pub mod testing;
 pub mod textures;
 
-pub use device::{AdapterChoice, AdapterSummary, Gpu, adapter_available, adapters};
+pub use device::{AdapterChoice, AdapterSummary, Gpu, adapter_available, adapters, device_descriptor};
 pub use error::GpuError;
 pub use renderer::{FrameTiming, PreparedScene, Renderer, supersampling_factor};

@@ -20,7 +20,7 @@ use shadelab_scene::{Projection, Scene};
 /// What the viewer renders with: the CPU, or the GPU renderer opened.
 pub use crate::renderer::Backend;
 
-use super::backend::{RenderCache, Shown, ShownKey};
+use super::backend::{RenderCache, Shown, ShownKey, ShownTexture};
 use super::keys::{self, Action};
 use super::session::Session;
 use crate::look::Look;
@@ -117,6 +117,11 @@ pub struct Viewer {
     timer_used: Option<(u64, bool)>,
     /// The clock `Timer` runs on; tests set it.
     pub clock: Clock,
+    /// Seconds each render took, from the scene to the image ready to show
+    /// (for the frame-time readout).
+    render_times: Vec<f64>,
+    /// When each frame began, for the frame-time readout.
+    frame_starts: Vec<std::time::Instant>,
 }
 
 /// Where the seconds for `Timer` come from.
@@ -165,7 +170,28 @@ impl Viewer {
             animate: true,
             timer_used: None,
             clock: Clock::Since(std::time::Instant::now()),
+            render_times: Vec::new(),
+            frame_starts: Vec::new(),
         }
+    }
+
+    /// Shows the GPU's frames from the window's device through `display`
+    /// (the backend's renderer must run on that device).
+    pub fn with_display(mut self, display: super::backend::NativeDisplay) -> Viewer {
+        self.backend = self.backend.with_display(display);
+        self
+    }
+
+    /// The frame-time readout: the median time from a change (a slider, the
+    /// view, `Timer`) to its image ready to show, and the median time
+    /// between frames that rendered, in ms; `None` before two renders.
+    pub fn frame_times(&self) -> Option<(f64, f64)> {
+        let median = |mut v: Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v.get(v.len() / 2).copied()
+        };
+        let intervals: Vec<f64> = self.frame_starts.windows(2).map(|w| (w[1] - w[0]).as_secs_f64()).collect();
+        Some((median(self.render_times.clone())? * 1e3, median(intervals)? * 1e3))
     }
 
     /// Whether a shader reads `Timer`: the files are read once per load.
@@ -275,32 +301,48 @@ impl Viewer {
         if self.shown_key == Some(key) {
             return;
         }
-        let mut images = Vec::new();
-        for (half, scene) in self.scenes(timer).iter().enumerate() {
-            match self.backend.render(half, scene, size, self.session.loads) {
-                Ok(rgba) => images.push(rgba),
-                Err(message) => {
-                    self.render_error = Some(message);
-                    self.shown_key = Some(key);
-                    return;
+        let started = std::time::Instant::now();
+        self.frame_starts.push(started);
+        match self.render_shown(ctx, timer, size) {
+            Ok(shown) => {
+                self.shown = shown;
+                self.render_error = None;
+                self.renders += 1;
+                self.render_times.push(started.elapsed().as_secs_f64());
+            }
+            Err(message) => self.render_error = Some(message),
+        }
+        self.shown_key = Some(key);
+    }
+
+    /// Renders each half at `size`: from the device where the GPU renders
+    /// on the window's (no readback), else through its pixels (the CPU, the
+    /// difference view).
+    fn render_shown(&mut self, ctx: &egui::Context, timer: Option<f32>, size: UVec2) -> Result<Vec<Shown>, String> {
+        let scenes = self.scenes(timer);
+        let loads = self.session.loads;
+        if !self.difference && self.backend.shows_natively() {
+            let mut shown = Vec::new();
+            for (half, scene) in scenes.iter().enumerate() {
+                if let Some(id) = self.backend.render_native(half, scene, size, loads) {
+                    shown.push(Shown { rgba: Vec::new(), size, texture: ShownTexture::Native(id?) });
                 }
             }
+            return Ok(shown);
         }
-        self.render_error = None;
-        self.renders += 1;
+        let mut images = Vec::new();
+        for (half, scene) in scenes.iter().enumerate() {
+            images.push(opaque(self.backend.render(half, scene, size, loads)?));
+        }
         if self.difference && images.len() == 2 {
             images[1] = shadelab_golden::heat_map(&images[0], &images[1]);
         }
-        self.shown = images
-            .into_iter()
-            .enumerate()
-            .map(|(i, rgba)| {
-                let image = egui::ColorImage::from_rgba_unmultiplied([size.x as usize, size.y as usize], &rgba);
-                let texture = ctx.load_texture(format!("shadelab-image-{i}"), image, TextureOptions::NEAREST);
-                Shown { rgba, size, texture }
-            })
-            .collect();
-        self.shown_key = Some(key);
+        let upload = |(i, rgba): (usize, Vec<u8>)| {
+            let image = egui::ColorImage::from_rgba_unmultiplied([size.x as usize, size.y as usize], &rgba);
+            let texture = ctx.load_texture(format!("shadelab-image-{i}"), image, TextureOptions::NEAREST);
+            Shown { rgba, size, texture: ShownTexture::Uploaded(texture) }
+        };
+        Ok(images.into_iter().enumerate().map(upload).collect())
     }
 
     /// Sizes the window, once, so the image fills most of its monitor
@@ -361,6 +403,17 @@ impl Viewer {
         }
         if let Some(limit) = self.exit_after {
             if self.frames >= limit {
+                if self.frames == limit
+                    && let Some((render, interval)) = self.frame_times()
+                {
+                    eprintln!(
+                        "frames: {} drawn, {} rendered; a change to its image {render:.2} ms, between rendering frames \
+                         {interval:.2} ms (medians; {})",
+                        self.frames,
+                        self.renders,
+                        self.backend.display_name()
+                    );
+                }
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             } else {
                 ctx.request_repaint();
@@ -436,6 +489,23 @@ impl Viewer {
     /// Writes the shown image(s) as PNG beside the scene.
     pub fn screenshot(&mut self) {
         let Some(size) = self.shown().first().map(|s| s.size) else { return };
+        if self.shown.iter().any(|s| s.rgba.is_empty()) {
+            // Shown from the device: its pixels, read back now.
+            let timer = self.timer_value();
+            for (half, scene) in self.scenes(timer).iter().enumerate() {
+                match self.backend.render(half, scene, size, self.session.loads) {
+                    Ok(rgba) => {
+                        if let Some(shown) = self.shown.get_mut(half) {
+                            shown.rgba = opaque(rgba);
+                        }
+                    }
+                    Err(e) => {
+                        self.status = format!("screenshot failed: {e}");
+                        return;
+                    }
+                }
+            }
+        }
         self.screenshots += 1;
         let stem = self.session.path().file_stem().map_or_else(|| "scene".into(), |s| s.to_string_lossy().into_owned());
         // Beside the scene, not wherever the viewer was started.
@@ -481,9 +551,14 @@ impl Viewer {
         });
         let (rect, response) = ui.allocate_exact_size(area, Sense::click_and_drag());
         for (i, shown) in self.shown.iter().enumerate() {
-            let min = rect.min + layout.origin(i);
+            let place = Rect::from_min_size(rect.min + layout.origin(i), shape);
             let uv = Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0));
-            ui.painter().image(shown.texture.id(), Rect::from_min_size(min, shape), uv, Color32::WHITE);
+            if let ShownTexture::Native(_) = shown.texture {
+                // egui takes texels as premultiplied: over black, the
+                // colour shows as it is, opaque whatever its alpha.
+                ui.painter().rect_filled(place, 0.0, Color32::BLACK);
+            }
+            ui.painter().image(shown.texture.id(), place, uv, Color32::WHITE);
         }
         if let Some(error) = self.render_error.as_ref().or(self.session.error.as_ref()) {
             error_box(ui, rect, error);
@@ -607,6 +682,14 @@ impl Layout {
             if self.step.x > 0.0 { offset.x > self.cell.x } else { self.step.y > 0.0 && offset.y > self.cell.y };
         usize::from(beyond)
     }
+}
+
+/// The pixels as glman's window shows them: every alpha 255.
+fn opaque(mut rgba: Vec<u8>) -> Vec<u8> {
+    for pixel in rgba.chunks_exact_mut(4) {
+        pixel[3] = 255;
+    }
+    rgba
 }
 
 #[cfg(test)]

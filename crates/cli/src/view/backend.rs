@@ -10,10 +10,19 @@
 //!
 //! A frame in which nothing a [`ShownKey`] holds changed renders nothing:
 //! it repaints the [`Shown`] images.
+//!
+//! When the GPU renderer runs on the window's own device (the viewer opens
+//! it through eframe), a frame is shown without a round trip: the
+//! renderer's colour texture is copied, on the device, into the half's
+//! [`NativeDisplay`] texture, which egui draws directly. Pixels come back to
+//! the CPU only where they are needed: the difference view, `F12`.
 
 use std::sync::Arc;
 
-use eframe::egui::TextureHandle;
+use eframe::egui::mutex::RwLock;
+
+use eframe::egui::{TextureHandle, TextureId};
+use eframe::{egui_wgpu, wgpu};
 use glam::UVec2;
 use shadelab_gpu::PreparedScene;
 use shadelab_raster::RenderOptions;
@@ -26,6 +35,9 @@ use crate::renderer::Backend;
 /// The backend and, on the GPU, each half's prepared scene.
 pub struct RenderCache {
     backend: Backend,
+    /// Where frames are shown from the device, when the renderer runs on
+    /// the window's.
+    display: Option<NativeDisplay>,
     /// Per half (left, right): the scene prepared on the GPU, if any.
     prepared: Box<[Option<Prepared>; 2]>,
     /// Scenes prepared so far (a slider should prepare none).
@@ -114,36 +126,60 @@ fn int_uniforms(program: &Program) -> Vec<i32> {
 impl RenderCache {
     /// A cache drawing with `backend`, with nothing prepared yet.
     pub fn new(backend: Backend) -> RenderCache {
-        RenderCache { backend, prepared: Box::new([None, None]), prepares: 0 }
+        RenderCache { backend, display: None, prepared: Box::new([None, None]), prepares: 0 }
+    }
+
+    /// Shows the GPU's frames through `display` (the renderer must run on
+    /// the window's device).
+    pub fn with_display(mut self, display: NativeDisplay) -> RenderCache {
+        self.display = Some(display);
+        self
+    }
+
+    /// How frames reach the window, for the frame-time readout.
+    pub fn display_name(&self) -> &'static str {
+        match (&self.backend, self.shows_natively()) {
+            (Backend::Cpu, _) => "the CPU renderer's pixels uploaded",
+            (Backend::Gpu(_), true) => "the GPU's texture shown directly",
+            (Backend::Gpu(_), false) => "the GPU's frame read back and uploaded",
+        }
+    }
+
+    /// Whether frames are shown from the device (no readback).
+    pub fn shows_natively(&self) -> bool {
+        self.display.is_some() && matches!(self.backend, Backend::Gpu(_))
     }
 
     /// Renders `scene` as half `half` of the view, `size` pixels, RGBA8;
     /// `loads` counts the times the files were read (a shader edit needs its
     /// program built again).
     pub fn render(&mut self, half: usize, scene: &Scene, size: UVec2, loads: u64) -> Result<Vec<u8>, String> {
-        let options = RenderOptions { size: Some(size), samples: 1 };
-        let renderer = match &mut self.backend {
-            Backend::Cpu => {
-                return shadelab_raster::render(scene, &options).map(|t| t.rgba8().to_vec()).map_err(|e| e.to_string());
-            }
-            Backend::Gpu(renderer) => renderer,
+        let Backend::Gpu(renderer) = &mut self.backend else {
+            let options = RenderOptions { size: Some(size), samples: 1 };
+            return shadelab_raster::render(scene, &options).map(|t| t.rgba8().to_vec()).map_err(|e| e.to_string());
         };
-        let structure = Structure::of(scene, size, loads);
         let slot = &mut self.prepared[half.min(1)];
-        match slot {
-            Some(prepared) if prepared.structure == structure => {
-                renderer.update(&prepared.scene, scene).map_err(|e| e.to_string())?;
-            }
-            _ => {
-                *slot = None;
-                self.prepares += 1;
-                let prepared = renderer.prepare(scene, &options).map_err(|e| e.to_string())?;
-                *slot = Some(Prepared { structure, scene: prepared });
-            }
-        }
-        let prepared = &slot.as_ref().expect("prepared").scene;
-        renderer.frame(prepared, false).map_err(|e| e.to_string())?;
+        let prepared = frame(renderer, slot, &mut self.prepares, scene, size, loads)?;
         Ok(renderer.read(prepared).map_err(|e| e.to_string())?.rgba8().to_vec())
+    }
+
+    /// Renders `scene` as half `half` on the GPU and shows it from the
+    /// device ([`NativeDisplay`]): the texture egui draws. `None` when
+    /// frames are not shown natively ([`RenderCache::render`] then).
+    pub fn render_native(
+        &mut self,
+        half: usize,
+        scene: &Scene,
+        size: UVec2,
+        loads: u64,
+    ) -> Option<Result<TextureId, String>> {
+        let (Backend::Gpu(renderer), Some(display)) = (&mut self.backend, &mut self.display) else { return None };
+        let slot = &mut self.prepared[half.min(1)];
+        if let Err(e) = frame(renderer, slot, &mut self.prepares, scene, size, loads) {
+            return Some(Err(e));
+        }
+        let source = renderer.color_texture()?;
+        Some(Ok(display.show(half, renderer.gpu(), source, size)))
     }
 
     /// What the GPU noted of the scene's GLSL programs (uniforms their
@@ -171,6 +207,35 @@ impl RenderCache {
     }
 }
 
+/// Draws a frame of `scene` at `size` on the GPU with the half's prepared
+/// scene in `slot`, preparing it again (counted in `prepares`) when its
+/// structure changed; `loads` counts the times the files were read.
+fn frame<'p>(
+    renderer: &mut shadelab_gpu::Renderer,
+    slot: &'p mut Option<Prepared>,
+    prepares: &mut u64,
+    scene: &Scene,
+    size: UVec2,
+    loads: u64,
+) -> Result<&'p PreparedScene, String> {
+    let options = RenderOptions { size: Some(size), samples: 1 };
+    let structure = Structure::of(scene, size, loads);
+    match slot {
+        Some(prepared) if prepared.structure == structure => {
+            renderer.update(&prepared.scene, scene).map_err(|e| e.to_string())?;
+        }
+        _ => {
+            *slot = None;
+            *prepares += 1;
+            let prepared = renderer.prepare(scene, &options).map_err(|e| e.to_string())?;
+            *slot = Some(Prepared { structure, scene: prepared });
+        }
+    }
+    let prepared = &slot.as_ref().ok_or("the scene was not prepared")?.scene;
+    renderer.frame(prepared, false).map_err(|e| e.to_string())?;
+    Ok(prepared)
+}
+
 /// What the shown images were rendered from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ShownKey {
@@ -192,10 +257,92 @@ pub struct ShownKey {
 
 /// One rendered half (or the whole) of the view.
 pub struct Shown {
-    /// Its pixels, RGBA8, top row first.
+    /// Its pixels, RGBA8, top row first, opaque (as glman's window shows
+    /// them); empty when it is shown from the device.
     pub rgba: Vec<u8>,
     /// Its size.
     pub size: UVec2,
     /// The texture egui paints it from.
-    pub texture: TextureHandle,
+    pub texture: ShownTexture,
+}
+
+/// Where a [`Shown`] image's texels are.
+pub enum ShownTexture {
+    /// Uploaded from its pixels.
+    Uploaded(TextureHandle),
+    /// A [`NativeDisplay`] texture on the device, drawn over black so that
+    /// its colour shows opaque whatever the alpha blending left.
+    Native(TextureId),
+}
+
+impl ShownTexture {
+    /// The id egui paints.
+    pub fn id(&self) -> TextureId {
+        match self {
+            ShownTexture::Uploaded(handle) => handle.id(),
+            ShownTexture::Native(id) => *id,
+        }
+    }
+}
+
+/// The textures the GPU's frames are shown from, one per half, registered
+/// with the window's egui renderer. Each is `Rgba8Unorm`: the renderer's
+/// colour format (a frame is a texture-to-texture copy) and the one egui
+/// keeps its own images in (it samples them as an uploaded image of the
+/// same bytes; a view as `Rgba8UnormSrgb` was tried and shows them darker).
+pub struct NativeDisplay {
+    renderer: Arc<RwLock<egui_wgpu::Renderer>>,
+    halves: [Option<DisplayTexture>; 2],
+}
+
+struct DisplayTexture {
+    texture: wgpu::Texture,
+    id: TextureId,
+}
+
+impl NativeDisplay {
+    /// A display drawing with the window's egui renderer.
+    pub fn new(renderer: Arc<RwLock<egui_wgpu::Renderer>>) -> NativeDisplay {
+        NativeDisplay { renderer, halves: [None, None] }
+    }
+
+    /// Copies `source` (the renderer's colour texture, `size`) into half
+    /// `half`'s texture, made or remade at that size: its egui id.
+    fn show(&mut self, half: usize, gpu: &shadelab_gpu::Gpu, source: &wgpu::Texture, size: UVec2) -> TextureId {
+        let slot = &mut self.halves[half.min(1)];
+        let extent = wgpu::Extent3d { width: size.x, height: size.y, depth_or_array_layers: 1 };
+        if slot.as_ref().is_none_or(|d| d.texture.size() != extent) {
+            let texture = gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("shown frame"),
+                size: extent,
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Rgba8Unorm,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            });
+            let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+            let mut renderer = self.renderer.write();
+            let id = match slot.take() {
+                Some(old) => {
+                    renderer.update_egui_texture_from_wgpu_texture(
+                        &gpu.device,
+                        &view,
+                        wgpu::FilterMode::Nearest,
+                        old.id,
+                    );
+                    old.id
+                }
+                None => renderer.register_native_texture(&gpu.device, &view, wgpu::FilterMode::Nearest),
+            };
+            *slot = Some(DisplayTexture { texture, id });
+        }
+        let Some(display) = slot.as_ref() else { return TextureId::default() };
+        let mut encoder =
+            gpu.device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("show frame") });
+        encoder.copy_texture_to_texture(source.as_image_copy(), display.texture.as_image_copy(), extent);
+        gpu.queue.submit([encoder.finish()]);
+        display.id
+    }
 }
