@@ -108,6 +108,10 @@ pub fn run(args: Args) -> Result<()> {
                     Viewer::new(session, backend, notice)
                         .with_display(backend::NativeDisplay::new(state.renderer.clone()))
                 }
+                None if shared => {
+                    let notice = "the window has no wgpu device to share: the CPU renderer draws".to_string();
+                    Viewer::new(session, Backend::Cpu, Some(notice))
+                }
                 None => Viewer::new(session, backend, notice),
             };
             viewer.exit_after = exit_after;
