@@ -63,6 +63,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod batch;
 mod eval;
 mod light;
 mod material;

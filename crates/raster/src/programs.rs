@@ -23,12 +23,13 @@
 
 use glam::{Mat3, Mat4, Vec3, Vec4, Vec4Swizzles};
 use shadelab_geometry::Mesh;
+use shadelab_light::batch::{Lanes3, shade_batch};
 use shadelab_light::{
     Light, LightModel, Materials, Rules, SurfacePoint, breakdown, light_vector, shade, shade_separate,
 };
 
 use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
-use crate::pipeline::{Derivatives, Flat, Fragment, Program, Smooth};
+use crate::pipeline::{Derivatives, Flat, Fragment, LANES, Program, Smooth};
 use crate::texture::{Sampled, SamplerState};
 
 /// The built-in uniforms every program reads: GLSL's `uModelViewMatrix`,
@@ -105,6 +106,27 @@ impl<'a> Uniforms<'a> {
     fn light(&self, point: SurfacePoint, front_facing: bool) -> Vec4 {
         let (normal, material) = self.light_model.orient(point.normal, front_facing, self.materials);
         shade(&SurfacePoint { normal, ..point }, material, self.lights, self.light_model, self.rules)
+    }
+
+    /// [`light`](Self::light) of up to [`LANES`] points at once
+    /// (`shadelab_light::batch`: the same colours to the bit), or `None`
+    /// where the batch does not apply (its lights or rules, faces lit from
+    /// both sides in one batch, the specular kept apart).
+    fn light_batch(&self, points: &[(Vec3, Vec3, bool)]) -> Option<[Vec4; LANES]> {
+        let back = self.light_model.lights_back(points.first()?.2);
+        if self.light_model.separate_specular || points.iter().any(|p| self.light_model.lights_back(p.2) != back) {
+            return None;
+        }
+        let (mut position, mut normal) = (Lanes3::default(), Lanes3::default());
+        for i in 0..LANES {
+            // Lanes past the points repeat the first (their colours unread).
+            let (at, n, front) = points.get(i).copied().unwrap_or(points[0]);
+            let (n, _) = self.light_model.orient(n, front, self.materials);
+            position.set(i, at);
+            normal.set(i, n);
+        }
+        let material = if back { &self.materials.back } else { &self.materials.front };
+        shade_batch(&position, &normal, material, self.lights, self.light_model, self.rules)
     }
 
     /// [`light`](Self::light) as primary and secondary colour
@@ -315,6 +337,7 @@ impl Program for Phong<'_> {
     /// `vNormal`, `vECpos`.
     type Varyings = (Smooth<Vec3>, Smooth<Vec3>);
     const MAY_DISCARD: bool = false;
+    const BATCHES: bool = true;
 
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings) {
         let i = index as usize;
@@ -324,6 +347,22 @@ impl Program for Phong<'_> {
 
     fn fragment(&self, fragment: &Fragment, (normal, position): &Self::Varyings) -> Option<Vec4> {
         Some(self.uniforms.light(SurfacePoint::new(position.0, normal.0, Vec3::ZERO), fragment.front_facing))
+    }
+
+    fn fragment_batch(&self, fragments: &[Fragment], varyings: &[Self::Varyings], colours: &mut [Option<Vec4>]) {
+        let mut points = [(Vec3::ZERO, Vec3::ZERO, true); LANES];
+        let count = fragments.len().min(LANES);
+        for (point, (f, (n, p))) in points.iter_mut().zip(fragments.iter().zip(varyings)) {
+            *point = (p.0, n.0, f.front_facing);
+        }
+        match self.uniforms.light_batch(&points[..count]) {
+            Some(lit) => colours.iter_mut().zip(lit).for_each(|(c, lit)| *c = Some(lit)),
+            None => {
+                for ((fragment, varyings), colour) in fragments.iter().zip(varyings).zip(colours.iter_mut()) {
+                    *colour = self.fragment(fragment, varyings);
+                }
+            }
+        }
     }
 }
 

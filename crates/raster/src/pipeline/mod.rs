@@ -52,6 +52,7 @@ use glam::Vec4;
 use rayon::prelude::*;
 
 pub use raster::{BAND_ROWS, Fragment, blend, to_rgba8};
+pub use shadelab_light::batch::LANES;
 pub use varying::{Derivatives, Flat, Interpolate, NoPerspective, Smooth, Varyings, Weights};
 
 use crate::Target;
@@ -80,6 +81,21 @@ pub trait Program: Sync {
 
     /// The fragment stage: the colour of one fragment, or `None` to discard it.
     fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4>;
+
+    /// Whether [`fragment_batch`](Program::fragment_batch) is worth
+    /// gathering fragments for (a program that overrides it says so); the
+    /// rasterizer otherwise shades one fragment at a time.
+    const BATCHES: bool = false;
+
+    /// The fragment stage of several fragments at once (at most [`LANES`]),
+    /// each colour (or `None`) into `colours`: what [`fragment`](Program::fragment)
+    /// gives each, to the bit. By default one at a time; a program whose
+    /// lighting runs in SIMD lanes (`shadelab_light::batch`) overrides it.
+    fn fragment_batch(&self, fragments: &[Fragment], varyings: &[Self::Varyings], colours: &mut [Option<Vec4>]) {
+        for ((fragment, varyings), colour) in fragments.iter().zip(varyings).zip(colours.iter_mut()) {
+            *colour = self.fragment(fragment, varyings);
+        }
+    }
 
     /// The fragment's colour in the two parts texturing treats apart: the
     /// primary colour, which a texture modulates, and the secondary colour

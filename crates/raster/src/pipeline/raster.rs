@@ -5,7 +5,7 @@ use glam::{Vec2, Vec4};
 use rayon::prelude::*;
 
 use super::clip::{ClipVertex, clip_triangle, outcode};
-use super::{Cull, DepthTest, DrawState, Program, Provoking, Varyings, Weights};
+use super::{Cull, DepthTest, DrawState, LANES, Program, Provoking, Varyings, Weights};
 use crate::Target;
 
 /// Rows per band: the unit of parallel work.
@@ -262,9 +262,18 @@ fn shade<P: Program>(
     b: [f32; 3],
     z: f32,
 ) -> Option<Vec4> {
+    let (fragment, varyings) = fragment_input(t, x, y, height, b, z);
+    program.fragment(&fragment, &varyings)
+}
+
+/// What the fragment stage takes at pixel (x, y) of `t`, whose screen
+/// barycentrics there are `b` and depth `z`: the fragment and its
+/// interpolated varyings.
+#[inline(always)]
+fn fragment_input<V: Varyings>(t: &Triangle<V>, x: i32, y: i32, height: usize, b: [f32; 3], z: f32) -> (Fragment, V) {
     let perspective = perspective_weights(t, b);
     let mut differences = [[0.0; 3]; 2];
-    if P::Varyings::DERIVATIVES {
+    if V::DERIVATIVES {
         // The screen barycentrics are linear: one pixel right adds the edge
         // functions' x steps, one pixel up (a row less) subtracts their y steps.
         let (right, up) = screen_steps(t);
@@ -280,8 +289,52 @@ fn shade<P: Program>(
         front_facing: t.front_facing,
         primitive: t.primitive,
     };
-    let varyings = P::Varyings::interpolate([&t.varyings[0], &t.varyings[1], &t.varyings[2]], &weights);
-    program.fragment(&fragment, &varyings)
+    let varyings = V::interpolate([&t.varyings[0], &t.varyings[1], &t.varyings[2]], &weights);
+    (fragment, varyings)
+}
+
+/// Fragments gathered for one [`Program::fragment_batch`] call, with the
+/// pixels they colour.
+struct Batch<V> {
+    pixels: Vec<usize>,
+    fragments: Vec<Fragment>,
+    varyings: Vec<V>,
+    colours: Vec<Option<Vec4>>,
+}
+
+impl<V: Varyings> Batch<V> {
+    fn new() -> Batch<V> {
+        Batch {
+            pixels: Vec::with_capacity(LANES),
+            fragments: Vec::with_capacity(LANES),
+            varyings: Vec::with_capacity(LANES),
+            colours: vec![None; LANES],
+        }
+    }
+
+    /// Adds pixel `p`'s fragment; shades the batch into `color` when full.
+    fn push<P: Program<Varyings = V>>(&mut self, program: &P, p: usize, input: (Fragment, V), color: &mut [[u8; 4]]) {
+        self.pixels.push(p);
+        self.fragments.push(input.0);
+        self.varyings.push(input.1);
+        if self.pixels.len() == LANES {
+            self.flush(program, color);
+        }
+    }
+
+    /// Shades the fragments gathered into their pixels of `color`.
+    fn flush<P: Program<Varyings = V>>(&mut self, program: &P, color: &mut [[u8; 4]]) {
+        let n = self.pixels.len();
+        program.fragment_batch(&self.fragments, &self.varyings, &mut self.colours[..n]);
+        for (&p, colour) in self.pixels.iter().zip(&self.colours) {
+            if let Some(c) = colour {
+                color[p] = to_rgba8(*c);
+            }
+        }
+        self.pixels.clear();
+        self.fragments.clear();
+        self.varyings.clear();
+    }
 }
 
 /// Draws a band's triangles in order and returns the fragments shaded.
@@ -343,6 +396,9 @@ fn draw_band<'b, P: Program>(
             }
         });
     }
+    // Shaded in batches of pixels where the program batches (each pixel's
+    // colour is its own, so the order changes nothing).
+    let mut batch = Batch::new();
     for (p, &winner) in winners.iter().enumerate() {
         if winner == u32::MAX {
             continue;
@@ -351,10 +407,13 @@ fn draw_band<'b, P: Program>(
         let (x, y) = ((p % width) as i32, (top + p / width) as i32);
         let (b, z) = barycentrics(t, edges_at(t, x, y));
         fragments += 1;
-        if let Some(c) = shade(program, t, x, y, height, b, z) {
+        if P::BATCHES {
+            batch.push(program, p, fragment_input(t, x, y, height, b, z), color);
+        } else if let Some(c) = shade(program, t, x, y, height, b, z) {
             color[p] = to_rgba8(c);
         }
     }
+    batch.flush(program, color);
     fragments
 }
 
