@@ -197,7 +197,7 @@ pub fn draw<P: Program>(
         })
         .collect();
     let chunks = raster::setup(target.width(), target.height(), state, &vertices, indices);
-    let triangles: Vec<_> = chunks.iter().flatten().collect();
-    let fragments = raster::rasterize(target, state, program, &triangles);
-    DrawStats { triangles: (indices.len() / 3) as u64, rasterized: triangles.len() as u64, fragments }
+    let rasterized = chunks.iter().map(|c| c.triangles.len() as u64).sum();
+    let fragments = raster::rasterize(target, state, program, &chunks);
+    DrawStats { triangles: (indices.len() / 3) as u64, rasterized, fragments }
 }

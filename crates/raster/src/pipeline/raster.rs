@@ -53,24 +53,38 @@ pub(super) struct Triangle<V> {
 /// Triangles set up per parallel task.
 const SETUP_CHUNK: usize = 2048;
 
-/// Triangles binned to bands per parallel task.
-const BIN_CHUNK: usize = 8192;
+/// One parallel task's triangles, set up, and binned to bands: for each
+/// band, the indices (into `triangles`) of those that reach it, in order.
+pub(super) struct SetupChunk<V> {
+    pub triangles: Vec<Triangle<V>>,
+    bins: Vec<Vec<u32>>,
+}
 
-/// Clips, divides, snaps and culls the triangles of a draw, in parallel
-/// chunks whose results are joined in submission order.
+/// Clips, divides, snaps, culls and bins the triangles of a draw, in
+/// parallel chunks whose results are kept in submission order.
 pub(super) fn setup<V: Varyings>(
     width: u32,
     height: u32,
     state: &DrawState,
     vertices: &[ClipVertex<V>],
     indices: &[u32],
-) -> Vec<Vec<Triangle<V>>> {
+) -> Vec<SetupChunk<V>> {
     // The chunks stay apart (joining them was a serial copy of every
     // triangle); `rasterize` reads them through a list of references.
     indices
         .par_chunks(3 * SETUP_CHUNK)
         .enumerate()
-        .map(|(chunk, indices)| setup_chunk(width, height, state, vertices, indices, (chunk * SETUP_CHUNK) as u32))
+        .map(|(chunk, indices)| {
+            let triangles = setup_chunk(width, height, state, vertices, indices, (chunk * SETUP_CHUNK) as u32);
+            // Binned here, while the triangles are in the cache.
+            let mut bins: Vec<Vec<u32>> = vec![Vec::new(); (height as usize).div_ceil(BAND_ROWS)];
+            for (i, t) in triangles.iter().enumerate() {
+                for band in t.min.1 as usize / BAND_ROWS..=t.max.1 as usize / BAND_ROWS {
+                    bins[band].push(i as u32);
+                }
+            }
+            SetupChunk { triangles, bins }
+        })
         .collect()
 }
 
@@ -345,9 +359,9 @@ impl<V: Varyings> Batch<V> {
 /// (the same winner, the same arithmetic), but overdrawn fragments — half a
 /// closed mesh's when back faces are not culled — cost no shading.
 #[allow(clippy::too_many_arguments)]
-fn draw_band<'b, P: Program>(
+fn draw_band<P: Program>(
     triangles: &[&Triangle<P::Varyings>],
-    bin: impl Iterator<Item = &'b u32> + Clone,
+    bin: impl Iterator<Item = u32> + Clone,
     rows: std::ops::Range<i32>,
     width: usize,
     height: usize,
@@ -364,7 +378,7 @@ fn draw_band<'b, P: Program>(
     };
     let mut fragments = 0;
     if P::MAY_DISCARD || state.blend {
-        for &i in bin {
+        for i in bin {
             let t = &triangles[i as usize];
             cover(t, &rows, |x, y, w| {
                 let (b, z) = barycentrics(t, w);
@@ -383,7 +397,7 @@ fn draw_band<'b, P: Program>(
         return fragments;
     }
     let mut winners = vec![u32::MAX; color.len()];
-    for &i in bin {
+    for i in bin {
         let t = &triangles[i as usize];
         cover(t, &rows, |x, y, w| {
             let (_, z) = barycentrics(t, w);
@@ -418,29 +432,24 @@ fn draw_band<'b, P: Program>(
 }
 
 /// Draws every band of `target` in parallel, each band's triangles in
-/// order; returns the number of fragments shaded.
+/// order (each chunk's, chunk by chunk); returns the number of fragments
+/// shaded.
 pub(super) fn rasterize<P: Program>(
     target: &mut Target,
     state: &DrawState,
     program: &P,
-    triangles: &[&Triangle<P::Varyings>],
+    chunks: &[SetupChunk<P::Varyings>],
 ) -> u64 {
     let width = target.width() as usize;
     let height = target.height() as usize;
-    let bands = height.div_ceil(BAND_ROWS);
-    // Binned in parallel chunks of triangles; a band reads its list from
-    // each chunk in turn, so it still sees its triangles in order.
-    let bins: Vec<Vec<Vec<u32>>> = triangles
-        .par_chunks(BIN_CHUNK)
-        .enumerate()
-        .map(|(chunk, triangles)| {
-            let mut bins: Vec<Vec<u32>> = vec![Vec::new(); bands];
-            for (i, t) in triangles.iter().enumerate() {
-                for band in t.min.1 as usize / BAND_ROWS..=t.max.1 as usize / BAND_ROWS {
-                    bins[band].push((chunk * BIN_CHUNK + i) as u32);
-                }
-            }
-            bins
+    let triangles: Vec<&Triangle<P::Varyings>> = chunks.iter().flat_map(|c| &c.triangles).collect();
+    // Where each chunk's triangles start in `triangles`.
+    let starts: Vec<u32> = chunks
+        .iter()
+        .scan(0u32, |start, c| {
+            let here = *start;
+            *start += c.triangles.len() as u32;
+            Some(here)
         })
         .collect();
     let (color, depth) = target.buffers_mut();
@@ -450,8 +459,8 @@ pub(super) fn rasterize<P: Program>(
         .enumerate()
         .map(|(band, (color, depth))| {
             let rows = (band * BAND_ROWS) as i32..((band + 1) * BAND_ROWS).min(height) as i32;
-            let bin = bins.iter().flat_map(|chunk| &chunk[band]);
-            draw_band(triangles, bin, rows, width, height, state, program, color, depth)
+            let bin = chunks.iter().zip(&starts).flat_map(|(c, &start)| c.bins[band].iter().map(move |&i| start + i));
+            draw_band(&triangles, bin, rows, width, height, state, program, color, depth)
         })
         .sum()
 }
