@@ -14,7 +14,8 @@
 //! in clip space ([`clip`]), divided, mapped to the window as OpenGL maps it
 //! (`x_w = (x_ndc + 1)·w/2`, depth `(z_ndc + 1)/2`), snapped to 1/256 pixel,
 //! culled by its window-space winding (counter-clockwise is front), and binned
-//! to horizontal bands of [`BAND_ROWS`] rows. Each band owns its rows of the
+//! to horizontal bands of [`BAND_ROWS`] rows (in parallel chunks, whose bins
+//! each band reads in order). Each band owns its rows of the
 //! colour and depth buffers and draws its triangles in submission order, so
 //! the image is the same, bit for bit, with any number of threads.
 //!
@@ -40,9 +41,12 @@
 //! (`shadelab_light::shade`) 49%, `powf` 12%, the band loop with
 //! interpolation 24%, triangle setup 2.4%. Inside `shade` the time is the three square roots and divisions (N, L
 //! and H normalized) per fragment; removing the divisions by w = 1 changed
-//! nothing measurable. The next step is shading several fragments at once
-//! (the fragment loop in structure-of-arrays form, as llvmpipe's 8-wide
-//! SIMD), which needs the `Program` trait to take fragment batches.
+//! nothing measurable. Since then the shading pass gathers fragments in
+//! batches of [`LANES`] for [`Program::fragment_batch`], which Phong lights
+//! in structure-of-arrays lanes (`shadelab_light::batch`, the same colours
+//! to the bit): 1.5× on the Phong frame, with the band loops (coverage and
+//! depth 23%, interpolation 17%) now the largest part; binning runs in the
+//! parallel setup.
 
 pub mod clip;
 mod raster;
