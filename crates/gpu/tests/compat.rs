@@ -446,3 +446,31 @@ fn clamp_makes_the_textures_after_it_clamp_to_their_edge() {
     // Clamp acts on the textures loaded after it only.
     assert_eq!(at("Texture2D 5 rb.tex\nClamp"), [255, 0, 0, 255]);
 }
+
+#[test]
+fn gl_frag_depth_decides_the_depth_test_on_both_renderers() {
+    // A red quad in front pushed behind a green one by its shader; then
+    // pulled in front of everything (clamped from −5 to 0).
+    let dir = shaders(
+        "frag-depth",
+        FTRANSFORM,
+        "#version 330 compatibility\nuniform float uDepth;\nvoid main() { gl_FragColor = vec4(1., 0., 0., 1.); \
+         gl_FragDepth = uDepth; }\n",
+    );
+    std::fs::write(
+        dir.join("green.frag"),
+        "#version 330 compatibility\nvoid main() { gl_FragColor = vec4(0., 1., 0., 1.); }\n",
+    )
+    .unwrap();
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nVertex s.vert\nFragment s.frag\n\
+                Program Red uDepth .99\nQuadXY .5 2\nVertex s.vert\nFragment green.frag\nProgram Green\nQuadXY -.5 2\n";
+    let mut renderer = common::renderer("gl_frag_depth_decides_the_depth_test_on_both_renderers");
+    for (depth, want) in [(".99", [0, 255, 0, 255]), ("-5", [255, 0, 0, 255])] {
+        let scene = load_glib(&dir, glib, &[&format!("uDepth={depth}")]);
+        let cpu = shadelab_raster::render(&scene, &options(8)).unwrap().pixel(4, 4);
+        assert_eq!(cpu, want, "cpu, gl_FragDepth = {depth}");
+        if let Some(renderer) = renderer.as_mut() {
+            assert_eq!(centre(renderer, &scene), want, "gpu, gl_FragDepth = {depth}");
+        }
+    }
+}

@@ -200,16 +200,16 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
     let found = match draw_scene(scene, size, 1, &mut probe) {
         Ok(_) => {
             let depth = probe.target.depth(pixel.x, pixel.y);
-            probe.found.into_iter().find(|f| f.color.is_some() && f.site.fragment.depth == depth)
+            probe.found.into_iter().find(|f| f.color.is_some() && f.depth == depth)
         }
         // The user's shader stopped at this pixel: what it did before.
         Err(e) => {
             let nearest = probe.found.into_iter().filter(Found::stopped);
-            Some(nearest.min_by(|a, b| a.site.fragment.depth.total_cmp(&b.site.fragment.depth)).ok_or(e)?)
+            Some(nearest.min_by(|a, b| a.depth.total_cmp(&b.depth)).ok_or(e)?)
         }
     };
     let Some(found) = found else { return Ok(None) };
-    let depth = found.site.fragment.depth;
+    let depth = found.depth;
     let (shading, rules) = object_program(scene, found.object);
     Ok(Some(Explanation {
         pixel,
@@ -239,6 +239,8 @@ struct Found {
     detail: Detail,
     /// Its colour; `None`: discarded, or its shader stopped.
     color: Option<Vec4>,
+    /// The depth it was tested with.
+    depth: f32,
 }
 
 impl Found {
@@ -272,7 +274,7 @@ impl Pass for ProbePass {
         let stats = draw(&mut self.target, state, &probe, vertices, indices);
         let viewport = Vec2::new(self.target.width() as f32, self.target.height() as f32);
         let seen = probe.seen.into_inner().unwrap_or_else(|poisoned| poisoned.into_inner());
-        for (fragment, varyings, color) in seen {
+        for (fragment, varyings, color, depth) in seen {
             let first = fragment.primitive as usize * 3;
             let corners = [indices[first], indices[first + 1], indices[first + 2]];
             let clip = corners.map(|i| program.vertex(i).0);
@@ -284,7 +286,7 @@ impl Pass for ProbePass {
                 Site { fragment, vertices: corners, weights: weights_at(clip, fragment.position, viewport), provoking };
             let detail = program.explain(&site, &varyings);
             let mesh_vertices = corners.map(|i| program.mesh_vertex(i));
-            self.found.push(Found { object, site, mesh_vertices, detail, color });
+            self.found.push(Found { object, site, mesh_vertices, detail, color, depth });
         }
         stats
     }
@@ -298,9 +300,10 @@ struct Probe<'p, P: Program> {
     seen: Mutex<Vec<Seen<P::Varyings>>>,
 }
 
-/// A fragment at the watched position: its varyings and colour (`None`:
-/// discarded, or its shader stopped).
-type Seen<V> = (Fragment, V, Option<Vec4>);
+/// A fragment at the watched position: its varyings, its colour (`None`:
+/// discarded, or its shader stopped) and the depth it was tested with (its
+/// own, or the one its shader wrote).
+type Seen<V> = (Fragment, V, Option<Vec4>, f32);
 
 impl<P: Program> Program for Probe<'_, P> {
     type Varyings = P::Varyings;
@@ -311,18 +314,29 @@ impl<P: Program> Program for Probe<'_, P> {
     }
 
     fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4> {
-        // Another pixel's colour is never read; where the program cannot
-        // discard, its fragments still write depth without being shaded
-        // (the user's GLSL, interpreted, is slow to shade).
-        if fragment.position != self.window && !self.program.may_discard() {
-            return Some(Vec4::ZERO);
+        self.fragment_depth(fragment, varyings).map(|(colour, _)| colour)
+    }
+
+    fn writes_depth(&self) -> bool {
+        self.program.writes_depth()
+    }
+
+    fn fragment_depth(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<(Vec4, f32)> {
+        // Another pixel's colour is never read; where the program can
+        // neither discard nor write its depth, its fragments still write
+        // depth without being shaded (the user's GLSL, interpreted, is slow
+        // to shade).
+        let here = fragment.position == self.window;
+        if !here && !self.program.may_discard() && !self.program.writes_depth() {
+            return Some((Vec4::ZERO, fragment.depth));
         }
-        let color = self.program.fragment(fragment, varyings);
-        if fragment.position == self.window {
+        let shaded = self.program.fragment_depth(fragment, varyings);
+        if here {
+            let depth = shaded.map_or(fragment.depth, |(_, z)| z);
             let mut seen = self.seen.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
-            seen.push((*fragment, *varyings, color));
+            seen.push((*fragment, *varyings, shaded.map(|(colour, _)| colour), depth));
         }
-        color
+        shaded
     }
 }
 

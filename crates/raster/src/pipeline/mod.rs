@@ -23,7 +23,8 @@
 //! centres at half-integers, integer edge functions on the snapped vertices,
 //! and the top-left rule, so two triangles sharing an edge cover each pixel
 //! of it exactly once. The depth test (`GL_LESS`) runs before the fragment
-//! stage, which cannot change depth; a discarded fragment writes nothing.
+//! stage, unless the stage writes its own depth ([`Program::writes_depth`]:
+//! then after it, on that depth); a discarded fragment writes nothing.
 //!
 //! Tried and rejected: floating-point edge functions (shared edges leak or
 //! double-draw under rounding); a tile grid instead of bands (no faster on two
@@ -99,6 +100,21 @@ pub trait Program: Sync {
         for ((fragment, varyings), colour) in fragments.iter().zip(varyings).zip(colours.iter_mut()) {
             *colour = self.fragment(fragment, varyings);
         }
+    }
+
+    /// Whether the fragment stage writes its own depth (`gl_FragDepth`):
+    /// then the depth test runs after it, on [`fragment_depth`]'s depth.
+    ///
+    /// [`fragment_depth`]: Program::fragment_depth
+    fn writes_depth(&self) -> bool {
+        false
+    }
+
+    /// The fragment stage with the depth it writes (window depth, clamped
+    /// to [0, 1] as OpenGL clamps `gl_FragDepth`); by default the
+    /// fragment's own.
+    fn fragment_depth(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<(Vec4, f32)> {
+        self.fragment(fragment, varyings).map(|colour| (colour, fragment.depth))
     }
 
     /// The fragment's colour in the two parts texturing treats apart: the

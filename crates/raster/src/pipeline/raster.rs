@@ -377,6 +377,27 @@ fn draw_band<P: Program>(
         DepthTest::Off => true,
     };
     let mut fragments = 0;
+    if program.writes_depth() {
+        // The depth the shader writes decides: tested after it runs.
+        for i in bin {
+            let t = &triangles[i as usize];
+            cover(t, &rows, |x, y, w| {
+                let (b, z) = barycentrics(t, w);
+                let i = index(x, y);
+                fragments += 1;
+                let (fragment, varyings) = fragment_input(t, x, y, height, b, z);
+                if let Some((c, z)) = program.fragment_depth(&fragment, &varyings)
+                    && test(z, depth[i])
+                {
+                    color[i] = if state.blend { blend(c, color[i]) } else { to_rgba8(c) };
+                    if state.depth == DepthTest::Less {
+                        depth[i] = z;
+                    }
+                }
+            });
+        }
+        return fragments;
+    }
     if P::MAY_DISCARD || state.blend {
         for i in bin {
             let t = &triangles[i as usize];

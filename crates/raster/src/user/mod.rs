@@ -44,7 +44,7 @@
 //!
 //! # What only the GPU runs
 //!
-//! `gl_FragDepth`, `gl_ClipDistance`, and points and lines (wire shapes
+//! `gl_ClipDistance`, and points and lines (wire shapes
 //! drawn with the user's GLSL, geometry shaders emitting them, isolines):
 //! each is a [`RenderError`] naming the program and saying to use the GPU
 //! renderer.
@@ -129,6 +129,8 @@ pub struct UserProgram<'a, const L: usize> {
     fragment_inputs: Vec<FragmentInput>,
     /// The fragment output that is the colour (location 0).
     colour: usize,
+    /// The fragment output that is `gl_FragDepth`, if the shader writes it.
+    depth: Option<usize>,
     /// The layout of the varyings, all zero.
     template: UserVaryings<L>,
     /// The float that holds 1/w.
@@ -265,7 +267,7 @@ impl<'a, const L: usize> UserProgram<'a, L> {
         }
         template.count += 1;
         template.linear |= 1 << inv_w;
-        let colour = fragment_colour(&fragment).map_err(|what| unsupported(&what))?;
+        let (colour, depth) = fragment_outputs(&fragment);
         Ok(UserProgram {
             program,
             vertex,
@@ -274,6 +276,7 @@ impl<'a, const L: usize> UserProgram<'a, L> {
             vertex_outputs,
             fragment_inputs,
             colour,
+            depth,
             template,
             inv_w,
             height: height as f32,
@@ -398,11 +401,19 @@ impl<const L: usize> Program for UserProgram<'_, L> {
     }
 
     fn fragment(&self, fragment: &Fragment, varyings: &UserVaryings<L>) -> Option<Vec4> {
+        self.fragment_depth(fragment, varyings).map(|(colour, _)| colour)
+    }
+
+    fn writes_depth(&self) -> bool {
+        self.depth.is_some()
+    }
+
+    fn fragment_depth(&self, fragment: &Fragment, varyings: &UserVaryings<L>) -> Option<(Vec4, f32)> {
         if self.failing() {
             return None;
         }
         match self.shade(fragment, varyings, None) {
-            Ok(colour) => colour,
+            Ok(shaded) => shaded,
             Err(e) => {
                 self.failed(&self.program.fragment, e);
                 None
@@ -420,12 +431,17 @@ impl<const L: usize> UserProgram<'_, L> {
         fragment: &Fragment,
         varyings: &UserVaryings<L>,
         tracer: Option<&'t mut dyn shadelab_interp::Tracer>,
-    ) -> Result<Option<Vec4>, shadelab_interp::Error> {
+    ) -> Result<Option<(Vec4, f32)>, shadelab_interp::Error> {
         let position = Vec2::new(fragment.position.x, self.height - fragment.position.y);
         let inputs = self.fragment_values(fragment, position, varyings.values());
         let quad = (L == 3).then(|| self.quad(fragment, position, varyings));
         Ok(match self.fragment.run(&inputs, &self.textures, quad.as_ref(), tracer)? {
-            Outcome::Output(outputs) => outputs.get(self.colour).map(|c| Vec4::from_slice(&pad4(&c.floats()))),
+            Outcome::Output(outputs) => {
+                let written = self.depth.and_then(|d| outputs.get(d)).and_then(|z| z.floats().first().copied());
+                // OpenGL clamps gl_FragDepth to the depth range, [0, 1].
+                let depth = written.map_or(fragment.depth, |z| if z.is_nan() { 0.0 } else { z.clamp(0.0, 1.0) });
+                outputs.get(self.colour).map(|c| (Vec4::from_slice(&pad4(&c.floats())), depth))
+            }
             Outcome::Discarded => None,
         })
     }
@@ -469,7 +485,7 @@ impl<const L: usize> Explain for UserProgram<'_, L> {
             .collect();
         let mut collector = trace::Collector::new(&self.program.fragment);
         let (colour, error) = match self.shade(&site.fragment, varyings, Some(&mut collector)) {
-            Ok(colour) => (colour, None),
+            Ok(shaded) => (shaded.map(|(colour, _)| colour), None),
             Err(e) => {
                 let at = e.span.as_ref().map(|s| s.start);
                 (None, Some(self.program.fragment.error_at(at, e.to_string()).to_string()))
@@ -628,13 +644,12 @@ fn fragment_inputs<const L: usize>(
     Ok((inputs, template))
 }
 
-/// Which fragment output is the colour (location 0); `gl_FragDepth` is refused.
-fn fragment_colour(fragment: &Interpreter<'_>) -> Result<usize, String> {
+/// Which fragment outputs are the colour (location 0) and `gl_FragDepth`.
+fn fragment_outputs(fragment: &Interpreter<'_>) -> (usize, Option<usize>) {
     let outputs = fragment.outputs();
-    if outputs.iter().any(|(b, _)| matches!(b, Binding::BuiltIn(BuiltIn::FragDepth))) {
-        return Err(gpu_only("writing `gl_FragDepth`"));
-    }
-    Ok(outputs.iter().position(|(b, _)| matches!(b, Binding::Location { location: 0, .. })).unwrap_or(usize::MAX))
+    let colour = outputs.iter().position(|(b, _)| matches!(b, Binding::Location { location: 0, .. }));
+    let depth = outputs.iter().position(|(b, _)| matches!(b, Binding::BuiltIn(BuiltIn::FragDepth)));
+    (colour.unwrap_or(usize::MAX), depth)
 }
 
 /// Writes a varying's value into its floats (integers and booleans as bits).
