@@ -162,10 +162,14 @@ void main() {
 }
 ";
 
+/// A vertex shader passing the texture coordinate on, for the fragment
+/// shaders that read `vST`.
+const ST_VERTEX: &str =
+    "#version 330 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = gl_Vertex; }\n";
+
 #[test]
 fn control_flow_runs_as_glsl_defines_it() {
-    let vertex = "#version 330 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = gl_Vertex; }\n";
-    let program = translate(vertex, CONTROL);
+    let program = translate(ST_VERTEX, CONTROL);
     let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
     let buffers = [(binding(0), block.as_bytes())];
     let at = |st: [f32; 2]| {
@@ -265,8 +269,7 @@ impl shadelab_interp::Tracer for Stores {
 
 #[test]
 fn a_tracer_hears_each_store_at_the_users_line() {
-    let vertex = "#version 330 compatibility\nout vec2 vST;\nvoid main() { vST = gl_MultiTexCoord0.st; gl_Position = gl_Vertex; }\n";
-    let program = translate(vertex, CONTROL);
+    let program = translate(ST_VERTEX, CONTROL);
     let block = state(Mat4::IDENTITY, Mat4::IDENTITY);
     let buffers = [(binding(0), block.as_bytes())];
     let interp = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).unwrap();

@@ -62,6 +62,11 @@ impl Lanes3 {
         }
     }
 
+    /// Each lane's vector with `f` applied to every component.
+    fn map(&self, f: impl Fn(f32) -> f32) -> Lanes3 {
+        Lanes3 { x: self.x.map(&f), y: self.y.map(&f), z: self.z.map(&f) }
+    }
+
     /// Each lane's vector combined with `o`'s by `f`.
     fn zip(&self, o: &Lanes3, f: impl Fn(f32, f32) -> f32) -> Lanes3 {
         Lanes3 {
@@ -96,7 +101,7 @@ pub fn shade_batch(
     let n = normal.normalize_or_zero();
     let e = match model.viewer {
         Viewer::Infinite => Lanes3::splat(Vec3::Z),
-        Viewer::Local => position.zip(position, |p, _| -p).normalize_or_zero(),
+        Viewer::Local => position.map(|p| -p).normalize_or_zero(),
     };
     let unlit = material.emission.xyz() + crate::terms::ambient(model.ambient.xyz(), material.ambient.xyz());
     let mut sum = Lanes3::splat(unlit);
@@ -135,7 +140,9 @@ fn light_lanes(position: &Lanes3, n: &Lanes3, e: &Lanes3, material: &Material, l
     // every term scaled by the attenuation (the spot factor is 1).
     let channel = |a: f32, d: f32, s: f32| -> Lane {
         std::array::from_fn(|i| {
-            let scale = attenuation[i] * 1.0;
+            // `light_terms`' scale is attenuation × spot, and the spot
+            // factor is exactly 1 here.
+            let scale = attenuation[i];
             let ambient = match rules.ambient {
                 AmbientRule::OpenGl => a * scale,
                 AmbientRule::Book => a,

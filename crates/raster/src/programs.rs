@@ -357,11 +357,7 @@ impl Program for Phong<'_> {
         }
         match self.uniforms.light_batch(&points[..count]) {
             Some(lit) => colours.iter_mut().zip(lit).for_each(|(c, lit)| *c = Some(lit)),
-            None => {
-                for ((fragment, varyings), colour) in fragments.iter().zip(varyings).zip(colours.iter_mut()) {
-                    *colour = self.fragment(fragment, varyings);
-                }
-            }
+            None => crate::pipeline::fragment_each(self, fragments, varyings, colours),
         }
     }
 }

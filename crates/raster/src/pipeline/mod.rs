@@ -97,9 +97,7 @@ pub trait Program: Sync {
     /// gives each, to the bit. By default one at a time; a program whose
     /// lighting runs in SIMD lanes (`shadelab_light::batch`) overrides it.
     fn fragment_batch(&self, fragments: &[Fragment], varyings: &[Self::Varyings], colours: &mut [Option<Vec4>]) {
-        for ((fragment, varyings), colour) in fragments.iter().zip(varyings).zip(colours.iter_mut()) {
-            *colour = self.fragment(fragment, varyings);
-        }
+        fragment_each(self, fragments, varyings, colours);
     }
 
     /// Whether the fragment stage writes its own depth (`gl_FragDepth`):
@@ -123,6 +121,20 @@ pub trait Program: Sync {
     /// separate specular makes one). By default the whole colour is primary.
     fn fragment_parts(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<(Vec4, Vec4)> {
         self.fragment(fragment, varyings).map(|colour| (colour, Vec4::ZERO))
+    }
+}
+
+/// [`Program::fragment`] of each fragment in turn, into `colours`: what a
+/// [`Program::fragment_batch`] gives, the way a program without lanes (or
+/// one whose lanes do not apply) gives it.
+pub fn fragment_each<P: Program + ?Sized>(
+    program: &P,
+    fragments: &[Fragment],
+    varyings: &[P::Varyings],
+    colours: &mut [Option<Vec4>],
+) {
+    for ((fragment, varyings), colour) in fragments.iter().zip(varyings).zip(colours.iter_mut()) {
+        *colour = program.fragment(fragment, varyings);
     }
 }
 

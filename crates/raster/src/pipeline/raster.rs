@@ -339,6 +339,9 @@ impl<V: Varyings> Batch<V> {
     /// Shades the fragments gathered into their pixels of `color`.
     fn flush<P: Program<Varyings = V>>(&mut self, program: &P, color: &mut [[u8; 4]]) {
         let n = self.pixels.len();
+        if n == 0 {
+            return;
+        }
         program.fragment_batch(&self.fragments, &self.varyings, &mut self.colours[..n]);
         for (&p, colour) in self.pixels.iter().zip(&self.colours) {
             if let Some(c) = colour {
@@ -377,40 +380,26 @@ fn draw_band<P: Program>(
         DepthTest::Off => true,
     };
     let mut fragments = 0;
-    if program.writes_depth() {
-        // The depth the shader writes decides: tested after it runs.
+    if P::MAY_DISCARD || state.blend || program.writes_depth() {
+        // A shader that writes its depth is tested after it runs, on that
+        // depth; any other fragment before it, on its own.
+        let late = program.writes_depth();
         for i in bin {
             let t = &triangles[i as usize];
             cover(t, &rows, |x, y, w| {
                 let (b, z) = barycentrics(t, w);
                 let i = index(x, y);
+                if !late && !test(z, depth[i]) {
+                    return;
+                }
                 fragments += 1;
                 let (fragment, varyings) = fragment_input(t, x, y, height, b, z);
                 if let Some((c, z)) = program.fragment_depth(&fragment, &varyings)
-                    && test(z, depth[i])
+                    && (!late || test(z, depth[i]))
                 {
                     color[i] = if state.blend { blend(c, color[i]) } else { to_rgba8(c) };
                     if state.depth == DepthTest::Less {
                         depth[i] = z;
-                    }
-                }
-            });
-        }
-        return fragments;
-    }
-    if P::MAY_DISCARD || state.blend {
-        for i in bin {
-            let t = &triangles[i as usize];
-            cover(t, &rows, |x, y, w| {
-                let (b, z) = barycentrics(t, w);
-                let i = index(x, y);
-                if test(z, depth[i]) {
-                    fragments += 1;
-                    if let Some(c) = shade(program, t, x, y, height, b, z) {
-                        color[i] = if state.blend { blend(c, color[i]) } else { to_rgba8(c) };
-                        if state.depth == DepthTest::Less {
-                            depth[i] = z;
-                        }
                     }
                 }
             });
@@ -433,7 +422,7 @@ fn draw_band<P: Program>(
     }
     // Shaded in batches of pixels where the program batches (each pixel's
     // colour is its own, so the order changes nothing).
-    let mut batch = Batch::new();
+    let mut batch = P::BATCHES.then(Batch::new);
     for (p, &winner) in winners.iter().enumerate() {
         if winner == u32::MAX {
             continue;
@@ -442,13 +431,15 @@ fn draw_band<P: Program>(
         let (x, y) = ((p % width) as i32, (top + p / width) as i32);
         let (b, z) = barycentrics(t, edges_at(t, x, y));
         fragments += 1;
-        if P::BATCHES {
+        if let Some(batch) = batch.as_mut() {
             batch.push(program, p, fragment_input(t, x, y, height, b, z), color);
         } else if let Some(c) = shade(program, t, x, y, height, b, z) {
             color[p] = to_rgba8(c);
         }
     }
-    batch.flush(program, color);
+    if let Some(batch) = batch.as_mut() {
+        batch.flush(program, color);
+    }
     fragments
 }
 
