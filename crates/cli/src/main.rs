@@ -11,7 +11,7 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use glam::UVec2;
-use shadelab_raster::{RenderOptions, render_counted};
+use shadelab_raster::{RenderOptions, render_counted, render_into};
 use shadelab_scene::Overrides;
 use shadelab_scene::Scene;
 
@@ -386,14 +386,14 @@ pub(crate) fn progress(len: usize, what: &str) -> indicatif::ProgressBar {
 }
 
 fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames: u32, json: bool) -> Result<()> {
-    let (warm, stats) = render_counted(scene, options)?;
+    // Every frame draws into the warm-up's target, as a viewer would.
+    let (mut warm, stats) = render_counted(scene, options)?;
     let mut times = Vec::with_capacity(frames as usize);
     let bar = progress(frames as usize, "bench");
     for _ in 0..frames {
         let start = Instant::now();
-        let frame = render_counted(scene, options)?;
+        std::hint::black_box(render_into(scene, options, &mut warm)?);
         times.push(start.elapsed().as_secs_f64());
-        std::hint::black_box(frame);
         bar.inc(1);
     }
     bar.finish_and_clear();

@@ -33,7 +33,7 @@ pub use pipeline::{
     Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, Program, Provoking, Smooth, Varyings,
     Weights, draw,
 };
-pub use render::{RenderError, RenderOptions, render, render_counted};
+pub use render::{RenderError, RenderOptions, render, render_counted, render_into};
 pub use target::{Target, check_png_name, resolve_rgba8, write_atomic, write_png_atomic};
 
 pub use pipeline::{blend, to_rgba8};

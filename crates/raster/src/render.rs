@@ -132,12 +132,25 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Target, RenderEr
 
 /// [`render`], also returning what the draws did.
 pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target, DrawStats), RenderError> {
+    let mut target = Target::new(1, 1, scene.background);
+    let stats = render_into(scene, options, &mut target)?;
+    Ok((target, stats))
+}
+
+/// [`render_counted`] into `target`, whose buffers are reused when it has
+/// the size the scene asks for: a renderer that draws frame after frame
+/// (`shadelab bench`) allocates no new image for each.
+pub fn render_into(scene: &Scene, options: &RenderOptions, target: &mut Target) -> Result<DrawStats, RenderError> {
     check(scene)?;
     let (size, factor) = checked_size(scene, options)?;
-    let mut target = Target::new(size.x * factor, size.y * factor, scene.background);
-    let stats = draw_scene(scene, size, factor, &mut Render { target: &mut target })?;
-    let target = if factor == 1 { target } else { target.downsample(factor) };
-    Ok((target, stats))
+    if factor == 1 {
+        target.reset(size.x, size.y, scene.background);
+        return draw_scene(scene, size, factor, &mut Render { target });
+    }
+    let mut full = Target::new(size.x * factor, size.y * factor, scene.background);
+    let stats = draw_scene(scene, size, factor, &mut Render { target: &mut full })?;
+    *target = full.downsample(factor);
+    Ok(stats)
 }
 
 /// The image size (before supersampling) and the supersampling factor per

@@ -62,6 +62,16 @@ impl Target {
         self.depth.par_iter_mut().for_each(|d| *d = 1.0);
     }
 
+    /// Makes this a `width × height` target cleared to `background`: in
+    /// place when it has that size already, else a new one.
+    pub fn reset(&mut self, width: u32, height: u32, background: Vec4) {
+        if (self.width, self.height) == (width, height) {
+            self.clear(background);
+        } else {
+            *self = Target::new(width, height, background);
+        }
+    }
+
     /// Width in pixels.
     pub fn width(&self) -> u32 {
         self.width

@@ -51,6 +51,7 @@
 
 pub mod clip;
 mod raster;
+mod scratch;
 mod varying;
 
 use glam::Vec4;
@@ -221,15 +222,21 @@ pub fn draw<P: Program>(
     vertex_count: u32,
     indices: &[u32],
 ) -> DrawStats {
-    let vertices: Vec<clip::ClipVertex<P::Varyings>> = (0..vertex_count)
+    let mut vertices: Vec<clip::ClipVertex<P::Varyings>> = scratch::take();
+    (0..vertex_count)
         .into_par_iter()
         .map(|i| {
             let (position, varyings) = program.vertex(i);
             clip::ClipVertex { position, varyings }
         })
-        .collect();
-    let chunks = raster::setup(target.width(), target.height(), state, &vertices, indices);
+        .collect_into_vec(&mut vertices);
+    let mut chunks: Vec<raster::SetupChunk<P::Varyings>> = scratch::take();
+    raster::setup(target.width(), target.height(), state, &vertices, indices, &mut chunks);
     let rasterized = chunks.iter().map(|c| c.triangles.len() as u64).sum();
-    let fragments = raster::rasterize(target, state, program, &chunks);
+    let mut winners: Vec<Vec<u32>> = scratch::take();
+    let fragments = raster::rasterize(target, state, program, &chunks, &mut winners);
+    scratch::give(vertices);
+    scratch::give(chunks);
+    scratch::give(winners);
     DrawStats { triangles: (indices.len() / 3) as u64, rasterized, fragments }
 }

@@ -31,11 +31,15 @@ pub struct Fragment {
     pub primitive: u32,
 }
 
-/// A triangle ready to rasterize: snapped window coordinates (y down, in
-/// 1/256 pixel), positive area, and its vertices' depth, 1/w and varyings.
+/// A triangle ready to rasterize: its edge functions on the snapped window
+/// coordinates (y down, in 1/256 pixel, positive area), and its vertices'
+/// depth, 1/w and varyings.
 pub(super) struct Triangle<V> {
-    x: [i64; 3],
-    y: [i64; 3],
+    /// The edge functions ([`Edge`]), edge `k` opposite vertex `k`.
+    edges: [Edge; 3],
+    /// Whether every edge value [`cover`] steps through fits in an `i32`
+    /// (then it steps [`LANES`] pixels at a time in 32-bit lanes).
+    narrow: bool,
     /// Window depth of each vertex.
     z: [f32; 3],
     /// 1/w of each vertex, for perspective correction.
@@ -50,42 +54,94 @@ pub(super) struct Triangle<V> {
     primitive: u32,
 }
 
+/// One edge function of a triangle, `E(p) = (b.x − a.x)(p.y − a.y) −
+/// (b.y − a.y)(p.x − a.x)` for the edge from `a` to `b` (positive inside),
+/// at pixel centres: its value at the centre of the triangle's first pixel
+/// (`min`), its steps one pixel right and one row down, and its top-left
+/// bias: 0 on a top edge (horizontal, interior below) or a left edge
+/// (interior to the right), whose pixels exactly on the edge are drawn; −1
+/// on the others. Integer, so stepping is exact.
+#[derive(Debug, Clone, Copy)]
+struct Edge {
+    origin: i64,
+    step_x: i64,
+    step_y: i64,
+    bias: i64,
+}
+
+impl Edge {
+    /// The edge from `a` to `b` (snapped coordinates), stepped from the
+    /// centre of pixel `first`.
+    fn new(a: (i64, i64), b: (i64, i64), first: (i32, i32)) -> Edge {
+        let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+        let (px, py) = (i64::from(first.0) * ONE + HALF, i64::from(first.1) * ONE + HALF);
+        let top_left = (dy == 0 && dx > 0) || dy < 0;
+        Edge {
+            origin: dx * (py - a.1) - dy * (px - a.0),
+            step_x: -dy * ONE,
+            step_y: dx * ONE,
+            bias: if top_left { 0 } else { -1 },
+        }
+    }
+
+    /// The value at the centre of pixel `(x, y)`, `(dx, dy)` pixels from
+    /// the first.
+    #[inline(always)]
+    fn at(&self, dx: i32, dy: i32) -> i64 {
+        self.origin + i64::from(dx) * self.step_x + i64::from(dy) * self.step_y
+    }
+}
+
 /// Triangles set up per parallel task.
 const SETUP_CHUNK: usize = 2048;
 
 /// One parallel task's triangles, set up, and binned to bands: for each
-/// band, the indices (into `triangles`) of those that reach it, in order.
+/// band, the names ([`CHUNK_BITS`]) of those that reach it, in order.
 pub(super) struct SetupChunk<V> {
     pub triangles: Vec<Triangle<V>>,
     bins: Vec<Vec<u32>>,
 }
 
-/// Clips, divides, snaps, culls and bins the triangles of a draw, in
-/// parallel chunks whose results are kept in submission order.
+/// How a triangle is named in [`SetupChunk::bins`] and in the winners of
+/// [`draw_deferred`]: its chunk's index above these bits, its index in the
+/// chunk below (a chunk of [`SETUP_CHUNK`] triangles clips into at most 7
+/// pieces each, fewer than 2^16).
+const CHUNK_BITS: u32 = 16;
+
+/// No triangle: a pixel that none has won.
+const NONE: u32 = u32::MAX;
+
+/// Clips, divides, snaps, culls and bins the triangles of a draw into
+/// `chunks` (whose buffers are reused), in parallel chunks whose results are
+/// kept in submission order.
 pub(super) fn setup<V: Varyings>(
     width: u32,
     height: u32,
     state: &DrawState,
     vertices: &[ClipVertex<V>],
     indices: &[u32],
-) -> Vec<SetupChunk<V>> {
+    chunks: &mut Vec<SetupChunk<V>>,
+) {
+    let count = indices.len().div_ceil(3 * SETUP_CHUNK);
+    assert!(count < 1 << (32 - CHUNK_BITS), "too many triangles in one draw");
+    chunks.truncate(count);
+    chunks.resize_with(count, || SetupChunk { triangles: Vec::new(), bins: Vec::new() });
     // The chunks stay apart (joining them was a serial copy of every
-    // triangle); `rasterize` reads them through a list of references.
-    indices
-        .par_chunks(3 * SETUP_CHUNK)
-        .enumerate()
-        .map(|(chunk, indices)| {
-            let triangles = setup_chunk(width, height, state, vertices, indices, (chunk * SETUP_CHUNK) as u32);
-            // Binned here, while the triangles are in the cache.
-            let mut bins: Vec<Vec<u32>> = vec![Vec::new(); (height as usize).div_ceil(BAND_ROWS)];
-            for (i, t) in triangles.iter().enumerate() {
-                for band in t.min.1 as usize / BAND_ROWS..=t.max.1 as usize / BAND_ROWS {
-                    bins[band].push(i as u32);
-                }
+    // triangle); a band reads them in order.
+    let bands = (height as usize).div_ceil(BAND_ROWS);
+    chunks.par_iter_mut().zip(indices.par_chunks(3 * SETUP_CHUNK)).enumerate().for_each(|(index, (chunk, indices))| {
+        chunk.triangles.clear();
+        setup_chunk(width, height, state, vertices, indices, (index * SETUP_CHUNK) as u32, &mut chunk.triangles);
+        // Binned here, while the triangles are in the cache.
+        chunk.bins.resize_with(bands, Vec::new);
+        chunk.bins.iter_mut().for_each(Vec::clear);
+        for (i, t) in chunk.triangles.iter().enumerate() {
+            let name = (index as u32) << CHUNK_BITS | i as u32;
+            for band in t.min.1 as usize / BAND_ROWS..=t.max.1 as usize / BAND_ROWS {
+                chunk.bins[band].push(name);
             }
-            SetupChunk { triangles, bins }
-        })
-        .collect()
+        }
+    });
 }
 
 fn setup_chunk<V: Varyings>(
@@ -95,8 +151,8 @@ fn setup_chunk<V: Varyings>(
     vertices: &[ClipVertex<V>],
     indices: &[u32],
     first_primitive: u32,
-) -> Vec<Triangle<V>> {
-    let mut triangles = Vec::with_capacity(indices.len() / 3);
+    triangles: &mut Vec<Triangle<V>>,
+) {
     let mut scratch = (Vec::new(), Vec::new());
     for (primitive, corners) in indices.chunks_exact(3).enumerate() {
         let primitive = first_primitive + primitive as u32;
@@ -127,7 +183,6 @@ fn setup_chunk<V: Varyings>(
             clip_triangle([a, b, c], planes, &mut scratch, emit);
         }
     }
-    triangles
 }
 
 /// Divides by w, maps to the window, snaps and orients one clipped triangle.
@@ -150,8 +205,8 @@ fn window_triangle<V: Varyings>(
         // row 0 is the top of the image.
         let xw = (p.x * r + 1.0) * 0.5 * w;
         let yw = (p.y * r + 1.0) * 0.5 * h;
-        x[i] = (xw * ONE as f32).round() as i64;
-        y[i] = ((h - yw) * ONE as f32).round() as i64;
+        x[i] = round(xw * ONE as f32);
+        y[i] = round((h - yw) * ONE as f32);
         z[i] = (p.z * r + 1.0) * 0.5;
         inv_w[i] = r;
     }
@@ -184,47 +239,62 @@ fn window_triangle<V: Varyings>(
         return None;
     }
     let inv_area = 1.0 / area.abs() as f32;
-    Some(Triangle { x, y, z, inv_w, inv_area, varyings, min, max, front_facing, primitive })
+    let edge = |k: usize| {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        Edge::new((x[a], y[a]), (x[b], y[b]), min)
+    };
+    let edges = [edge(0), edge(1), edge(2)];
+    let narrow = edges.iter().all(|e| fits_lanes(e, max.0 - min.0, max.1 - min.1));
+    Some(Triangle { edges, narrow, z, inv_w, inv_area, varyings, min, max, front_facing, primitive })
 }
 
-/// The edge function of edge `k` (opposite vertex `k`) at `(px, py)`:
-/// `E(p) = (b.x − a.x)(p.y − a.y) − (b.y − a.y)(p.x − a.x)`, positive inside,
-/// with its steps per pixel right and per row down, and its top-left bias: 0
-/// on a top edge (horizontal, interior below) or a left edge (interior to the
-/// right), whose pixels exactly on the edge are drawn; −1 on the others.
+/// `v.round() as i64` (halves away from zero) without the call to libm's
+/// `roundf` that it compiles to on x86-64's baseline: the fraction
+/// `v − trunc(v)` of a float is exact.
 #[inline(always)]
-fn edge<V>(t: &Triangle<V>, k: usize, px: i64, py: i64) -> (i64, i64, i64, i64) {
-    let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-    let (dx, dy) = (t.x[b] - t.x[a], t.y[b] - t.y[a]);
-    let top_left = (dy == 0 && dx > 0) || dy < 0;
-    (dx * (py - t.y[a]) - dy * (px - t.x[a]), -dy * ONE, dx * ONE, if top_left { 0 } else { -1 })
+fn round(v: f32) -> i64 {
+    if v.is_nan() || v.abs() >= (1u32 << (f32::MANTISSA_DIGITS - 1)) as f32 {
+        return v as i64; // integral already, or NaN (0, as `round` gives)
+    }
+    let whole = v as i64;
+    let fraction = v - whole as f32;
+    whole + i64::from(fraction >= 0.5) - i64::from(fraction <= -0.5)
+}
+
+/// Whether edge `e` of a triangle whose bounds span `(w, h)` pixels past its
+/// first stays within 32 bits wherever [`depth_pass_lanes`] steps it: two groups of
+/// [`GROUP`] pixels past the right bound and a row past the bottom. An edge
+/// function is linear, so its extremes there are at the corners.
+fn fits_lanes(e: &Edge, w: i32, h: i32) -> bool {
+    const LIMIT: i64 = 1 << 29;
+    let right = w + 2 * GROUP as i32;
+    [e.at(0, 0), e.at(right, 0), e.at(0, h + 1), e.at(right, h + 1)].iter().all(|v| v.abs() < LIMIT)
 }
 
 /// Calls `visit(x, y, e)` for every pixel of the band's `rows` that `t`
 /// covers, in row order, with the three edge values at the pixel's centre.
 #[inline(always)]
-fn cover<V>(t: &Triangle<V>, rows: &std::ops::Range<i32>, mut visit: impl FnMut(i32, i32, [i64; 3])) {
+fn cover<V>(t: &Triangle<V>, rows: std::ops::Range<i32>, mut visit: impl FnMut(i32, i32, [i64; 3])) {
     let y0 = t.min.1.max(rows.start);
     let y1 = t.max.1.min(rows.end - 1);
     if y0 > y1 {
         return;
     }
-    let (px, py) = (i64::from(t.min.0) * ONE + HALF, i64::from(y0) * ONE + HALF);
-    let e = [edge(t, 0, px, py), edge(t, 1, px, py), edge(t, 2, px, py)];
-    let mut row = [e[0].0, e[1].0, e[2].0];
+    let e = &t.edges;
+    let mut row = [e[0].at(0, y0 - t.min.1), e[1].at(0, y0 - t.min.1), e[2].at(0, y0 - t.min.1)];
     for y in y0..=y1 {
         let mut w = row;
         for x in t.min.0..=t.max.0 {
-            if ((w[0] + e[0].3) | (w[1] + e[1].3) | (w[2] + e[2].3)) >= 0 {
+            if ((w[0] + e[0].bias) | (w[1] + e[1].bias) | (w[2] + e[2].bias)) >= 0 {
                 visit(x, y, w);
             }
-            w[0] += e[0].1;
-            w[1] += e[1].1;
-            w[2] += e[2].1;
+            w[0] += e[0].step_x;
+            w[1] += e[1].step_x;
+            w[2] += e[2].step_x;
         }
-        row[0] += e[0].2;
-        row[1] += e[1].2;
-        row[2] += e[2].2;
+        row[0] += e[0].step_y;
+        row[1] += e[1].step_y;
+        row[2] += e[2].step_y;
     }
 }
 
@@ -232,8 +302,8 @@ fn cover<V>(t: &Triangle<V>, rows: &std::ops::Range<i32>, mut visit: impl FnMut(
 /// values [`cover`] reaches there by stepping.
 #[inline(always)]
 fn edges_at<V>(t: &Triangle<V>, x: i32, y: i32) -> [i64; 3] {
-    let (px, py) = (i64::from(x) * ONE + HALF, i64::from(y) * ONE + HALF);
-    [edge(t, 0, px, py).0, edge(t, 1, px, py).0, edge(t, 2, px, py).0]
+    let (dx, dy) = (x - t.min.0, y - t.min.1);
+    [t.edges[0].at(dx, dy), t.edges[1].at(dx, dy), t.edges[2].at(dx, dy)]
 }
 
 /// Screen-space barycentrics and window depth from edge values.
@@ -253,16 +323,12 @@ fn perspective_weights<V>(t: &Triangle<V>, b: [f32; 3]) -> [f32; 3] {
 }
 
 /// How the screen barycentrics of `t` change one pixel right and one pixel
-/// up: the steps of its edge functions ([`edge`]) times `1 / area`.
+/// up: the steps of its edge functions ([`Edge`]) times `1 / area`.
 #[inline(always)]
 fn screen_steps<V>(t: &Triangle<V>) -> ([f32; 3], [f32; 3]) {
-    let step = |k: usize| {
-        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
-        let (dx, dy) = (t.x[b] - t.x[a], t.y[b] - t.y[a]);
-        ((-dy * ONE) as f32 * t.inv_area, (-dx * ONE) as f32 * t.inv_area)
-    };
-    let s = [step(0), step(1), step(2)];
-    ([s[0].0, s[1].0, s[2].0], [s[0].1, s[1].1, s[2].1])
+    let right = t.edges.map(|e| e.step_x as f32 * t.inv_area);
+    let up = t.edges.map(|e| (-e.step_y) as f32 * t.inv_area);
+    (right, up)
 }
 
 /// Runs the fragment stage for pixel (x, y) of `t`.
@@ -308,171 +374,327 @@ fn fragment_input<V: Varyings>(t: &Triangle<V>, x: i32, y: i32, height: usize, b
 }
 
 /// Fragments gathered for one [`Program::fragment_batch`] call, with the
-/// pixels they colour.
+/// pixels they colour (the first `len` of each array; the rest are copies
+/// of the first fragment, so nothing is allocated).
 struct Batch<V> {
-    pixels: Vec<usize>,
-    fragments: Vec<Fragment>,
-    varyings: Vec<V>,
-    colours: Vec<Option<Vec4>>,
+    len: usize,
+    pixels: [usize; LANES],
+    fragments: [Fragment; LANES],
+    varyings: [V; LANES],
+    colours: [Option<Vec4>; LANES],
 }
 
 impl<V: Varyings> Batch<V> {
-    fn new() -> Batch<V> {
+    /// A batch holding pixel `p`'s fragment.
+    fn first(p: usize, (fragment, varyings): (Fragment, V)) -> Batch<V> {
         Batch {
-            pixels: Vec::with_capacity(LANES),
-            fragments: Vec::with_capacity(LANES),
-            varyings: Vec::with_capacity(LANES),
-            colours: vec![None; LANES],
+            len: 1,
+            pixels: [p; LANES],
+            fragments: [fragment; LANES],
+            varyings: [varyings; LANES],
+            colours: [None; LANES],
         }
     }
 
-    /// Adds pixel `p`'s fragment; shades the batch into `color` when full.
-    fn push<P: Program<Varyings = V>>(&mut self, program: &P, p: usize, input: (Fragment, V), color: &mut [[u8; 4]]) {
-        self.pixels.push(p);
-        self.fragments.push(input.0);
-        self.varyings.push(input.1);
-        if self.pixels.len() == LANES {
-            self.flush(program, color);
+    /// Adds pixel `p`'s fragment to `batch`; shades the batch into `color`
+    /// when full.
+    fn push<P: Program<Varyings = V>>(
+        batch: &mut Option<Batch<V>>,
+        program: &P,
+        p: usize,
+        input: (Fragment, V),
+        color: &mut [[u8; 4]],
+    ) {
+        let Some(b) = batch else {
+            *batch = Some(Batch::first(p, input));
+            return;
+        };
+        (b.pixels[b.len], b.fragments[b.len], b.varyings[b.len]) = (p, input.0, input.1);
+        b.len += 1;
+        if b.len == LANES {
+            b.flush(program, color);
         }
     }
 
     /// Shades the fragments gathered into their pixels of `color`.
     fn flush<P: Program<Varyings = V>>(&mut self, program: &P, color: &mut [[u8; 4]]) {
-        let n = self.pixels.len();
-        if n == 0 {
-            return;
-        }
-        program.fragment_batch(&self.fragments, &self.varyings, &mut self.colours[..n]);
-        for (&p, colour) in self.pixels.iter().zip(&self.colours) {
+        let n = self.len;
+        program.fragment_batch(&self.fragments[..n], &self.varyings[..n], &mut self.colours[..n]);
+        for (&p, colour) in self.pixels[..n].iter().zip(&self.colours) {
             if let Some(c) = colour {
                 color[p] = to_rgba8(*c);
             }
         }
-        self.pixels.clear();
-        self.fragments.clear();
-        self.varyings.clear();
+        self.len = 0;
+    }
+}
+
+/// One band of the target: its rows, and its slices of the colour and
+/// depth buffers.
+struct Band<'a> {
+    rows: std::ops::Range<i32>,
+    width: usize,
+    height: usize,
+    color: &'a mut [[u8; 4]],
+    depth: &'a mut [f32],
+}
+
+impl Band<'_> {
+    /// Where pixel (x, y) of the band is in its slices.
+    #[inline(always)]
+    fn index(&self, x: i32, y: i32) -> usize {
+        (y - self.rows.start) as usize * self.width + x as usize
+    }
+}
+
+/// The triangles binned to one band, in submission order: each setup
+/// chunk's, chunk by chunk.
+#[derive(Clone, Copy)]
+struct Binned<'a, V> {
+    chunks: &'a [SetupChunk<V>],
+    band: usize,
+}
+
+impl<V> Binned<'_, V> {
+    /// Calls `f(name, triangle)` for each triangle of the band, in order.
+    #[inline(always)]
+    fn each(&self, mut f: impl FnMut(u32, &Triangle<V>)) {
+        for chunk in self.chunks {
+            for &name in &chunk.bins[self.band] {
+                f(name, self.triangle(name));
+            }
+        }
+    }
+
+    /// The triangle named `name` ([`CHUNK_BITS`]).
+    #[inline(always)]
+    fn triangle(&self, name: u32) -> &Triangle<V> {
+        &self.chunks[(name >> CHUNK_BITS) as usize].triangles[(name & ((1 << CHUNK_BITS) - 1)) as usize]
+    }
+}
+
+/// Whether a fragment at depth `z` passes the depth test against `stored`.
+#[inline(always)]
+fn passes(test: DepthTest, z: f32, stored: f32) -> bool {
+    match test {
+        DepthTest::Less => z < stored,
+        DepthTest::Off => true,
     }
 }
 
 /// Draws a band's triangles in order and returns the fragments shaded.
 ///
-/// A program that never discards is drawn deferred: the first pass runs
-/// only the depth test and keeps, per pixel, the triangle that won it; the
-/// second shades each pixel once. Its result is the same as drawing forward
-/// (the same winner, the same arithmetic), but overdrawn fragments — half a
-/// closed mesh's when back faces are not culled — cost no shading.
-#[allow(clippy::too_many_arguments)]
+/// A program that never discards is drawn deferred ([`draw_deferred`]);
+/// one that may discard, blends or writes its depth is drawn forward: each
+/// fragment shaded as its triangle covers it.
 fn draw_band<P: Program>(
-    triangles: &[&Triangle<P::Varyings>],
-    bin: impl Iterator<Item = u32> + Clone,
-    rows: std::ops::Range<i32>,
-    width: usize,
-    height: usize,
+    binned: Binned<P::Varyings>,
+    band: &mut Band,
+    winners: &mut Vec<u32>,
     state: &DrawState,
     program: &P,
-    color: &mut [[u8; 4]],
-    depth: &mut [f32],
 ) -> u64 {
-    let top = rows.start as usize;
-    let index = |x: i32, y: i32| (y as usize - top) * width + x as usize;
-    let test = |z: f32, d: f32| match state.depth {
-        DepthTest::Less => z < d,
-        DepthTest::Off => true,
-    };
-    let mut fragments = 0;
-    if P::MAY_DISCARD || state.blend || program.writes_depth() {
-        // A shader that writes its depth is tested after it runs, on that
-        // depth; any other fragment before it, on its own.
-        let late = program.writes_depth();
-        for i in bin {
-            let t = &triangles[i as usize];
-            cover(t, &rows, |x, y, w| {
-                let (b, z) = barycentrics(t, w);
-                let i = index(x, y);
-                if !late && !test(z, depth[i]) {
-                    return;
-                }
-                fragments += 1;
-                let (fragment, varyings) = fragment_input(t, x, y, height, b, z);
-                if let Some((c, z)) = program.fragment_depth(&fragment, &varyings)
-                    && (!late || test(z, depth[i]))
-                {
-                    color[i] = if state.blend { blend(c, color[i]) } else { to_rgba8(c) };
-                    if state.depth == DepthTest::Less {
-                        depth[i] = z;
-                    }
-                }
-            });
-        }
-        return fragments;
+    if !(P::MAY_DISCARD || state.blend || program.writes_depth()) {
+        return draw_deferred(binned, band, winners, state, program);
     }
-    let mut winners = vec![u32::MAX; color.len()];
-    for i in bin {
-        let t = &triangles[i as usize];
-        cover(t, &rows, |x, y, w| {
-            let (_, z) = barycentrics(t, w);
-            let p = index(x, y);
-            if test(z, depth[p]) {
-                winners[p] = i;
+    // A shader that writes its depth is tested after it runs, on that
+    // depth; any other fragment before it, on its own.
+    let late = program.writes_depth();
+    let mut fragments = 0;
+    binned.each(|_, t| {
+        cover(t, band.rows.clone(), |x, y, w| {
+            let (b, z) = barycentrics(t, w);
+            let i = band.index(x, y);
+            if !late && !passes(state.depth, z, band.depth[i]) {
+                return;
+            }
+            fragments += 1;
+            let (fragment, varyings) = fragment_input(t, x, y, band.height, b, z);
+            if let Some((c, z)) = program.fragment_depth(&fragment, &varyings)
+                && (!late || passes(state.depth, z, band.depth[i]))
+            {
+                band.color[i] = if state.blend { blend(c, band.color[i]) } else { to_rgba8(c) };
                 if state.depth == DepthTest::Less {
-                    depth[p] = z;
+                    band.depth[i] = z;
                 }
             }
         });
-    }
+    });
+    fragments
+}
+
+/// Draws a band of a program that never discards in two passes: the first
+/// runs only the depth test and keeps, per pixel, the triangle that won it;
+/// the second shades each pixel once. Its result is the same as drawing
+/// forward (the same winner, the same arithmetic), but overdrawn fragments
+/// — half a closed mesh's when back faces are not culled — cost no shading.
+fn draw_deferred<P: Program>(
+    binned: Binned<P::Varyings>,
+    band: &mut Band,
+    winners: &mut Vec<u32>,
+    state: &DrawState,
+    program: &P,
+) -> u64 {
+    winners.clear();
+    winners.resize(band.color.len(), NONE);
+    binned.each(|name, t| depth_pass(t, name, band, state.depth, winners));
     // Shaded in batches of pixels where the program batches (each pixel's
     // colour is its own, so the order changes nothing).
-    let mut batch = P::BATCHES.then(Batch::new);
-    for (p, &winner) in winners.iter().enumerate() {
-        if winner == u32::MAX {
-            continue;
-        }
-        let t = &triangles[winner as usize];
-        let (x, y) = ((p % width) as i32, (top + p / width) as i32);
-        let (b, z) = barycentrics(t, edges_at(t, x, y));
-        fragments += 1;
-        if let Some(batch) = batch.as_mut() {
-            batch.push(program, p, fragment_input(t, x, y, height, b, z), color);
-        } else if let Some(c) = shade(program, t, x, y, height, b, z) {
-            color[p] = to_rgba8(c);
+    let mut batch = None;
+    let mut fragments = 0;
+    for (y, row) in band.rows.clone().zip(winners.chunks_exact(band.width)) {
+        for (x, &winner) in row.iter().enumerate() {
+            if winner == NONE {
+                continue;
+            }
+            let (t, x) = (binned.triangle(winner), x as i32);
+            let (b, z) = barycentrics(t, edges_at(t, x, y));
+            let p = band.index(x, y);
+            fragments += 1;
+            if P::BATCHES {
+                Batch::push(&mut batch, program, p, fragment_input(t, x, y, band.height, b, z), band.color);
+            } else if let Some(c) = shade(program, t, x, y, band.height, b, z) {
+                band.color[p] = to_rgba8(c);
+            }
         }
     }
-    if let Some(batch) = batch.as_mut() {
-        batch.flush(program, color);
+    if let Some(batch) = batch.as_mut().filter(|b| b.len > 0) {
+        batch.flush(program, band.color);
     }
     fragments
 }
 
+/// The first pass of [`draw_deferred`] for triangle `id`: each pixel of the
+/// band that it covers and whose depth test it passes gets its depth (when
+/// the test writes depth) and `id` in `winners`.
+#[inline(always)]
+fn depth_pass<V>(t: &Triangle<V>, id: u32, band: &mut Band, test: DepthTest, winners: &mut [u32]) {
+    if t.narrow && test == DepthTest::Less {
+        return depth_pass_lanes(t, id, band, winners);
+    }
+    cover(t, band.rows.clone(), |x, y, w| {
+        let (_, z) = barycentrics(t, w);
+        let p = band.index(x, y);
+        if passes(test, z, band.depth[p]) {
+            winners[p] = id;
+            if test == DepthTest::Less {
+                band.depth[p] = z;
+            }
+        }
+    });
+}
+
+/// Pixels of a row that [`depth_pass_lanes`] tests at once.
+const GROUP: usize = 4;
+
+/// [`depth_pass`] of a [`narrow`](Triangle::narrow) triangle under
+/// `GL_LESS`, [`GROUP`] pixels of a row at a time in 32-bit lanes: the
+/// same coverage as [`cover`] and the same depth as [`barycentrics`], lane
+/// by lane, with the test and the writes as bit selects so that they
+/// vectorize. A group may run past the triangle's bounds (uncovered there);
+/// one that runs past the band's width is tested pixel by pixel.
+fn depth_pass_lanes<V>(t: &Triangle<V>, id: u32, band: &mut Band, winners: &mut [u32]) {
+    let y0 = t.min.1.max(band.rows.start);
+    let y1 = t.max.1.min(band.rows.end - 1);
+    if y0 > y1 {
+        return;
+    }
+    let [e0, e1, e2] = &t.edges;
+    // Every value stepped here fits in 32 bits (`fits_lanes`); the bias
+    // is folded in, so a pixel is covered where all three are ≥ 0.
+    let lanes = |e: &Edge| -> [i32; GROUP] {
+        let (first, step) = ((e.at(0, y0 - t.min.1) + e.bias) as i32, e.step_x as i32);
+        std::array::from_fn(|l| first + l as i32 * step)
+    };
+    let (mut r0, mut r1, mut r2) = (lanes(e0), lanes(e1), lanes(e2));
+    let step_x = [e0, e1, e2].map(|e| (e.step_x * GROUP as i64) as i32);
+    let step_y = [e0, e1, e2].map(|e| e.step_y as i32);
+    let bias = [e0, e1, e2].map(|e| e.bias as i32);
+    let (inv_area, z) = (t.inv_area, t.z);
+    for y in y0..=y1 {
+        let (mut w0, mut w1, mut w2) = (r0, r1, r2);
+        let mut x = t.min.0;
+        while x <= t.max.0 {
+            let inside: [i32; GROUP] = std::array::from_fn(|l| w0[l] | w1[l] | w2[l]);
+            if inside.iter().any(|&v| v >= 0) {
+                // The depth from the unbiased edge values, as `barycentrics`.
+                let depth: [f32; GROUP] = std::array::from_fn(|l| {
+                    let b0 = (w0[l] - bias[0]) as f32 * inv_area;
+                    let b1 = (w1[l] - bias[1]) as f32 * inv_area;
+                    let b2 = (w2[l] - bias[2]) as f32 * inv_area;
+                    b0 * z[0] + b1 * z[1] + b2 * z[2]
+                });
+                let p = band.index(x, y);
+                if x as usize + GROUP <= band.width {
+                    let stored: &mut [f32; GROUP] = (&mut band.depth[p..p + GROUP]).try_into().expect("a group");
+                    let won: &mut [u32; GROUP] = (&mut winners[p..p + GROUP]).try_into().expect("a group");
+                    depth_test_lanes(inside, depth, id, stored, won);
+                } else {
+                    for l in 0..band.width - x as usize {
+                        if inside[l] >= 0 && depth[l] < band.depth[p + l] {
+                            band.depth[p + l] = depth[l];
+                            winners[p + l] = id;
+                        }
+                    }
+                }
+            }
+            for l in 0..GROUP {
+                w0[l] += step_x[0];
+                w1[l] += step_x[1];
+                w2[l] += step_x[2];
+            }
+            x += GROUP as i32;
+        }
+        for l in 0..GROUP {
+            r0[l] += step_y[0];
+            r1[l] += step_y[1];
+            r2[l] += step_y[2];
+        }
+    }
+}
+
+/// `GL_LESS` for a group of pixels: where `inside` is ≥ 0 and `depth` is
+/// less than the stored depth, `depth` and `id` replace the stored depth
+/// and winner.
+#[inline(always)]
+fn depth_test_lanes(
+    inside: [i32; GROUP],
+    depth: [f32; GROUP],
+    id: u32,
+    stored: &mut [f32; GROUP],
+    won: &mut [u32; GROUP],
+) {
+    for l in 0..GROUP {
+        let pass = (-i32::from(inside[l] >= 0) & -i32::from(depth[l] < stored[l])) as u32;
+        won[l] = (id & pass) | (won[l] & !pass);
+        stored[l] = f32::from_bits((depth[l].to_bits() & pass) | (stored[l].to_bits() & !pass));
+    }
+}
+
 /// Draws every band of `target` in parallel, each band's triangles in
-/// order (each chunk's, chunk by chunk); returns the number of fragments
+/// order (each chunk's, chunk by chunk), with `winners` as each band's
+/// [`draw_deferred`] buffer (reused); returns the number of fragments
 /// shaded.
 pub(super) fn rasterize<P: Program>(
     target: &mut Target,
     state: &DrawState,
     program: &P,
     chunks: &[SetupChunk<P::Varyings>],
+    winners: &mut Vec<Vec<u32>>,
 ) -> u64 {
     let width = target.width() as usize;
     let height = target.height() as usize;
-    let triangles: Vec<&Triangle<P::Varyings>> = chunks.iter().flat_map(|c| &c.triangles).collect();
-    // Where each chunk's triangles start in `triangles`.
-    let starts: Vec<u32> = chunks
-        .iter()
-        .scan(0u32, |start, c| {
-            let here = *start;
-            *start += c.triangles.len() as u32;
-            Some(here)
-        })
-        .collect();
+    winners.resize_with(height.div_ceil(BAND_ROWS), Vec::new);
     let (color, depth) = target.buffers_mut();
     color
         .par_chunks_mut(width * BAND_ROWS)
         .zip(depth.par_chunks_mut(width * BAND_ROWS))
+        .zip(winners.par_iter_mut())
         .enumerate()
-        .map(|(band, (color, depth))| {
-            let rows = (band * BAND_ROWS) as i32..((band + 1) * BAND_ROWS).min(height) as i32;
-            let bin = chunks.iter().zip(&starts).flat_map(|(c, &start)| c.bins[band].iter().map(move |&i| start + i));
-            draw_band(&triangles, bin, rows, width, height, state, program, color, depth)
+        .map(|(index, ((color, depth), winners))| {
+            let rows = (index * BAND_ROWS) as i32..((index + 1) * BAND_ROWS).min(height) as i32;
+            let mut band = Band { rows, width, height, color, depth };
+            draw_band(Binned { chunks, band: index }, &mut band, winners, state, program)
         })
         .sum()
 }
@@ -493,4 +715,19 @@ pub fn blend(src: Vec4, dst: [u8; 4]) -> [u8; 4] {
     let src = src.clamp(Vec4::ZERO, Vec4::ONE);
     let dst = Vec4::from_array(dst.map(f32::from)) / 255.0;
     to_rgba8(src * src.w + dst * (1.0 - src.w))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_is_f32_round() {
+        let special =
+            [0.5, -0.5, 1.5, -2.5, 0.49999997, -0.49999997, 8388607.5, 8388608.0, 3e9, -3e9, f32::NAN, 0.0, -0.0];
+        let steps = (-40_000..40_000).flat_map(|i| [i as f32 * 0.25, i as f32 * 0.0625 + 0.03125]);
+        for v in special.into_iter().chain(steps) {
+            assert_eq!(round(v), v.round() as i64, "{v}");
+        }
+    }
 }

@@ -9,7 +9,7 @@
 use glam::{Vec2, Vec3, Vec4};
 
 /// A value that can be blended: the payload of a varying.
-pub trait Interpolate: Copy + Send + Sync {
+pub trait Interpolate: Copy + Send + Sync + 'static {
     /// `Σ w_i · v_i`.
     fn weighted(v: [Self; 3], w: [f32; 3]) -> Self;
     /// `a + t·(b − a)`.
@@ -48,7 +48,7 @@ pub struct Weights {
 
 /// The varyings of a program: built per fragment from its triangle's three
 /// vertices.
-pub trait Varyings: Copy + Send + Sync {
+pub trait Varyings: Copy + Send + Sync + 'static {
     /// Whether some value needs its screen-space derivatives
     /// ([`Weights::differences`]; [`Derivatives`]).
     const DERIVATIVES: bool = false;
@@ -140,7 +140,7 @@ impl<T: Interpolate> Varyings for NoPerspective<T> {
     fn provoke(&mut self, _: &Self) {}
 }
 
-impl<T: Copy + Send + Sync> Varyings for Flat<T> {
+impl<T: Copy + Send + Sync + 'static> Varyings for Flat<T> {
     /// Every vertex holds the provoking value (see [`Varyings::provoke`]).
     #[inline(always)]
     fn interpolate(v: [&Self; 3], _: &Weights) -> Self {
