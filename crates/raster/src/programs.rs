@@ -29,6 +29,7 @@ use shadelab_light::{
 };
 
 use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
+use crate::pipeline::clip::ClipVertex;
 use crate::pipeline::{Derivatives, Flat, Fragment, LANES, Program, Smooth};
 use crate::texture::{Sampled, SamplerState};
 
@@ -301,6 +302,33 @@ impl<C: ColourVarying, S: SecondaryColour> Program for PerVertex<'_, C, S> {
         let front = self.colours(point, true);
         let back = if u.light_model.two_sided { self.colours(point, false) } else { front };
         (u.clip_position(i), (front, back))
+    }
+
+    /// Lit [`LANES`] vertices at a time (`shadelab_light::batch`, the same
+    /// colours to the bit) where the batch applies: no secondary colour,
+    /// and lights and rules it handles.
+    fn vertex_batch(&self, first: u32, out: &mut [ClipVertex<VertexColours<C, S>>]) {
+        let u = &self.uniforms;
+        let count = out.len().min(LANES);
+        let mut front = [(Vec3::ZERO, Vec3::ZERO, true); LANES];
+        for (k, point) in front.iter_mut().enumerate().take(count) {
+            let i = first as usize + k;
+            *point = (u.eye_position(i), u.eye_normal(i), true);
+        }
+        let back = front.map(|(p, n, _)| (p, n, false));
+        let lit = |points: &[(Vec3, Vec3, bool)]| if S::SEPARATE { None } else { u.light_batch(points) };
+        let Some(lit_front) = lit(&front[..count]) else {
+            return crate::pipeline::vertex_each(self, first, out);
+        };
+        let lit_back = if u.light_model.two_sided { lit(&back[..count]) } else { Some(lit_front) };
+        let Some(lit_back) = lit_back else {
+            return crate::pipeline::vertex_each(self, first, out);
+        };
+        for (k, vertex) in out.iter_mut().enumerate() {
+            let colours = |c: Vec4| (C::wrap(c), S::wrap_secondary(Vec4::ZERO));
+            let position = u.clip_position(first as usize + k);
+            *vertex = ClipVertex { position, varyings: (colours(lit_front[k]), colours(lit_back[k])) };
+        }
     }
 
     fn fragment(&self, fragment: &Fragment, varyings: &VertexColours<C, S>) -> Option<Vec4> {

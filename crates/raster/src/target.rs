@@ -58,8 +58,11 @@ impl Target {
     /// Clears colour to `background` and depth to 1 (`glClear`).
     pub fn clear(&mut self, background: Vec4) {
         let clear = crate::to_rgba8(background);
-        self.color.par_iter_mut().for_each(|c| *c = clear);
-        self.depth.par_iter_mut().for_each(|d| *d = 1.0);
+        const CHUNK: usize = 1 << 14;
+        rayon::join(
+            || self.color.par_chunks_mut(CHUNK).for_each(|c| c.fill(clear)),
+            || self.depth.par_chunks_mut(CHUNK).for_each(|d| d.fill(1.0)),
+        );
     }
 
     /// Makes this a `width × height` target cleared to `background`: in

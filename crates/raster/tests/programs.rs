@@ -217,3 +217,31 @@ fn the_chapters_spot_lights_diffusely_at_the_vertices() {
     assert!(largest(&spot, &gouraud) <= 1, "the spot program is not lit per vertex");
     assert!(largest(&spot, &phong) >= 8, "the spot program is lit per fragment");
 }
+
+#[test]
+fn batched_vertex_lighting_gives_each_vertex_to_the_bit() {
+    use shadelab_raster::pipeline::clip::ClipVertex;
+    fn check<P: Program>(program: &P, count: u32)
+    where
+        P::Varyings: PartialEq + std::fmt::Debug,
+    {
+        for first in (0..count).step_by(shadelab_raster::pipeline::LANES) {
+            let n = (count - first).min(shadelab_raster::pipeline::LANES as u32);
+            let (position, varyings) = program.vertex(0);
+            let mut out = vec![ClipVertex { position, varyings }; n as usize];
+            program.vertex_batch(first, &mut out);
+            for (vertex, i) in out.iter().zip(first..) {
+                assert_eq!((vertex.position, vertex.varyings), program.vertex(i), "vertex {i}");
+            }
+        }
+    }
+    let mut s = teapot_setup();
+    let count = s.mesh.positions.len() as u32;
+    for two_sided in [false, true] {
+        s.model.two_sided = two_sided;
+        for rules in [Rules::BOOK, Rules::OPENGL] {
+            check(&PerVertex::smooth(uniforms(&s, rules)), count);
+            check(&PerVertex::flat(uniforms(&s, rules)), count);
+        }
+    }
+}

@@ -85,6 +85,14 @@ pub trait Program: Sync {
     /// its clip-space position (`gl_Position`) and varyings.
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings);
 
+    /// The vertex stage for the vertices `first..first + out.len()` (at
+    /// most [`LANES`]), into `out`: what [`vertex`](Program::vertex) gives
+    /// each, to the bit. By default one at a time; a program that lights
+    /// its vertices in SIMD lanes overrides it.
+    fn vertex_batch(&self, first: u32, out: &mut [clip::ClipVertex<Self::Varyings>]) {
+        vertex_each(self, first, out);
+    }
+
     /// The fragment stage: the colour of one fragment, or `None` to discard it.
     fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4>;
 
@@ -122,6 +130,15 @@ pub trait Program: Sync {
     /// separate specular makes one). By default the whole colour is primary.
     fn fragment_parts(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<(Vec4, Vec4)> {
         self.fragment(fragment, varyings).map(|colour| (colour, Vec4::ZERO))
+    }
+}
+
+/// [`Program::vertex`] of each vertex in turn, into `out`: what a
+/// [`Program::vertex_batch`] gives, the way a program without lanes gives it.
+pub fn vertex_each<P: Program + ?Sized>(program: &P, first: u32, out: &mut [clip::ClipVertex<P::Varyings>]) {
+    for (vertex, index) in out.iter_mut().zip(first..) {
+        let (position, varyings) = program.vertex(index);
+        *vertex = clip::ClipVertex { position, varyings };
     }
 }
 
@@ -223,13 +240,7 @@ pub fn draw<P: Program>(
     indices: &[u32],
 ) -> DrawStats {
     let mut vertices: Vec<clip::ClipVertex<P::Varyings>> = scratch::take();
-    (0..vertex_count)
-        .into_par_iter()
-        .map(|i| {
-            let (position, varyings) = program.vertex(i);
-            clip::ClipVertex { position, varyings }
-        })
-        .collect_into_vec(&mut vertices);
+    vertex_stage(program, vertex_count, &mut vertices);
     let mut chunks: Vec<raster::SetupChunk<P::Varyings>> = scratch::take();
     raster::setup(target.width(), target.height(), state, &vertices, indices, &mut chunks);
     let rasterized = chunks.iter().map(|c| c.triangles.len() as u64).sum();
@@ -239,4 +250,20 @@ pub fn draw<P: Program>(
     scratch::give(chunks);
     scratch::give(winners);
     DrawStats { triangles: (indices.len() / 3) as u64, rasterized, fragments }
+}
+
+/// Runs the vertex stage of `program` for vertices `0..count` into
+/// `vertices`, [`LANES`] at a time ([`Program::vertex_batch`]), in parallel.
+fn vertex_stage<P: Program>(program: &P, count: u32, vertices: &mut Vec<clip::ClipVertex<P::Varyings>>) {
+    vertices.truncate(count as usize);
+    if count == 0 {
+        return;
+    }
+    // Sized with any vertex (each is overwritten), reusing the buffer.
+    let (position, varyings) = program.vertex(0);
+    vertices.resize(count as usize, clip::ClipVertex { position, varyings });
+    vertices
+        .par_chunks_mut(LANES)
+        .enumerate()
+        .for_each(|(chunk, out)| program.vertex_batch((chunk * LANES) as u32, out));
 }

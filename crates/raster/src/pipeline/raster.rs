@@ -262,13 +262,13 @@ fn round(v: f32) -> i64 {
 }
 
 /// Whether edge `e` of a triangle whose bounds span `(w, h)` pixels past its
-/// first stays within 32 bits wherever [`depth_pass_lanes`] steps it: two groups of
-/// [`GROUP`] pixels past the right bound and a row past the bottom. An edge
-/// function is linear, so its extremes there are at the corners.
+/// first stays within 32 bits wherever [`depth_pass_lanes`] steps it: two
+/// groups of [`GROUP`] pixels past the right bound and a row past the
+/// bottom, where `|E| ≤ |E(first)| + |step_x|·w' + |step_y|·h'`.
 fn fits_lanes(e: &Edge, w: i32, h: i32) -> bool {
     const LIMIT: i64 = 1 << 29;
-    let right = w + 2 * GROUP as i32;
-    [e.at(0, 0), e.at(right, 0), e.at(0, h + 1), e.at(right, h + 1)].iter().all(|v| v.abs() < LIMIT)
+    let (w, h) = (i64::from(w) + 2 * GROUP as i64, i64::from(h) + 1);
+    e.origin.abs() + e.step_x.abs() * w + e.step_y.abs() * h < LIMIT
 }
 
 /// Calls `visit(x, y, e)` for every pixel of the band's `rows` that `t`
@@ -703,8 +703,10 @@ pub(super) fn rasterize<P: Program>(
 /// `round(c·255)`; NaN is 0.
 #[inline(always)]
 pub fn to_rgba8(c: Vec4) -> [u8; 4] {
-    let q = |v: f32| if v > 0.0 { (v.min(1.0) * 255.0 + 0.5) as u8 } else { 0 };
-    [q(c.x), q(c.y), q(c.z), q(c.w)]
+    // `max` gives 0 for NaN (SSE's `maxps` returns its second operand;
+    // elsewhere NaN stays NaN, and `as u8` turns it to 0); branch-free.
+    let q = c.max(Vec4::ZERO).min(Vec4::ONE) * 255.0 + 0.5;
+    [q.x as u8, q.y as u8, q.z as u8, q.w as u8]
 }
 
 /// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` of fragment colour
