@@ -30,8 +30,26 @@ mod view;
 /// mimalloc keeps freed pages for reuse, where the system allocator returns
 /// a frame's large buffers to the kernel and faults them in again on the
 /// next frame (9% of a Gouraud frame's time, measured with perf).
+#[cfg(not(feature = "count-allocations"))]
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+/// With `--features count-allocations`, the system allocator, counted, so
+/// that `bench` can say what its frames allocate.
+#[cfg(feature = "count-allocations")]
+#[global_allocator]
+static ALLOCATOR: stats_alloc::StatsAlloc<std::alloc::System> = stats_alloc::StatsAlloc::system();
+
+/// Allocations made so far and their bytes, where they are counted.
+fn allocations() -> Option<(u64, u64)> {
+    #[cfg(feature = "count-allocations")]
+    {
+        let stats = ALLOCATOR.stats();
+        Some(((stats.allocations + stats.reallocations) as u64, stats.bytes_allocated as u64))
+    }
+    #[cfg(not(feature = "count-allocations"))]
+    None
+}
 
 /// The exit statuses, as `--help` and the README list them.
 const EXIT_STATUS: &str = "Exit status: 0 success; 1 the job failed (a bad scene or shader, a render error, \
@@ -390,12 +408,20 @@ fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames:
     let (mut warm, stats) = render_counted(scene, options)?;
     let mut times = Vec::with_capacity(frames as usize);
     let bar = progress(frames as usize, "bench");
+    let mut allocated = (0, 0);
     for _ in 0..frames {
+        let before = allocations();
         let start = Instant::now();
         std::hint::black_box(render_into(scene, options, &mut warm)?);
         times.push(start.elapsed().as_secs_f64());
+        if let (Some(before), Some(after)) = (before, allocations()) {
+            allocated = (allocated.0 + after.0 - before.0, allocated.1 + after.1 - before.1);
+        }
         bar.inc(1);
     }
+    // Per frame, where counted (`--features count-allocations`).
+    let per_frame =
+        allocations().map(|_| (allocated.0 / u64::from(frames.max(1)), allocated.1 / u64::from(frames.max(1))));
     bar.finish_and_clear();
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];
@@ -416,6 +442,8 @@ fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames:
             "fragments": stats.fragments,
             "fragments_per_s": stats.fragments as f64 / median,
             "peak_memory_mib": peak_memory_kib().map(|kib| kib as f64 / 1024.0),
+            "allocations_per_frame": per_frame.map(|(count, _)| count),
+            "allocated_bytes_per_frame": per_frame.map(|(_, bytes)| bytes),
         });
         outln!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(());
@@ -445,6 +473,9 @@ fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames:
     match peak_memory_kib() {
         Some(kib) => outln!("peak memory {:.1} MiB", kib as f64 / 1024.0),
         None => outln!("peak memory unknown on this system"),
+    }
+    if let Some((count, bytes)) = per_frame {
+        outln!("allocated   {count} times a frame, {bytes} bytes (system allocator, counted)");
     }
     Ok(())
 }
