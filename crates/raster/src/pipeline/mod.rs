@@ -241,12 +241,15 @@ pub fn draw<P: Program>(
 ) -> DrawStats {
     let mut vertices: Vec<clip::ClipVertex<P::Varyings>> = scratch::take();
     vertex_stage(program, vertex_count, &mut vertices);
+    let mut window: Vec<raster::WindowVertex> = scratch::take();
+    raster::window_vertices(target.width(), target.height(), &vertices, &mut window);
     let mut chunks: Vec<raster::SetupChunk<P::Varyings>> = scratch::take();
-    raster::setup(target.width(), target.height(), state, &vertices, indices, &mut chunks);
+    raster::setup(target.width(), target.height(), state, &vertices, &window, indices, &mut chunks);
     let rasterized = chunks.iter().map(|c| c.triangles.len() as u64).sum();
     let mut winners: Vec<Vec<u32>> = scratch::take();
     let fragments = raster::rasterize(target, state, program, &chunks, &mut winners);
     scratch::give(vertices);
+    scratch::give(window);
     scratch::give(chunks);
     scratch::give(winners);
     DrawStats { triangles: (indices.len() / 3) as u64, rasterized, fragments }

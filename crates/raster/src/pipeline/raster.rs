@@ -119,6 +119,7 @@ pub(super) fn setup<V: Varyings>(
     height: u32,
     state: &DrawState,
     vertices: &[ClipVertex<V>],
+    window: &[WindowVertex],
     indices: &[u32],
     chunks: &mut Vec<SetupChunk<V>>,
 ) {
@@ -131,7 +132,8 @@ pub(super) fn setup<V: Varyings>(
     let bands = (height as usize).div_ceil(BAND_ROWS);
     chunks.par_iter_mut().zip(indices.par_chunks(3 * SETUP_CHUNK)).enumerate().for_each(|(index, (chunk, indices))| {
         chunk.triangles.clear();
-        setup_chunk(width, height, state, vertices, indices, (index * SETUP_CHUNK) as u32, &mut chunk.triangles);
+        let first = (index * SETUP_CHUNK) as u32;
+        setup_chunk(width, height, state, vertices, window, indices, first, &mut chunk.triangles);
         // Binned here, while the triangles are in the cache.
         chunk.bins.resize_with(bands, Vec::new);
         chunk.bins.iter_mut().for_each(Vec::clear);
@@ -144,11 +146,52 @@ pub(super) fn setup<V: Varyings>(
     });
 }
 
+/// A vertex of the draw in the window, computed once for every triangle
+/// that shares it: its outcode and, inside every clip plane, its snapped
+/// position (y down, 1/256 pixel), window depth and 1/w.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct WindowVertex {
+    code: u8,
+    x: i64,
+    y: i64,
+    z: f32,
+    inv_w: f32,
+}
+
+/// The window vertices of `vertices`, into `out` (reused), in parallel.
+pub(super) fn window_vertices<V: Varyings>(
+    width: u32,
+    height: u32,
+    vertices: &[ClipVertex<V>],
+    out: &mut Vec<WindowVertex>,
+) {
+    vertices.par_iter().map(|v| window_vertex(width, height, v.position)).collect_into_vec(out);
+}
+
+/// Divides `p` by w and maps it to the window as glViewport does, then
+/// flips y so that row 0 is the top of the image, and snaps.
+#[inline(always)]
+fn window_vertex(width: u32, height: u32, p: Vec4) -> WindowVertex {
+    let (w, h) = (width as f32, height as f32);
+    let r = 1.0 / p.w;
+    let xw = (p.x * r + 1.0) * 0.5 * w;
+    let yw = (p.y * r + 1.0) * 0.5 * h;
+    WindowVertex {
+        code: outcode(p),
+        x: round(xw * ONE as f32),
+        y: round((h - yw) * ONE as f32),
+        z: (p.z * r + 1.0) * 0.5,
+        inv_w: r,
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
 fn setup_chunk<V: Varyings>(
     width: u32,
     height: u32,
     state: &DrawState,
     vertices: &[ClipVertex<V>],
+    window: &[WindowVertex],
     indices: &[u32],
     first_primitive: u32,
     triangles: &mut Vec<Triangle<V>>,
@@ -156,60 +199,54 @@ fn setup_chunk<V: Varyings>(
     let mut scratch = (Vec::new(), Vec::new());
     for (primitive, corners) in indices.chunks_exact(3).enumerate() {
         let primitive = first_primitive + primitive as u32;
-        let fetch = |i: u32| vertices.get(i as usize).copied();
-        let (Some(mut a), Some(mut b), Some(mut c)) = (fetch(corners[0]), fetch(corners[1]), fetch(corners[2])) else {
+        let [i, j, k] = [corners[0] as usize, corners[1] as usize, corners[2] as usize];
+        if i.max(j).max(k) >= vertices.len() {
             continue;
-        };
-        let provoking = match state.provoking {
-            Provoking::Last => c.varyings,
-            Provoking::First => a.varyings,
-        };
-        a.varyings.provoke(&provoking);
-        b.varyings.provoke(&provoking);
-        c.varyings.provoke(&provoking);
-        let codes = [outcode(a.position), outcode(b.position), outcode(c.position)];
+        }
+        let corners = [window[i], window[j], window[k]];
+        let codes = corners.map(|c| c.code);
         if codes[0] & codes[1] & codes[2] != 0 {
             continue;
         }
+        let mut varyings = [vertices[i].varyings, vertices[j].varyings, vertices[k].varyings];
+        let provoking = match state.provoking {
+            Provoking::Last => varyings[2],
+            Provoking::First => varyings[0],
+        };
+        varyings.iter_mut().for_each(|v| v.provoke(&provoking));
         let planes = codes[0] | codes[1] | codes[2];
-        let mut emit = |t: [ClipVertex<V>; 3]| {
-            if let Some(t) = window_triangle(width, height, state.cull, t, primitive) {
+        let mut emit = |corners: [WindowVertex; 3], varyings: [V; 3]| {
+            if let Some(t) = window_triangle(width, height, state.cull, corners, varyings, primitive) {
                 triangles.push(t);
             }
         };
         if planes == 0 {
-            emit([a, b, c]);
+            emit(corners, varyings);
         } else {
-            clip_triangle([a, b, c], planes, &mut scratch, emit);
+            let clip = [(i, varyings[0]), (j, varyings[1]), (k, varyings[2])]
+                .map(|(n, varyings)| ClipVertex { position: vertices[n].position, varyings });
+            clip_triangle(clip, planes, &mut scratch, |piece| {
+                emit(piece.map(|v| window_vertex(width, height, v.position)), piece.map(|v| v.varyings));
+            });
         }
     }
 }
 
-/// Divides by w, maps to the window, snaps and orients one clipped triangle.
+/// Orients one triangle (inside the clip volume) in the window and sets up
+/// its edges and bounds; `None` when it has no area, is culled or covers no
+/// pixel.
 fn window_triangle<V: Varyings>(
     width: u32,
     height: u32,
     cull: Cull,
-    t: [ClipVertex<V>; 3],
+    corners: [WindowVertex; 3],
+    mut varyings: [V; 3],
     primitive: u32,
 ) -> Option<Triangle<V>> {
-    let (w, h) = (width as f32, height as f32);
-    let mut x = [0i64; 3];
-    let mut y = [0i64; 3];
-    let mut z = [0f32; 3];
-    let mut inv_w = [0f32; 3];
-    for i in 0..3 {
-        let p = t[i].position;
-        let r = 1.0 / p.w;
-        // Window coordinates as glViewport maps them, then y flipped so that
-        // row 0 is the top of the image.
-        let xw = (p.x * r + 1.0) * 0.5 * w;
-        let yw = (p.y * r + 1.0) * 0.5 * h;
-        x[i] = round(xw * ONE as f32);
-        y[i] = round((h - yw) * ONE as f32);
-        z[i] = (p.z * r + 1.0) * 0.5;
-        inv_w[i] = r;
-    }
+    let mut x = corners.map(|c| c.x);
+    let mut y = corners.map(|c| c.y);
+    let mut z = corners.map(|c| c.z);
+    let mut inv_w = corners.map(|c| c.inv_w);
     // Signed area in y-down coordinates: negative means counter-clockwise in
     // OpenGL's y-up window space, a front face.
     let area = (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]);
@@ -222,7 +259,6 @@ fn window_triangle<V: Varyings>(
         Cull::Front if front_facing => return None,
         _ => {}
     }
-    let mut varyings = [t[0].varyings, t[1].varyings, t[2].varyings];
     if area < 0 {
         x.swap(1, 2);
         y.swap(1, 2);
@@ -543,12 +579,22 @@ fn draw_deferred<P: Program>(
     let mut batch = None;
     let mut fragments = 0;
     for (y, row) in band.rows.clone().zip(winners.chunks_exact(band.width)) {
+        // The edge values of the pixel before, stepped (exactly) when its
+        // right neighbour has the same winner.
+        let mut before = (NONE, [0; 3]);
         for (x, &winner) in row.iter().enumerate() {
             if winner == NONE {
+                before.0 = NONE;
                 continue;
             }
             let (t, x) = (binned.triangle(winner), x as i32);
-            let (b, z) = barycentrics(t, edges_at(t, x, y));
+            let w = if before.0 == winner {
+                std::array::from_fn(|k| before.1[k] + t.edges[k].step_x)
+            } else {
+                edges_at(t, x, y)
+            };
+            before = (winner, w);
+            let (b, z) = barycentrics(t, w);
             let p = band.index(x, y);
             fragments += 1;
             if P::BATCHES {
