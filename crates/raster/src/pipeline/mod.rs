@@ -9,15 +9,20 @@
 //! ([`DrawState`]).
 //!
 //! [`draw`] runs the vertex stage once per vertex (not per corner), in
-//! parallel. Triangles are then set up in submission order: the provoking
-//! vertex's flat values are copied to its neighbours, the triangle is clipped
-//! in clip space ([`clip`]), divided, mapped to the window as OpenGL maps it
-//! (`x_w = (x_ndc + 1)·w/2`, depth `(z_ndc + 1)/2`), snapped to 1/256 pixel,
-//! culled by its window-space winding (counter-clockwise is front), and binned
-//! to horizontal bands of [`BAND_ROWS`] rows (in parallel chunks, whose bins
-//! each band reads in order). Each band owns its rows of the
-//! colour and depth buffers and draws its triangles in submission order, so
-//! the image is the same, bit for bit, with any number of threads.
+//! parallel, [`LANES`] vertices at a time ([`Program::vertex_batch`]), and
+//! maps each vertex to the window once: divided by w, mapped as OpenGL maps
+//! it (`x_w = (x_ndc + 1)·w/2`, depth `(z_ndc + 1)/2`) and snapped to 1/256
+//! pixel. Triangles are then set up in submission order: the provoking
+//! vertex's flat values are copied to its neighbours, a triangle that
+//! crosses a clip plane is clipped in clip space ([`clip`]) and its pieces
+//! mapped, each is culled by its window-space winding (counter-clockwise is
+//! front), its edge functions are set up, and it is binned to horizontal
+//! bands of [`BAND_ROWS`] rows (in parallel chunks, whose bins each band
+//! reads in order). Each band owns its rows of the colour and depth buffers
+//! and draws its triangles in submission order, so the image is the same,
+//! bit for bit, with any number of threads. The buffers a draw needs
+//! (vertices, triangles, bins, each band's winners) are kept for the next
+//! draw (`scratch`), so frame after frame allocates nothing.
 //!
 //! Coverage follows the rules GPUs and OpenGL implementations use: pixel
 //! centres at half-integers, integer edge functions on the snapped vertices,
@@ -26,28 +31,28 @@
 //! stage, unless the stage writes its own depth ([`Program::writes_depth`]:
 //! then after it, on that depth); a discarded fragment writes nothing.
 //!
+//! A program that never discards is drawn deferred: a depth pass keeps,
+//! per pixel, the triangle that won the depth test, and a shading pass
+//! shades each pixel once (overdrawn fragments cost no shading). The depth
+//! pass tests four pixels of a row at once in 32-bit lanes when the
+//! triangle's edge values fit (`narrow`: any triangle up to about fifty
+//! pixels across), with the same integers and the same depth
+//! arithmetic as one pixel at a time.
+//!
 //! Tried and rejected: floating-point edge functions (shared edges leak or
 //! double-draw under rounding); a tile grid instead of bands (no faster on two
-//! cores for these scenes, and bands keep each thread's writes contiguous).
+//! cores for these scenes, and bands keep each thread's writes contiguous);
+//! eight pixels per lane group in the depth pass instead of four (slower:
+//! SSE2 has sixteen registers). Not done: a plane equation for depth,
+//! which would not give the same bits as the barycentric depth every other
+//! path (the shading pass, `explain`) uses.
 //!
 //! # What was measured
 //!
 //! The reference frame (examples/bench-sphere.glib: 65,024 triangles,
-//! 1024², 414,372 fragments, Phong with half-angle specular), on the 2-core
-//! development machine: 46.9 ms on one thread, 26.2 ms on two; Gouraud 15.9
-//! and 10.4 ms; Mesa's llvmpipe (through lavapipe) 43.0 and 21.3 ms on the
-//! same machine. Before mimalloc, the parallel clear and the unjoined setup
-//! chunks: 52 / 29 ms and 21 / 14.5 ms (page faults of the fresh buffers
-//! were 9% of a Gouraud frame, the serial join of setup chunks 3.6%). `perf record` of the Phong frame on one thread: the lighting
-//! (`shadelab_light::shade`) 49%, `powf` 12%, the band loop with
-//! interpolation 24%, triangle setup 2.4%. Inside `shade` the time is the three square roots and divisions (N, L
-//! and H normalized) per fragment; removing the divisions by w = 1 changed
-//! nothing measurable. Since then the shading pass gathers fragments in
-//! batches of [`LANES`] for [`Program::fragment_batch`], which Phong lights
-//! in structure-of-arrays lanes (`shadelab_light::batch`, the same colours
-//! to the bit): 1.5× on the Phong frame, with the band loops (coverage and
-//! depth 23%, interpolation 17%) now the largest part; binning runs in the
-//! parallel setup.
+//! 1024², 414,372 fragments, Phong with half-angle specular, and Gouraud):
+//! see the README's Speed section for the table (`scripts/bench-compare.sh`)
+//! and the profile of what is left.
 
 pub mod clip;
 mod raster;
