@@ -37,8 +37,9 @@ pub struct Fragment {
 pub(super) struct Triangle<V> {
     /// The edge functions ([`Edge`]), edge `k` opposite vertex `k`.
     edges: [Edge; 3],
-    /// Whether every edge value [`cover`] steps through fits in an `i32`
-    /// (then it steps [`LANES`] pixels at a time in 32-bit lanes).
+    /// Whether every edge value [`depth_pass_lanes`] steps through fits in
+    /// an `i32` ([`fits_lanes`]); the depth pass then tests [`GROUP`] pixels
+    /// at a time.
     narrow: bool,
     /// Window depth of each vertex.
     z: [f32; 3],
