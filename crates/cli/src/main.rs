@@ -420,8 +420,8 @@ fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames:
         bar.inc(1);
     }
     // Per frame, where counted (`--features count-allocations`).
-    let per_frame =
-        allocations().map(|_| (allocated.0 / u64::from(frames.max(1)), allocated.1 / u64::from(frames.max(1))));
+    let frames_run = u64::from(frames.max(1));
+    let per_frame = cfg!(feature = "count-allocations").then(|| (allocated.0 / frames_run, allocated.1 / frames_run));
     bar.finish_and_clear();
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];

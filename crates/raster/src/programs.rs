@@ -310,22 +310,21 @@ impl<C: ColourVarying, S: SecondaryColour> Program for PerVertex<'_, C, S> {
     fn vertex_batch(&self, first: u32, out: &mut [ClipVertex<VertexColours<C, S>>]) {
         let u = &self.uniforms;
         let count = out.len().min(LANES);
-        let mut front = [(Vec3::ZERO, Vec3::ZERO, true); LANES];
-        for (k, point) in front.iter_mut().enumerate().take(count) {
-            let i = first as usize + k;
-            *point = (u.eye_position(i), u.eye_normal(i), true);
-        }
-        let back = front.map(|(p, n, _)| (p, n, false));
-        let lit = |points: &[(Vec3, Vec3, bool)]| if S::SEPARATE { None } else { u.light_batch(points) };
-        let Some(lit_front) = lit(&front[..count]) else {
+        let eye: [(Vec3, Vec3); LANES] = std::array::from_fn(|k| {
+            let i = first as usize + k.min(count - 1);
+            (u.eye_position(i), u.eye_normal(i))
+        });
+        let lit = |front: bool| {
+            let points = eye.map(|(position, normal)| (position, normal, front));
+            if S::SEPARATE { None } else { u.light_batch(&points[..count]) }
+        };
+        let lit_front = lit(true);
+        let lit_back = if u.light_model.two_sided { lit(false) } else { lit_front };
+        let (Some(lit_front), Some(lit_back)) = (lit_front, lit_back) else {
             return crate::pipeline::vertex_each(self, first, out);
         };
-        let lit_back = if u.light_model.two_sided { lit(&back[..count]) } else { Some(lit_front) };
-        let Some(lit_back) = lit_back else {
-            return crate::pipeline::vertex_each(self, first, out);
-        };
+        let colours = |c: Vec4| (C::wrap(c), S::wrap_secondary(Vec4::ZERO));
         for (k, vertex) in out.iter_mut().enumerate() {
-            let colours = |c: Vec4| (C::wrap(c), S::wrap_secondary(Vec4::ZERO));
             let position = u.clip_position(first as usize + k);
             *vertex = ClipVertex { position, varyings: (colours(lit_front[k]), colours(lit_back[k])) };
         }

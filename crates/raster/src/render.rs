@@ -132,6 +132,7 @@ pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Target, RenderEr
 
 /// [`render`], also returning what the draws did.
 pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target, DrawStats), RenderError> {
+    // A pixel to start from: `render_into` gives it the scene's size.
     let mut target = Target::new(1, 1, scene.background);
     let stats = render_into(scene, options, &mut target)?;
     Ok((target, stats))

@@ -264,12 +264,12 @@ pub fn draw<P: Program>(
 /// `vertices`, [`LANES`] at a time ([`Program::vertex_batch`]), in parallel.
 fn vertex_stage<P: Program>(program: &P, count: u32, vertices: &mut Vec<clip::ClipVertex<P::Varyings>>) {
     vertices.truncate(count as usize);
-    if count == 0 {
-        return;
+    if vertices.len() < count as usize {
+        // Grown with any vertex (each is overwritten); a reused buffer of
+        // the right length needs none.
+        let (position, varyings) = program.vertex(0);
+        vertices.resize(count as usize, clip::ClipVertex { position, varyings });
     }
-    // Sized with any vertex (each is overwritten), reusing the buffer.
-    let (position, varyings) = program.vertex(0);
-    vertices.resize(count as usize, clip::ClipVertex { position, varyings });
     vertices
         .par_chunks_mut(LANES)
         .enumerate()

@@ -109,6 +109,10 @@ pub(super) struct SetupChunk<V> {
 /// pieces each, fewer than 2^16).
 const CHUNK_BITS: u32 = 16;
 
+/// The bits of a triangle's name ([`CHUNK_BITS`]) that hold its index in
+/// its chunk.
+const INDEX_MASK: u32 = (1 << CHUNK_BITS) - 1;
+
 /// No triangle: a pixel that none has won.
 const NONE: u32 = u32::MAX;
 
@@ -498,7 +502,7 @@ impl<V> Binned<'_, V> {
     fn each(&self, mut f: impl FnMut(u32, &Triangle<V>)) {
         for chunk in self.chunks {
             for &name in &chunk.bins[self.band] {
-                f(name, self.triangle(name));
+                f(name, &chunk.triangles[(name & INDEX_MASK) as usize]);
             }
         }
     }
@@ -506,7 +510,7 @@ impl<V> Binned<'_, V> {
     /// The triangle named `name` ([`CHUNK_BITS`]).
     #[inline(always)]
     fn triangle(&self, name: u32) -> &Triangle<V> {
-        &self.chunks[(name >> CHUNK_BITS) as usize].triangles[(name & ((1 << CHUNK_BITS) - 1)) as usize]
+        &self.chunks[(name >> CHUNK_BITS) as usize].triangles[(name & INDEX_MASK) as usize]
     }
 }
 
@@ -519,21 +523,10 @@ fn passes(test: DepthTest, z: f32, stored: f32) -> bool {
     }
 }
 
-/// Draws a band's triangles in order and returns the fragments shaded.
-///
-/// A program that never discards is drawn deferred ([`draw_deferred`]);
-/// one that may discard, blends or writes its depth is drawn forward: each
-/// fragment shaded as its triangle covers it.
-fn draw_band<P: Program>(
-    binned: Binned<P::Varyings>,
-    band: &mut Band,
-    winners: &mut Vec<u32>,
-    state: &DrawState,
-    program: &P,
-) -> u64 {
-    if !(P::MAY_DISCARD || state.blend || program.writes_depth()) {
-        return draw_deferred(binned, band, winners, state, program);
-    }
+/// Draws a band's triangles forward, in order, and returns the fragments
+/// shaded: each fragment shaded as its triangle covers it, for a program
+/// that may discard, blends or writes its depth.
+fn draw_forward<P: Program>(binned: Binned<P::Varyings>, band: &mut Band, state: &DrawState, program: &P) -> u64 {
     // A shader that writes its depth is tested after it runs, on that
     // depth; any other fragment before it, on its own.
     let late = program.writes_depth();
@@ -560,7 +553,8 @@ fn draw_band<P: Program>(
     fragments
 }
 
-/// Draws a band of a program that never discards in two passes: the first
+/// Draws a band of a program that never discards, blends nor writes its
+/// depth in two passes, and returns the fragments shaded: the first
 /// runs only the depth test and keeps, per pixel, the triangle that won it;
 /// the second shades each pixel once. Its result is the same as drawing
 /// forward (the same winner, the same arithmetic), but overdrawn fragments
@@ -719,9 +713,9 @@ fn depth_test_lanes(
 }
 
 /// Draws every band of `target` in parallel, each band's triangles in
-/// order (each chunk's, chunk by chunk), with `winners` as each band's
-/// [`draw_deferred`] buffer (reused); returns the number of fragments
-/// shaded.
+/// order (each chunk's, chunk by chunk): deferred ([`draw_deferred`], with
+/// `winners` as each band's reused buffer) when the program allows it,
+/// else forward ([`draw_forward`]); returns the number of fragments shaded.
 pub(super) fn rasterize<P: Program>(
     target: &mut Target,
     state: &DrawState,
@@ -732,6 +726,7 @@ pub(super) fn rasterize<P: Program>(
     let width = target.width() as usize;
     let height = target.height() as usize;
     winners.resize_with(height.div_ceil(BAND_ROWS), Vec::new);
+    let deferred = !(P::MAY_DISCARD || state.blend || program.writes_depth());
     let (color, depth) = target.buffers_mut();
     color
         .par_chunks_mut(width * BAND_ROWS)
@@ -741,7 +736,12 @@ pub(super) fn rasterize<P: Program>(
         .map(|(index, ((color, depth), winners))| {
             let rows = (index * BAND_ROWS) as i32..((index + 1) * BAND_ROWS).min(height) as i32;
             let mut band = Band { rows, width, height, color, depth };
-            draw_band(Binned { chunks, band: index }, &mut band, winners, state, program)
+            let binned = Binned { chunks, band: index };
+            if deferred {
+                draw_deferred(binned, &mut band, winners, state, program)
+            } else {
+                draw_forward(binned, &mut band, state, program)
+            }
         })
         .sum()
 }
