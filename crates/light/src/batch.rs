@@ -54,7 +54,8 @@ impl Lanes3 {
     fn normalize_or_zero(&self) -> Lanes3 {
         let length = self.dot(self).map(f32::sqrt);
         let rcp = length.map(|l| 1.0 / l);
-        let keep = |i: usize, c: f32| if rcp[i].is_finite() && rcp[i] > 0.0 { c * rcp[i] } else { 0.0 };
+        let usable = positive_finite(&rcp);
+        let keep = |i: usize, c: f32| select(usable[i], c * rcp[i]);
         Lanes3 {
             x: std::array::from_fn(|i| keep(i, self.x[i])),
             y: std::array::from_fn(|i| keep(i, self.y[i])),
@@ -80,6 +81,24 @@ impl Lanes3 {
     fn splat(v: Vec3) -> Lanes3 {
         Lanes3 { x: [v.x; LANES], y: [v.y; LANES], z: [v.z; LANES] }
     }
+}
+
+/// Each lane's `v > 0 && v.is_finite()` as a mask (all ones or zero),
+/// tested on the bits: a positive finite float's, read as an `i32`, lie in
+/// `(0, 0x7f80_0000)`. Two integer comparisons vectorize; the float test
+/// becomes a class test lane by lane.
+#[inline(always)]
+fn positive_finite(v: &Lane) -> [u32; LANES] {
+    std::array::from_fn(|i| {
+        let bits = v[i].to_bits() as i32;
+        (-i32::from(bits > 0) & -i32::from(bits < 0x7f80_0000)) as u32
+    })
+}
+
+/// `v` where `mask` is all ones, `+0` where it is zero.
+#[inline(always)]
+fn select(mask: u32, v: f32) -> f32 {
+    f32::from_bits(v.to_bits() & mask)
 }
 
 /// The lit colours of `count` points (lanes `0..count`) at eye-space
@@ -170,11 +189,11 @@ fn light_vector(position: &Lanes3, light: &Light) -> (Lanes3, Lane) {
     let at = light.position.xyz() / light.position.w;
     let to_light = Lanes3::splat(at).zip(position, |a, p| a - p);
     let distance = to_light.dot(&to_light).map(f32::sqrt);
-    let inside = |i: usize| distance[i] > 0.0 && distance[i].is_finite();
+    let inside = positive_finite(&distance);
     let l = Lanes3 {
-        x: std::array::from_fn(|i| if inside(i) { to_light.x[i] / distance[i] } else { 0.0 }),
-        y: std::array::from_fn(|i| if inside(i) { to_light.y[i] / distance[i] } else { 0.0 }),
-        z: std::array::from_fn(|i| if inside(i) { to_light.z[i] / distance[i] } else { 0.0 }),
+        x: std::array::from_fn(|i| select(inside[i], to_light.x[i] / distance[i])),
+        y: std::array::from_fn(|i| select(inside[i], to_light.y[i] / distance[i])),
+        z: std::array::from_fn(|i| select(inside[i], to_light.z[i] / distance[i])),
     };
     let attenuation = match light.attenuation == Attenuation::NONE {
         true => [1.0; LANES],

@@ -747,13 +747,21 @@ pub(super) fn rasterize<P: Program>(
 }
 
 /// Converts a colour to 8 bits as OpenGL writes it: clamp to [0, 1], then
-/// `round(c·255)`; NaN is 0.
+/// `round(c·255)` (halves up); NaN is 0.
 #[inline(always)]
 pub fn to_rgba8(c: Vec4) -> [u8; 4] {
-    // `max` gives 0 for NaN (SSE's `maxps` returns its second operand;
-    // elsewhere NaN stays NaN, and `as u8` turns it to 0); branch-free.
+    // `max` gives 0 for NaN on SSE (`maxps` returns its second operand);
+    // where NaN survives it, the select makes it ½, which floors to 0.
     let q = c.max(Vec4::ZERO).min(Vec4::ONE) * 255.0 + 0.5;
-    [q.x as u8, q.y as u8, q.z as u8, q.w as u8]
+    let q = Vec4::select(q.is_nan_mask(), Vec4::splat(0.5), q);
+    // floor(q), q in [0.5, 255.5], in vector operations (`as u8` saturates
+    // one channel at a time): adding 2^23 rounds q to the nearest integer
+    // (ties to even), which is one too many where it rounded up; the sum's
+    // low bits hold the integer.
+    const ROUNDER: Vec4 = Vec4::splat(8_388_608.0);
+    let nearest = (q + ROUNDER) - ROUNDER;
+    let floor = Vec4::select(nearest.cmpgt(q), nearest - 1.0, nearest);
+    (floor + ROUNDER).to_array().map(|v| v.to_bits() as u8)
 }
 
 /// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` of fragment colour
@@ -769,6 +777,24 @@ pub fn blend(src: Vec4, dst: [u8; 4]) -> [u8; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn to_rgba8_rounds_as_the_saturating_conversion() {
+        let reference = |c: f32| if c.is_nan() { 0 } else { (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8 };
+        // Every step of 2^-20 across [−1/16, 1 + 1/16], the halfway points
+        // and their neighbours, and the special values.
+        let steps = (-65_536..=1_114_112).map(|i| i as f32 / 1_048_576.0);
+        let halves = (0..=255).flat_map(|k| {
+            let half = (k as f32 + 0.5) / 255.0;
+            [half, f32::from_bits(half.to_bits() - 1), f32::from_bits(half.to_bits() + 1), k as f32 / 255.0]
+        });
+        let special = [f32::NAN, -f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 1e-45, f32::MAX];
+        let values: Vec<f32> = steps.chain(halves).chain(special).collect();
+        for v in values.chunks(4) {
+            let c = Vec4::from_array(std::array::from_fn(|i| v[i % v.len()]));
+            assert_eq!(to_rgba8(c), c.to_array().map(reference), "{c}");
+        }
+    }
 
     #[test]
     fn round_is_f32_round() {
