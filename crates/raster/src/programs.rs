@@ -109,25 +109,31 @@ impl<'a> Uniforms<'a> {
         shade(&SurfacePoint { normal, ..point }, material, self.lights, self.light_model, self.rules)
     }
 
-    /// [`light`](Self::light) of up to [`LANES`] points at once
+    /// [`light`](Self::light) of `count` points (at most [`LANES`]) at
+    /// once, point `i` being `point(i)`: eye position, normal, front-facing
     /// (`shadelab_light::batch`: the same colours to the bit), or `None`
     /// where the batch does not apply (its lights or rules, faces lit from
     /// both sides in one batch, the specular kept apart).
-    fn light_batch(&self, points: &[(Vec3, Vec3, bool)]) -> Option<[Vec4; LANES]> {
-        let back = self.light_model.lights_back(points.first()?.2);
-        if self.light_model.separate_specular || points.iter().any(|p| self.light_model.lights_back(p.2) != back) {
+    #[inline(always)]
+    fn light_batch(&self, count: usize, point: impl Fn(usize) -> (Vec3, Vec3, bool)) -> Option<[Vec4; LANES]> {
+        let model = self.light_model;
+        if count == 0 || model.separate_specular {
+            return None;
+        }
+        let back = model.lights_back(point(0).2);
+        if (1..count).any(|i| model.lights_back(point(i).2) != back) {
             return None;
         }
         let (mut position, mut normal) = (Lanes3::default(), Lanes3::default());
         for i in 0..LANES {
             // Lanes past the points repeat the first (their colours unread).
-            let (at, n, front) = points.get(i).copied().unwrap_or(points[0]);
-            let (n, _) = self.light_model.orient(n, front, self.materials);
+            let (at, n, front) = point(if i < count { i } else { 0 });
+            let (n, _) = model.orient(n, front, self.materials);
             position.set(i, at);
             normal.set(i, n);
         }
         let material = if back { &self.materials.back } else { &self.materials.front };
-        shade_batch(&position, &normal, material, self.lights, self.light_model, self.rules)
+        shade_batch(&position, &normal, material, self.lights, model, self.rules)
     }
 
     /// [`light`](Self::light) as primary and secondary colour
@@ -315,8 +321,7 @@ impl<C: ColourVarying, S: SecondaryColour> Program for PerVertex<'_, C, S> {
             (u.eye_position(i), u.eye_normal(i))
         });
         let lit = |front: bool| {
-            let points = eye.map(|(position, normal)| (position, normal, front));
-            if S::SEPARATE { None } else { u.light_batch(&points[..count]) }
+            if S::SEPARATE { None } else { u.light_batch(count, |i| (eye[i].0, eye[i].1, front)) }
         };
         let lit_front = lit(true);
         let lit_back = if u.light_model.two_sided { lit(false) } else { lit_front };
@@ -377,12 +382,9 @@ impl Program for Phong<'_> {
     }
 
     fn fragment_batch(&self, fragments: &[Fragment], varyings: &[Self::Varyings], colours: &mut [Option<Vec4>]) {
-        let mut points = [(Vec3::ZERO, Vec3::ZERO, true); LANES];
-        let count = fragments.len().min(LANES);
-        for (point, (f, (n, p))) in points.iter_mut().zip(fragments.iter().zip(varyings)) {
-            *point = (p.0, n.0, f.front_facing);
-        }
-        match self.uniforms.light_batch(&points[..count]) {
+        let count = fragments.len().min(varyings.len()).min(LANES);
+        let point = |i: usize| (varyings[i].1.0, varyings[i].0.0, fragments[i].front_facing);
+        match self.uniforms.light_batch(count, point) {
             Some(lit) => colours.iter_mut().zip(lit).for_each(|(c, lit)| *c = Some(lit)),
             None => crate::pipeline::fragment_each(self, fragments, varyings, colours),
         }

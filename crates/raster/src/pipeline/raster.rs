@@ -240,6 +240,7 @@ fn setup_chunk<V: Varyings>(
 /// Orients one triangle (inside the clip volume) in the window and sets up
 /// its edges and bounds; `None` when it has no area, is culled or covers no
 /// pixel.
+#[inline(always)]
 fn window_triangle<V: Varyings>(
     width: u32,
     height: u32,
