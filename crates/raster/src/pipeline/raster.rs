@@ -575,21 +575,23 @@ fn draw_deferred<P: Program>(
     let mut batch = None;
     let mut fragments = 0;
     for (y, row) in band.rows.clone().zip(winners.chunks_exact(band.width)) {
-        // The edge values of the pixel before, stepped (exactly) when its
-        // right neighbour has the same winner.
-        let mut before = (NONE, [0; 3]);
+        // The winner of the pixel before and its edge values there,
+        // stepped (exactly) when its right neighbour has the same winner.
+        let mut run: Option<(u32, &Triangle<P::Varyings>, [i64; 3])> = None;
         for (x, &winner) in row.iter().enumerate() {
-            if winner == NONE {
-                before.0 = NONE;
-                continue;
-            }
-            let (t, x) = (binned.triangle(winner), x as i32);
-            let w = if before.0 == winner {
-                std::array::from_fn(|k| before.1[k] + t.edges[k].step_x)
-            } else {
-                edges_at(t, x, y)
+            let x = x as i32;
+            let (t, w) = match run {
+                _ if winner == NONE => {
+                    run = None;
+                    continue;
+                }
+                Some((name, t, w)) if name == winner => (t, std::array::from_fn(|k| w[k] + t.edges[k].step_x)),
+                _ => {
+                    let t = binned.triangle(winner);
+                    (t, edges_at(t, x, y))
+                }
             };
-            before = (winner, w);
+            run = Some((winner, t, w));
             let (b, z) = barycentrics(t, w);
             let p = band.index(x, y);
             fragments += 1;
