@@ -68,6 +68,7 @@ mod eval;
 mod light;
 mod material;
 mod model;
+pub mod power;
 mod rules;
 pub mod terms;
 

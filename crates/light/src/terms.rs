@@ -54,14 +54,14 @@ pub fn anisotropic_cosine(t: Vec3, l: Vec3, e: Vec3) -> f32 {
 }
 
 /// The specular power `max(cosine, 0)^SH`, with `x^0 = 1` (also `0^0`), as
-/// the OpenGL 2.1 specification defines it.
+/// the OpenGL 2.1 specification defines it, raised by [`power::pow`](crate::power::pow).
 ///
 /// Mesa's fixed-function path departs from this for shininess 0 when the
 /// light is a spot or has non-default attenuation (it computes
 /// `pow(N·L, N·L)`); shadelab follows the specification.
 #[inline]
 pub fn specular_power(cosine: f32, shininess: f32) -> f32 {
-    if shininess == 0.0 { 1.0 } else { cosine.max(0.0).powf(shininess) }
+    if shininess == 0.0 { 1.0 } else { crate::power::pow(cosine.max(0.0), shininess) }
 }
 
 /// The specular term `S = L_S * M_S * power`, present only where `N·L > 0`
@@ -113,7 +113,7 @@ pub fn spot_factor(spot: &Spot, cosine: f32) -> f32 {
     if !spot.is_spot() {
         return 1.0;
     }
-    let falloff = if spot.exponent == 0.0 { 1.0 } else { cosine.max(0.0).powf(spot.exponent) };
+    let falloff = if spot.exponent == 0.0 { 1.0 } else { crate::power::pow(cosine.max(0.0), spot.exponent) };
     match spot.edge {
         SpotEdge::Fuzzy { width } if width > 0.0 => {
             let outer = (spot.cutoff + 0.5 * width).clamp(0.0, 180.0).to_radians().cos();
