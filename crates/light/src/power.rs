@@ -26,7 +26,7 @@ const TINY: f32 = 1.0 / 9_223_372_036_854_775_808.0; // 2^-63
 /// `powf`.
 #[inline(always)]
 pub fn whole(n: f32) -> Option<u32> {
-    (n >= 1.0 && n <= MAX_WHOLE && n.fract() == 0.0).then_some(n as u32)
+    ((1.0..=MAX_WHOLE).contains(&n) && n.fract() == 0.0).then_some(n as u32)
 }
 
 /// `x^n` for `x ≥ 0` (and `x^0 = 1`): by squaring where [`whole`] says so,

@@ -39,13 +39,29 @@
 //! pixels across), with the same integers and the same depth
 //! arithmetic as one pixel at a time.
 //!
-//! Tried and rejected: floating-point edge functions (shared edges leak or
-//! double-draw under rounding); a tile grid instead of bands (no faster on two
-//! cores for these scenes, and bands keep each thread's writes contiguous);
-//! eight pixels per lane group in the depth pass instead of four (slower:
-//! SSE2 has sixteen registers). Not done: a plane equation for depth,
-//! which would not give the same bits as the barycentric depth every other
-//! path (the shading pass, `explain`) uses.
+//! Tried and rejected, each measured slower or no faster on the reference
+//! frame:
+//!
+//! - floating-point edge functions (shared edges leak or double-draw under
+//!   rounding);
+//! - a tile grid instead of bands (no faster on two cores for these
+//!   scenes, and bands keep each thread's writes contiguous), and bands of
+//!   32 rows (Gouraud on two threads 20% slower: fewer bands balance worse);
+//! - in the depth pass, eight pixels per lane group instead of four (SSE2
+//!   has sixteen registers), groups on a grid of four columns (more groups
+//!   per row), and testing every group without first asking whether any
+//!   of its pixels is covered (more loads and stores);
+//! - the shading pass's weights four pixels of a run at a time;
+//! - a 16-byte `Edge` (steps derived from the edge's extent) to
+//!   make a triangle smaller: the derivations cost more than the memory;
+//! - `pow` as Cephes' `exp2(n·log2 x)` polynomials in SIMD lanes: slower
+//!   on SSE2 than glibc's `powf` (which picks its FMA version at run time);
+//!   whole exponents are raised by squaring instead
+//!   (`shadelab_light::power`).
+//!
+//! Not done: a plane equation for depth, which would not give the same bits
+//! as the barycentric depth every other path (the shading pass, `explain`)
+//! uses.
 //!
 //! # What was measured
 //!

@@ -577,7 +577,7 @@ fn draw_deferred<P: Program>(
     for (y, row) in band.rows.clone().zip(winners.chunks_exact(band.width)) {
         // The winner of the pixel before and its edge values there,
         // stepped (exactly) when its right neighbour has the same winner.
-        let mut run: Option<(u32, &Triangle<P::Varyings>, [i64; 3])> = None;
+        let mut run: Option<Run<P::Varyings>> = None;
         for (x, &winner) in row.iter().enumerate() {
             let x = x as i32;
             let (t, w) = match run {
@@ -607,6 +607,11 @@ fn draw_deferred<P: Program>(
     }
     fragments
 }
+
+/// Pixels of a row won by one triangle, in [`draw_deferred`]'s shading
+/// pass: the triangle's name and the triangle, and its edge values at the
+/// pixel last shaded.
+type Run<'a, V> = (u32, &'a Triangle<V>, [i64; 3]);
 
 /// The first pass of [`draw_deferred`] for triangle `id`: each pixel of the
 /// band that it covers and whose depth test it passes gets its depth (when
