@@ -50,7 +50,8 @@
 //! - in the depth pass, eight pixels per lane group instead of four (SSE2
 //!   has sixteen registers), groups on a grid of four columns (more groups
 //!   per row), and testing every group without first asking whether any
-//!   of its pixels is covered (more loads and stores);
+//!   of its pixels is covered (more loads and stores), and ending a row
+//!   at the first empty group after a covered one (no faster);
 //! - the shading pass's weights four pixels of a run at a time;
 //! - a 16-byte `Edge` (steps derived from the edge's extent) to
 //!   make a triangle smaller: the derivations cost more than the memory;
