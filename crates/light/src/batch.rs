@@ -8,8 +8,8 @@
 //! same order and in `f32` (glam's `normalize_or_zero`, `length`, `dot` as
 //! they are written), so its colour is the same to the bit; a test checks
 //! it. The power is raised in lanes too when the shininess is a whole
-//! number ([`power`](crate::power)); else `powf` stays one call per lane. What the batch does not cover
-//! (spot lights, anisotropic specular, a given diffuse cosine, the
+//! number ([`power`](crate::power)); else `powf` stays one call per lane.
+//! What the batch does not cover (spot lights, anisotropic specular, a given diffuse cosine, the
 //! specular kept apart) is left to [`shade`](crate::shade): [`shade_batch`]
 //! says so by returning `None`.
 
@@ -151,13 +151,8 @@ fn light_lanes(position: &Lanes3, n: &Lanes3, e: &Lanes3, material: &Material, l
         }
         _ => n.dot(&l.zip(e, |a, b| a + b).normalize_or_zero()),
     };
-    let shininess = material.shininess;
-    // `specular_power` in lanes: the same multiplications, or `powf`.
-    let power = match crate::power::whole(shininess) {
-        _ if shininess == 0.0 => [1.0; LANES],
-        Some(n) => crate::power::squaring_lanes(cosine.map(|c| c.max(0.0)), n),
-        None => cosine.map(|c| c.max(0.0).powf(shininess)),
-    };
+    // `specular_power` in lanes (its `x^0 = 1` is `powf`'s too).
+    let power = crate::power::pow_lanes(cosine.map(|c| c.max(0.0)), material.shininess);
     let ambient = crate::terms::ambient(light.ambient.xyz(), material.ambient.xyz());
     let diffuse = light.diffuse.xyz() * material.diffuse.xyz();
     let specular = light.specular.xyz() * material.specular.xyz();

@@ -26,29 +26,30 @@ const TINY: f32 = 1.0 / 9_223_372_036_854_775_808.0; // 2^-63
 /// `powf`.
 #[inline(always)]
 pub fn whole(n: f32) -> Option<u32> {
-    ((1.0..=MAX_WHOLE).contains(&n) && n.fract() == 0.0).then_some(n as u32)
+    ((1.0..=MAX_WHOLE).contains(&n) && (n as u32) as f32 == n).then_some(n as u32)
 }
 
-/// `x^n` for `x ≥ 0` (and `x^0 = 1`): by squaring where [`whole`] says so,
-/// else `powf`.
+/// `x^n` for `x ≥ 0` (and `x^0 = 1`, as `powf` gives): [`pow_lanes`] of
+/// one lane.
 #[inline(always)]
 pub fn pow(x: f32, n: f32) -> f32 {
-    match whole(n) {
-        Some(n) => squaring(x, n),
-        None => x.powf(n),
-    }
+    pow_lanes([x], n)[0]
 }
 
-/// `x^n` by squaring, `n ≥ 1`: [`squaring_lanes`] of one lane.
+/// Each lane's `x^n` for `x ≥ 0`: by squaring where [`whole`] says so,
+/// else `powf` lane by lane.
 #[inline(always)]
-pub fn squaring(x: f32, n: u32) -> f32 {
-    squaring_lanes([x], n)[0]
+pub fn pow_lanes<const N: usize>(x: [f32; N], n: f32) -> [f32; N] {
+    match whole(n) {
+        Some(n) => squaring(x, n),
+        None => x.map(|x| x.powf(n)),
+    }
 }
 
 /// Each lane's `x^n` by squaring, `n ≥ 1`: the product of `x^(2^k)` over
 /// the bits `k` of `n`, lowest first.
 #[inline(always)]
-pub fn squaring_lanes<const N: usize>(x: [f32; N], n: u32) -> [f32; N] {
+fn squaring<const N: usize>(x: [f32; N], n: u32) -> [f32; N] {
     let (mut power, mut square, mut bits) = ([1.0; N], x, n);
     loop {
         if bits & 1 != 0 {
@@ -73,6 +74,11 @@ fn product(a: f32, b: f32) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One lane of [`super::squaring`].
+    fn squaring(x: f32, n: u32) -> f32 {
+        super::squaring([x], n)[0]
+    }
 
     #[test]
     fn squaring_is_within_its_bound_of_the_exact_power() {
@@ -115,5 +121,6 @@ mod tests {
         }
         assert_eq!(pow(0.5, 0.5), 0.5f32.powf(0.5));
         assert_eq!(pow(0.5, 2.0), 0.25);
+        assert_eq!((pow(0.0, 0.0), pow(0.3, 0.0)), (1.0, 1.0), "x^0 = 1, as powf");
     }
 }

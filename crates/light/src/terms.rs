@@ -61,7 +61,7 @@ pub fn anisotropic_cosine(t: Vec3, l: Vec3, e: Vec3) -> f32 {
 /// `pow(N·L, N·L)`); shadelab follows the specification.
 #[inline]
 pub fn specular_power(cosine: f32, shininess: f32) -> f32 {
-    if shininess == 0.0 { 1.0 } else { crate::power::pow(cosine.max(0.0), shininess) }
+    crate::power::pow(cosine.max(0.0), shininess)
 }
 
 /// The specular term `S = L_S * M_S * power`, present only where `N·L > 0`
@@ -113,7 +113,7 @@ pub fn spot_factor(spot: &Spot, cosine: f32) -> f32 {
     if !spot.is_spot() {
         return 1.0;
     }
-    let falloff = if spot.exponent == 0.0 { 1.0 } else { crate::power::pow(cosine.max(0.0), spot.exponent) };
+    let falloff = crate::power::pow(cosine.max(0.0), spot.exponent);
     match spot.edge {
         SpotEdge::Fuzzy { width } if width > 0.0 => {
             let outer = (spot.cutoff + 0.5 * width).clamp(0.0, 180.0).to_radians().cos();

@@ -121,13 +121,13 @@ impl<'a> Uniforms<'a> {
             return None;
         }
         let back = model.lights_back(point(0).2);
-        if (1..count).any(|i| model.lights_back(point(i).2) != back) {
-            return None;
-        }
         let (mut position, mut normal) = (Lanes3::default(), Lanes3::default());
         for i in 0..LANES {
             // Lanes past the points repeat the first (their colours unread).
             let (at, n, front) = point(if i < count { i } else { 0 });
+            if model.lights_back(front) != back {
+                return None;
+            }
             let (n, _) = model.orient(n, front, self.materials);
             position.set(i, at);
             normal.set(i, n);

@@ -580,11 +580,11 @@ fn draw_deferred<P: Program>(
         let mut run: Option<Run<P::Varyings>> = None;
         for (x, &winner) in row.iter().enumerate() {
             let x = x as i32;
+            if winner == NONE {
+                run = None;
+                continue;
+            }
             let (t, w) = match run {
-                _ if winner == NONE => {
-                    run = None;
-                    continue;
-                }
                 Some((name, t, w)) if name == winner => (t, std::array::from_fn(|k| w[k] + t.edges[k].step_x)),
                 _ => {
                     let t = binned.triangle(winner);
@@ -758,10 +758,9 @@ pub(super) fn rasterize<P: Program>(
 /// `round(c·255)` (halves up); NaN is 0.
 #[inline(always)]
 pub fn to_rgba8(c: Vec4) -> [u8; 4] {
-    // `max` gives 0 for NaN on SSE (`maxps` returns its second operand);
-    // where NaN survives it, the select makes it ½, which floors to 0.
+    // glam's `max` is `if self > rhs { self } else { rhs }` on every
+    // backend (SSE's `maxps` returns its second operand), so NaN becomes 0.
     let q = c.max(Vec4::ZERO).min(Vec4::ONE) * 255.0 + 0.5;
-    let q = Vec4::select(q.is_nan_mask(), Vec4::splat(0.5), q);
     // floor(q), q in [0.5, 255.5], in vector operations (`as u8` saturates
     // one channel at a time): adding 2^23 rounds q to the nearest integer
     // (ties to even), which is one too many where it rounded up; the sum's
