@@ -261,20 +261,39 @@ pub fn draw<P: Program>(
     vertex_count: u32,
     indices: &[u32],
 ) -> DrawStats {
+    draw_in_pieces(target, state, program, vertex_count, indices, raster::MAX_TRIANGLES)
+}
+
+/// [`draw`], setting up and rasterizing at most `piece_triangles` triangles
+/// at a time (the vertex stage runs once).
+fn draw_in_pieces<P: Program>(
+    target: &mut Target,
+    state: &DrawState,
+    program: &P,
+    vertex_count: u32,
+    indices: &[u32],
+    piece_triangles: usize,
+) -> DrawStats {
     let mut vertices: Vec<clip::ClipVertex<P::Varyings>> = scratch::take();
     vertex_stage(program, vertex_count, &mut vertices);
     let mut window: Vec<raster::WindowVertex> = scratch::take();
     raster::window_vertices(target.width(), target.height(), &vertices, &mut window);
     let mut chunks: Vec<raster::SetupChunk<P::Varyings>> = scratch::take();
-    raster::setup(target.width(), target.height(), state, &vertices, &window, indices, &mut chunks);
-    let rasterized = chunks.iter().map(|c| c.triangles.len() as u64).sum();
     let mut winners: Vec<Vec<u32>> = scratch::take();
-    let fragments = raster::rasterize(target, state, program, &chunks, &mut winners);
+    let mut stats = DrawStats { triangles: (indices.len() / 3) as u64, ..DrawStats::default() };
+    // In order, each piece over the one before: the image a single pass
+    // over all of them would draw (depth-tested or painted over in order).
+    for (piece, indices) in indices.chunks(3 * piece_triangles).enumerate() {
+        let first = (piece * piece_triangles) as u32;
+        raster::setup(target.width(), target.height(), state, &vertices, &window, indices, first, &mut chunks);
+        stats.rasterized += chunks.iter().map(|c| c.triangles.len() as u64).sum::<u64>();
+        stats.fragments += raster::rasterize(target, state, program, &chunks, &mut winners);
+    }
     scratch::give(vertices);
     scratch::give(window);
     scratch::give(chunks);
     scratch::give(winners);
-    DrawStats { triangles: (indices.len() / 3) as u64, rasterized, fragments }
+    stats
 }
 
 /// Runs the vertex stage of `program` for vertices `0..count` into
@@ -291,4 +310,69 @@ fn vertex_stage<P: Program>(program: &P, count: u32, vertices: &mut Vec<clip::Cl
         .par_chunks_mut(LANES)
         .enumerate()
         .for_each(|(chunk, out)| program.vertex_batch((chunk * LANES) as u32, out));
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::{Vec3, Vec4};
+
+    use super::*;
+
+    /// Random triangles overlapping in depth, coloured by their smooth
+    /// varying and their primitive number; `DISCARD` draws them forward.
+    struct Overlapping<const DISCARD: bool> {
+        positions: Vec<Vec4>,
+        colours: Vec<Smooth<Vec3>>,
+    }
+
+    impl<const DISCARD: bool> Overlapping<DISCARD> {
+        fn new(count: usize) -> Self {
+            let mut seed = 2024u32;
+            let mut next = || {
+                seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+                (seed >> 8) as f32 / (1u32 << 24) as f32 * 2.4 - 1.2
+            };
+            let positions = (0..count).map(|_| Vec4::new(next(), next(), next() * 0.8, 1.0)).collect();
+            let colours = (0..count).map(|_| Smooth(Vec3::new(next(), next(), next()).abs())).collect();
+            Overlapping { positions, colours }
+        }
+    }
+
+    impl<const DISCARD: bool> Program for Overlapping<DISCARD> {
+        type Varyings = Smooth<Vec3>;
+        const MAY_DISCARD: bool = DISCARD;
+        fn vertex(&self, index: u32) -> (Vec4, Smooth<Vec3>) {
+            (self.positions[index as usize], self.colours[index as usize])
+        }
+        fn fragment(&self, fragment: &Fragment, v: &Smooth<Vec3>) -> Option<Vec4> {
+            Some(v.0.extend(fragment.primitive as f32 / 255.0))
+        }
+    }
+
+    /// The image of `program`'s 100 triangles drawn with at most `piece`
+    /// triangles set up at a time, and the fragments shaded.
+    fn drawn<P: Program>(program: &P, piece: usize) -> (Target, u64) {
+        let mut target = Target::new(61, 53, Vec4::ZERO);
+        let indices: Vec<u32> = (0..300).collect();
+        let stats = draw_in_pieces(&mut target, &DrawState::default(), program, 300, &indices, piece);
+        assert_eq!((stats.triangles, stats.rasterized > 50), (100, true), "piece {piece}");
+        (target, stats.fragments)
+    }
+
+    #[test]
+    fn a_draw_in_pieces_is_the_draw_in_one() {
+        let deferred = Overlapping::<false>::new(300);
+        let (whole, shaded) = drawn(&deferred, raster::MAX_TRIANGLES);
+        for piece in [1, 7, 64] {
+            let (image, shaded_in_pieces) = drawn(&deferred, piece);
+            assert_eq!(image, whole, "deferred, pieces of {piece}");
+            // Pixels overdrawn by a later piece are shaded in both.
+            assert!(shaded_in_pieces >= shaded, "{shaded_in_pieces} < {shaded}");
+        }
+        let forward = Overlapping::<true>::new(300);
+        let (whole, shaded) = drawn(&forward, raster::MAX_TRIANGLES);
+        for piece in [1, 7, 64] {
+            assert_eq!(drawn(&forward, piece), (whole.clone(), shaded), "forward, pieces of {piece}");
+        }
+    }
 }

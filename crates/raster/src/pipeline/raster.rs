@@ -116,9 +116,16 @@ const INDEX_MASK: u32 = (1 << CHUNK_BITS) - 1;
 /// No triangle: a pixel that none has won.
 const NONE: u32 = u32::MAX;
 
-/// Clips, divides, snaps, culls and bins the triangles of a draw into
+/// The most triangles [`setup`] takes at once: as many chunks as the
+/// names of [`CHUNK_BITS`] can tell apart. A draw with more is drawn in
+/// pieces of this many, one after another.
+pub(super) const MAX_TRIANGLES: usize = SETUP_CHUNK * ((1 << (32 - CHUNK_BITS)) - 1);
+
+/// Clips, divides, snaps, culls and bins the triangles of a draw (at most
+/// [`MAX_TRIANGLES`], the first of them the draw's triangle `first`) into
 /// `chunks` (whose buffers are reused), in parallel chunks whose results are
 /// kept in submission order.
+#[allow(clippy::too_many_arguments)]
 pub(super) fn setup<V: Varyings>(
     width: u32,
     height: u32,
@@ -126,10 +133,11 @@ pub(super) fn setup<V: Varyings>(
     vertices: &[ClipVertex<V>],
     window: &[WindowVertex],
     indices: &[u32],
+    first: u32,
     chunks: &mut Vec<SetupChunk<V>>,
 ) {
+    debug_assert!(indices.len() <= 3 * MAX_TRIANGLES, "a piece of at most MAX_TRIANGLES");
     let count = indices.len().div_ceil(3 * SETUP_CHUNK);
-    assert!(count < 1 << (32 - CHUNK_BITS), "too many triangles in one draw");
     chunks.truncate(count);
     chunks.resize_with(count, || SetupChunk { triangles: Vec::new(), bins: Vec::new() });
     // The chunks stay apart (joining them was a serial copy of every
@@ -137,7 +145,7 @@ pub(super) fn setup<V: Varyings>(
     let bands = (height as usize).div_ceil(BAND_ROWS);
     chunks.par_iter_mut().zip(indices.par_chunks(3 * SETUP_CHUNK)).enumerate().for_each(|(index, (chunk, indices))| {
         chunk.triangles.clear();
-        let first = (index * SETUP_CHUNK) as u32;
+        let first = first + (index * SETUP_CHUNK) as u32;
         setup_chunk(width, height, state, vertices, window, indices, first, &mut chunk.triangles);
         // Binned here, while the triangles are in the cache.
         chunk.bins.resize_with(bands, Vec::new);
