@@ -769,14 +769,26 @@ pub fn to_rgba8(c: Vec4) -> [u8; 4] {
     // glam's `max` is `if self > rhs { self } else { rhs }` on every
     // backend (SSE's `maxps` returns its second operand), so NaN becomes 0.
     let q = c.max(Vec4::ZERO).min(Vec4::ONE) * 255.0 + 0.5;
-    // floor(q), q in [0.5, 255.5], in vector operations (`as u8` saturates
-    // one channel at a time): adding 2^23 rounds q to the nearest integer
-    // (ties to even), which is one too many where it rounded up; the sum's
-    // low bits hold the integer.
-    const ROUNDER: Vec4 = Vec4::splat(8_388_608.0);
-    let nearest = (q + ROUNDER) - ROUNDER;
-    let floor = Vec4::select(nearest.cmpgt(q), nearest - 1.0, nearest);
-    (floor + ROUNDER).to_array().map(|v| v.to_bits() as u8)
+    truncated_bytes(q)
+}
+
+/// `v.map(|v| v as u8)` for `v` in [0, 256): truncated and packed to bytes
+/// in three SSE2 instructions (LLVM extracts and shifts each lane of the
+/// portable form).
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[inline(always)]
+fn truncated_bytes(v: Vec4) -> [u8; 4] {
+    use safe_arch::{get_i32_from_m128i_s, m128, pack_i16_to_u8_m128i, pack_i32_to_i16_m128i, truncate_m128_to_m128i};
+    let whole = truncate_m128_to_m128i(m128(v.into()));
+    let words = pack_i32_to_i16_m128i(whole, whole);
+    get_i32_from_m128i_s(pack_i16_to_u8_m128i(words, words)).to_le_bytes()
+}
+
+/// `v.map(|v| v as u8)` for `v` in [0, 256).
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+#[inline(always)]
+fn truncated_bytes(v: Vec4) -> [u8; 4] {
+    v.to_array().map(|v| v as u8)
 }
 
 /// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` of fragment colour
