@@ -50,8 +50,16 @@
 //! - in the depth pass, eight pixels per lane group instead of four (SSE2
 //!   has sixteen registers), groups on a grid of four columns (more groups
 //!   per row), and testing every group without first asking whether any
-//!   of its pixels is covered (more loads and stores), and ending a row
-//!   at the first empty group after a covered one (no faster);
+//!   of its pixels is covered (more loads and stores), ending a row
+//!   at the first empty group after a covered one (no faster), the group
+//!   written with the `wide` crate's explicit SIMD types (the same speed:
+//!   LLVM vectorizes the arrays already), and only the "any covered" test
+//!   as one `movmskps` (15% slower: LLVM then stepped the edge values in
+//!   scalar registers);
+//! - depth as a plane over the pixels (`z₀ + dy·∂z/∂y + dx·∂z/∂x`, the
+//!   same operations in every pass so that `explain` still agrees): 0–5%
+//!   slower, though it leaves the depth pass 3 operations a group of 14 —
+//!   the pass's time is not in its arithmetic;
 //! - the shading pass's weights four pixels of a run at a time;
 //! - a 16-byte `Edge` (steps derived from the edge's extent) to
 //!   make a triangle smaller: the derivations cost more than the memory;
@@ -59,10 +67,6 @@
 //!   on SSE2 than glibc's `powf` (which picks its FMA version at run time);
 //!   whole exponents are raised by squaring instead
 //!   (`shadelab_light::power`).
-//!
-//! Not done: a plane equation for depth, which would not give the same bits
-//! as the barycentric depth every other path (the shading pass, `explain`)
-//! uses.
 //!
 //! # What was measured
 //!
