@@ -122,103 +122,113 @@ pub(crate) fn bench(
     let prepared = renderer.prepare(scene, options).context("preparing the scene on the GPU")?;
     let upload = started.elapsed();
     renderer.frame(&prepared, true)?;
-    let FrameTimes { mut cpu, mut update, mut gpu, mut wall, mut tessellate } =
-        time_frames(renderer, &prepared, scene, frames)?;
-    let slider = some_uniform(scene).map(|(program, name, value)| {
-        let start = Instant::now();
-        let declared = renderer.set_uniform(&prepared, program, &name, &value);
-        (name, start.elapsed(), declared)
-    });
-    let adapter = renderer.adapter();
+    let times = time_frames(renderer, &prepared, scene, frames)?.medians();
+    let slider = match some_uniform(scene) {
+        Some((program, name, value)) => {
+            let start = Instant::now();
+            let declared = renderer.set_uniform(&prepared, program, &name, &value)?;
+            Some(Slider { name, time: start.elapsed(), declared })
+        }
+        None => None,
+    };
+    let run = GpuBench { path, adapter: renderer.adapter().to_string(), prepared: &prepared, options, frames, upload };
+    if json { print_json(&run, &times, slider.as_ref()) } else { print_text(&run, &times, slider.as_ref()) }
+}
+
+/// What a GPU bench ran: the scene, where, and its one-time upload.
+struct GpuBench<'a> {
+    path: &'a Path,
+    adapter: String,
+    prepared: &'a PreparedScene,
+    options: &'a RenderOptions,
+    frames: u32,
+    upload: Duration,
+}
+
+/// A slider change, timed ([`some_uniform`]).
+struct Slider {
+    name: String,
+    time: Duration,
+    /// Whether the program's shaders declare the uniform (one buffer write).
+    declared: bool,
+}
+
+/// The GPU bench as JSON.
+fn print_json(run: &GpuBench, times: &Medians, slider: Option<&Slider>) -> Result<()> {
+    let prepared = run.prepared;
     let size = prepared.image_size();
-    if json {
-        let gpu_ms = (!gpu.is_empty()).then(|| ms(median(&mut gpu)));
-        let slider = match &slider {
-            Some((name, time, Ok(declared))) => {
-                serde_json::json!({ "name": name, "us": time.as_secs_f64() * 1e6, "one_buffer_write": declared })
-            }
-            Some((_, _, Err(e))) => return Err(anyhow::anyhow!("{e}")),
-            None => serde_json::Value::Null,
-        };
-        let report = serde_json::json!({
-            "scene": path.display().to_string(),
-            "renderer": "gpu",
-            "adapter": adapter.to_string(),
-            "size": [size.x, size.y],
-            "samples": options.samples,
-            "frames": frames,
-            "draw_calls": prepared.draw_calls(),
-            "triangles": prepared.triangles(),
-            "upload_ms": ms(upload),
-            "mesh_bytes": prepared.mesh_bytes(),
-            "geometry_bytes": prepared.geometry_bytes(),
-            "geometry_chunks": prepared.geometry_chunks(),
-            "tessellated_primitives": prepared.tessellated_primitives(),
-            "tessellate_ms": ms(median(&mut tessellate)),
-            "cpu_ms": ms(median(&mut cpu)),
-            "uniform_update_ms": ms(median(&mut update)),
-            "gpu_ms": gpu_ms,
-            "wall_ms": ms(median(&mut wall)),
-            "slider": slider,
-        });
-        outln!("{}", serde_json::to_string_pretty(&report)?);
-        return Ok(());
-    }
-    outln!("scene       {}", path.display());
-    outln!("renderer    GPU on {adapter}");
-    outln!(
-        "size        {}×{}, {} sample(s)/pixel (target {}×{})",
-        size.x,
-        size.y,
-        options.samples,
-        prepared.target_size().x,
-        prepared.target_size().y
+    let slider = slider.map_or(
+        serde_json::Value::Null,
+        |s| serde_json::json!({ "name": s.name, "us": s.time.as_secs_f64() * 1e6, "one_buffer_write": s.declared }),
     );
-    outln!(
-        "frames      {frames} after 1 warm-up; {} draw call(s), {} triangles",
-        prepared.draw_calls(),
-        prepared.triangles()
-    );
-    outln!(
-        "upload      {:.2} ms once (meshes: {:.1} MiB, programs, pipelines)",
-        ms(upload),
-        prepared.mesh_bytes() as f64 / (1024.0 * 1024.0)
-    );
-    if let Some(line) = geometry_line(&prepared) {
+    let report = serde_json::json!({
+        "scene": run.path.display().to_string(),
+        "renderer": "gpu",
+        "adapter": run.adapter,
+        "size": [size.x, size.y],
+        "samples": run.options.samples,
+        "frames": run.frames,
+        "draw_calls": prepared.draw_calls(),
+        "triangles": prepared.triangles(),
+        "upload_ms": ms(run.upload),
+        "mesh_bytes": prepared.mesh_bytes(),
+        "geometry_bytes": prepared.geometry_bytes(),
+        "geometry_chunks": prepared.geometry_chunks(),
+        "tessellated_primitives": prepared.tessellated_primitives(),
+        "tessellate_ms": ms(times.tessellate),
+        "cpu_ms": ms(times.cpu),
+        "uniform_update_ms": ms(times.update),
+        "gpu_ms": times.gpu.map(ms),
+        "wall_ms": ms(times.wall),
+        "slider": slider,
+    });
+    outln!("{}", serde_json::to_string_pretty(&report)?);
+    Ok(())
+}
+
+/// The GPU bench for people.
+fn print_text(run: &GpuBench, times: &Medians, slider: Option<&Slider>) -> Result<()> {
+    let prepared = run.prepared;
+    let (size, target) = (prepared.image_size(), prepared.target_size());
+    outln!("scene       {}", run.path.display());
+    outln!("renderer    GPU on {}", run.adapter);
+    let samples = run.options.samples;
+    outln!("size        {}×{}, {samples} sample(s)/pixel (target {}×{})", size.x, size.y, target.x, target.y);
+    let (draws, triangles) = (prepared.draw_calls(), prepared.triangles());
+    outln!("frames      {} after 1 warm-up; {draws} draw call(s), {triangles} triangles", run.frames);
+    let mesh_mib = prepared.mesh_bytes() as f64 / (1024.0 * 1024.0);
+    outln!("upload      {:.2} ms once (meshes: {mesh_mib:.1} MiB, programs, pipelines)", ms(run.upload));
+    if let Some(line) = geometry_line(prepared) {
         outln!("geometry    {}", line.trim_start_matches("geometry stage: "));
     }
     if prepared.tessellated_primitives() > 0 {
         outln!(
             "tessellate  {:.2} ms/frame median before the frame's passes (control stage, readback, CPU tessellator): \
              {} primitives generated",
-            ms(median(&mut tessellate)),
+            ms(times.tessellate),
             prepared.tessellated_primitives()
         );
     }
-    let (cpu, update) = (ms(median(&mut cpu)), ms(median(&mut update)));
+    let (cpu, update) = (ms(times.cpu), ms(times.update));
     outln!("CPU         {cpu:.3} ms/frame median: uniform updates {update:.3} + encode and submit {:.3}", cpu - update);
-    if gpu.is_empty() {
-        outln!(
-            "GPU         {:.2} ms/frame median, wall time from submit until the GPU finished (the adapter has no timestamp queries)",
-            ms(median(&mut wall))
-        );
-    } else {
-        outln!(
-            "GPU         {:.2} ms/frame median, timestamp queries around the frame's passes (wall time submit to done: {:.2} ms)",
-            ms(median(&mut gpu)),
-            ms(median(&mut wall))
-        );
+    let wall = ms(times.wall);
+    match times.gpu {
+        None => outln!(
+            "GPU         {wall:.2} ms/frame median, wall time from submit until the GPU finished (the adapter has no timestamp queries)"
+        ),
+        Some(gpu) => outln!(
+            "GPU         {:.2} ms/frame median, timestamp queries around the frame's passes (wall time submit to done: {wall:.2} ms)",
+            ms(gpu)
+        ),
     }
-    let tri_rate = prepared.triangles() as f64 / median(&mut wall).as_secs_f64() / 1e6;
-    outln!("triangles   {tri_rate:.1} M/s (wall)");
+    outln!("triangles   {:.1} M/s (wall)", triangles as f64 / times.wall.as_secs_f64() / 1e6);
     match slider {
-        Some((name, time, Ok(true))) => {
+        Some(Slider { name, time, declared: true }) => {
             outln!("slider      `{name}`: {:.1} µs, one buffer write", time.as_secs_f64() * 1e6)
         }
-        Some((name, _, Ok(false))) => {
+        Some(Slider { name, declared: false, .. }) => {
             outln!("slider      `{name}` is lowered into the state blocks (built-in program): one write per object")
         }
-        Some((_, _, Err(e))) => return Err(e.into()),
         None => outln!("slider      none in this scene"),
     }
     Ok(())
@@ -237,6 +247,27 @@ struct FrameTimes {
     wall: Vec<Duration>,
     /// The tessellation stages before the frame's passes.
     tessellate: Vec<Duration>,
+}
+
+/// The medians of [`FrameTimes`] (`gpu` where the adapter has timestamps).
+struct Medians {
+    cpu: Duration,
+    update: Duration,
+    gpu: Option<Duration>,
+    wall: Duration,
+    tessellate: Duration,
+}
+
+impl FrameTimes {
+    fn medians(mut self) -> Medians {
+        Medians {
+            cpu: median(&mut self.cpu),
+            update: median(&mut self.update),
+            gpu: (!self.gpu.is_empty()).then(|| median(&mut self.gpu)),
+            wall: median(&mut self.wall),
+            tessellate: median(&mut self.tessellate),
+        }
+    }
 }
 
 /// Times `frames` frames of `prepared`, each rewriting every object's
