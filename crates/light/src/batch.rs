@@ -131,7 +131,9 @@ pub fn shade_batch(
     }
     let clamp = |x: f32| if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) };
     let alpha = clamp(material.diffuse.w);
-    Some(std::array::from_fn(|i| Vec4::new(clamp(sum.x[i]), clamp(sum.y[i]), clamp(sum.z[i]), alpha)))
+    // Clamped channel by channel, in lanes, before the lanes become colours.
+    let [r, g, b] = [&sum.x, &sum.y, &sum.z].map(|c| c.map(clamp));
+    Some(std::array::from_fn(|i| Vec4::new(r[i], g[i], b[i], alpha)))
 }
 
 /// One light's `ambient + diffuse + specular` in each lane, as

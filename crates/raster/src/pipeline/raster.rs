@@ -459,7 +459,11 @@ impl<V: Varyings> Batch<V> {
             *batch = Some(Batch::first(p, input));
             return;
         };
-        (b.pixels[b.len], b.fragments[b.len], b.varyings[b.len]) = (p, input.0, input.1);
+        // `len < LANES` here (a full batch is flushed); the mask lets the
+        // compiler see it, with no bounds check per array.
+        const _: () = assert!(LANES.is_power_of_two());
+        let i = b.len & (LANES - 1);
+        (b.pixels[i], b.fragments[i], b.varyings[i]) = (p, input.0, input.1);
         b.len += 1;
         if b.len == LANES {
             b.flush(program, color);
