@@ -74,6 +74,14 @@ struct Attachments<'a> {
     depth_load: wgpu::LoadOp<f32>,
 }
 
+/// Where a scene pass is in the frame, for the timestamp queries: the
+/// frame's first pass writes the first, its last pass the second.
+#[derive(Debug, Clone, Copy)]
+struct Place {
+    first: bool,
+    last: bool,
+}
+
 /// Begins a render pass into `attachments`, loading what is there when
 /// `load` (a pass resumed after a geometry stage's compute pass).
 /// The pass holds no borrow of the encoder (`forget_lifetime`): the frame
@@ -158,72 +166,8 @@ impl Renderer {
         for (i, scene_pass) in prepared.passes.iter().enumerate() {
             let first_use = !started.contains(&scene_pass.target);
             started.push(scene_pass.target);
-            let attachments = self.attachments(prepared, scene_pass, first_use)?;
-            let draws = &prepared.draws[scene_pass.draws.clone()];
-            let geometries: Vec<_> = draws.iter().map(|d| d.geometry()).collect();
-            // Every geometry stage's vertices and first chunk, before the
-            // pass (and the frame's first timestamp before them).
-            let computes = geometries.iter().any(Option::is_some);
-            if computes {
-                let timestamp_writes = timer.filter(|_| i == 0).map(|t| wgpu::ComputePassTimestampWrites {
-                    query_set: &t.queries,
-                    beginning_of_pass_write_index: Some(0),
-                    end_of_pass_write_index: None,
-                });
-                let mut compute = encoder
-                    .begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("geometry"), timestamp_writes });
-                for (draw, g) in draws.iter().zip(&geometries) {
-                    if let Some(g) = g {
-                        g.encode_compute(&mut compute, &draw.bind_group, 0, true);
-                    }
-                }
-            }
-            // A later chunk's compute pass ends the render pass; the next
-            // one loads what the earlier drew.
-            let segments = 1 + geometries.iter().flatten().map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
-            let timestamps = |segment: usize| {
-                let begin = (i == 0 && segment == 0 && !computes).then_some(0);
-                let end = (i == last && segment + 1 == segments).then_some(1);
-                timer.filter(|_| begin.is_some() || end.is_some()).map(|t| wgpu::RenderPassTimestampWrites {
-                    query_set: &t.queries,
-                    beginning_of_pass_write_index: begin,
-                    end_of_pass_write_index: end,
-                })
-            };
-            let mut segment = 0;
-            let mut pass = Some(begin_pass(&mut encoder, &attachments, false, timestamps(0)));
-            for (draw, g) in draws.iter().zip(&geometries) {
-                if let (Some(t), None) = (&draw.tessellation, g) {
-                    let pass = pass.as_mut().expect("a pass is open");
-                    pass.set_pipeline(&draw.pipeline);
-                    pass.set_bind_group(0, &draw.bind_group, &[]);
-                    t.draw(pass);
-                    continue;
-                }
-                let Some(g) = g else {
-                    encode_draw(pass.as_mut().expect("a pass is open"), draw);
-                    continue;
-                };
-                for k in 0..g.chunk_count() {
-                    if k > 0 {
-                        drop(pass.take());
-                        let mut compute = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
-                        g.encode_compute(&mut compute, &draw.bind_group, k, false);
-                        drop(compute);
-                        segment += 1;
-                        pass = Some(begin_pass(&mut encoder, &attachments, true, timestamps(segment)));
-                    }
-                    let pass = pass.as_mut().expect("a pass is open");
-                    pass.set_pipeline(&draw.pipeline);
-                    pass.set_bind_group(0, &draw.bind_group, &[]);
-                    g.draw(pass, k);
-                }
-            }
-            drop(pass);
-            if let Some(index) = scene_pass.target {
-                // What later passes sample: the image with OpenGL's row order.
-                self.textures.target(index).expect("found above").copy_turned(&mut encoder);
-            }
+            let place = Place { first: i == 0, last: i == last };
+            self.encode_pass(prepared, scene_pass, first_use, place, timer, &mut encoder)?;
         }
         if let Some(t) = timer {
             encoder.resolve_query_set(&t.queries, 0..2, &t.resolve, 0);
@@ -241,6 +185,87 @@ impl Renderer {
             Some(mapping) => Some(self.pass_time(mapping)?),
         };
         Ok(FrameTiming { encode, gpu, wait, tessellate })
+    }
+
+    /// Encodes one scene pass into `encoder`: its geometry stages' vertices
+    /// and first chunks in a compute pass, then its draws, in as many render
+    /// passes as the later geometry chunks split it into (each chunk's
+    /// compute pass ends the render pass; the next one loads what the
+    /// earlier drew); then the copy that later passes sample.
+    fn encode_pass(
+        &self,
+        prepared: &PreparedScene,
+        scene_pass: &PreparedPass,
+        first_use: bool,
+        place: Place,
+        timer: Option<&Timer>,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<(), GpuError> {
+        let attachments = self.attachments(prepared, scene_pass, first_use)?;
+        let draws = &prepared.draws[scene_pass.draws.clone()];
+        let geometries: Vec<_> = draws.iter().map(|d| d.geometry()).collect();
+        // Every geometry stage's vertices and first chunk, before the pass
+        // (and the frame's first timestamp before them).
+        let computes = geometries.iter().any(Option::is_some);
+        if computes {
+            let timestamp_writes = timer.filter(|_| place.first).map(|t| wgpu::ComputePassTimestampWrites {
+                query_set: &t.queries,
+                beginning_of_pass_write_index: Some(0),
+                end_of_pass_write_index: None,
+            });
+            let mut compute =
+                encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("geometry"), timestamp_writes });
+            for (draw, g) in draws.iter().zip(&geometries) {
+                if let Some(g) = g {
+                    g.encode_compute(&mut compute, &draw.bind_group, 0, true);
+                }
+            }
+        }
+        let segments = 1 + geometries.iter().flatten().map(|g| g.chunk_count().max(1) - 1).sum::<usize>();
+        let timestamps = |segment: usize| {
+            let begin = (place.first && segment == 0 && !computes).then_some(0);
+            let end = (place.last && segment + 1 == segments).then_some(1);
+            timer.filter(|_| begin.is_some() || end.is_some()).map(|t| wgpu::RenderPassTimestampWrites {
+                query_set: &t.queries,
+                beginning_of_pass_write_index: begin,
+                end_of_pass_write_index: end,
+            })
+        };
+        let mut segment = 0;
+        let mut pass = Some(begin_pass(encoder, &attachments, false, timestamps(0)));
+        for (draw, g) in draws.iter().zip(&geometries) {
+            if let (Some(t), None) = (&draw.tessellation, g) {
+                let pass = pass.as_mut().expect("a pass is open");
+                pass.set_pipeline(&draw.pipeline);
+                pass.set_bind_group(0, &draw.bind_group, &[]);
+                t.draw(pass);
+                continue;
+            }
+            let Some(g) = g else {
+                encode_draw(pass.as_mut().expect("a pass is open"), draw);
+                continue;
+            };
+            for k in 0..g.chunk_count() {
+                if k > 0 {
+                    drop(pass.take());
+                    let mut compute = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor::default());
+                    g.encode_compute(&mut compute, &draw.bind_group, k, false);
+                    drop(compute);
+                    segment += 1;
+                    pass = Some(begin_pass(encoder, &attachments, true, timestamps(segment)));
+                }
+                let pass = pass.as_mut().expect("a pass is open");
+                pass.set_pipeline(&draw.pipeline);
+                pass.set_bind_group(0, &draw.bind_group, &[]);
+                g.draw(pass, k);
+            }
+        }
+        drop(pass);
+        if let Some(index) = scene_pass.target {
+            // What later passes sample: the image with OpenGL's row order.
+            self.textures.target(index).expect("found above").copy_turned(encoder);
+        }
+        Ok(())
     }
 
     /// Runs the vertex and control stages of every tessellated draw, reads
