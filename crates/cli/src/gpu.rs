@@ -131,7 +131,8 @@ pub(crate) fn bench(
         }
         None => None,
     };
-    let run = GpuBench { path, adapter: renderer.adapter().to_string(), prepared: &prepared, options, frames, upload };
+    let adapter = renderer.adapter().to_string();
+    let run = GpuBench { path, adapter, prepared: &prepared, samples: options.samples, frames, upload };
     if json { print_json(&run, &times, slider.as_ref()) } else { print_text(&run, &times, slider.as_ref()) }
 }
 
@@ -140,7 +141,7 @@ struct GpuBench<'a> {
     path: &'a Path,
     adapter: String,
     prepared: &'a PreparedScene,
-    options: &'a RenderOptions,
+    samples: u32,
     frames: u32,
     upload: Duration,
 }
@@ -166,7 +167,7 @@ fn print_json(run: &GpuBench, times: &Medians, slider: Option<&Slider>) -> Resul
         "renderer": "gpu",
         "adapter": run.adapter,
         "size": [size.x, size.y],
-        "samples": run.options.samples,
+        "samples": run.samples,
         "frames": run.frames,
         "draw_calls": prepared.draw_calls(),
         "triangles": prepared.triangles(),
@@ -192,8 +193,7 @@ fn print_text(run: &GpuBench, times: &Medians, slider: Option<&Slider>) -> Resul
     let (size, target) = (prepared.image_size(), prepared.target_size());
     outln!("scene       {}", run.path.display());
     outln!("renderer    GPU on {}", run.adapter);
-    let samples = run.options.samples;
-    outln!("size        {}×{}, {samples} sample(s)/pixel (target {}×{})", size.x, size.y, target.x, target.y);
+    outln!("size        {}×{}, {} sample(s)/pixel (target {}×{})", size.x, size.y, run.samples, target.x, target.y);
     let (draws, triangles) = (prepared.draw_calls(), prepared.triangles());
     outln!("frames      {} after 1 warm-up; {draws} draw call(s), {triangles} triangles", run.frames);
     let mesh_mib = prepared.mesh_bytes() as f64 / (1024.0 * 1024.0);

@@ -9,9 +9,9 @@
 //! they are written), so its colour is the same to the bit; a test checks
 //! it. The power is raised in lanes too when the shininess is a whole
 //! number ([`power`](crate::power)); else `powf` stays one call per lane.
-//! What the batch does not cover (spot lights, anisotropic specular, a given diffuse cosine, the
-//! specular kept apart) is left to [`shade`](crate::shade): [`shade_batch`]
-//! says so by returning `None`.
+//! What the batch does not cover (spot lights, anisotropic specular, a
+//! given diffuse cosine, the specular kept apart) is left to
+//! [`shade`](crate::shade): [`shade_batch`] says so by returning `None`.
 
 use glam::{Vec3, Vec4, Vec4Swizzles};
 

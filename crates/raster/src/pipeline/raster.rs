@@ -462,6 +462,7 @@ impl<V: Varyings> Batch<V> {
         // `len < LANES` here (a full batch is flushed); the mask lets the
         // compiler see it, with no bounds check per array.
         const _: () = assert!(LANES.is_power_of_two());
+        debug_assert!(b.len < LANES, "a full batch is flushed");
         let i = b.len & (LANES - 1);
         (b.pixels[i], b.fragments[i], b.varyings[i]) = (p, input.0, input.1);
         b.len += 1;
