@@ -38,8 +38,6 @@
 //! Tangents are computed from the texture coordinates when there are any
 //! ([`Mesh::compute_tangents_from_uv`]).
 
-use std::fs::File;
-use std::io::Read;
 use std::num::IntErrorKind;
 use std::path::Path;
 
@@ -48,6 +46,7 @@ use glam::{Vec2, Vec3, Vec4};
 use crate::error::{ElementKind, GeometryError, ObjErrorKind};
 use crate::limits::{MAX_OBJ_BYTES, MAX_OBJ_ELEMENTS, MAX_OBJ_TRIANGLES};
 use crate::mesh::Mesh;
+use shadelab_files::FileSource;
 
 /// How to read an OBJ file.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -58,18 +57,17 @@ pub struct ObjOptions {
     pub crease_angle_degrees: Option<f32>,
 }
 
-/// Reads an OBJ file. The file name in error messages is `path` as given.
-/// Files larger than [`MAX_OBJ_BYTES`] are refused before they are read.
-pub fn load_obj(path: &Path, options: &ObjOptions) -> Result<Mesh, GeometryError> {
+/// Reads the OBJ file at `path` of `files`. The file name in error
+/// messages is `path` as given. Files larger than [`MAX_OBJ_BYTES`] are
+/// refused before they are read.
+pub fn load_obj(files: &dyn FileSource, path: &Path, options: &ObjOptions) -> Result<Mesh, GeometryError> {
     let file = path.display().to_string();
     let io = |source| GeometryError::Io { file: file.clone(), source };
-    let handle = File::open(path).map_err(io)?;
-    let size = handle.metadata().map_err(io)?.len();
+    let size = files.len(path).map_err(io)?;
     if size > MAX_OBJ_BYTES {
         return Err(too_large(&file, size));
     }
-    let mut bytes = Vec::with_capacity(size as usize);
-    handle.take(MAX_OBJ_BYTES + 1).read_to_end(&mut bytes).map_err(io)?;
+    let bytes = files.read(path).map_err(io)?;
     parse_obj_bytes(&file, &bytes, options)
 }
 

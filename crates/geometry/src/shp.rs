@@ -27,10 +27,10 @@ use crate::mesh::Mesh;
 /// The most points a shapefile may bring (about what 20 million triangles cost).
 pub const MAX_SHP_POINTS: usize = 20_000_000;
 
-/// Reads the shapefile at `path` ([`parse_shp`]).
-pub fn load_shp(path: &std::path::Path) -> Result<Mesh, GeometryError> {
+/// Reads the shapefile at `path` of `files` ([`parse_shp`]).
+pub fn load_shp(files: &dyn shadelab_files::FileSource, path: &std::path::Path) -> Result<Mesh, GeometryError> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|source| GeometryError::Io { file: file.clone(), source })?;
+    let bytes = files.read(path).map_err(|source| GeometryError::Io { file: file.clone(), source })?;
     parse_shp(&bytes).map_err(|reason| GeometryError::Shapefile { file, reason })
 }
 

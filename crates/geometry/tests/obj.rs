@@ -3,6 +3,7 @@
 
 mod common;
 
+use shadelab_files::DiskFiles;
 use std::path::Path;
 
 use common::{assert_well_formed, assert_winding_agrees};
@@ -269,11 +270,11 @@ fn load_obj_reads_files_and_names_them_in_errors() {
     std::fs::create_dir_all(&dir).unwrap();
     let good = dir.join("cube.obj");
     std::fs::write(&good, CUBE).unwrap();
-    assert_eq!(load_obj(&good, &ObjOptions::default()).unwrap().triangle_count(), 12);
+    assert_eq!(load_obj(&DiskFiles, &good, &ObjOptions::default()).unwrap().triangle_count(), 12);
 
     let bad = dir.join("bad.obj");
     std::fs::write(&bad, format!("{EIGHT}f 1 2 9\n")).unwrap();
-    let message = load_obj(&bad, &ObjOptions::default()).unwrap_err().to_string();
+    let message = load_obj(&DiskFiles, &bad, &ObjOptions::default()).unwrap_err().to_string();
     assert_eq!(message, format!("{}:9:7: face index 9 out of range (the file has 8 vertices)", bad.display()));
 
     // Too large: refused from its size, before reading (the file is sparse).
@@ -281,7 +282,7 @@ fn load_obj_reads_files_and_names_them_in_errors() {
     let f = std::fs::File::create(&huge).unwrap();
     f.set_len(limits::MAX_OBJ_BYTES + 1).unwrap();
     drop(f);
-    let message = load_obj(&huge, &ObjOptions::default()).unwrap_err().to_string();
+    let message = load_obj(&DiskFiles, &huge, &ObjOptions::default()).unwrap_err().to_string();
     assert_eq!(
         message,
         format!(
@@ -293,7 +294,7 @@ fn load_obj_reads_files_and_names_them_in_errors() {
     );
 
     let missing = Path::new("/nonexistent/shadelab/missing.obj");
-    let e = load_obj(missing, &ObjOptions::default()).unwrap_err();
+    let e = load_obj(&DiskFiles, missing, &ObjOptions::default()).unwrap_err();
     assert!(matches!(e, GeometryError::Io { .. }));
     assert!(e.to_string().starts_with("/nonexistent/shadelab/missing.obj: "), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();

@@ -42,6 +42,8 @@ use std::ops::Range;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use shadelab_files::FileSource;
+
 pub mod geometry;
 mod lex;
 pub mod state;
@@ -49,7 +51,7 @@ mod translate;
 
 /// A shader file as the user wrote it, with the files it `#include`s
 /// spliced in.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct Source {
     /// Where it came from (used in error messages).
     pub path: PathBuf,
@@ -61,7 +63,7 @@ pub struct Source {
 }
 
 /// A stretch of a [`Source`]'s text and the file it was copied from.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
 struct Part {
     /// Byte range in the source's text.
     range: Range<usize>,
@@ -81,21 +83,26 @@ impl Source {
         Source { path: path.into(), text: text.into(), parts: Vec::new() }
     }
 
-    /// Reads a shader file, splicing the files it `#include`s.
-    pub fn read(path: impl AsRef<Path>) -> Result<Source, Error> {
+    /// Reads the shader file at `path` of `files`, splicing the files it
+    /// `#include`s (read from `files` too).
+    pub fn read(files: &dyn FileSource, path: impl AsRef<Path>) -> Result<Source, Error> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path)
+        let text = shadelab_files::read_text(files, path)
             .map_err(|e| Error::without_location(path, format!("cannot read the shader: {e}")))?;
-        Source::with_includes(path, text)
+        Source::with_includes(files, path, text)
     }
 
     /// A shader file's text with the files it `#include`s spliced in, read
     /// beside it: each line `#include "NAME"` (the syntax of
     /// `GL_ARB_shading_language_include`) is replaced by the text of the file
-    /// NAME, relative to the including file's folder. Errors in spliced text
-    /// name the included file and its line.
-    pub fn with_includes(path: impl Into<PathBuf>, text: impl Into<String>) -> Result<Source, Error> {
-        let read = |path: &Path| std::fs::read_to_string(path).map_err(|e| e.to_string());
+    /// NAME, relative to the including file's folder, read from `files`.
+    /// Errors in spliced text name the included file and its line.
+    pub fn with_includes(
+        files: &dyn FileSource,
+        path: impl Into<PathBuf>,
+        text: impl Into<String>,
+    ) -> Result<Source, Error> {
+        let read = |path: &Path| shadelab_files::read_text(files, path).map_err(|e| e.to_string());
         splice(path.into(), text.into(), &read, 0)
     }
 

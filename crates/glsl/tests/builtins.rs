@@ -156,7 +156,7 @@ fn a_builtin_read_from_disk_is_the_embedded_one() {
     for name in BUILTINS {
         let (v, f) = builtin_source(name).unwrap();
         for embedded in [v, f] {
-            let read = shadelab_glsl::Source::read(root.join(&embedded.path)).unwrap();
+            let read = shadelab_glsl::Source::read(&shadelab_files::DiskFiles, root.join(&embedded.path)).unwrap();
             assert_eq!(read.text, embedded.text, "{}", embedded.path.display());
         }
     }
@@ -172,13 +172,13 @@ fn an_error_in_included_code_names_the_included_file() {
     std::fs::write(dir.join("t.frag"), fragment).unwrap();
     let vertex = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
     std::fs::write(dir.join("t.vert"), vertex).unwrap();
-    let read = |name: &str| shadelab_glsl::Source::read(dir.join(name)).unwrap();
+    let read = |name: &str| shadelab_glsl::Source::read(&shadelab_files::DiskFiles, dir.join(name)).unwrap();
     let e = shadelab_glsl::translate(&read("t.vert"), &read("t.frag")).unwrap_err();
     assert_eq!(e.file, dir.join("lib/tint.glsl"), "{e}");
     assert_eq!((e.line, e.source_line.as_str()), (5, "}"), "{e}");
     // A missing include is an error at the include line of the including file.
     std::fs::remove_file(dir.join("lib/tint.glsl")).unwrap();
-    let e = shadelab_glsl::Source::read(dir.join("t.frag")).unwrap_err();
+    let e = shadelab_glsl::Source::read(&shadelab_files::DiskFiles, dir.join("t.frag")).unwrap_err();
     assert_eq!((e.file.clone(), e.line, e.column), (dir.join("t.frag"), 5, 10), "{e}");
     assert!(e.message.contains("cannot read the included"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();

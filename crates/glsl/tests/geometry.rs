@@ -10,7 +10,7 @@ use shadelab_glsl::{GeometryPrimitives, Program, Source};
 
 fn source(name: &str) -> Source {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/geometry").join(name);
-    Source::read(&path).unwrap_or_else(|e| panic!("{e}"))
+    Source::read(&shadelab_files::DiskFiles, &path).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn translate(vert: &str, geom: &str, frag: &str, given: GeometryPrimitives) -> Result<Program, String> {

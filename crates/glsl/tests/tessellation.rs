@@ -10,7 +10,7 @@ use shadelab_glsl::{Program, Source};
 
 fn source(name: &str) -> Source {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/tessellation").join(name);
-    Source::read(&path).unwrap_or_else(|e| panic!("{e}"))
+    Source::read(&shadelab_files::DiskFiles, &path).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn translate(control: &Source, evaluation: &Source) -> Result<Program, String> {

@@ -38,15 +38,16 @@ use crate::scene::{
 use crate::shapes::ShapeCache;
 use crate::source::{Source, Span};
 use crate::textures::TEXTURE_UNIFORM;
+use shadelab_files::FileSource;
 
 /// Largest window side.
 pub const MAX_WINDOW_SIZE: u32 = 8192;
 
 /// Reads, parses and lowers the file at `path`.
-pub(crate) fn load(path: &Path, overrides: &Overrides) -> Result<Scene, Error> {
-    let bytes = std::fs::read(path).map_err(|e| Error::in_file(path, ErrorKind::Io(e.to_string())))?;
+pub(crate) fn load(files: Arc<dyn FileSource>, path: &Path, overrides: &Overrides) -> Result<Scene, Error> {
+    let bytes = files.read(path).map_err(|e| Error::in_file(path, ErrorKind::Io(e.to_string())))?;
     let (source, lossy) = Source::from_bytes(path, &bytes);
-    let mut scene = lower_source(&source, overrides)?;
+    let mut scene = lower_source(files, &source, overrides)?;
     if lossy {
         scene.messages.insert(0, format!("{}: not valid UTF-8; each bad byte reads as `?`", path.display()));
     }
@@ -54,9 +55,9 @@ pub(crate) fn load(path: &Path, overrides: &Overrides) -> Result<Scene, Error> {
 }
 
 /// Parses and lowers `source`.
-pub(crate) fn lower_source(source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
+pub(crate) fn lower_source(files: Arc<dyn FileSource>, source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
     let glib = parse(source)?;
-    let mut lowerer = Lowerer::new(source, overrides, &glib);
+    let mut lowerer = Lowerer::new(files, source, overrides, &glib);
     for (span, warning) in &glib.warnings {
         lowerer.params.warn(*span, warning);
     }
@@ -156,7 +157,7 @@ pub(crate) struct Lowerer<'a> {
 }
 
 impl<'a> Lowerer<'a> {
-    fn new(source: &'a Source, overrides: &Overrides, glib: &Glib) -> Lowerer<'a> {
+    fn new(files: Arc<dyn FileSource>, source: &'a Source, overrides: &Overrides, glib: &Glib) -> Lowerer<'a> {
         // Files the scene names are relative to its folder; for a scene in
         // the working directory that is "", so they read as written.
         let base_dir = source.path().parent().map(Path::to_path_buf).unwrap_or_default();
@@ -171,7 +172,7 @@ impl<'a> Lowerer<'a> {
             source,
             base_dir,
             params: Params::new(source, overrides),
-            scene: Scene { path: source.path().to_path_buf(), text: source.shared_text(), ..Scene::default() },
+            scene: Scene { path: source.path().to_path_buf(), text: source.shared_text(), files, ..Scene::default() },
             view: Camera::default().view,
             model: Mat4::IDENTITY,
             stack: Vec::new(),
@@ -480,31 +481,15 @@ impl<'a> Lowerer<'a> {
         self.model *= m;
     }
 
-    /// The file `written` names, beside the scene. Where no file has that
-    /// name but one in the same folder has it but for case, that one, with
-    /// a warning: glman runs on Windows, whose file names ignore case.
+    /// The file `written` names, beside the scene, found as glman on
+    /// Windows finds it ([`FileSource::find`]: `\` for `/`, names whose
+    /// case differs), with a warning saying what was assumed.
     pub(crate) fn file_path(&mut self, span: Span, written: &str) -> PathBuf {
-        let path = self.base_dir.join(written);
-        if path.exists() {
-            return path;
+        let found = self.scene.files.find(&self.base_dir, written);
+        if let Some(note) = found.note {
+            self.params.warn(span, note);
         }
-        let (Some(folder), Some(name)) = (path.parent(), path.file_name().and_then(|n| n.to_str())) else {
-            return path;
-        };
-        let entries = std::fs::read_dir(if folder.as_os_str().is_empty() { Path::new(".") } else { folder });
-        let same_but_case = entries.into_iter().flatten().flatten().find_map(|entry| {
-            let found = entry.file_name().into_string().ok()?;
-            found.eq_ignore_ascii_case(name).then_some(found)
-        });
-        match same_but_case {
-            Some(found) => {
-                let message =
-                    format!("no file `{name}`; `{found}` beside it differs only in case, as Windows finds it: used it");
-                self.params.warn(span, message);
-                folder.join(found)
-            }
-            None => path,
-        }
+        found.path
     }
 
     /// glman's commands that set OpenGL state: `Clamp` (textures after it

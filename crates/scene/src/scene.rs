@@ -19,6 +19,7 @@ use crate::camera::Camera;
 use crate::diag::Error;
 use crate::overrides::Overrides;
 use crate::source::{Position, Source, Span};
+use shadelab_files::{DiskFiles, FileSource};
 
 /// glman's window size when a file has no `WindowSize` (the book's default).
 pub const DEFAULT_WINDOW_SIZE: UVec2 = UVec2::new(600, 600);
@@ -68,18 +69,34 @@ pub struct Scene {
     pub noise: NoiseSizes,
     /// The `Clear` commands, in file order ([`Scene::passes`] places them).
     pub clears: Vec<Clear>,
+    /// Where the scene's files were read from, and where the renderers read
+    /// its shaders (and their `#include`s): the disk, or memory.
+    pub files: Arc<dyn FileSource>,
 }
 
 impl Scene {
-    /// Reads, parses and lowers the GLIB file at `path`, applying `overrides`.
+    /// Reads, parses and lowers the GLIB file at `path` on disk, applying
+    /// `overrides` ([`Scene::load_in`] the disk's files).
     pub fn load(path: impl AsRef<Path>, overrides: &Overrides) -> Result<Scene, Error> {
-        crate::lower::load(path.as_ref(), overrides)
+        Scene::load_in(Arc::new(DiskFiles), path, overrides)
+    }
+
+    /// Reads, parses and lowers the GLIB file at `path` of `files`, and
+    /// every file it names from there, applying `overrides`.
+    pub fn load_in(files: Arc<dyn FileSource>, path: impl AsRef<Path>, overrides: &Overrides) -> Result<Scene, Error> {
+        crate::lower::load(files, path.as_ref(), overrides)
+    }
+
+    /// Parses and lowers GLIB text, reading the files it names from disk
+    /// ([`Scene::from_source_in`] the disk's files).
+    pub fn from_source(source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
+        Scene::from_source_in(Arc::new(DiskFiles), source, overrides)
     }
 
     /// Parses and lowers GLIB text; relative file names resolve against the
-    /// folder of `source.path()`.
-    pub fn from_source(source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
-        crate::lower::lower_source(source, overrides)
+    /// folder of `source.path()`, in `files`.
+    pub fn from_source_in(files: Arc<dyn FileSource>, source: &Source, overrides: &Overrides) -> Result<Scene, Error> {
+        crate::lower::lower_source(files, source, overrides)
     }
 
     /// `window_size.x / window_size.y`, the aspect `gluPerspective` gets.
@@ -236,6 +253,7 @@ impl Default for Scene {
             textures: Vec::new(),
             noise: NoiseSizes::default(),
             clears: Vec::new(),
+            files: Arc::new(DiskFiles),
         }
     }
 }

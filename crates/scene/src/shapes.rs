@@ -17,6 +17,7 @@ use crate::ast::{Command, Op, Value};
 use crate::diag::ErrorKind;
 use crate::lower::Lowerer;
 use crate::source::Span;
+use shadelab_files::FileSource;
 
 /// Most triangles in one scene, all objects together.
 pub const MAX_TRIANGLES: u64 = 20_000_000;
@@ -78,7 +79,7 @@ impl ShapeKey {
         }
     }
 
-    fn build(&self) -> Result<Mesh, geometry::GeometryError> {
+    fn build(&self, files: &dyn FileSource) -> Result<Mesh, geometry::GeometryError> {
         Ok(match self {
             ShapeKey::Teapot { granularity, bottom } => geometry::teapot(*granularity, *bottom),
             ShapeKey::Sphere { radius, slices, stacks, poles } => {
@@ -95,7 +96,7 @@ impl ShapeKey {
                 geometry::quad(plane, f(*offset), f(*size), *nx, *ny)
             }
             ShapeKey::Obj { path, crease, patch_vertices, .. } => {
-                let mut mesh = geometry::load_obj(path, &ObjOptions { crease_angle_degrees: crease.map(f) })?;
+                let mut mesh = geometry::load_obj(files, path, &ObjOptions { crease_angle_degrees: crease.map(f) })?;
                 if *patch_vertices > 0 {
                     // ObjPatch: the triangles' corners, in order, as patches.
                     let whole = mesh.indices.len() / *patch_vertices as usize * *patch_vertices as usize;
@@ -124,7 +125,7 @@ impl ShapeKey {
             }
             ShapeKey::QuadBox { n } => geometry::quad_box(*n),
             ShapeKey::Xarrow { slices } => geometry::x_arrow(*slices),
-            ShapeKey::Shp { path } => geometry::load_shp(path)?,
+            ShapeKey::Shp { path } => geometry::load_shp(files, path)?,
             ShapeKey::PointCloud { n: [x, y, z] } => geometry::point_cloud(*x, *y, *z),
         })
     }
@@ -193,7 +194,7 @@ impl Lowerer<'_> {
                     _ => None,
                 };
                 let path = self.file_path(file.span, &file.text);
-                if !path.is_file() {
+                if !self.scene.files.is_file(&path) {
                     let message = format!("{}: no such file", path.display());
                     self.params.fail(file.span, ErrorKind::Obj { path, message });
                     return None;
@@ -459,7 +460,7 @@ impl Lowerer<'_> {
                     self.shapes.over_limit = true;
                     return None;
                 }
-                let mesh = match key.build() {
+                let mesh = match key.build(&*self.scene.files) {
                     Ok(mesh) => Arc::new(self.with_adjacency(&key, mesh, cmd)),
                     Err(error) => {
                         let span = cmd.word(0).map_or(cmd.name.span, |w| w.span);

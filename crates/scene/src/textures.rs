@@ -41,6 +41,7 @@ use crate::noise::{MAX_NOISE2_SIZE, MAX_NOISE3_SIZE, NOISE2_UNIT, NOISE3_UNIT};
 use crate::overrides::OverrideValue;
 use crate::scene::{ProgramSource, TIMER_UNIFORM, Texture, TextureKind, UniformValue};
 use crate::source::Span;
+use shadelab_files::FileSource;
 
 /// Texture units a file may bind: 0 to this (OpenGL's guaranteed 16).
 pub const MAX_TEXTURE_UNIT: u32 = 15;
@@ -75,8 +76,8 @@ fn kind_name(kind: TextureKind) -> &'static str {
 /// glman's 2D `.tex` format: int32 width, int32 height, then the RGBA
 /// texels (bytes or float32, by the file's size), s fastest, row 0 at
 /// t = 0 — returned top row first, as [`read_image`] returns an image.
-fn read_tex(path: &Path) -> Result<(u32, u32, RawTexels), String> {
-    let bytes = std::fs::read(path).map_err(|e| e.to_string())?;
+fn read_tex(files: &dyn FileSource, path: &Path) -> Result<(u32, u32, RawTexels), String> {
+    let bytes = files.read(path).map_err(|e| e.to_string())?;
     let ([width, height], texels) = read_raw::<2>(&bytes)?;
     let row = width as usize * 4;
     let top_first = |t: &[u8]| t.chunks_exact(row).rev().flatten().copied().collect();
@@ -96,9 +97,9 @@ pub struct RawTexels {
 }
 
 /// Reads an image file as RGBA8, or says why not.
-fn read_image(path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
+fn read_image(files: &dyn FileSource, path: &Path) -> Result<(u32, u32, Vec<u8>), String> {
     let extension = path.extension().and_then(|e| e.to_str());
-    decode_image(&std::fs::read(path).map_err(|e| e.to_string())?, extension)
+    decode_image(&files.read(path).map_err(|e| e.to_string())?, extension)
 }
 
 /// Decodes a BMP, PNG or JPEG file's bytes as RGBA8, or says why not: the
@@ -289,7 +290,7 @@ impl Lowerer<'_> {
         }
         let unit = self.texture_unit(&unit_text, unit_span);
         let path = self.file_path(file_span, &file);
-        let read = std::fs::read(&path).map_err(|e| e.to_string()).and_then(|b| {
+        let read = self.scene.files.read(&path).map_err(|e| e.to_string()).and_then(|b| {
             if kind == TextureKind::D1 { read_raw::<1>(&b).map(|([s], t)| ([s, 1, 1], t)) } else { read_raw::<3>(&b) }
         });
         let ([width, height, depth], texels) = match read {
@@ -337,7 +338,7 @@ impl Lowerer<'_> {
         for (i, face) in FACES.iter().enumerate() {
             let (file, span) = raw_arg(cmd, i + 1).unwrap_or_default();
             let path = self.file_path(span, &file);
-            let (w, h, texels) = match read_image(&path) {
+            let (w, h, texels) = match read_image(&*self.scene.files, &path) {
                 Ok(image) => image,
                 Err(message) => {
                     self.params.fail(span, ErrorKind::Texture { path, message });
@@ -405,8 +406,10 @@ impl Lowerer<'_> {
             let (file, file_span) = raw_arg(cmd, 1).unwrap_or_default();
             let path = self.file_path(file_span, &file);
             let read = match file.to_ascii_lowercase().ends_with(".tex") {
-                true => read_tex(&path),
-                false => read_image(&path).map(|(w, h, rgba)| (w, h, RawTexels { rgba, floats: None })),
+                true => read_tex(&*self.scene.files, &path),
+                false => {
+                    read_image(&*self.scene.files, &path).map(|(w, h, rgba)| (w, h, RawTexels { rgba, floats: None }))
+                }
             };
             match read {
                 Ok((width, height, texels)) => (width, height, Some((texels, path))),

@@ -11,7 +11,7 @@ pub fn pair(dir: &str, name: &str) -> (Source, Source) {
     let base = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests").join(dir);
     let read = |ext: &str| {
         let path = base.join(format!("{name}.{ext}"));
-        Source::read(&path).unwrap_or_else(|e| panic!("{e}"))
+        Source::read(&shadelab_files::DiskFiles, &path).unwrap_or_else(|e| panic!("{e}"))
     };
     (read("vert"), read("frag"))
 }
