@@ -126,7 +126,7 @@ struct Side<'a> {
 
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<()> {
-    shadelab_raster::check_png_name(&args.output)?;
+    shadelab_files::check_png_name(&args.output)?;
     let a = Side { path: &args.a, set: &args.set_a, shading: args.shading_a, specular: args.specular_a };
     let b = Side {
         path: args.b.as_deref().unwrap_or(&args.a),

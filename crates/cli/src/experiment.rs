@@ -17,9 +17,10 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use glam::{UVec2, Vec3};
 use plotters::prelude::*;
+use shadelab_files::write_atomic;
 use shadelab_golden::compare;
 use shadelab_light::terms;
-use shadelab_raster::{RenderOptions, Target, render, write_atomic};
+use shadelab_raster::{RenderOptions, Target, render};
 use shadelab_scene::{Overrides, Scene, Shading};
 
 use crate::compare::{Join, join, side_by_side};

@@ -318,7 +318,7 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
         Command::Render { scene, output, alpha, common } => {
-            shadelab_raster::check_png_name(&output)?;
+            shadelab_files::check_png_name(&output)?;
             let (scene, options) = prepare(&scene, &common)?;
             if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref(), &scene)? {
                 return gpu::render(&mut renderer, &scene, &options, &output, alpha);

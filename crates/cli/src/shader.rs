@@ -14,7 +14,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
+use shadelab_files::DiskFiles;
 use shadelab_glsl::{Program, Reflection, Source};
+use shadelab_render::ProgramSources;
 use shadelab_scene::{GeometryShader, TessellationShaders};
 
 /// `shadelab shader …`.
@@ -205,14 +207,14 @@ fn check_scene(path: &Path, output: Output) -> Result<()> {
         }
         let middle = Middle { geometry: geometry.as_ref(), tessellation: tessellation.as_ref() };
         let translated = check_pair(vertex, fragment, middle, output)?;
-        let note = shadelab_raster::uniforms::undeclared(program, &translated.reflection);
+        let note = shadelab_render::uniforms::undeclared(program, &translated.reflection);
         if let (Some(note), false) = (&note, output.json) {
             outln!("note: {note}");
         }
         // The Program line's values must fit what the shaders declare, as
         // the GPU renderer packs them.
-        if let Err(e) = shadelab_raster::uniforms::pack(&translated.reflection, |name| program.uniform(name)) {
-            return Err(shadelab_gpu::GpuError::at_uniform(&scene, program, &e.name, e.to_string()).into());
+        if let Err(e) = shadelab_render::uniforms::pack(&translated.reflection, |name| program.uniform(name)) {
+            return Err(shadelab_render::RenderError::at_uniform(&scene, program, &e.name, e.to_string()).into());
         }
         let mut json = pair_json(vertex, fragment, &translated, output);
         json["program"] = serde_json::json!(program.name);
@@ -271,7 +273,7 @@ fn export_sources(shaders: &[PathBuf]) -> Result<(Source, Source)> {
                 anyhow::anyhow!("{}\nhint: give a built-in program's name, or a .vert and a .frag file", e.message)
             })?)
         }
-        [vertex, fragment] => Ok((Source::read(vertex)?, Source::read(fragment)?)),
+        [vertex, fragment] => Ok((Source::read(&DiskFiles, vertex)?, Source::read(&DiskFiles, fragment)?)),
         _ => bail!("give a built-in program's name, or a vertex and a fragment shader"),
     }
 }
@@ -289,7 +291,7 @@ fn export_wgsl(vertex: &Source, fragment: &Source, output: &Path) -> Result<()> 
     for (source, stage) in [(vertex, &program.vertex), (fragment, &program.fragment)] {
         let target = output.join(format!("{}.wgsl", file_name(source)));
         let text = format!("// {} translated by shadelab\n{header}\n{}", source.path.display(), stage.wgsl()?);
-        shadelab_raster::write_atomic(&target, text.as_bytes())?;
+        shadelab_files::write_atomic(&target, text.as_bytes())?;
         eprintln!("wrote {}", target.display());
     }
     Ok(())
@@ -304,7 +306,7 @@ fn export_glsl(vertex: &Source, fragment: &Source, output: &Path, force: bool) -
         bail!("{} exists already; pass --force to replace it", existing.display());
     }
     for (target, source) in &targets {
-        shadelab_raster::write_atomic(target, source.text.as_bytes())?;
+        shadelab_files::write_atomic(target, source.text.as_bytes())?;
         eprintln!("wrote {}", target.display());
     }
     Ok(())
@@ -313,9 +315,9 @@ fn export_glsl(vertex: &Source, fragment: &Source, output: &Path, force: bool) -
 /// Reads and translates a pair.
 fn load(vertex: &Path, fragment: &Path, middle: Middle) -> Result<Program> {
     if middle.geometry.is_none() && middle.tessellation.is_none() {
-        return translate(&Source::read(vertex)?, &Source::read(fragment)?);
+        return translate(&Source::read(&DiskFiles, vertex)?, &Source::read(&DiskFiles, fragment)?);
     }
-    Ok(shadelab_raster::user::translate_files(vertex, middle.geometry, middle.tessellation, fragment)?)
+    Ok(ProgramSources::read(&DiskFiles, vertex, middle.geometry, middle.tessellation, fragment)?.translate()?)
 }
 
 /// Translates a pair; the error, if any, is the translator's

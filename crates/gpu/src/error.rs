@@ -9,9 +9,6 @@
 //! changed size, or a wait for the GPU that timed out. Nothing waits forever:
 //! every wait on the device has a timeout (see [`crate::device`]).
 
-use shadelab_scene::{Program, Scene};
-use std::path::PathBuf;
-
 /// What can go wrong on the GPU path.
 #[derive(Debug, thiserror::Error)]
 pub enum GpuError {
@@ -93,9 +90,11 @@ pub enum GpuError {
         /// The device limit per side.
         max: u32,
     },
-    /// The size or sample count is invalid (same rules as the CPU renderer).
+    /// The scene cannot be drawn as the options and its files ask, by the
+    /// rules both renderers share: a size or sample count out of range, a
+    /// `Program` line value that does not fit, a shader file unreadable.
     #[error(transparent)]
-    Options(#[from] shadelab_raster::RenderError),
+    Options(#[from] shadelab_render::RenderError),
     /// An object has more lights than the state block holds.
     #[error(
         "{object} has {count} lights; the GPU state block holds {max} (OpenGL's GL_MAX_LIGHTS); \
@@ -117,67 +116,9 @@ pub enum GpuError {
         /// What is missing.
         message: String,
     },
-    /// A uniform of a `Program` line that does not fit the program (a value
-    /// of the wrong shape, a sampler on a unit holding another kind of texture), at
-    /// the uniform on that line (or the line, when it is not found).
-    #[error("{shown}")]
-    ProgramLine {
-        /// The GLIB file.
-        file: PathBuf,
-        /// The line.
-        line: usize,
-        /// The uniform's column on it.
-        column: Option<usize>,
-        /// The program's name.
-        program: String,
-        /// What is wrong.
-        message: String,
-        /// All of it as scene errors show it: `file:line:col: program …`,
-        /// with the file's line and a caret under the uniform's value.
-        shown: String,
-    },
-    /// An image could not be written.
-    #[error(transparent)]
-    Write(#[from] shadelab_raster::RasterError),
-    /// A shader file could not be read.
-    #[error("cannot read {}: {source}", path.display())]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        #[source]
-        source: std::io::Error,
-    },
 }
 
 impl GpuError {
-    /// A [`GpuError::ProgramLine`] about `uniform` of scene program
-    /// `program`, shown by the scene's own error renderer.
-    pub fn at_uniform(scene: &Scene, program: &Program, uniform: &str, message: String) -> GpuError {
-        let written = written_value(scene, program, uniform);
-        let headline = format!("program `{}`: {message}", program.name);
-        let shown = match written {
-            Some(p) => {
-                let source = shadelab_scene::Source::new(&scene.path, scene.text.clone());
-                let mut error =
-                    shadelab_scene::Error::at(&source, p.span, shadelab_scene::ErrorKind::Invalid(headline));
-                if let Some(note) = p.replaced_note() {
-                    error.set_note(note);
-                }
-                error.render().trim_end().to_string()
-            }
-            None => format!("{}:{}: {headline}", scene.path.display(), program.line),
-        };
-        GpuError::ProgramLine {
-            file: scene.path.clone(),
-            line: written.map_or(program.line, |p| p.position.line),
-            column: written.map(|p| p.position.column),
-            program: program.name.clone(),
-            message,
-            shown,
-        }
-    }
-
     /// Turns a wgpu error caught in an error scope into a [`GpuError`].
     pub(crate) fn from_wgpu(error: wgpu::Error, during: impl Into<String>) -> GpuError {
         let during = during.into();
@@ -187,22 +128,4 @@ impl GpuError {
             wgpu::Error::Internal { description, .. } => GpuError::Validation { during, message: description },
         }
     }
-}
-
-/// The parameter of `uniform`'s value on `program`'s line, if the line gives one.
-fn written_value<'s>(scene: &'s Scene, program: &Program, uniform: &str) -> Option<&'s shadelab_scene::Parameter> {
-    let qualified = format!("{}.{uniform}", program.name);
-    scene.parameters.iter().find(|p| (p.name == uniform || p.name == qualified) && p.position.line >= program.line)
-}
-
-/// A note about `uniform` of `program`, placed as [`GpuError::at_uniform`]
-/// places an error: `file:line[:column]: program `P`: note`.
-pub(crate) fn uniform_note(scene: &Scene, program: &Program, uniform: &str, note: &str) -> String {
-    let written = written_value(scene, program, uniform);
-    let place = match written {
-        Some(p) => format!("{}:{}:{}", scene.path.display(), p.position.line, p.position.column),
-        None => format!("{}:{}", scene.path.display(), program.line),
-    };
-    let replaced = written.and_then(|p| p.replaced_note()).map(|n| format!(" ({n})")).unwrap_or_default();
-    format!("{place}: program `{}`: {note}{replaced}", program.name)
 }

@@ -5,14 +5,16 @@
 //!
 //! [`Renderer`] owns an open device ([`Gpu`], chosen by [`AdapterChoice`]
 //! from [`adapters`]) and its caches. [`Renderer::render`] draws a
-//! `shadelab_scene::Scene` into a [`shadelab_raster::Target`] (the one
-//! RGBA8 image type of both renderers) exactly as
-//! `shadelab_raster::render` draws it on the CPU: the same program per
-//! object (the built-in programs are the GLSL pairs in `shaders/`, the
-//! user's GLSL is translated by `shadelab_glsl`), the same state (the state
-//! block `shadelab_glsl::state::GpuState` at binding 0, the user's uniforms
-//! at binding 1, packed by `shadelab_raster::uniforms`), the same image orientation, 8-bit conversion and
-//! supersampling resolve. For interactive use a scene is
+//! `shadelab_scene::Scene` into a [`shadelab_render::Target`] (the one
+//! RGBA8 image type of both renderers) exactly as the CPU renderer
+//! (`shadelab_raster`) draws it, because both take the rules from
+//! `shadelab_render`: the same program per object
+//! ([`shadelab_render::ObjectProgram`]; the built-in programs are the GLSL
+//! pairs in `shaders/`, the user's GLSL is translated by `shadelab_glsl`),
+//! the same state (the state block at binding 0, the user's uniforms at
+//! binding 1, both from `shadelab_render::blocks`), the same texture units
+//! and texel layout, image orientation, 8-bit conversion and supersampling
+//! resolve. This crate holds only the wgpu work. For interactive use a scene is
 //! [prepared](Renderer::prepare) once and then drawn frame after frame
 //! ([`Renderer::frame`]), a slider being one buffer write
 //! ([`Renderer::set_uniform`]).
@@ -52,4 +54,4 @@ pub mod textures;
 
 pub use device::{AdapterChoice, AdapterSummary, Gpu, adapter_available, adapters, device_descriptor};
 pub use error::GpuError;
-pub use renderer::{FrameTiming, PreparedScene, Renderer, supersampling_factor};
+pub use renderer::{FrameTiming, PreparedScene, Renderer};

@@ -27,7 +27,6 @@
 
 use std::borrow::Cow;
 use std::collections::HashMap;
-use std::path::PathBuf;
 
 use shadelab_glsl::{AttributeKind, Program, Reflection, SamplerKind};
 
@@ -60,21 +59,8 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 pub enum ProgramKey {
     /// One of [`shadelab_glsl::BUILTINS`].
     Builtin(&'static str),
-    /// The user's vertex and fragment shader, with the text compiled.
-    Glsl {
-        /// The vertex shader's path.
-        vertex: PathBuf,
-        /// The fragment shader's path.
-        fragment: PathBuf,
-        /// The vertex shader's text.
-        vertex_text: String,
-        /// The fragment shader's text.
-        fragment_text: String,
-        /// The geometry shader's path and text, with GLIB's primitive types.
-        geometry: Option<(PathBuf, String, shadelab_glsl::GeometryPrimitives)>,
-        /// The tessellation control and evaluation shaders' paths and texts.
-        tessellation: Option<Box<[(PathBuf, String); 2]>>,
-    },
+    /// The user's shaders, with the text compiled.
+    Glsl(Box<shadelab_render::ProgramSources>),
 }
 
 /// A program compiled for the device.

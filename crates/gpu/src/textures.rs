@@ -5,7 +5,7 @@
 //! # How a sampler finds its texture
 //!
 //! By glman's rules, which both renderers follow
-//! ([`shadelab_raster::user::unit_of`]: a sampler reads the unit its
+//! ([`shadelab_render::units`]: a sampler reads the unit its
 //! `Program` line gives, unit 0 unset, glman's `Noise2`/`Noise3` units 2
 //! and 3). A sampler whose unit holds nothing of its dimension reads black,
 //! with a note naming the GLIB line of the program.
@@ -15,7 +15,7 @@
 //! glman builds mipmaps for its textures and samples them with
 //! `GL_LINEAR_MIPMAP_LINEAR` minification, `GL_LINEAR` magnification and
 //! `GL_REPEAT` wrap; one shared wgpu sampler does exactly that. The texels
-//! and their mipmaps are laid out by `shadelab_raster::texture` (wgpu has
+//! and their mipmaps are laid out by `shadelab_render::texture` (wgpu has
 //! no mipmap generator), the same the CPU renderer samples: images bottom
 //! row first, so texture coordinate t = 0 is the image's bottom edge.
 //!
@@ -29,8 +29,9 @@ use std::sync::Arc;
 use glam::UVec2;
 
 use shadelab_glsl::{Sampler, SamplerKind};
-use shadelab_raster::texture::{Filter, Sampled, SamplerState, Wrap};
-use shadelab_raster::user::{texture_kind_of, unit_of};
+use shadelab_render::texture::{Filter, MipLevel, Sampled, SamplerState, Wrap};
+use shadelab_render::units::{sampler_unit, texture_kind_of};
+use shadelab_render::{RenderError, uniform_note};
 use shadelab_scene::noise::{self, NOISE2_UNIT, NOISE3_UNIT};
 use shadelab_scene::{Object, Program, Scene, TextureKind};
 
@@ -92,7 +93,7 @@ enum Texels {
 
 impl Texels {
     /// The texture format, the bytes per texel, and every layer's levels as bytes.
-    fn encoded(self) -> (wgpu::TextureFormat, u32, Vec<Vec<shadelab_raster::texture::MipLevel>>) {
+    fn encoded(self) -> (wgpu::TextureFormat, u32, Vec<Vec<MipLevel>>) {
         match self {
             Texels::Bytes(sampled) => (TEXTURE_FORMAT, 4, sampled.layers),
             Texels::Floats(sampled) => {
@@ -298,20 +299,12 @@ impl Textures {
         program: &Program,
         sampler: &Sampler,
     ) -> Result<(wgpu::TextureView, wgpu::Sampler), GpuError> {
-        let fail = |message: String| GpuError::at_uniform(scene, program, &sampler.name, message);
-        let unit = unit_of(program, sampler).map_err(fail)?;
-        let reads = scene.bound(object, unit, texture_kind_of(sampler.kind)).map(|(i, _)| i);
-        if object.target.is_some() && object.target == reads {
-            return Err(fail(format!(
-                "sampler `{}` reads texture unit {unit}, which this shape is drawn into (RenderToTexture {unit}): \
-                 a texture cannot be read while it is drawn into",
-                sampler.name
-            )));
-        }
+        let (unit, _) = sampler_unit(scene, object, program, sampler)?;
+        let fail = |message: String| RenderError::at_uniform(scene, program, &sampler.name, message);
         let set = program.uniform(&sampler.name).is_some();
         let (view, with, note) = self.view_of_unit(gpu, scene, object, unit, sampler, set, true).map_err(fail)?;
         if let Some(note) = note {
-            self.notes.push(crate::error::uniform_note(scene, program, &sampler.name, &note));
+            self.notes.push(uniform_note(scene, program, &sampler.name, &note));
         }
         Ok((view, with))
     }
@@ -396,7 +389,7 @@ impl Textures {
                 Key::Black(kind)
             }
         };
-        // Laid out and mipmapped as the CPU renderer samples it (shadelab_raster::texture).
+        // Laid out and mipmapped as the CPU renderer samples it (shadelab_render::texture).
         let make = |key: &Key| match key {
             Key::Noise2(n) => (Texels::Bytes(Sampled::new(TextureKind::D2, *n, *n, 1, &noise::noise2(*n).rgba)), None),
             Key::Noise3(n) => (Texels::Bytes(Sampled::new(TextureKind::D3, *n, *n, *n, &noise::noise3(*n).rgba)), None),

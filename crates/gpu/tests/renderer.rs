@@ -188,6 +188,9 @@ fn errors_are_clear() {
     let Some(mut renderer) = common::renderer("errors_are_clear") else { return };
     let scene = example("flat-teapot.glib");
     let error = renderer.render(&scene, &RenderOptions { size: Some(UVec2::splat(8192)), samples: 16 }).unwrap_err();
+    assert!(error.to_string().contains("draws 1073741824 pixels, more than the 268435456"), "{error}");
+    // Few pixels, but a side past what a texture can hold.
+    let error = renderer.render(&scene, &RenderOptions { size: Some(UVec2::new(8192, 16)), samples: 16 }).unwrap_err();
     assert!(matches!(error, GpuError::TooLarge { width: 32768, .. }), "{error}");
     let error = renderer.render(&scene, &RenderOptions { size: Some(UVec2::splat(64)), samples: 3 }).unwrap_err();
     assert!(error.to_string().contains("3 samples per pixel"), "{error}");

@@ -22,7 +22,8 @@ use shadelab_scene::{Scene, Shading};
 
 use crate::Target;
 use crate::pipeline::{DrawState, DrawStats, Fragment, Program, Provoking, Weights, draw};
-use crate::render::{Pass, RenderError, RenderOptions, check, checked_size, draw_scene, object_program};
+use crate::render::{Pass, check, draw_scene};
+use shadelab_render::{ObjectProgram, RenderError, RenderOptions};
 
 /// Where a fragment lies in its triangle, for [`Explain::explain`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -190,7 +191,7 @@ pub struct Explanation {
 /// `None` when the pixel shows the background.
 pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Option<Explanation>, RenderError> {
     check(scene)?;
-    let (size, _) = checked_size(scene, &RenderOptions { size, samples: 1 })?;
+    let (size, _) = shadelab_render::resolve(scene, &RenderOptions { size, samples: 1 })?;
     if pixel.x >= size.x || pixel.y >= size.y {
         return Err(RenderError::Pixel { x: pixel.x, y: pixel.y, width: size.x, height: size.y });
     }
@@ -210,7 +211,10 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
     };
     let Some(found) = found else { return Ok(None) };
     let depth = found.depth;
-    let (shading, rules) = object_program(scene, found.object);
+    let (shading, rules) = match ObjectProgram::of(scene, &scene.objects[found.object]) {
+        ObjectProgram::Builtin { shading, rules } | ObjectProgram::Wireframe { shading, rules } => (shading, rules),
+        ObjectProgram::Glsl(_) => (Shading::FixedFunction, Rules::OPENGL),
+    };
     Ok(Some(Explanation {
         pixel,
         size,

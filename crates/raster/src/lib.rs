@@ -14,8 +14,11 @@
 //! `shadelab_scene::Scene` with them, pass by pass (`RenderToTexture`), and
 //! returns the image.
 //!
-//! This crate knows nothing of GPUs: it runs anywhere, and the GPU renderer's
-//! images are checked against it.
+//! What it must agree on with the GPU renderer (the target, the options and
+//! their checks, the error, each object's program, the uniform blocks,
+//! glman's texture units, the texel layout) it takes from `shadelab_render`,
+//! as the GPU renderer does. This crate knows nothing of GPUs: it runs
+//! anywhere, and the GPU renderer's images are checked against it.
 
 #![forbid(unsafe_code)]
 
@@ -23,9 +26,7 @@ pub mod explain;
 pub mod pipeline;
 pub mod programs;
 pub mod render;
-mod target;
 pub mod texture;
-pub mod uniforms;
 pub mod user;
 
 pub use explain::{Explanation, explain};
@@ -33,21 +34,7 @@ pub use pipeline::{
     Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, Program, Provoking, Smooth, Varyings,
     Weights, draw,
 };
-pub use render::{RenderError, RenderOptions, render, render_counted, render_into};
-pub use target::{Target, check_png_name, resolve_rgba8, write_atomic, write_png_atomic};
+pub use render::{render, render_counted, render_into};
+pub use shadelab_render::{RenderError, RenderOptions, Target, resolve_rgba8};
 
 pub use pipeline::{blend, to_rgba8};
-
-/// What can go wrong when rendering to a file.
-#[derive(Debug, thiserror::Error)]
-pub enum RasterError {
-    /// The image could not be written.
-    #[error("cannot write {}: {source}", path.display())]
-    Write {
-        /// The image's path.
-        path: std::path::PathBuf,
-        /// Why.
-        #[source]
-        source: std::io::Error,
-    },
-}

@@ -31,7 +31,7 @@ use shadelab_light::{
 use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
 use crate::pipeline::clip::ClipVertex;
 use crate::pipeline::{Derivatives, Flat, Fragment, LANES, Program, Smooth};
-use crate::texture::{Sampled, SamplerState};
+use crate::texture::{Sample as _, Sampled, SamplerState};
 
 /// The built-in uniforms every program reads: GLSL's `uModelViewMatrix`,
 /// `uProjectionMatrix`, `uModelViewProjectionMatrix`, `uNormalMatrix`,

@@ -4,7 +4,8 @@ use std::collections::HashMap;
 use std::sync::Arc;
 
 use glam::{Mat4, UVec2, Vec4};
-use shadelab_light::Rules;
+use shadelab_render::units::{sampler_unit, texture_kind_of};
+use shadelab_render::{ObjectProgram, ProgramSources, RenderError, RenderOptions};
 use shadelab_scene::{Object, ProgramSource, ProvokingVertex, Scene, Shading, TextureKind, noise};
 
 use crate::Target;
@@ -12,85 +13,6 @@ use crate::explain::Explain;
 use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
 use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Spot, Textured, Uniforms, Wireframe};
 use crate::texture::{Sampled, SamplerState};
-
-/// The largest image, per side, before supersampling.
-pub const MAX_SIZE: u32 = 8192;
-/// The most samples per pixel.
-pub const MAX_SAMPLES: u32 = 16;
-
-/// How to render a scene.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RenderOptions {
-    /// Image size; `None` takes the scene's `WindowSize`.
-    pub size: Option<UVec2>,
-    /// Samples per pixel on an ordered grid: 1, 4, 9 or 16.
-    pub samples: u32,
-}
-
-impl Default for RenderOptions {
-    fn default() -> Self {
-        RenderOptions { size: None, samples: 1 }
-    }
-}
-
-/// Why a scene cannot be rendered on the CPU.
-#[derive(Debug, thiserror::Error, PartialEq)]
-pub enum RenderError {
-    /// The scene draws points (`PointCloud`) or lines (`Shp`), which only
-    /// the GPU renderer draws.
-    #[error(
-        "{shape} draws {what}, which the CPU renderer (behind `render --renderer cpu`, `explain`, `compare` and `experiment`) does not draw; the GPU renderer does: `shadelab render --renderer gpu`, or `shadelab view` without `--renderer cpu`"
-    )]
-    NeedsGpuFor {
-        /// The shape and its line (`"PointCloud (line 4)"`).
-        shape: String,
-        /// "points" or "lines".
-        what: &'static str,
-    },
-    /// The user's GLSL asks for what the CPU renderer does not run, or its
-    /// `Program` line gives a value that does not fit.
-    #[error("program `{program}` (line {line}): {message}")]
-    User {
-        /// The program's name.
-        program: String,
-        /// Its line in the GLIB file.
-        line: usize,
-        /// What is wrong.
-        message: String,
-    },
-    /// An error in the user's shader file, at its line and column (the
-    /// translator's, or the interpreter's as it ran the shader).
-    #[error("{0}")]
-    Shader(String),
-    /// The size is 0 or too large.
-    #[error("image size {0}×{1} is out of range (1 to {MAX_SIZE} per side)")]
-    Size(u32, u32),
-    /// A pixel outside the image.
-    #[error("pixel {x},{y} is outside the {width}×{height} image (x from 0 to width − 1, y from 0 at the top)")]
-    Pixel {
-        /// Its column.
-        x: u32,
-        /// Its row from the top.
-        y: u32,
-        /// The image width.
-        width: u32,
-        /// The image height.
-        height: u32,
-    },
-    /// Not a supported sample count.
-    #[error("{0} samples per pixel: use 1, 4, 9 or 16 (an n×n ordered grid)")]
-    Samples(u32),
-}
-
-/// The program objects use when the scene names none: fixed-function OpenGL.
-const FIXED_FUNCTION: Shading = Shading::FixedFunction;
-
-impl RenderError {
-    /// An error of scene program `program`.
-    pub fn user(program: &shadelab_scene::Program, message: impl Into<String>) -> RenderError {
-        RenderError::User { program: program.name.clone(), line: program.line, message: message.into() }
-    }
-}
 
 /// Checks that every object of `scene` can be drawn on the CPU.
 pub fn check(scene: &Scene) -> Result<(), RenderError> {
@@ -143,7 +65,7 @@ pub fn render_counted(scene: &Scene, options: &RenderOptions) -> Result<(Target,
 /// (`shadelab bench`) allocates no new image for each.
 pub fn render_into(scene: &Scene, options: &RenderOptions, target: &mut Target) -> Result<DrawStats, RenderError> {
     check(scene)?;
-    let (size, factor) = checked_size(scene, options)?;
+    let (size, factor) = shadelab_render::resolve(scene, options)?;
     if factor == 1 {
         target.reset(size.x, size.y, scene.background);
         return draw_scene(scene, size, factor, &mut Render { target });
@@ -152,23 +74,6 @@ pub fn render_into(scene: &Scene, options: &RenderOptions, target: &mut Target) 
     let stats = draw_scene(scene, size, factor, &mut Render { target: &mut full })?;
     *target = full.downsample(factor);
     Ok(stats)
-}
-
-/// The image size (before supersampling) and the supersampling factor per
-/// side that `options` ask for, checked.
-pub(crate) fn checked_size(scene: &Scene, options: &RenderOptions) -> Result<(UVec2, u32), RenderError> {
-    let size = options.size.unwrap_or(scene.window_size);
-    if size.x == 0 || size.y == 0 || size.x > MAX_SIZE || size.y > MAX_SIZE {
-        return Err(RenderError::Size(size.x, size.y));
-    }
-    let factor = match options.samples {
-        1 => 1,
-        4 => 2,
-        9 => 3,
-        16 => 4,
-        n => return Err(RenderError::Samples(n)),
-    };
-    Ok((size, factor))
 }
 
 /// Where [`draw_scene`] sends each object's draw: the plain render, or a
@@ -337,11 +242,10 @@ impl Resources {
         if let Some(program) = self.programs.get(&p) {
             return Ok(program.clone());
         }
-        let ProgramSource::Glsl { vertex, fragment, geometry, tessellation } = &scene.programs[p].source else {
+        let Some(sources) = ProgramSources::of(scene, p) else {
             return Err(RenderError::user(&scene.programs[p], "is not the user's GLSL"));
         };
-        let program = crate::user::translate_files(vertex, geometry.as_ref(), tessellation.as_ref(), fragment)
-            .map_err(|e| RenderError::Shader(e.render()))?;
+        let program = sources?.translate()?;
         let program = Arc::new(program);
         self.programs.insert(p, program.clone());
         Ok(program)
@@ -369,17 +273,9 @@ fn draw_user(
     let blocks = crate::user::Blocks::new(scene, object, p, &program, projection, viewport, factor)?;
     let mut keys = Vec::new();
     for sampler in &program.reflection.samplers {
-        let unit = crate::user::unit_of(scene_program, sampler).map_err(|m| RenderError::user(scene_program, m))?;
-        let kind = crate::user::texture_kind_of(sampler.kind);
-        let bound = scene.bound(object, unit, kind);
-        if object.target.is_some() && object.target == bound.map(|(i, _)| i) {
-            let message = format!(
-                "sampler `{}` reads texture unit {unit}, which this shape is drawn into (RenderToTexture {unit}): a texture cannot be read while it is drawn into",
-                sampler.name
-            );
-            return Err(RenderError::user(scene_program, message));
-        }
-        let key = Resources::key_of(bound.map(|(i, _)| i), unit, kind);
+        let (unit, reads) = sampler_unit(scene, object, scene_program, sampler)?;
+        let kind = texture_kind_of(sampler.kind);
+        let key = Resources::key_of(reads, unit, kind);
         resources.make(scene, key);
         if let Key::Texture(i) = key
             && !resources.floats.contains_key(&i)
@@ -387,7 +283,7 @@ fn draw_user(
         {
             resources.floats.insert(i, floats);
         }
-        let sampling = bound.map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t));
+        let sampling = reads.map_or(SamplerState::GLMAN, |i| SamplerState::of(&scene.textures[i]));
         keys.push((sampler.texture_binding, key, sampling));
     }
     let bound = keys
@@ -420,10 +316,11 @@ fn draw_object(
     pass: &mut impl Pass,
 ) -> Result<DrawStats, RenderError> {
     let object = &scene.objects[n];
-    if let Some(p) = object.program.filter(|&p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. })) {
-        return draw_user(scene, n, p, projection, factor, state, textures, pass);
-    }
-    let (shading, rules) = object_program(scene, n);
+    let (shading, rules) = match ObjectProgram::of(scene, object) {
+        ObjectProgram::Glsl(p) => return draw_user(scene, n, p, projection, factor, state, textures, pass),
+        ObjectProgram::Wireframe { rules, .. } => (None, rules),
+        ObjectProgram::Builtin { shading, rules } => (Some(shading), rules),
+    };
     let uniforms = Uniforms::new(
         &object.mesh,
         scene.camera.view * object.model,
@@ -439,12 +336,12 @@ fn draw_object(
     let state = &DrawState { blend: may_be_translucent(object, texture.map(|(_, _, t)| t)), ..*state };
     let vertices = mesh.positions.len() as u32;
     let indices = &mesh.indices;
-    if object.wireframe {
+    let Some(shading) = shading else {
         let (width, height) = (pass.target().width(), pass.target().height());
         let wire = Wireframe::new(uniforms, width, height);
         // Lines are not textured (the GPU's wireframe program has no sampler).
         return Ok(pass.draw(n, state, &wire, wire.corners().len() as u32, wire.corners()));
-    }
+    };
     let tex_coords = &mesh.tex_coords;
     Ok(match shading {
         // Separate specular carries a secondary colour; only fixed-function
@@ -510,19 +407,5 @@ fn draw_textured<P: Explain>(
             let textured = Textured { program, texture, state: sampling, unit, tex_coords };
             pass.draw(n, state, &textured, vertices, indices)
         }
-    }
-}
-
-/// The shading and the rules object `n` is drawn with: its built-in program,
-/// or fixed-function OpenGL (per vertex, OpenGL's rules; flat after `Flat`) when it names none.
-pub fn object_program(scene: &Scene, n: usize) -> (Shading, Rules) {
-    let object = &scene.objects[n];
-    match object.program.map(|p| &scene.programs[p].source) {
-        Some(ProgramSource::Builtin(builtin)) if builtin.shading != Shading::FixedFunction => {
-            (builtin.shading, builtin.rules)
-        }
-        // glShadeModel(GL_FLAT): the fixed function, flat.
-        None if object.shade_flat => (Shading::Flat, Rules::OPENGL),
-        _ => (FIXED_FUNCTION, Rules::OPENGL),
     }
 }

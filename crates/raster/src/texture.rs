@@ -1,13 +1,7 @@
-//! Texture sampling as OpenGL does it, for the CPU renderer — and the one
-//! place that decides how a scene's texels are laid out for sampling, which
-//! the GPU renderer uploads as they are here.
+//! Texture sampling as OpenGL does it, for the CPU renderer, on the texels
+//! laid out by `shadelab_render::texture` (re-exported here): the layout and
+//! mip chain both renderers share, sampled by the [`Sample`] methods.
 //!
-//! - Layout: a 2D image's (and each cube face's) rows go bottom row first,
-//!   as glman hands a BMP's rows to `glTexImage2D`, so t = 0 is the image's
-//!   bottom edge; a raw 1D/3D file's texels as the file stores them.
-//! - Mipmaps ([`mip_chain`]): each level the rounded average of 2×2(×2)
-//!   blocks of the one before, as `gluBuild2DMipmaps` builds them. A 1D
-//!   texture has one level (WebGPU's 1D textures cannot have more).
 //! - Level of detail (OpenGL 2.1 §3.8.8, eq. 3.18–3.20):
 //!   ρ = max(|∂(u,v,w)/∂x|, |∂(u,v,w)/∂y|) with u = s·width (and so on),
 //!   λ = log2 ρ, clamped to the levels there are.
@@ -21,14 +15,13 @@
 //! - Cube maps (§3.8.6, Table 3.21): the major axis picks the face, which is
 //!   sampled with `CLAMP_TO_EDGE`.
 //!
-//! glman samples every texture `GL_LINEAR_MIPMAP_LINEAR` / `GL_LINEAR` /
-//! `GL_REPEAT` ([`SamplerState::GLMAN`]); the other states exist so the
-//! sampler is the whole of OpenGL's, and are tested against its formulas.
+//! The sampler states other than glman's are tested against OpenGL's
+//! formulas, so the sampler is the whole of OpenGL's.
 
 use glam::{Vec3, Vec4};
-use shadelab_scene::{Texture, TextureKind};
+use shadelab_scene::TextureKind;
 
-use crate::Target;
+pub use shadelab_render::texture::{Filter, MipLevel, Sampled, SamplerState, Texel, Wrap, mip_chain};
 
 /// The cube face that direction `r` selects (the major axis, Table 3.21):
 /// +X, −X, +Y, −Y, +Z, −Z.
@@ -59,214 +52,26 @@ fn cube_st(face: usize, r: Vec3) -> Vec3 {
     Vec3::new((sc / ma + 1.0) / 2.0, (tc / ma + 1.0) / 2.0, 0.0)
 }
 
-/// How texels are filtered (`GL_NEAREST`, `GL_LINEAR`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Filter {
-    /// The texel the coordinate falls in.
-    Nearest,
-    /// The 2ⁿ nearest texels, weighted by distance.
-    Linear,
-}
-
-/// What happens outside [0, 1] (`GL_TEXTURE_WRAP_*`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Wrap {
-    /// `GL_REPEAT`.
-    Repeat,
-    /// `GL_CLAMP_TO_EDGE`.
-    ClampToEdge,
-    /// `GL_MIRRORED_REPEAT`.
-    MirroredRepeat,
-}
-
-/// A sampler's state: filters and wrap mode (one for every axis).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct SamplerState {
-    /// `GL_TEXTURE_MAG_FILTER`.
-    pub mag: Filter,
-    /// The within-level part of `GL_TEXTURE_MIN_FILTER`.
-    pub min: Filter,
-    /// Between levels: `None` is no mipmapping (`GL_NEAREST`/`GL_LINEAR`),
-    /// else `*_MIPMAP_NEAREST` or `*_MIPMAP_LINEAR`.
-    pub mipmap: Option<Filter>,
-    /// `GL_TEXTURE_WRAP_S/T/R`.
-    pub wrap: Wrap,
-}
-
-impl SamplerState {
-    /// glman's: `GL_LINEAR_MIPMAP_LINEAR`, `GL_LINEAR`, `GL_REPEAT`.
-    pub const GLMAN: SamplerState =
-        SamplerState { mag: Filter::Linear, min: Filter::Linear, mipmap: Some(Filter::Linear), wrap: Wrap::Repeat };
-
-    /// glman's state for `texture`: [`SamplerState::GLMAN`], clamped to the
-    /// edge (`GL_CLAMP_TO_EDGE`) for a texture loaded after `Clamp`.
-    pub fn of(texture: &Texture) -> SamplerState {
-        let wrap = if texture.clamp { Wrap::ClampToEdge } else { Wrap::Repeat };
-        SamplerState { wrap, ..SamplerState::GLMAN }
-    }
-}
-
-/// One mip level: width, height, depth and its RGBA texels (x fastest),
-/// bytes (RGBA8) or, for a raw texture of floats, `f32`.
-pub type MipLevel<T = u8> = (u32, u32, u32, Vec<T>);
-
-/// A texel component: a byte (RGBA8) or a float (a raw float texture).
-pub trait Texel: Copy + Default {
-    /// The mean of components summing to `sum` over `count` texels: a byte
-    /// rounds to nearest, a float is as it is.
-    fn mean(sum: f64, count: u32) -> Self;
-    /// The component as a number.
-    fn value(self) -> f64;
-    /// The component as a float, before [`Texel::normalized`].
-    fn float(self) -> f32;
-    /// A weighted sum of components as the colour it reads as: bytes over
-    /// 255 (UNORM), floats as they are.
-    fn normalized(sum: Vec4) -> Vec4;
-}
-
-impl Texel for u8 {
-    fn mean(sum: f64, count: u32) -> u8 {
-        ((sum as u32 + count / 2) / count) as u8
-    }
-    fn value(self) -> f64 {
-        f64::from(self)
-    }
-    fn float(self) -> f32 {
-        f32::from(self)
-    }
-    fn normalized(sum: Vec4) -> Vec4 {
-        sum / 255.0
-    }
-}
-
-impl Texel for f32 {
-    fn mean(sum: f64, count: u32) -> f32 {
-        (sum / f64::from(count)) as f32
-    }
-    fn value(self) -> f64 {
-        f64::from(self)
-    }
-    fn float(self) -> f32 {
-        self
-    }
-    fn normalized(sum: Vec4) -> Vec4 {
-        sum
-    }
-}
-
-/// The mip chain of an RGBA image `w × h × d`: level 0 as given, then
-/// each level the average of 2×2×2 blocks of the one before (a side of 1
-/// stays 1; bytes round to nearest), down to 1×1×1.
-pub fn mip_chain<T: Texel>(width: u32, height: u32, depth: u32, rgba: &[T]) -> Vec<MipLevel<T>> {
-    let mut levels = vec![(width, height, depth, rgba.to_vec())];
-    loop {
-        let (w, h, d, ref src) = *levels.last().expect("level 0");
-        if w == 1 && h == 1 && d == 1 {
-            break;
-        }
-        let (nw, nh, nd) = ((w / 2).max(1), (h / 2).max(1), (d / 2).max(1));
-        let mut dst = vec![T::default(); (nw * nh * nd * 4) as usize];
-        let at = |x: u32, y: u32, z: u32, c: usize| src[(((z * h + y) * w + x) * 4) as usize + c].value();
-        let span = |n: u32, i: u32| if n > 1 { 2 * i..2 * i + 2 } else { 0..1 };
-        for z in 0..nd {
-            for y in 0..nh {
-                for x in 0..nw {
-                    let count = span(w, x).len() * span(h, y).len() * span(d, z).len();
-                    for c in 0..4 {
-                        let mut sum = 0.0;
-                        for sz in span(d, z) {
-                            for sy in span(h, y) {
-                                for sx in span(w, x) {
-                                    sum += at(sx, sy, sz, c);
-                                }
-                            }
-                        }
-                        dst[(((z * nh + y) * nw + x) * 4) as usize + c] = T::mean(sum, count as u32);
-                    }
-                }
-            }
-        }
-        levels.push((nw, nh, nd, dst));
-    }
-    levels
-}
-
-/// A texture ready to sample: its kind and, per layer (six for a cube map,
-/// else one), the mip chain, of bytes (RGBA8, what the CPU samples) or of
-/// a raw texture's floats (what the GPU uploads for the user's GLSL).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Sampled<T = u8> {
-    /// What samples it.
-    pub kind: TextureKind,
-    /// Per layer, levels 0 … n.
-    pub layers: Vec<Vec<MipLevel<T>>>,
-}
-
-impl<T: Texel> Sampled<T> {
-    /// The texels laid out for sampling (module docs): `width × height ×
-    /// depth` RGBA (six faces for a cube map), already bottom row first.
-    pub fn new(kind: TextureKind, width: u32, height: u32, depth: u32, rgba: &[T]) -> Sampled<T> {
-        let layers = match kind {
-            TextureKind::D1 => vec![vec![(width, 1, 1, rgba.to_vec())]],
-            TextureKind::Cube => {
-                rgba.chunks_exact((width * height * 4) as usize).map(|f| mip_chain(width, height, 1, f)).collect()
-            }
-            TextureKind::D2 | TextureKind::D3 => vec![mip_chain(width, height, depth, rgba)],
-        };
-        Sampled { kind, layers }
-    }
-
-    /// Level 0's width, height and depth.
-    pub fn size(&self) -> (u32, u32, u32) {
-        let (w, h, d, _) = &self.layers[0][0];
-        (*w, *h, *d)
-    }
-}
-
-impl Sampled<f32> {
-    /// A scene texture's float texels, unclamped, laid out for sampling as
-    /// [`Sampled::from_scene`] lays out its bytes; `None` for a texture of
-    /// bytes.
-    pub fn floats_of(texture: &Texture) -> Option<Sampled<f32>> {
-        let floats = texture.floats.as_ref()?;
-        let (w, h, d) = (texture.width, texture.height, texture.depth);
-        let texels = match texture.kind {
-            TextureKind::D2 | TextureKind::Cube => bottom_up(floats, w, h),
-            TextureKind::D1 | TextureKind::D3 => floats.to_vec(),
-        };
-        Some(Sampled::new(texture.kind, w, h, d, &texels))
-    }
-}
-
-impl Sampled {
-    /// A scene's texture, laid out for sampling (2D rows and cube faces
-    /// turned bottom row first; an empty texture all zeros).
-    pub fn from_scene(texture: &Texture) -> Sampled {
-        let (w, h, d) = (texture.width, texture.height, texture.depth);
-        let texels = match &texture.rgba {
-            None => vec![0; (w * h * d * 4) as usize],
-            Some(rgba) => match texture.kind {
-                TextureKind::D2 | TextureKind::Cube => bottom_up(rgba, w, h),
-                TextureKind::D1 | TextureKind::D3 => rgba.to_vec(),
-            },
-        };
-        Sampled::new(texture.kind, w, h, d, &texels)
-    }
-
-    /// A rendered image as a 2D texture (one level, as a render target is
-    /// sampled): the image's bottom row is t = 0, as OpenGL's framebuffer.
-    pub fn from_target(target: &Target) -> Sampled {
-        let (w, h) = (target.width(), target.height());
-        let levels = vec![(w, h, 1, bottom_up(target.rgba8(), w, h))];
-        Sampled { kind: TextureKind::D2, layers: vec![levels] }
-    }
-}
-
-impl<T: Texel> Sampled<T> {
+/// Sampling a [`Sampled`] texture as OpenGL samples it (module docs).
+pub trait Sample {
     /// The level of detail λ for coordinate derivatives `dx`, `dy` (per
     /// pixel right and up; in texture coordinates, s t r), before clamping
     /// (module docs).
-    pub fn lod(&self, dx: Vec3, dy: Vec3) -> f32 {
+    fn lod(&self, dx: Vec3, dy: Vec3) -> f32;
+    /// The filtered texel at coordinate `stp` (1D reads s, 2D s t, 3D all
+    /// three) and level of detail `lod`, as floats (in [0, 1] for bytes).
+    fn sample(&self, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4;
+    /// A cube map's filtered texel in direction `r` (OpenGL 2.1 Table 3.21).
+    fn sample_cube(&self, state: &SamplerState, r: Vec3, lod: f32) -> Vec4;
+    /// The level of detail of a cube map sampled in direction `r` whose
+    /// changes one pixel right and up are `dx` and `dy`: [`Sample::lod`]
+    /// of the face coordinates' changes, on `r`'s face (OpenGL 4.6
+    /// §8.13.4: the derivatives of s and t after the face is chosen).
+    fn cube_lod(&self, r: Vec3, dx: Vec3, dy: Vec3) -> f32;
+}
+
+impl<T: Texel> Sample for Sampled<T> {
+    fn lod(&self, dx: Vec3, dy: Vec3) -> f32 {
         let (w, h, d) = self.size();
         let scale = match self.kind {
             TextureKind::D1 => Vec3::new(w as f32, 0.0, 0.0),
@@ -277,61 +82,49 @@ impl<T: Texel> Sampled<T> {
         rho.log2()
     }
 
-    /// The filtered texel at coordinate `stp` (1D reads s, 2D s t, 3D all
-    /// three) and level of detail `lod`, as floats (in [0, 1] for bytes).
-    pub fn sample(&self, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {
-        self.sample_layer(0, state, stp, lod)
+    fn sample(&self, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {
+        sample_layer(self, 0, state, stp, lod)
     }
 
-    /// A cube map's filtered texel in direction `r` (OpenGL 2.1 Table 3.21).
-    pub fn sample_cube(&self, state: &SamplerState, r: Vec3, lod: f32) -> Vec4 {
+    fn sample_cube(&self, state: &SamplerState, r: Vec3, lod: f32) -> Vec4 {
         let face = cube_face(r);
         let st = cube_st(face, r);
-        self.sample_layer(face, &SamplerState { wrap: Wrap::ClampToEdge, ..*state }, st, lod)
+        sample_layer(self, face, &SamplerState { wrap: Wrap::ClampToEdge, ..*state }, st, lod)
     }
 
-    /// The level of detail of a cube map sampled in direction `r` whose
-    /// changes one pixel right and up are `dx` and `dy`: [`Sampled::lod`]
-    /// of the face coordinates' changes, on `r`'s face (OpenGL 4.6
-    /// §8.13.4: the derivatives of s and t after the face is chosen).
-    pub fn cube_lod(&self, r: Vec3, dx: Vec3, dy: Vec3) -> f32 {
+    fn cube_lod(&self, r: Vec3, dx: Vec3, dy: Vec3) -> f32 {
         let face = cube_face(r);
         let st = cube_st(face, r);
         self.lod(cube_st(face, r + dx) - st, cube_st(face, r + dy) - st)
     }
-
-    fn sample_layer(&self, layer: usize, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {
-        let levels = &self.layers[layer];
-        let last = (levels.len() - 1) as f32;
-        // λ ≤ 0 magnifies (c = 0 for a LINEAR magnification filter, §3.8.8).
-        if lod.is_nan() || lod <= 0.0 {
-            return filter(&levels[0], state.mag, state.wrap, stp);
-        }
-        match state.mipmap {
-            None => filter(&levels[0], state.min, state.wrap, stp),
-            Some(Filter::Nearest) => {
-                // The level nearest λ: ⌈λ + ½⌉ − 1, clamped (§3.8.8).
-                let level = ((lod + 0.5).ceil() - 1.0).clamp(0.0, last) as usize;
-                filter(&levels[level], state.min, state.wrap, stp)
-            }
-            Some(Filter::Linear) => {
-                let lod = lod.min(last);
-                let base = lod.floor();
-                let lower = filter(&levels[base as usize], state.min, state.wrap, stp);
-                if base == last {
-                    return lower;
-                }
-                let upper = filter(&levels[base as usize + 1], state.min, state.wrap, stp);
-                lower.lerp(upper, lod - base)
-            }
-        }
-    }
 }
 
-/// RGBA8 rows `w × h` (per slice), reordered bottom row first.
-fn bottom_up<T: Copy>(rgba: &[T], w: u32, h: u32) -> Vec<T> {
-    let row = w as usize * 4;
-    rgba.chunks_exact(row * h as usize).flat_map(|f| f.chunks_exact(row).rev().flatten().copied()).collect()
+/// Level of detail `lod` of layer `layer` filtered at `stp` (module docs).
+fn sample_layer<T: Texel>(texture: &Sampled<T>, layer: usize, state: &SamplerState, stp: Vec3, lod: f32) -> Vec4 {
+    let levels = &texture.layers[layer];
+    let last = (levels.len() - 1) as f32;
+    // λ ≤ 0 magnifies (c = 0 for a LINEAR magnification filter, §3.8.8).
+    if lod.is_nan() || lod <= 0.0 {
+        return filter(&levels[0], state.mag, state.wrap, stp);
+    }
+    match state.mipmap {
+        None => filter(&levels[0], state.min, state.wrap, stp),
+        Some(Filter::Nearest) => {
+            // The level nearest λ: ⌈λ + ½⌉ − 1, clamped (§3.8.8).
+            let level = ((lod + 0.5).ceil() - 1.0).clamp(0.0, last) as usize;
+            filter(&levels[level], state.min, state.wrap, stp)
+        }
+        Some(Filter::Linear) => {
+            let lod = lod.min(last);
+            let base = lod.floor();
+            let lower = filter(&levels[base as usize], state.min, state.wrap, stp);
+            if base == last {
+                return lower;
+            }
+            let upper = filter(&levels[base as usize + 1], state.min, state.wrap, stp);
+            lower.lerp(upper, lod - base)
+        }
+    }
 }
 
 /// Texel index `i` on an axis of `n` texels under `wrap` (§3.8.7, §3.8.8).
@@ -392,6 +185,7 @@ fn filter<T: Texel>(level: &MipLevel<T>, filter: Filter, wrap: Wrap, stp: Vec3) 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use shadelab_render::Target;
 
     /// A 2×2 texture, bottom row red, green; top row blue, white.
     fn checker() -> Sampled {

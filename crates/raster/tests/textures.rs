@@ -1,12 +1,13 @@
-//! The CPU renderer's textures: a PNG, a BMP and a raw 3D texture made here
+//! The CPU renderer's textures: a PNG, a BMP and a raw 3D texture made in memory
 //! load through a GLIB file and sample to their texels (t = 0 the image's
 //! bottom), a built-in program textured with them shows each texel the
 //! right way up, and a two-pass scene's first pass textures its second.
 
-use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use glam::{Vec3, Vec4};
-use shadelab_raster::texture::{Sampled, SamplerState};
+use shadelab_files::MemoryFiles;
+use shadelab_raster::texture::{Sample as _, Sampled, SamplerState};
 use shadelab_raster::{RenderOptions, render};
 use shadelab_scene::{Overrides, Scene, Source};
 
@@ -18,14 +19,17 @@ fn quadrant_texels() -> Vec<u8> {
     (0..16).flat_map(|i| QUADRANTS[(i / 8) * 2 + (i % 4) / 2]).collect()
 }
 
-/// A folder of the test's own (tests run at once, and one test's writes must
-/// not meet another's reads) with `q.png`, `q.bmp` (24-bit) and `v.tex`, a
+/// An image file's bytes, encoded in memory.
+fn encoded(rgb: &[u8], width: u32, height: u32, format: image::ImageFormat) -> Vec<u8> {
+    let mut bytes = Vec::new();
+    let mut cursor = std::io::Cursor::new(&mut bytes);
+    image::write_buffer_with_format(&mut cursor, rgb, width, height, image::ExtendedColorType::Rgb8, format).unwrap();
+    bytes
+}
+
+/// The test's files, in memory: `q.png`, `q.bmp` (24-bit) and `v.tex`, a
 /// raw 2×2×2 texture whose texel (x, y, z) is `(40x + 1, 40y + 2, 40z + 3, 255)`.
-fn data(test: &str) -> PathBuf {
-    let dir = shadelab_testkit::scratch!("raster-textures", test);
-    for name in ["q.png", "q.bmp"] {
-        image::save_buffer(dir.join(name), &quadrant_texels(), 4, 4, image::ColorType::Rgb8).unwrap();
-    }
+fn data() -> MemoryFiles {
     let mut raw: Vec<u8> = [2i32, 2, 2].iter().flat_map(|n| n.to_le_bytes()).collect();
     for z in 0..2u8 {
         for y in 0..2u8 {
@@ -34,13 +38,15 @@ fn data(test: &str) -> PathBuf {
             }
         }
     }
-    std::fs::write(dir.join("v.tex"), raw).unwrap();
-    dir
+    MemoryFiles::new()
+        .with("course/q.png", encoded(&quadrant_texels(), 4, 4, image::ImageFormat::Png))
+        .with("course/q.bmp", encoded(&quadrant_texels(), 4, 4, image::ImageFormat::Bmp))
+        .with("course/v.tex", raw)
 }
 
-fn scene(dir: &Path, body: &str) -> Scene {
+fn scene(files: &MemoryFiles, body: &str) -> Scene {
     let text = format!("##OpenGL GLIB\n{body}\n");
-    Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new())
+    Scene::from_source_in(Arc::new(files.clone()), &Source::new("course/t.glib", text), &Overrides::new())
         .unwrap_or_else(|e| panic!("{}", e.render()))
 }
 
@@ -50,8 +56,8 @@ fn rgba(c: [u8; 3]) -> Vec4 {
 
 #[test]
 fn a_png_a_bmp_and_a_raw_3d_texture_sample_to_their_texels() {
-    let dir = data("sample");
-    let scene = scene(&dir, "Texture2D 6 q.png\nTexture2D 7 q.bmp\nTexture3D 8 v.tex");
+    let files = data();
+    let scene = scene(&files, "Texture2D 6 q.png\nTexture2D 7 q.bmp\nTexture3D 8 v.tex");
     let glman = SamplerState::GLMAN;
     for unit in [6, 7] {
         let t = Sampled::from_scene(scene.texture(unit).unwrap());
@@ -88,13 +94,13 @@ const UNLIT_QUAD: &str = "Ortho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nLightMode
 
 #[test]
 fn a_textured_built_in_shows_each_texel_the_right_way_up() {
-    let dir = data("built-in");
+    let files = data();
     for (builtin, unit) in [("phong", 6), ("smooth", 7), ("flat", 6), ("fixedfunction", 7)] {
         let body = format!(
             "WindowSize 64 64\nTexture2D 6 q.png\nTexture2D 7 q.bmp\n{UNLIT_QUAD}\
              Builtin {builtin}\nProgram Unlit  uTexUnit {unit}\nQuadXY 0 1"
         );
-        let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+        let image = render(&scene(&files, &body), &RenderOptions::default()).unwrap();
         let quadrant = |i: usize| {
             let c = QUADRANTS[i];
             [c[0], c[1], c[2], 255]
@@ -109,7 +115,7 @@ fn a_textured_built_in_shows_each_texel_the_right_way_up() {
 
 #[test]
 fn a_first_pass_textures_the_second() {
-    let dir = data("two-pass");
+    let files = data();
     // Pass 1 draws the PNG, textured on the unlit quad, into unit 5; pass 2
     // draws unit 5 on the same quad: the window shows the PNG again.
     let body = format!(
@@ -117,7 +123,7 @@ fn a_first_pass_textures_the_second() {
          RenderToTexture 5\nBuiltin phong\nProgram First  uTexUnit 6\nQuadXY 0 1\n\
          RenderToTexture\nBuiltin phong\nProgram Second  uTexUnit 5\nQuadXY 0 1"
     );
-    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    let image = render(&scene(&files, &body), &RenderOptions::default()).unwrap();
     for (i, (x, y)) in [(16, 16), (48, 16), (16, 48), (48, 48)].into_iter().enumerate() {
         let c = QUADRANTS[i];
         assert_eq!(image.pixel(x, y), [c[0], c[1], c[2], 255], "pixel {x},{y}");
@@ -128,20 +134,20 @@ fn a_first_pass_textures_the_second() {
         "WindowSize 64 64\nBackground .5 .5 .5\nTexture2D 5 32 32\n{UNLIT_QUAD}\
          Builtin phong\nProgram Second  uTexUnit 5\nQuadXY 0 1"
     );
-    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    let image = render(&scene(&files, &body), &RenderOptions::default()).unwrap();
     assert_eq!(image.pixel(32, 32), [128, 128, 128, 255]);
 }
 
 #[test]
 fn each_shape_is_textured_with_what_its_unit_held_when_it_was_drawn() {
-    let dir = data("per-shape");
-    image::save_buffer(dir.join("white.png"), &[255; 3], 1, 1, image::ColorType::Rgb8).unwrap();
+    let mut files = data();
+    files.insert("course/white.png", encoded(&[255; 3], 1, 1, image::ImageFormat::Png));
     // The skybox idiom: one program on unit 6, a new image before each quad.
     let body = format!(
         "WindowSize 64 64\n{UNLIT_QUAD}Builtin phong\nProgram Unlit  uTexUnit 6\nTexture2D 6 q.png\n\
          Translate -.5 0 0\nQuadXY 0 .5\nTexture2D 6 white.png\nTranslate 1 0 0\nQuadXY 0 .5"
     );
-    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    let image = render(&scene(&files, &body), &RenderOptions::default()).unwrap();
     assert_eq!(image.pixel(8, 24), [255, 0, 0, 255], "the left quad keeps the PNG (its top-left quadrant)");
     assert_eq!(image.pixel(52, 28), [255, 255, 255, 255], "the right quad has the white image");
     // A render target's unit loaded with an image later: the shapes after
@@ -150,14 +156,14 @@ fn each_shape_is_textured_with_what_its_unit_held_when_it_was_drawn() {
         "WindowSize 64 64\nBackground 0 0 0\nTexture2D 5 32 32\n{UNLIT_QUAD}RenderToTexture 5\nClear\n\
          RenderToTexture\nTexture2D 5 white.png\nBuiltin phong\nProgram Reads  uTexUnit 5\nQuadXY 0 1"
     );
-    let image = render(&scene(&dir, &body), &RenderOptions::default()).unwrap();
+    let image = render(&scene(&files, &body), &RenderOptions::default()).unwrap();
     assert_eq!(image.pixel(32, 32), [255, 255, 255, 255]);
 }
 
 #[test]
 fn a_texture_loaded_after_clamp_does_not_wrap_at_its_edges() {
-    let dir = data("clamp");
-    image::save_buffer(dir.join("rb.png"), &[255, 0, 0, 0, 0, 255], 2, 1, image::ColorType::Rgb8).unwrap();
+    let mut files = data();
+    files.insert("course/rb.png", encoded(&[255, 0, 0, 0, 0, 255], 2, 1, image::ImageFormat::Png));
     // Magnified 32 times: at the left edge, repeat blends in the blue
     // texel from the far side; clamp-to-edge keeps the red one.
     let body = |clamp: &str| {
@@ -165,8 +171,8 @@ fn a_texture_loaded_after_clamp_does_not_wrap_at_its_edges() {
             "WindowSize 64 64\n{clamp}Texture2D 6 rb.png\n{UNLIT_QUAD}Builtin phong\nProgram P  uTexUnit 6\nQuadXY 0 1"
         )
     };
-    let repeat = render(&scene(&dir, &body("")), &RenderOptions::default()).unwrap().pixel(0, 32);
-    let clamped = render(&scene(&dir, &body("Clamp\n")), &RenderOptions::default()).unwrap().pixel(0, 32);
+    let repeat = render(&scene(&files, &body("")), &RenderOptions::default()).unwrap().pixel(0, 32);
+    let clamped = render(&scene(&files, &body("Clamp\n")), &RenderOptions::default()).unwrap().pixel(0, 32);
     assert!(repeat[2] > 100 && repeat[0] > 100, "repeat blends red and blue: {repeat:?}");
     assert_eq!(clamped, [255, 0, 0, 255]);
 }
@@ -178,7 +184,7 @@ fn a_texture_loaded_after_clamp_does_not_wrap_at_its_edges() {
 /// specular the two images are the same to the bit.
 #[test]
 fn separate_specular_adds_the_highlight_after_texturing() {
-    let dir = data("separate-specular");
+    let files = data();
     let body = |separate: bool| {
         format!(
             "WindowSize 64 64\nPerspective 40\nLookAt 0 0 4  0 0 0  0 1 0\nLightModel separatespecular {separate}\n\
@@ -188,8 +194,8 @@ fn separate_specular_adds_the_highlight_after_texturing() {
         )
     };
     let options = RenderOptions::default();
-    let single = render(&scene(&dir, &body(false)), &options).unwrap();
-    let separate = render(&scene(&dir, &body(true)), &options).unwrap();
+    let single = render(&scene(&files, &body(false)), &options).unwrap();
+    let separate = render(&scene(&files, &body(true)), &options).unwrap();
     // The quad faces the light: the highlight is at the centre, where the
     // four quadrants meet; the blue quadrant (bottom left) is darkest in red.
     let (mut brighter, mut same) = (0, 0);
@@ -210,7 +216,7 @@ fn separate_specular_adds_the_highlight_after_texturing() {
     let (a, b) = (single.pixel(18, 46), separate.pixel(18, 46));
     assert!(a[0] < 40 && b[0] > a[0] + 100, "single {a:?}, separate {b:?}");
     // `explain` shows the sum: primary × texel + secondary is the fragment's colour.
-    let scene = scene(&dir, &body(true));
+    let scene = scene(&files, &body(true));
     let e = shadelab_raster::explain(&scene, None, glam::UVec2::new(18, 46)).unwrap().expect("the quad is there");
     let t = e.detail.texture.expect("textured");
     let (primary, secondary) = t.parts;

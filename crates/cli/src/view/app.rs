@@ -519,7 +519,7 @@ impl Viewer {
             }
         }
         let width = w * self.shown.len() as u32;
-        self.status = match shadelab_raster::write_png_atomic(&path, &rgba, width, h) {
+        self.status = match shadelab_render::write_png_atomic(&path, &rgba, width, h) {
             Ok(()) => format!("wrote {}", path.display()),
             Err(e) => format!("screenshot failed: {e}"),
         };

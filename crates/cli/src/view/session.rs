@@ -183,7 +183,7 @@ impl Session {
         if count == 0 {
             return Ok(0);
         }
-        shadelab_raster::write_atomic(&self.path, &bytes)?;
+        shadelab_files::write_atomic(&self.path, &bytes)?;
         let (source, _) = Source::from_bytes(&self.path, &bytes);
         self.values.clear();
         self.scene = Scene::from_source(&source, &Overrides::new()).map_err(|e| anyhow::anyhow!(e.render()))?;

@@ -7,7 +7,7 @@
 //! [`Renderer::set_uniform`] one user uniform (one buffer write);
 //! [`Renderer::frame`] encodes and submits a frame, optionally timing it on
 //! the GPU; [`Renderer::read`] copies it back into a
-//! [`shadelab_raster::Target`] and resolves supersampling.
+//! [`shadelab_render::Target`] and resolves supersampling.
 //! [`Renderer::render`] does all of that once.
 //!
 //! | module | owns |
@@ -25,7 +25,7 @@ use std::sync::Arc;
 
 use glam::UVec2;
 use shadelab_geometry::Mesh;
-use shadelab_raster::{RenderError, RenderOptions, Target};
+use shadelab_render::{RenderOptions, Target};
 use shadelab_scene::Scene;
 
 use crate::GpuError;
@@ -36,18 +36,6 @@ use crate::textures::Textures;
 
 pub use frame::FrameTiming;
 pub use prepare::PreparedScene;
-
-/// The supersampling factor per side for a sample count (the CPU
-/// renderer's ordered grids: 1, 4, 9 or 16 samples).
-pub fn supersampling_factor(samples: u32) -> Result<u32, RenderError> {
-    match samples {
-        1 => Ok(1),
-        4 => Ok(2),
-        9 => Ok(3),
-        16 => Ok(4),
-        n => Err(RenderError::Samples(n)),
-    }
-}
 
 /// The colour target, depth buffer and readback buffer of one size.
 #[derive(Debug)]

@@ -12,7 +12,7 @@
 //! (binding 0, [`GpuState`]: matrices from the camera and its model matrix,
 //! its materials, lights already in eye space, light model, rules, and the
 //! viewport in target pixels), and its program's user block (binding 1,
-//! see [`shadelab_raster::uniforms`]), and the textures its samplers read (a
+//! see [`shadelab_render::blocks`]), and the textures its samplers read (a
 //! built-in's `uTexUnit` the object's texture or a white texel). Objects are
 //! drawn in scene order, one pass per `Scene::passes` entry (see
 //! `super::frame`), each pass with the projection of its target's aspect
@@ -22,21 +22,21 @@ use std::sync::Arc;
 
 use glam::{UVec2, Vec2, Vec4};
 use shadelab_geometry::{Mesh, Surface};
+use shadelab_glsl::AttributeKind;
 use shadelab_glsl::state::{GpuState, GpuSurface, MAX_LIGHTS, surface_kind};
-use shadelab_glsl::{AttributeKind, Source};
 use shadelab_light::Rules;
-use shadelab_raster::texture::SamplerState;
-use shadelab_raster::{RenderError, RenderOptions};
-use shadelab_scene::{Object, ProgramSource, Scene, Shading, TIMER_UNIFORM, UniformValue};
+use shadelab_render::blocks::{state_block, user_block};
+use shadelab_render::texture::SamplerState;
+use shadelab_render::{ObjectProgram, ProgramSources, RenderError, RenderOptions, uniforms};
+use shadelab_scene::{Object, Scene, TIMER_UNIFORM, UniformValue};
 use wgpu::util::DeviceExt;
 
-use super::{RenderTarget, Renderer, supersampling_factor};
+use super::{RenderTarget, Renderer};
 use crate::GpuError;
 use crate::geometry::{GeometryDraw, GeometryInputs};
 use crate::mesh::{Layout, MeshBuffers, Rotation};
 use crate::program::{AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
 use crate::tessellation::{TessellationDraw, TessellationInputs};
-use shadelab_raster::uniforms;
 
 /// One object's draw.
 #[derive(Debug)]
@@ -179,61 +179,18 @@ impl PreparedScene {
     }
 }
 
-/// The program an object is drawn with, and its rules, as
-/// `shadelab_raster::render` chooses them.
+/// The program `object` is drawn with ([`ObjectProgram::of`], as the CPU
+/// renderer chooses it), its rules, and a name for messages.
 fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, String), GpuError> {
-    let source = object.program.map(|p| &scene.programs[p]);
-    let builtin_rules = match source.map(|p| &p.source) {
-        Some(ProgramSource::Builtin(b)) if b.shading != Shading::FixedFunction => b.rules,
-        _ => Rules::OPENGL,
-    };
-    // A wire shape with the user's GLSL is drawn as lines through it.
-    let user = matches!(source.map(|p| &p.source), Some(ProgramSource::Glsl { .. }));
-    if object.wireframe && !user {
-        return Ok((ProgramKey::Builtin("wireframe"), builtin_rules, "wireframe".to_string()));
-    }
-    match source {
-        // glShadeModel(GL_FLAT) (`Flat`): the fixed function, flat.
-        None if object.shade_flat => Ok((ProgramKey::Builtin("flat"), Rules::OPENGL, "flat".to_string())),
-        None => Ok((ProgramKey::Builtin("fixedfunction"), Rules::OPENGL, "fixedfunction".to_string())),
-        Some(program) => match &program.source {
-            ProgramSource::Builtin(b) => {
-                Ok((ProgramKey::Builtin(b.shading.name()), builtin_rules, program.name.clone()))
-            }
-            ProgramSource::Glsl { vertex, fragment, geometry, tessellation } => {
-                let read = |path: &std::path::Path| {
-                    std::fs::read_to_string(path).map_err(|source| GpuError::Read { path: path.to_path_buf(), source })
-                };
-                let geometry = match geometry {
-                    Some(g) => Some((
-                        g.path.clone(),
-                        read(&g.path)?,
-                        shadelab_glsl::GeometryPrimitives::from_names(g.input.as_deref(), g.output.as_deref()),
-                    )),
-                    None => None,
-                };
-                let tessellation = match tessellation {
-                    Some(t) => Some(Box::new([
-                        (t.control.clone(), read(&t.control)?),
-                        (t.evaluation.clone(), read(&t.evaluation)?),
-                    ])),
-                    None => None,
-                };
-                Ok((
-                    ProgramKey::Glsl {
-                        vertex: vertex.clone(),
-                        fragment: fragment.clone(),
-                        vertex_text: read(vertex)?,
-                        fragment_text: read(fragment)?,
-                        geometry,
-                        tessellation,
-                    },
-                    Rules::OPENGL,
-                    program.name.clone(),
-                ))
-            }
-        },
-    }
+    let name = |builtin: &str| object.program.map_or(builtin.to_string(), |p| scene.programs[p].name.clone());
+    Ok(match ObjectProgram::of(scene, object) {
+        ObjectProgram::Wireframe { rules, .. } => (ProgramKey::Builtin("wireframe"), rules, "wireframe".to_string()),
+        ObjectProgram::Builtin { shading, rules } => (ProgramKey::Builtin(shading.name()), rules, name(shading.name())),
+        ObjectProgram::Glsl(p) => {
+            let sources = ProgramSources::of(scene, p).expect("a GLSL program").map_err(RenderError::Shader)?;
+            (ProgramKey::Glsl(Box::new(sources)), Rules::OPENGL, scene.programs[p].name.clone())
+        }
+    })
 }
 
 /// `GeometryParams::rotation` for a rotation of the index triples.
@@ -354,7 +311,7 @@ impl Renderer {
         self.textures.prepare_targets(&self.gpu, scene)?;
         let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();
         let (draws, passes) = self.prepare_passes(scene, size, factor, &mut user_blocks)?;
-        let background = shadelab_raster::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
+        let background = shadelab_render::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
         let mut notes = self.undeclared_notes(scene, &draws);
         notes.extend(self.textures.take_notes());
         let warnings = self.translation_warnings(&draws);
@@ -380,17 +337,10 @@ impl Renderer {
 
     /// The render target's size for `options` (the image size times the
     /// supersampling factor) and the factor, checked as the CPU renderer
-    /// checks them and against the device's largest texture.
+    /// checks them ([`shadelab_render::resolve`]) and against the device's
+    /// largest texture.
     fn checked_size(&self, scene: &Scene, options: &RenderOptions) -> Result<(UVec2, u32), GpuError> {
-        let image = options.size.unwrap_or(scene.window_size);
-        if image.x == 0
-            || image.y == 0
-            || image.x > shadelab_raster::render::MAX_SIZE
-            || image.y > shadelab_raster::render::MAX_SIZE
-        {
-            return Err(RenderError::Size(image.x, image.y).into());
-        }
-        let factor = supersampling_factor(options.samples)?;
+        let (image, factor) = shadelab_render::resolve(scene, options)?;
         let size = image * factor;
         let max = self.gpu.max_texture_side();
         if size.x > max || size.y > max {
@@ -472,26 +422,7 @@ impl Renderer {
         }
         let program = match &key {
             ProgramKey::Builtin(builtin) => shadelab_glsl::builtin(builtin)?,
-            // The user's files, each `#include` spliced from beside it.
-            ProgramKey::Glsl { vertex, fragment, vertex_text, fragment_text, geometry, tessellation } => {
-                let vertex = Source::with_includes(vertex.clone(), vertex_text.clone())?;
-                let fragment = Source::with_includes(fragment.clone(), fragment_text.clone())?;
-                let source =
-                    |(path, text): &(std::path::PathBuf, String)| Source::with_includes(path.clone(), text.clone());
-                let geometry = match geometry {
-                    Some((path, text, given)) => Some((source(&(path.clone(), text.clone()))?, *given)),
-                    None => None,
-                };
-                let tessellation = match tessellation.as_deref() {
-                    Some([control, evaluation]) => Some((source(control)?, source(evaluation)?)),
-                    None => None,
-                };
-                let middle = shadelab_glsl::MiddleStages {
-                    geometry: geometry.as_ref().map(|(source, given)| (source, *given)),
-                    tessellation: tessellation.as_ref().map(|(control, evaluation)| (control, evaluation)),
-                };
-                shadelab_glsl::translate_program(&vertex, middle, &fragment)?
-            }
+            ProgramKey::Glsl(sources) => sources.translate()?,
         };
         let compiled = CompiledProgram::new(&self.gpu, name, &program)?;
         self.programs.push(compiled);
@@ -774,27 +705,14 @@ impl Renderer {
         for draw in &prepared.draws {
             let viewport = Vec2::new(draw.viewport.x as f32, draw.viewport.y as f32);
             let object = &scene.objects[draw.object];
-            let state = shadelab_raster::user::state_block(
-                scene,
-                object,
-                draw.projection,
-                viewport,
-                draw.rules,
-                draw.supersample,
-            );
+            let state = state_block(scene, object, draw.projection, viewport, draw.rules, draw.supersample);
             queue.write_buffer(&draw.state, 0, state.as_bytes());
             let constants = [object.color, Vec4::ZERO];
             queue.write_buffer(&draw.constants, 0, bytemuck::cast_slice(&constants));
         }
         for (p, block) in prepared.user_blocks.iter().enumerate() {
             let Some(block) = block else { continue };
-            let program = &scene.programs[p];
-            let reflection = &self.programs[block.program].reflection;
-            // glman's built-in `Timer`, unless the Program line sets it.
-            let timer = UniformValue::Float(scene.timer.value);
-            let bytes =
-                uniforms::pack(reflection, |name| program.uniform(name).or((name == TIMER_UNIFORM).then_some(&timer)))
-                    .map_err(|e| GpuError::at_uniform(scene, program, &e.name, e.to_string()))?;
+            let bytes = user_block(scene, p, &self.programs[block.program].reflection)?;
             queue.write_buffer(&block.buffer, 0, &bytes);
         }
         Ok(())

@@ -1,7 +1,7 @@
 //! Reading back: takes a mappable buffer the GPU wrote ([`Mapping`], used
 //! for the frame's timestamps and the image) and the last frame of a
 //! [`PreparedScene`]; gives the bytes, and the image as a
-//! [`shadelab_raster::Target`] with supersampling resolved.
+//! [`shadelab_render::Target`] with supersampling resolved.
 //!
 //! # Orientation and depth
 //!
@@ -17,7 +17,7 @@
 
 use std::sync::mpsc::Receiver;
 
-use shadelab_raster::Target;
+use shadelab_render::Target;
 
 use super::Renderer;
 use super::prepare::PreparedScene;

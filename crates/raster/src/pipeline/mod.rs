@@ -83,8 +83,9 @@ mod varying;
 use glam::Vec4;
 use rayon::prelude::*;
 
-pub use raster::{BAND_ROWS, Fragment, blend, to_rgba8};
+pub use raster::{BAND_ROWS, Fragment, blend};
 pub use shadelab_light::batch::LANES;
+pub use shadelab_render::to_rgba8;
 pub use varying::{Derivatives, Flat, Interpolate, NoPerspective, Smooth, Varyings, Weights};
 
 use crate::Target;

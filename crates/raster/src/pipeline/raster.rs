@@ -7,6 +7,7 @@ use rayon::prelude::*;
 use super::clip::{ClipVertex, clip_triangle, outcode};
 use super::{Cull, DepthTest, DrawState, LANES, Program, Provoking, Varyings, Weights};
 use crate::Target;
+use shadelab_render::to_rgba8;
 
 /// Rows per band: the unit of parallel work.
 pub const BAND_ROWS: usize = 16;
@@ -767,35 +768,6 @@ pub(super) fn rasterize<P: Program>(
         .sum()
 }
 
-/// Converts a colour to 8 bits as OpenGL writes it: clamp to [0, 1], then
-/// `round(c·255)` (halves up); NaN is 0.
-#[inline(always)]
-pub fn to_rgba8(c: Vec4) -> [u8; 4] {
-    // glam's `max` is `if self > rhs { self } else { rhs }` on every
-    // backend (SSE's `maxps` returns its second operand), so NaN becomes 0.
-    let q = c.max(Vec4::ZERO).min(Vec4::ONE) * 255.0 + 0.5;
-    truncated_bytes(q)
-}
-
-/// `v.map(|v| v as u8)` for `v` in [0, 256): truncated and packed to bytes
-/// in three SSE2 instructions (LLVM extracts and shifts each lane of the
-/// portable form).
-#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-#[inline(always)]
-fn truncated_bytes(v: Vec4) -> [u8; 4] {
-    use safe_arch::{get_i32_from_m128i_s, m128, pack_i16_to_u8_m128i, pack_i32_to_i16_m128i, truncate_m128_to_m128i};
-    let whole = truncate_m128_to_m128i(m128(v.into()));
-    let words = pack_i32_to_i16_m128i(whole, whole);
-    get_i32_from_m128i_s(pack_i16_to_u8_m128i(words, words)).to_le_bytes()
-}
-
-/// `v.map(|v| v as u8)` for `v` in [0, 256).
-#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-#[inline(always)]
-fn truncated_bytes(v: Vec4) -> [u8; 4] {
-    v.to_array().map(|v| v as u8)
-}
-
 /// `glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA)` of fragment colour
 /// `src` (clamped to [0, 1], as OpenGL clamps it for a fixed-point buffer)
 /// over the stored `dst`, in every channel alpha included (OpenGL 2.1
@@ -809,24 +781,6 @@ pub fn blend(src: Vec4, dst: [u8; 4]) -> [u8; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn to_rgba8_rounds_as_the_saturating_conversion() {
-        let reference = |c: f32| if c.is_nan() { 0 } else { (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8 };
-        // Every step of 2^-20 across [−1/16, 1 + 1/16], the halfway points
-        // and their neighbours, and the special values.
-        let steps = (-65_536..=1_114_112).map(|i| i as f32 / 1_048_576.0);
-        let halves = (0..=255).flat_map(|k| {
-            let half = (k as f32 + 0.5) / 255.0;
-            [half, f32::from_bits(half.to_bits() - 1), f32::from_bits(half.to_bits() + 1), k as f32 / 255.0]
-        });
-        let special = [f32::NAN, -f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 1e-45, f32::MAX];
-        let values: Vec<f32> = steps.chain(halves).chain(special).collect();
-        for v in values.chunks(4) {
-            let c = Vec4::from_array(std::array::from_fn(|i| v[i % v.len()]));
-            assert_eq!(to_rgba8(c), c.to_array().map(reference), "{c}");
-        }
-    }
 
     #[test]
     fn round_is_f32_round() {

@@ -9,8 +9,8 @@
 //! ([`shadelab_glsl::translate`]), and run with the same resources: the
 //! state block (binding 0, [`GpuState`], the viewport in target pixels and
 //! the supersampling factor), the user block packed from the `Program`
-//! line ([`crate::uniforms`], binding 1), the textures its samplers find by
-//! glman's rules ([`unit_of`]), the mesh's attributes at their locations
+//! line (binding 1), both from `shadelab_render::blocks`, the textures its
+//! samplers find by glman's rules (`shadelab_render::units`), the mesh's attributes at their locations
 //! (a mesh without one gives OpenGL's current value: the object's colour
 //! for `gl_Color`, zeros else, completed to (0, 0, 0, 1)).
 //!
@@ -62,13 +62,15 @@ use shadelab_glsl::AttributeKind;
 use shadelab_glsl::state::GpuState;
 use shadelab_interp::{Derivatives, Interpreter, Neighbour, Outcome, Quad, Scalar, Value, Vector};
 use shadelab_light::Rules;
-use shadelab_scene::{GeometryShader, Object, Scene, TIMER_UNIFORM, TessellationShaders, UniformValue};
+use shadelab_render::RenderError;
+use shadelab_render::blocks::{state_block, user_block};
+use shadelab_scene::{Object, Scene};
 
 use crate::explain::{Detail, Explain, Site};
 use crate::pipeline::{DrawState, DrawStats, Fragment, Program};
-use crate::render::{Pass, RenderError};
+use crate::render::Pass;
 
-pub use textures::{Bound, CpuTextures, Texels, texture_kind_of, unit_of};
+pub use textures::{Bound, CpuTextures, Texels};
 pub use varyings::{MAX_VARYING_FLOATS, UserVaryings};
 
 /// What a draw's vertex stage reads: the object's mesh, or the vertices
@@ -148,59 +150,6 @@ pub struct UserProgram<'a, const L: usize> {
     discards: bool,
 }
 
-/// Reads the user's shader files (splicing their `#include`s) and
-/// translates them: the vertex and fragment shaders, with the geometry and
-/// tessellation shaders the program has.
-pub fn translate_files(
-    vertex: &std::path::Path,
-    geometry: Option<&GeometryShader>,
-    tessellation: Option<&TessellationShaders>,
-    fragment: &std::path::Path,
-) -> Result<shadelab_glsl::Program, shadelab_glsl::Error> {
-    use shadelab_glsl::{GeometryPrimitives, Source};
-    let geometry = match geometry {
-        Some(g) => {
-            Some((Source::read(&g.path)?, GeometryPrimitives::from_names(g.input.as_deref(), g.output.as_deref())))
-        }
-        None => None,
-    };
-    let tessellation = match tessellation {
-        Some(t) => Some((Source::read(&t.control)?, Source::read(&t.evaluation)?)),
-        None => None,
-    };
-    let middle = shadelab_glsl::MiddleStages {
-        geometry: geometry.as_ref().map(|(source, given)| (source, *given)),
-        tessellation: tessellation.as_ref().map(|(control, evaluation)| (control, evaluation)),
-    };
-    shadelab_glsl::translate_program(&Source::read(vertex)?, middle, &Source::read(fragment)?)
-}
-
-/// The state block (binding 0) of `object` drawn with `rules` in a pass of
-/// `viewport` pixels with `projection`, supersampled `factor` times per
-/// side: what both renderers feed a translated program.
-pub fn state_block(
-    scene: &Scene,
-    object: &Object,
-    projection: glam::Mat4,
-    viewport: Vec2,
-    rules: Rules,
-    factor: u32,
-) -> GpuState {
-    let mut state = GpuState::new(
-        scene.camera.view * object.model,
-        projection,
-        object.model,
-        object.color,
-        viewport,
-        &object.materials,
-        &object.lights,
-        &object.light_model,
-        rules,
-    );
-    state.supersample = factor as i32;
-    state
-}
-
 /// The resources of one draw: the state and user blocks' bytes.
 pub struct Blocks {
     state: GpuState,
@@ -221,12 +170,7 @@ impl Blocks {
         factor: u32,
     ) -> Result<Blocks, RenderError> {
         let state = state_block(scene, object, projection, viewport, Rules::OPENGL, factor);
-        let scene_program = &scene.programs[p];
-        // glman's built-in `Timer`, unless the Program line sets it.
-        let timer = UniformValue::Float(scene.timer.value);
-        let lookup = |name: &str| scene_program.uniform(name).or((name == TIMER_UNIFORM).then_some(&timer));
-        let user = crate::uniforms::pack(&program.reflection, lookup)
-            .map_err(|e| RenderError::user(scene_program, e.to_string()))?;
+        let user = user_block(scene, p, &program.reflection)?;
         Ok(Blocks { state, user })
     }
 
@@ -715,7 +659,7 @@ pub(crate) fn draw(
             (Feed::Mesh(object), object.mesh.positions.len() as u32, std::borrow::Cow::Borrowed(&object.mesh.indices))
         }
     };
-    let located = |e: shadelab_glsl::Error| RenderError::Shader(e.to_string());
+    let located = RenderError::Shader;
     if derivatives {
         let user = UserProgram::<3>::new(scene, &feed, p, program, blocks, textures, height)?;
         let stats = pass.draw(n, state, &user, vertices, &indices);

@@ -26,7 +26,7 @@ use shadelab_interp::{Interpreter, Memory};
 use shadelab_scene::{Object, Scene};
 
 use super::{Blocks, CpuTextures, Feed, VertexInput, mesh_attribute};
-use crate::render::RenderError;
+use shadelab_render::RenderError;
 
 /// The most bytes of emitted records and draw indices one chunk of
 /// primitives holds (as the GPU renderer's `CHUNK_BYTES`).
@@ -105,7 +105,7 @@ fn dispatch(
         .map_err(|e| RenderError::user(&ctx.scene.programs[ctx.p], e.to_string()))?;
     interp
         .dispatch(count, memory, ctx.textures)
-        .map_err(|e| RenderError::Shader(stage.error_at(e.span.as_ref().map(|s| s.start), e.to_string()).to_string()))
+        .map_err(|e| RenderError::Shader(stage.error_at(e.span.as_ref().map(|s| s.start), e.to_string())))
 }
 
 /// The user's vertex shader as a compute stage over the mesh's vertices:

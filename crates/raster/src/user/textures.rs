@@ -1,54 +1,11 @@
-//! Which texture each sampler uniform of the user's GLSL reads (glman's
-//! rules, shared by both renderers), and those textures sampled on the CPU
-//! for the interpreter ([`CpuTextures`]).
-//!
-//! # How a sampler finds its texture (glman's rules)
-//!
-//! A sampler uniform holds a texture unit, which the `Program` line gives as
-//! an integer (`uTexUnit 6`, glman's `glUniform1i`). A sampler the line does
-//! not set reads unit 0 (every uniform starts at 0, OpenGL 2.1 §2.15.3),
-//! except glman's own `Noise2` and `Noise3`, which glman sets to units 2 and
-//! 3 ([`unit_of`]). Unit 2 holds the 2D noise texture and unit 3 the 3D one
-//! ([`shadelab_scene::noise`]); any other unit holds what the file's
-//! `Texture2D unit …`, `Texture3D unit file` or `CubeMap unit …` line
-//! loaded, of the sampler's dimension ([`texture_kind_of`]); a unit that
-//! holds nothing of it reads black.
+//! The textures of a draw of the user's GLSL sampled on the CPU for the
+//! interpreter ([`CpuTextures`]); which texture each sampler reads is
+//! glman's rule, in `shadelab_render::units`.
 
 use glam::Vec3;
-use shadelab_glsl::{Sampler, SamplerKind};
 use shadelab_interp::{Error, Level, Sample, Textures};
-use shadelab_scene::noise::{NOISE2_UNIFORM, NOISE2_UNIT, NOISE3_UNIFORM, NOISE3_UNIT};
-use shadelab_scene::{Program, TextureKind, UniformValue};
 
-use crate::texture::{Sampled, SamplerState, Texel};
-
-/// The texture unit a sampler reads, by glman's rules (module docs).
-pub fn unit_of(program: &Program, sampler: &Sampler) -> Result<u32, String> {
-    let default = match sampler.name.as_str() {
-        NOISE2_UNIFORM => NOISE2_UNIT,
-        NOISE3_UNIFORM => NOISE3_UNIT,
-        _ => 0,
-    };
-    match program.uniform(&sampler.name) {
-        None => Ok(default),
-        Some(UniformValue::Int(u)) if *u >= 0 => Ok(*u as u32),
-        Some(UniformValue::Float(f)) if *f >= 0.0 && f.fract() == 0.0 && *f < 1e6 => Ok(*f as u32),
-        Some(other) => Err(format!(
-            "sampler uniform `{}` takes a texture unit, a whole number ≥ 0 (`{} 6`), not {other}",
-            sampler.name, sampler.name
-        )),
-    }
-}
-
-/// The kind of texture a sampler of `kind` reads.
-pub fn texture_kind_of(kind: SamplerKind) -> TextureKind {
-    match kind {
-        SamplerKind::D1 => TextureKind::D1,
-        SamplerKind::D2 => TextureKind::D2,
-        SamplerKind::D3 => TextureKind::D3,
-        SamplerKind::Cube => TextureKind::Cube,
-    }
-}
+use crate::texture::{Sample as _, Sampled, SamplerState, Texel};
 
 /// One bound texture: its binding in the module, its texels and how it
 /// is sampled.

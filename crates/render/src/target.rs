@@ -4,12 +4,14 @@
 //! [`Target`] is shadelab's one RGBA8 image type: the CPU renderer draws
 //! into it, the GPU renderer's readback and a loaded PNG fill one with
 //! [`Target::from_rgba8`], and comparing, resolving supersampling and
-//! writing PNGs read it the same way whichever renderer made it.
+//! writing PNGs read it the same way whichever renderer made it. Colours
+//! become bytes by one rule ([`to_rgba8`]), OpenGL's.
 
 use std::path::Path;
 
 use glam::Vec4;
 use rayon::prelude::*;
+use shadelab_files::WriteError;
 
 /// A colour and depth buffer, top row first (as images are stored; OpenGL's
 /// window row 0 is the last row here).
@@ -31,7 +33,7 @@ impl Target {
         let n = width as usize * height as usize;
         // Cleared in parallel: the first touch of a fresh buffer is also
         // where its pages fault in, which is most of a clear's time.
-        let clear = crate::to_rgba8(background);
+        let clear = to_rgba8(background);
         let mut color = Vec::with_capacity(n);
         let mut depth = Vec::with_capacity(n);
         rayon::join(
@@ -57,7 +59,7 @@ impl Target {
 
     /// Clears colour to `background` and depth to 1 (`glClear`).
     pub fn clear(&mut self, background: Vec4) {
-        let clear = crate::to_rgba8(background);
+        let clear = to_rgba8(background);
         const CHUNK: usize = 1 << 14;
         rayon::join(
             || self.color.par_chunks_mut(CHUNK).for_each(|c| c.fill(clear)),
@@ -100,7 +102,8 @@ impl Target {
         self.depth[y as usize * self.width as usize + x as usize]
     }
 
-    pub(crate) fn buffers_mut(&mut self) -> (&mut [[u8; 4]], &mut [f32]) {
+    /// The colour and depth buffers, for a renderer drawing into them.
+    pub fn buffers_mut(&mut self) -> (&mut [[u8; 4]], &mut [f32]) {
         (&mut self.color, &mut self.depth)
     }
 
@@ -141,7 +144,8 @@ impl Target {
     /// Writes the colour buffer as a PNG, atomically: into a temporary file
     /// beside `path`, then renamed over it, so a crash never leaves a
     /// half-written image.
-    pub fn write_png(&self, path: &Path) -> Result<(), crate::RasterError> {
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn write_png(&self, path: &Path) -> Result<(), WriteError> {
         write_png_atomic(path, self.rgba8(), self.width, self.height)
     }
 }
@@ -181,11 +185,20 @@ pub fn resolve_rgba8(rgba: &[u8], width: u32, height: u32, factor: u32) -> Vec<u
     out
 }
 
-/// Writes RGBA8 pixels as a PNG at `path` atomically (temporary file, then
-/// rename). A name with another extension (`out.jpg`) is refused rather
-/// than given PNG bytes under a misleading name.
-pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Result<(), crate::RasterError> {
-    check_png_name(path)?;
+/// Writes RGBA8 pixels as a PNG at `path` atomically
+/// ([`shadelab_files::write_atomic`]). A name with another extension
+/// (`out.jpg`) is refused rather than given PNG bytes under a misleading
+/// name.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Result<(), WriteError> {
+    shadelab_files::check_png_name(path)?;
+    let png = encode_png(rgba, width, height)
+        .map_err(|e| WriteError { path: path.to_path_buf(), source: std::io::Error::other(e) })?;
+    shadelab_files::write_atomic(path, &png)
+}
+
+/// RGBA8 pixels, top row first, as the bytes of a PNG file.
+pub fn encode_png(rgba: &[u8], width: u32, height: u32) -> Result<Vec<u8>, image::ImageError> {
     let mut png = Vec::new();
     image::write_buffer_with_format(
         &mut std::io::Cursor::new(&mut png),
@@ -194,98 +207,37 @@ pub fn write_png_atomic(path: &Path, rgba: &[u8], width: u32, height: u32) -> Re
         height,
         image::ExtendedColorType::Rgba8,
         image::ImageFormat::Png,
-    )
-    .map_err(|e| crate::RasterError::Write { path: path.to_path_buf(), source: std::io::Error::other(e) })?;
-    write_atomic(path, &png)
+    )?;
+    Ok(png)
 }
 
-/// Checks, before any work, that `path` may receive a PNG: its extension is
-/// `.png` (any case) or it has none (`/dev/stdout`).
-pub fn check_png_name(path: &Path) -> Result<(), crate::RasterError> {
-    match path.extension().filter(|e| !e.eq_ignore_ascii_case("png")) {
-        Some(extension) => {
-            let message =
-                format!("shadelab writes PNG images: name the file .png, not .{}", extension.to_string_lossy());
-            Err(crate::RasterError::Write { path: path.to_path_buf(), source: std::io::Error::other(message) })
-        }
-        None => Ok(()),
-    }
+/// Converts a colour to 8 bits as OpenGL writes it: clamp to [0, 1], then
+/// `round(c·255)` (halves up); NaN is 0.
+#[inline(always)]
+pub fn to_rgba8(c: Vec4) -> [u8; 4] {
+    // glam's `max` is `if self > rhs { self } else { rhs }` on every
+    // backend (SSE's `maxps` returns its second operand), so NaN becomes 0.
+    let q = c.max(Vec4::ZERO).min(Vec4::ONE) * 255.0 + 0.5;
+    truncated_bytes(q)
 }
 
-/// Writes `bytes` to `path` atomically: into a new temporary file of a
-/// unique name beside it (`tempfile`, so two writers never meet), synced,
-/// given the mode of the file it replaces, then renamed over it, and the
-/// folder synced, so that a crash or an interruption at any moment leaves
-/// either the old file or the new one, never a half-written one (the
-/// temporary is removed on failure). A new file gets the mode a plain
-/// `create` gives it (0666 less the umask).
-///
-/// A symbolic link is written through (the file it names is replaced, the
-/// link stays). A path that is not a regular file (a device such as
-/// `/dev/stdout`, a pipe) is written to directly, as it cannot be replaced;
-/// a folder is an error.
-pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), crate::RasterError> {
-    use std::io::Write as _;
-    let error = |source: std::io::Error| crate::RasterError::Write { path: path.to_path_buf(), source };
-    let target = link_target(path).map_err(error)?;
-    let replaced = match std::fs::metadata(&target) {
-        Ok(m) if m.is_dir() => return Err(error(std::io::Error::other("it is a folder"))),
-        Ok(m) if !m.is_file() => {
-            let mut file = std::fs::OpenOptions::new().write(true).open(&target).map_err(error)?;
-            return file.write_all(bytes).and_then(|()| file.flush()).map_err(error);
-        }
-        Ok(m) => Some(m.permissions()),
-        Err(_) => None,
-    };
-    let dir = target.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = target.file_name().ok_or_else(|| error(std::io::Error::other("not a file name")))?;
-    let prefix = format!(".{}.", name.to_string_lossy());
-    let mut builder = tempfile::Builder::new();
-    builder.prefix(&prefix).suffix(".tmp");
-    // tempfile's own default is 0600; ask for what the file would get.
-    #[cfg(unix)]
-    builder.permissions(replaced.clone().unwrap_or_else(|| std::os::unix::fs::PermissionsExt::from_mode(0o666)));
-    let mut temporary = builder.tempfile_in(dir).map_err(error)?;
-    temporary.write_all(bytes).and_then(|()| temporary.as_file().sync_all()).map_err(error)?;
-    if let Some(permissions) = replaced {
-        // The requested mode was narrowed by the umask: give the exact one.
-        temporary.as_file().set_permissions(permissions).map_err(error)?;
-    }
-    temporary.persist(&target).map_err(|e| error(e.error))?;
-    sync_folder(dir).map_err(error)
+/// `v.map(|v| v as u8)` for `v` in [0, 256): truncated and packed to bytes
+/// in three SSE2 instructions (LLVM extracts and shifts each lane of the
+/// portable form).
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+#[inline(always)]
+fn truncated_bytes(v: Vec4) -> [u8; 4] {
+    use safe_arch::{get_i32_from_m128i_s, m128, pack_i16_to_u8_m128i, pack_i32_to_i16_m128i, truncate_m128_to_m128i};
+    let whole = truncate_m128_to_m128i(m128(v.into()));
+    let words = pack_i32_to_i16_m128i(whole, whole);
+    get_i32_from_m128i_s(pack_i16_to_u8_m128i(words, words)).to_le_bytes()
 }
 
-/// Makes a rename in `dir` durable (POSIX: the folder entry is data of the
-/// folder). Elsewhere the rename is already durable when it returns.
-fn sync_folder(dir: &Path) -> std::io::Result<()> {
-    #[cfg(unix)]
-    {
-        std::fs::File::open(dir)?.sync_all()
-    }
-    #[cfg(not(unix))]
-    {
-        let _ = dir;
-        Ok(())
-    }
-}
-
-/// The file `path` names after following symbolic links (which need not
-/// exist yet); `path` itself when it is no link.
-fn link_target(path: &Path) -> std::io::Result<std::path::PathBuf> {
-    let mut target = path.to_path_buf();
-    for _ in 0..40 {
-        match std::fs::symlink_metadata(&target) {
-            Ok(m) if m.file_type().is_symlink() => {
-                let link = std::fs::read_link(&target)?;
-                target = match target.parent() {
-                    Some(dir) if link.is_relative() => dir.join(link),
-                    _ => link,
-                };
-            }
-            _ => return Ok(target),
-        }
-    }
-    Err(std::io::Error::other("too many levels of symbolic links"))
+/// `v.map(|v| v as u8)` for `v` in [0, 256).
+#[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+#[inline(always)]
+fn truncated_bytes(v: Vec4) -> [u8; 4] {
+    v.to_array().map(|v| v as u8)
 }
 
 #[cfg(test)]
@@ -317,5 +269,23 @@ mod tests {
         // Top-left block: pixels 0, 1, 4, 5 → red (0 + 17 + 68 + 85) / 4 = 42.5 → 43.
         assert_eq!(small.pixel(0, 0)[0], 43);
         assert_eq!(target.downsample(1), target);
+    }
+
+    #[test]
+    fn to_rgba8_rounds_as_the_saturating_conversion() {
+        let reference = |c: f32| if c.is_nan() { 0 } else { (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8 };
+        // Every step of 2^-20 across [−1/16, 1 + 1/16], the halfway points
+        // and their neighbours, and the special values.
+        let steps = (-65_536..=1_114_112).map(|i| i as f32 / 1_048_576.0);
+        let halves = (0..=255).flat_map(|k| {
+            let half = (k as f32 + 0.5) / 255.0;
+            [half, f32::from_bits(half.to_bits() - 1), f32::from_bits(half.to_bits() + 1), k as f32 / 255.0]
+        });
+        let special = [f32::NAN, -f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 1e-45, f32::MAX];
+        let values: Vec<f32> = steps.chain(halves).chain(special).collect();
+        for v in values.chunks(4) {
+            let c = Vec4::from_array(std::array::from_fn(|i| v[i % v.len()]));
+            assert_eq!(to_rgba8(c), c.to_array().map(reference), "{c}");
+        }
     }
 }
