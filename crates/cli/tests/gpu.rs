@@ -134,7 +134,7 @@ fn render_gpu_takes_the_timer_from_set_and_shows_a_texture() {
     if !shadelab_gpu::testing::adapter_or_skip("render_gpu_takes_the_timer_from_set_and_shows_a_texture") {
         return;
     }
-    let data = "crates/gpu/tests/data/textures";
+    let data = "crates/agreement/tests/data/textures";
     let render_66 = |scene: &str, name: &str, set: &[&str]| {
         let path = out_dir().join(name);
         let mut args = vec!["--size", "66x66", "--renderer", "gpu"];

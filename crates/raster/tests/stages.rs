@@ -2,7 +2,7 @@
 //! stages run by the interpreter (`shadelab_raster::user`), on the test
 //! shaders of `crates/glsl/tests/{geometry,tessellation}/` (written for
 //! these tests), checked against exact expectations — the same ones the
-//! GPU renderer's tests (crates/gpu/tests/{geometry,tessellation}.rs) meet.
+//! GPU renderer's tests (crates/agreement/tests/{geometry,tessellation}.rs) meet.
 
 use std::path::{Path, PathBuf};
 

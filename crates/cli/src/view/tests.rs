@@ -320,7 +320,7 @@ fn dragging_the_image_turns_the_teapot() {
 #[test]
 fn on_the_gpu_the_viewer_animates_timer() {
     let Some(backend) = gpu_backend("on_the_gpu_the_viewer_animates_timer") else { return };
-    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../gpu/tests/data/textures/timer.glib");
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../agreement/tests/data/textures/timer.glib");
     let viewer = Viewer::new(Session::open(&data, &[]).unwrap(), backend, None);
     let mut harness = Harness::builder()
         .with_size(egui::Vec2::new(700.0, 400.0))

@@ -15,7 +15,7 @@ use shadelab_raster::RenderOptions;
 use shadelab_scene::{Overrides, Scene, Source, noise};
 
 fn data() -> PathBuf {
-    shadelab_testkit::workspace().join("crates/gpu/tests/data/textures")
+    shadelab_testkit::workspace().join("crates/agreement/tests/data/textures")
 }
 
 fn load(name: &str, set: &[&str]) -> Scene {

@@ -277,7 +277,7 @@ fn textured_and_two_pass_scenes_agree_with_the_cpu_renderer() {
              Builtin flat\nProgram Screen  uTexUnit 5\nRotate 35 0 1 0\nQuadXY 0 1.3 8 8",
         ),
     ];
-    let data = shadelab_testkit::workspace().join("crates/gpu/tests/data/textures");
+    let data = shadelab_testkit::workspace().join("crates/agreement/tests/data/textures");
     let mut failures = Vec::new();
     for (name, body) in scenes {
         let text = format!("##OpenGL GLIB\nWindowSize 240 200\nBackground .1 .1 .12\n{lights}{body}\n");
