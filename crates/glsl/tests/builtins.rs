@@ -4,7 +4,10 @@
 
 mod common;
 
-use shadelab_glsl::{AttributeKind as A, BUILTINS, builtin, builtin_source};
+use std::path::{Path, PathBuf};
+
+use shadelab_files::{FileSource as _, MemoryFiles};
+use shadelab_glsl::{AttributeKind as A, BUILTINS, Source, builtin, builtin_source};
 
 #[test]
 fn every_builtin_translates_validates_and_exports() {
@@ -162,26 +165,42 @@ fn a_builtin_read_from_disk_is_the_embedded_one() {
     }
 }
 
-#[test]
-fn an_error_in_included_code_names_the_included_file() {
-    let dir = std::env::temp_dir().join(format!("shadelab-include-{}", std::process::id()));
-    std::fs::create_dir_all(dir.join("lib")).unwrap();
-    std::fs::write(dir.join("lib/tint.glsl"), "// a tint\nvec4 tint( vec4 c )\n{\n    return c * uTint\n}\n").unwrap();
+/// A course pair whose fragment shader includes `lib/tint.glsl`, in memory.
+fn tinted_pair(tint: &str) -> MemoryFiles {
     let fragment = "#version 330\nin vec4 vC;\nout vec4 c;\nuniform vec4 uTint;\n#include \"lib/tint.glsl\"\n\
                     void main() { c = tint(vC); }\n";
-    std::fs::write(dir.join("t.frag"), fragment).unwrap();
     let vertex = "#version 330\nout vec4 vC;\nvoid main() { vC = vec4(1.); gl_Position = aVertex; }\n";
-    std::fs::write(dir.join("t.vert"), vertex).unwrap();
-    let read = |name: &str| shadelab_glsl::Source::read(&shadelab_files::DiskFiles, dir.join(name)).unwrap();
+    MemoryFiles::new().with("p/t.frag", fragment).with("p/t.vert", vertex).with("p/lib/tint.glsl", tint)
+}
+
+#[test]
+fn an_error_in_included_code_names_the_included_file() {
+    let files = tinted_pair("// a tint\nvec4 tint( vec4 c )\n{\n    return c * uTint\n}\n");
+    let read = |name: &str| Source::read(&files, Path::new("p").join(name)).unwrap();
     let e = shadelab_glsl::translate(&read("t.vert"), &read("t.frag")).unwrap_err();
-    assert_eq!(e.file, dir.join("lib/tint.glsl"), "{e}");
+    assert_eq!(e.file, Path::new("p/lib/tint.glsl"), "{e}");
     assert_eq!((e.line, e.source_line.as_str()), (5, "}"), "{e}");
     // A missing include is an error at the include line of the including file.
-    std::fs::remove_file(dir.join("lib/tint.glsl")).unwrap();
-    let e = shadelab_glsl::Source::read(&shadelab_files::DiskFiles, dir.join("t.frag")).unwrap_err();
-    assert_eq!((e.file.clone(), e.line, e.column), (dir.join("t.frag"), 5, 10), "{e}");
-    assert!(e.message.contains("cannot read the included"), "{e}");
-    std::fs::remove_dir_all(&dir).unwrap();
+    let files = MemoryFiles::new().with("p/t.frag", files.read(Path::new("p/t.frag")).unwrap());
+    let e = Source::read(&files, "p/t.frag").unwrap_err();
+    assert_eq!((e.file.clone(), e.line, e.column), (PathBuf::from("p/t.frag"), 5, 10), "{e}");
+    assert!(e.message.contains("cannot read the included `p/lib/tint.glsl`"), "{e}");
+}
+
+#[test]
+fn an_include_is_found_as_windows_finds_it_with_a_warning() {
+    let files = tinted_pair("vec4 tint( vec4 c ) { return c * uTint; }\n");
+    let fragment = String::from_utf8(files.read(Path::new("p/t.frag")).unwrap()).unwrap();
+    let files = files.with("p/t.frag", fragment.replace("lib/tint.glsl", "LIB\\Tint.glsl"));
+    let read = |name: &str| Source::read(&files, Path::new("p").join(name)).unwrap();
+    let program = shadelab_glsl::translate(&read("t.vert"), &read("t.frag")).unwrap();
+    let warnings: Vec<String> = program.warnings.iter().map(|w| w.headline()).collect();
+    assert_eq!(
+        warnings,
+        ["p/t.frag:5:10: `LIB\\Tint.glsl`: `\\` read as a folder separator, as on Windows; \
+             no file `LIB`; `lib` beside it differs only in case, as Windows finds it: used it; \
+             no file `Tint.glsl`; `tint.glsl` beside it differs only in case, as Windows finds it: used it"]
+    );
 }
 
 #[test]

@@ -5,9 +5,9 @@
 //! an entry point reads).
 
 use super::diagnose::{explain_parse, explain_validation, located};
+use super::edits::{LooseUniform, StageEdits, StageKind};
 use super::emit::MappedText;
 use super::link::{Linkage, UserInterface};
-use super::scan::{LooseUniform, StageEdits, StageKind};
 use crate::{Attribute, AttributeKind, Error, Reflection, Stage, UniformField};
 
 /// Compiles and validates one stage's generated text.

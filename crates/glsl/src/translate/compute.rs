@@ -11,9 +11,9 @@
 //! the position with wgpu's depth (`z' = (z + w) / 2`, as every translated
 //! vertex stage ends).
 
+use super::edits::StageEdits;
 use super::emit::{self, MappedText};
 use super::link::{Linkage, UserInterface, matrix_shape};
-use super::scan::{StageDeclaration, StageEdits};
 use crate::geometry::{InputPrimitive, MAX_VERTICES, OutputPrimitive, PARAMS_GLSL, WORKGROUP_SIZE};
 use crate::{AttributeKind, Error};
 
@@ -224,28 +224,6 @@ pub(super) fn emitted_record(g: &StageEdits, linkage: &Linkage) -> Result<Record
     Record::new(g, values.into_iter())
 }
 
-/// A stage's `in`/`out` declaration in a compute shader: private globals
-/// (a geometry input an array of the input primitive's vertices).
-pub(super) fn declaration(out: &mut MappedText, s: &StageEdits, declaration: &StageDeclaration, at: usize) {
-    let outputs = s.geometry.output_vertices.map_or(0, |(n, _)| n);
-    for (k, (name, ty, _)) in declaration.variables.iter().enumerate() {
-        let text = match ty.split_once('[') {
-            Some((element, _)) if declaration.storage == "in" && s.geometry.input_vertices > 0 => {
-                format!("{element} {name}[{}];", s.geometry.input_vertices)
-            }
-            // A control shader's per-vertex output: one per output vertex.
-            Some((element, _)) if declaration.storage == "out" && outputs > 0 => {
-                format!("{element} {name}[{outputs}];")
-            }
-            _ => format!("{ty} {name};"),
-        };
-        if k > 0 {
-            out.replaced(" ", at);
-        }
-        out.replaced(&text, at);
-    }
-}
-
 /// The compute shader's opening: the header, the workgroup size, the
 /// emulation's block, then `buffers`.
 pub(super) fn opening(s: &StageEdits, interface: &UserInterface, what: &str, buffers: &[String]) -> MappedText {
@@ -270,7 +248,7 @@ pub(super) fn storage(binding: u32, access: &str, block: &str, element: &str) ->
 fn attributes(v: &StageEdits) -> Vec<(AttributeKind, String)> {
     let mut found: Vec<(AttributeKind, String)> = Vec::new();
     for edit in v.edits.values() {
-        if let super::scan::Edit::Declare(d) = edit
+        if let super::edits::Edit::Declare(d) = edit
             && d.storage == "in"
         {
             for (name, ty, _) in &d.variables {

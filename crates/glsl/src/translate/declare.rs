@@ -5,11 +5,11 @@
 //! located declarations after linking), and globals (initializers that read
 //! uniforms moved into `main`).
 
-use super::names::{GL_STATE, GLMAN_BUILTINS, STATE_MEMBERS, is_qualifier, sampler_kind};
-use super::scan::{
+use super::edits::{
     Edit, Interpolation, LooseUniform, MovedInitializer, SamplerUniform, StageDeclaration, StageEdits, StageKind,
     StageVariable,
 };
+use super::names::{GL_STATE, GLMAN_BUILTINS, STATE_MEMBERS, is_qualifier, sampler_kind};
 use crate::{AttributeKind, Error, UniformType};
 
 /// The longest uniform array (std140 pads each element to 16 bytes, and a

@@ -4,8 +4,8 @@
 //! who wrote desktop GLSL (which built-in form a call missed, which token
 //! was expected, what a type mismatch means).
 
+use super::edits::StageEdits;
 use super::emit::MappedText;
-use super::scan::StageEdits;
 use crate::Error;
 
 /// A naga parse error in words a glman user knows.

@@ -8,9 +8,9 @@
 //! with its edits applied, and a generated `main` that runs the moved
 //! initializers, the user's `main` and the depth remap.
 
+use super::edits::{Edit, Interpolation, StageDeclaration, StageEdits, StageKind};
 use super::link::{Linkage, UserInterface, matrix_shape};
 use super::names::{FRAG_COLOR, GL_VARYINGS, STATE, USER_MAIN, sampler_types};
-use super::scan::{Edit, Interpolation, StageDeclaration, StageEdits, StageKind};
 use crate::lex::Kind;
 use crate::{AttributeKind, UniformType};
 
@@ -164,7 +164,7 @@ fn located_declaration(
     at: usize,
 ) {
     if s.compute || (s.stage == StageKind::TessEvaluation && declaration.storage == "in") {
-        return super::compute::declaration(out, s, declaration, at);
+        return compute_declaration(out, s, declaration, at);
     }
     let storage = declaration.storage;
     let attribute = s.stage == StageKind::Vertex && storage == "in";
@@ -252,4 +252,26 @@ pub(super) fn initializers_and_main(out: &mut MappedText, s: &StageEdits) {
     out.generated("    ");
     out.replaced(USER_MAIN, s.main_at.unwrap_or(0));
     out.generated("();\n");
+}
+
+/// A stage's `in`/`out` declaration in a compute shader: private globals
+/// (a geometry input an array of the input primitive's vertices).
+fn compute_declaration(out: &mut MappedText, s: &StageEdits, declaration: &StageDeclaration, at: usize) {
+    let outputs = s.geometry.output_vertices.map_or(0, |(n, _)| n);
+    for (k, (name, ty, _)) in declaration.variables.iter().enumerate() {
+        let text = match ty.split_once('[') {
+            Some((element, _)) if declaration.storage == "in" && s.geometry.input_vertices > 0 => {
+                format!("{element} {name}[{}];", s.geometry.input_vertices)
+            }
+            // A control shader's per-vertex output: one per output vertex.
+            Some((element, _)) if declaration.storage == "out" && outputs > 0 => {
+                format!("{element} {name}[{outputs}];")
+            }
+            _ => format!("{ty} {name};"),
+        };
+        if k > 0 {
+            out.replaced(" ", at);
+        }
+        out.replaced(&text, at);
+    }
 }

@@ -5,8 +5,8 @@
 
 use std::collections::{HashMap, HashSet};
 
+use super::edits::{Interpolation, LooseUniform, StageEdits, StageVariable};
 use super::names::{FIRST_TEXTURE_BINDING, GL_VARYINGS};
-use super::scan::{Interpolation, LooseUniform, StageEdits, StageVariable};
 use crate::{Error, Sampler, UniformType, Varying};
 
 /// What both stages share after the scans: the user block and the samplers.

@@ -25,7 +25,7 @@
 //!    `main`), function definitions (the user's `main` is renamed so that a
 //!    generated `main` can run the initializers before it and the depth
 //!    remap after it, whatever `return`s it has). The result is a
-//!    [`scan::StageEdits`]: what the stage declares, and the edits planned.
+//!    [`edits::StageEdits`]: what the stage declares, and the edits planned.
 //! 4. [`link`] merges both stages' uniforms and samplers into the
 //!    [`link::UserInterface`] they share.
 //! 5. [`rename`] rewrites names everywhere else, token by token: the
@@ -90,14 +90,19 @@
 //! preprocessor expands them, but errors then point into the prelude, and
 //! `attribute`, `gl_FragData[0]` or global initializers cannot be macros).
 
-use scan::{StageEdits, StageKind};
+use compute::{GeometryShape, Record};
+use edits::{StageEdits, StageKind};
+use emit::MappedText;
+use link::{Linkage, UserInterface};
 
-use crate::{Error, Program, Source};
+use crate::geometry::{self, GeometryStages, InputPrimitive, OutputPrimitive, TessellationStages};
+use crate::{Attribute, Error, Program, Source, Stage};
 
 mod compile;
 mod compute;
 mod declare;
 mod diagnose;
+mod edits;
 mod emit;
 mod link;
 mod names;
@@ -108,173 +113,213 @@ mod tessellation;
 #[cfg(test)]
 mod tests;
 
-/// Translates a pair: scan both, merge what they share, rename, link, emit,
-/// compile, reflect.
-pub(crate) fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
-    let mut v = scan::scan(vertex, StageKind::Vertex, false)?;
-    let mut f = scan::scan(fragment, StageKind::Fragment, false)?;
-    let interface = link::UserInterface::merge(&[&v, &f])?;
-    rename::rename(&mut v, &interface)?;
-    rename::rename(&mut f, &interface)?;
-    link::settle(&v, &mut f);
-    let linkage = link::link(&v, &f)?;
-    let vertex_stage = compile::compile(&v, &emit::emit(&v, &interface, &linkage))?;
-    let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
-    let attributes = compile::attributes(&vertex_stage);
-    let reflection = compile::reflect(attributes, &[&vertex_stage, &fragment_stage], &interface, linkage);
-    let warnings = v.warnings.into_iter().chain(f.warnings).collect();
-    Ok(Program {
-        vertex: vertex_stage,
-        fragment: fragment_stage,
-        reflection,
-        warnings,
-        geometry: None,
-        tessellation: None,
-    })
+/// Translates and validates a glman-style vertex + fragment pair.
+pub fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
+    translate_program(vertex, MiddleStages::default(), fragment)
 }
 
-/// Translates a program with a geometry shader: the vertex and geometry
-/// stages as compute shaders ([`compute`]), the fragment stage as for a
-/// pair, linked to the geometry shader's outputs, and the generated vertex
-/// stage between them.
-pub(crate) fn translate_geometry(
+/// The primitive types a GLIB file gives an old-style (EXT) geometry
+/// shader that has no layout qualifiers: `GeometryInput gl_triangles`,
+/// `GeometryOutput gl_triangle_strip`. A shader's own layout wins.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
+pub struct GeometryPrimitives {
+    /// `GeometryInput`.
+    pub input: Option<geometry::InputPrimitive>,
+    /// `GeometryOutput`.
+    pub output: Option<geometry::OutputPrimitive>,
+}
+
+impl GeometryPrimitives {
+    /// GLIB's `GeometryInput` and `GeometryOutput` words (`gl_triangles`,
+    /// any case); a word that names no primitive gives none.
+    pub fn from_names(input: Option<&str>, output: Option<&str>) -> GeometryPrimitives {
+        GeometryPrimitives {
+            input: input.and_then(geometry::InputPrimitive::from_name),
+            output: output.and_then(geometry::OutputPrimitive::from_name),
+        }
+    }
+}
+
+/// The shaders a program may have between its vertex and fragment shaders.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MiddleStages<'a> {
+    /// A geometry shader, with the primitives GLIB's lines gave.
+    pub geometry: Option<(&'a Source, GeometryPrimitives)>,
+    /// Tessellation control and evaluation shaders.
+    pub tessellation: Option<(&'a Source, &'a Source)>,
+}
+
+/// Translates and validates a glman-style program with a geometry shader:
+/// the vertex and geometry stages become compute shaders and the fragment
+/// stage reads what the geometry shader emits (see [`geometry`]).
+pub fn translate_geometry(
     vertex: &Source,
     geometry: &Source,
     fragment: &Source,
-    given: &crate::GeometryPrimitives,
+    given: &GeometryPrimitives,
 ) -> Result<Program, Error> {
-    let mut v = scan::scan(vertex, StageKind::Vertex, true)?;
-    let mut g = scan::scan(geometry, StageKind::Geometry, true)?;
-    let mut f = scan::scan(fragment, StageKind::Fragment, false)?;
-    let (input, output, max_vertices) = compute::resolve_layout(&mut g, given)?;
-    let interface = link::UserInterface::merge(&[&v, &g, &f])?;
-    rename::rename(&mut v, &interface)?;
-    rename::rename(&mut g, &interface)?;
-    rename::rename(&mut f, &interface)?;
-    link::settle(&g, &mut f);
-    let linkage = link::link(&g, &f)?;
-    let vertex_record = compute::vertex_record(&v, &g)?;
-    let emitted = compute::emitted_record(&g, &linkage)?;
-    let shape = compute::GeometryShape { vertex_record: &vertex_record, emitted: &emitted, output, max_vertices };
-    let vertex_stage = compile::compile(&v, &compute::emit_vertex(&v, &interface, &vertex_record))?;
-    let geometry_stage = compile::compile(&g, &compute::emit_geometry(&g, &interface, &shape))?;
-    let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
-    let passthrough = compile::compile_generated(&g, compute::passthrough(&emitted, &linkage))?;
-    let attributes = compute::attribute_kinds(&v)
-        .into_iter()
-        .map(|kind| crate::Attribute { kind, location: kind.location() })
-        .collect();
-    let stages = [&vertex_stage, &geometry_stage, &fragment_stage];
-    let reflection = compile::reflect(attributes, &stages, &interface, linkage);
-    let warnings = v.warnings.into_iter().chain(g.warnings).chain(f.warnings).collect();
-    let geometry = crate::geometry::GeometryStages {
-        vertex: vertex_stage,
-        geometry: geometry_stage,
-        input,
-        output,
-        max_vertices,
-        vertex_slots: vertex_record.slots,
-        emitted_slots: emitted.slots,
-    };
-    Ok(Program {
-        vertex: passthrough,
-        fragment: fragment_stage,
-        reflection,
-        warnings,
-        geometry: Some(geometry),
-        tessellation: None,
-    })
+    translate_program(vertex, MiddleStages { geometry: Some((geometry, *given)), tessellation: None }, fragment)
 }
 
-/// Translates a program with tessellation shaders: the vertex and control
-/// stages as compute shaders, the evaluation stage as the vertex stage of
-/// the generated vertices ([`tessellation`]), the fragment stage linked to
-/// the evaluation shader's outputs. With a geometry shader after them, the
-/// evaluation stage is a compute shader too, writing the geometry shader's
-/// vertex records, and the geometry stage follows as [`translate_geometry`]'s.
-pub(crate) fn translate_tessellation(
+/// Translates and validates a glman-style program with tessellation
+/// shaders: the vertex and control stages become compute shaders, the
+/// evaluation stage the vertex stage of the tessellator's vertices (see
+/// [`geometry`]).
+pub fn translate_tessellation(
     vertex: &Source,
     control: &Source,
     evaluation: &Source,
-    geometry: Option<(&Source, &crate::GeometryPrimitives)>,
     fragment: &Source,
 ) -> Result<Program, Error> {
-    let mut v = scan::scan(vertex, StageKind::Vertex, true)?;
-    let mut c = scan::scan(control, StageKind::TessControl, true)?;
-    let mut e = scan::scan(evaluation, StageKind::TessEvaluation, geometry.is_some())?;
-    let mut g = geometry.map(|(source, _)| scan::scan(source, StageKind::Geometry, true)).transpose()?;
+    translate_program(vertex, MiddleStages { geometry: None, tessellation: Some((control, evaluation)) }, fragment)
+}
+
+/// Translates and validates a glman-style program with tessellation
+/// shaders and a geometry shader after them: the evaluation stage becomes a
+/// compute shader too, feeding the geometry stage (see [`geometry`]).
+pub fn translate_tessellation_geometry(
+    vertex: &Source,
+    control: &Source,
+    evaluation: &Source,
+    geometry: &Source,
+    fragment: &Source,
+    given: &GeometryPrimitives,
+) -> Result<Program, Error> {
+    let middle = MiddleStages { geometry: Some((geometry, *given)), tessellation: Some((control, evaluation)) };
+    translate_program(vertex, middle, fragment)
+}
+
+/// Translates and validates a program with any of the middle stages
+/// ([`translate`] and the others call it), in one pipeline: scan
+/// each stage, merge what they share, rename, link the last stage before
+/// the fragment shader to it, emit and compile each stage (the emulated
+/// ones as compute shaders, [`compute`] and [`tessellation`]), reflect.
+pub fn translate_program(vertex: &Source, middle: MiddleStages<'_>, fragment: &Source) -> Result<Program, Error> {
+    let emulated = middle.geometry.is_some() || middle.tessellation.is_some();
+    let mut v = scan::scan(vertex, StageKind::Vertex, emulated)?;
+    let mut tess = match middle.tessellation {
+        Some((control, evaluation)) => Some((
+            scan::scan(control, StageKind::TessControl, true)?,
+            scan::scan(evaluation, StageKind::TessEvaluation, middle.geometry.is_some())?,
+        )),
+        None => None,
+    };
+    let mut g = middle.geometry.map(|(source, _)| scan::scan(source, StageKind::Geometry, true)).transpose()?;
     let mut f = scan::scan(fragment, StageKind::Fragment, false)?;
-    let (layout, points) = tessellation::resolve(&mut c, &mut e)?;
-    let shape = match (&mut g, geometry) {
-        (Some(g), Some((_, given))) => Some(compute::resolve_layout(g, given)?),
+    let tess_layout = tess.as_mut().map(|(c, e)| tessellation::resolve(c, e)).transpose()?;
+    let geometry_layout = match (&mut g, middle.geometry) {
+        (Some(g), Some((_, given))) => Some(compute::resolve_layout(g, &given)?),
         _ => None,
     };
-    let mut stages: Vec<&StageEdits> = vec![&v, &c, &e];
-    stages.extend(g.as_ref());
-    stages.push(&f);
-    let interface = link::UserInterface::merge(&stages)?;
-    for s in [&mut v, &mut c, &mut e, &mut f].into_iter().chain(g.as_mut()) {
+    let (c, e) = tess.as_mut().map(|(c, e)| (c, e)).unzip();
+    let mut stages: Vec<&mut StageEdits> = vec![&mut v];
+    stages.extend(c.into_iter().chain(e).chain(g.as_mut()));
+    stages.push(&mut f);
+    let interface = UserInterface::merge(&stages.iter().map(|s| &**s).collect::<Vec<_>>())?;
+    for s in stages {
         rename::rename(s, &interface)?;
     }
-    let last = g.as_ref().unwrap_or(&e);
+    let last = g.as_ref().or(tess.as_ref().map(|(_, e)| e)).unwrap_or(&v);
     link::settle(last, &mut f);
     let linkage = link::link(last, &f)?;
-    let vertex_record = compute::vertex_record(&v, &c)?;
-    let patch_record = tessellation::patch_record(&c, &e, points)?;
-    let vertex_stage = compile::compile(&v, &compute::emit_vertex(&v, &interface, &vertex_record))?;
-    let control_stage =
-        compile::compile(&c, &tessellation::emit_control(&c, &interface, &vertex_record, &patch_record))?;
-    let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
-    let attributes: Vec<crate::Attribute> = compute::attribute_kinds(&v)
-        .into_iter()
-        .map(|kind| crate::Attribute { kind, location: kind.location() })
-        .collect();
-    let (program_vertex, geometry_stages) = match (&g, shape) {
-        (Some(g), Some((input, output, max_vertices))) => {
-            use crate::geometry::InputPrimitive;
-            use shadelab_geometry::tessellation::Domain;
-            let makes = match (layout.point_mode, layout.domain) {
-                (true, _) => InputPrimitive::Points,
-                (_, Domain::Isolines) => InputPrimitive::Lines,
-                _ => InputPrimitive::Triangles,
-            };
-            if input != makes {
-                let message = format!(
-                    "the geometry shader takes {}, but the tessellator makes {} here (OpenGL refuses such a program)",
-                    input.name(),
-                    makes.name()
-                );
-                return Err(Error::at(g.source, g.geometry.input.as_ref().map_or(0, |(_, at)| *at), message));
-            }
-            let evaluation_record = compute::vertex_record(&e, g)?;
-            let emitted = compute::emitted_record(g, &linkage)?;
-            let text = tessellation::emit_evaluation_compute(&e, &interface, &patch_record, &evaluation_record);
-            let evaluation_stage = compile::compile(&e, &text)?;
-            let shape =
-                compute::GeometryShape { vertex_record: &evaluation_record, emitted: &emitted, output, max_vertices };
-            let geometry_stage = compile::compile(g, &compute::emit_geometry(g, &interface, &shape))?;
-            let passthrough = compile::compile_generated(g, compute::passthrough(&emitted, &linkage))?;
-            let stages = crate::geometry::GeometryStages {
-                vertex: evaluation_stage,
-                geometry: geometry_stage,
-                input,
-                output,
-                max_vertices,
-                vertex_slots: evaluation_record.slots,
-                emitted_slots: emitted.slots,
-            };
-            (passthrough, Some(stages))
-        }
-        _ => (compile::compile(&e, &tessellation::emit_evaluation(&e, &interface, &linkage, &patch_record))?, None),
+    let geometry = g.as_ref().zip(geometry_layout);
+    let front = match (&tess, tess_layout) {
+        (Some((c, e)), Some(layout)) => tessellated(&v, c, e, layout, geometry, &interface, &linkage)?,
+        _ => untessellated(&v, geometry, &interface, &linkage)?,
     };
-    let mut compiled = vec![&vertex_stage, &control_stage, &program_vertex, &fragment_stage];
-    if let Some(gs) = &geometry_stages {
-        compiled.extend([&gs.vertex, &gs.geometry]);
+    let fragment_stage = compile::compile(&f, &emit::emit(&f, &interface, &linkage))?;
+    let mut compiled: Vec<&Stage> = Vec::new();
+    if let Some(t) = &front.tessellation {
+        compiled.extend([&t.vertex, &t.control]);
     }
-    let reflection = compile::reflect(attributes, &compiled, &interface, linkage);
-    let warnings =
-        [v.warnings, c.warnings, e.warnings, f.warnings].into_iter().chain(g.map(|g| g.warnings)).flatten().collect();
-    let tessellation = crate::geometry::TessellationStages {
+    match &front.geometry {
+        Some(gs) => compiled.extend([&gs.vertex, &gs.geometry]),
+        None => compiled.push(&front.vertex),
+    }
+    compiled.push(&fragment_stage);
+    let reflection = compile::reflect(front.attributes, &compiled, &interface, linkage);
+    let sources = [Some(vertex), middle.tessellation.map(|(c, _)| c), middle.tessellation.map(|(_, e)| e)];
+    let sources = sources.into_iter().chain([middle.geometry.map(|(g, _)| g), Some(fragment)]).flatten();
+    let mut warnings: Vec<Error> = sources.flat_map(|s| s.notes.iter().cloned()).collect();
+    warnings.extend(v.warnings);
+    warnings.extend(tess.into_iter().flat_map(|(c, e)| c.warnings.into_iter().chain(e.warnings)));
+    warnings.extend(g.into_iter().flat_map(|g| g.warnings).chain(f.warnings));
+    Ok(Program {
+        vertex: front.vertex,
+        fragment: fragment_stage,
+        reflection,
+        warnings,
+        geometry: front.geometry,
+        tessellation: front.tessellation,
+    })
+}
+
+/// The compiled stages before the fragment shader.
+struct Front {
+    /// The vertex stage the rasterizer runs: the user's vertex shader, the
+    /// evaluation shader, or the generated one after a geometry shader.
+    vertex: Stage,
+    /// The vertex inputs.
+    attributes: Vec<Attribute>,
+    geometry: Option<GeometryStages>,
+    tessellation: Option<TessellationStages>,
+}
+
+/// A geometry shader, scanned, with the primitives and vertex count it
+/// takes and makes.
+type GeometryOf<'s, 'a> = Option<(&'s StageEdits<'a>, (InputPrimitive, OutputPrimitive, u32))>;
+
+/// The vertex inputs of a vertex shader run as a compute shader.
+fn emulated_attributes(v: &StageEdits) -> Vec<Attribute> {
+    compute::attribute_kinds(v).into_iter().map(|kind| Attribute { kind, location: kind.location() }).collect()
+}
+
+/// The front of a program without tessellation: the vertex shader as it
+/// is, or run as a compute shader feeding a geometry shader.
+fn untessellated(
+    v: &StageEdits,
+    geometry: GeometryOf,
+    interface: &UserInterface,
+    linkage: &Linkage,
+) -> Result<Front, Error> {
+    let Some((g, layout)) = geometry else {
+        let vertex = compile::compile(v, &emit::emit(v, interface, linkage))?;
+        let attributes = compile::attributes(&vertex);
+        return Ok(Front { vertex, attributes, geometry: None, tessellation: None });
+    };
+    let feed = |record: &Record| compute::emit_vertex(v, interface, record);
+    let (vertex, stages) = geometry_stages(v, feed, g, layout, interface, linkage)?;
+    Ok(Front { vertex, attributes: emulated_attributes(v), geometry: Some(stages), tessellation: None })
+}
+
+/// The front of a program with tessellation shaders: the vertex and
+/// control shaders as compute shaders, then the evaluation shader as the
+/// vertex stage of the tessellator's vertices, or as a compute shader
+/// feeding a geometry shader.
+fn tessellated(
+    v: &StageEdits,
+    c: &StageEdits,
+    e: &StageEdits,
+    (layout, points): (shadelab_geometry::tessellation::TessLayout, u32),
+    geometry: GeometryOf,
+    interface: &UserInterface,
+    linkage: &Linkage,
+) -> Result<Front, Error> {
+    let vertex_record = compute::vertex_record(v, c)?;
+    let patch_record = tessellation::patch_record(c, e, points)?;
+    let vertex_stage = compile::compile(v, &compute::emit_vertex(v, interface, &vertex_record))?;
+    let control_text = tessellation::emit_control(c, interface, &vertex_record, &patch_record);
+    let control_stage = compile::compile(c, &control_text)?;
+    let (vertex, geometry) = match geometry {
+        Some((g, shape)) => {
+            check_tessellator_feeds(g, &layout, shape.0)?;
+            let feed = |record: &Record| tessellation::emit_evaluation_compute(e, interface, &patch_record, record);
+            let (vertex, stages) = geometry_stages(e, feed, g, shape, interface, linkage)?;
+            (vertex, Some(stages))
+        }
+        None => (compile::compile(e, &tessellation::emit_evaluation(e, interface, linkage, &patch_record))?, None),
+    };
+    let tessellation = TessellationStages {
         vertex: vertex_stage,
         control: control_stage,
         layout,
@@ -282,12 +327,59 @@ pub(crate) fn translate_tessellation(
         vertex_slots: vertex_record.slots,
         patch_slots: patch_record.slots(),
     };
-    Ok(Program {
-        vertex: program_vertex,
-        fragment: fragment_stage,
-        reflection,
-        warnings,
-        geometry: geometry_stages,
-        tessellation: Some(tessellation),
-    })
+    Ok(Front { vertex, attributes: emulated_attributes(v), geometry, tessellation: Some(tessellation) })
+}
+
+/// A geometry shader after tessellation must take the primitives the
+/// tessellator makes, as OpenGL requires.
+fn check_tessellator_feeds(
+    g: &StageEdits,
+    layout: &shadelab_geometry::tessellation::TessLayout,
+    input: InputPrimitive,
+) -> Result<(), Error> {
+    use shadelab_geometry::tessellation::Domain;
+    let makes = match (layout.point_mode, layout.domain) {
+        (true, _) => InputPrimitive::Points,
+        (_, Domain::Isolines) => InputPrimitive::Lines,
+        _ => InputPrimitive::Triangles,
+    };
+    if input == makes {
+        return Ok(());
+    }
+    let message = format!(
+        "the geometry shader takes {}, but the tessellator makes {} here (OpenGL refuses such a program)",
+        input.name(),
+        makes.name()
+    );
+    Err(Error::at(g.source, g.geometry.input.as_ref().map_or(0, |(_, at)| *at), message))
+}
+
+/// A geometry shader's stages: `feeder` (the vertex or the evaluation
+/// shader) as the compute shader `feed` emits for the geometry shader's
+/// vertex record, the geometry shader as a compute shader, and the
+/// generated vertex stage that hands what it emits to the rasterizer.
+fn geometry_stages(
+    feeder: &StageEdits,
+    feed: impl FnOnce(&Record) -> MappedText,
+    g: &StageEdits,
+    (input, output, max_vertices): (InputPrimitive, OutputPrimitive, u32),
+    interface: &UserInterface,
+    linkage: &Linkage,
+) -> Result<(Stage, GeometryStages), Error> {
+    let vertex_record = compute::vertex_record(feeder, g)?;
+    let emitted = compute::emitted_record(g, linkage)?;
+    let vertex = compile::compile(feeder, &feed(&vertex_record))?;
+    let shape = GeometryShape { vertex_record: &vertex_record, emitted: &emitted, output, max_vertices };
+    let geometry = compile::compile(g, &compute::emit_geometry(g, interface, &shape))?;
+    let passthrough = compile::compile_generated(g, compute::passthrough(&emitted, linkage))?;
+    let stages = GeometryStages {
+        vertex,
+        geometry,
+        input,
+        output,
+        max_vertices,
+        vertex_slots: vertex_record.slots,
+        emitted_slots: emitted.slots,
+    };
+    Ok((passthrough, stages))
 }

@@ -19,16 +19,10 @@
 //! which declarations are compiled (a uniform in a dead `#else` is no
 //! slider), and naga's preprocessor runs only after the scan.
 
-use std::collections::HashMap;
-
+use super::edits::{Defines, Edit, StageEdits};
 use super::names::VERSIONS;
-use super::scan::{Edit, StageEdits};
 use crate::Error;
 use crate::lex::{self, Kind};
-
-/// The object-like macros: name → body; `None` for a function-like one
-/// (defined, but not expanded here).
-pub(super) type Defines = HashMap<String, Option<String>>;
 
 /// One open conditional.
 struct Conditional {

@@ -7,12 +7,12 @@
 //! varyings, the GL state, outputs and built-in functions, samplers and
 //! `bool` uniforms. A name the shader declares itself is left alone.
 
+use super::edits::{Edit, StageEdits, StageKind};
 use super::link::UserInterface;
 use super::names::{
     FRAG_COLOR, GL_DERIVED, GL_STATE, GL_UNSUPPORTED, GL_VARYINGS, STATE, STATE_MEMBERS, SURFACE, SURFACE_MEMBERS,
     TEXTURE_FUNCTIONS, sampler_kind, sampler_types,
 };
-use super::scan::{Edit, StageEdits, StageKind};
 use crate::lex::Kind;
 use crate::{AttributeKind, Error};
 

@@ -12,9 +12,9 @@
 //! `gl_Position` and each per-vertex output it reads.
 
 use super::compute::{self, Record, RecordField};
+use super::edits::StageEdits;
 use super::emit::{self, MappedText};
 use super::link::{Linkage, UserInterface, matrix_shape};
-use super::scan::StageEdits;
 use crate::Error;
 use shadelab_geometry::tessellation::{Domain, Spacing, TessLayout};
 
@@ -34,7 +34,7 @@ pub(super) fn layout(
         return Err(s.err(statement[0], "expected `layout(…) in;` or `layout(…) out;`"));
     };
     let words: Vec<usize> = statement[inner].iter().copied().filter(|&i| s.text(i) != ",").collect();
-    let control = s.stage == super::scan::StageKind::TessControl;
+    let control = s.stage == super::edits::StageKind::TessControl;
     let mut m = 0;
     while m < words.len() {
         let (i, word) = (words[m], s.text(words[m]).to_string());
