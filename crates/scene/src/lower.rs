@@ -546,12 +546,12 @@ impl<'a> Lowerer<'a> {
         let Some(file) = cmd.word(0) else { return Err(()) };
         let given = self.file_path(file.span, &file.text);
         let mut tried = vec![given.clone()];
-        if given.is_file() {
+        if self.scene.files.is_file(&given) {
             return Ok(given);
         }
         if Path::new(&file.text).extension().is_none_or(|e| e != extension) {
             let with = self.file_path(file.span, &format!("{}.{extension}", file.text));
-            if with.is_file() {
+            if self.scene.files.is_file(&with) {
                 return Ok(with);
             }
             tried.push(with);
