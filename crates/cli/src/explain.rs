@@ -10,7 +10,8 @@ use anyhow::Result;
 use glam::{UVec2, Vec3, Vec4};
 use serde_json::{Value, json};
 use shadelab_light::{AmbientRule, Brush, LightTerms, Rules, Specular, SpecularVector};
-use shadelab_raster::explain::{Evaluation, Explanation, ShaderTrace, Stage, TraceKind};
+use shadelab_raster::detail::{Evaluation, ShaderTrace, Stage, TraceKind};
+use shadelab_raster::explain::Explanation;
 use shadelab_scene::{Overrides, Scene};
 
 /// `shadelab explain SCENE --pixel X,Y`.

@@ -22,7 +22,9 @@
 
 #![forbid(unsafe_code)]
 
+pub mod detail;
 pub mod explain;
+mod pass;
 pub mod pipeline;
 pub mod programs;
 pub mod render;

@@ -28,7 +28,7 @@ use shadelab_light::{
     Light, LightModel, Materials, Rules, SurfacePoint, breakdown, light_vector, shade, shade_separate,
 };
 
-use crate::explain::{Detail, Evaluation, Explain, Site, Stage};
+use crate::detail::{Detail, Evaluation, Explain, Site, Stage, TextureLookup};
 use crate::pipeline::clip::ClipVertex;
 use crate::pipeline::{Derivatives, Flat, Fragment, LANES, Program, Smooth};
 use crate::texture::{Sample as _, Sampled, SamplerState};
@@ -596,23 +596,6 @@ pub struct Textured<'a, P> {
     pub unit: u32,
     /// The mesh's texture coordinates, by mesh vertex.
     pub tex_coords: &'a [glam::Vec2],
-}
-
-/// The lookup of one textured fragment, for `explain`.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TextureLookup {
-    /// The texture unit.
-    pub unit: u32,
-    /// The texture coordinate (s, t).
-    pub st: glam::Vec2,
-    /// The level of detail λ (≤ 0: magnified, level 0).
-    pub lod: f32,
-    /// The filtered texel, which multiplies the program's colour.
-    pub texel: Vec4,
-    /// The program's primary colour, which the texel multiplies, and its
-    /// secondary colour, added after (separate specular; else black and the
-    /// primary colour is the whole lit colour).
-    pub parts: (Vec4, Vec4),
 }
 
 impl<P: Explain> Textured<'_, P> {

@@ -3,14 +3,15 @@
 use std::collections::HashMap;
 use std::sync::Arc;
 
-use glam::{Mat4, UVec2, Vec4};
+use glam::{UVec2, Vec4};
 use shadelab_render::units::{sampler_unit, texture_kind_of};
 use shadelab_render::{ObjectProgram, ProgramSources, RenderError, RenderOptions};
 use shadelab_scene::{Object, ProgramSource, ProvokingVertex, Scene, Shading, TextureKind, noise};
 
 use crate::Target;
-use crate::explain::Explain;
-use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking, draw};
+use crate::detail::Explain;
+use crate::pass::{DrawContext, Pass, Render};
+use crate::pipeline::{Cull, DepthTest, DrawState, DrawStats, Provoking};
 use crate::programs::{Anisotropic, Exact, PerVertex, Phong, Spot, Textured, Uniforms, Wireframe};
 use crate::texture::{Sampled, SamplerState};
 
@@ -76,37 +77,6 @@ pub fn render_into(scene: &Scene, options: &RenderOptions, target: &mut Target) 
     Ok(stats)
 }
 
-/// Where [`draw_scene`] sends each object's draw: the plain render, or a
-/// probe (`crate::explain`) that watches one pixel.
-pub(crate) trait Pass {
-    /// The target drawn into (its size is the viewport).
-    fn target(&mut self) -> &mut Target;
-    /// Draws `indices` of scene object number `_object` with `program`; by
-    /// default into [`Pass::target`] and nothing more, as the plain render
-    /// draws.
-    fn draw<P: Explain>(
-        &mut self,
-        _object: usize,
-        state: &DrawState,
-        program: &P,
-        vertices: u32,
-        indices: &[u32],
-    ) -> DrawStats {
-        draw(self.target(), state, program, vertices, indices)
-    }
-}
-
-/// The plain render: each draw goes into the target as it is.
-struct Render<'a> {
-    target: &'a mut Target,
-}
-
-impl Pass for Render<'_> {
-    fn target(&mut self) -> &mut Target {
-        self.target
-    }
-}
-
 /// Draws every pass of `scene` ([`Scene::passes`]): the window's through
 /// `pass`, each render target's into its own target, whose image the
 /// passes after it sample (as a one-level texture, bottom row first). The
@@ -138,8 +108,9 @@ pub(crate) fn draw_scene(
                     pass.target().clear(scene.background);
                 }
                 let projection = scene.camera.projection_matrix(size.x as f32 / size.y as f32);
-                for n in scene_pass.objects {
-                    stats += draw_object(scene, n, projection, factor, &state, &mut textures, pass)?;
+                for object in scene_pass.objects {
+                    let cx = DrawContext { scene, object, projection, factor, state };
+                    stats += draw_object(cx, &mut textures, pass)?;
                 }
             }
             Some(index) => {
@@ -152,8 +123,9 @@ pub(crate) fn draw_scene(
                 }
                 let projection = scene.camera.projection_matrix(target.width() as f32 / target.height() as f32);
                 let mut into = Render { target: &mut target };
-                for n in scene_pass.objects {
-                    stats += draw_object(scene, n, projection, 1, &state, &mut textures, &mut into)?;
+                for object in scene_pass.objects {
+                    let cx = DrawContext { scene, object, projection, factor: 1, state };
+                    stats += draw_object(cx, &mut textures, &mut into)?;
                 }
                 textures.sampled.insert(Key::Texture(index), Sampled::from_target(&target));
                 textures.targets.insert(index, target);
@@ -252,28 +224,22 @@ impl Resources {
     }
 }
 
-/// Draws object `n`, whose program is the user's GLSL (scene program `p`),
-/// through `pass` ([`crate::user`]).
-#[allow(clippy::too_many_arguments)]
+/// Draws `cx`'s object, whose program is the user's GLSL (scene program
+/// `p`), through `pass` ([`crate::user`]).
 fn draw_user(
-    scene: &Scene,
-    n: usize,
+    cx: DrawContext,
     p: usize,
-    projection: Mat4,
-    factor: u32,
-    state: &DrawState,
     resources: &mut Resources,
     pass: &mut impl Pass,
 ) -> Result<DrawStats, RenderError> {
-    let object = &scene.objects[n];
+    let (scene, object) = (cx.scene, cx.object());
     let program = resources.program(scene, p)?;
-    let scene_program = &scene.programs[p];
     let (width, height) = (pass.target().width(), pass.target().height());
     let viewport = glam::Vec2::new(width as f32, height as f32);
-    let blocks = crate::user::Blocks::new(scene, object, p, &program, projection, viewport, factor)?;
+    let blocks = crate::user::Blocks::new(&cx, p, &program, viewport)?;
     let mut keys = Vec::new();
     for sampler in &program.reflection.samplers {
-        let (unit, reads) = sampler_unit(scene, object, scene_program, sampler)?;
+        let (unit, reads) = sampler_unit(scene, object, &scene.programs[p], sampler)?;
         let kind = texture_kind_of(sampler.kind);
         let key = Resources::key_of(reads, unit, kind);
         resources.make(scene, key);
@@ -300,73 +266,52 @@ fn draw_user(
         .collect();
     let textures = crate::user::CpuTextures { bound };
     // glman blends every draw; the user's alpha is unknown beforehand.
-    let state = DrawState { blend: true, ..*state };
-    crate::user::draw(pass, n, scene, p, &program, &blocks, textures, &state)
+    let cx = DrawContext { state: DrawState { blend: true, ..cx.state }, ..cx };
+    crate::user::draw(&crate::user::UserDraw { cx, p, program: &program, blocks, textures }, pass)
 }
 
-/// Draws object `n` of `scene` through `pass` with its program, textured
-/// when its program is ([`Textured`]).
-fn draw_object(
-    scene: &Scene,
-    n: usize,
-    projection: Mat4,
-    factor: u32,
-    state: &DrawState,
-    textures: &mut Resources,
-    pass: &mut impl Pass,
-) -> Result<DrawStats, RenderError> {
-    let object = &scene.objects[n];
+/// Draws `cx`'s object through `pass` with its program, textured when its
+/// program is ([`Textured`]).
+fn draw_object(cx: DrawContext, textures: &mut Resources, pass: &mut impl Pass) -> Result<DrawStats, RenderError> {
+    let (scene, object) = (cx.scene, cx.object());
     let (shading, rules) = match ObjectProgram::of(scene, object) {
-        ObjectProgram::Glsl(p) => return draw_user(scene, n, p, projection, factor, state, textures, pass),
+        ObjectProgram::Glsl(p) => return draw_user(cx, p, textures, pass),
         ObjectProgram::Wireframe { rules, .. } => (None, rules),
         ObjectProgram::Builtin { shading, rules } => (Some(shading), rules),
     };
     let uniforms = Uniforms::new(
         &object.mesh,
         scene.camera.view * object.model,
-        projection,
+        cx.projection,
         &object.materials,
         &object.lights,
         &object.light_model,
         rules,
     );
-    let mesh = &object.mesh;
     let texture =
         object.texture.map(|unit| (unit, sampler_state(scene, object, unit), textures.get(scene, object, unit)));
-    let state = &DrawState { blend: may_be_translucent(object, texture.map(|(_, _, t)| t)), ..*state };
-    let vertices = mesh.positions.len() as u32;
-    let indices = &mesh.indices;
+    let blend = may_be_translucent(object, texture.map(|(_, _, t)| t));
+    let cx = DrawContext { state: DrawState { blend, ..cx.state }, ..cx };
     let Some(shading) = shading else {
         let (width, height) = (pass.target().width(), pass.target().height());
         let wire = Wireframe::new(uniforms, width, height);
         // Lines are not textured (the GPU's wireframe program has no sampler).
-        return Ok(pass.draw(n, state, &wire, wire.corners().len() as u32, wire.corners()));
+        return Ok(pass.draw(&cx, &wire, wire.corners().len() as u32, wire.corners()));
     };
-    let tex_coords = &mesh.tex_coords;
+    let draw = BuiltinDraw { cx: &cx, texture, pass };
     Ok(match shading {
         // Separate specular carries a secondary colour; only fixed-function
         // lighting has it (the scene clears it for the book's programs).
-        Shading::Flat if object.light_model.separate_specular => {
-            draw_textured(pass, n, state, PerVertex::flat(uniforms).separate(), texture, tex_coords, vertices, indices)
-        }
-        Shading::Flat => {
-            draw_textured(pass, n, state, PerVertex::flat(uniforms), texture, tex_coords, vertices, indices)
-        }
+        Shading::Flat if object.light_model.separate_specular => draw.run(PerVertex::flat(uniforms).separate()),
+        Shading::Flat => draw.run(PerVertex::flat(uniforms)),
         Shading::Smooth | Shading::FixedFunction if object.light_model.separate_specular => {
-            let program = PerVertex::smooth(uniforms).separate();
-            draw_textured(pass, n, state, program, texture, tex_coords, vertices, indices)
+            draw.run(PerVertex::smooth(uniforms).separate())
         }
-        Shading::Smooth | Shading::FixedFunction => {
-            draw_textured(pass, n, state, PerVertex::smooth(uniforms), texture, tex_coords, vertices, indices)
-        }
-        Shading::Phong | Shading::SpotAds => {
-            draw_textured(pass, n, state, Phong { uniforms }, texture, tex_coords, vertices, indices)
-        }
-        Shading::Spot => draw_textured(pass, n, state, Spot { uniforms }, texture, tex_coords, vertices, indices),
-        Shading::Anisotropic => {
-            draw_textured(pass, n, state, Anisotropic { uniforms }, texture, tex_coords, vertices, indices)
-        }
-        Shading::Exact => draw_textured(pass, n, state, Exact { uniforms }, texture, tex_coords, vertices, indices),
+        Shading::Smooth | Shading::FixedFunction => draw.run(PerVertex::smooth(uniforms)),
+        Shading::Phong | Shading::SpotAds => draw.run(Phong { uniforms }),
+        Shading::Spot => draw.run(Spot { uniforms }),
+        Shading::Anisotropic => draw.run(Anisotropic { uniforms }),
+        Shading::Exact => draw.run(Exact { uniforms }),
     })
 }
 
@@ -388,24 +333,25 @@ fn sampler_state(scene: &Scene, object: &Object, unit: u32) -> SamplerState {
     scene.bound(object, unit, TextureKind::D2).map_or(SamplerState::GLMAN, |(_, t)| SamplerState::of(t))
 }
 
-/// Draws `program`, or `program` textured with `texture` (its unit,
-/// sampler state and texels) at `tex_coords`.
-#[allow(clippy::too_many_arguments)]
-fn draw_textured<P: Explain>(
-    pass: &mut impl Pass,
-    n: usize,
-    state: &DrawState,
-    program: P,
-    texture: Option<(u32, SamplerState, &Sampled)>,
-    tex_coords: &[glam::Vec2],
-    vertices: u32,
-    indices: &[u32],
-) -> DrawStats {
-    match texture {
-        None => pass.draw(n, state, &program, vertices, indices),
-        Some((unit, sampling, texture)) => {
-            let textured = Textured { program, texture, state: sampling, unit, tex_coords };
-            pass.draw(n, state, &textured, vertices, indices)
+/// One built-in draw of `cx`'s mesh through `pass`, textured with
+/// `texture` (its unit, sampler state and texels) when there is one.
+struct BuiltinDraw<'c, 't, P: Pass> {
+    cx: &'c DrawContext<'c>,
+    texture: Option<(u32, SamplerState, &'t Sampled)>,
+    pass: &'c mut P,
+}
+
+impl<P: Pass> BuiltinDraw<'_, '_, P> {
+    /// Draws the mesh with `program` (wrapped in [`Textured`] when textured).
+    fn run<B: Explain>(self, program: B) -> DrawStats {
+        let mesh = &self.cx.object().mesh;
+        let vertices = mesh.positions.len() as u32;
+        match self.texture {
+            None => self.pass.draw(self.cx, &program, vertices, &mesh.indices),
+            Some((unit, state, texture)) => {
+                let textured = Textured { program, texture, state, unit, tex_coords: &mesh.tex_coords };
+                self.pass.draw(self.cx, &textured, vertices, &mesh.indices)
+            }
         }
     }
 }

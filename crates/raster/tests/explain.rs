@@ -8,7 +8,7 @@ use std::collections::BTreeSet;
 use std::path::PathBuf;
 
 use glam::{UVec2, Vec4};
-use shadelab_raster::explain::Stage;
+use shadelab_raster::detail::Stage;
 use shadelab_raster::{RenderError, RenderOptions, explain, render, to_rgba8};
 use shadelab_scene::{Overrides, Scene};
 
@@ -125,7 +125,7 @@ fn a_textured_pixel_is_explained_with_its_texel() {
 /// the user's variables on the user's lines.
 #[test]
 fn the_users_glsl_is_traced_to_the_rendered_pixel() {
-    use shadelab_raster::explain::TraceKind;
+    use shadelab_raster::detail::TraceKind;
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/course/noise-bumped-sphere.glib");
     let scene = Scene::load(&path, &Overrides::default()).expect("the course scene loads");
     let size = UVec2::new(96, 96);
@@ -153,7 +153,7 @@ fn the_users_glsl_is_traced_to_the_rendered_pixel() {
 /// the max, each the value the line's formula gives.
 #[test]
 fn built_in_function_results_are_traced_by_their_line() {
-    use shadelab_raster::explain::TraceKind;
+    use shadelab_raster::detail::TraceKind;
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/course/noise-bumped-sphere.glib");
     let scene = Scene::load(&path, &Overrides::default()).expect("the course scene loads");
     let e = explain(&scene, Some(UVec2::new(96, 96)), UVec2::new(48, 48)).unwrap().expect("the sphere");

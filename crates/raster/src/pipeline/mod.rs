@@ -288,9 +288,11 @@ fn draw_in_pieces<P: Program>(
     let mut stats = DrawStats { triangles: (indices.len() / 3) as u64, ..DrawStats::default() };
     // In order, each piece over the one before: the image a single pass
     // over all of them would draw (depth-tested or painted over in order).
+    let (width, height) = (target.width(), target.height());
+    let draw = raster::SetupDraw { width, height, state, vertices: &vertices, window: &window };
     for (piece, indices) in indices.chunks(3 * piece_triangles).enumerate() {
         let first = (piece * piece_triangles) as u32;
-        raster::setup(target.width(), target.height(), state, &vertices, &window, indices, first, &mut chunks);
+        raster::setup(&draw, indices, first, &mut chunks);
         stats.rasterized += chunks.iter().map(|c| c.triangles.len() as u64).sum::<u64>();
         stats.fragments += raster::rasterize(target, state, program, &chunks, &mut winners);
     }

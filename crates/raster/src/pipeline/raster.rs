@@ -122,17 +122,22 @@ const NONE: u32 = u32::MAX;
 /// pieces of this many, one after another.
 pub(super) const MAX_TRIANGLES: usize = SETUP_CHUNK * ((1 << (32 - CHUNK_BITS)) - 1);
 
+/// What triangle setup reads of a draw: the target's size, the pipeline
+/// state, the vertex stage's outputs and their window positions.
+pub(super) struct SetupDraw<'a, V> {
+    pub width: u32,
+    pub height: u32,
+    pub state: &'a DrawState,
+    pub vertices: &'a [ClipVertex<V>],
+    pub window: &'a [WindowVertex],
+}
+
 /// Clips, divides, snaps, culls and bins the triangles of a draw (at most
 /// [`MAX_TRIANGLES`], the first of them the draw's triangle `first`) into
 /// `chunks` (whose buffers are reused), in parallel chunks whose results are
 /// kept in submission order.
-#[allow(clippy::too_many_arguments)]
 pub(super) fn setup<V: Varyings>(
-    width: u32,
-    height: u32,
-    state: &DrawState,
-    vertices: &[ClipVertex<V>],
-    window: &[WindowVertex],
+    draw: &SetupDraw<'_, V>,
     indices: &[u32],
     first: u32,
     chunks: &mut Vec<SetupChunk<V>>,
@@ -143,11 +148,11 @@ pub(super) fn setup<V: Varyings>(
     chunks.resize_with(count, || SetupChunk { triangles: Vec::new(), bins: Vec::new() });
     // The chunks stay apart (joining them was a serial copy of every
     // triangle); a band reads them in order.
-    let bands = (height as usize).div_ceil(BAND_ROWS);
+    let bands = (draw.height as usize).div_ceil(BAND_ROWS);
     chunks.par_iter_mut().zip(indices.par_chunks(3 * SETUP_CHUNK)).enumerate().for_each(|(index, (chunk, indices))| {
         chunk.triangles.clear();
         let first = first + (index * SETUP_CHUNK) as u32;
-        setup_chunk(width, height, state, vertices, window, indices, first, &mut chunk.triangles);
+        setup_chunk(draw, indices, first, &mut chunk.triangles);
         // Binned here, while the triangles are in the cache.
         chunk.bins.resize_with(bands, Vec::new);
         chunk.bins.iter_mut().for_each(Vec::clear);
@@ -199,17 +204,16 @@ fn window_vertex(width: u32, height: u32, p: Vec4) -> WindowVertex {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
+/// Sets up the triangles of `indices` (the first is the draw's triangle
+/// `first_primitive`) into `triangles`: culled outside the clip volume,
+/// clipped where they cross it, oriented and bounded in the window.
 fn setup_chunk<V: Varyings>(
-    width: u32,
-    height: u32,
-    state: &DrawState,
-    vertices: &[ClipVertex<V>],
-    window: &[WindowVertex],
+    draw: &SetupDraw<'_, V>,
     indices: &[u32],
     first_primitive: u32,
     triangles: &mut Vec<Triangle<V>>,
 ) {
+    let SetupDraw { width, height, state, vertices, window } = *draw;
     let mut scratch = (Vec::new(), Vec::new());
     for (primitive, corners) in indices.chunks_exact(3).enumerate() {
         let primitive = first_primitive + primitive as u32;

@@ -54,7 +54,7 @@ mod textures;
 mod trace;
 mod varyings;
 
-use std::sync::{Arc, Mutex};
+use std::sync::Mutex;
 
 use glam::{Vec2, Vec4};
 use naga::{Binding, BuiltIn, ScalarKind, ShaderStage, TypeInner};
@@ -64,11 +64,11 @@ use shadelab_interp::{Derivatives, Interpreter, Neighbour, Outcome, Quad, Scalar
 use shadelab_light::Rules;
 use shadelab_render::RenderError;
 use shadelab_render::blocks::{state_block, user_block};
-use shadelab_scene::{Object, Scene};
+use shadelab_scene::Object;
 
-use crate::explain::{Detail, Explain, Site};
-use crate::pipeline::{DrawState, DrawStats, Fragment, Program};
-use crate::render::Pass;
+use crate::detail::{Detail, Explain, Site};
+use crate::pass::{DrawContext, Pass};
+use crate::pipeline::{DrawStats, Fragment, Program};
 
 pub use textures::{Bound, CpuTextures, Texels};
 pub use varyings::{MAX_VARYING_FLOATS, UserVaryings};
@@ -139,7 +139,7 @@ pub struct UserProgram<'a, const L: usize> {
     inv_w: usize,
     /// The target's height, for wgpu's `gl_FragCoord.y`.
     height: f32,
-    textures: CpuTextures<'a>,
+    textures: &'a CpuTextures<'a>,
     /// The first error an invocation met: the draw's result.
     error: Mutex<Option<shadelab_glsl::Error>>,
     /// Whether one did: the draw's other invocations are skipped (a
@@ -157,20 +157,16 @@ pub struct Blocks {
 }
 
 impl Blocks {
-    /// The blocks object `object` (drawn with scene program `p`) reads, in a
-    /// pass of `viewport` pixels with `projection`, supersampled `factor`
-    /// times per side.
-    pub fn new(
-        scene: &Scene,
-        object: &Object,
+    /// The blocks `cx`'s object (drawn with scene program `p`) reads, in a
+    /// pass of `viewport` pixels.
+    pub(crate) fn new(
+        cx: &DrawContext,
         p: usize,
         program: &shadelab_glsl::Program,
-        projection: glam::Mat4,
         viewport: Vec2,
-        factor: u32,
     ) -> Result<Blocks, RenderError> {
-        let state = state_block(scene, object, projection, viewport, Rules::OPENGL, factor);
-        let user = user_block(scene, p, &program.reflection)?;
+        let state = state_block(cx.scene, cx.object(), cx.projection, viewport, Rules::OPENGL, cx.factor);
+        let user = user_block(cx.scene, p, &program.reflection)?;
         Ok(Blocks { state, user })
     }
 
@@ -182,25 +178,21 @@ impl Blocks {
 }
 
 impl<'a, const L: usize> UserProgram<'a, L> {
-    /// The draw of `feed` with `program` (scene program `p`), reading
-    /// `blocks` and `textures`, into a target `height` pixels high.
+    /// The draw `draw` of `feed`, into a target `height` pixels high.
     pub(crate) fn new(
-        scene: &Scene,
-        feed: &Feed<'_>,
-        p: usize,
-        program: &'a shadelab_glsl::Program,
-        blocks: &'a Blocks,
-        textures: CpuTextures<'a>,
+        draw: &'a UserDraw<'a>,
+        feed: &'a Feed<'_>,
         height: u32,
     ) -> Result<UserProgram<'a, L>, RenderError> {
-        let fail = |e: shadelab_interp::Error| RenderError::user(&scene.programs[p], e.to_string());
+        let fail = |e: shadelab_interp::Error| draw.error(e);
+        let (program, blocks) = (draw.program, &draw.blocks);
         let mut buffers = blocks.buffers().to_vec();
         if let Feed::Given { buffers: given, .. } = feed {
             buffers.extend(given.iter().map(|(binding, bytes)| (*binding, bytes.as_slice())));
         }
         let vertex = Interpreter::new(&program.vertex.module, ShaderStage::Vertex, &buffers).map_err(fail)?;
         let fragment = Interpreter::new(&program.fragment.module, ShaderStage::Fragment, &buffers).map_err(fail)?;
-        let unsupported = |message: &str| RenderError::user(&scene.programs[p], message);
+        let unsupported = |message: &str| draw.error(message);
         let vertex_inputs = vertex_inputs(&vertex, feed).map_err(|what| unsupported(&what))?;
         let (vertex_outputs, slots) = vertex_outputs(&vertex).map_err(|what| unsupported(&what))?;
         let (fragment_inputs, mut template) =
@@ -224,7 +216,7 @@ impl<'a, const L: usize> UserProgram<'a, L> {
             template,
             inv_w,
             height: height as f32,
-            textures,
+            textures: &draw.textures,
             error: Mutex::new(None),
             failing: Default::default(),
             discards: program.fragment.glsl.contains("discard"),
@@ -319,7 +311,7 @@ impl<const L: usize> Program for UserProgram<'_, L> {
             // A vertex at w = 0 clips its triangles away.
             return (Vec4::ZERO, varyings);
         }
-        let outputs = match self.vertex.run(&self.vertex_values(index), &self.textures, None, None) {
+        let outputs = match self.vertex.run(&self.vertex_values(index), self.textures, None, None) {
             Ok(Outcome::Output(outputs)) => outputs,
             Ok(Outcome::Discarded) => Vec::new(),
             Err(e) => {
@@ -379,7 +371,7 @@ impl<const L: usize> UserProgram<'_, L> {
         let position = Vec2::new(fragment.position.x, self.height - fragment.position.y);
         let inputs = self.fragment_values(fragment, position, varyings.values());
         let quad = (L == 3).then(|| self.quad(fragment, position, varyings));
-        Ok(match self.fragment.run(&inputs, &self.textures, quad.as_ref(), tracer)? {
+        Ok(match self.fragment.run(&inputs, self.textures, quad.as_ref(), tracer)? {
             Outcome::Output(outputs) => {
                 let written = self.depth.and_then(|d| outputs.get(d)).and_then(|z| z.floats().first().copied());
                 // OpenGL clamps gl_FragDepth to the depth range, [0, 1].
@@ -398,7 +390,7 @@ impl<const L: usize> UserProgram<'_, L> {
 
     /// The vertex stage's outputs for draw vertex `index`, by name.
     fn vertex_trace(&self, index: u32) -> Vec<(String, Vec<f32>)> {
-        let Ok(Outcome::Output(outputs)) = self.vertex.run(&self.vertex_values(index), &self.textures, None, None)
+        let Ok(Outcome::Output(outputs)) = self.vertex.run(&self.vertex_values(index), self.textures, None, None)
         else {
             return Vec::new();
         };
@@ -435,7 +427,7 @@ impl<const L: usize> Explain for UserProgram<'_, L> {
                 (None, Some(self.program.fragment.error_at(at, e.to_string()).to_string()))
             }
         };
-        let shader = crate::explain::ShaderTrace {
+        let shader = crate::detail::ShaderTrace {
             vertices: site.vertices.iter().map(|&i| self.vertex_trace(i)).collect(),
             inputs,
             lines: collector.lines(),
@@ -628,32 +620,41 @@ fn slot_value(slot: &Slot, floats: &[f32]) -> Value {
     }
 }
 
-/// A draw of `object` with the user's `program`, made and run through
-/// `pass`, `L` chosen by whether the fragment stage takes derivatives.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn draw(
-    pass: &mut impl Pass,
-    n: usize,
-    scene: &Scene,
-    p: usize,
-    program: &Arc<shadelab_glsl::Program>,
-    blocks: &Blocks,
-    textures: CpuTextures<'_>,
-    state: &DrawState,
-) -> Result<DrawStats, RenderError> {
-    let object = &scene.objects[n];
+/// One draw of an object with the user's GLSL, as [`draw`] takes it.
+pub(crate) struct UserDraw<'a> {
+    /// The object's draw.
+    pub cx: DrawContext<'a>,
+    /// The scene program.
+    pub p: usize,
+    /// Its GLSL, translated.
+    pub program: &'a shadelab_glsl::Program,
+    /// The state and user blocks it reads.
+    pub blocks: Blocks,
+    /// The textures its samplers find.
+    pub textures: CpuTextures<'a>,
+}
+
+impl UserDraw<'_> {
+    /// An error of the draw's scene program.
+    pub fn error(&self, message: impl std::fmt::Display) -> RenderError {
+        RenderError::user(&self.cx.scene.programs[self.p], message.to_string())
+    }
+}
+
+/// Makes `draw` and runs it through `pass`, `L` chosen by whether the
+/// fragment stage takes derivatives.
+pub(crate) fn draw(draw: &UserDraw<'_>, pass: &mut impl Pass) -> Result<DrawStats, RenderError> {
+    let object = draw.cx.object();
     let height = pass.target().height();
     // A level of detail changes nothing on textures of one level sampled
     // with one filter (a render target's image): no quad is needed there.
-    let single = textures.bound.iter().all(|b| b.texels.sizes().len() == 1 && b.state.mag == b.state.min);
-    let derivatives = match shadelab_interp::derivatives(&program.fragment.module) {
+    let single = draw.textures.bound.iter().all(|b| b.texels.sizes().len() == 1 && b.state.mag == b.state.min);
+    let derivatives = match shadelab_interp::derivatives(&draw.program.fragment.module) {
         Derivatives::None => false,
         Derivatives::LevelOfDetail => !single,
         Derivatives::Expressions => true,
     };
-    let ctx = stages::Context { scene, object, p, blocks, textures: &textures };
-    let expanded = stages::expand(program, &ctx)?;
-    let (feed, vertices, indices) = match expanded {
+    let (feed, vertices, indices) = match stages::expand(draw.program, draw)? {
         Some(e) => (e.feed, e.vertices, std::borrow::Cow::Owned(e.indices)),
         None => {
             (Feed::Mesh(object), object.mesh.positions.len() as u32, std::borrow::Cow::Borrowed(&object.mesh.indices))
@@ -661,13 +662,13 @@ pub(crate) fn draw(
     };
     let located = RenderError::Shader;
     if derivatives {
-        let user = UserProgram::<3>::new(scene, &feed, p, program, blocks, textures, height)?;
-        let stats = pass.draw(n, state, &user, vertices, &indices);
+        let user = UserProgram::<3>::new(draw, &feed, height)?;
+        let stats = pass.draw(&draw.cx, &user, vertices, &indices);
         user.finish().map_err(located)?;
         Ok(stats)
     } else {
-        let user = UserProgram::<1>::new(scene, &feed, p, program, blocks, textures, height)?;
-        let stats = pass.draw(n, state, &user, vertices, &indices);
+        let user = UserProgram::<1>::new(draw, &feed, height)?;
+        let stats = pass.draw(&draw.cx, &user, vertices, &indices);
         user.finish().map_err(located)?;
         Ok(stats)
     }

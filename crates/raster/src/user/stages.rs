@@ -23,9 +23,8 @@ use shadelab_glsl::geometry::{
     TessellationStages,
 };
 use shadelab_interp::{Interpreter, Memory};
-use shadelab_scene::{Object, Scene};
 
-use super::{Blocks, CpuTextures, Feed, VertexInput, mesh_attribute};
+use super::{Feed, UserDraw, VertexInput, mesh_attribute};
 use shadelab_render::RenderError;
 
 /// The most bytes of emitted records and draw indices one chunk of
@@ -42,21 +41,11 @@ pub(crate) struct Expanded<'a> {
     pub indices: Vec<u32>,
 }
 
-/// What one draw's compute stages share: the scene program's resources.
-pub(crate) struct Context<'s> {
-    pub scene: &'s Scene,
-    pub object: &'s Object,
-    /// The scene program.
-    pub p: usize,
-    pub blocks: &'s Blocks,
-    pub textures: &'s CpuTextures<'s>,
-}
-
-/// The draw of `ctx.object` through `program`'s geometry or tessellation
+/// The draw of `ctx`'s object through `program`'s geometry or tessellation
 /// stages, or `None` when it has neither.
 pub(crate) fn expand<'a>(
     program: &shadelab_glsl::Program,
-    ctx: &Context<'_>,
+    ctx: &UserDraw<'_>,
 ) -> Result<Option<Expanded<'a>>, RenderError> {
     Ok(Some(match (&program.tessellation, &program.geometry) {
         (None, None) => return Ok(None),
@@ -97,21 +86,20 @@ fn dispatch(
     buffers: &[(ResourceBinding, Vec<u8>)],
     count: u32,
     memory: &mut Memory,
-    ctx: &Context<'_>,
+    ctx: &UserDraw<'_>,
 ) -> Result<(), RenderError> {
     let mut all = ctx.blocks.buffers().to_vec();
     all.extend(buffers.iter().map(|(binding, bytes)| (*binding, bytes.as_slice())));
-    let interp = Interpreter::new(&stage.module, ShaderStage::Compute, &all)
-        .map_err(|e| RenderError::user(&ctx.scene.programs[ctx.p], e.to_string()))?;
+    let interp = Interpreter::new(&stage.module, ShaderStage::Compute, &all).map_err(|e| ctx.error(e.to_string()))?;
     interp
-        .dispatch(count, memory, ctx.textures)
+        .dispatch(count, memory, &ctx.textures)
         .map_err(|e| RenderError::Shader(stage.error_at(e.span.as_ref().map(|s| s.start), e.to_string())))
 }
 
 /// The user's vertex shader as a compute stage over the mesh's vertices:
 /// the vertex records, `slots` vec4s each.
-fn run_vertices(stage: &Stage, slots: u32, ctx: &Context<'_>) -> Result<Vec<u8>, RenderError> {
-    let vertices = ctx.object.mesh.positions.len() as u32;
+fn run_vertices(stage: &Stage, slots: u32, ctx: &UserDraw<'_>) -> Result<Vec<u8>, RenderError> {
+    let vertices = ctx.cx.object().mesh.positions.len() as u32;
     let mut params = GeometryParams { vertex_count: vertices, ..Default::default() };
     let mut buffers = Vec::new();
     for var in stage.module.global_variables.iter().map(|(_, v)| v) {
@@ -119,8 +107,7 @@ fn run_vertices(stage: &Stage, slots: u32, ctx: &Context<'_>) -> Result<Vec<u8>,
             continue;
         };
         let location = binding.binding - FIRST_ATTRIBUTE_BINDING;
-        let attribute = mesh_attribute(ctx.object, location)
-            .map_err(|message| RenderError::user(&ctx.scene.programs[ctx.p], message))?;
+        let attribute = mesh_attribute(ctx.cx.object(), location).map_err(|message| ctx.error(message))?;
         let (stride, words) = attribute_words(&attribute, vertices as usize);
         params.attribute_stride[location as usize] = stride;
         buffers.push((binding, words));
@@ -157,8 +144,8 @@ fn zeros(n: u64) -> Vec<u8> {
 
 /// The mesh's primitives a geometry shader taking `input` reads, as the
 /// GPU renderer picks them; a shape drawn otherwise is OpenGL's error.
-fn mesh_primitives(input: InputPrimitive, ctx: &Context<'_>) -> Result<Vec<u32>, RenderError> {
-    let mesh = &ctx.object.mesh;
+fn mesh_primitives(input: InputPrimitive, ctx: &UserDraw<'_>) -> Result<Vec<u32>, RenderError> {
+    let mesh = &ctx.cx.object().mesh;
     let adjacency = matches!(input, InputPrimitive::LinesAdjacency | InputPrimitive::TrianglesAdjacency);
     let (drawn, indices) = match adjacency {
         true if !mesh.lines_adjacency.is_empty() => (InputPrimitive::LinesAdjacency, &mesh.lines_adjacency),
@@ -175,7 +162,7 @@ fn mesh_primitives(input: InputPrimitive, ctx: &Context<'_>) -> Result<Vec<u32>,
             InputPrimitive::Triangles => "Triangles",
             InputPrimitive::TrianglesAdjacency => "TrianglesAdjacency",
         };
-        return Err(RenderError::user(&ctx.scene.programs[ctx.p], input.mismatch(name)));
+        return Err(ctx.error(input.mismatch(name)));
     }
     let n = mesh.positions.len() as u32;
     let per = input.vertices() as usize;
@@ -190,19 +177,19 @@ fn geometry<'a>(
     g: &GeometryStages,
     records: Vec<u8>,
     primitives: &[u32],
-    ctx: &Context<'_>,
+    ctx: &UserDraw<'_>,
 ) -> Result<Expanded<'a>, RenderError> {
     if g.output != OutputPrimitive::TriangleStrip {
         let message = format!(
             "the geometry shader emits {}, and the CPU renderer draws triangles only: `--renderer gpu`",
             g.output.name()
         );
-        return Err(RenderError::user(&ctx.scene.programs[ctx.p], message));
+        return Err(ctx.error(message));
     }
     let vertex_count = (records.len() / (16 * g.vertex_slots.max(1) as usize)) as u32;
     let count = (primitives.len() / g.input.vertices() as usize) as u32;
     let chunk = (CHUNK_BYTES / g.bytes_per_primitive().max(1)).clamp(1, u64::from(count.max(1))) as u32;
-    let provoking_first = ctx.scene.provoking == shadelab_scene::ProvokingVertex::First;
+    let provoking_first = ctx.cx.scene.provoking == shadelab_scene::ProvokingVertex::First;
     let mut buffers = vec![
         (group1(RECORDS_BINDING), records),
         (group1(PRIMITIVES_BINDING), bytes(primitives)),
@@ -309,9 +296,9 @@ impl Generated {
 /// The vertex and control stages over the mesh's patches, and the
 /// tessellator at each patch's levels: the patch records and what the
 /// tessellator made.
-fn tessellation(t: &TessellationStages, ctx: &Context<'_>) -> Result<(Vec<u8>, Generated), RenderError> {
+fn tessellation(t: &TessellationStages, ctx: &UserDraw<'_>) -> Result<(Vec<u8>, Generated), RenderError> {
     let records = run_vertices(&t.vertex, t.vertex_slots, ctx)?;
-    let mesh = &ctx.object.mesh;
+    let mesh = &ctx.cx.object().mesh;
     let (per_patch, indices) = match mesh.patch_vertices {
         // A shape that is no patches: its triangles, as patches of 3.
         0 => (3, &mesh.indices),
@@ -346,7 +333,7 @@ fn tessellation(t: &TessellationStages, ctx: &Context<'_>) -> Result<(Vec<u8>, G
         if cut.primitive != TessPrimitive::Triangles && !cut.indices.is_empty() {
             let message = "the tessellation makes isolines or points, and the CPU renderer draws triangles only: \
                            `--renderer gpu`";
-            return Err(RenderError::user(&ctx.scene.programs[ctx.p], message));
+            return Err(ctx.error(message));
         }
         let base = generated.coords.len() as u32;
         generated.indices.extend(cut.indices.iter().map(|i| base + i));
@@ -363,7 +350,7 @@ fn run_evaluation(
     slots: u32,
     generated: &Generated,
     patches: Vec<u8>,
-    ctx: &Context<'_>,
+    ctx: &UserDraw<'_>,
 ) -> Result<Vec<u8>, RenderError> {
     let vertices = generated.coords.len() as u32;
     let words: Vec<u32> = (generated.coords.iter().zip(&generated.patches))

@@ -3,7 +3,7 @@
 
 use shadelab_interp::{Computed, Tracer, Value};
 
-use crate::explain::{TraceKind, TraceLine};
+use crate::detail::{TraceKind, TraceLine};
 
 /// What the tracer heard, gathered as it goes by the user's line (a
 /// runaway loop is heard a million times: each line keeps its first
