@@ -4,24 +4,23 @@
 //! validates it (sizes, sample counts, `--set` values against the scene),
 //! then runs. Errors name the file, line and column where input is involved.
 
-use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 use glam::UVec2;
-use shadelab_raster::{RenderOptions, render_counted, render_into};
-use shadelab_scene::Overrides;
-use shadelab_scene::Scene;
+use shadelab_raster::RenderOptions;
+use shadelab_scene::{Overrides, Scene};
 
-use renderer::{Backend, RendererChoice};
+use renderer::SceneArgs;
 
+mod adapters;
+mod bench;
 mod compare;
 mod experiment;
 mod explain;
-mod gpu;
 mod look;
+mod render;
 mod renderer;
 mod shader;
 #[cfg(feature = "viewer")]
@@ -76,18 +75,7 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// Render a GLIB scene to a PNG.
-    Render {
-        /// The GLIB scene file.
-        scene: PathBuf,
-        /// The PNG to write (atomically).
-        #[arg(short, long)]
-        output: PathBuf,
-        /// Keep the fragments' alpha in the PNG (default: opaque, as glman's window shows the image).
-        #[arg(long)]
-        alpha: bool,
-        #[command(flatten)]
-        common: Common,
-    },
+    Render(render::Args),
     /// Explain one pixel: the object and triangle, the varyings, and the lighting term by term.
     Explain(explain::Args),
     /// Render two scenes (or one scene two ways) side by side with a heat map of their difference.
@@ -106,18 +94,7 @@ enum Command {
     #[cfg(feature = "viewer")]
     View(view::Args),
     /// Render a scene repeatedly and report the time per frame.
-    Bench {
-        /// The GLIB scene file.
-        scene: PathBuf,
-        /// Frames to time, after one warm-up frame (1 to 100000).
-        #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=100_000))]
-        frames: u32,
-        /// Print the timings as JSON instead of text (schema: docs/json.md).
-        #[arg(long)]
-        json: bool,
-        #[command(flatten)]
-        common: Common,
-    },
+    Bench(bench::Args),
     /// Print a shell completion script: `shadelab completions bash > /etc/bash_completion.d/shadelab`.
     Completions {
         /// The shell.
@@ -128,20 +105,14 @@ enum Command {
     Man,
 }
 
+/// The arguments `render` and `bench` share.
 #[derive(clap::Args)]
 struct Common {
+    #[command(flatten)]
+    scene: SceneArgs,
     /// Image size as WxH (default: the scene's WindowSize).
     #[arg(long, value_parser = parse_size)]
     size: Option<UVec2>,
-    /// Override a uniform, slider or lighting parameter: NAME=VALUE (a number, r,g,b or r,g,b,a, or true/false).
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    set: Vec<String>,
-    /// Which renderer draws (auto: the CPU reference renderer for built-in programs, the GPU for the user's GLSL).
-    #[arg(long, value_enum, default_value_t = RendererChoice::Auto)]
-    renderer: RendererChoice,
-    /// The GPU adapter: an index or part of a name from `shadelab adapters` (default: the best).
-    #[arg(long, value_name = "NAME|INDEX")]
-    adapter: Option<String>,
     /// Samples per pixel on an ordered grid: 1, 4, 9 or 16.
     #[arg(long, default_value_t = 1, value_parser = parse_samples)]
     samples: u32,
@@ -317,21 +288,9 @@ fn main() -> ExitCode {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::Render { scene, output, alpha, common } => {
-            shadelab_files::check_png_name(&output)?;
-            let (scene, options) = prepare(&scene, &common)?;
-            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref(), &scene)? {
-                return gpu::render(&mut renderer, &scene, &options, &output, alpha);
-            }
-            let (target, _) = with_threads(common.threads, || render_counted(&scene, &options))??;
-            let target = if alpha { target } else { target.opaque() };
-            target.write_png(&output)?;
-            print_notes(&scene, &[], &[]);
-            eprintln!("wrote {} ({}×{}, CPU renderer)", output.display(), target.width(), target.height());
-            Ok(())
-        }
+        Command::Render(args) => render::run(args),
         Command::Explain(args) => explain::run(args),
-        Command::Adapters { json } => gpu::list_adapters(json),
+        Command::Adapters { json } => adapters::run(json),
         Command::Completions { shell } => {
             // Into memory first: clap_complete panics on a failed write.
             let mut script = Vec::new();
@@ -350,13 +309,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Experiment(args) => experiment::run(args),
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
-        Command::Bench { scene: path, frames, json, common } => {
-            let (scene, options) = prepare(&path, &common)?;
-            if let Backend::Gpu(mut renderer) = Backend::open(common.renderer, common.adapter.as_deref(), &scene)? {
-                return gpu::bench(&mut renderer, &path, &scene, &options, frames, json);
-            }
-            with_threads(common.threads, || bench(&path, &scene, &options, frames, json))?
-        }
+        Command::Bench(args) => bench::run(args),
     }
 }
 
@@ -372,9 +325,9 @@ pub(crate) fn print_notes(scene: &Scene, glsl_warnings: &[String], notes: &[Stri
 }
 
 /// Loads the scene with the `--set` overrides and checks the options.
-fn prepare(path: &std::path::Path, common: &Common) -> Result<(Scene, RenderOptions)> {
-    let overrides = Overrides::parse(&common.set)?;
-    let scene = Scene::load(path, &overrides)?;
+fn prepare(common: &Common) -> Result<(Scene, RenderOptions)> {
+    let overrides = Overrides::parse(&common.scene.set)?;
+    let scene = Scene::load(&common.scene.scene, &overrides)?;
     if scene.verbose {
         eprint!("{}", scene.summary());
     }
@@ -401,90 +354,6 @@ pub(crate) fn progress(len: usize, what: &str) -> indicatif::ProgressBar {
     }
     bar.set_message(what.to_string());
     bar
-}
-
-fn bench(path: &std::path::Path, scene: &Scene, options: &RenderOptions, frames: u32, json: bool) -> Result<()> {
-    // Every frame draws into the warm-up's target, as a viewer would.
-    let (mut warm, stats) = render_counted(scene, options)?;
-    let mut times = Vec::with_capacity(frames as usize);
-    let bar = progress(frames as usize, "bench");
-    let mut allocated = (0, 0);
-    for _ in 0..frames {
-        let before = allocations();
-        let start = Instant::now();
-        std::hint::black_box(render_into(scene, options, &mut warm)?);
-        times.push(start.elapsed().as_secs_f64());
-        if let (Some(before), Some(after)) = (before, allocations()) {
-            allocated = (allocated.0 + after.0 - before.0, allocated.1 + after.1 - before.1);
-        }
-        bar.inc(1);
-    }
-    // Per frame, where counted (`--features count-allocations`).
-    let frames_run = u64::from(frames.max(1));
-    let per_frame = cfg!(feature = "count-allocations").then(|| (allocated.0 / frames_run, allocated.1 / frames_run));
-    bar.finish_and_clear();
-    times.sort_by(f64::total_cmp);
-    let median = times[times.len() / 2];
-    if json {
-        let report = serde_json::json!({
-            "scene": path.display().to_string(),
-            "renderer": "cpu",
-            "adapter": null,
-            "size": [warm.width(), warm.height()],
-            "samples": options.samples,
-            "threads": rayon::current_num_threads(),
-            "frames": frames,
-            "median_ms": median * 1e3,
-            "min_ms": times[0] * 1e3,
-            "max_ms": times[times.len() - 1] * 1e3,
-            "triangles": stats.triangles,
-            "rasterized": stats.rasterized,
-            "fragments": stats.fragments,
-            "fragments_per_s": stats.fragments as f64 / median,
-            "peak_memory_mib": peak_memory_kib().map(|kib| kib as f64 / 1024.0),
-            "allocations_per_frame": per_frame.map(|(count, _)| count),
-            "allocated_bytes_per_frame": per_frame.map(|(_, bytes)| bytes),
-        });
-        outln!("{}", serde_json::to_string_pretty(&report)?);
-        return Ok(());
-    }
-    outln!("scene       {}", path.display());
-    outln!(
-        "size        {}×{}, {} sample(s)/pixel, {} thread(s)",
-        warm.width(),
-        warm.height(),
-        options.samples,
-        rayon::current_num_threads()
-    );
-    outln!("frames      {frames} after 1 warm-up");
-    outln!(
-        "median      {:.2} ms/frame (min {:.2}, max {:.2})",
-        median * 1e3,
-        times[0] * 1e3,
-        times[times.len() - 1] * 1e3
-    );
-    outln!(
-        "triangles   {} submitted, {} rasterized: {:.1} M/s",
-        stats.triangles,
-        stats.rasterized,
-        stats.triangles as f64 / median / 1e6
-    );
-    outln!("fragments   {}: {:.1} M/s", stats.fragments, stats.fragments as f64 / median / 1e6);
-    match peak_memory_kib() {
-        Some(kib) => outln!("peak memory {:.1} MiB", kib as f64 / 1024.0),
-        None => outln!("peak memory unknown on this system"),
-    }
-    if let Some((count, bytes)) = per_frame {
-        outln!("allocated   {count} times a frame, {bytes} bytes (system allocator, counted)");
-    }
-    Ok(())
-}
-
-/// The process's peak resident memory (Linux's VmHWM).
-fn peak_memory_kib() -> Option<u64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
-    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
-    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 #[cfg(test)]

@@ -1,6 +1,7 @@
 //! Which renderer draws: [`RendererChoice`], the `--renderer` a user typed,
 //! and [`Backend`], the renderer it opened (the CPU, or the GPU with its
-//! device). `render`, `bench` and the viewer share both.
+//! device). `render`, `bench` and the viewer share both, and the
+//! arguments that choose them and the scene ([`SceneArgs`]).
 //!
 //! They resolve `auto` differently. `render` and `bench` ([`Backend::open`])
 //! take the CPU reference renderer for a scene it draws (only built-in
@@ -10,9 +11,27 @@
 //! tries to open a GPU first and falls back to the CPU with a notice in the
 //! window (`view::run`), since a window with the CPU's image beats no window.
 
+use std::path::PathBuf;
+
 use anyhow::{Result, bail};
 use shadelab_gpu::{AdapterChoice, GpuError};
 use shadelab_scene::Scene;
+
+/// The scene and what draws it, as `render`, `bench` and `view` take them.
+#[derive(Debug, clap::Args)]
+pub struct SceneArgs {
+    /// The GLIB scene file.
+    pub scene: PathBuf,
+    /// Set a uniform, slider or lighting parameter: NAME=VALUE (a number, r,g,b or r,g,b,a, or true/false).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Which renderer draws.
+    #[arg(long, value_enum, default_value_t = RendererChoice::Auto)]
+    pub renderer: RendererChoice,
+    /// The GPU adapter: an index or part of a name from `shadelab adapters` (default: the best).
+    #[arg(long, value_name = "NAME|INDEX")]
+    pub adapter: Option<String>,
+}
 
 /// `--renderer`: the renderer the user asked for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

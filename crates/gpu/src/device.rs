@@ -47,7 +47,8 @@ impl AdapterChoice {
 }
 
 /// What a listing says about one adapter.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// Serialized as `shadelab adapters --json` lists it (docs/json.md).
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
 pub struct AdapterSummary {
     /// Its index in [`adapters`].
     pub index: usize,

@@ -28,7 +28,7 @@ use shadelab_gpu::PreparedScene;
 use shadelab_raster::RenderOptions;
 use shadelab_scene::{Object, Program, ProgramSource, Scene, UniformValue};
 
-use super::app::ViewControls;
+use super::controls::ViewControls;
 use crate::look::Look;
 use crate::renderer::Backend;
 

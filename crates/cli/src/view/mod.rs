@@ -5,6 +5,7 @@
 //! | --- | --- |
 //! | [`session`] | the GLIB file, the values changed, reload keeping the last good scene, saving back |
 //! | [`app`] | the viewer's state and its frame: the image, the mouse, compare, screenshots |
+//! | [`controls`] | the mouse's view: trackball rotation, zoom, pan, the projection switched |
 //! | [`backend`] | the render cache: what draws each half, the scenes kept prepared on the GPU, what the shown images were made from |
 //! | [`panel`] | the side panel's widgets: buttons, presets, looks, a widget per parameter |
 //! | [`keys`] | the key bindings, one table for the key handling and the help overlay |
@@ -20,6 +21,7 @@
 
 pub mod app;
 pub mod backend;
+pub mod controls;
 pub mod keys;
 pub mod panel;
 pub mod session;
@@ -27,31 +29,19 @@ pub mod session;
 #[cfg(test)]
 mod tests;
 
-use std::path::PathBuf;
-
 use anyhow::{Result, anyhow};
 use eframe::egui;
 
 use app::Viewer;
 use session::Session;
 
-use crate::renderer::{Backend, RendererChoice, adapter_choice};
+use crate::renderer::{Backend, RendererChoice, SceneArgs, adapter_choice};
 
 /// `shadelab view SCENE.glib`.
 #[derive(clap::Args)]
 pub struct Args {
-    /// The GLIB scene file.
-    scene: PathBuf,
-    /// Start with these values: NAME=VALUE.
-    #[arg(long = "set", value_name = "NAME=VALUE")]
-    set: Vec<String>,
-    /// Which renderer draws the image: the GPU when an adapter opens (auto),
-    /// the GPU or nothing, or the CPU reference renderer.
-    #[arg(long, value_enum, default_value_t = RendererChoice::Auto)]
-    renderer: RendererChoice,
-    /// The GPU adapter: an index or part of a name from `shadelab adapters`.
-    #[arg(long, value_name = "NAME|INDEX")]
-    adapter: Option<String>,
+    #[command(flatten)]
+    scene: SceneArgs,
     /// Close the window after this many frames (for tests and scripts; the
     /// window then redraws continuously), printing the frame times.
     #[arg(long, value_name = "N")]
@@ -64,14 +54,15 @@ pub struct Args {
 
 /// Opens the window and runs until it is closed.
 pub fn run(args: Args) -> Result<()> {
-    let session = Session::open(&args.scene, &args.set)?;
-    let adapter = adapter_choice(args.adapter.as_deref());
+    let SceneArgs { scene: path, set, renderer, adapter } = &args.scene;
+    let session = Session::open(path, set)?;
     // The GPU renderer on the window's device, unless another adapter or
     // the readback is asked for.
-    let shared = args.renderer != RendererChoice::Cpu && args.adapter.is_none() && !args.readback;
+    let shared = *renderer != RendererChoice::Cpu && adapter.is_none() && !args.readback;
+    let adapter = adapter_choice(adapter.as_deref());
     // `auto` falls back to the CPU when the GPU does not open (see
     // `crate::renderer` for why the viewer differs from `render`).
-    let (backend, notice) = match args.renderer {
+    let (backend, notice) = match renderer {
         _ if shared => (Backend::Cpu, None),
         RendererChoice::Cpu => (Backend::Cpu, None),
         RendererChoice::Gpu => (Backend::gpu(&adapter).map_err(|e| anyhow!("{e}"))?, None),
@@ -84,7 +75,7 @@ pub fn run(args: Args) -> Result<()> {
     let scale = (900.0 / size.max_element()).min(1.0);
     let mut options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
-            .with_title(format!("shadelab — {}", args.scene.display()))
+            .with_title(format!("shadelab — {}", path.display()))
             .with_inner_size([size.x * scale + 340.0, size.y * scale + 40.0]),
         renderer: eframe::Renderer::Wgpu,
         ..Default::default()

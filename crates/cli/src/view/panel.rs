@@ -9,7 +9,8 @@ use glam::Vec4;
 use shadelab_light::{Brush, Specular};
 use shadelab_scene::{Parameter, Scene, Shading, UniformValue, Widget};
 
-use super::app::{ViewControls, Viewer};
+use super::app::Viewer;
+use super::controls::ViewControls;
 use super::keys::{Action, shortcut};
 use super::session::override_value;
 use crate::look::Look;
