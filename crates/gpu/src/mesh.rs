@@ -139,6 +139,92 @@ fn buffer(device: &wgpu::Device, label: &str, contents: &[u8], usage: wgpu::Buff
     device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage })
 }
 
+/// A mesh's vertex data in a [`Layout`], on the CPU, each attribute's
+/// bytes as its buffer holds them: what [`MeshBuffers::upload`] uploads.
+struct Laid {
+    positions: Vec<u8>,
+    position_words: u32,
+    normals: Vec<u8>,
+    tex_coords: Option<Vec<u8>>,
+    tangents: Option<Vec<u8>>,
+    colors: Option<Vec<u8>>,
+    barycentric: Option<Vec<u8>>,
+    patches: Option<Vec<u8>>,
+    pole_tangents: Vec<u8>,
+    indices: Option<Vec<u32>>,
+    primitive: Primitive,
+    patch_vertices: u32,
+    vertex_count: u32,
+}
+
+fn bytes_of<T: bytemuck::Pod>(data: &[T]) -> Vec<u8> {
+    bytemuck::cast_slice(data).to_vec()
+}
+
+impl Laid {
+    /// `mesh` indexed as it is: triangles (rotated), edges, adjacency or
+    /// patches, by `layout`. `valid` are its triangles whose indices are in
+    /// range.
+    fn indexed(mesh: &Mesh, valid: &[[u32; 3]], layout: Layout) -> Laid {
+        let n = mesh.positions.len();
+        let has = |len: usize| len == n && n > 0;
+        let (indices, primitive) = indices(mesh, valid, layout);
+        let with_w = mesh.position_w.len() == n;
+        let positions = match with_w {
+            true => bytes_of(
+                &mesh.positions.iter().zip(&mesh.position_w).flat_map(|(p, w)| [p.x, p.y, p.z, *w]).collect::<Vec<_>>(),
+            ),
+            false => bytes_of(&mesh.positions),
+        };
+        Laid {
+            positions,
+            position_words: if with_w { 4 } else { 3 },
+            normals: bytes_of(&mesh.normals_or_zero()),
+            tex_coords: has(mesh.tex_coords.len()).then(|| bytes_of(&mesh.tex_stp())),
+            tangents: mesh.tangents.as_ref().filter(|t| has(t.len())).map(|t| bytes_of(t)),
+            colors: mesh.colors.as_ref().filter(|c| has(c.len())).map(|c| bytes_of(c)),
+            barycentric: None,
+            patches: has(mesh.patches.len()).then(|| bytes_of(&mesh.patches)),
+            pole_tangents: bytes_of(&mesh.pole_tangents()),
+            indices: Some(indices),
+            primitive,
+            patch_vertices: match primitive {
+                Primitive::Patches if mesh.patch_vertices > 0 => mesh.patch_vertices,
+                Primitive::Patches => 3,
+                _ => 0,
+            },
+            vertex_count: n as u32,
+        }
+    }
+
+    /// `mesh` de-indexed into the corners of its `valid` triangles, each
+    /// with its barycentric coordinate (the wireframe program's).
+    fn corners(mesh: &Mesh, valid: &[[u32; 3]]) -> Laid {
+        let n = mesh.positions.len();
+        let has = |len: usize| len == n && n > 0;
+        let corners: Vec<u32> = valid.iter().flatten().copied().collect();
+        fn gather<T: bytemuck::Pod>(corners: &[u32], data: &[T]) -> Vec<u8> {
+            bytes_of(&corners.iter().map(|&i| data[i as usize]).collect::<Vec<T>>())
+        }
+        let barycentric: Vec<Vec3> = (0..corners.len()).map(|k| Vec3::AXES[k % 3]).collect();
+        Laid {
+            positions: gather(&corners, &mesh.positions),
+            position_words: 3,
+            normals: gather(&corners, &mesh.normals_or_zero()),
+            tex_coords: has(mesh.tex_coords.len()).then(|| gather(&corners, &mesh.tex_stp())),
+            tangents: mesh.tangents.as_ref().filter(|t| has(t.len())).map(|t| gather(&corners, t)),
+            colors: mesh.colors.as_ref().filter(|c| has(c.len())).map(|c| gather(&corners, c)),
+            barycentric: Some(bytes_of(&barycentric)),
+            patches: has(mesh.patches.len()).then(|| gather(&corners, &mesh.patches)),
+            pole_tangents: gather(&corners, &mesh.pole_tangents()),
+            indices: None,
+            primitive: Primitive::Triangles,
+            patch_vertices: 0,
+            vertex_count: corners.len() as u32,
+        }
+    }
+}
+
 impl MeshBuffers {
     /// Uploads `mesh` in `layout`.
     pub fn upload(device: &wgpu::Device, mesh: &Mesh, layout: Layout) -> MeshBuffers {
@@ -146,99 +232,34 @@ impl MeshBuffers {
         // A triangle whose index is out of range is skipped, as the CPU
         // pipeline skips it.
         let valid: Vec<[u32; 3]> = mesh.triangles().filter(|t| t.iter().all(|&i| (i as usize) < n)).collect();
-        let has = |len: usize| len == n && n > 0;
+        let laid = match layout {
+            Layout::Corners => Laid::corners(mesh, &valid),
+            _ => Laid::indexed(mesh, &valid, layout),
+        };
         // STORAGE too: a geometry stage's compute shaders read the mesh.
         let vertex = wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::STORAGE;
+        let index = wgpu::BufferUsages::INDEX | wgpu::BufferUsages::STORAGE;
         let mut bytes = 0u64;
         let mut up = |label: &str, data: &[u8], usage| {
             bytes += data.len() as u64;
             buffer(device, label, data, usage)
         };
-        let triangles = valid.len() as u32;
-        match layout {
-            Layout::Indexed { .. } | Layout::Edges { .. } | Layout::Adjacency | Layout::Patches => {
-                let (indices, primitive) = indices(mesh, &valid, layout);
-                let count = indices.len() as u32;
-                let with_w = mesh.position_w.len() == n;
-                let positions: Vec<f32> = match with_w {
-                    true => {
-                        mesh.positions.iter().zip(&mesh.position_w).flat_map(|(p, w)| [p.x, p.y, p.z, *w]).collect()
-                    }
-                    false => bytemuck::cast_slice(&mesh.positions).to_vec(),
-                };
-                MeshBuffers {
-                    positions: up("aVertex", bytemuck::cast_slice(&positions), vertex),
-                    position_words: if with_w { 4 } else { 3 },
-                    patch_vertices: match primitive {
-                        Primitive::Patches if mesh.patch_vertices > 0 => mesh.patch_vertices,
-                        Primitive::Patches => 3,
-                        _ => 0,
-                    },
-                    normals: up("aNormal", bytemuck::cast_slice(&mesh.normals_or_zero()), vertex),
-                    tex_coords: has(mesh.tex_coords.len())
-                        .then(|| up("aTexCoord0", bytemuck::cast_slice(&mesh.tex_stp()), vertex)),
-                    tangents: mesh
-                        .tangents
-                        .as_ref()
-                        .filter(|t| has(t.len()))
-                        .map(|t| up("aTangent", bytemuck::cast_slice(t), vertex)),
-                    colors: mesh
-                        .colors
-                        .as_ref()
-                        .filter(|c| has(c.len()))
-                        .map(|c| up("aColor", bytemuck::cast_slice(c), vertex)),
-                    barycentric: None,
-                    patches: has(mesh.patches.len()).then(|| up("aPatch", bytemuck::cast_slice(&mesh.patches), vertex)),
-                    pole_tangents: up("Tangent", bytemuck::cast_slice(&mesh.pole_tangents()), vertex),
-                    indices: Some((
-                        up(
-                            "indices",
-                            bytemuck::cast_slice(&indices),
-                            wgpu::BufferUsages::INDEX | wgpu::BufferUsages::STORAGE,
-                        ),
-                        count,
-                    )),
-                    primitive,
-                    triangles,
-                    vertex_count: n as u32,
-                    bytes,
-                }
-            }
-            Layout::Corners => {
-                let corners: Vec<u32> = valid.iter().flatten().copied().collect();
-                let gather = |data: &[Vec3]| -> Vec<Vec3> { corners.iter().map(|&i| data[i as usize]).collect() };
-                let normals = mesh.normals_or_zero();
-                let bary: Vec<Vec3> = (0..corners.len()).map(|k| Vec3::AXES[k % 3]).collect();
-                let positions = gather(&mesh.positions);
-                let normals = gather(&normals);
-                let tex: Option<Vec<Vec3>> = has(mesh.tex_coords.len()).then(|| gather(&mesh.tex_stp()));
-                let tangents = mesh.tangents.as_ref().filter(|t| has(t.len())).map(|t| gather(t));
-                let colors: Option<Vec<glam::Vec4>> = mesh
-                    .colors
-                    .as_ref()
-                    .filter(|c| has(c.len()))
-                    .map(|c| corners.iter().map(|&i| c[i as usize]).collect());
-                MeshBuffers {
-                    positions: up("aVertex", bytemuck::cast_slice(&positions), vertex),
-                    position_words: 3,
-                    patch_vertices: 0,
-                    normals: up("aNormal", bytemuck::cast_slice(&normals), vertex),
-                    tex_coords: tex.map(|t| up("aTexCoord0", bytemuck::cast_slice(&t), vertex)),
-                    tangents: tangents.map(|t| up("aTangent", bytemuck::cast_slice(&t), vertex)),
-                    colors: colors.map(|c| up("aColor", bytemuck::cast_slice(&c), vertex)),
-                    barycentric: Some(up("aBarycentric", bytemuck::cast_slice(&bary), vertex)),
-                    pole_tangents: up("Tangent", bytemuck::cast_slice(&gather(&mesh.pole_tangents())), vertex),
-                    patches: has(mesh.patches.len()).then(|| {
-                        let p: Vec<u32> = corners.iter().map(|&i| mesh.patches[i as usize]).collect();
-                        up("aPatch", bytemuck::cast_slice(&p), vertex)
-                    }),
-                    indices: None,
-                    primitive: Primitive::Triangles,
-                    triangles,
-                    vertex_count: corners.len() as u32,
-                    bytes,
-                }
-            }
+        MeshBuffers {
+            positions: up("aVertex", &laid.positions, vertex),
+            normals: up("aNormal", &laid.normals, vertex),
+            tex_coords: laid.tex_coords.map(|t| up("aTexCoord0", &t, vertex)),
+            tangents: laid.tangents.map(|t| up("aTangent", &t, vertex)),
+            colors: laid.colors.map(|c| up("aColor", &c, vertex)),
+            barycentric: laid.barycentric.map(|b| up("aBarycentric", &b, vertex)),
+            patches: laid.patches.map(|p| up("aPatch", &p, vertex)),
+            pole_tangents: up("Tangent", &laid.pole_tangents, vertex),
+            indices: laid.indices.map(|i| (up("indices", bytemuck::cast_slice(&i), index), i.len() as u32)),
+            primitive: laid.primitive,
+            triangles: valid.len() as u32,
+            vertex_count: laid.vertex_count,
+            position_words: laid.position_words,
+            patch_vertices: laid.patch_vertices,
+            bytes,
         }
     }
 

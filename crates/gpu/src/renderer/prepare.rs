@@ -193,6 +193,25 @@ fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, Stri
     })
 }
 
+/// What the geometry and tessellation stages of one draw are made from.
+struct MiddleStages<'a> {
+    scene: &'a Scene,
+    object: &'a Object,
+    /// The program's name, for messages.
+    name: &'a str,
+    mesh: &'a MeshBuffers,
+    attributes: &'a [(AttributeKind, AttributeSource)],
+    constants: &'a wgpu::Buffer,
+    rotation: Rotation,
+}
+
+impl MiddleStages<'_> {
+    /// Whether OpenGL's provoking vertex is the first (`ProvokingVertex first`).
+    fn provoking_first(&self) -> bool {
+        self.scene.provoking == shadelab_scene::ProvokingVertex::First
+    }
+}
+
 /// `GeometryParams::rotation` for a rotation of the index triples.
 fn rotation_code(rotation: Rotation) -> u32 {
     match rotation {
@@ -509,18 +528,7 @@ impl Renderer {
         let (key, rules, name) = program_of(scene, object)?;
         let is_user = matches!(key, ProgramKey::Glsl { .. });
         let program = self.program(key, &name)?;
-        // A geometry shader sees each primitive's vertices in OpenGL's order.
-        let geometry = self.programs[program].geometry.as_ref();
-        let tessellated = self.programs[program].tessellation.is_some();
-        let input_rotation = if geometry.is_some() || tessellated { Rotation::None } else { rotation };
-        let layout = match (object.wireframe, is_user) {
-            _ if tessellated => Layout::Patches,
-            _ if geometry.is_some_and(|g| g.takes_adjacency()) => Layout::Adjacency,
-            (true, true) => Layout::Edges { rotation: input_rotation },
-            (true, false) => Layout::Corners,
-            (false, _) => Layout::Indexed { rotation: input_rotation },
-        };
-        let mesh = self.mesh(&object.mesh, layout)?;
+        let mesh = self.mesh(&object.mesh, self.layout(object, program, is_user, rotation))?;
         if mesh.is_empty() {
             return Ok(None);
         }
@@ -536,45 +544,17 @@ impl Renderer {
         let user_program = object.program.filter(|_| is_user);
         let textures = self.sampler_bindings(scene, object, user_program, program, &name)?;
         let (state, constants, bind_group) = self.bind_object(object, program, user_buffer.as_ref(), &textures)?;
-        // (After tessellation shaders the geometry stage runs over the
-        // tessellator's primitives, made anew with each frame's levels.)
-        let geometry = match &self.programs[program].geometry {
-            _ if tessellated => None,
-            None => None,
-            Some(pipelines) => {
-                let inputs = GeometryInputs {
-                    pipelines,
-                    program: &name,
-                    mesh: &mesh,
-                    attributes: &attributes,
-                    constants: &constants,
-                    provoking_first: scene.provoking == shadelab_scene::ProvokingVertex::First,
-                    rotation: rotation_code(rotation),
-                };
-                Some(self.gpu.scoped(
-                    || format!("the geometry stage of {}", object.label),
-                    || GeometryDraw::new(&self.gpu, &inputs),
-                )??)
-            }
+        let stages = MiddleStages {
+            scene,
+            object,
+            name: &name,
+            mesh: &mesh,
+            attributes: &attributes,
+            constants: &constants,
+            rotation,
         };
-        let tessellation = match &self.programs[program].tessellation {
-            None => None,
-            Some(pipelines) => {
-                let order = (scene.provoking == shadelab_scene::ProvokingVertex::First, rotation_code(rotation));
-                let inputs = TessellationInputs {
-                    pipelines,
-                    program: &name,
-                    mesh: &mesh,
-                    attributes: &attributes,
-                    constants: &constants,
-                    geometry: self.programs[program].geometry.as_ref().map(|g| (g, order)),
-                };
-                Some(self.gpu.scoped(
-                    || format!("the tessellation stages of {}", object.label),
-                    || TessellationDraw::new(&self.gpu, &inputs),
-                )??)
-            }
-        };
+        let (geometry, tessellation) =
+            (self.geometry_draw(program, &stages)?, self.tessellation_draw(program, &stages)?);
         let attributes = if geometry.is_some() || tessellation.is_some() { Vec::new() } else { attributes };
         Ok(Some(Draw {
             object: index,
@@ -593,6 +573,62 @@ impl Renderer {
             geometry: geometry.map(Arc::new),
             tessellation,
         }))
+    }
+
+    /// How `object`'s mesh is laid out for compiled program `program`:
+    /// patches for tessellation, adjacency for a geometry shader that takes
+    /// it, edges or corners for a wire shape, else indexed triangles (turned
+    /// by `rotation` unless a middle stage sees them: a geometry shader sees
+    /// each primitive's vertices in OpenGL's order).
+    fn layout(&self, object: &Object, program: usize, is_user: bool, rotation: Rotation) -> Layout {
+        let geometry = self.programs[program].geometry.as_ref();
+        let tessellated = self.programs[program].tessellation.is_some();
+        let input_rotation = if geometry.is_some() || tessellated { Rotation::None } else { rotation };
+        match (object.wireframe, is_user) {
+            _ if tessellated => Layout::Patches,
+            _ if geometry.is_some_and(|g| g.takes_adjacency()) => Layout::Adjacency,
+            (true, true) => Layout::Edges { rotation: input_rotation },
+            (true, false) => Layout::Corners,
+            (false, _) => Layout::Indexed { rotation: input_rotation },
+        }
+    }
+
+    /// The geometry stage of compiled program `program` for the draw, when
+    /// it has one and no tessellation stages (after them the geometry stage
+    /// runs over the tessellator's primitives, made anew with each frame's
+    /// levels).
+    fn geometry_draw(&self, program: usize, stages: &MiddleStages) -> Result<Option<GeometryDraw>, GpuError> {
+        let compiled = &self.programs[program];
+        let (Some(pipelines), None) = (&compiled.geometry, &compiled.tessellation) else { return Ok(None) };
+        let inputs = GeometryInputs {
+            pipelines,
+            program: stages.name,
+            mesh: stages.mesh,
+            attributes: stages.attributes,
+            constants: stages.constants,
+            provoking_first: stages.provoking_first(),
+            rotation: rotation_code(stages.rotation),
+        };
+        let what = || format!("the geometry stage of {}", stages.object.label);
+        Ok(Some(self.gpu.scoped(what, || GeometryDraw::new(&self.gpu, &inputs))??))
+    }
+
+    /// The tessellation stages of compiled program `program` for the draw
+    /// (and the geometry stage after them), when it has them.
+    fn tessellation_draw(&self, program: usize, stages: &MiddleStages) -> Result<Option<TessellationDraw>, GpuError> {
+        let compiled = &self.programs[program];
+        let Some(pipelines) = &compiled.tessellation else { return Ok(None) };
+        let order = (stages.provoking_first(), rotation_code(stages.rotation));
+        let inputs = TessellationInputs {
+            pipelines,
+            program: stages.name,
+            mesh: stages.mesh,
+            attributes: stages.attributes,
+            constants: stages.constants,
+            geometry: compiled.geometry.as_ref().map(|g| (g, order)),
+        };
+        let what = || format!("the tessellation stages of {}", stages.object.label);
+        Ok(Some(self.gpu.scoped(what, || TessellationDraw::new(&self.gpu, &inputs))??))
     }
 
     /// The user block `object` binds at 1 (`None` when its program has
