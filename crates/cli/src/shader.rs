@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use shadelab_files::DiskFiles;
-use shadelab_glsl::{Program, Reflection, Source};
+use shadelab_glsl::{Reflection, ShaderProgram, Source};
 use shadelab_render::ProgramSources;
 use shadelab_scene::{GeometryShader, TessellationShaders};
 
@@ -88,7 +88,7 @@ struct Middle<'a> {
     tessellation: Option<&'a TessellationShaders>,
 }
 
-fn check_pair(vertex: &Path, fragment: &Path, middle: Middle, output: Output) -> Result<Program> {
+fn check_pair(vertex: &Path, fragment: &Path, middle: Middle, output: Output) -> Result<ShaderProgram> {
     let program = load(vertex, fragment, middle)?;
     if output.json {
         return Ok(program);
@@ -115,7 +115,7 @@ fn check_pair(vertex: &Path, fragment: &Path, middle: Middle, output: Output) ->
 }
 
 /// The JSON form of a checked pair (schema in docs/json.md).
-fn pair_json(vertex: &Path, fragment: &Path, program: &Program, output: Output) -> serde_json::Value {
+fn pair_json(vertex: &Path, fragment: &Path, program: &ShaderProgram, output: Output) -> serde_json::Value {
     let r = &program.reflection;
     let attributes: Vec<_> =
         r.attributes.iter().map(|a| serde_json::json!({ "location": a.location, "name": a.kind.name() })).collect();
@@ -313,7 +313,7 @@ fn export_glsl(vertex: &Source, fragment: &Source, output: &Path, force: bool) -
 }
 
 /// Reads and translates a pair.
-fn load(vertex: &Path, fragment: &Path, middle: Middle) -> Result<Program> {
+fn load(vertex: &Path, fragment: &Path, middle: Middle) -> Result<ShaderProgram> {
     if middle.geometry.is_none() && middle.tessellation.is_none() {
         return translate(&Source::read(&DiskFiles, vertex)?, &Source::read(&DiskFiles, fragment)?);
     }
@@ -323,7 +323,7 @@ fn load(vertex: &Path, fragment: &Path, middle: Middle) -> Result<Program> {
 /// Translates a pair; the error, if any, is the translator's
 /// (file:line:col, the line, a caret), and says so when the files'
 /// extensions tell they were given the wrong way round.
-fn translate(vertex: &Source, fragment: &Source) -> Result<Program> {
+fn translate(vertex: &Source, fragment: &Source) -> Result<ShaderProgram> {
     shadelab_glsl::translate(vertex, fragment).map_err(|error| {
         let stage = |path: &Path| path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
         let swapped = matches!(stage(&vertex.path).as_deref(), Some("frag" | "fs"))
@@ -338,7 +338,7 @@ fn translate(vertex: &Source, fragment: &Source) -> Result<Program> {
 }
 
 /// The report `check` prints.
-fn report(vertex: &Path, fragment: &Path, program: &Program) -> String {
+fn report(vertex: &Path, fragment: &Path, program: &ShaderProgram) -> String {
     let r = &program.reflection;
     let mut out = String::new();
     let middle = match (&program.geometry, &program.tessellation) {
@@ -435,7 +435,7 @@ fn declared_name(u: &shadelab_glsl::UniformField) -> String {
 
 /// A WGSL comment listing what the exported shader expects.
 fn bindings_comment(r: &Reflection) -> String {
-    let mut out = String::from("// group 0, binding 0: ShadelabState (shadelab_glsl::state::GpuState, std140)\n");
+    let mut out = String::from("// group 0, binding 0: ShadelabState (shadelab_glsl::state::StateBlock, std140)\n");
     if r.uniform_block_size > 0 {
         let fields: Vec<String> =
             r.uniforms.iter().map(|u| format!("{} {} @{}", u.ty.glsl(), declared_name(u), u.offset)).collect();

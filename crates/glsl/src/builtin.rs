@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use crate::source::{Included, splice};
-use crate::{Error, Program, Source, translate};
+use crate::{Error, ShaderProgram, Source, translate};
 
 /// The names of the built-in programs, each `shaders/NAME.vert` + `.frag`.
 pub const BUILTINS: [&str; 9] =
@@ -12,7 +12,7 @@ pub const BUILTINS: [&str; 9] =
 
 /// A built-in program (one of [`BUILTINS`]), from the repository's `shaders/`
 /// folder (embedded at build time), translated like any user program.
-pub fn builtin(name: &str) -> Result<Program, Error> {
+pub fn builtin(name: &str) -> Result<ShaderProgram, Error> {
     let (vert, frag) = builtin_source(name)?;
     translate(&vert, &frag)
 }

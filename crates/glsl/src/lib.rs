@@ -8,7 +8,7 @@
 //! compatibility built-ins such as `gl_Vertex` and `gl_ModelViewMatrix`, the
 //! book's aliases `aVertex` and `uModelViewMatrix`, loose `uniform float uKa;`
 //! declarations, `attribute`/`varying`, `gl_FragColor`, `texture2D`) and
-//! returns a [`Program`]: one validated naga [`Stage`] per shader, each with
+//! returns a [`ShaderProgram`]: one validated naga [`Stage`] per shader, each with
 //! the GLSL it was compiled from, and a [`Reflection`] of the vertex
 //! [`Attribute`]s, the user's [`UniformField`]s with their std140 offsets, the
 //! linked [`Varying`]s and whether the [state block](state) is read.
@@ -18,7 +18,7 @@
 //! # The interface a translated program has
 //!
 //! - Bind group 0, binding 0: `ShadelabState`, the state block
-//!   ([`state::GLSL`], mirrored by [`state::GpuState`]).
+//!   ([`state::GLSL`], mirrored by [`state::StateBlock`]).
 //! - Binding 1: `ShadelabUniforms`, the user's loose uniforms in declaration
 //!   order, vertex stage first (absent when [`Reflection::uniform_block_size`] is 0).
 //! - Binding 2: `ShadelabSurface` ([`state::SURFACE_GLSL`], mirrored by
@@ -49,7 +49,8 @@ mod translate;
 pub use builtin::{BUILTINS, builtin, builtin_source};
 pub use error::Error;
 pub use program::{
-    Attribute, AttributeKind, Program, Reflection, Sampler, SamplerKind, Stage, UniformField, UniformType, Varying,
+    Attribute, AttributeKind, Reflection, Sampler, SamplerKind, ShaderProgram, Stage, UniformField, UniformType,
+    Varying,
 };
 pub use source::Source;
 pub use translate::{

@@ -1,4 +1,4 @@
-//! [`Program`]: what the translator returns — a validated naga [`Stage`]
+//! [`ShaderProgram`]: what the translator returns — a validated naga [`Stage`]
 //! per shader and the [`Reflection`] of everything the runtime must feed.
 
 use std::fmt;
@@ -9,7 +9,7 @@ use crate::{Error, Source};
 
 /// A translated, validated vertex + fragment pair.
 #[derive(Debug, Clone)]
-pub struct Program {
+pub struct ShaderProgram {
     /// The vertex stage.
     pub vertex: Stage,
     /// The fragment stage.

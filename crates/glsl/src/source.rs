@@ -23,7 +23,7 @@ pub struct Source {
     /// What was assumed to find an included file, as Windows finds it (a
     /// `\` read as a folder separator, a name that differs in case): each
     /// a warning at its `#include`, which the translated program's
-    /// [`warnings`](crate::Program::warnings) start with.
+    /// [`warnings`](crate::ShaderProgram::warnings) start with.
     pub notes: Vec<Error>,
 }
 

@@ -8,7 +8,7 @@
 //! compares every member's offset and each struct's size with these types, so
 //! a layout slip fails on any machine, GPU or not.
 //!
-//! [`GpuState::new`] fills the block from `shadelab_light`'s domain types the
+//! [`StateBlock::new`] fills the block from `shadelab_light`'s domain types the
 //! way OpenGL derives its state (OpenGL 2.1 §2.11.3 for the normal matrix,
 //! §2.14.1 and table 6.10 for the light parameters).
 
@@ -83,7 +83,7 @@ pub mod ambient_rule {
 /// eye space, 128 bytes.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
-pub struct GpuLight {
+pub struct LightBlock {
     /// `ambient` (offset 0).
     pub ambient: [f32; 4],
     /// `diffuse` (16).
@@ -140,7 +140,7 @@ pub struct GpuMaterial {
 /// (GLSL 1.20 §7.5, as Mesa derives it).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
-pub struct GpuLightProduct {
+pub struct LightProductBlock {
     /// `ambient` (0).
     pub ambient: [f32; 4],
     /// `diffuse` (16).
@@ -149,10 +149,10 @@ pub struct GpuLightProduct {
     pub specular: [f32; 4],
 }
 
-impl GpuLightProduct {
+impl LightProductBlock {
     /// The products of `material` and `light`.
-    pub fn new(material: &Material, light: &Light) -> GpuLightProduct {
-        GpuLightProduct {
+    pub fn new(material: &Material, light: &Light) -> LightProductBlock {
+        LightProductBlock {
             ambient: (material.ambient * light.ambient).to_array(),
             diffuse: (material.diffuse * light.diffuse).to_array(),
             specular: (material.specular * light.specular).to_array(),
@@ -169,9 +169,9 @@ pub fn scene_color(material: &Material, model: &LightModel) -> [f32; 4] {
 }
 
 /// The light-model part of the state (`uLightModelAmbient`, `uLocalViewer`,
-/// `uTwoSided`) as the block stores it; [`GpuState::new`] writes these.
+/// `uTwoSided`) as the block stores it; [`StateBlock::new`] writes these.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GpuLightModel {
+pub struct LightModelBlock {
     /// `uLightModelAmbient` (`gl_LightModel.ambient`).
     pub ambient: [f32; 4],
     /// `uLocalViewer`: 1 for [`Viewer::Local`], else 0.
@@ -183,7 +183,7 @@ pub struct GpuLightModel {
 /// The whole block, GLSL `ShadelabState` (set 0, binding 0), 2368 bytes.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Pod, Zeroable)]
-pub struct GpuState {
+pub struct StateBlock {
     /// `uModelViewMatrix` (0), columns.
     pub model_view: [[f32; 4]; 4],
     /// `uProjectionMatrix` (64), OpenGL clip space.
@@ -225,15 +225,15 @@ pub struct GpuState {
     /// `uBackMaterial` (464).
     pub back_material: GpuMaterial,
     /// `uLightSource[8]` (544..1568).
-    pub lights: [GpuLight; MAX_LIGHTS],
+    pub lights: [LightBlock; MAX_LIGHTS],
     /// `uFrontLightModelProduct` (1568): `gl_FrontLightModelProduct.sceneColor`.
     pub front_scene_color: [f32; 4],
     /// `uBackLightModelProduct` (1584).
     pub back_scene_color: [f32; 4],
     /// `uFrontLightProduct[8]` (1600..1984): `gl_FrontLightProduct[i]`.
-    pub front_light_products: [GpuLightProduct; MAX_LIGHTS],
+    pub front_light_products: [LightProductBlock; MAX_LIGHTS],
     /// `uBackLightProduct[8]` (1984..2368).
-    pub back_light_products: [GpuLightProduct; MAX_LIGHTS],
+    pub back_light_products: [LightProductBlock; MAX_LIGHTS],
 }
 
 /// The surface block, GLSL `ShadelabSurface` (set 0, binding 2), 8224 bytes.
@@ -260,10 +260,10 @@ impl GpuSurface {
     }
 }
 
-impl From<&Light> for GpuLight {
-    fn from(light: &Light) -> GpuLight {
+impl From<&Light> for LightBlock {
+    fn from(light: &Light) -> LightBlock {
         let spot = &light.spot;
-        GpuLight {
+        LightBlock {
             ambient: light.ambient.to_array(),
             diffuse: light.diffuse.to_array(),
             specular: light.specular.to_array(),
@@ -299,9 +299,9 @@ impl From<&Material> for GpuMaterial {
     }
 }
 
-impl From<&LightModel> for GpuLightModel {
-    fn from(model: &LightModel) -> GpuLightModel {
-        GpuLightModel {
+impl From<&LightModel> for LightModelBlock {
+    fn from(model: &LightModel) -> LightModelBlock {
+        LightModelBlock {
             ambient: model.ambient.to_array(),
             local_viewer: i32::from(model.viewer == Viewer::Local),
             two_sided: i32::from(model.two_sided),
@@ -309,7 +309,7 @@ impl From<&LightModel> for GpuLightModel {
     }
 }
 
-impl GpuState {
+impl StateBlock {
     /// The block for one object: matrices derived as OpenGL derives them, the
     /// first [`MAX_LIGHTS`] lights, and the [`Rules`] as `uSpecularRule` /
     /// `uAmbientRule`.
@@ -324,22 +324,22 @@ impl GpuState {
         lights: &[Light],
         light_model: &LightModel,
         rules: Rules,
-    ) -> GpuState {
-        let mut gpu_lights = [GpuLight::from(&Light::default()); MAX_LIGHTS];
+    ) -> StateBlock {
+        let mut gpu_lights = [LightBlock::from(&Light::default()); MAX_LIGHTS];
         let count = lights.len().min(MAX_LIGHTS);
         for (slot, light) in gpu_lights.iter_mut().zip(lights) {
-            *slot = GpuLight::from(light);
+            *slot = LightBlock::from(light);
         }
         let products = |material: &Material| {
-            let mut products = [GpuLightProduct::zeroed(); MAX_LIGHTS];
+            let mut products = [LightProductBlock::zeroed(); MAX_LIGHTS];
             for (slot, light) in products.iter_mut().zip(lights) {
-                *slot = GpuLightProduct::new(material, light);
+                *slot = LightProductBlock::new(material, light);
             }
             products
         };
         let n = normal_matrix(model_view);
-        let model_state = GpuLightModel::from(light_model);
-        GpuState {
+        let model_state = LightModelBlock::from(light_model);
+        StateBlock {
             model_view: model_view.to_cols_array_2d(),
             projection: projection.to_cols_array_2d(),
             model_view_projection: (projection * model_view).to_cols_array_2d(),
@@ -405,10 +405,10 @@ mod tests {
 
     #[test]
     fn sizes_are_the_std140_sizes() {
-        assert_eq!(std::mem::size_of::<GpuLight>(), 128);
+        assert_eq!(std::mem::size_of::<LightBlock>(), 128);
         assert_eq!(std::mem::size_of::<GpuMaterial>(), 80);
-        assert_eq!(std::mem::size_of::<GpuLightProduct>(), 48);
-        assert_eq!(std::mem::size_of::<GpuState>(), 2368);
+        assert_eq!(std::mem::size_of::<LightProductBlock>(), 48);
+        assert_eq!(std::mem::size_of::<StateBlock>(), 2368);
         assert_eq!(std::mem::size_of::<GpuSurface>(), 8224);
     }
 
@@ -418,7 +418,7 @@ mod tests {
         let p =
             Mat4::from_cols(Vec4::X, Vec4::Y * 2.0, Vec4::new(0.0, 0.0, -1.2, -1.0), Vec4::new(0.0, 0.0, -2.2, 0.0));
         let lights = [Light::gl_default(0); 10];
-        let s = GpuState::new(
+        let s = StateBlock::new(
             mv,
             p,
             Mat4::IDENTITY,
@@ -453,13 +453,13 @@ mod tests {
             ..Light::gl_default(0)
         };
         let model = LightModel { ambient: Vec4::new(0.2, 0.4, 0.6, 1.0), ..LightModel::GL_DEFAULT };
-        let p = GpuLightProduct::new(&material, &light);
+        let p = LightProductBlock::new(&material, &light);
         assert_eq!(p.ambient, [0.25, 0.25, 0.25, 1.0]);
         assert_eq!(p.diffuse, [0.5, 0.125, 0.5, 0.75]);
         assert_eq!(p.specular, [1.0; 4]);
         // Emission + ambient × the model's, alpha from the diffuse.
         assert_eq!(scene_color(&material, &model), [0.2, 0.2, 0.3, 0.75]);
-        let s = GpuState::new(
+        let s = StateBlock::new(
             Mat4::IDENTITY,
             Mat4::IDENTITY,
             Mat4::IDENTITY,
@@ -471,7 +471,7 @@ mod tests {
             Rules::OPENGL,
         );
         assert_eq!(s.front_light_products[0], p);
-        assert_eq!(s.front_light_products[1], GpuLightProduct::zeroed());
+        assert_eq!(s.front_light_products[1], LightProductBlock::zeroed());
         assert_eq!(s.front_scene_color, [0.2, 0.2, 0.3, 0.75]);
     }
 }

@@ -6,7 +6,7 @@
 
 mod common;
 
-use shadelab_glsl::{AttributeKind as A, Program, SamplerKind, UniformType as T};
+use shadelab_glsl::{AttributeKind as A, SamplerKind, ShaderProgram, UniformType as T};
 
 /// Checks a program's reflection against (uniforms, block size, attributes, varyings).
 fn check(
@@ -15,7 +15,7 @@ fn check(
     block_size: u32,
     attributes: &[A],
     varyings: &[(&str, &str, bool)],
-) -> Program {
+) -> ShaderProgram {
     let program = common::translate("corpus", name);
     let r = &program.reflection;
     let got: Vec<(&str, T, u32)> = r.uniforms.iter().map(|u| (u.name.as_str(), u.ty, u.offset)).collect();

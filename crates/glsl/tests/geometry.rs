@@ -6,18 +6,18 @@
 use std::path::PathBuf;
 
 use shadelab_glsl::geometry::{InputPrimitive, OutputPrimitive};
-use shadelab_glsl::{GeometryPrimitives, Program, Source};
+use shadelab_glsl::{GeometryPrimitives, ShaderProgram, Source};
 
 fn source(name: &str) -> Source {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/geometry").join(name);
     Source::read(&shadelab_files::DiskFiles, &path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn translate(vert: &str, geom: &str, frag: &str, given: GeometryPrimitives) -> Result<Program, String> {
+fn translate(vert: &str, geom: &str, frag: &str, given: GeometryPrimitives) -> Result<ShaderProgram, String> {
     shadelab_glsl::translate_geometry(&source(vert), &source(geom), &source(frag), &given).map_err(|e| e.to_string())
 }
 
-fn translated(vert: &str, geom: &str, frag: &str) -> Program {
+fn translated(vert: &str, geom: &str, frag: &str) -> ShaderProgram {
     translate(vert, geom, frag, GeometryPrimitives::default()).unwrap_or_else(|e| panic!("{e}"))
 }
 

@@ -5,7 +5,7 @@
 use std::mem::{offset_of, size_of};
 
 use naga::{Module, TypeInner};
-use shadelab_glsl::state::{self, GpuLight, GpuLightProduct, GpuMaterial, GpuState};
+use shadelab_glsl::state::{self, GpuMaterial, LightBlock, LightProductBlock, StateBlock};
 
 fn compiled_state() -> Module {
     let text =
@@ -48,23 +48,23 @@ fn light_struct_matches_gpu_light() {
     check(
         &module,
         "ShadelabLight",
-        size_of::<GpuLight>(),
+        size_of::<LightBlock>(),
         &[
-            ("ambient", offset_of!(GpuLight, ambient)),
-            ("diffuse", offset_of!(GpuLight, diffuse)),
-            ("specular", offset_of!(GpuLight, specular)),
-            ("position", offset_of!(GpuLight, position)),
-            ("halfVector", offset_of!(GpuLight, half_vector)),
-            ("spotDirection", offset_of!(GpuLight, spot_direction)),
-            ("spotExponent", offset_of!(GpuLight, spot_exponent)),
-            ("spotCutoff", offset_of!(GpuLight, spot_cutoff)),
-            ("spotCosCutoff", offset_of!(GpuLight, spot_cos_cutoff)),
-            ("constantAttenuation", offset_of!(GpuLight, constant_attenuation)),
-            ("linearAttenuation", offset_of!(GpuLight, linear_attenuation)),
-            ("quadraticAttenuation", offset_of!(GpuLight, quadratic_attenuation)),
-            ("spotEdgeWidth", offset_of!(GpuLight, spot_edge_width)),
-            ("_pad0", offset_of!(GpuLight, _pad0)),
-            ("_pad1", offset_of!(GpuLight, _pad1)),
+            ("ambient", offset_of!(LightBlock, ambient)),
+            ("diffuse", offset_of!(LightBlock, diffuse)),
+            ("specular", offset_of!(LightBlock, specular)),
+            ("position", offset_of!(LightBlock, position)),
+            ("halfVector", offset_of!(LightBlock, half_vector)),
+            ("spotDirection", offset_of!(LightBlock, spot_direction)),
+            ("spotExponent", offset_of!(LightBlock, spot_exponent)),
+            ("spotCutoff", offset_of!(LightBlock, spot_cutoff)),
+            ("spotCosCutoff", offset_of!(LightBlock, spot_cos_cutoff)),
+            ("constantAttenuation", offset_of!(LightBlock, constant_attenuation)),
+            ("linearAttenuation", offset_of!(LightBlock, linear_attenuation)),
+            ("quadraticAttenuation", offset_of!(LightBlock, quadratic_attenuation)),
+            ("spotEdgeWidth", offset_of!(LightBlock, spot_edge_width)),
+            ("_pad0", offset_of!(LightBlock, _pad0)),
+            ("_pad1", offset_of!(LightBlock, _pad1)),
         ],
     );
 }
@@ -96,40 +96,40 @@ fn state_block_matches_gpu_state() {
     check(
         &module,
         "ShadelabState",
-        size_of::<GpuState>(),
+        size_of::<StateBlock>(),
         &[
-            ("uModelViewMatrix", offset_of!(GpuState, model_view)),
-            ("uProjectionMatrix", offset_of!(GpuState, projection)),
-            ("uModelViewProjectionMatrix", offset_of!(GpuState, model_view_projection)),
-            ("uModelMatrix", offset_of!(GpuState, model)),
-            ("uNormalMatrix", offset_of!(GpuState, normal_matrix)),
-            ("uLightModelAmbient", offset_of!(GpuState, light_model_ambient)),
-            ("uColor", offset_of!(GpuState, color)),
-            ("uLightCount", offset_of!(GpuState, light_count)),
-            ("uLocalViewer", offset_of!(GpuState, local_viewer)),
-            ("uTwoSided", offset_of!(GpuState, two_sided)),
-            ("uSpecularRule", offset_of!(GpuState, specular_rule)),
-            ("uAmbientRule", offset_of!(GpuState, ambient_rule)),
-            ("uSupersample", offset_of!(GpuState, supersample)),
-            ("uViewport", offset_of!(GpuState, viewport)),
-            ("uSeparateSpecular", offset_of!(GpuState, separate_specular)),
-            ("uFrontMaterial", offset_of!(GpuState, front_material)),
-            ("uBackMaterial", offset_of!(GpuState, back_material)),
-            ("uLightSource", offset_of!(GpuState, lights)),
-            ("uFrontLightModelProduct", offset_of!(GpuState, front_scene_color)),
-            ("uBackLightModelProduct", offset_of!(GpuState, back_scene_color)),
-            ("uFrontLightProduct", offset_of!(GpuState, front_light_products)),
-            ("uBackLightProduct", offset_of!(GpuState, back_light_products)),
+            ("uModelViewMatrix", offset_of!(StateBlock, model_view)),
+            ("uProjectionMatrix", offset_of!(StateBlock, projection)),
+            ("uModelViewProjectionMatrix", offset_of!(StateBlock, model_view_projection)),
+            ("uModelMatrix", offset_of!(StateBlock, model)),
+            ("uNormalMatrix", offset_of!(StateBlock, normal_matrix)),
+            ("uLightModelAmbient", offset_of!(StateBlock, light_model_ambient)),
+            ("uColor", offset_of!(StateBlock, color)),
+            ("uLightCount", offset_of!(StateBlock, light_count)),
+            ("uLocalViewer", offset_of!(StateBlock, local_viewer)),
+            ("uTwoSided", offset_of!(StateBlock, two_sided)),
+            ("uSpecularRule", offset_of!(StateBlock, specular_rule)),
+            ("uAmbientRule", offset_of!(StateBlock, ambient_rule)),
+            ("uSupersample", offset_of!(StateBlock, supersample)),
+            ("uViewport", offset_of!(StateBlock, viewport)),
+            ("uSeparateSpecular", offset_of!(StateBlock, separate_specular)),
+            ("uFrontMaterial", offset_of!(StateBlock, front_material)),
+            ("uBackMaterial", offset_of!(StateBlock, back_material)),
+            ("uLightSource", offset_of!(StateBlock, lights)),
+            ("uFrontLightModelProduct", offset_of!(StateBlock, front_scene_color)),
+            ("uBackLightModelProduct", offset_of!(StateBlock, back_scene_color)),
+            ("uFrontLightProduct", offset_of!(StateBlock, front_light_products)),
+            ("uBackLightProduct", offset_of!(StateBlock, back_light_products)),
         ],
     );
     check(
         &module,
         "ShadelabLightProduct",
-        size_of::<GpuLightProduct>(),
+        size_of::<LightProductBlock>(),
         &[
-            ("ambient", offset_of!(GpuLightProduct, ambient)),
-            ("diffuse", offset_of!(GpuLightProduct, diffuse)),
-            ("specular", offset_of!(GpuLightProduct, specular)),
+            ("ambient", offset_of!(LightProductBlock, ambient)),
+            ("diffuse", offset_of!(LightProductBlock, diffuse)),
+            ("specular", offset_of!(LightProductBlock, specular)),
         ],
     );
     check(&module, "ShadelabLightModelProduct", 16, &[("sceneColor", 0)]);
@@ -140,8 +140,8 @@ fn state_block_matches_gpu_state() {
             _ => None,
         })
         .collect();
-    assert_eq!(strides, [size_of::<GpuLight>() as u32, size_of::<GpuLightProduct>() as u32]);
-    assert_eq!(size_of::<GpuState>(), 2368);
+    assert_eq!(strides, [size_of::<LightBlock>() as u32, size_of::<LightProductBlock>() as u32]);
+    assert_eq!(size_of::<StateBlock>(), 2368);
 }
 
 #[test]

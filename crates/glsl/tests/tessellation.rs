@@ -6,14 +6,14 @@
 use std::path::PathBuf;
 
 use shadelab_geometry::tessellation::{Domain, Spacing};
-use shadelab_glsl::{Program, Source};
+use shadelab_glsl::{ShaderProgram, Source};
 
 fn source(name: &str) -> Source {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/tessellation").join(name);
     Source::read(&shadelab_files::DiskFiles, &path).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn translate(control: &Source, evaluation: &Source) -> Result<Program, String> {
+fn translate(control: &Source, evaluation: &Source) -> Result<ShaderProgram, String> {
     shadelab_glsl::translate_tessellation(&source("patch.vert"), control, evaluation, &source("orange.frag"))
         .map_err(|e| e.to_string())
 }

@@ -28,7 +28,7 @@
 use std::borrow::Cow;
 use std::collections::HashMap;
 
-use shadelab_glsl::{AttributeKind, Program, Reflection, SamplerKind};
+use shadelab_glsl::{AttributeKind, Reflection, SamplerKind, ShaderProgram};
 
 use crate::GpuError;
 use crate::device::Gpu;
@@ -125,7 +125,7 @@ fn bindings(module: &naga::Module) -> Vec<(u32, naga::AddressSpace)> {
 
 impl CompiledProgram {
     /// Makes the shader modules and layouts of `program`.
-    pub fn new(gpu: &Gpu, name: &str, program: &Program) -> Result<CompiledProgram, GpuError> {
+    pub fn new(gpu: &Gpu, name: &str, program: &ShaderProgram) -> Result<CompiledProgram, GpuError> {
         if let Some(error) = &program.reflection.needs_f64
             && !gpu.device.features().contains(wgpu::Features::SHADER_F64)
         {
@@ -197,7 +197,7 @@ impl CompiledProgram {
 
 /// Checks that every binding of group 0 the stages declare is one the
 /// renderer feeds; returns whether the surface block (binding 2) is one.
-fn checked_bindings(name: &str, program: &Program) -> Result<bool, GpuError> {
+fn checked_bindings(name: &str, program: &ShaderProgram) -> Result<bool, GpuError> {
     let mut used: Vec<(u32, naga::AddressSpace)> = bindings(&program.vertex.module);
     used.extend(bindings(&program.fragment.module));
     if let Some(g) = &program.geometry {
@@ -233,7 +233,7 @@ fn checked_bindings(name: &str, program: &Program) -> Result<bool, GpuError> {
 /// block where the program has them, and each sampler uniform as a
 /// filterable float texture of its dimension and a filtering sampler (the
 /// translator's split of `sampler2D`).
-fn layout_entries(program: &Program, uses_surface: bool) -> Vec<wgpu::BindGroupLayoutEntry> {
+fn layout_entries(program: &ShaderProgram, uses_surface: bool) -> Vec<wgpu::BindGroupLayoutEntry> {
     // The compute shaders of a geometry stage read the same group.
     let visibility = match program.geometry.is_some() || program.tessellation.is_some() {
         true => wgpu::ShaderStages::VERTEX_FRAGMENT | wgpu::ShaderStages::COMPUTE,

@@ -4,21 +4,21 @@
 
 use glam::{Mat4, Vec2, Vec3, Vec4};
 use naga::{Binding, BuiltIn, ResourceBinding, ShaderStage};
-use shadelab_glsl::state::GpuState;
-use shadelab_glsl::{Program, Source};
+use shadelab_glsl::state::StateBlock;
+use shadelab_glsl::{ShaderProgram, Source};
 use shadelab_interp::{Interpreter, Neighbour, NoTextures, Outcome, Quad, Value};
 use shadelab_light::{LightModel, Materials, Rules};
 
-fn translate(vertex: &str, fragment: &str) -> Program {
+fn translate(vertex: &str, fragment: &str) -> ShaderProgram {
     let vertex = Source::new("t.vert", vertex);
     let fragment = Source::new("t.frag", fragment);
     shadelab_glsl::translate(&vertex, &fragment).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// A state block with `model_view` and `projection`.
-fn state(model_view: Mat4, projection: Mat4) -> GpuState {
+fn state(model_view: Mat4, projection: Mat4) -> StateBlock {
     let model = LightModel::default();
-    GpuState::new(
+    StateBlock::new(
         model_view,
         projection,
         Mat4::IDENTITY,
@@ -38,7 +38,7 @@ fn binding(n: u32) -> ResourceBinding {
 /// Runs `stage` of `program` with the inputs `by_binding` gives each of its
 /// inputs, and returns the outputs by binding.
 fn run(
-    program: &Program,
+    program: &ShaderProgram,
     stage: ShaderStage,
     buffers: &[(ResourceBinding, &[u8])],
     by_binding: impl Fn(&Binding) -> Value,

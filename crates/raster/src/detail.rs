@@ -7,7 +7,7 @@
 use glam::Vec4;
 use shadelab_light::{Breakdown, SurfacePoint};
 
-use crate::pipeline::{Fragment, Program, Weights};
+use crate::pipeline::{Fragment, PipelineProgram, Weights};
 
 /// Where a fragment lies in its triangle, for [`Explain::explain`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -119,7 +119,7 @@ pub enum TraceKind {
 }
 
 /// A program that can say how it coloured a fragment.
-pub trait Explain: Program {
+pub trait Explain: PipelineProgram {
     /// The varyings and lighting evaluations behind `varyings` at `site`.
     fn explain(&self, site: &Site, varyings: &Self::Varyings) -> Detail;
 

@@ -24,7 +24,7 @@ use shadelab_scene::{Scene, Shading};
 use crate::Target;
 use crate::detail::{Detail, Explain, Site};
 use crate::pass::{DrawContext, Pass};
-use crate::pipeline::{DrawStats, Fragment, Program, Provoking, Weights, draw};
+use crate::pipeline::{DrawStats, Fragment, PipelineProgram, Provoking, Weights, draw};
 use crate::render::{check, draw_scene};
 
 /// The explanation of one pixel.
@@ -171,7 +171,7 @@ impl Pass for ProbePass {
 }
 
 /// A program that records the fragments it shades at one window position.
-struct Probe<'p, P: Program> {
+struct Probe<'p, P: PipelineProgram> {
     program: &'p P,
     window: Vec2,
     /// The fragments at the position, shaded or not (discarded, failed).
@@ -183,7 +183,7 @@ struct Probe<'p, P: Program> {
 /// own, or the one its shader wrote).
 type Seen<V> = (Fragment, V, Option<Vec4>, f32);
 
-impl<P: Program> Program for Probe<'_, P> {
+impl<P: PipelineProgram> PipelineProgram for Probe<'_, P> {
     type Varyings = P::Varyings;
     const MAY_DISCARD: bool = P::MAY_DISCARD;
 

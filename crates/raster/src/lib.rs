@@ -3,7 +3,7 @@
 //!
 //! # Brief overview
 //!
-//! [`pipeline`] is a small GPU in software: a [`Program`] (vertex and
+//! [`pipeline`] is a small GPU in software: a [`PipelineProgram`] (vertex and
 //! fragment stages, with typed [`Varyings`] — [`Smooth`], [`Flat`],
 //! [`NoPerspective`]) is drawn by [`draw`] under a [`DrawState`] into a
 //! [`Target`]. [`programs`] holds the chapter's shading models as programs
@@ -33,7 +33,7 @@ pub mod user;
 
 pub use explain::{Explanation, explain};
 pub use pipeline::{
-    Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, Program, Provoking, Smooth, Varyings,
+    Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, PipelineProgram, Provoking, Smooth, Varyings,
     Weights, draw,
 };
 pub use render::{render, render_counted, render_into};

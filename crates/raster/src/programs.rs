@@ -30,7 +30,7 @@ use shadelab_light::{
 
 use crate::detail::{Detail, Evaluation, Explain, Site, Stage, TextureLookup};
 use crate::pipeline::clip::ClipVertex;
-use crate::pipeline::{Derivatives, Flat, Fragment, LANES, Program, Smooth};
+use crate::pipeline::{Derivatives, Flat, Fragment, LANES, PipelineProgram, Smooth};
 use crate::texture::{Sample as _, Sampled, SamplerState};
 
 /// The built-in uniforms every program reads: GLSL's `uModelViewMatrix`,
@@ -297,7 +297,7 @@ impl<C: ColourVarying, S: SecondaryColour> PerVertex<'_, C, S> {
     }
 }
 
-impl<C: ColourVarying, S: SecondaryColour> Program for PerVertex<'_, C, S> {
+impl<C: ColourVarying, S: SecondaryColour> PipelineProgram for PerVertex<'_, C, S> {
     type Varyings = VertexColours<C, S>;
     const MAY_DISCARD: bool = false;
 
@@ -365,7 +365,7 @@ pub struct Phong<'a> {
     pub uniforms: Uniforms<'a>,
 }
 
-impl Program for Phong<'_> {
+impl PipelineProgram for Phong<'_> {
     /// `vNormal`, `vECpos`.
     type Varyings = (Smooth<Vec3>, Smooth<Vec3>);
     const MAY_DISCARD: bool = false;
@@ -397,7 +397,7 @@ impl Program for Phong<'_> {
 /// computes the spot factor, hard or the fuzzy smoothstep edge, at each
 /// fragment and sums the ADS terms with the interpolated diffuse intensity.
 /// The chapter's program has no specular ("we omit the specular contribution
-/// in this case"): its `uKs` is 0 unless the `Program` line sets it, and a
+/// in this case"): its `uKs` is 0 unless the `PipelineProgram` line sets it, and a
 /// highlight then is the per-fragment one of `spotads`'s. The spot light is
 /// the first light (the `spot` program has exactly one).
 #[derive(Debug, Clone, Copy)]
@@ -414,13 +414,17 @@ impl Spot<'_> {
         u.lights.first().map_or(0.0, |light| shadelab_light::terms::lambert(normal, light_vector(light, position).0))
     }
 
-    fn point(&self, (front, back, normal, position): &<Self as Program>::Varyings, front_facing: bool) -> SurfacePoint {
+    fn point(
+        &self,
+        (front, back, normal, position): &<Self as PipelineProgram>::Varyings,
+        front_facing: bool,
+    ) -> SurfacePoint {
         let intensity = if front_facing { front.0 } else { back.0 };
         SurfacePoint { diffuse_cosine: Some(intensity), ..SurfacePoint::new(position.0, normal.0, Vec3::ZERO) }
     }
 }
 
-impl Program for Spot<'_> {
+impl PipelineProgram for Spot<'_> {
     /// `vLightIntensity`, `vBackLightIntensity`, `vNormal`, `vECpos`.
     type Varyings = (Smooth<f32>, Smooth<f32>, Smooth<Vec3>, Smooth<Vec3>);
     const MAY_DISCARD: bool = false;
@@ -449,7 +453,7 @@ pub struct Anisotropic<'a> {
     pub uniforms: Uniforms<'a>,
 }
 
-impl Program for Anisotropic<'_> {
+impl PipelineProgram for Anisotropic<'_> {
     /// `vNormal`, `vTangent`, `vECpos`.
     type Varyings = (Smooth<Vec3>, Smooth<Vec3>, Smooth<Vec3>);
     const MAY_DISCARD: bool = false;
@@ -478,7 +482,7 @@ pub struct Exact<'a> {
     pub uniforms: Uniforms<'a>,
 }
 
-impl Program for Exact<'_> {
+impl PipelineProgram for Exact<'_> {
     /// Object position, patch (u, v), patch index, interpolated eye normal,
     /// eye position.
     type Varyings = (Smooth<Vec3>, Smooth<glam::Vec2>, Flat<u32>, Smooth<Vec3>, Smooth<Vec3>);
@@ -503,7 +507,7 @@ impl Program for Exact<'_> {
 impl Exact<'_> {
     /// The eye-space normal: the analytic surface's at the object-space point
     /// (through the normal matrix), else the interpolated one.
-    fn normal(&self, (object, uv, patch, interpolated, _): &<Self as Program>::Varyings) -> Vec3 {
+    fn normal(&self, (object, uv, patch, interpolated, _): &<Self as PipelineProgram>::Varyings) -> Vec3 {
         let u = &self.uniforms;
         match &u.mesh.surface {
             Some(surface) => u.normal_matrix * surface.normal_at(object.0, uv.0, patch.0),
@@ -545,7 +549,7 @@ impl<'a> Wireframe<'a> {
     }
 }
 
-impl Program for Wireframe<'_> {
+impl PipelineProgram for Wireframe<'_> {
     /// Distances to the three edges, and the lit colour.
     type Varyings = (crate::NoPerspective<Vec3>, Smooth<Vec4>);
 
@@ -606,7 +610,7 @@ impl<P: Explain> Textured<'_, P> {
     }
 }
 
-impl<P: Explain> Program for Textured<'_, P> {
+impl<P: Explain> PipelineProgram for Textured<'_, P> {
     /// The program's, and `vST` with its derivatives.
     type Varyings = (P::Varyings, Derivatives<glam::Vec2>);
     const MAY_DISCARD: bool = P::MAY_DISCARD;

@@ -144,7 +144,7 @@ struct Resources {
     /// Raw float textures' floats, for the user's GLSL (by scene texture).
     floats: HashMap<usize, Sampled<f32>>,
     targets: HashMap<usize, Target>,
-    programs: HashMap<usize, Arc<shadelab_glsl::Program>>,
+    programs: HashMap<usize, Arc<shadelab_glsl::ShaderProgram>>,
 }
 
 /// A texture the CPU samples.
@@ -210,7 +210,7 @@ impl Resources {
     }
 
     /// Scene program `p` translated (once per frame).
-    fn program(&mut self, scene: &Scene, p: usize) -> Result<Arc<shadelab_glsl::Program>, RenderError> {
+    fn program(&mut self, scene: &Scene, p: usize) -> Result<Arc<shadelab_glsl::ShaderProgram>, RenderError> {
         if let Some(program) = self.programs.get(&p) {
             return Ok(program.clone());
         }

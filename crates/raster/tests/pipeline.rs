@@ -12,7 +12,7 @@ struct Direct<'a, V> {
     color: fn(&Fragment, &V) -> Vec4,
 }
 
-impl<V: Varyings> Program for Direct<'_, V> {
+impl<V: Varyings> PipelineProgram for Direct<'_, V> {
     type Varyings = V;
     fn vertex(&self, index: u32) -> (Vec4, V) {
         (self.positions[index as usize], self.varyings[index as usize])
@@ -206,7 +206,7 @@ fn smooth_varyings_are_perspective_correct() {
         projection: Mat4,
         worst: std::sync::Mutex<f32>,
     }
-    impl Program for Check {
+    impl PipelineProgram for Check {
         type Varyings = Smooth<Vec3>;
         fn vertex(&self, i: u32) -> (Vec4, Smooth<Vec3>) {
             (self.positions[i as usize], self.varyings[i as usize])

@@ -12,7 +12,7 @@ use shadelab_geometry::{Mesh, SphereTangent, sphere, teapot};
 use shadelab_golden::{Tolerance, assert_golden};
 use shadelab_light::{AmbientRule, Brush, Light, LightModel, Material, Materials, Rules, Specular, Spot, SpotEdge};
 use shadelab_raster::programs::{Anisotropic, Exact, PerVertex, Phong, Spot as ChapterSpot, Uniforms, Wireframe};
-use shadelab_raster::{DrawState, Program, Target, draw};
+use shadelab_raster::{DrawState, PipelineProgram, Target, draw};
 
 const SIZE: u32 = 128;
 const TOLERANCE: Tolerance = Tolerance { max_channel_delta: 1, max_bad_fraction: 0.005 };
@@ -74,7 +74,7 @@ fn uniforms(s: &Setup, rules: Rules) -> Uniforms<'_> {
     Uniforms::new(&s.mesh, s.model_view, perspective(40.0, 1.0, 1.0, 20.0), &s.materials, &s.lights, &s.model, rules)
 }
 
-fn render<P: Program>(program: &P, s: &Setup) -> Target {
+fn render<P: PipelineProgram>(program: &P, s: &Setup) -> Target {
     let mut target = Target::new(SIZE, SIZE, Vec4::new(0.1, 0.1, 0.15, 1.0));
     draw(&mut target, &DrawState::default(), program, s.mesh.positions.len() as u32, &s.mesh.indices);
     target
@@ -180,7 +180,7 @@ fn threads_do_not_change_the_image() {
 /// A program drawn forward: the same stages, but declared as discarding.
 struct Forward<P>(P);
 
-impl<P: Program> Program for Forward<P> {
+impl<P: PipelineProgram> PipelineProgram for Forward<P> {
     type Varyings = P::Varyings;
     fn vertex(&self, index: u32) -> (Vec4, P::Varyings) {
         self.0.vertex(index)
@@ -221,7 +221,7 @@ fn the_chapters_spot_lights_diffusely_at_the_vertices() {
 #[test]
 fn batched_vertex_lighting_gives_each_vertex_to_the_bit() {
     use shadelab_raster::pipeline::clip::ClipVertex;
-    fn check<P: Program>(program: &P, count: u32)
+    fn check<P: PipelineProgram>(program: &P, count: u32)
     where
         P::Varyings: PartialEq + std::fmt::Debug,
     {

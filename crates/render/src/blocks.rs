@@ -1,12 +1,12 @@
 //! The two uniform blocks every translated program reads: the state block
-//! (binding 0, [`StateBlock`](shadelab_glsl::state::GpuState): matrices,
+//! (binding 0, [`StateBlock`](shadelab_glsl::state::StateBlock): matrices,
 //! materials, lights, the viewport) and the user block (binding 1, the
 //! `Program` line's values packed by [`crate::uniforms`], glman's `Timer`
 //! included). Both renderers feed the same bytes.
 
 use glam::{Mat4, Vec2};
 use shadelab_glsl::Reflection;
-use shadelab_glsl::state::GpuState;
+use shadelab_glsl::state::StateBlock;
 use shadelab_light::Rules;
 use shadelab_scene::{Object, Scene, TIMER_UNIFORM, UniformValue};
 
@@ -22,8 +22,8 @@ pub fn state_block(
     viewport: Vec2,
     rules: Rules,
     factor: u32,
-) -> GpuState {
-    let mut state = GpuState::new(
+) -> StateBlock {
+    let mut state = StateBlock::new(
         scene.camera.view * object.model,
         projection,
         object.model,

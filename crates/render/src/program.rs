@@ -110,7 +110,7 @@ impl ProgramSources {
     }
 
     /// The program translated and validated, every stage it has.
-    pub fn translate(&self) -> Result<shadelab_glsl::Program, shadelab_glsl::Error> {
+    pub fn translate(&self) -> Result<shadelab_glsl::ShaderProgram, shadelab_glsl::Error> {
         let middle = MiddleStages {
             geometry: self.geometry.as_ref().map(|(source, given)| (source, *given)),
             tessellation: self.tessellation.as_ref().map(|(control, evaluation)| (control, evaluation)),

@@ -196,7 +196,7 @@ pub(super) struct StageEdits<'a> {
     /// each is read into a global of its name before the user's `main`.
     pub written_inputs: HashSet<String>,
     /// What was read more leniently than GLSL's rules, as the drivers glman
-    /// runs on read it ([`crate::Program::warnings`]).
+    /// runs on read it ([`crate::ShaderProgram::warnings`]).
     pub warnings: Vec<Error>,
 }
 

@@ -96,7 +96,7 @@ use emit::MappedText;
 use link::{Linkage, UserInterface};
 
 use crate::geometry::{self, GeometryStages, InputPrimitive, OutputPrimitive, TessellationStages};
-use crate::{Attribute, Error, Program, Source, Stage};
+use crate::{Attribute, Error, ShaderProgram, Source, Stage};
 
 mod compile;
 mod compute;
@@ -114,7 +114,7 @@ mod tessellation;
 mod tests;
 
 /// Translates and validates a glman-style vertex + fragment pair.
-pub fn translate(vertex: &Source, fragment: &Source) -> Result<Program, Error> {
+pub fn translate(vertex: &Source, fragment: &Source) -> Result<ShaderProgram, Error> {
     translate_program(vertex, MiddleStages::default(), fragment)
 }
 
@@ -157,7 +157,7 @@ pub fn translate_geometry(
     geometry: &Source,
     fragment: &Source,
     given: &GeometryPrimitives,
-) -> Result<Program, Error> {
+) -> Result<ShaderProgram, Error> {
     translate_program(vertex, MiddleStages { geometry: Some((geometry, *given)), tessellation: None }, fragment)
 }
 
@@ -170,7 +170,7 @@ pub fn translate_tessellation(
     control: &Source,
     evaluation: &Source,
     fragment: &Source,
-) -> Result<Program, Error> {
+) -> Result<ShaderProgram, Error> {
     translate_program(vertex, MiddleStages { geometry: None, tessellation: Some((control, evaluation)) }, fragment)
 }
 
@@ -184,7 +184,7 @@ pub fn translate_tessellation_geometry(
     geometry: &Source,
     fragment: &Source,
     given: &GeometryPrimitives,
-) -> Result<Program, Error> {
+) -> Result<ShaderProgram, Error> {
     let middle = MiddleStages { geometry: Some((geometry, *given)), tessellation: Some((control, evaluation)) };
     translate_program(vertex, middle, fragment)
 }
@@ -194,7 +194,7 @@ pub fn translate_tessellation_geometry(
 /// each stage, merge what they share, rename, link the last stage before
 /// the fragment shader to it, emit and compile each stage (the emulated
 /// ones as compute shaders, [`compute`] and [`tessellation`]), reflect.
-pub fn translate_program(vertex: &Source, middle: MiddleStages<'_>, fragment: &Source) -> Result<Program, Error> {
+pub fn translate_program(vertex: &Source, middle: MiddleStages<'_>, fragment: &Source) -> Result<ShaderProgram, Error> {
     let emulated = middle.geometry.is_some() || middle.tessellation.is_some();
     let mut v = scan::scan(vertex, StageKind::Vertex, emulated)?;
     let mut tess = match middle.tessellation {
@@ -244,7 +244,7 @@ pub fn translate_program(vertex: &Source, middle: MiddleStages<'_>, fragment: &S
     warnings.extend(v.warnings);
     warnings.extend(tess.into_iter().flat_map(|(c, e)| c.warnings.into_iter().chain(e.warnings)));
     warnings.extend(g.into_iter().flat_map(|g| g.warnings).chain(f.warnings));
-    Ok(Program {
+    Ok(ShaderProgram {
         vertex: front.vertex,
         fragment: fragment_stage,
         reflection,

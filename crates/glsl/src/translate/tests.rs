@@ -3,11 +3,11 @@
 use super::declare::fill_initializer;
 use super::names::is_builtin_type;
 use super::translate;
-use crate::{Attribute, AttributeKind, Error, Program, Source, UniformType};
+use crate::{Attribute, AttributeKind, Error, ShaderProgram, Source, UniformType};
 
 const FRAG: &str = "#version 330\nin vec4 vC;\nout vec4 c;\nvoid main() { c = vC; }\n";
 
-fn pair(vertex: &str, fragment: &str) -> Result<Program, Error> {
+fn pair(vertex: &str, fragment: &str) -> Result<ShaderProgram, Error> {
     translate(&Source::new("t.vert", vertex), &Source::new("t.frag", fragment))
 }
 

@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use shadelab_glsl::{Program, Source, Stage};
+use shadelab_glsl::{ShaderProgram, Source, Stage};
 
 /// `tests/<dir>/<name>.vert` and `.frag`.
 pub fn pair(dir: &str, name: &str) -> (Source, Source) {
@@ -29,7 +29,7 @@ pub fn pair_names(dir: &str) -> Vec<String> {
 }
 
 /// Translates a pair, panicking with the rendered error.
-pub fn translate(dir: &str, name: &str) -> Program {
+pub fn translate(dir: &str, name: &str) -> ShaderProgram {
     let (v, f) = pair(dir, name);
     shadelab_glsl::translate(&v, &f).unwrap_or_else(|e| panic!("{name} does not translate:\n{e}"))
 }

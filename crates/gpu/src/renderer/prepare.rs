@@ -9,7 +9,7 @@
 //! the wireframe program; a built-in its shader pair from `shaders/`, with
 //! fixed-function forced to OpenGL's rules; no program fixed-function
 //! OpenGL; the user's GLSL translated by [`shadelab_glsl`]), its state block
-//! (binding 0, [`GpuState`]: matrices from the camera and its model matrix,
+//! (binding 0, [`StateBlock`]: matrices from the camera and its model matrix,
 //! its materials, lights already in eye space, light model, rules, and the
 //! viewport in target pixels), and its program's user block (binding 1,
 //! see [`shadelab_render::blocks`]), and the textures its samplers read (a
@@ -23,7 +23,7 @@ use std::sync::Arc;
 use glam::{UVec2, Vec2, Vec4};
 use shadelab_geometry::{Mesh, Surface};
 use shadelab_glsl::AttributeKind;
-use shadelab_glsl::state::{GpuState, GpuSurface, MAX_LIGHTS, surface_kind};
+use shadelab_glsl::state::{GpuSurface, MAX_LIGHTS, StateBlock, surface_kind};
 use shadelab_light::Rules;
 use shadelab_render::blocks::{state_block, user_block};
 use shadelab_render::texture::SamplerState;
@@ -704,7 +704,7 @@ impl Renderer {
             || {
                 let state = device.create_buffer(&wgpu::BufferDescriptor {
                     label: Some("ShadelabState"),
-                    size: std::mem::size_of::<GpuState>() as u64,
+                    size: std::mem::size_of::<StateBlock>() as u64,
                     usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                     mapped_at_creation: false,
                 });

@@ -3,13 +3,13 @@
 //!
 //! # Design
 //!
-//! A [`Program`] is a vertex function and a fragment function; its fields are
+//! A [`PipelineProgram`] is a vertex function and a fragment function; its fields are
 //! its uniforms (euc's convention), and its [`Varyings`] type says how each
 //! value crosses the triangle. Fixed-function state is plain data
 //! ([`DrawState`]).
 //!
 //! [`draw`] runs the vertex stage once per vertex (not per corner), in
-//! parallel, [`LANES`] vertices at a time ([`Program::vertex_batch`]), and
+//! parallel, [`LANES`] vertices at a time ([`PipelineProgram::vertex_batch`]), and
 //! maps each vertex to the window once: divided by w, mapped as OpenGL maps
 //! it (`x_w = (x_ndc + 1)·w/2`, depth `(z_ndc + 1)/2`) and snapped to 1/256
 //! pixel. Triangles are then set up in submission order: the provoking
@@ -28,7 +28,7 @@
 //! centres at half-integers, integer edge functions on the snapped vertices,
 //! and the top-left rule, so two triangles sharing an edge cover each pixel
 //! of it exactly once. The depth test (`GL_LESS`) runs before the fragment
-//! stage, unless the stage writes its own depth ([`Program::writes_depth`]:
+//! stage, unless the stage writes its own depth ([`PipelineProgram::writes_depth`]:
 //! then after it, on that depth); a discarded fragment writes nothing.
 //!
 //! A program that never discards is drawn deferred: a depth pass keeps,
@@ -91,18 +91,18 @@ pub use varying::{Derivatives, Flat, Interpolate, NoPerspective, Smooth, Varying
 use crate::Target;
 
 /// A shader program: the vertex and fragment stages of one draw.
-pub trait Program: Sync {
+pub trait PipelineProgram: Sync {
     /// What the vertex stage passes to the fragment stage.
     type Varyings: Varyings;
 
-    /// Whether [`fragment`](Program::fragment) may return `None`. A program
+    /// Whether [`fragment`](PipelineProgram::fragment) may return `None`. A program
     /// that never discards sets this to `false`, which lets the rasterizer
     /// shade each pixel once instead of once per fragment that passes the
     /// depth test (the image is the same).
     const MAY_DISCARD: bool = true;
 
     /// Whether this program's fragment stage may discard: by default
-    /// [`Program::MAY_DISCARD`]; a program that knows better at run time
+    /// [`PipelineProgram::MAY_DISCARD`]; a program that knows better at run time
     /// (the user's GLSL without `discard`) says so.
     fn may_discard(&self) -> bool {
         Self::MAY_DISCARD
@@ -113,7 +113,7 @@ pub trait Program: Sync {
     fn vertex(&self, index: u32) -> (Vec4, Self::Varyings);
 
     /// The vertex stage for the vertices `first..first + out.len()` (at
-    /// most [`LANES`]), into `out`: what [`vertex`](Program::vertex) gives
+    /// most [`LANES`]), into `out`: what [`vertex`](PipelineProgram::vertex) gives
     /// each, to the bit. By default one at a time; a program that lights
     /// its vertices in SIMD lanes overrides it.
     fn vertex_batch(&self, first: u32, out: &mut [clip::ClipVertex<Self::Varyings>]) {
@@ -123,13 +123,13 @@ pub trait Program: Sync {
     /// The fragment stage: the colour of one fragment, or `None` to discard it.
     fn fragment(&self, fragment: &Fragment, varyings: &Self::Varyings) -> Option<Vec4>;
 
-    /// Whether [`fragment_batch`](Program::fragment_batch) is worth
+    /// Whether [`fragment_batch`](PipelineProgram::fragment_batch) is worth
     /// gathering fragments for (a program that overrides it says so); the
     /// rasterizer otherwise shades one fragment at a time.
     const BATCHES: bool = false;
 
     /// The fragment stage of several fragments at once (at most [`LANES`]),
-    /// each colour (or `None`) into `colours`: what [`fragment`](Program::fragment)
+    /// each colour (or `None`) into `colours`: what [`fragment`](PipelineProgram::fragment)
     /// gives each, to the bit. By default one at a time; a program whose
     /// lighting runs in SIMD lanes (`shadelab_light::batch`) overrides it.
     fn fragment_batch(&self, fragments: &[Fragment], varyings: &[Self::Varyings], colours: &mut [Option<Vec4>]) {
@@ -139,7 +139,7 @@ pub trait Program: Sync {
     /// Whether the fragment stage writes its own depth (`gl_FragDepth`):
     /// then the depth test runs after it, on [`fragment_depth`]'s depth.
     ///
-    /// [`fragment_depth`]: Program::fragment_depth
+    /// [`fragment_depth`]: PipelineProgram::fragment_depth
     fn writes_depth(&self) -> bool {
         false
     }
@@ -160,19 +160,19 @@ pub trait Program: Sync {
     }
 }
 
-/// [`Program::vertex`] of each vertex in turn, into `out`: what a
-/// [`Program::vertex_batch`] gives, the way a program without lanes gives it.
-pub fn vertex_each<P: Program + ?Sized>(program: &P, first: u32, out: &mut [clip::ClipVertex<P::Varyings>]) {
+/// [`PipelineProgram::vertex`] of each vertex in turn, into `out`: what a
+/// [`PipelineProgram::vertex_batch`] gives, the way a program without lanes gives it.
+pub fn vertex_each<P: PipelineProgram + ?Sized>(program: &P, first: u32, out: &mut [clip::ClipVertex<P::Varyings>]) {
     for (vertex, index) in out.iter_mut().zip(first..) {
         let (position, varyings) = program.vertex(index);
         *vertex = clip::ClipVertex { position, varyings };
     }
 }
 
-/// [`Program::fragment`] of each fragment in turn, into `colours`: what a
-/// [`Program::fragment_batch`] gives, the way a program without lanes (or
+/// [`PipelineProgram::fragment`] of each fragment in turn, into `colours`: what a
+/// [`PipelineProgram::fragment_batch`] gives, the way a program without lanes (or
 /// one whose lanes do not apply) gives it.
-pub fn fragment_each<P: Program + ?Sized>(
+pub fn fragment_each<P: PipelineProgram + ?Sized>(
     program: &P,
     fragments: &[Fragment],
     varyings: &[P::Varyings],
@@ -259,7 +259,7 @@ impl std::ops::AddAssign for DrawStats {
 ///
 /// Triangles with an index out of range are skipped; a trailing partial
 /// triangle is ignored.
-pub fn draw<P: Program>(
+pub fn draw<P: PipelineProgram>(
     target: &mut Target,
     state: &DrawState,
     program: &P,
@@ -271,7 +271,7 @@ pub fn draw<P: Program>(
 
 /// [`draw`], setting up and rasterizing at most `piece_triangles` triangles
 /// at a time (the vertex stage runs once).
-fn draw_in_pieces<P: Program>(
+fn draw_in_pieces<P: PipelineProgram>(
     target: &mut Target,
     state: &DrawState,
     program: &P,
@@ -304,8 +304,8 @@ fn draw_in_pieces<P: Program>(
 }
 
 /// Runs the vertex stage of `program` for vertices `0..count` into
-/// `vertices`, [`LANES`] at a time ([`Program::vertex_batch`]), in parallel.
-fn vertex_stage<P: Program>(program: &P, count: u32, vertices: &mut Vec<clip::ClipVertex<P::Varyings>>) {
+/// `vertices`, [`LANES`] at a time ([`PipelineProgram::vertex_batch`]), in parallel.
+fn vertex_stage<P: PipelineProgram>(program: &P, count: u32, vertices: &mut Vec<clip::ClipVertex<P::Varyings>>) {
     vertices.truncate(count as usize);
     if vertices.len() < count as usize {
         // Grown with any vertex (each is overwritten); a reused buffer of
@@ -345,7 +345,7 @@ mod tests {
         }
     }
 
-    impl<const DISCARD: bool> Program for Overlapping<DISCARD> {
+    impl<const DISCARD: bool> PipelineProgram for Overlapping<DISCARD> {
         type Varyings = Smooth<Vec3>;
         const MAY_DISCARD: bool = DISCARD;
         fn vertex(&self, index: u32) -> (Vec4, Smooth<Vec3>) {
@@ -358,7 +358,7 @@ mod tests {
 
     /// The image of `program`'s 100 triangles drawn with at most `piece`
     /// triangles set up at a time, and the fragments shaded.
-    fn drawn<P: Program>(program: &P, piece: usize) -> (Target, u64) {
+    fn drawn<P: PipelineProgram>(program: &P, piece: usize) -> (Target, u64) {
         let mut target = Target::new(61, 53, Vec4::ZERO);
         let indices: Vec<u32> = (0..300).collect();
         let stats = draw_in_pieces(&mut target, &DrawState::default(), program, 300, &indices, piece);

@@ -5,7 +5,7 @@ use glam::{Vec2, Vec4};
 use rayon::prelude::*;
 
 use super::clip::{ClipVertex, clip_triangle, outcode};
-use super::{Cull, DepthTest, DrawState, LANES, Program, Provoking, Varyings, Weights};
+use super::{Cull, DepthTest, DrawState, LANES, PipelineProgram, Provoking, Varyings, Weights};
 use crate::Target;
 use shadelab_render::to_rgba8;
 
@@ -388,7 +388,7 @@ fn screen_steps<V>(t: &Triangle<V>) -> ([f32; 3], [f32; 3]) {
 
 /// Runs the fragment stage for pixel (x, y) of `t`.
 #[inline(always)]
-fn shade<P: Program>(
+fn shade<P: PipelineProgram>(
     program: &P,
     t: &Triangle<P::Varyings>,
     x: i32,
@@ -428,7 +428,7 @@ fn fragment_input<V: Varyings>(t: &Triangle<V>, x: i32, y: i32, height: usize, b
     (fragment, varyings)
 }
 
-/// Fragments gathered for one [`Program::fragment_batch`] call, with the
+/// Fragments gathered for one [`PipelineProgram::fragment_batch`] call, with the
 /// pixels they colour (the first `len` of each array; the rest are copies
 /// of the first fragment, so nothing is allocated).
 struct Batch<V> {
@@ -453,7 +453,7 @@ impl<V: Varyings> Batch<V> {
 
     /// Adds pixel `p`'s fragment to `batch`; shades the batch into `color`
     /// when full.
-    fn push<P: Program<Varyings = V>>(
+    fn push<P: PipelineProgram<Varyings = V>>(
         batch: &mut Option<Batch<V>>,
         program: &P,
         p: usize,
@@ -477,7 +477,7 @@ impl<V: Varyings> Batch<V> {
     }
 
     /// Shades the fragments gathered into their pixels of `color`.
-    fn flush<P: Program<Varyings = V>>(&mut self, program: &P, color: &mut [[u8; 4]]) {
+    fn flush<P: PipelineProgram<Varyings = V>>(&mut self, program: &P, color: &mut [[u8; 4]]) {
         let n = self.len;
         program.fragment_batch(&self.fragments[..n], &self.varyings[..n], &mut self.colours[..n]);
         for (&p, colour) in self.pixels[..n].iter().zip(&self.colours) {
@@ -545,7 +545,12 @@ fn passes(test: DepthTest, z: f32, stored: f32) -> bool {
 /// Draws a band's triangles forward, in order, and returns the fragments
 /// shaded: each fragment shaded as its triangle covers it, for a program
 /// that may discard, blends or writes its depth.
-fn draw_forward<P: Program>(binned: Binned<P::Varyings>, band: &mut Band, state: &DrawState, program: &P) -> u64 {
+fn draw_forward<P: PipelineProgram>(
+    binned: Binned<P::Varyings>,
+    band: &mut Band,
+    state: &DrawState,
+    program: &P,
+) -> u64 {
     // A shader that writes its depth is tested after it runs, on that
     // depth; any other fragment before it, on its own.
     let late = program.writes_depth();
@@ -578,7 +583,7 @@ fn draw_forward<P: Program>(binned: Binned<P::Varyings>, band: &mut Band, state:
 /// the second shades each pixel once. Its result is the same as drawing
 /// forward (the same winner, the same arithmetic), but overdrawn fragments
 /// — half a closed mesh's when back faces are not culled — cost no shading.
-fn draw_deferred<P: Program>(
+fn draw_deferred<P: PipelineProgram>(
     binned: Binned<P::Varyings>,
     band: &mut Band,
     winners: &mut Vec<u32>,
@@ -742,7 +747,7 @@ fn depth_test_lanes(
 /// order (each chunk's, chunk by chunk): deferred ([`draw_deferred`], with
 /// `winners` as each band's reused buffer) when the program allows it,
 /// else forward ([`draw_forward`]); returns the number of fragments shaded.
-pub(super) fn rasterize<P: Program>(
+pub(super) fn rasterize<P: PipelineProgram>(
     target: &mut Target,
     state: &DrawState,
     program: &P,

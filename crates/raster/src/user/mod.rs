@@ -7,8 +7,8 @@
 //!
 //! The program is translated as the GPU renderer translates it
 //! ([`shadelab_glsl::translate`]), and run with the same resources: the
-//! state block (binding 0, [`GpuState`], the viewport in target pixels and
-//! the supersampling factor), the user block packed from the `Program`
+//! state block (binding 0, [`StateBlock`], the viewport in target pixels and
+//! the supersampling factor), the user block packed from the `PipelineProgram`
 //! line (binding 1), both from `shadelab_render::blocks`, the textures its
 //! samplers find by glman's rules (`shadelab_render::units`), the mesh's attributes at their locations
 //! (a mesh without one gives OpenGL's current value: the object's colour
@@ -59,7 +59,7 @@ use std::sync::Mutex;
 use glam::{Vec2, Vec4};
 use naga::{Binding, BuiltIn, ScalarKind, ShaderStage, TypeInner};
 use shadelab_glsl::AttributeKind;
-use shadelab_glsl::state::GpuState;
+use shadelab_glsl::state::StateBlock;
 use shadelab_interp::{Derivatives, Interpreter, Neighbour, Outcome, Quad, Scalar, Value, Vector};
 use shadelab_light::Rules;
 use shadelab_render::RenderError;
@@ -68,7 +68,7 @@ use shadelab_scene::Object;
 
 use crate::detail::{Detail, Explain, Site};
 use crate::pass::{DrawContext, Pass};
-use crate::pipeline::{DrawStats, Fragment, Program};
+use crate::pipeline::{DrawStats, Fragment, PipelineProgram};
 
 pub use textures::{Bound, CpuTextures, Texels};
 pub use varyings::{MAX_VARYING_FLOATS, UserVaryings};
@@ -120,10 +120,10 @@ enum FragmentInput {
     PrimitiveIndex,
 }
 
-/// A draw of the user's GLSL, as a [`Program`] of the pipeline. `L` is 3
+/// A draw of the user's GLSL, as a [`PipelineProgram`] of the pipeline. `L` is 3
 /// when the fragment stage takes derivatives, else 1 ([`UserVaryings`]).
 pub struct UserProgram<'a, const L: usize> {
-    program: &'a shadelab_glsl::Program,
+    program: &'a shadelab_glsl::ShaderProgram,
     vertex: Interpreter<'a>,
     fragment: Interpreter<'a>,
     vertex_inputs: Vec<VertexInput>,
@@ -152,7 +152,7 @@ pub struct UserProgram<'a, const L: usize> {
 
 /// The resources of one draw: the state and user blocks' bytes.
 pub struct Blocks {
-    state: GpuState,
+    state: StateBlock,
     user: Vec<u8>,
 }
 
@@ -162,7 +162,7 @@ impl Blocks {
     pub(crate) fn new(
         cx: &DrawContext,
         p: usize,
-        program: &shadelab_glsl::Program,
+        program: &shadelab_glsl::ShaderProgram,
         viewport: Vec2,
     ) -> Result<Blocks, RenderError> {
         let state = state_block(cx.scene, cx.object(), cx.projection, viewport, Rules::OPENGL, cx.factor);
@@ -298,7 +298,7 @@ impl<'a, const L: usize> UserProgram<'a, L> {
     }
 }
 
-impl<const L: usize> Program for UserProgram<'_, L> {
+impl<const L: usize> PipelineProgram for UserProgram<'_, L> {
     type Varyings = UserVaryings<L>;
 
     fn may_discard(&self) -> bool {
@@ -627,7 +627,7 @@ pub(crate) struct UserDraw<'a> {
     /// The scene program.
     pub p: usize,
     /// Its GLSL, translated.
-    pub program: &'a shadelab_glsl::Program,
+    pub program: &'a shadelab_glsl::ShaderProgram,
     /// The state and user blocks it reads.
     pub blocks: Blocks,
     /// The textures its samplers find.

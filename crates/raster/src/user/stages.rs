@@ -44,7 +44,7 @@ pub(crate) struct Expanded<'a> {
 /// The draw of `ctx`'s object through `program`'s geometry or tessellation
 /// stages, or `None` when it has neither.
 pub(crate) fn expand<'a>(
-    program: &shadelab_glsl::Program,
+    program: &shadelab_glsl::ShaderProgram,
     ctx: &UserDraw<'_>,
 ) -> Result<Option<Expanded<'a>>, RenderError> {
     Ok(Some(match (&program.tessellation, &program.geometry) {
