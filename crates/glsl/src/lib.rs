@@ -39,7 +39,7 @@
 
 mod builtin;
 mod error;
-pub mod geometry;
+pub mod geometry_stage;
 mod lex;
 mod program;
 mod source;

@@ -4,7 +4,7 @@
 use std::fmt;
 use std::path::Path;
 
-use crate::geometry;
+use crate::geometry_stage;
 use crate::{Error, Source};
 
 /// A translated, validated vertex + fragment pair.
@@ -21,15 +21,15 @@ pub struct ShaderProgram {
     /// input assigned to): each at its place in the user's file.
     pub warnings: Vec<Error>,
     /// The geometry stage, run as compute shaders, when the program has a
-    /// geometry shader ([`translate_geometry`]); `vertex` is then the
+    /// geometry shader ([`translate_geometry`](crate::translate_geometry)); `vertex` is then the
     /// generated stage that feeds the fragment shader the emitted vertices.
     /// After tessellation shaders, its `vertex` stage is the evaluation
     /// shader, run once per generated vertex.
-    pub geometry: Option<geometry::GeometryStages>,
+    pub geometry: Option<geometry_stage::GeometryStages>,
     /// The tessellation stages, when the program has tessellation shaders
-    /// ([`translate_tessellation`]); `vertex` is then the evaluation
+    /// ([`translate_tessellation`](crate::translate_tessellation)); `vertex` is then the evaluation
     /// shader, run on the tessellator's vertices.
-    pub tessellation: Option<geometry::TessellationStages>,
+    pub tessellation: Option<geometry_stage::TessellationStages>,
 }
 
 /// One translated stage.

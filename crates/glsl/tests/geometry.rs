@@ -5,7 +5,7 @@
 
 use std::path::PathBuf;
 
-use shadelab_glsl::geometry::{InputPrimitive, OutputPrimitive};
+use shadelab_glsl::geometry_stage::{InputPrimitive, OutputPrimitive};
 use shadelab_glsl::{GeometryPrimitives, ShaderProgram, Source};
 
 fn source(name: &str) -> Source {

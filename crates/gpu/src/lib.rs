@@ -24,7 +24,7 @@
 //! | [`device`] | adapters, the device, and turning wgpu's asynchronous failures into errors |
 //! | `mesh` (private) | meshes in vertex and index buffers, OpenGL's provoking vertex, wireframe corners, line and point primitives |
 //! | [`program`] | shader modules, bind group layouts, the pipeline cache |
-//! | [`geometry`] | the geometry stage as compute passes: its pipelines, an object's records, emitted vertices and chunks |
+//! | [`geometry_stage`] | the geometry stage as compute passes: its pipelines, an object's records, emitted vertices and chunks |
 //! | [`tessellation`] | the tessellation stages: the control shader as a compute pass, the tessellator on the CPU, the evaluation shader as the draw's vertex stage |
 //! | [`textures`] | every texture a GLIB file loads (`Texture1D`/`2D`/`3D`, `CubeMap`, raw floats, render targets) and glman's `Noise2`/`Noise3`, with mipmaps; which texture a sampler finds on its unit |
 //! | [`renderer`] | preparing a scene (programs, buffers, bind groups), encoding frames and timing them, reading the image back and resolving supersampling |
@@ -44,7 +44,7 @@
 
 pub mod device;
 mod error;
-pub mod geometry;
+pub mod geometry_stage;
 mod mesh;
 pub mod program;
 pub mod renderer;

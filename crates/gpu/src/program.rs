@@ -80,7 +80,7 @@ pub struct CompiledProgram {
     pub bind_group_layout: wgpu::BindGroupLayout,
     layout: wgpu::PipelineLayout,
     /// The compute pipelines of its geometry stage, when it has one.
-    pub geometry: Option<crate::geometry::GeometryPipelines>,
+    pub geometry: Option<crate::geometry_stage::GeometryPipelines>,
     /// Its tessellation stages, when it has them.
     pub tessellation: Option<crate::tessellation::TessellationPipelines>,
 }
@@ -152,7 +152,7 @@ impl CompiledProgram {
                 let geometry = geometry.map(|stages| {
                     let after_tessellation = program.tessellation.is_some();
                     let reflection = &program.reflection;
-                    crate::geometry::GeometryPipelines::new(
+                    crate::geometry_stage::GeometryPipelines::new(
                         gpu,
                         name,
                         stages,

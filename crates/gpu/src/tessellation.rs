@@ -1,7 +1,7 @@
 //! The tessellation stages on the device: a program's pipelines
 //! ([`TessellationPipelines`]) and one object's buffers for them
 //! (`TessellationDraw`). What the shaders do is told in
-//! [`shadelab_glsl::geometry`].
+//! [`shadelab_glsl::geometry_stage`].
 //!
 //! # A frame
 //!
@@ -25,14 +25,14 @@ use std::sync::{Arc, Mutex};
 use bytemuck::Zeroable;
 use shadelab_geometry::tessellation::{TessLayout, TessPrimitive, tessellate};
 use shadelab_glsl::Reflection;
-use shadelab_glsl::geometry::{
+use shadelab_glsl::geometry_stage::{
     EMITTED_BINDING, GeometryParams, PARAMS_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING, TessellationStages,
     WORKGROUP_SIZE,
 };
 
 use crate::GpuError;
 use crate::device::Gpu;
-use crate::geometry::{
+use crate::geometry_stage::{
     GeometryDraw, GeometryPipelines, Primitives, Records, VertexInputs, compute_pipeline, entry, storage,
     uniform_buffer, vertex_group_layout,
 };

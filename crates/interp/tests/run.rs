@@ -302,7 +302,7 @@ fn floats(bytes: &[u8]) -> Vec<f32> {
 
 #[test]
 fn compute_stages_read_and_write_storage_buffers_as_the_device_holds_them() {
-    use shadelab_glsl::geometry::{
+    use shadelab_glsl::geometry_stage::{
         DRAW_INDICES_BINDING, EMITTED_BINDING, FIRST_ATTRIBUTE_BINDING, GeometryParams, PARAMS_BINDING,
         PRIMITIVES_BINDING, RECORDS_BINDING,
     };

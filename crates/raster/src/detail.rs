@@ -2,7 +2,7 @@
 //! records ([`Detail`], [`Evaluation`], [`ShaderTrace`], …) and the
 //! [`Explain`] trait every program of the CPU pipeline implements. The
 //! probe that draws a scene and collects them for one pixel is
-//! [`crate::explain`].
+//! [`crate::explain()`].
 
 use glam::Vec4;
 use shadelab_light::{Breakdown, SurfacePoint};

@@ -1,5 +1,5 @@
 //! The two uniform blocks every translated program reads: the state block
-//! (binding 0, [`StateBlock`](shadelab_glsl::state::StateBlock): matrices,
+//! (binding 0, [`StateBlock`]: matrices,
 //! materials, lights, the viewport) and the user block (binding 1, the
 //! `Program` line's values packed by [`crate::uniforms`], glman's `Timer`
 //! included). Both renderers feed the same bytes.

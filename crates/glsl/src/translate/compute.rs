@@ -1,5 +1,5 @@
 //! The geometry stage as compute shaders (the design is told in
-//! [`crate::geometry`]): a program's vertex and geometry [`StageEdits`] in,
+//! [`crate::geometry_stage`]): a program's vertex and geometry [`StageEdits`] in,
 //! their compute shaders out, with the records that carry the values
 //! between the stages and the generated vertex stage that feeds the
 //! fragment shader.
@@ -14,7 +14,7 @@
 use super::edits::StageEdits;
 use super::emit::{self, MappedText};
 use super::link::{Linkage, UserInterface, matrix_shape};
-use crate::geometry::{InputPrimitive, MAX_VERTICES, OutputPrimitive, PARAMS_GLSL, WORKGROUP_SIZE};
+use crate::geometry_stage::{InputPrimitive, MAX_VERTICES, OutputPrimitive, PARAMS_GLSL, WORKGROUP_SIZE};
 use crate::{AttributeKind, Error};
 
 /// One value in a record: its name, type and first slot.
@@ -291,10 +291,10 @@ fn attribute_load(kind: AttributeKind, ty: &str) -> String {
 /// vertex, its record written at `i · slots`.
 pub(super) fn emit_vertex(v: &StageEdits, interface: &UserInterface, record: &Record) -> MappedText {
     let attributes = attributes(v);
-    let mut buffers = vec![storage(crate::geometry::RECORDS_BINDING, "", "Records", "vec4")];
+    let mut buffers = vec![storage(crate::geometry_stage::RECORDS_BINDING, "", "Records", "vec4")];
     for (kind, _) in &attributes {
         let element = if *kind == AttributeKind::Patch { "uint" } else { "float" };
-        let binding = crate::geometry::FIRST_ATTRIBUTE_BINDING + kind.location();
+        let binding = crate::geometry_stage::FIRST_ATTRIBUTE_BINDING + kind.location();
         buffers.push(storage(binding, "readonly ", &format!("Attribute{}", kind.location()), element));
     }
     let mut out = opening(v, interface, " (the vertex stage, run as a compute shader)", &buffers);
@@ -337,9 +337,9 @@ pub(super) struct GeometryShape<'r> {
 }
 
 /// The user's geometry shader as a compute shader: one invocation per
-/// input primitive of the chunk (see [`crate::geometry`]).
+/// input primitive of the chunk (see [`crate::geometry_stage`]).
 pub(super) fn emit_geometry(g: &StageEdits, interface: &UserInterface, shape: &GeometryShape) -> MappedText {
-    use crate::geometry::{DRAW_INDICES_BINDING, EMITTED_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING};
+    use crate::geometry_stage::{DRAW_INDICES_BINDING, EMITTED_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING};
     let buffers = [
         storage(RECORDS_BINDING, "readonly ", "Records", "vec4"),
         storage(PRIMITIVES_BINDING, "readonly ", "Primitives", "uint"),

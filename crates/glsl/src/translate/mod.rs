@@ -95,7 +95,7 @@ use edits::{StageEdits, StageKind};
 use emit::MappedText;
 use link::{Linkage, UserInterface};
 
-use crate::geometry::{self, GeometryStages, InputPrimitive, OutputPrimitive, TessellationStages};
+use crate::geometry_stage::{self, GeometryStages, InputPrimitive, OutputPrimitive, TessellationStages};
 use crate::{Attribute, Error, ShaderProgram, Source, Stage};
 
 mod compile;
@@ -124,9 +124,9 @@ pub fn translate(vertex: &Source, fragment: &Source) -> Result<ShaderProgram, Er
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
 pub struct GeometryPrimitives {
     /// `GeometryInput`.
-    pub input: Option<geometry::InputPrimitive>,
+    pub input: Option<geometry_stage::InputPrimitive>,
     /// `GeometryOutput`.
-    pub output: Option<geometry::OutputPrimitive>,
+    pub output: Option<geometry_stage::OutputPrimitive>,
 }
 
 impl GeometryPrimitives {
@@ -134,8 +134,8 @@ impl GeometryPrimitives {
     /// any case); a word that names no primitive gives none.
     pub fn from_names(input: Option<&str>, output: Option<&str>) -> GeometryPrimitives {
         GeometryPrimitives {
-            input: input.and_then(geometry::InputPrimitive::from_name),
-            output: output.and_then(geometry::OutputPrimitive::from_name),
+            input: input.and_then(geometry_stage::InputPrimitive::from_name),
+            output: output.and_then(geometry_stage::OutputPrimitive::from_name),
         }
     }
 }
@@ -151,7 +151,7 @@ pub struct MiddleStages<'a> {
 
 /// Translates and validates a glman-style program with a geometry shader:
 /// the vertex and geometry stages become compute shaders and the fragment
-/// stage reads what the geometry shader emits (see [`geometry`]).
+/// stage reads what the geometry shader emits (see [`geometry_stage`]).
 pub fn translate_geometry(
     vertex: &Source,
     geometry: &Source,
@@ -164,7 +164,7 @@ pub fn translate_geometry(
 /// Translates and validates a glman-style program with tessellation
 /// shaders: the vertex and control stages become compute shaders, the
 /// evaluation stage the vertex stage of the tessellator's vertices (see
-/// [`geometry`]).
+/// [`geometry_stage`]).
 pub fn translate_tessellation(
     vertex: &Source,
     control: &Source,
@@ -176,7 +176,7 @@ pub fn translate_tessellation(
 
 /// Translates and validates a glman-style program with tessellation
 /// shaders and a geometry shader after them: the evaluation stage becomes a
-/// compute shader too, feeding the geometry stage (see [`geometry`]).
+/// compute shader too, feeding the geometry stage (see [`geometry_stage`]).
 pub fn translate_tessellation_geometry(
     vertex: &Source,
     control: &Source,
@@ -193,7 +193,7 @@ pub fn translate_tessellation_geometry(
 /// ([`translate`] and the others call it), in one pipeline: scan
 /// each stage, merge what they share, rename, link the last stage before
 /// the fragment shader to it, emit and compile each stage (the emulated
-/// ones as compute shaders, [`compute`] and [`tessellation`]), reflect.
+/// ones as compute shaders, the `compute` and `tessellation` passes), reflect.
 pub fn translate_program(vertex: &Source, middle: MiddleStages<'_>, fragment: &Source) -> Result<ShaderProgram, Error> {
     let emulated = middle.geometry.is_some() || middle.tessellation.is_some();
     let mut v = scan::scan(vertex, StageKind::Vertex, emulated)?;

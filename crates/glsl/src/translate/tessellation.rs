@@ -1,4 +1,4 @@
-//! The tessellation stages (the design is told in [`crate::geometry`]):
+//! The tessellation stages (the design is told in [`crate::geometry_stage`]):
 //! a program's control and evaluation [`StageEdits`] in; out, the control
 //! shader as a compute shader (one invocation per patch, which runs the
 //! user's `main` once per output vertex, `gl_InvocationID` 0, 1, …, and
@@ -198,7 +198,7 @@ pub(super) fn emit_control(
     vertex_record: &Record,
     record: &PatchRecord,
 ) -> MappedText {
-    use crate::geometry::{EMITTED_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING};
+    use crate::geometry_stage::{EMITTED_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING};
     let buffers = [
         compute::storage(RECORDS_BINDING, "readonly ", "Records", "vec4"),
         compute::storage(PRIMITIVES_BINDING, "readonly ", "Primitives", "uint"),
@@ -264,7 +264,7 @@ fn store_fields(out: &mut MappedText, fields: &[RecordField], base: &str, index:
     }
 }
 
-use crate::geometry::PATCHES_BINDING;
+use crate::geometry_stage::PATCHES_BINDING;
 
 /// The evaluation shader as the vertex stage of the generated vertices:
 /// `gl_TessCoord` at location 0, the patch at location 1, the patch's
@@ -302,7 +302,7 @@ pub(super) fn emit_evaluation(
     out
 }
 
-use crate::geometry::GENERATED_BINDING;
+use crate::geometry_stage::GENERATED_BINDING;
 
 /// The evaluation shader as a compute shader, for a geometry shader after
 /// it: one invocation per generated vertex, its outputs the geometry shader
@@ -313,7 +313,7 @@ pub(super) fn emit_evaluation_compute(
     record: &PatchRecord,
     vertex_record: &Record,
 ) -> MappedText {
-    use crate::geometry::{EMITTED_BINDING, RECORDS_BINDING};
+    use crate::geometry_stage::{EMITTED_BINDING, RECORDS_BINDING};
     let buffers = [
         compute::storage(RECORDS_BINDING, "", "Records", "vec4"),
         compute::storage(GENERATED_BINDING, "readonly ", "Generated", "uvec4"),

@@ -1,10 +1,10 @@
 //! The stages before the rasterizer that the translator makes compute
-//! shaders of ([`shadelab_glsl::geometry`]): the user's vertex shader once
+//! shaders of ([`shadelab_glsl::geometry_stage`]): the user's vertex shader once
 //! per mesh vertex, then a geometry shader once per primitive, or a
 //! tessellation control shader once per patch and the fixed-function
 //! tessellator ([`shadelab_geometry::tessellation`]). They run here through
 //! the interpreter with the very buffers the GPU renderer binds
-//! (crates/gpu/src/geometry.rs and tessellation.rs), so the draw that
+//! (crates/gpu/src/geometry_stage.rs and tessellation.rs), so the draw that
 //! follows reads the vertices the device would.
 //!
 //! A geometry stage's output is compacted: the emitted records its
@@ -17,7 +17,7 @@
 use naga::{ResourceBinding, ShaderStage};
 use shadelab_geometry::tessellation::{TessPrimitive, tessellate};
 use shadelab_glsl::Stage;
-use shadelab_glsl::geometry::{
+use shadelab_glsl::geometry_stage::{
     DRAW_INDICES_BINDING, EMITTED_BINDING, FIRST_ATTRIBUTE_BINDING, GENERATED_BINDING, GeometryParams, GeometryStages,
     InputPrimitive, OutputPrimitive, PARAMS_BINDING, PATCHES_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING,
     TessellationStages,

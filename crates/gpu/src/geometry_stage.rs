@@ -1,7 +1,7 @@
 //! The geometry stage on the device: a program's compute pipelines
 //! ([`GeometryPipelines`], one per program) and one object's buffers and
 //! bind groups for them (`GeometryDraw`), encoded before the object's
-//! draw. What the shaders do is told in [`shadelab_glsl::geometry`].
+//! draw. What the shaders do is told in [`shadelab_glsl::geometry_stage`].
 //!
 //! # Memory
 //!
@@ -15,7 +15,7 @@
 
 use bytemuck::Zeroable;
 use shadelab_glsl::Reflection;
-use shadelab_glsl::geometry::{
+use shadelab_glsl::geometry_stage::{
     DRAW_INDICES_BINDING, EMITTED_BINDING, FIRST_ATTRIBUTE_BINDING, GeometryParams, GeometryStages, InputPrimitive,
     OutputPrimitive, PARAMS_BINDING, PRIMITIVES_BINDING, RECORDS_BINDING, WORKGROUP_SIZE,
 };
