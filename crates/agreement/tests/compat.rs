@@ -159,7 +159,11 @@ fn uniform_arrays_take_their_numbers_in_order() {
     let prepared = renderer.prepare(&set, &options(8)).unwrap();
     renderer.frame(&prepared, false).unwrap();
     assert_eq!(renderer.read(&prepared).unwrap().pixel(4, 4), [204, 255, 64, 255]);
-    assert!(renderer.set_uniform(&prepared, 0, "uN", &UniformValue::Array(vec![0.0, 4.0])).unwrap());
+    assert!(
+        renderer
+            .set_uniform(&prepared, shadelab_scene::ProgramId(0), "uN", &UniformValue::Array(vec![0.0, 4.0]))
+            .unwrap()
+    );
     renderer.frame(&prepared, false).unwrap();
     assert_eq!(renderer.read(&prepared).unwrap().pixel(4, 4), [204, 255, 255, 255]);
     // The wrong count is an error naming what the array takes.

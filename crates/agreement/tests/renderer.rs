@@ -160,7 +160,7 @@ fn user_glsl_uniforms_convert_by_their_declared_type() {
     // A slider moved on a prepared scene is one buffer write, and shows.
     let scene = user_scene(&dir, &[]);
     let prepared = renderer.prepare(&scene, &small(16)).unwrap();
-    let program = scene.programs.iter().position(|p| p.name == "Typed").unwrap();
+    let program = shadelab_scene::ProgramId(scene.programs.iter().position(|p| p.name == "Typed").unwrap());
     assert!(renderer.set_uniform(&prepared, program, "uN", &shadelab_scene::UniformValue::Int(10)).unwrap());
     renderer.frame(&prepared, false).unwrap();
     assert_eq!(renderer.read(&prepared).unwrap().pixel(8, 8), [255, 128, 64, 255]);

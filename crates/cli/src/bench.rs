@@ -19,7 +19,7 @@ use anyhow::{Context, Result};
 use serde::Serialize;
 use shadelab_gpu::{PreparedScene, Renderer};
 use shadelab_raster::{RenderOptions, render_counted, render_into};
-use shadelab_scene::{Scene, UniformValue};
+use shadelab_scene::{ProgramId, Scene, UniformValue};
 
 use crate::renderer::Backend;
 use crate::{Common, outln};
@@ -303,12 +303,12 @@ fn ms(d: Duration) -> f64 {
 }
 
 /// A user uniform of the scene to time a slider change with.
-fn some_uniform(scene: &Scene) -> Option<(usize, String, UniformValue)> {
+fn some_uniform(scene: &Scene) -> Option<(ProgramId, String, UniformValue)> {
     scene
         .programs
         .iter()
         .enumerate()
-        .find_map(|(i, p)| p.uniforms.first().map(|u| (i, u.name.clone(), u.value.clone())))
+        .find_map(|(i, p)| p.uniforms.first().map(|u| (ProgramId(i), u.name.clone(), u.value.clone())))
 }
 
 /// Each timed frame's costs.

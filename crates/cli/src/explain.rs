@@ -182,7 +182,7 @@ struct UserFiles {
 impl UserFiles {
     /// The program's name and files, for the user's GLSL.
     fn of(scene: &Scene, x: &Explanation) -> UserFiles {
-        let program = scene.objects[x.object].program.map(|p| &scene.programs[p]);
+        let program = scene.program_of(scene.object(x.object));
         let file = |path: &std::path::Path| path.file_name().map_or(String::new(), |n| n.to_string_lossy().to_string());
         match program.map(|p| (&p.name, &p.source)) {
             Some((name, shadelab_scene::ProgramSource::Glsl { vertex, fragment, geometry, tessellation })) => {
@@ -374,7 +374,7 @@ pub fn to_json(scene: &Scene, pixel: UVec2, explanation: Option<&Explanation>) -
         "pixel": [pixel.x, pixel.y],
         "size": [x.size.x, x.size.y],
         "hit": {
-            "object": x.object,
+            "object": x.object.0,
             "label": x.label,
             "triangle": x.triangle,
             "vertices": x.vertices,

@@ -19,7 +19,7 @@ use std::sync::Mutex;
 use glam::{UVec2, Vec2, Vec3, Vec4};
 use shadelab_light::Rules;
 use shadelab_render::{ObjectProgram, RenderError, RenderOptions};
-use shadelab_scene::{Scene, Shading};
+use shadelab_scene::{ObjectId, Scene, Shading};
 
 use crate::Target;
 use crate::detail::{Detail, Explain, Site};
@@ -34,8 +34,8 @@ pub struct Explanation {
     pub pixel: UVec2,
     /// The image size.
     pub size: UVec2,
-    /// Index of the object in `Scene::objects`.
-    pub object: usize,
+    /// The object.
+    pub object: ObjectId,
     /// The object's label (`"Teapot (line 12)"`).
     pub label: String,
     /// The program that shaded it.
@@ -92,7 +92,8 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
     };
     let Some(found) = found else { return Ok(None) };
     let depth = found.depth;
-    let (shading, rules) = match ObjectProgram::of(scene, &scene.objects[found.object]) {
+    let object = scene.object(found.object);
+    let (shading, rules) = match ObjectProgram::of(scene, object) {
         ObjectProgram::Builtin { shading, rules } | ObjectProgram::Wireframe { shading, rules } => (shading, rules),
         ObjectProgram::Glsl(_) => (Shading::FixedFunction, Rules::OPENGL),
     };
@@ -100,9 +101,9 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
         pixel,
         size,
         object: found.object,
-        label: scene.objects[found.object].label.clone(),
+        label: object.label.clone(),
         shading,
-        wireframe: scene.objects[found.object].wireframe,
+        wireframe: object.wireframe,
         rules,
         triangle: found.site.fragment.primitive,
         vertices: found.mesh_vertices,
@@ -118,7 +119,7 @@ pub fn explain(scene: &Scene, size: Option<UVec2>, pixel: UVec2) -> Result<Optio
 
 /// A fragment shaded at the watched pixel.
 struct Found {
-    object: usize,
+    object: ObjectId,
     site: Site,
     mesh_vertices: [u32; 3],
     detail: Detail,

@@ -2,7 +2,7 @@
 //! probe) and what one object's draw is given ([`DrawContext`]).
 
 use glam::Mat4;
-use shadelab_scene::{Object, Scene};
+use shadelab_scene::{Object, ObjectId, Scene};
 
 use crate::Target;
 use crate::detail::Explain;
@@ -13,8 +13,8 @@ use crate::pipeline::{DrawState, DrawStats, draw};
 pub(crate) struct DrawContext<'a> {
     /// The scene.
     pub scene: &'a Scene,
-    /// The object drawn: `scene.objects[object]`.
-    pub object: usize,
+    /// The object drawn.
+    pub object: ObjectId,
     /// The pass's projection.
     pub projection: Mat4,
     /// The window's supersampling factor per side (1 in a render target's pass).
@@ -26,7 +26,7 @@ pub(crate) struct DrawContext<'a> {
 impl<'a> DrawContext<'a> {
     /// The object drawn.
     pub fn object(&self) -> &'a Object {
-        &self.scene.objects[self.object]
+        self.scene.object(self.object)
     }
 }
 

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use glam::{UVec2, Vec4};
 use shadelab_render::units::{sampler_unit, texture_kind_of};
 use shadelab_render::{ObjectProgram, ProgramSources, RenderError, RenderOptions};
-use shadelab_scene::{Object, ProgramSource, ProvokingVertex, Scene, Shading, TextureKind, noise};
+use shadelab_scene::{Object, ProgramId, ProgramSource, ProvokingVertex, Scene, Shading, TextureKind, noise};
 
 use crate::Target;
 use crate::detail::Explain;
@@ -18,7 +18,7 @@ use crate::texture::{Sampled, SamplerState};
 /// Checks that every object of `scene` can be drawn on the CPU.
 pub fn check(scene: &Scene) -> Result<(), RenderError> {
     for object in &scene.objects {
-        let program = object.program.map(|p| &scene.programs[p]);
+        let program = scene.program_of(object);
         let mut middle_stages = false;
         if let Some(ProgramSource::Glsl { geometry, tessellation, .. }) = program.map(|p| &p.source) {
             // A geometry shader takes points and lines too; what it emits
@@ -42,10 +42,7 @@ pub fn check(scene: &Scene) -> Result<(), RenderError> {
 /// Whether `scene` draws with the user's GLSL (which `auto` gives the GPU
 /// renderer when there is one: the CPU interprets it, much slower).
 pub fn uses_user_glsl(scene: &Scene) -> bool {
-    scene
-        .objects
-        .iter()
-        .any(|o| o.program.is_some_and(|p| matches!(scene.programs[p].source, ProgramSource::Glsl { .. })))
+    scene.objects.iter().any(|o| scene.program_of(o).is_some_and(|p| matches!(p.source, ProgramSource::Glsl { .. })))
 }
 
 /// Renders `scene` into a new target (resolved when supersampled).
@@ -108,7 +105,7 @@ pub(crate) fn draw_scene(
                     pass.target().clear(scene.background);
                 }
                 let projection = scene.camera.projection_matrix(size.x as f32 / size.y as f32);
-                for object in scene_pass.objects {
+                for object in scene_pass.object_ids() {
                     let cx = DrawContext { scene, object, projection, factor, state };
                     stats += draw_object(cx, &mut textures, pass)?;
                 }
@@ -123,7 +120,7 @@ pub(crate) fn draw_scene(
                 }
                 let projection = scene.camera.projection_matrix(target.width() as f32 / target.height() as f32);
                 let mut into = Render { target: &mut target };
-                for object in scene_pass.objects {
+                for object in scene_pass.object_ids() {
                     let cx = DrawContext { scene, object, projection, factor: 1, state };
                     stats += draw_object(cx, &mut textures, &mut into)?;
                 }
@@ -144,7 +141,7 @@ struct Resources {
     /// Raw float textures' floats, for the user's GLSL (by scene texture).
     floats: HashMap<usize, Sampled<f32>>,
     targets: HashMap<usize, Target>,
-    programs: HashMap<usize, Arc<shadelab_glsl::ShaderProgram>>,
+    programs: HashMap<ProgramId, Arc<shadelab_glsl::ShaderProgram>>,
 }
 
 /// A texture the CPU samples.
@@ -210,12 +207,12 @@ impl Resources {
     }
 
     /// Scene program `p` translated (once per frame).
-    fn program(&mut self, scene: &Scene, p: usize) -> Result<Arc<shadelab_glsl::ShaderProgram>, RenderError> {
+    fn program(&mut self, scene: &Scene, p: ProgramId) -> Result<Arc<shadelab_glsl::ShaderProgram>, RenderError> {
         if let Some(program) = self.programs.get(&p) {
             return Ok(program.clone());
         }
         let Some(sources) = ProgramSources::of(scene, p) else {
-            return Err(RenderError::user(&scene.programs[p], "is not the user's GLSL"));
+            return Err(RenderError::user(scene.program(p), "is not the user's GLSL"));
         };
         let program = sources?.translate()?;
         let program = Arc::new(program);
@@ -228,7 +225,7 @@ impl Resources {
 /// `p`), through `pass` ([`crate::user`]).
 fn draw_user(
     cx: DrawContext,
-    p: usize,
+    p: ProgramId,
     resources: &mut Resources,
     pass: &mut impl Pass,
 ) -> Result<DrawStats, RenderError> {
@@ -239,7 +236,7 @@ fn draw_user(
     let blocks = crate::user::Blocks::new(&cx, p, &program, viewport)?;
     let mut keys = Vec::new();
     for sampler in &program.reflection.samplers {
-        let (unit, reads) = sampler_unit(scene, object, &scene.programs[p], sampler)?;
+        let (unit, reads) = sampler_unit(scene, object, scene.program(p), sampler)?;
         let kind = texture_kind_of(sampler.kind);
         let key = Resources::key_of(reads, unit, kind);
         resources.make(scene, key);

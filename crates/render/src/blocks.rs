@@ -8,7 +8,7 @@ use glam::{Mat4, Vec2};
 use shadelab_glsl::Reflection;
 use shadelab_glsl::state::StateBlock;
 use shadelab_light::Rules;
-use shadelab_scene::{Object, Scene, TIMER_UNIFORM, UniformValue};
+use shadelab_scene::{Object, ProgramId, Scene, TIMER_UNIFORM, UniformValue};
 
 use crate::RenderError;
 
@@ -43,8 +43,8 @@ pub fn state_block(
 /// glman's `Timer` (the scene's timer, unless the line sets it), the rest
 /// their initializers or 0 ([`crate::uniforms::pack`]). A value that does
 /// not fit its uniform is an error at that value on the line.
-pub fn user_block(scene: &Scene, p: usize, reflection: &Reflection) -> Result<Vec<u8>, RenderError> {
-    let program = &scene.programs[p];
+pub fn user_block(scene: &Scene, id: ProgramId, reflection: &Reflection) -> Result<Vec<u8>, RenderError> {
+    let program = scene.program(id);
     let timer = UniformValue::Float(scene.timer.value);
     let lookup = |name: &str| program.uniform(name).or((name == TIMER_UNIFORM).then_some(&timer));
     crate::uniforms::pack(reflection, lookup)

@@ -7,7 +7,7 @@ use std::path::Path;
 use shadelab_files::FileSource;
 use shadelab_glsl::{GeometryPrimitives, MiddleStages, Source};
 use shadelab_light::Rules;
-use shadelab_scene::{GeometryShader, Object, ProgramSource, Scene, Shading, TessellationShaders};
+use shadelab_scene::{GeometryShader, Object, ProgramId, ProgramSource, Scene, Shading, TessellationShaders};
 
 /// The program an object is drawn with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,8 +28,8 @@ pub enum ObjectProgram {
         /// The lighting rules.
         rules: Rules,
     },
-    /// The user's GLSL: this index into `Scene::programs`.
-    Glsl(usize),
+    /// The user's GLSL: this program of the scene.
+    Glsl(ProgramId),
 }
 
 impl ObjectProgram {
@@ -39,7 +39,7 @@ impl ObjectProgram {
     /// when it names none. A wire shape with the user's GLSL is drawn as
     /// lines through it; any other wire shape with the wireframe program.
     pub fn of(scene: &Scene, object: &Object) -> ObjectProgram {
-        let source = object.program.map(|p| (p, &scene.programs[p].source));
+        let source = object.program.map(|p| (p, &scene.program(p).source));
         let (shading, rules) = match source {
             Some((p, ProgramSource::Glsl { .. })) => return ObjectProgram::Glsl(p),
             Some((_, ProgramSource::Builtin(builtin))) if builtin.shading != Shading::FixedFunction => {
@@ -74,8 +74,8 @@ pub struct ProgramSources {
 impl ProgramSources {
     /// The files of scene program `p`, read through the scene's
     /// [`FileSource`]; `None` when it is a built-in program.
-    pub fn of(scene: &Scene, p: usize) -> Option<Result<ProgramSources, shadelab_glsl::Error>> {
-        let ProgramSource::Glsl { vertex, fragment, geometry, tessellation } = &scene.programs[p].source else {
+    pub fn of(scene: &Scene, p: ProgramId) -> Option<Result<ProgramSources, shadelab_glsl::Error>> {
+        let ProgramSource::Glsl { vertex, fragment, geometry, tessellation } = &scene.program(p).source else {
             return None;
         };
         let files = scene.files.as_ref();

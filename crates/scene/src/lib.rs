@@ -63,8 +63,8 @@ pub use overrides::{Override, OverrideValue, Overrides};
 pub use parse::parse;
 pub use scene::{
     Builtin, Clear, DEFAULT_BACKGROUND, DEFAULT_TIMER_PERIOD, DEFAULT_WINDOW_SIZE, GeometryShader, NoiseSizes, Object,
-    Parameter, Pass, Program, ProgramSource, ProvokingVertex, Scene, Shading, TIMER_UNIFORM, TessellationShaders,
-    Texture, TextureKind, Timer, Uniform, UniformValue, Widget,
+    ObjectId, Parameter, Pass, Program, ProgramId, ProgramSource, ProvokingVertex, Scene, Shading, TIMER_UNIFORM,
+    TessellationShaders, Texture, TextureKind, Timer, Uniform, UniformValue, Widget,
 };
 pub use shapes::{DEFAULT_TEAPOT_GRANULARITY, DEFAULT_WIRE_TEAPOT_GRANULARITY, MAX_TRIANGLES};
 pub use source::{Position, Source, Span};

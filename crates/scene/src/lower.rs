@@ -877,7 +877,7 @@ impl<'a> Lowerer<'a> {
             mesh,
             model: self.model,
             color: self.color,
-            program: self.current,
+            program: self.current.map(crate::scene::ProgramId),
             materials: resolved.materials,
             lights: resolved.lights,
             light_model: resolved.light_model,

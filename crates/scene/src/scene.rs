@@ -99,6 +99,21 @@ impl Scene {
         crate::lower::lower_source(files, source, overrides)
     }
 
+    /// The object `id`.
+    pub fn object(&self, id: ObjectId) -> &Object {
+        &self.objects[id.0]
+    }
+
+    /// The program `id`.
+    pub fn program(&self, id: ProgramId) -> &Program {
+        &self.programs[id.0]
+    }
+
+    /// The program of `object`, if it has one.
+    pub fn program_of(&self, object: &Object) -> Option<&Program> {
+        object.program.map(|id| self.program(id))
+    }
+
     /// `window_size.x / window_size.y`, the aspect `gluPerspective` gets.
     pub fn aspect(&self) -> f32 {
         self.window_size.x as f32 / self.window_size.y.max(1) as f32
@@ -200,7 +215,7 @@ impl Scene {
             count(self.passes().len(), "pass")
         );
         for object in &self.objects {
-            let program = match object.program.and_then(|p| self.programs.get(p)) {
+            let program = match self.program_of(object) {
                 None => "fixed-function OpenGL".to_string(),
                 Some(p) => match &p.source {
                     ProgramSource::Builtin(b) => format!("program {} (built-in {})", p.name, b.shading.name()),
@@ -268,6 +283,14 @@ pub enum ProvokingVertex {
     First,
 }
 
+/// An object of a scene: its place in [`Scene::objects`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ObjectId(pub usize);
+
+/// A program of a scene: its place in [`Scene::programs`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct ProgramId(pub usize);
+
 /// One shape to draw.
 #[derive(Debug, Clone)]
 pub struct Object {
@@ -278,8 +301,8 @@ pub struct Object {
     pub model: Mat4,
     /// The current `Color` (the book's `aColor`; default white).
     pub color: Vec4,
-    /// Index into [`Scene::programs`]; `None` is fixed-function OpenGL.
-    pub program: Option<usize>,
+    /// Its program; `None` is fixed-function OpenGL.
+    pub program: Option<ProgramId>,
     /// Front and back materials, resolved (book uniforms applied).
     pub materials: Materials,
     /// The lights in effect, in eye space (book uniforms applied). For the
@@ -332,8 +355,15 @@ pub struct Pass {
     pub target: Option<usize>,
     /// Whether it begins with a `Clear`.
     pub clear: bool,
-    /// Its objects, indices into [`Scene::objects`].
+    /// Its objects, indices into [`Scene::objects`] ([`Pass::object_ids`]).
     pub objects: std::ops::Range<usize>,
+}
+
+impl Pass {
+    /// Its objects.
+    pub fn object_ids(&self) -> impl Iterator<Item = ObjectId> + use<> {
+        self.objects.clone().map(ObjectId)
+    }
 }
 
 /// A shader program.

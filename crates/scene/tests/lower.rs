@@ -10,7 +10,8 @@ use common::{glib, lower_set, scene};
 use glam::{Mat4, UVec2, Vec3, Vec4};
 use shadelab_light::{AmbientRule, Brush, Light, LightModel, Material, Rules, Specular, SpotEdge, Viewer};
 use shadelab_scene::{
-    Builtin, Overrides, ProgramSource, Projection, ProvokingVertex, Scene, Shading, Source, UniformValue, Widget,
+    Builtin, Overrides, ProgramId, ProgramSource, Projection, ProvokingVertex, Scene, Shading, Source, UniformValue,
+    Widget,
 };
 
 fn close(a: Mat4, b: Mat4) -> bool {
@@ -235,7 +236,7 @@ fn builtin_programs_and_rules() {
             rules: Rules { specular: Specular::HalfAngle, ambient: AmbientRule::OpenGl }
         }
     );
-    let programs: Vec<Option<usize>> = s.objects.iter().map(|o| o.program).collect();
+    let programs: Vec<Option<usize>> = s.objects.iter().map(|o| o.program.map(|p| p.0)).collect();
     assert_eq!(programs, [Some(0), Some(1), Some(2), Some(4)]);
     assert_eq!(s.objects[0].materials.front.shininess, 30.0);
     assert!(s.objects[1].mesh.tangents.is_some());
@@ -249,10 +250,10 @@ fn shader_lines_after_a_builtin_make_the_next_program_the_users_glsl() {
     );
     let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
     assert!(matches!(s.programs[0].source, ProgramSource::Builtin(_)));
-    assert_eq!(s.objects[0].program, Some(0));
+    assert_eq!(s.objects[0].program, Some(ProgramId(0)));
     let glsl = s.objects[1].program.unwrap();
     assert_eq!(
-        s.programs[glsl].source,
+        s.program(glsl).source,
         ProgramSource::Glsl {
             vertex: dir.join("light.vert"),
             fragment: dir.join("light.frag"),
@@ -492,7 +493,7 @@ fn overrides_replace_values() {
     assert_eq!(s.programs[1].uniform("uKa"), Some(&UniformValue::Float(0.3)), "only A's uKa was named");
     assert_eq!(s.parameter("A.uKa").unwrap().written, UniformValue::Float(0.2));
     let o = &s.objects[0];
-    assert_eq!(o.program, Some(1));
+    assert_eq!(o.program, Some(ProgramId(1)));
     assert_eq!(o.lights[0].spot.cutoff, 20.0);
     assert_eq!(o.model, Mat4::from_translation(Vec3::new(1.5, 0.0, 0.0)));
     assert_eq!(o.mesh.triangle_count(), 32 * 2 * 4 * 4);
@@ -592,7 +593,7 @@ fn course_files_lower() {
     assert_eq!(teapot.lights[0].position, Vec4::new(0.0, 0.0, 5.0, 1.0));
     assert_eq!(teapot.materials.front.shininess, 40.0);
     assert_eq!(teapot.materials.back.diffuse, Vec4::new(0.0, 0.5, 1.0, 1.0));
-    assert_eq!(s.programs[teapot.program.unwrap()].name, "Phong");
+    assert_eq!(s.program(teapot.program.unwrap()).name, "Phong");
     assert_eq!(s.objects[2].mesh.triangle_count(), 500 * 2 * 8);
 }
 

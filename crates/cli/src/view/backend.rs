@@ -72,7 +72,7 @@ struct ObjectStructure {
     /// The mesh, by identity (the address of its shared data).
     mesh: usize,
     /// Its program, an index into the scene's (`None`: fixed-function).
-    program: Option<usize>,
+    program: Option<shadelab_scene::ProgramId>,
     /// Drawn as lines.
     wireframe: bool,
     /// The texture unit a built-in program textures it with.

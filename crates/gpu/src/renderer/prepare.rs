@@ -28,7 +28,7 @@ use shadelab_light::Rules;
 use shadelab_render::blocks::{state_block, user_block};
 use shadelab_render::texture::SamplerState;
 use shadelab_render::{ObjectProgram, ProgramSources, RenderError, RenderOptions, uniforms};
-use shadelab_scene::{Object, Scene, TIMER_UNIFORM, UniformValue};
+use shadelab_scene::{Object, ObjectId, ProgramId, Scene, TIMER_UNIFORM, UniformValue};
 use wgpu::util::DeviceExt;
 
 use super::{RenderTarget, Renderer};
@@ -41,11 +41,11 @@ use crate::tessellation::{TessellationDraw, TessellationInputs};
 /// One object's draw.
 #[derive(Debug)]
 pub(super) struct Draw {
-    object: usize,
+    object: ObjectId,
     /// The compiled program (an index into `Renderer::programs`).
     program: usize,
     /// The scene program, when it is the user's GLSL (not a built-in).
-    user_program: Option<usize>,
+    user_program: Option<ProgramId>,
     rules: Rules,
     pub(super) pipeline: wgpu::RenderPipeline,
     pub(super) bind_group: wgpu::BindGroup,
@@ -182,13 +182,13 @@ impl PreparedScene {
 /// The program `object` is drawn with ([`ObjectProgram::of`], as the CPU
 /// renderer chooses it), its rules, and a name for messages.
 fn program_of(scene: &Scene, object: &Object) -> Result<(ProgramKey, Rules, String), GpuError> {
-    let name = |builtin: &str| object.program.map_or(builtin.to_string(), |p| scene.programs[p].name.clone());
+    let name = |builtin: &str| object.program.map_or(builtin.to_string(), |p| scene.program(p).name.clone());
     Ok(match ObjectProgram::of(scene, object) {
         ObjectProgram::Wireframe { rules, .. } => (ProgramKey::Builtin("wireframe"), rules, "wireframe".to_string()),
         ObjectProgram::Builtin { shading, rules } => (ProgramKey::Builtin(shading.name()), rules, name(shading.name())),
         ObjectProgram::Glsl(p) => {
             let sources = ProgramSources::of(scene, p).expect("a GLSL program").map_err(RenderError::Shader)?;
-            (ProgramKey::Glsl(Box::new(sources)), Rules::OPENGL, scene.programs[p].name.clone())
+            (ProgramKey::Glsl(Box::new(sources)), Rules::OPENGL, scene.program(p).name.clone())
         }
     })
 }
@@ -393,8 +393,8 @@ impl Renderer {
             };
             let projection = scene.camera.projection_matrix(viewport.x as f32 / viewport.y as f32);
             let first_draw = draws.len();
-            for index in scene_pass.objects.clone() {
-                if let Some(mut draw) = self.prepare_draw(scene, index, rotation, projection, viewport, user_blocks)? {
+            for id in scene_pass.object_ids() {
+                if let Some(mut draw) = self.prepare_draw(scene, id, rotation, projection, viewport, user_blocks)? {
                     // The user's GLSL reads gl_FragCoord and derivatives in image
                     // pixels; the built-ins (wireframe's line width) stay in
                     // target pixels, as the CPU renderer draws them.
@@ -422,7 +422,7 @@ impl Renderer {
             }
         }
         (drawn.into_iter())
-            .filter_map(|(p, compiled)| uniforms::undeclared(&scene.programs[p], &self.programs[compiled].reflection))
+            .filter_map(|(p, compiled)| uniforms::undeclared(scene.program(p), &self.programs[compiled].reflection))
             .collect()
     }
 
@@ -504,20 +504,20 @@ impl Renderer {
         Ok(())
     }
 
-    /// The draw of object `index` of `scene` in a pass with `projection`
+    /// The draw of object `id` of `scene` in a pass with `projection`
     /// and `viewport`: its program, pipeline, buffers and bind group
     /// (`None` for a mesh with no triangles). A program's user block is
     /// made once, in `user_blocks`, and shared by its objects.
     fn prepare_draw(
         &mut self,
         scene: &Scene,
-        index: usize,
+        id: ObjectId,
         rotation: Rotation,
         projection: glam::Mat4,
         viewport: UVec2,
         user_blocks: &mut [Option<UserBlock>],
     ) -> Result<Option<Draw>, GpuError> {
-        let object = &scene.objects[index];
+        let object = scene.object(id);
         if object.lights.len() > MAX_LIGHTS {
             return Err(GpuError::TooManyLights {
                 object: object.label.clone(),
@@ -557,7 +557,7 @@ impl Renderer {
             (self.geometry_draw(program, &stages)?, self.tessellation_draw(program, &stages)?);
         let attributes = if geometry.is_some() || tessellation.is_some() { Vec::new() } else { attributes };
         Ok(Some(Draw {
-            object: index,
+            object: id,
             program,
             user_program,
             rules,
@@ -648,7 +648,7 @@ impl Renderer {
             (_, 0) => None,
             (None, size) => Some(user_block_buffer(device, "ShadelabUniforms (unset)", size)),
             (Some(p), size) => {
-                let slot = &mut user_blocks[p];
+                let slot = &mut user_blocks[p.0];
                 if slot.as_ref().is_none_or(|b| b.program != program) {
                     *slot = Some(UserBlock { program, buffer: user_block_buffer(device, "ShadelabUniforms", size) });
                 }
@@ -665,14 +665,14 @@ impl Renderer {
         &mut self,
         scene: &Scene,
         object: &Object,
-        user_program: Option<usize>,
+        user_program: Option<ProgramId>,
         program: usize,
         name: &str,
     ) -> Result<SamplerBindings, GpuError> {
         let mut views = Vec::new();
         for sampler in &self.programs[program].reflection.samplers {
             let (view, with) = match user_program {
-                Some(p) => self.textures.view_for(&self.gpu, scene, object, &scene.programs[p], sampler)?,
+                Some(p) => self.textures.view_for(&self.gpu, scene, object, scene.program(p), sampler)?,
                 None => match object.texture {
                     Some(unit) => self
                         .textures
@@ -740,7 +740,7 @@ impl Renderer {
         let queue = &self.gpu.queue;
         for draw in &prepared.draws {
             let viewport = Vec2::new(draw.viewport.x as f32, draw.viewport.y as f32);
-            let object = &scene.objects[draw.object];
+            let object = scene.object(draw.object);
             let state = state_block(scene, object, draw.projection, viewport, draw.rules, draw.supersample);
             queue.write_buffer(&draw.state, 0, state.as_bytes());
             let constants = [object.color, Vec4::ZERO];
@@ -748,23 +748,22 @@ impl Renderer {
         }
         for (p, block) in prepared.user_blocks.iter().enumerate() {
             let Some(block) = block else { continue };
-            let bytes = user_block(scene, p, &self.programs[block.program].reflection)?;
+            let bytes = user_block(scene, ProgramId(p), &self.programs[block.program].reflection)?;
             queue.write_buffer(&block.buffer, 0, &bytes);
         }
         Ok(())
     }
 
-    /// Sets one user uniform of scene program `program` (an index into
-    /// `Scene::programs`): one buffer write, whatever the scene's size.
+    /// Sets one user uniform of scene program `program`: one buffer write, whatever the scene's size.
     /// Returns whether the program's shaders declare the uniform.
     pub fn set_uniform(
         &self,
         prepared: &PreparedScene,
-        program: usize,
+        program: ProgramId,
         name: &str,
         value: &UniformValue,
     ) -> Result<bool, GpuError> {
-        let Some(Some(block)) = prepared.user_blocks.get(program) else { return Ok(false) };
+        let Some(Some(block)) = prepared.user_blocks.get(program.0) else { return Ok(false) };
         let compiled = &self.programs[block.program];
         let Some(field) = compiled.reflection.uniform(name) else { return Ok(false) };
         let bytes = uniforms::encode_field(field, value)
@@ -785,7 +784,7 @@ impl Renderer {
             if scene.programs.get(p).is_some_and(|program| program.uniform(TIMER_UNIFORM).is_some()) {
                 continue;
             }
-            self.set_uniform(prepared, p, TIMER_UNIFORM, &UniformValue::Float(value))?;
+            self.set_uniform(prepared, ProgramId(p), TIMER_UNIFORM, &UniformValue::Float(value))?;
         }
         Ok(())
     }

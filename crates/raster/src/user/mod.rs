@@ -64,7 +64,7 @@ use shadelab_interp::{Derivatives, Interpreter, Neighbour, Outcome, Quad, Scalar
 use shadelab_light::Rules;
 use shadelab_render::RenderError;
 use shadelab_render::blocks::{state_block, user_block};
-use shadelab_scene::Object;
+use shadelab_scene::{Object, ProgramId};
 
 use crate::detail::{Detail, Explain, Site};
 use crate::pass::{DrawContext, Pass};
@@ -161,7 +161,7 @@ impl Blocks {
     /// pass of `viewport` pixels.
     pub(crate) fn new(
         cx: &DrawContext,
-        p: usize,
+        p: ProgramId,
         program: &shadelab_glsl::ShaderProgram,
         viewport: Vec2,
     ) -> Result<Blocks, RenderError> {
@@ -625,7 +625,7 @@ pub(crate) struct UserDraw<'a> {
     /// The object's draw.
     pub cx: DrawContext<'a>,
     /// The scene program.
-    pub p: usize,
+    pub p: ProgramId,
     /// Its GLSL, translated.
     pub program: &'a shadelab_glsl::ShaderProgram,
     /// The state and user blocks it reads.
@@ -637,7 +637,7 @@ pub(crate) struct UserDraw<'a> {
 impl UserDraw<'_> {
     /// An error of the draw's scene program.
     pub fn error(&self, message: impl std::fmt::Display) -> RenderError {
-        RenderError::user(&self.cx.scene.programs[self.p], message.to_string())
+        RenderError::user(self.cx.scene.program(self.p), message.to_string())
     }
 }
 
