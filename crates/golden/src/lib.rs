@@ -1,5 +1,5 @@
 //! Image comparison: golden images for shadelab's tests, and the numbers
-//! and heat map of `shadelab compare`.
+//! and heat map of `shadelab compare` and of the viewer's compare mode.
 //!
 //! # Brief overview
 //!

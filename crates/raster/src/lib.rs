@@ -12,7 +12,13 @@
 //! OpenGL does, for built-ins textured with `GL_MODULATE`
 //! ([`programs::Textured`]). [`render()`] draws a whole
 //! `shadelab_scene::Scene` with them, pass by pass (`RenderToTexture`), and
-//! returns the image.
+//! returns the image; an object drawn with the user's GLSL runs it through
+//! `shadelab_interp` ([`user`]). Every object's draw is given one
+//! `DrawContext` (the scene, the object, the pass's projection, the
+//! supersampling factor, the draw state) and goes through a pass: the plain
+//! render, or [`explain()`]'s probe, which records what each program tells
+//! of the fragments at one pixel ([`detail`]: the [`detail::Explain`] trait
+//! and its records).
 //!
 //! What it must agree on with the GPU renderer (the target, the options and
 //! their checks, the error, each object's program, the uniform blocks,

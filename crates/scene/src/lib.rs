@@ -10,13 +10,16 @@
 //! build theirs, [`Object`]s (a shared mesh from `shadelab-geometry`, the
 //! model matrix the matrix stack gave it, its colour, its resolved
 //! materials, its eye-space lights and light model from `shadelab-light`,
-//! and an index into the scene's [`Program`]s), and the [`Parameter`]s a
+//! and the [`ProgramId`] of one of the scene's [`Program`]s), and the [`Parameter`]s a
 //! viewer shows as glman's sliders, check boxes and colour pickers.
 //! [`Overrides`] (`--set name=value`) replace parameter values while
 //! lowering. glman's textures and built-ins are scene data too: the
 //! [`Texture`]s a file loads per unit (`Texture2D`, `Texture3D`, `CubeMap`),
 //! the [`Timer`] (`Timer seconds`, `--set Timer=…`), and the sizes of the
 //! built-in noise textures, which [`noise`] generates and caches.
+//! Every file the scene names (the GLIB file, shaders, meshes, images) is
+//! read through a `shadelab_files::FileSource` ([`Scene::load_in`]): the
+//! disk by default, or files held in memory.
 //! Everything that can go wrong is an [`Error`]: file, line, column, a
 //! caret-ready span, and every other error found in the same pass.
 //!
