@@ -23,9 +23,9 @@ use shadelab_glsl::{AttributeKind, Stage};
 use wgpu::util::DeviceExt;
 
 use crate::GpuError;
+use crate::attributes::{AttributeSource, constant_offset};
 use crate::device::Gpu;
 use crate::mesh::{MeshBuffers, Primitive};
-use crate::program::{AttributeSource, constant_offset};
 
 /// The most bytes of emitted records and draw indices one object's chunk
 /// of primitives holds.

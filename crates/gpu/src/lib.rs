@@ -21,6 +21,7 @@
 //!
 //! | module | owns |
 //! | --- | --- |
+//! | [`attributes`] | where each attribute a draw reads comes from (the mesh or a constant), and where a constant lies in the constants buffer |
 //! | [`device`] | adapters, the device, and turning wgpu's asynchronous failures into errors |
 //! | `mesh` (private) | meshes in vertex and index buffers, OpenGL's provoking vertex, wireframe corners, line and point primitives |
 //! | [`program`] | shader modules, bind group layouts, the pipeline cache |
@@ -42,6 +43,7 @@
 
 #![forbid(unsafe_code)]
 
+pub mod attributes;
 pub mod device;
 mod error;
 pub mod geometry_stage;

@@ -30,6 +30,8 @@ use std::collections::HashMap;
 
 use shadelab_glsl::{AttributeKind, Reflection, SamplerKind, ShaderProgram};
 
+use crate::attributes::AttributeSource;
+
 use crate::GpuError;
 use crate::device::Gpu;
 use crate::mesh::{self, Primitive};
@@ -85,17 +87,6 @@ pub struct CompiledProgram {
     pub tessellation: Option<crate::tessellation::TessellationPipelines>,
 }
 
-/// Where a draw's attribute comes from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum AttributeSource {
-    /// A per-vertex buffer of the mesh.
-    Mesh,
-    /// A constant for the whole draw (OpenGL's current value of an attribute
-    /// with no array enabled): the object's `Color` for `aColor`, zero for
-    /// the others. Fed as a one-instance buffer.
-    Constant,
-}
-
 /// What makes two pipelines different.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct PipelineKey {
@@ -106,12 +97,6 @@ pub struct PipelineKey {
     /// What the draw's indices make: triangles, lines (a wire shape with
     /// the user's program) or points (`PointCloud`).
     pub primitive: Primitive,
-}
-
-/// Offset of each constant attribute in a draw's constants buffer: the
-/// colour at 0, zeros at 16.
-pub(crate) fn constant_offset(kind: AttributeKind) -> u64 {
-    if kind == AttributeKind::Color { 0 } else { 16 }
 }
 
 /// Bindings of group 0 a module declares.

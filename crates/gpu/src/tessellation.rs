@@ -31,13 +31,13 @@ use shadelab_glsl::geometry_stage::{
 };
 
 use crate::GpuError;
+use crate::attributes::AttributeSource;
 use crate::device::Gpu;
 use crate::geometry_stage::{
     GeometryDraw, GeometryPipelines, Primitives, Records, VertexInputs, compute_pipeline, entry, storage,
     uniform_buffer, vertex_group_layout,
 };
 use crate::mesh::{MeshBuffers, Primitive};
-use crate::program::AttributeSource;
 use shadelab_glsl::AttributeKind;
 
 /// A program's tessellation stages on the device.

@@ -70,20 +70,3 @@ impl Computed<'_> {
         }
     }
 }
-
-/// A float written short: `0.3172`, `1`, `-2.5e-7`, `NaN`.
-pub fn float(v: f64) -> String {
-    if v.is_nan() {
-        return "NaN".to_string();
-    }
-    if v.is_infinite() {
-        return if v > 0.0 { "∞".to_string() } else { "−∞".to_string() };
-    }
-    if v == 0.0 || (1e-4..1e7).contains(&v.abs()) {
-        let s = format!("{v:.4}");
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        if s == "-0" { "0".to_string() } else { s.to_string() }
-    } else {
-        format!("{v:.3e}")
-    }
-}

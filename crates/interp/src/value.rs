@@ -172,8 +172,8 @@ impl std::fmt::Display for Scalar {
             Scalar::Bool(b) => write!(f, "{b}"),
             Scalar::I32(v) => write!(f, "{v}"),
             Scalar::U32(v) => write!(f, "{v}u"),
-            Scalar::F32(v) => write!(f, "{}", crate::trace::float(f64::from(*v))),
-            Scalar::F64(v) => write!(f, "{}lf", crate::trace::float(*v)),
+            Scalar::F32(v) => write!(f, "{}", float(f64::from(*v))),
+            Scalar::F64(v) => write!(f, "{}lf", float(*v)),
             Scalar::I64(v) => write!(f, "{v}l"),
             Scalar::U64(v) => write!(f, "{v}ul"),
         }
@@ -416,5 +416,22 @@ impl std::fmt::Display for Value {
             Value::Pointer(_) => write!(f, "<pointer>"),
             Value::Resource(_) => write!(f, "<texture>"),
         }
+    }
+}
+
+/// A float written short: `0.3172`, `1`, `-2.5e-7`, `NaN`.
+pub(crate) fn float(v: f64) -> String {
+    if v.is_nan() {
+        return "NaN".to_string();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "∞".to_string() } else { "−∞".to_string() };
+    }
+    if v == 0.0 || (1e-4..1e7).contains(&v.abs()) {
+        let s = format!("{v:.4}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        if s == "-0" { "0".to_string() } else { s.to_string() }
+    } else {
+        format!("{v:.3e}")
     }
 }

@@ -15,7 +15,7 @@ use super::Renderer;
 use super::prepare::{Draw, PreparedPass, PreparedScene};
 use super::readback::Mapping;
 use crate::GpuError;
-use crate::program::{AttributeSource, constant_offset};
+use crate::attributes::{AttributeSource, constant_offset};
 
 /// How long a frame took.
 #[derive(Debug, Clone, Copy, PartialEq)]

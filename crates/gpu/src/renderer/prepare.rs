@@ -33,9 +33,10 @@ use wgpu::util::DeviceExt;
 
 use super::{RenderTarget, Renderer};
 use crate::GpuError;
+use crate::attributes::AttributeSource;
 use crate::geometry_stage::{GeometryDraw, GeometryInputs};
 use crate::mesh::{Layout, MeshBuffers, Rotation};
-use crate::program::{AttributeSource, COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
+use crate::program::{COLOR_FORMAT, CompiledProgram, DEPTH_FORMAT, PipelineKey, ProgramKey};
 use crate::tessellation::{TessellationDraw, TessellationInputs};
 
 /// One object's draw.
