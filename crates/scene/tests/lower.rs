@@ -4,6 +4,7 @@
 
 mod common;
 
+use std::path::Path;
 use std::sync::Arc;
 
 use common::{glib, lower_set, scene};
@@ -244,11 +245,10 @@ fn builtin_programs_and_rules() {
 
 #[test]
 fn shader_lines_after_a_builtin_make_the_next_program_the_users_glsl() {
-    let dir = common::project("builtin-then-glsl");
-    let text = glib(
+    let dir = Path::new("project");
+    let s = common::scene(&glib(
         "LookAt 0 0 3  0 0 0  0 1 0\nBuiltin phong\nSphere\nVertex light\nFragment light\nProgram L uScale 2.\nTeapot\n",
-    );
-    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    ));
     assert!(matches!(s.programs[0].source, ProgramSource::Builtin(_)));
     assert_eq!(s.objects[0].program, Some(ProgramId(0)));
     let glsl = s.objects[1].program.unwrap();
@@ -266,13 +266,13 @@ fn shader_lines_after_a_builtin_make_the_next_program_the_users_glsl() {
 
 #[test]
 fn a_geometry_line_joins_the_next_programs_and_stays_for_the_later_ones() {
-    let dir = common::project("geometry");
-    std::fs::write(dir.join("shrink.geom"), "#version 150\nvoid main() {}\n").unwrap();
+    let dir = Path::new("project");
+    let files = common::project_files().with("project/shrink.geom", "#version 150\nvoid main() {}\n");
     let text = glib(
         "GeometryInput gl_triangles\nGeometryOutput GL_TRIANGLE_STRIP\nVertex light\nGeometry shrink\n\
          Fragment light\nProgram A\nSphere\nFragment ovals\nProgram B\nTeapot\n",
     );
-    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    let s = common::scene_in(files, &text);
     let geometry = Some(shadelab_scene::GeometryShader {
         path: dir.join("shrink.geom"),
         input: Some("gl_triangles".into()),
@@ -290,15 +290,14 @@ fn a_geometry_line_joins_the_next_programs_and_stays_for_the_later_ones() {
 
 #[test]
 fn tessellation_lines_join_the_program_and_glbegin_makes_patches() {
-    let dir = common::project("tessellation");
-    for (file, text) in [("bez.tcs", "#version 400\nvoid main() {}\n"), ("bez.tes", "#version 400\nvoid main() {}\n")] {
-        std::fs::write(dir.join(file), text).unwrap();
-    }
+    let dir = Path::new("project");
+    let stage = "#version 400\nvoid main() {}\n";
+    let files = common::project_files().with("project/bez.tcs", stage).with("project/bez.tes", stage);
     let text = glib(
         "NumPatchVertices 4\nVertex light\nTessControl bez\nTessEvaluation bez.tes\nFragment light\nProgram B\n\
          glBegin gl_patches\nglVertex 0 0 0\nglVertex 1 0 0\nglVertex 1 1 0 .5\nglVertex 0 1 0\nglEnd\n",
     );
-    let s = Scene::from_source(&Source::new(dir.join("t.glib"), text), &Overrides::new()).unwrap();
+    let s = common::scene_in(files, &text);
     let ProgramSource::Glsl { tessellation: Some(t), .. } = &s.programs[0].source else { panic!("{:?}", s.programs) };
     assert_eq!((t.control.clone(), t.evaluation.clone()), (dir.join("bez.tcs"), dir.join("bez.tes")));
     let mesh = &s.objects[0].mesh;

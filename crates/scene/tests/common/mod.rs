@@ -1,11 +1,14 @@
-//! Helpers shared by the integration tests: scratch folders with shader
-//! files, and loading GLIB text from them.
+//! Helpers shared by the integration tests: a small course folder held in
+//! memory (or written to a scratch folder, for the tests of the disk), and
+//! loading GLIB text beside it.
 
 #![allow(dead_code)]
 
 use std::fs;
 use std::path::PathBuf;
+use std::sync::Arc;
 
+use shadelab_files::{FileSource, MemoryFiles};
 use shadelab_scene::{Error, Overrides, Scene, Source};
 
 /// A fresh, empty scratch folder under Cargo's test temp dir.
@@ -13,23 +16,31 @@ pub fn scratch(name: &str) -> PathBuf {
     shadelab_testkit::scratch!("scene-tests", name)
 }
 
-/// A scratch folder holding `light.vert`, `light.frag`, `ovals.vert`,
-/// `ovals.frag`, `pleats.vert`, `pleats.frag` and a small `tri.obj`.
+/// The files of a small course folder, `project/`: `light.vert`,
+/// `light.frag`, `ovals.vert`, `ovals.frag`, `pleats.vert`, `pleats.frag`
+/// and a small `tri.obj`.
+pub fn project_files() -> MemoryFiles {
+    let mut files = MemoryFiles::new();
+    for stem in ["light", "ovals", "pleats"] {
+        let vertex = "#version 330 compatibility\nvoid main() { gl_Position = ftransform(); }\n";
+        files.insert(format!("project/{stem}.vert"), vertex);
+        files.insert(
+            format!("project/{stem}.frag"),
+            "#version 330 compatibility\nvoid main() { gl_FragColor = vec4(1.); }\n",
+        );
+    }
+    files.with("project/tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+}
+
+/// A scratch folder on disk holding [`project_files`], for the tests that
+/// write more files beside them.
 pub fn project(name: &str) -> PathBuf {
     let dir = scratch(name);
-    for stem in ["light", "ovals", "pleats"] {
-        fs::write(
-            dir.join(format!("{stem}.vert")),
-            "#version 330 compatibility\nvoid main() { gl_Position = ftransform(); }\n",
-        )
-        .unwrap();
-        fs::write(
-            dir.join(format!("{stem}.frag")),
-            "#version 330 compatibility\nvoid main() { gl_FragColor = vec4(1.); }\n",
-        )
-        .unwrap();
+    let files = project_files();
+    for path in files.paths() {
+        let name = path.strip_prefix("project").expect("under project/");
+        fs::write(dir.join(name), files.read(path).unwrap()).unwrap();
     }
-    fs::write(dir.join("tri.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
     dir
 }
 
@@ -38,16 +49,22 @@ pub fn glib(body: &str) -> String {
     format!("##OpenGL GLIB\n{body}")
 }
 
-/// Lowers `text` as the file `t.glib` of a fresh [`project`] folder.
+/// Lowers `text` as the file `project/t.glib` of [`project_files`], held in memory.
 pub fn lower(text: &str) -> Result<Scene, Error> {
     lower_set(text, &[])
 }
 
 /// [`lower`] with `--set` items.
 pub fn lower_set(text: &str, set: &[&str]) -> Result<Scene, Error> {
-    let dir = project("lower");
     let overrides = Overrides::parse(set).expect("overrides parse");
-    Scene::from_source(&Source::new(dir.join("t.glib"), text), &overrides)
+    Scene::from_source_in(Arc::new(project_files()), &Source::new("project/t.glib", text), &overrides)
+}
+
+/// Lowers `text` as `project/t.glib` among `files`, and unwraps, printing
+/// every error on failure.
+pub fn scene_in(files: MemoryFiles, text: &str) -> Scene {
+    Scene::from_source_in(Arc::new(files), &Source::new("project/t.glib", text), &Overrides::new())
+        .unwrap_or_else(|e| panic!("{}", e.render()))
 }
 
 /// Lowers and unwraps, printing every error on failure.
