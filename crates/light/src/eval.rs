@@ -134,21 +134,40 @@ pub fn light_vector(light: &Light, position: Vec3) -> (Vec3, Option<f32>) {
     (l, Some(distance))
 }
 
-/// One light's terms at eye-space `position` with unit normal `n`, unit eye
-/// vector `e`, unit (or zero) tangent `t` and, when the program computed it
-/// elsewhere, the diffuse cosine (see [`SurfacePoint::diffuse_cosine`]).
+/// A [`SurfacePoint`] with its unit vectors, as each light's terms read it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UnitPoint {
+    /// Eye-space position V.
+    pub position: Vec3,
+    /// Unit normal N (zero where the point's normal was).
+    pub n: Vec3,
+    /// Unit eye vector E.
+    pub e: Vec3,
+    /// Unit tangent T, or zero (only anisotropic specular reads it).
+    pub t: Vec3,
+    /// [`SurfacePoint::diffuse_cosine`].
+    pub diffuse_cosine: Option<f32>,
+}
+
+impl UnitPoint {
+    /// `point`'s unit vectors under `model` (the local or infinite viewer)
+    /// and `rules`.
+    #[inline]
+    pub fn of(point: &SurfacePoint, model: &LightModel, rules: Rules) -> UnitPoint {
+        // Only anisotropic specular reads the tangent.
+        let t = match rules.specular {
+            Specular::Anisotropic(_) => point.tangent.normalize_or_zero(),
+            _ => Vec3::ZERO,
+        };
+        let (n, e) = (point.normal.normalize_or_zero(), eye_vector(model.viewer, point.position));
+        UnitPoint { position: point.position, n, e, t, diffuse_cosine: point.diffuse_cosine }
+    }
+}
+
+/// One light's terms at `point`.
 #[inline]
-#[allow(clippy::too_many_arguments)]
-pub fn light_terms(
-    position: Vec3,
-    n: Vec3,
-    e: Vec3,
-    t: Vec3,
-    diffuse_cosine: Option<f32>,
-    material: &Material,
-    light: &Light,
-    rules: Rules,
-) -> LightTerms {
+pub fn light_terms(point: &UnitPoint, material: &Material, light: &Light, rules: Rules) -> LightTerms {
+    let UnitPoint { position, n, e, t, diffuse_cosine } = *point;
     let (l, distance) = light_vector(light, position);
     // OpenGL's default attenuation (1, 0, 0) is exactly 1: skip the division.
     let attenuation = match distance {
@@ -211,10 +230,10 @@ pub fn light_terms(
 /// The lit colour at `point` (the crate docs give the equation).
 #[inline]
 pub fn shade(point: &SurfacePoint, material: &Material, lights: &[Light], model: &LightModel, rules: Rules) -> Vec4 {
-    let (n, e, t) = unit_vectors(point, model, rules);
+    let unit = UnitPoint::of(point, model, rules);
     let mut sum = unlit(material, model);
     for light in lights {
-        sum += light_terms(point.position, n, e, t, point.diffuse_cosine, material, light, rules).sum();
+        sum += light_terms(&unit, material, light, rules).sum();
     }
     finish(sum, material.diffuse.w)
 }
@@ -237,11 +256,11 @@ pub fn shade_separate(
     if !model.separate_specular {
         return (shade(point, material, lights, model, rules), Vec4::ZERO);
     }
-    let (n, e, t) = unit_vectors(point, model, rules);
+    let unit = UnitPoint::of(point, model, rules);
     let mut primary = unlit(material, model);
     let mut secondary = Vec3::ZERO;
     for light in lights {
-        let terms = light_terms(point.position, n, e, t, point.diffuse_cosine, material, light, rules);
+        let terms = light_terms(&unit, material, light, rules);
         primary += terms.ambient + terms.diffuse;
         secondary += terms.specular;
     }
@@ -257,11 +276,9 @@ pub fn breakdown(
     model: &LightModel,
     rules: Rules,
 ) -> Breakdown {
-    let (n, e, t) = unit_vectors(point, model, rules);
-    let lights: Vec<LightTerms> = lights
-        .iter()
-        .map(|light| light_terms(point.position, n, e, t, point.diffuse_cosine, material, light, rules))
-        .collect();
+    let unit = UnitPoint::of(point, model, rules);
+    let lights: Vec<LightTerms> = lights.iter().map(|light| light_terms(&unit, material, light, rules)).collect();
+    let UnitPoint { n, e, t, .. } = unit;
     // Summed in the same order as `shade`, so the colours agree to the bit.
     let sum = lights.iter().fold(unlit(material, model), |sum, terms| sum + terms.sum());
     Breakdown {
@@ -274,16 +291,6 @@ pub fn breakdown(
         sum,
         color: finish(sum, material.diffuse.w),
     }
-}
-
-#[inline]
-fn unit_vectors(point: &SurfacePoint, model: &LightModel, rules: Rules) -> (Vec3, Vec3, Vec3) {
-    // Only anisotropic specular reads the tangent.
-    let t = match rules.specular {
-        Specular::Anisotropic(_) => point.tangent.normalize_or_zero(),
-        _ => Vec3::ZERO,
-    };
-    (point.normal.normalize_or_zero(), eye_vector(model.viewer, point.position), t)
 }
 
 /// Emission plus the global ambient term: what a point gets with no light.

@@ -73,8 +73,8 @@ mod rules;
 pub mod terms;
 
 pub use eval::{
-    Breakdown, LightTerms, SpecularVector, SurfacePoint, breakdown, eye_vector, light_terms, light_vector, shade,
-    shade_separate,
+    Breakdown, LightTerms, SpecularVector, SurfacePoint, UnitPoint, breakdown, eye_vector, light_terms, light_vector,
+    shade, shade_separate,
 };
 pub use light::{Attenuation, Light, Spot, SpotEdge};
 pub use material::{Material, Materials};
