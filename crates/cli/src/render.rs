@@ -36,7 +36,8 @@ pub fn run(args: Args) -> Result<()> {
     let (target, _) = crate::with_threads(common.threads, || render_counted(&scene, &options))??;
     let target = if args.alpha { target } else { target.opaque() };
     target.write_png(&args.output)?;
-    crate::print_notes(&scene, &[], &[]);
+    let (warnings, notes) = shadelab_raster::program_notes(&scene);
+    crate::print_notes(&scene, &warnings, &notes);
     eprintln!("wrote {} ({}×{}, CPU renderer)", args.output.display(), target.width(), target.height());
     Ok(())
 }

@@ -175,3 +175,36 @@ fn render_prints_where_the_glsl_was_read_as_the_drivers_read_it() {
     let want = format!("warning: {}:2:23: `return 0;` in a float function", dir.join("lenient.frag").display());
     assert!(text(&output).contains(&want), "{}\nwanted: {want}", text(&output));
 }
+
+/// The `warning:` and `note:` lines of a run's stderr.
+fn reported(output: &Output) -> Vec<String> {
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    stderr.lines().filter(|l| l.starts_with("warning:") || l.starts_with("note:")).map(String::from).collect()
+}
+
+#[test]
+fn both_renderers_report_the_same_warnings_and_notes() {
+    let dir = out_dir().join("notes");
+    std::fs::create_dir_all(dir.join("lib")).unwrap();
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nVertex t.vert\nFragment t.frag\nProgram T  uTint {1 .5 1 1}  uTnit 3.\nQuadXY 0 1\n";
+    let vertex =
+        "#version 330 compatibility\nvoid main() { gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex; }\n";
+    let fragment =
+        "#version 330 compatibility\n#include \"LIB\\tint.glsl\"\nvoid main() { gl_FragColor = tinted(vec4(1.)); }\n";
+    let tint = "uniform vec4 uTint;\nvec4 tinted(vec4 c) { return c * uTint; }\n";
+    for (name, text) in [("t.glib", glib), ("t.vert", vertex), ("t.frag", fragment), ("lib/tint.glsl", tint)] {
+        std::fs::write(dir.join(name), text).unwrap();
+    }
+    let scene = dir.join("t.glib");
+    let cpu = render(scene.to_str().unwrap(), &dir.join("cpu.png"), &["--renderer", "cpu", "--size", "8x8"]);
+    assert!(cpu.status.success(), "{}", text(&cpu));
+    let lines = reported(&cpu);
+    assert!(lines.iter().any(|l| l.contains("`LIB\\tint.glsl` found as `lib/tint.glsl`")), "{lines:?}");
+    assert!(lines.iter().any(|l| l.starts_with("note: line 5: Program T") && l.contains("`uTnit`")), "{lines:?}");
+    if !shadelab_gpu::testing::adapter_or_skip("both_renderers_report_the_same_warnings_and_notes") {
+        return;
+    }
+    let gpu = render(scene.to_str().unwrap(), &dir.join("gpu.png"), &["--renderer", "gpu", "--size", "8x8"]);
+    assert!(gpu.status.success(), "{}", text(&gpu));
+    assert_eq!(reported(&gpu), lines, "the GPU renderer reports what the CPU renderer does");
+}

@@ -34,36 +34,48 @@ pub trait FileSource: Send + Sync + std::fmt::Debug {
             return Found { path: given, note: None };
         }
         let slashed = written.replace('\\', "/");
-        let mut notes = Vec::new();
-        if slashed != written {
-            notes.push(format!("`{written}`: `\\` read as a folder separator, as on Windows"));
-        }
         let mut path = if Path::new(&slashed).is_absolute() { PathBuf::new() } else { base.to_path_buf() };
+        // The name as found, written as the scene wrote it but with `/`
+        // and each file's own letter case.
+        let mut found_as = PathBuf::new();
+        let mut case_differs = false;
         for component in Path::new(&slashed).components() {
             let Component::Normal(name) = component else {
                 path.push(component);
+                found_as.push(component);
                 continue;
             };
             let name = name.to_string_lossy();
             let exact = path.join(&*name);
-            if self.is_file(&exact) || self.list(&exact).is_ok() {
-                path = exact;
-                continue;
-            }
-            match self.list(&path).ok().and_then(|names| names.into_iter().find(|n| n.eq_ignore_ascii_case(&name))) {
-                Some(found) => {
-                    notes.push(format!(
-                        "no file `{name}`; `{found}` beside it differs only in case, as Windows finds it: used it"
-                    ));
-                    path.push(found);
+            let found = if self.is_file(&exact) || self.list(&exact).is_ok() {
+                name.into_owned()
+            } else {
+                let listed = self.list(&path).ok().into_iter().flatten();
+                match listed.into_iter().find(|n| n.eq_ignore_ascii_case(&name)) {
+                    Some(found) => {
+                        case_differs = true;
+                        found
+                    }
+                    None => return Found { path: given, note: None },
                 }
-                None => return Found { path: given, note: None },
-            }
+            };
+            path.push(&found);
+            found_as.push(&found);
         }
         if !self.is_file(&path) {
             return Found { path: given, note: None };
         }
-        Found { path, note: (!notes.is_empty()).then(|| notes.join("; ")) }
+        let mut why = Vec::new();
+        if slashed != written {
+            why.push("`\\` separates folders");
+        }
+        if case_differs {
+            why.push("letter case differs");
+        }
+        let note = (!why.is_empty()).then(|| {
+            format!("`{written}` found as `{}`, as Windows finds it ({})", found_as.display(), why.join(", "))
+        });
+        Found { path, note }
     }
 }
 

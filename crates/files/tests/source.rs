@@ -27,9 +27,11 @@ fn case_and_backslashes_are_forgiven_with_a_note() {
     let found = files.find(Path::new("course"), "shaders\\light.vert");
     assert_eq!(found.path, Path::new("course/Shaders/Light.vert"));
     let note = found.note.unwrap();
-    assert!(note.contains("`\\` read as a folder separator"), "{note}");
-    assert!(note.contains("`Shaders` beside it differs only in case"), "{note}");
-    assert!(note.contains("`Light.vert` beside it differs only in case"), "{note}");
+    assert_eq!(
+        note,
+        "`shaders\\light.vert` found as `Shaders/Light.vert`, as Windows finds it \
+         (`\\` separates folders, letter case differs)"
+    );
     assert_eq!(read_text(&files, &found.path).unwrap(), "void main() {}\n");
 }
 

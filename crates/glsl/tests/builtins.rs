@@ -197,9 +197,8 @@ fn an_include_is_found_as_windows_finds_it_with_a_warning() {
     let warnings: Vec<String> = program.warnings.iter().map(|w| w.headline()).collect();
     assert_eq!(
         warnings,
-        ["p/t.frag:5:10: `LIB\\Tint.glsl`: `\\` read as a folder separator, as on Windows; \
-             no file `LIB`; `lib` beside it differs only in case, as Windows finds it: used it; \
-             no file `Tint.glsl`; `tint.glsl` beside it differs only in case, as Windows finds it: used it"]
+        ["p/t.frag:5:10: `LIB\\Tint.glsl` found as `lib/tint.glsl`, as Windows finds it \
+          (`\\` separates folders, letter case differs)"]
     );
 }
 

@@ -42,7 +42,7 @@ pub use pipeline::{
     Cull, DepthTest, DrawState, DrawStats, Flat, Fragment, NoPerspective, PipelineProgram, Provoking, Smooth, Varyings,
     Weights, draw,
 };
-pub use render::{render, render_counted, render_into};
+pub use render::{program_notes, render, render_counted, render_into};
 pub use shadelab_render::{RenderError, RenderOptions, Target, resolve_rgba8};
 
 pub use pipeline::{blend, to_rgba8};

@@ -45,6 +45,28 @@ pub fn uses_user_glsl(scene: &Scene) -> bool {
     scene.objects.iter().any(|o| scene.program_of(o).is_some_and(|p| matches!(p.source, ProgramSource::Glsl { .. })))
 }
 
+/// What the GPU renderer reports of the user's programs `scene` draws,
+/// each program once, in the order of the scene's programs: the
+/// translator's warnings (what it assumed of the user's GLSL), and a note
+/// for each whose `Program` line sets uniforms its shaders do not declare
+/// (`shadelab_render::uniforms::undeclared`). A program that does not
+/// translate is left out: rendering it reports the error.
+pub fn program_notes(scene: &Scene) -> (Vec<String>, Vec<String>) {
+    let drawn: std::collections::BTreeSet<ProgramId> = (scene.objects.iter())
+        .filter_map(|object| match ObjectProgram::of(scene, object) {
+            ObjectProgram::Glsl(p) => Some(p),
+            _ => None,
+        })
+        .collect();
+    let (mut warnings, mut notes) = (Vec::new(), Vec::new());
+    for p in drawn {
+        let Some(Ok(program)) = ProgramSources::of(scene, p).map(|s| s.and_then(|s| s.translate())) else { continue };
+        warnings.extend(program.warnings.iter().map(|w| w.to_string()));
+        notes.extend(shadelab_render::uniforms::undeclared(scene.program(p), &program.reflection));
+    }
+    (warnings, notes)
+}
+
 /// Renders `scene` into a new target (resolved when supersampled).
 pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Target, RenderError> {
     render_counted(scene, options).map(|(target, _)| target)

@@ -93,9 +93,9 @@ fn a_file_is_found_as_windows_finds_it_whatever_its_case() {
     assert_eq!(
         warnings(&s),
         [
-            "2:8: no file `LIGHT.vert`; `light.vert` beside it differs only in case, as Windows finds it: used it",
-            "3:10: no file `Light.frag`; `light.frag` beside it differs only in case, as Windows finds it: used it",
-            "5:5: no file `Tri.OBJ`; `tri.obj` beside it differs only in case, as Windows finds it: used it",
+            "2:8: `LIGHT.vert` found as `light.vert`, as Windows finds it (letter case differs)",
+            "3:10: `Light.frag` found as `light.frag`, as Windows finds it (letter case differs)",
+            "5:5: `Tri.OBJ` found as `tri.obj`, as Windows finds it (letter case differs)",
         ]
     );
     // No file of that name in any case is the error it was.
