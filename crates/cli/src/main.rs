@@ -110,7 +110,7 @@ enum Command {
 struct Common {
     #[command(flatten)]
     scene: SceneArgs,
-    /// Image size as WxH (default: the scene's WindowSize).
+    /// Image size as WxH, or one number for a square (default: the scene's WindowSize).
     #[arg(long, value_parser = parse_size)]
     size: Option<UVec2>,
     /// Samples per pixel on an ordered grid: 1, 4, 9 or 16.
@@ -129,10 +129,13 @@ pub(crate) fn parse_samples(text: &str) -> Result<u32, String> {
     }
 }
 
+/// `--size`: WxH, or one number for a square (`512` is 512x512).
 pub(crate) fn parse_size(text: &str) -> Result<UVec2, String> {
-    let (w, h) = text.split_once(['x', 'X']).ok_or_else(|| format!("`{text}` is not WxH, e.g. 800x600"))?;
     let number = |s: &str| s.trim().parse::<u32>().map_err(|_| format!("`{s}` in `{text}` is not a whole number"));
-    let size = UVec2::new(number(w)?, number(h)?);
+    let size = match text.split_once(['x', 'X']) {
+        Some((w, h)) => UVec2::new(number(w)?, number(h)?),
+        None => UVec2::splat(text.trim().parse::<u32>().map_err(|_| format!("`{text}` is not WxH, e.g. 800x600"))?),
+    };
     if size.x == 0 || size.y == 0 || size.x > 8192 || size.y > 8192 {
         return Err(format!("{text}: each side must be 1 to 8192 pixels"));
     }
@@ -359,6 +362,15 @@ pub(crate) fn progress(len: usize, what: &str) -> indicatif::ProgressBar {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_size_is_wxh_or_one_number_for_a_square() {
+        assert_eq!(parse_size("800x600"), Ok(UVec2::new(800, 600)));
+        assert_eq!(parse_size("66"), Ok(UVec2::splat(66)));
+        assert_eq!(parse_size("abc"), Err("`abc` is not WxH, e.g. 800x600".to_string()));
+        assert_eq!(parse_size("0"), Err("0: each side must be 1 to 8192 pixels".to_string()));
+        assert!(parse_size("8193x2").is_err());
+    }
 
     #[test]
     fn a_glsl_error_reports_through_miette_with_its_line_number_and_label() {
