@@ -42,6 +42,10 @@ pub struct RenderCache {
     prepared: Box<[Option<Prepared>; 2]>,
     /// Scenes prepared so far (a slider should prepare none).
     prepares: u64,
+    /// On the CPU: the translator's warnings and the notes on the user's
+    /// programs (`shadelab_raster::program_notes`), and the count of file
+    /// reads they were made at (a reload makes them anew).
+    cpu_reported: Option<(u64, Vec<String>, Vec<String>)>,
 }
 
 /// A scene prepared on the GPU, with what it was prepared from.
@@ -126,7 +130,7 @@ fn int_uniforms(program: &Program) -> Vec<i32> {
 impl RenderCache {
     /// A cache drawing with `backend`, with nothing prepared yet.
     pub fn new(backend: Backend) -> RenderCache {
-        RenderCache { backend, display: None, prepared: Box::new([None, None]), prepares: 0 }
+        RenderCache { backend, display: None, prepared: Box::new([None, None]), prepares: 0, cpu_reported: None }
     }
 
     /// Shows the GPU's frames through `display` (the renderer must run on
@@ -155,6 +159,10 @@ impl RenderCache {
     /// program built again).
     pub fn render(&mut self, half: usize, scene: &Scene, size: UVec2, loads: u64) -> Result<Vec<u8>, String> {
         let Backend::Gpu(renderer) = &mut self.backend else {
+            if half == 0 && self.cpu_reported.as_ref().is_none_or(|(at, ..)| *at != loads) {
+                let (warnings, notes) = shadelab_raster::program_notes(scene);
+                self.cpu_reported = Some((loads, warnings, notes));
+            }
             let options = RenderOptions { size: Some(size), samples: 1 };
             return shadelab_raster::render(scene, &options).map(|t| t.rgba8().to_vec()).map_err(|e| e.to_string());
         };
@@ -182,15 +190,21 @@ impl RenderCache {
         Some(Ok(display.show(half, renderer.gpu(), source, size)))
     }
 
-    /// What the GPU noted of the scene's GLSL programs (uniforms their
+    /// What the renderer noted of the scene's GLSL programs (uniforms their
     /// `Program` lines set that the shaders do not declare).
     pub fn notes(&self) -> &[String] {
-        self.prepared[0].as_ref().map_or(&[][..], |p| p.scene.notes())
+        match &self.cpu_reported {
+            Some((_, _, notes)) => notes,
+            None => self.prepared[0].as_ref().map_or(&[][..], |p| p.scene.notes()),
+        }
     }
 
-    /// Where the GPU's translator read the scene's GLSL leniently.
+    /// Where the translator read the scene's GLSL leniently.
     pub fn warnings(&self) -> &[String] {
-        self.prepared[0].as_ref().map_or(&[][..], |p| p.scene.warnings())
+        match &self.cpu_reported {
+            Some((_, warnings, _)) => warnings,
+            None => self.prepared[0].as_ref().map_or(&[][..], |p| p.scene.warnings()),
+        }
     }
 
     /// How many times the GPU prepared a scene (0 on the CPU).

@@ -17,8 +17,8 @@ use super::session::Session;
 fn copy_example(name: &str, test: &str) -> PathBuf {
     let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples").join(name);
     let dir = std::env::temp_dir().join(format!("shadelab-viewer-{test}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join(name);
+    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
     std::fs::copy(source, &path).unwrap();
     path
 }
@@ -359,4 +359,18 @@ fn every_example_opens_and_renders_in_the_viewer() {
         opened += 1;
     }
     assert!(opened >= 16, "only {opened} examples");
+}
+
+#[test]
+fn a_users_programs_unused_uniform_is_noted_on_the_cpu_too() {
+    let path = copy_example("course/flat-smooth-toggle.glib", "glsl-notes");
+    for shader in ["flat-smooth-toggle.vert", "flat-smooth-toggle.frag"] {
+        let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/course").join(shader);
+        std::fs::copy(source, path.with_file_name(shader)).unwrap();
+    }
+    let glib = std::fs::read_to_string(&path).unwrap().replace("uFlat <false>", "uFlat <false>  uFlta 1.");
+    std::fs::write(&path, glib).unwrap();
+    let harness = harness(&path);
+    let notes = harness.state().notes();
+    assert!(notes.iter().any(|n| n.contains("Program FlatSmooth") && n.contains("`uFlta`")), "{notes:?}");
 }
