@@ -290,21 +290,7 @@ impl Pipelines {
                 [wgpu::VertexAttribute { format: mesh::format(kind), offset: 0, shader_location: kind.location() }]
             })
             .collect();
-        let buffers: Vec<Option<wgpu::VertexBufferLayout>> = key
-            .attributes
-            .iter()
-            .zip(&attributes)
-            .map(|(&(kind, source), attribute)| {
-                Some(wgpu::VertexBufferLayout {
-                    array_stride: mesh::format(kind).size(),
-                    step_mode: match source {
-                        AttributeSource::Mesh => wgpu::VertexStepMode::Vertex,
-                        AttributeSource::Constant => wgpu::VertexStepMode::Instance,
-                    },
-                    attributes: attribute,
-                })
-            })
-            .collect();
+        let buffers = mesh_buffer_layouts(key, &attributes);
         let buffers = match &emitted {
             Some((stride, slots)) => vec![Some(wgpu::VertexBufferLayout {
                 array_stride: *stride,
@@ -325,24 +311,7 @@ impl Pipelines {
                         compilation_options: Default::default(),
                         buffers: &buffers,
                     },
-                    primitive: wgpu::PrimitiveState {
-                        topology: match key.primitive {
-                            // Adjacency only feeds a geometry stage, whose
-                            // pipeline draws what it emits.
-                            Primitive::Triangles | Primitive::TrianglesAdjacency => {
-                                wgpu::PrimitiveTopology::TriangleList
-                            }
-                            Primitive::Lines | Primitive::LinesAdjacency => wgpu::PrimitiveTopology::LineList,
-                            Primitive::Patches => wgpu::PrimitiveTopology::TriangleList,
-                            Primitive::Points => wgpu::PrimitiveTopology::PointList,
-                        },
-                        strip_index_format: None,
-                        front_face: wgpu::FrontFace::Ccw,
-                        cull_mode: None,
-                        unclipped_depth: false,
-                        polygon_mode: wgpu::PolygonMode::Fill,
-                        conservative: false,
-                    },
+                    primitive: primitive_state(key.primitive),
                     depth_stencil: Some(wgpu::DepthStencilState {
                         format: DEPTH_FORMAT,
                         depth_write_enabled: Some(true),
@@ -370,4 +339,49 @@ impl Pipelines {
         self.cache.insert(key.clone(), pipeline.clone());
         Ok(pipeline)
     }
+}
+
+/// How a pipeline assembles `primitive`s: lists, counter-clockwise front
+/// faces, nothing culled (glman's state), filled.
+fn primitive_state(primitive: Primitive) -> wgpu::PrimitiveState {
+    let topology = match primitive {
+        // Adjacency only feeds a geometry stage, whose pipeline draws what
+        // it emits; patches feed the tessellation stages, whose evaluation
+        // stage draws triangles.
+        Primitive::Triangles | Primitive::TrianglesAdjacency | Primitive::Patches => {
+            wgpu::PrimitiveTopology::TriangleList
+        }
+        Primitive::Lines | Primitive::LinesAdjacency => wgpu::PrimitiveTopology::LineList,
+        Primitive::Points => wgpu::PrimitiveTopology::PointList,
+    };
+    wgpu::PrimitiveState {
+        topology,
+        strip_index_format: None,
+        front_face: wgpu::FrontFace::Ccw,
+        cull_mode: None,
+        unclipped_depth: false,
+        polygon_mode: wgpu::PolygonMode::Fill,
+        conservative: false,
+    }
+}
+
+/// The vertex buffers a draw of `key` reads from the mesh, one per
+/// attribute (`attributes`, each its one [`wgpu::VertexAttribute`]): per
+/// vertex, or once for the draw where the attribute is a constant.
+fn mesh_buffer_layouts<'a>(
+    key: &PipelineKey,
+    attributes: &'a [[wgpu::VertexAttribute; 1]],
+) -> Vec<Option<wgpu::VertexBufferLayout<'a>>> {
+    (key.attributes.iter().zip(attributes))
+        .map(|(&(kind, source), attribute)| {
+            Some(wgpu::VertexBufferLayout {
+                array_stride: mesh::format(kind).size(),
+                step_mode: match source {
+                    AttributeSource::Mesh => wgpu::VertexStepMode::Vertex,
+                    AttributeSource::Constant => wgpu::VertexStepMode::Instance,
+                },
+                attributes: attribute,
+            })
+        })
+        .collect()
 }

@@ -177,9 +177,22 @@ pub(crate) struct TessellationInputs<'a> {
     pub geometry: Option<(&'a GeometryPipelines, (bool, u32))>,
 }
 
-impl TessellationDraw {
-    /// The buffers and bind groups that run `inputs.pipelines` over `inputs.mesh`'s patches.
-    pub(crate) fn new(gpu: &Gpu, inputs: &TessellationInputs) -> Result<TessellationDraw, GpuError> {
+/// What a tessellation draw holds, checked against what the device binds.
+struct Sizes<'a> {
+    /// The mesh's patch indices.
+    patch_indices: &'a wgpu::Buffer,
+    /// Vertices per patch.
+    per_patch: u32,
+    patch_count: u32,
+    /// Bytes of the vertex stage's records and of the control stage's.
+    record_bytes: u64,
+    patch_bytes: u64,
+}
+
+impl<'a> Sizes<'a> {
+    /// The sizes of the draw `inputs`, or why the device cannot run it (a
+    /// shape drawn as something other than patches, buffers larger than it binds).
+    fn of(gpu: &Gpu, inputs: &TessellationInputs<'a>) -> Result<Sizes<'a>, GpuError> {
         let p = inputs.pipelines;
         let unsupported = |message: String| GpuError::Unsupported { program: inputs.program.to_string(), message };
         let Some((patch_indices, index_count)) = &inputs.mesh.indices else {
@@ -204,6 +217,16 @@ impl TessellationDraw {
                 "{vertices} vertices in {patch_count} patches need more than the device binds ({binding_limit} bytes)"
             )));
         }
+        Ok(Sizes { patch_indices, per_patch, patch_count, record_bytes, patch_bytes })
+    }
+}
+
+impl TessellationDraw {
+    /// The buffers and bind groups that run `inputs.pipelines` over `inputs.mesh`'s patches.
+    pub(crate) fn new(gpu: &Gpu, inputs: &TessellationInputs) -> Result<TessellationDraw, GpuError> {
+        let p = inputs.pipelines;
+        let Sizes { patch_indices, per_patch, patch_count, record_bytes, patch_bytes } = Sizes::of(gpu, inputs)?;
+        let vertices = inputs.mesh.vertex_count;
         let device = &gpu.device;
         let buffer = |label: &str, size: u64, usage: wgpu::BufferUsages| {
             device.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size, usage, mapped_at_creation: false })
