@@ -40,31 +40,7 @@ pub struct Args {
 #[derive(clap::Subcommand)]
 enum Experiment {
     /// Exercise 1: Gouraud against Phong at a ladder of granularities.
-    Granularity {
-        /// The scene: its built-in programs are shaded smooth, then Phong (default: examples/granularity-teapot.glib).
-        scene: Option<PathBuf>,
-        /// The granularity parameter (default: the scene's first `*.granularity` or `*.slices`).
-        #[arg(long)]
-        parameter: Option<String>,
-        /// Override other parameters for every render: NAME=VALUE.
-        #[arg(long = "set", value_name = "NAME=VALUE")]
-        set: Vec<String>,
-        /// The granularities to try, separated by commas or spaces.
-        #[arg(long, value_parser = list::<u32>, default_value = "1,2,4,8,16,32,64,96,128")]
-        ladder: List<u32>,
-        /// Image size as WxH.
-        #[arg(long, value_parser = crate::parse_size, default_value = "256x256")]
-        size: UVec2,
-        /// A pixel is distinguishable when a channel differs by more than this many levels of 255.
-        #[arg(long, default_value_t = 2)]
-        criterion: u8,
-        /// The images are indistinguishable when at most this share of pixels is (0.001 = 0.1%).
-        #[arg(long, default_value_t = 0.001)]
-        share: f32,
-        /// Output folder.
-        #[arg(short, long, default_value = "experiments")]
-        out: PathBuf,
-    },
+    Granularity(Granularity),
     /// Exercise 2: the half-angle exponent that matches a reflection exponent's highlight.
     Shininess {
         /// Angle between the light and the viewer, in degrees (0: light at the eye).
@@ -79,13 +55,40 @@ enum Experiment {
     },
 }
 
+/// `shadelab experiment granularity`.
+#[derive(clap::Args)]
+struct Granularity {
+    /// The scene: its built-in programs are shaded smooth, then Phong (default: examples/granularity-teapot.glib).
+    scene: Option<PathBuf>,
+    /// The granularity parameter (default: the scene's first `*.granularity` or `*.slices`).
+    #[arg(long)]
+    parameter: Option<String>,
+    /// Override other parameters for every render: NAME=VALUE.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    set: Vec<String>,
+    /// The granularities to try, separated by commas or spaces.
+    #[arg(long, value_parser = list::<u32>, default_value = "1,2,4,8,16,32,64,96,128")]
+    ladder: List<u32>,
+    /// Image size as WxH.
+    #[arg(long, value_parser = crate::parse_size, default_value = "256x256")]
+    size: UVec2,
+    /// A pixel is distinguishable when a channel differs by more than this many levels of 255.
+    #[arg(long, default_value_t = 2)]
+    criterion: u8,
+    /// The images are indistinguishable when at most this share of pixels is (0.001 = 0.1%).
+    #[arg(long, default_value_t = 0.001)]
+    share: f32,
+    /// Output folder.
+    #[arg(short, long, default_value = "experiments")]
+    out: PathBuf,
+}
+
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<()> {
     match args.experiment {
-        Experiment::Granularity { scene, parameter, set, ladder, size, criterion, share, out } => {
-            let criterion = Criterion { level: criterion, share };
-            let scene = match scene {
-                Some(scene) => scene,
+        Experiment::Granularity(g) => {
+            let scene = match &g.scene {
+                Some(scene) => scene.clone(),
                 None => {
                     let default = PathBuf::from(DEFAULT_GRANULARITY_SCENE);
                     if !default.is_file() {
@@ -97,7 +100,7 @@ pub fn run(args: Args) -> Result<()> {
                     default
                 }
             };
-            granularity(&scene, parameter, &set, &ladder.0, size, criterion, &out, args.json)
+            granularity(&scene, &g, args.json)
         }
         Experiment::Shininess { light_angle, exponents, out } => shininess(light_angle, &exponents.0, &out, args.json),
     }
@@ -146,17 +149,11 @@ fn with_shading(mut scene: Scene, shading: Shading) -> Scene {
     scene
 }
 
-#[allow(clippy::too_many_arguments)]
-fn granularity(
-    path: &Path,
-    parameter: Option<String>,
-    set: &[String],
-    ladder: &[u32],
-    size: UVec2,
-    criterion: Criterion,
-    out: &Path,
-    json: bool,
-) -> Result<()> {
+/// Runs exercise 1 on the scene at `path` as `g` asks.
+fn granularity(path: &Path, g: &Granularity, json: bool) -> Result<()> {
+    let (set, ladder, size, out) = (&g.set, g.ladder.0.as_slice(), g.size, g.out.as_path());
+    let criterion = Criterion { level: g.criterion, share: g.share };
+    let parameter = g.parameter.clone();
     if ladder.is_empty() || ladder.contains(&0) {
         bail!("--ladder needs granularities of 1 or more");
     }
