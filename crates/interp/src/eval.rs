@@ -1,146 +1,15 @@
-//! Expressions: computing each one of a function from those it uses, and
-//! the module's constant expressions; texture access through [`Textures`];
-//! derivatives through the quad's recorded sites.
+//! Expressions: computing each one of a function from those it uses;
+//! texture access through [`crate::Textures`]; derivatives through the quad's
+//! recorded sites.
 
-use naga::{Expression, Handle, ImageDimension, ImageQuery, Module, SampleLevel, TypeInner};
+use naga::{Expression, Handle, ImageDimension, ImageQuery, SampleLevel, TypeInner};
 
 use crate::Error;
-use crate::exec::{Frame, Invocation};
+use crate::constant::{compose, literal_value};
+use crate::exec::{Frame, Invocation, Site, Sites};
 use crate::ops;
+use crate::textures::{Level, Sample};
 use crate::value::{Pointer, Root, Scalar, Value, Vector};
-
-/// What a texture sample asks for.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Sample {
-    /// The texture's binding.
-    pub texture: naga::ResourceBinding,
-    /// The sampler's binding.
-    pub sampler: naga::ResourceBinding,
-    /// The texture's dimension.
-    pub dim: ImageDimension,
-    /// The coordinates (s, t, p as the dimension has them; a cube map's
-    /// direction).
-    pub coordinate: [f32; 3],
-    /// The level of detail.
-    pub level: Level,
-}
-
-/// How a sample picks its mipmap level.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Level {
-    /// This level of detail (`textureLod`; 0 for the base level).
-    Lod(f32),
-    /// From the coordinates' screen-space derivatives, plus `bias`
-    /// (`texture`, `textureGrad`).
-    Gradient {
-        /// The coordinates' change one pixel to the right.
-        dx: [f32; 3],
-        /// Their change one pixel down (wgpu's y).
-        dy: [f32; 3],
-        /// Added to the level of detail (`texture(s, p, bias)`).
-        bias: f32,
-    },
-}
-
-/// The textures an invocation reads, by binding.
-pub trait Textures {
-    /// The filtered texel of a sample, RGBA.
-    fn sample(&self, sample: &Sample) -> Result<[f32; 4], Error>;
-    /// The texel at integer coordinates of mipmap `level` (`texelFetch`).
-    fn fetch(&self, texture: &naga::ResourceBinding, coordinate: [i32; 3], level: i32) -> Result<[f32; 4], Error>;
-    /// The size of mipmap `level` (`textureSize`).
-    fn size(&self, texture: &naga::ResourceBinding, level: u32) -> Result<[u32; 3], Error>;
-    /// How many mipmap levels the texture has (`textureQueryLevels`).
-    fn levels(&self, texture: &naga::ResourceBinding) -> Result<u32, Error>;
-}
-
-/// No textures: every access is an error.
-pub struct NoTextures;
-
-impl Textures for NoTextures {
-    fn sample(&self, _: &Sample) -> Result<[f32; 4], Error> {
-        Err(Error::binding("the stage samples a texture, but none is bound"))
-    }
-    fn fetch(&self, _: &naga::ResourceBinding, _: [i32; 3], _: i32) -> Result<[f32; 4], Error> {
-        Err(Error::binding("the stage reads a texture, but none is bound"))
-    }
-    fn size(&self, _: &naga::ResourceBinding, _: u32) -> Result<[u32; 3], Error> {
-        Err(Error::binding("the stage asks a texture's size, but none is bound"))
-    }
-    fn levels(&self, _: &naga::ResourceBinding) -> Result<u32, Error> {
-        Err(Error::binding("the stage asks a texture's levels, but none is bound"))
-    }
-}
-
-/// A derivative site: the function (`None`: the entry point), the
-/// expression, and the value there.
-pub(crate) type Site = (Option<Handle<naga::Function>>, Handle<Expression>, Value);
-
-/// What derivative sites do in an invocation.
-pub(crate) enum Sites {
-    /// Give 0 (no quad).
-    Ignore,
-    /// Record their values and give 0 (a quad neighbour).
-    Record(Vec<Site>),
-    /// Give the differences with the neighbours' recorded values.
-    Replay {
-        horizontal: (Vec<Site>, bool),
-        vertical: (Vec<Site>, bool),
-        /// The next site's index.
-        next: usize,
-    },
-}
-
-/// The value of a constant expression of the module (`values`: those of the
-/// expressions before it).
-pub(crate) fn constant(module: &Module, expr: &Expression, values: &[Option<Value>]) -> Result<Value, Error> {
-    let get = |h: Handle<Expression>| {
-        values.get(h.index()).cloned().flatten().ok_or_else(|| Error::unsupported("this constant"))
-    };
-    Ok(match *expr {
-        Expression::Literal(literal) => literal_value(literal)?,
-        Expression::Constant(c) => get(module.constants[c].init)?,
-        Expression::ZeroValue(ty) => Value::zero(&module.types, ty)?,
-        Expression::Compose { ty, ref components } => {
-            compose(&module.types[ty].inner, components.iter().map(|&c| get(c)).collect::<Result<_, _>>()?)?
-        }
-        Expression::Splat { size, value } => Value::Vector(Vector::splat(get(value)?.scalar()?, size as u8)),
-        ref other => return Err(Error::unsupported(format!("the constant expression {other:?}"))),
-    })
-}
-
-/// A literal's value (abstract numbers as 32-bit ones: validated modules
-/// have none left).
-fn literal_value(literal: naga::Literal) -> Result<Value, Error> {
-    use naga::Literal as L;
-    Ok(Value::Scalar(match literal {
-        L::F64(v) => Scalar::F64(v),
-        L::F32(v) => Scalar::F32(v),
-        L::U32(v) => Scalar::U32(v),
-        L::I32(v) => Scalar::I32(v),
-        L::U64(v) => Scalar::U64(v),
-        L::I64(v) => Scalar::I64(v),
-        L::Bool(v) => Scalar::Bool(v),
-        L::AbstractInt(v) => Scalar::I32(v as i32),
-        L::AbstractFloat(v) => Scalar::F32(v as f32),
-        other => return Err(Error::unsupported(format!("the literal {other:?}"))),
-    }))
-}
-
-/// A value of type `inner` from its parts: a vector's scalars or smaller
-/// vectors, a matrix's columns, an array's elements, a struct's members.
-fn compose(inner: &TypeInner, parts: Vec<Value>) -> Result<Value, Error> {
-    match inner {
-        TypeInner::Vector { .. } => {
-            let mut scalars = Vec::with_capacity(4);
-            for part in &parts {
-                scalars.extend_from_slice(part.components()?);
-            }
-            Ok(Value::Vector(Vector::from_slice(&scalars)))
-        }
-        _ => Ok(Value::Composite(parts)),
-    }
-}
 
 impl<'m> Invocation<'_, 'm> {
     /// The value of expression `h`: computed before (an emitted one, or a

@@ -6,8 +6,8 @@ use naga::{
     AddressSpace, Binding, Block, Expression, Function, Handle, Module, ShaderStage, Span, Statement, TypeInner,
 };
 
-use crate::eval::{Sites, Textures};
 use crate::memory::{Memory, writable};
+use crate::textures::Textures;
 use crate::trace::{Computed, Tracer};
 use crate::value::{PartMut, Pointer, Root, Scalar, Value, Vector};
 use crate::{Error, ErrorKind, MAX_CALL_DEPTH, MAX_ITERATIONS};
@@ -77,6 +77,25 @@ pub struct Neighbour {
     pub after: bool,
 }
 
+/// A derivative site: the function (`None`: the entry point), the
+/// expression, and the value there.
+pub(crate) type Site = (Option<Handle<naga::Function>>, Handle<Expression>, Value);
+
+/// What derivative sites do in an invocation.
+pub(crate) enum Sites {
+    /// Give 0 (no quad).
+    Ignore,
+    /// Record their values and give 0 (a quad neighbour).
+    Record(Vec<Site>),
+    /// Give the differences with the neighbours' recorded values.
+    Replay {
+        horizontal: (Vec<Site>, bool),
+        vertical: (Vec<Site>, bool),
+        /// The next site's index.
+        next: usize,
+    },
+}
+
 /// How a statement ends.
 pub(crate) enum Flow {
     Next,
@@ -142,7 +161,7 @@ impl<'m> Interpreter<'m> {
     fn global_expressions(&self) -> Vec<Option<Value>> {
         let mut values: Vec<Option<Value>> = Vec::with_capacity(self.module.global_expressions.len());
         for (_, expr) in self.module.global_expressions.iter() {
-            let value = crate::eval::constant(self.module, expr, &values).ok();
+            let value = crate::constant::constant(self.module, expr, &values).ok();
             values.push(value);
         }
         values
@@ -240,7 +259,7 @@ impl<'m> Interpreter<'m> {
     ) -> Result<Outcome, Error> {
         let sites = match quad {
             Some(quad) if self.derivatives != Derivatives::None => {
-                let record = |n: &Neighbour| -> Result<(Vec<crate::eval::Site>, bool), Error> {
+                let record = |n: &Neighbour| -> Result<(Vec<Site>, bool), Error> {
                     let mut inv = self.invocation(textures, Sites::Record(Vec::new()), None, None);
                     inv.entry(&n.inputs)?;
                     match inv.sites {

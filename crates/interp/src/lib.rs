@@ -55,18 +55,20 @@
 //! [`MAX_ITERATIONS`] times stops with [`ErrorKind::RunawayLoop`] at the
 //! loop; calls nest at most [`MAX_CALL_DEPTH`] deep.
 
+mod constant;
 mod eval;
 mod exec;
 mod layout;
 pub mod math;
 mod memory;
 pub mod ops;
+mod textures;
 pub mod trace;
 pub mod value;
 
-pub use eval::{Level, NoTextures, Sample, Textures};
 pub use exec::{Buffers, Derivatives, Interpreter, Neighbour, Outcome, Quad, derivatives};
 pub use memory::Memory;
+pub use textures::{Level, NoTextures, Sample, Textures};
 pub use trace::{Computed, Tracer};
 pub use value::{Scalar, Value, Vector};
 
