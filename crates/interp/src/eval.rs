@@ -11,6 +11,18 @@ use crate::ops;
 use crate::textures::{Level, Sample};
 use crate::value::{Pointer, Root, Scalar, Value, Vector};
 
+/// Whether expression `h` is a constant of the shader: a literal, a
+/// `const`, or a vector built of them (what a compiler folds before it
+/// optimizes; `crate::math::constant_pow`).
+fn is_constant(expressions: &naga::Arena<Expression>, h: Handle<Expression>) -> bool {
+    match &expressions[h] {
+        Expression::Literal(_) | Expression::Constant(_) | Expression::ZeroValue(_) => true,
+        Expression::Splat { value, .. } => is_constant(expressions, *value),
+        Expression::Compose { components, .. } => components.iter().all(|&c| is_constant(expressions, c)),
+        _ => false,
+    }
+}
+
 impl<'m> Invocation<'_, 'm> {
     /// The value of expression `h`: computed before (an emitted one, or a
     /// constant, pointer or argument computed when first used).
@@ -115,7 +127,12 @@ impl<'m> Invocation<'_, 'm> {
                 for a in [arg1, arg2, arg3].into_iter().flatten() {
                     args.push(self.eval(frame, a)?);
                 }
-                crate::math::math(fun, &args)?
+                let constant_exponent =
+                    fun == naga::MathFunction::Pow && arg1.is_some_and(|e| is_constant(&function.expressions, e));
+                match constant_exponent {
+                    true => crate::math::constant_pow(&args[0], &args[1])?,
+                    false => crate::math::math(fun, &args)?,
+                }
             }
             Expression::As { expr, kind, convert } => ops::cast(&self.eval(frame, expr)?, kind, convert)?,
             Expression::CallResult(_) => return Err(Error::internal("a call's result before the call")),

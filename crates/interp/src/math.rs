@@ -4,7 +4,9 @@
 //! Floats are computed in double precision and rounded to the argument's
 //! width, so a result is at least as accurate as a GPU's. Where GLSL leaves
 //! a result undefined, it is what Mesa's lavapipe and llvmpipe give:
-//! `pow(x, y)` is `exp2(y·log2(x))` (NaN for x < 0 and for `pow(0, 0)`),
+//! `pow(x, y)` is `exp2(y·log2(x))` (NaN for x < 0 and for `pow(0, 0)`)
+//! except for the constant exponents Mesa's compiler rewrites
+//! ([`constant_pow`]: `pow(x, 2.)` is `x·x` for a negative `x` too),
 //! `normalize` of the zero vector and `inversesqrt(0)`-based results are NaN
 //! or ∞, `min`/`max` with one NaN give the other argument.
 
@@ -139,6 +141,41 @@ fn elementary(fun: M) -> Option<fn(f64) -> f64> {
         M::InverseSqrt => |x| 1.0 / x.sqrt(),
         _ => return None,
     })
+}
+
+/// `pow(x, y)` for an exponent `y` that is a constant of the shader (a
+/// literal, a `const`, or a vector of them), as Mesa's compiler computes
+/// it: NIR's algebraic pass (`nir_opt_algebraic`), on each component after
+/// the vector is split, rewrites `pow(a, 0.)` as 1, `pow(a, 1.)` as `a`,
+/// `pow(a, 2.)` as `a·a` and `pow(a, 4.)` as `(a·a)·(a·a)`, so on lavapipe
+/// and llvmpipe these are defined for a negative `a` (course shaders square
+/// a signed distance with `pow(d, 2.)`); any other exponent stays
+/// `exp2(y·log2(a))`, NaN for a < 0 (measured on lavapipe: exponents 0, 1,
+/// 2 and 4 multiply, 3, 5, 6, 7, −1, −2, 0.5 and 1.5 do not, and
+/// `pow(vec2(a), vec2(2., 4.))` multiplies in both components). Products
+/// are rounded at the argument's width after each multiplication, as the
+/// rewritten shader computes them.
+pub fn constant_pow(x: &Value, y: &Value) -> Result<Value, Error> {
+    each(&[x, y], |s| {
+        let n = s[1].as_f64();
+        if ![0.0, 1.0, 2.0, 4.0].contains(&n) {
+            return Ok(s[0].float_like((n * s[0].as_f64().log2()).exp2()));
+        }
+        Ok(match s[0] {
+            Scalar::F64(a) => Scalar::F64(power(a, n as u32)),
+            other => Scalar::F32(power(other.as_f64() as f32, n as u32)),
+        })
+    })
+}
+
+/// `a` to the power 0, 1, 2 or 4 by multiplication, at `a`'s width.
+fn power<T: Copy + std::ops::Mul<Output = T> + From<u8>>(a: T, n: u32) -> T {
+    match n {
+        0 => T::from(1),
+        1 => a,
+        2 => a * a,
+        _ => (a * a) * (a * a),
+    }
 }
 
 /// `f` applied to the components of `args` at each index (scalars
@@ -350,6 +387,14 @@ mod tests {
         assert!(close(&math(M::Pow, &[v(&[0.5]), v(&[2.0])]).unwrap(), &v(&[0.25])));
         assert!(math(M::Pow, &[v(&[-2.0]), v(&[2.0])]).unwrap().floats()[0].is_nan());
         assert_eq!(math(M::Pow, &[v(&[0.0]), v(&[50.0])]).unwrap(), v(&[0.0]));
+        // A constant exponent of 0, 1, 2 or 4 multiplies, per component.
+        let x = v(&[-0.5, -0.5, -0.5, -0.5]);
+        let powers = constant_pow(&x, &v(&[0.0, 1.0, 2.0, 4.0])).unwrap();
+        assert_eq!(powers, v(&[1.0, -0.5, 0.25, 0.0625]));
+        let others = constant_pow(&x, &v(&[3.0, -1.0, 0.5, 5.0])).unwrap().floats();
+        assert!(others.iter().all(|f| f.is_nan()), "{others:?}");
+        let positive = constant_pow(&v(&[1.5]), &v(&[3.0])).unwrap();
+        assert_eq!(positive, math(M::Pow, &[v(&[1.5]), v(&[3.0])]).unwrap(), "other exponents as `math` computes them");
         assert!(close(&math(M::SmoothStep, &[v(&[0.0]), v(&[1.0]), v(&[0.25, 0.5])]).unwrap(), &v(&[0.15625, 0.5])));
         assert!(close(&math(M::Mix, &[v(&[0.0, 10.0]), v(&[1.0, 20.0]), v(&[0.25])]).unwrap(), &v(&[0.25, 12.5])));
         assert!(close(&math(M::Clamp, &[v(&[-1.0, 0.5, 2.0]), v(&[0.0]), v(&[1.0])]).unwrap(), &v(&[0.0, 0.5, 1.0])));

@@ -1,0 +1,61 @@
+//! Results the GLSL spec leaves undefined where Mesa's compiler gives a
+//! definite one, which course shaders rely on: the CPU interpreter gives
+//! Mesa's result, and the GPU renderer (on lavapipe in CI) shows the same
+//! pixels. Each case is a fragment stage on a quad filling the window, read
+//! at its centre, against the value the arithmetic gives.
+
+mod common;
+
+use std::path::Path;
+use std::sync::Arc;
+
+use glam::UVec2;
+use shadelab_files::MemoryFiles;
+use shadelab_raster::RenderOptions;
+use shadelab_scene::{Overrides, Scene};
+
+/// A scene whose fragment stage writes `colour` (an RGB expression that may
+/// read `uniform float uX = -0.5`, `uN = 2.` and `const float TWO = 2.`).
+fn scene(colour: &str) -> Scene {
+    let vertex =
+        "#version 330 compatibility\nvoid main() { gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex; }\n";
+    let fragment = format!(
+        "#version 330 compatibility\nuniform float uX;\nuniform float uN;\nconst float TWO = 2.;\n\
+         void main() {{ gl_FragColor = vec4({colour}, 1.); }}\n"
+    );
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nLookAt 0 0 3  0 0 0  0 1 0\nVertex p.vert\nFragment p.frag\n\
+                Program P  uX -0.5  uN 2.\nQuadXY 0 2\n";
+    let files = MemoryFiles::new().with("t/p.vert", vertex).with("t/p.frag", fragment).with("t/t.glib", glib);
+    Scene::load_in(Arc::new(files), Path::new("t/t.glib"), &Overrides::new())
+        .unwrap_or_else(|e| panic!("{}", e.render()))
+}
+
+fn options() -> RenderOptions {
+    RenderOptions { size: Some(UVec2::splat(4)), samples: 1 }
+}
+
+/// `pow(x, y)` with x < 0 is undefined (GLSL 4.60 §8.2); Mesa's NIR turns
+/// a constant exponent of 0, 1, 2 or 4 into multiplications, per
+/// component, and computes any other as `exp2(y·log2(x))` = NaN, which
+/// the target stores as 0 (`shadelab_interp::math::constant_pow`).
+#[test]
+fn pow_of_a_negative_base_is_mesas_for_constant_exponents() {
+    // x = -0.5: x² = .25, x⁴ = .0625, x¹ = -.5, x⁰ = 1; NaN reads as 0.
+    let cases = [
+        ("0.5 + pow(uX, 1.)*0.5, -pow(uX, 3.)*4., pow(uX, 2.)*2.", [64, 0, 128]),
+        ("pow(uX, 4.)*8., -pow(uX, 5.)*16., pow(uX, 0.)*0.5", [128, 0, 128]),
+        ("-pow(uX, -1.)*0.25, pow(uX, -2.)*0.125, 0.5+0.5*pow(uX, 0.5)", [0, 0, 0]),
+        ("pow(uX, TWO)*2., pow(vec2(uX), vec2(2.)).y*2., pow(vec2(uX), vec2(3., 4.)).y*8.", [128, 128, 128]),
+        ("0.5 + pow(uX, uN)*2., pow(vec2(uX), vec2(3., 4.)).x, 0.5", [0, 0, 128]),
+    ];
+    let mut renderer = common::renderer("pow_of_a_negative_base_is_mesas_for_constant_exponents");
+    for (colour, want) in cases {
+        let scene = scene(colour);
+        let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
+        assert_eq!(cpu[..3], want, "CPU: {colour}");
+        if let Some(renderer) = renderer.as_mut() {
+            let gpu = renderer.render(&scene, &options()).unwrap().pixel(2, 2);
+            assert_eq!(gpu, cpu, "GPU and CPU: {colour}");
+        }
+    }
+}
