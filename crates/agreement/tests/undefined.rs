@@ -59,3 +59,18 @@ fn pow_of_a_negative_base_is_mesas_for_constant_exponents() {
         }
     }
 }
+
+/// GPUs compute in 32 bits: `length` of a vector whose square overflows is
+/// ∞ there (the interpreter once summed in 64 bits and gave a number), and
+/// `smoothstep` with equal edges saturates its NaN to 0, as `clamp` does.
+#[test]
+fn arithmetic_overflows_and_saturates_as_on_the_gpu() {
+    let colour = "isinf(length(vec2(uX * 4e30, 1.))) ? 1. : 0., isnan(smoothstep(uN, uN, uN)) ? 1. : 0.5, \
+                  smoothstep(uN, uN, uN) + 0.5";
+    let scene = scene(colour);
+    let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
+    assert_eq!(cpu[..3], [255, 128, 128]);
+    if let Some(mut renderer) = common::renderer("arithmetic_overflows_and_saturates_as_on_the_gpu") {
+        assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
+    }
+}

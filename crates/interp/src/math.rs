@@ -60,7 +60,9 @@ pub fn math(fun: M, args: &[Value]) -> Result<Value, Error> {
         M::Step => f2(|edge, x| if x < edge { 0.0 } else { 1.0 })?,
         M::SmoothStep => each(&[arg(0)?, arg(1)?, arg(2)?], |s| {
             let (e0, e1, x) = (s[0].as_f64(), s[1].as_f64(), s[2].as_f64());
-            let t = ((x - e0) / (e1 - e0)).clamp(0.0, 1.0);
+            // Clamped as `clamp` clamps: a NaN (edge0 = edge1, a NaN edge)
+            // becomes 0, as GPUs saturate it.
+            let t = ((x - e0) / (e1 - e0)).max(0.0).min(1.0);
             Ok(s[2].float_like(t * t * (3.0 - 2.0 * t)))
         })?,
         M::Dot => Value::Scalar(dot(arg(0)?, arg(1)?)?),
@@ -260,10 +262,13 @@ fn bits(s: Scalar, b32: fn(u32) -> u32, b64: fn(u64) -> u32) -> Result<Scalar, E
 }
 
 /// `length(v)`: the square root of the sum of squares (`abs` of a scalar).
+/// `length(v)`: `sqrt(dot(v, v))`, the dot product at `v`'s width, as
+/// every GPU computes it — so a 32-bit vector with a component beyond
+/// about 1.8e19 has an infinite length (its square overflows), and
+/// `normalize` of it gives zeros there, as on the GPU.
 fn length(v: &Value) -> Result<Value, Error> {
-    let c = v.components()?;
-    let sum: f64 = c.iter().map(|s| s.as_f64() * s.as_f64()).sum();
-    Ok(Value::Scalar(c[0].float_like(sum.sqrt())))
+    let square = dot(v, v)?;
+    Ok(Value::Scalar(square.float_like(square.as_f64().sqrt())))
 }
 
 /// `cross(a, b)` of two 3-vectors.
