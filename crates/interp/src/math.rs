@@ -62,7 +62,8 @@ pub fn math(fun: M, args: &[Value]) -> Result<Value, Error> {
             let (e0, e1, x) = (s[0].as_f64(), s[1].as_f64(), s[2].as_f64());
             // Clamped as `clamp` clamps: a NaN (edge0 = edge1, a NaN edge)
             // becomes 0, as GPUs saturate it.
-            let t = ((x - e0) / (e1 - e0)).max(0.0).min(1.0);
+            let t = ((x - e0) / (e1 - e0)).max(0.0);
+            let t = t.min(1.0);
             Ok(s[2].float_like(t * t * (3.0 - 2.0 * t)))
         })?,
         M::Dot => Value::Scalar(dot(arg(0)?, arg(1)?)?),
