@@ -6,10 +6,11 @@
 //! driver's (see `shadelab_interp`'s crate docs); a difference is a bug in
 //! the interpreter or a driver rule it does not know yet.
 //!
-//! Both runs are `--ignored` until the short one passes (issue 31):
-//! `cargo test -p shadelab-agreement --test differential -- --ignored random_expressions`
-//! is the short seeded run over the functions whose undefined cases drivers
-//! agree on; `… -- --ignored many_random` the long one over every function.
+//! `cargo test -p shadelab-agreement --test differential` runs the short
+//! seeded run, over the functions whose undefined cases drivers agree on;
+//! `… -- --ignored` the long one over every function, which also lists
+//! llvmpipe's own answers to undefined cases (not bugs; see
+//! [`LLVMPIPE_APPROXIMATED`]) and what is left to hunt.
 
 mod common;
 
@@ -89,27 +90,22 @@ const LLVMPIPE_APPROXIMATED: [&str; 9] = ["exp", "exp2", "log", "log2", "pow", "
 /// A random float expression, at most `depth` calls deep, drawing
 /// [`LLVMPIPE_APPROXIMATED`] functions only when `all`.
 fn expression(rng: &mut Rng, depth: u32, all: bool) -> String {
-    let expression = expression_any(rng, depth, all);
-    if !all && LLVMPIPE_APPROXIMATED.iter().any(|f| expression.contains(&format!("{f}("))) {
-        return expression_any(rng, 0, all);
-    }
-    expression
-}
-
-fn expression_any(rng: &mut Rng, depth: u32, all: bool) -> String {
-    if depth == 0 || rng.next() % 4 == 0 {
+    if depth == 0 || rng.next().is_multiple_of(4) {
         return rng.pick(&LEAVES).to_string();
     }
-    let mut sub = || expression_any(rng, depth - 1, all);
+    let drawn = |f: &str| all || !LLVMPIPE_APPROXIMATED.contains(&f);
+    let mut sub = || expression(rng, depth - 1, all);
     let (a, b, c) = (sub(), sub(), sub());
     match rng.next() % 8 {
-        0 | 1 => {
-            let f = rng.pick(&UNARY);
-            if f == "-" { format!("(-{a})") } else { format!("{f}({a})") }
-        }
+        0 | 1 => match rng.pick(&UNARY) {
+            "-" => format!("(-{a})"),
+            f if drawn(f) => format!("{f}({a})"),
+            _ => a,
+        },
         2 | 3 => match rng.pick(&BINARY) {
             op @ ("+" | "-" | "*" | "/") => format!("({a} {op} {b})"),
-            f => format!("{f}({a}, {b})"),
+            f if drawn(f) => format!("{f}({a}, {b})"),
+            _ => format!("({a} + {b})"),
         },
         4 => format!("{}({a}, {b}, {c})", rng.pick(&TERNARY)),
         5 => match rng.next() % 3 {
@@ -185,7 +181,6 @@ fn differential(test: &str, seed: u64, shaders: usize, all: bool) {
 }
 
 #[test]
-#[ignore = "2 of 384 seeded expressions still differ (smoothstep with equal edges inside clamp/length/mix): see issue 31's note"]
 fn random_expressions_agree_with_the_gpu() {
     differential("random_expressions_agree_with_the_gpu", 1, 6, false);
 }

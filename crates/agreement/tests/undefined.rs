@@ -74,3 +74,18 @@ fn arithmetic_overflows_and_saturates_as_on_the_gpu() {
         assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
     }
 }
+
+/// `float(int(x))` within the integers is `trunc(x)` on lavapipe, the sign
+/// of a zero kept (`1. / float(int(-0.5))` is −∞); out of range it is the
+/// conversion's (the integer nearest −∞ there, not −1e20).
+#[test]
+fn float_of_int_keeps_the_sign_of_zero() {
+    let colour = "1. / float(int(uX)) < 0. ? 1. : 0., float(int(uX * 2e20)) < -1e19 ? 1. : 0., \
+                  float(int(uX * 5.)) == -2. ? 1. : 0.";
+    let scene = scene(colour);
+    let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
+    assert_eq!(cpu[..3], [255, 0, 255]);
+    if let Some(mut renderer) = common::renderer("float_of_int_keeps_the_sign_of_zero") {
+        assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
+    }
+}

@@ -11,6 +11,23 @@ use crate::ops;
 use crate::textures::{Level, Sample};
 use crate::value::{Pointer, Root, Scalar, Value, Vector};
 
+/// The operand `x` when expression `h` is `int(x)`, a conversion to a
+/// 32-bit signed integer (`Invocation::compute` rewrites `float(int(x))`
+/// of a float `x` as `trunc(x)`).
+fn int_of_float(expressions: &naga::Arena<Expression>, h: Handle<Expression>) -> Option<Handle<Expression>> {
+    match expressions[h] {
+        Expression::As { expr, kind: naga::ScalarKind::Sint, convert: Some(4) } => Some(expr),
+        _ => None,
+    }
+}
+
+/// Whether every component of `x` is a float within the 32-bit signed
+/// integers (where `trunc(x)` and `float(int(x))` are the same number).
+fn in_int_range(x: &Value) -> Result<bool, Error> {
+    let range = -2_147_483_648.0..2_147_483_648.0;
+    Ok(x.components()?.iter().all(|s| matches!(s, Scalar::F32(_) | Scalar::F64(_)) && range.contains(&s.as_f64())))
+}
+
 /// Whether expression `h` is a constant of the shader: a literal, a
 /// `const`, or a vector built of them (what a compiler folds before it
 /// optimizes; `crate::math::constant_pow`).
@@ -132,6 +149,20 @@ impl<'m> Invocation<'_, 'm> {
                 match constant_exponent {
                     true => crate::math::constant_pow(&args[0], &args[1])?,
                     false => crate::math::math(fun, &args)?,
+                }
+            }
+            // `float(int(x))` of a float `x` within the 32-bit integers is
+            // `trunc(x)`, keeping the sign of a zero, as lavapipe computes
+            // it: `float(int(-0.5))` is −0, so `1. / float(int(-0.5))` is
+            // −∞ (measured). Out of range it converts as `int` does.
+            Expression::As { expr, kind: naga::ScalarKind::Float, convert: Some(width) } => {
+                let float = |value: Value| ops::cast(&value, naga::ScalarKind::Float, Some(width));
+                match int_of_float(&function.expressions, expr) {
+                    Some(inner) => match self.eval(frame, inner)? {
+                        x if in_int_range(&x)? => float(crate::math::math(naga::MathFunction::Trunc, &[x])?)?,
+                        _ => float(self.eval(frame, expr)?)?,
+                    },
+                    None => float(self.eval(frame, expr)?)?,
                 }
             }
             Expression::As { expr, kind, convert } => ops::cast(&self.eval(frame, expr)?, kind, convert)?,
