@@ -45,9 +45,9 @@ impl Rng {
 /// The operands: uniforms set on the `Program` line (a literal-only
 /// subexpression would be folded by naga's constant evaluator, which
 /// refuses one that folds to NaN or ∞, before either renderer runs it).
-/// `uC` is huge (its square overflows); `uL` small, but not so small that
-/// quotients reach the denormals, which GPUs flush to zero and the
-/// interpreter does not (yet).
+/// `uC` is huge (its square overflows), `uL` small (GPUs and the
+/// interpreter flush the denormals it can lead to; where a compiler
+/// reassociates a product through them the results may still differ).
 const LEAVES: [&str; 12] = ["uA", "uB", "uC", "uD", "uE", "uF", "uG", "uH", "uI", "uJ", "uK", "uL"];
 const UNIFORMS: &str = "uA -0.5  uB 0.  uC 1e20  uD 2.5  uE -3.  uF 0.75  uG -2.  uH 0.5  uI 1.  uJ 2.  uK 3.  uL 1e-8";
 

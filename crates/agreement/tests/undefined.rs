@@ -89,3 +89,16 @@ fn float_of_int_keeps_the_sign_of_zero() {
         assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
     }
 }
+
+/// GPUs flush 32-bit denormals to zero: a product that underflows into
+/// them compares equal to 0 and has `sign` 0.
+#[test]
+fn denormals_are_flushed_to_zero() {
+    let colour = "uX * 1e-38 == 0. ? 1. : 0., sign(uX * 1e-38) + 0.5, uX * 1e-38 < 0. ? 1. : 0.5";
+    let scene = scene(colour);
+    let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
+    assert_eq!(cpu[..3], [255, 128, 128]);
+    if let Some(mut renderer) = common::renderer("denormals_are_flushed_to_zero") {
+        assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
+    }
+}

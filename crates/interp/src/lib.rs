@@ -53,9 +53,12 @@
 //! range is clamped to the last element (wgpu's `Restrict` bounds checks);
 //! `pow` is `exp2(y·log2 x)`, except that a constant exponent of 0, 1, 2
 //! or 4 multiplies, per component, as Mesa's NIR rewrites it, so
-//! `pow(d, 2.)` of a negative `d` is `d·d` ([`math::constant_pow`]). A loop
-//! that runs more than [`MAX_ITERATIONS`] times stops with [`ErrorKind::RunawayLoop`] at the
-//! loop; calls nest at most [`MAX_CALL_DEPTH`] deep.
+//! `pow(d, 2.)` of a negative `d` is `d·d` ([`math::constant_pow`]);
+//! 32-bit denormals are flushed to zero, as operands and results
+//! ([`value::flush`]); `float(int(x))` is `trunc(x)` within the integers.
+//! A loop that runs more than [`MAX_ITERATIONS`] times stops with
+//! [`ErrorKind::RunawayLoop`] at the loop; calls nest at most
+//! [`MAX_CALL_DEPTH`] deep.
 
 mod constant;
 mod eval;

@@ -11,7 +11,7 @@
 use naga::{BinaryOperator, RelationalFunction, ScalarKind, UnaryOperator};
 
 use crate::Error;
-use crate::value::{Scalar, Value, Vector};
+use crate::value::{Scalar, Value, Vector, flush};
 
 /// `x op y` on integers of type `$t`, by WGSL's rules.
 macro_rules! int_binary {
@@ -88,7 +88,7 @@ pub fn scalar_binary(op: BinaryOperator, a: Scalar, b: Scalar) -> Result<Scalar,
     };
     if matches!(op, B::Equal | B::NotEqual | B::Less | B::LessEqual | B::Greater | B::GreaterEqual) {
         return Ok(compared(match (a, b) {
-            (S::F32(x), S::F32(y)) => x.partial_cmp(&y),
+            (S::F32(x), S::F32(y)) => flush(x).partial_cmp(&flush(y)),
             (S::F64(x), S::F64(y)) => x.partial_cmp(&y),
             (S::I32(x), S::I32(y)) => Some(x.cmp(&y)),
             (S::U32(x), S::U32(y)) => Some(x.cmp(&y)),
@@ -99,7 +99,7 @@ pub fn scalar_binary(op: BinaryOperator, a: Scalar, b: Scalar) -> Result<Scalar,
         }));
     }
     Ok(match (a, b) {
-        (S::F32(x), S::F32(y)) => S::F32(float_binary(op, x, y)?),
+        (S::F32(x), S::F32(y)) => S::F32(flush(float_binary(op, flush(x), flush(y))?)),
         (S::F64(x), S::F64(y)) => S::F64(float_binary(op, x, y)?),
         (S::I32(x), S::I32(y)) => S::I32(int_binary!(op, x, y, i32, u32)?),
         (S::U32(x), S::U32(y)) => S::U32(int_binary!(op, x, y, u32, u32)?),

@@ -157,11 +157,12 @@ impl Scalar {
         }
     }
 
-    /// A float of this scalar's float width holding `v`.
+    /// A float of this scalar's float width holding `v` (a 32-bit one
+    /// flushed: [`flush`]).
     pub fn float_like(self, v: f64) -> Scalar {
         match self {
             Scalar::F64(_) => Scalar::F64(v),
-            _ => Scalar::F32(v as f32),
+            _ => Scalar::F32(flush(v as f32)),
         }
     }
 }
@@ -434,4 +435,13 @@ pub(crate) fn float(v: f64) -> String {
     } else {
         format!("{v:.3e}")
     }
+}
+
+/// `x`, or a zero of its sign where it is a denormal: GPUs flush 32-bit
+/// denormals to zero, as operands and as results (lavapipe and llvmpipe
+/// run shaders with the CPU's flush-to-zero and denormals-are-zero modes
+/// on; NVIDIA flushes 32-bit denormals by default), so a product that
+/// underflows compares equal to 0 and has `sign` 0 there.
+pub fn flush(x: f32) -> f32 {
+    if x.is_subnormal() { 0.0_f32.copysign(x) } else { x }
 }
