@@ -10,6 +10,7 @@ const CASES: &[(&str, &str, u32, u32, &str)] = &[
     ("bad-version", "vert", 1, 10, "unknown GLSL version `999`"),
     ("builtin-wrong-type", "vert", 2, 14, "`uNormalMatrix` is glman's built-in mat3"),
     ("column-after-renames", "vert", 6, 62, "unknown variable `uOffset`"),
+    ("constant-nan", "frag", 6, 6, "out of valid range (somewhere in this stage: naga does not say where)"),
     ("error-in-moved-initializer", "vert", 5, 41, "unknown variable `uLightZ`"),
     ("frag-color-and-output", "frag", 3, 10, "would both be output 0"),
     ("frag-data-index", "frag", 5, 5, "only `gl_FragData[0]` is supported"),

@@ -290,19 +290,22 @@ pub(super) fn located(s: &StageEdits, out: &MappedText, at: Option<usize>, messa
             .or_else(|| out.origin[line_start..at].iter().rev().find_map(|o| *o))
             .or_else(|| out.origin[at..line_end].iter().find_map(|o| *o))
     });
-    match origin {
-        Some(offset) => Error::at(s.source, offset, message),
-        None => match s.main_at {
-            // Generated code (the prelude or the entry point) can only fail
-            // when the user's names collide with it.
-            Some(main) => Error::at(
-                s.source,
-                main,
-                format!(
-                    "{message} (in code shadelab generates; a name of yours may collide with `shadelab_…` or `Shadelab…`)"
-                ),
+    match (origin, s.main_at) {
+        (Some(offset), _) => Error::at(s.source, offset, message),
+        // Generated code (the prelude or the entry point) can only fail
+        // when the user's names collide with it.
+        (None, Some(main)) if at.is_some() => Error::at(
+            s.source,
+            main,
+            format!(
+                "{message} (in code shadelab generates; a name of yours may collide with `shadelab_…` or `Shadelab…`)"
             ),
-            None => Error::without_location(&s.source.path, message),
-        },
+        ),
+        // naga gave no place (its constant evaluator does not): the
+        // shader's `main` stands for the whole stage.
+        (None, Some(main)) => {
+            Error::at(s.source, main, format!("{message} (somewhere in this stage: naga does not say where)"))
+        }
+        (None, None) => Error::without_location(&s.source.path, message),
     }
 }
