@@ -30,8 +30,16 @@ fn scene(colour: &str) -> Scene {
         .unwrap_or_else(|e| panic!("{}", e.render()))
 }
 
-fn options() -> RenderOptions {
-    RenderOptions { size: Some(UVec2::splat(4)), samples: 1 }
+/// Draws [`scene`] of `colour` on the CPU, whose centre pixel must be
+/// `want`, and on the GPU where there is one, whose pixel must be the CPU's.
+fn agrees(test: &str, colour: &str, want: [u8; 3]) {
+    let scene = scene(colour);
+    let options = RenderOptions { size: Some(UVec2::splat(4)), samples: 1 };
+    let cpu = shadelab_raster::render(&scene, &options).unwrap().pixel(2, 2);
+    assert_eq!(cpu[..3], want, "CPU: {colour}");
+    if let Some(mut renderer) = common::renderer(test) {
+        assert_eq!(renderer.render(&scene, &options).unwrap().pixel(2, 2), cpu, "GPU and CPU: {colour}");
+    }
 }
 
 /// `pow(x, y)` with x < 0 is undefined (GLSL 4.60 §8.2); Mesa's NIR turns
@@ -48,15 +56,8 @@ fn pow_of_a_negative_base_is_mesas_for_constant_exponents() {
         ("pow(uX, TWO)*2., pow(vec2(uX), vec2(2.)).y*2., pow(vec2(uX), vec2(3., 4.)).y*8.", [128, 128, 128]),
         ("0.5 + pow(uX, uN)*2., pow(vec2(uX), vec2(3., 4.)).x, 0.5", [0, 0, 128]),
     ];
-    let mut renderer = common::renderer("pow_of_a_negative_base_is_mesas_for_constant_exponents");
     for (colour, want) in cases {
-        let scene = scene(colour);
-        let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
-        assert_eq!(cpu[..3], want, "CPU: {colour}");
-        if let Some(renderer) = renderer.as_mut() {
-            let gpu = renderer.render(&scene, &options()).unwrap().pixel(2, 2);
-            assert_eq!(gpu, cpu, "GPU and CPU: {colour}");
-        }
+        agrees("pow_of_a_negative_base_is_mesas_for_constant_exponents", colour, want);
     }
 }
 
@@ -67,12 +68,7 @@ fn pow_of_a_negative_base_is_mesas_for_constant_exponents() {
 fn arithmetic_overflows_and_saturates_as_on_the_gpu() {
     let colour = "isinf(length(vec2(uX * 4e30, 1.))) ? 1. : 0., isnan(smoothstep(uN, uN, uN)) ? 1. : 0.5, \
                   smoothstep(uN, uN, uN) + 0.5";
-    let scene = scene(colour);
-    let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
-    assert_eq!(cpu[..3], [255, 128, 128]);
-    if let Some(mut renderer) = common::renderer("arithmetic_overflows_and_saturates_as_on_the_gpu") {
-        assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
-    }
+    agrees("arithmetic_overflows_and_saturates_as_on_the_gpu", colour, [255, 128, 128]);
 }
 
 /// `float(int(x))` within the integers is `trunc(x)` on lavapipe, the sign
@@ -82,12 +78,7 @@ fn arithmetic_overflows_and_saturates_as_on_the_gpu() {
 fn float_of_int_keeps_the_sign_of_zero() {
     let colour = "1. / float(int(uX)) < 0. ? 1. : 0., float(int(uX * 2e20)) < -1e19 ? 1. : 0., \
                   float(int(uX * 5.)) == -2. ? 1. : 0.";
-    let scene = scene(colour);
-    let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
-    assert_eq!(cpu[..3], [255, 0, 255]);
-    if let Some(mut renderer) = common::renderer("float_of_int_keeps_the_sign_of_zero") {
-        assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
-    }
+    agrees("float_of_int_keeps_the_sign_of_zero", colour, [255, 0, 255]);
 }
 
 /// GPUs flush 32-bit denormals to zero: a product that underflows into
@@ -95,10 +86,5 @@ fn float_of_int_keeps_the_sign_of_zero() {
 #[test]
 fn denormals_are_flushed_to_zero() {
     let colour = "uX * 1e-38 == 0. ? 1. : 0., sign(uX * 1e-38) + 0.5, uX * 1e-38 < 0. ? 1. : 0.5";
-    let scene = scene(colour);
-    let cpu = shadelab_raster::render(&scene, &options()).unwrap().pixel(2, 2);
-    assert_eq!(cpu[..3], [255, 128, 128]);
-    if let Some(mut renderer) = common::renderer("denormals_are_flushed_to_zero") {
-        assert_eq!(renderer.render(&scene, &options()).unwrap().pixel(2, 2), cpu);
-    }
+    agrees("denormals_are_flushed_to_zero", colour, [255, 128, 128]);
 }
