@@ -34,7 +34,7 @@ pub fn math(fun: M, args: &[Value]) -> Result<Value, Error> {
         })?,
         M::Atan2 => f2(f64::atan2)?,
         M::Ldexp => f2(|x, e| x * (e as i32 as f64).exp2())?,
-        M::Pow => f2(|x, y| (y * x.log2()).exp2())?,
+        M::Pow => f2(pow)?,
         M::Sign => each(&[arg(0)?], |s| {
             numeric(
                 s,
@@ -162,13 +162,19 @@ pub fn constant_pow(x: &Value, y: &Value) -> Result<Value, Error> {
     each(&[x, y], |s| {
         let n = s[1].as_f64();
         if ![0.0, 1.0, 2.0, 4.0].contains(&n) {
-            return Ok(s[0].float_like((n * s[0].as_f64().log2()).exp2()));
+            return Ok(s[0].float_like(pow(s[0].as_f64(), n)));
         }
         Ok(match s[0] {
             Scalar::F64(a) => Scalar::F64(power(a, n as u32)),
             other => Scalar::F32(power(other.as_f64() as f32, n as u32)),
         })
     })
+}
+
+/// `pow(x, y)` as Mesa computes it where no rewrite applies:
+/// `exp2(y·log2(x))`, NaN for x < 0 (and for `pow(0, 0)`).
+fn pow(x: f64, y: f64) -> f64 {
+    (y * x.log2()).exp2()
 }
 
 /// `a` to the power 0, 1, 2 or 4 by multiplication, at `a`'s width.
