@@ -186,7 +186,9 @@ fn reported(output: &Output) -> Vec<String> {
 fn both_renderers_report_the_same_warnings_and_notes() {
     let dir = out_dir().join("notes");
     std::fs::create_dir_all(dir.join("lib")).unwrap();
-    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nVertex t.vert\nFragment t.frag\nProgram T  uTint {1 .5 1 1}  uTnit 3.\nQuadXY 0 1\n";
+    // Two `Program` lines of the same shaders: their warnings show once.
+    let glib = "##OpenGL GLIB\nOrtho -1 1 -1 1\nVertex t.vert\nFragment t.frag\nProgram T  uTint {1 .5 1 1}  uTnit 3.\n\
+                QuadXY 0 1\nProgram U  uTint {1 1 1 1}\nQuadXY 0 .5\n";
     let vertex =
         "#version 330 compatibility\nvoid main() { gl_Position = gl_ModelViewProjectionMatrix * gl_Vertex; }\n";
     let fragment =
@@ -199,7 +201,8 @@ fn both_renderers_report_the_same_warnings_and_notes() {
     let cpu = render(scene.to_str().unwrap(), &dir.join("cpu.png"), &["--renderer", "cpu", "--size", "8x8"]);
     assert!(cpu.status.success(), "{}", text(&cpu));
     let lines = reported(&cpu);
-    assert!(lines.iter().any(|l| l.contains("`LIB\\tint.glsl` found as `lib/tint.glsl`")), "{lines:?}");
+    let found = lines.iter().filter(|l| l.contains("`LIB\\tint.glsl` found as `lib/tint.glsl`")).count();
+    assert_eq!(found, 1, "{lines:?}");
     assert!(lines.iter().any(|l| l.starts_with("note: line 5: Program T") && l.contains("`uTnit`")), "{lines:?}");
     if !shadelab_gpu::testing::adapter_or_skip("both_renderers_report_the_same_warnings_and_notes") {
         return;

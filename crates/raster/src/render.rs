@@ -45,26 +45,24 @@ pub fn uses_user_glsl(scene: &Scene) -> bool {
     scene.objects.iter().any(|o| scene.program_of(o).is_some_and(|p| matches!(p.source, ProgramSource::Glsl { .. })))
 }
 
-/// What the GPU renderer reports of the user's programs `scene` draws,
-/// each program once, in the order of the scene's programs: the
-/// translator's warnings (what it assumed of the user's GLSL), and a note
-/// for each whose `Program` line sets uniforms its shaders do not declare
-/// (`shadelab_render::uniforms::undeclared`). A program that does not
+/// What the user's programs `scene` draws report, as the GPU renderer
+/// reports them ([`shadelab_render::program_report`]): the translator's
+/// warnings and the undeclared-uniform notes. A program that does not
 /// translate is left out: rendering it reports the error.
 pub fn program_notes(scene: &Scene) -> (Vec<String>, Vec<String>) {
-    let drawn: std::collections::BTreeSet<ProgramId> = (scene.objects.iter())
+    let translated: Vec<(ProgramId, shadelab_glsl::ShaderProgram)> = (scene.objects.iter())
         .filter_map(|object| match ObjectProgram::of(scene, object) {
             ObjectProgram::Glsl(p) => Some(p),
             _ => None,
         })
+        .collect::<std::collections::BTreeSet<_>>()
+        .into_iter()
+        .filter_map(|p| Some((p, ProgramSources::of(scene, p)?.ok()?.translate().ok()?)))
         .collect();
-    let (mut warnings, mut notes) = (Vec::new(), Vec::new());
-    for p in drawn {
-        let Some(Ok(program)) = ProgramSources::of(scene, p).map(|s| s.and_then(|s| s.translate())) else { continue };
-        warnings.extend(program.warnings.iter().map(|w| w.to_string()));
-        notes.extend(shadelab_render::uniforms::undeclared(scene.program(p), &program.reflection));
-    }
-    (warnings, notes)
+    let drawn = (translated.iter())
+        .map(|(p, program)| (*p, (program.warnings.iter().map(|w| w.to_string()).collect(), &program.reflection)))
+        .collect();
+    shadelab_render::program_report(scene, &drawn)
 }
 
 /// Renders `scene` into a new target (resolved when supersampled).

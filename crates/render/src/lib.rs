@@ -19,7 +19,9 @@
 //! - [`blocks`]: the state block (binding 0) and the user uniform block
 //!   (binding 1, packed by [`uniforms`], glman's `Timer` included);
 //! - [`units`]: which texture unit each sampler uniform reads (glman's
-//!   rules), and [`texture`]: how texels are laid out and mipmapped.
+//!   rules), and [`texture`]: how texels are laid out and mipmapped;
+//! - [`program_report`]: the warnings and notes both report of the user's
+//!   programs.
 
 #![forbid(unsafe_code)]
 
@@ -27,6 +29,7 @@ pub mod blocks;
 mod error;
 mod options;
 mod program;
+mod report;
 mod target;
 pub mod texture;
 pub mod uniforms;
@@ -35,6 +38,7 @@ pub mod units;
 pub use error::{RenderError, uniform_note};
 pub use options::{MAX_PIXELS, MAX_SAMPLES, MAX_SIZE, RenderOptions, resolve};
 pub use program::{ObjectProgram, ProgramSources};
+pub use report::program_report;
 #[cfg(not(target_arch = "wasm32"))]
 pub use target::write_png_atomic;
 pub use target::{Target, encode_png, resolve_rgba8, to_rgba8};

@@ -332,9 +332,8 @@ impl Renderer {
         let mut user_blocks: Vec<Option<UserBlock>> = (0..scene.programs.len()).map(|_| None).collect();
         let (draws, passes) = self.prepare_passes(scene, size, factor, &mut user_blocks)?;
         let background = shadelab_render::to_rgba8(scene.background).map(|c| f64::from(c) / 255.0);
-        let mut notes = self.undeclared_notes(scene, &draws);
+        let (warnings, mut notes) = self.program_report(scene, &draws);
         notes.extend(self.textures.take_notes());
-        let warnings = self.translation_warnings(&draws);
         let prepared = PreparedScene {
             size,
             factor,
@@ -413,26 +412,14 @@ impl Renderer {
         Ok((draws, passes))
     }
 
-    /// One note per user program drawn: the uniforms its `Program` line
-    /// sets that its shaders do not declare.
-    fn undeclared_notes(&self, scene: &Scene, draws: &[Draw]) -> Vec<String> {
-        let mut drawn = std::collections::BTreeMap::new();
-        for draw in draws {
-            if let Some(p) = draw.user_program {
-                drawn.insert(p, draw.program);
-            }
-        }
-        (drawn.into_iter())
-            .filter_map(|(p, compiled)| uniforms::undeclared(scene.program(p), &self.programs[compiled].reflection))
-            .collect()
-    }
-
-    /// The translator's warnings of the user programs `draws` draw with,
-    /// each program once.
-    fn translation_warnings(&self, draws: &[Draw]) -> Vec<String> {
-        let drawn: std::collections::BTreeSet<usize> =
-            draws.iter().filter(|d| d.user_program.is_some()).map(|d| d.program).collect();
-        drawn.into_iter().flat_map(|p| self.programs[p].warnings.iter().cloned()).collect()
+    /// The translator's warnings and the undeclared-uniform notes of the
+    /// user programs `draws` draw with ([`shadelab_render::program_report`]).
+    fn program_report(&self, scene: &Scene, draws: &[Draw]) -> (Vec<String>, Vec<String>) {
+        let drawn = (draws.iter())
+            .filter_map(|d| d.user_program.map(|p| (p, &self.programs[d.program])))
+            .map(|(p, compiled)| (p, (compiled.warnings.clone(), &compiled.reflection)))
+            .collect();
+        shadelab_render::program_report(scene, &drawn)
     }
 
     /// The compiled program for `key`, compiling it on first use.
